@@ -1,0 +1,380 @@
+"""The ``freerot`` command: the app by default, and subcommands.
+
+``matrix`` and ``steps`` import only freerot and numpy, so they answer at
+once; the window and the renderer are imported only when asked for. Every
+error is one line on stderr and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any, NoReturn
+
+import freerot as fr
+from app import formatting as fmt
+
+EXIT_USAGE = 2
+
+CONVENTIONS = (
+    "Conventions: right-handed frame, column vectors, active rotation; a positive angle turns "
+    "counter-clockwise when seen from the tip of the direction looking back at the point "
+    "(right-hand rule). The command line speaks degrees."
+)
+
+#: Options whose value may start with a minus sign, such as --point -1,0,2.
+_VALUE_OPTIONS = ("--point", "--direction", "--angle", "--axis-from", "--axis-to", "--from", "--to")
+
+
+class UsageError(Exception):
+    """A bad argument, reported as one line and exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argparse parser whose errors are one line, not the usage block."""
+
+    def error(self, message: str) -> NoReturn:
+        raise UsageError(f"{self.prog}: error: {message}")
+
+
+def vector_argument(text: str) -> tuple[float, float, float]:
+    """Parse ``X,Y,Z`` into three finite floats."""
+    parts = [part.strip() for part in text.split(",")]
+    if len(parts) != 3:
+        raise argparse.ArgumentTypeError(
+            f"expected three numbers X,Y,Z, got {text!r} ({len(parts)} value"
+            f"{'' if len(parts) == 1 else 's'})"
+        )
+    try:
+        values = tuple(float(part) for part in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected three numbers X,Y,Z, got {text!r}") from None
+    if not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected finite numbers, got {text!r}")
+    return values[0], values[1], values[2]
+
+
+def angle_argument(text: str) -> float:
+    """Parse an angle in degrees."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an angle in degrees, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite angle in degrees, got {text!r}")
+    return value
+
+
+def precision_argument(text: str) -> int:
+    """Parse a number of decimal places from 0 to 17."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number 0 to 17, got {text!r}") from None
+    if not 0 <= value <= 17:
+        raise argparse.ArgumentTypeError(f"expected a whole number 0 to 17, got {value}")
+    return value
+
+
+def _axis_parent() -> _Parser:
+    parent = _Parser(add_help=False)
+    group = parent.add_argument_group("the axis and the angle")
+    group.add_argument(
+        "--point", type=vector_argument, metavar="X,Y,Z", help="u, a point on the axis"
+    )
+    group.add_argument(
+        "--direction",
+        type=vector_argument,
+        metavar="X,Y,Z",
+        help="c, the axis direction (any length)",
+    )
+    group.add_argument(
+        "--axis-from",
+        type=vector_argument,
+        metavar="X,Y,Z",
+        help="instead of --point/--direction: the axis from this point",
+    )
+    group.add_argument(
+        "--axis-to", type=vector_argument, metavar="X,Y,Z", help="... towards this point"
+    )
+    group.add_argument(
+        "--angle", type=angle_argument, required=True, metavar="DEGREES", help="θ in degrees"
+    )
+    return parent
+
+
+def build_parser() -> _Parser:
+    """The parser of the text subcommands."""
+    parser = _Parser(
+        prog="freerot",
+        description=(
+            "Rotation about any axis in 3D, derived step by step. With no subcommand, open the "
+            "app; 'freerot LESSON.json' opens a saved lesson."
+        ),
+        epilog=CONVENTIONS,
+    )
+    parser.add_argument("--version", action="version", version=f"freerot {fr.__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    axis = _axis_parent()
+
+    matrix = commands.add_parser(
+        "matrix",
+        parents=[axis],
+        help="print R, the 4x4 matrix and the translation",
+        description="Print the rotation R (3x3), the homogeneous matrix M (4x4) and t = u − R·u.",
+        epilog="Example: freerot matrix --point 1,2,3 --direction 0,1,1 --angle 30 --format json. "
+        + CONVENTIONS,
+    )
+    matrix.add_argument(
+        "--method",
+        choices=fr.METHODS,
+        default="closed_form",
+        help="which derivation builds the matrix (all agree)",
+    )
+    matrix.add_argument("--format", choices=("text", "json", "latex", "numpy"), default="text")
+    matrix.add_argument(
+        "--precision",
+        type=precision_argument,
+        metavar="DIGITS",
+        help="digits after the point (default: every digit; 6 for latex)",
+    )
+    matrix.set_defaults(run=_run_matrix)
+
+    steps = commands.add_parser(
+        "steps",
+        parents=[axis],
+        help="print the step-by-step decomposition",
+        description="Print the steps of a derivation, each with its matrix, and their product.",
+        epilog="Example: freerot steps --point 1,2,3 --direction 0,1,1 --angle 30. " + CONVENTIONS,
+    )
+    steps.add_argument(
+        "--method",
+        choices=fr.DECOMPOSITIONS,
+        default="composite",
+        help="the paper's 7 steps (composite) or the 5 of the frame method",
+    )
+    steps.add_argument("--format", choices=("text", "json", "latex"), default="text")
+    steps.add_argument(
+        "--precision",
+        type=precision_argument,
+        metavar="DIGITS",
+        help="digits after the point (default: 6; every digit for json)",
+    )
+    steps.set_defaults(run=_run_steps)
+    return parser
+
+
+def _joined_values(argv: Sequence[str]) -> list[str]:
+    """Join '--point -1,0,2' into '--point=-1,0,2', which argparse would read as two options."""
+    joined: list[str] = []
+    index = 0
+    while index < len(argv):
+        token = argv[index]
+        if token in _VALUE_OPTIONS and index + 1 < len(argv) and argv[index + 1].startswith("-"):
+            joined.append(f"{token}={argv[index + 1]}")
+            index += 2
+            continue
+        joined.append(token)
+        index += 1
+    return joined
+
+
+def axis_from_arguments(args: argparse.Namespace) -> fr.Axis:
+    """Build the axis from --point/--direction or --axis-from/--axis-to."""
+    by_points = args.axis_from is not None or args.axis_to is not None
+    by_direction = args.point is not None or args.direction is not None
+    if by_points and by_direction:
+        raise UsageError(
+            "give either --point and --direction, or --axis-from and --axis-to, not both"
+        )
+    if by_points:
+        if args.axis_from is None or args.axis_to is None:
+            raise UsageError("--axis-from and --axis-to go together: expected both, got one")
+        try:
+            return fr.Axis.through(args.axis_from, args.axis_to)
+        except ValueError as error:
+            raise UsageError(
+                _option_message(error, {"p": "--axis-from", "q": "--axis-to"})
+            ) from None
+    if args.direction is None:
+        raise UsageError(
+            "expected --direction X,Y,Z (and --point X,Y,Z), or --axis-from and --axis-to"
+        )
+    point = args.point if args.point is not None else (0.0, 0.0, 0.0)
+    try:
+        return fr.Axis(point, args.direction)
+    except ValueError as error:
+        raise UsageError(
+            _option_message(error, {"point": "--point", "direction": "--direction"})
+        ) from None
+
+
+def _option_message(error: ValueError, names: dict[str, str]) -> str:
+    message = str(error)
+    name, colon, rest = message.partition(":")
+    return f"{names[name]}:{rest}" if colon and name in names else message
+
+
+def _header(axis: fr.Axis, degrees: float) -> str:
+    return (
+        f"Rotation by {fmt.number(degrees)}° about the axis through u = {fmt.vector(axis.point)} "
+        f"along c = {fmt.vector(axis.direction)}"
+    )
+
+
+def _run_matrix(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
+    axis = axis_from_arguments(args)
+    matrix = fr.derive(axis, args.angle, args.method, degrees=True)
+    rotation, offset = matrix[:3, :3], matrix[:3, 3]
+    precision = args.precision
+    if args.format == "json":
+        write(
+            fmt.json_document(
+                {
+                    "rotation": fmt.as_lists(rotation),
+                    "matrix": fmt.as_lists(matrix),
+                    "translation": fmt.as_lists(offset),
+                    "point": fmt.as_lists(axis.point),
+                    "direction": fmt.as_lists(axis.direction),
+                    "angle_degrees": args.angle,
+                    "method": args.method,
+                }
+            )
+        )
+    elif args.format == "latex":
+        digits = 6 if precision is None else precision
+        write(
+            f"% {_header(axis, args.angle)}\n"
+            f"R = {fmt.latex_matrix(rotation, digits)}\n\n"
+            f"M = {fmt.latex_matrix(matrix, digits)}\n\n"
+            f"t = {fmt.latex_matrix(offset[:, None], digits)}"
+        )
+    elif args.format == "numpy":
+        write(
+            f"# {_header(axis, args.angle)}\n"
+            f"R = {fmt.numpy_matrix(rotation, precision)}\n"
+            f"M = {fmt.numpy_matrix(matrix, precision)}\n"
+            f"t = np.array({fmt.as_lists(offset)})"
+        )
+    else:
+        write(
+            f"{_header(axis, args.angle)}\n"
+            f"method: {args.method}; a point p goes to R·(p − u) + u = M·(p, 1)\n\n"
+            f"R (3x3):\n{fmt.plain_matrix(rotation, precision)}\n\n"
+            f"M (4x4):\n{fmt.plain_matrix(matrix, precision)}\n\n"
+            f"t = u − R·u:\n  {fmt.vector(offset, precision)}"
+        )
+
+
+def _step_degrees(step: fr.Step) -> float | None:
+    return None if step.angle is None else math.degrees(step.angle) + 0.0
+
+
+def _run_steps(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
+    axis = axis_from_arguments(args)
+    decomposition = fr.decompose(axis, args.angle, args.method, degrees=True)
+    count = len(decomposition.steps)
+    product_name = " · ".join(f"S{k}" for k in range(count, 0, -1))
+    if args.format == "json":
+        write(
+            json.dumps(
+                {
+                    "method": decomposition.method,
+                    "point": fmt.as_lists(axis.point),
+                    "direction": fmt.as_lists(axis.direction),
+                    "angle_degrees": args.angle,
+                    "steps": [
+                        {
+                            "index": index,
+                            "name": step.name,
+                            "angle_degrees": _step_degrees(step),
+                            "formula": step.formula,
+                            "explanation": step.explanation,
+                            "degenerate": step.degenerate,
+                            "matrix": fmt.as_lists(step.matrix),
+                        }
+                        for index, step in enumerate(decomposition.steps, start=1)
+                    ],
+                    "matrix": fmt.as_lists(decomposition.matrix),
+                },
+                indent=2,
+            )
+        )
+        return
+    digits = 6 if args.precision is None else args.precision
+    if args.format == "latex":
+        blocks = [f"% {_header(axis, args.angle)}; M = {product_name}"]
+        for index, step in enumerate(decomposition.steps, start=1):
+            matrix = fmt.latex_matrix(step.matrix, digits)
+            blocks.append(f"% Step {index}: {step.name}\nS_{{{index}}} = {matrix}")
+        blocks.append(f"M = {fmt.latex_matrix(decomposition.matrix, digits)}")
+        write("\n\n".join(blocks))
+        return
+    lines = [_header(axis, args.angle), f"{args.method}: {count} steps, M = {product_name}", ""]
+    for index, step in enumerate(decomposition.steps, start=1):
+        angle = _step_degrees(step)
+        title = f"Step {index}. {step.name}"
+        if angle is not None:
+            title += f"  ({fmt.number(angle, 4)}°)"
+        lines.append(title)
+        lines.append(f"  {step.explanation}")
+        if step.formula:
+            lines.append(f"  {step.formula}")
+        lines.append(fmt.plain_matrix(step.matrix, digits, indent="    "))
+        lines.append("")
+    lines.append(f"Product M = {product_name}:")
+    lines.append(fmt.plain_matrix(decomposition.matrix, digits, indent="    "))
+    write("\n".join(lines))
+
+
+def _open_app(argv: Sequence[str]) -> int:
+    parser = _Parser(prog="freerot", description="Open the freerot app, optionally with a lesson.")
+    parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
+    args = parser.parse_args(argv)
+    try:
+        from app.window import run_app
+    except ImportError as error:
+        if error.name == "app.window":
+            raise UsageError(
+                "the desktop window is not part of this version yet; "
+                "'freerot matrix' and 'freerot steps' work"
+            ) from None
+        raise UsageError(
+            f"the app needs its extra packages ({error.name} is missing): "
+            "pip install 'freerot[app]'"
+        ) from None
+    status: int = run_app(args.lesson)
+    return status
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the ``freerot`` command and return its exit status."""
+    arguments = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    subcommands = {"matrix", "steps"}
+    try:
+        if not arguments or (
+            arguments[0] not in subcommands and arguments[0] not in ("-h", "--help", "--version")
+        ):
+            return _open_app(arguments)
+        args = parser.parse_args(_joined_values(arguments))
+        args.run(args, lambda text: print(text))
+    except UsageError as error:
+        message = str(error)
+        if not message.startswith("freerot"):
+            message = f"freerot {arguments[0]}: error: {message}"
+        print(message, file=sys.stderr)
+        return EXIT_USAGE
+    except ValueError as error:  # a check in freerot that the parser could not make
+        print(f"freerot {arguments[0]}: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except BrokenPipeError:
+        return 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,86 @@
+"""Matrices and vectors as text: plain, LaTeX, NumPy and JSON-ready lists. No Qt."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+
+def clean(value: float) -> float:
+    """Return ``value`` with a negative zero made positive."""
+    return float(value) + 0.0
+
+
+def number(value: float, precision: int | None = None) -> str:
+    """Format one number.
+
+    Parameters
+    ----------
+    value : float
+    precision : int, optional
+        Digits after the point; by default the shortest text that reads back
+        as the same float.
+
+    Returns
+    -------
+    text : str
+    """
+    value = clean(value)
+    if precision is None:
+        return repr(value)
+    text = f"{value:.{precision}f}"
+    return text[1:] if text.startswith("-") and float(text) == 0.0 else text
+
+
+def plain_matrix(
+    matrix: NDArray[np.float64], precision: int | None = None, indent: str = "  "
+) -> str:
+    """Rows of numbers aligned on their columns."""
+    cells = [[number(v, precision) for v in row] for row in np.atleast_2d(matrix)]
+    widths = [max(len(row[j]) for row in cells) for j in range(len(cells[0]))]
+    return "\n".join(
+        indent + "  ".join(cell.rjust(width) for cell, width in zip(row, widths, strict=True))
+        for row in cells
+    )
+
+
+def latex_matrix(matrix: NDArray[np.float64], precision: int | None = 6) -> str:
+    r"""A ``pmatrix`` environment to paste into a LaTeX document."""
+    rows = [" & ".join(number(v, precision) for v in row) for row in np.atleast_2d(matrix)]
+    return "\\begin{pmatrix}\n" + " \\\\\n".join("  " + row for row in rows) + "\n\\end{pmatrix}"
+
+
+def numpy_matrix(matrix: NDArray[np.float64], precision: int | None = None) -> str:
+    """An ``np.array([...])`` expression to paste into Python."""
+    rows = [
+        "[" + ", ".join(number(v, precision) for v in row) + "]" for row in np.atleast_2d(matrix)
+    ]
+    return "np.array([\n    " + ",\n    ".join(rows) + ",\n])"
+
+
+def vector(values: Sequence[float] | NDArray[np.float64], precision: int | None = None) -> str:
+    """A vector as ``(x, y, z)``."""
+    return "(" + ", ".join(number(v, precision) for v in values) + ")"
+
+
+def as_lists(matrix: NDArray[np.float64]) -> list[list[float]] | list[float]:
+    """The matrix as nested lists of floats, for JSON, without negative zeros."""
+    result: list[list[float]] | list[float] = (np.asarray(matrix, dtype=float) + 0.0).tolist()
+    return result
+
+
+def json_document(fields: dict[str, Any]) -> str:
+    """A JSON object with one key a line and each matrix row on a line of its own."""
+    lines = []
+    for key, value in fields.items():
+        if isinstance(value, list) and value and isinstance(value[0], list):
+            rows = ",\n".join("    " + json.dumps(row) for row in value)
+            text = "[\n" + rows + "\n  ]"
+        else:
+            text = json.dumps(value, ensure_ascii=False)
+        lines.append(f"  {json.dumps(key)}: {text}")
+    return "{\n" + ",\n".join(lines) + "\n}"

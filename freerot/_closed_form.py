@@ -1,0 +1,227 @@
+"""§6 of the paper: the closed form (3), which depends only on c and θ."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from freerot._axis import Axis
+from freerot._validation import (
+    FloatArray,
+    check_angle,
+    check_angles,
+    check_directions,
+    cos_sin,
+    cos_sin_array,
+    describe,
+    unit_components,
+)
+
+_remainder = math.remainder
+_tau = math.tau
+_cos = math.cos
+_sin = math.sin
+_array = np.array
+_sqrt = math.sqrt
+
+# Angles whose cosine and sine are taken exactly, as in cos_sin.
+_EXACT_TURNS = {
+    math.pi / 2: (0.0, 1.0),
+    -math.pi / 2: (0.0, -1.0),
+    math.pi: (-1.0, 0.0),
+    -math.pi: (-1.0, 0.0),
+}
+
+# Within these bounds x² + y² + z² neither overflows nor loses digits to
+# underflow, so the direction's length needs no scaling first.
+_SMALLEST_SQUARES = 1e-290
+_LARGEST_SQUARES = 1e290
+
+
+def matrix_from_axis_angle(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:
+    r"""Rotation matrix about a direction through the origin: formula (3), corrected.
+
+    With the unit direction c = (c1, c2, c3), C = cos θ and S = sin θ:
+
+    .. math::
+
+        R = \begin{pmatrix}
+        (1-C)c_1^2 + C & (1-C)c_1c_2 - S c_3 & (1-C)c_1c_3 + S c_2 \\
+        (1-C)c_1c_2 + S c_3 & (1-C)c_2^2 + C & (1-C)c_2c_3 - S c_1 \\
+        (1-C)c_1c_3 - S c_2 & (1-C)c_2c_3 + S c_1 & (1-C)c_3^2 + C
+        \end{pmatrix}
+
+    which is R = (1 − C)ccᵀ + C·I + S·[c]ₓ. The floats nearest ±π/2 and ±π
+    give exact quarter and half turns. The paper prints r23 and r32 with
+    ``+ c3`` where ``· c3`` belongs; see :func:`paper_formula_as_printed`.
+
+    Parameters
+    ----------
+    direction : array-like, shape (3,) or (N, 3)
+        c, nonzero; scaled to unit length.
+    angle : float or array-like, shape (N,)
+        θ, positive by the right-hand rule about c; one per direction.
+    degrees : bool, default False
+
+    Returns
+    -------
+    R : ndarray, shape (3, 3) or (N, 3, 3)
+    """
+    kind = type(direction)
+    x = y = z = None
+    if kind is tuple or kind is list:
+        if len(direction) == 3:
+            x, y, z = direction
+    elif kind is np.ndarray and direction.shape == (3,):
+        x, y, z = direction.tolist()
+    if type(x) is float and type(y) is float and type(z) is float and type(angle) is float:
+        # The fast path, for one direction of three floats: plain float
+        # arithmetic, since each numpy call costs more than the whole formula.
+        squares = x * x + y * y + z * z
+        if _SMALLEST_SQUARES < squares < _LARGEST_SQUARES and angle - angle == 0.0 and not degrees:
+            length = _sqrt(squares)
+            c1 = x / length
+            c2 = y / length
+            c3 = z / length
+            theta = _remainder(angle, _tau)
+            if theta in _EXACT_TURNS:
+                c, s = _EXACT_TURNS[theta]
+            else:
+                c = _cos(theta)
+                s = _sin(theta)
+            k = 1.0 - c
+            kc1 = k * c1
+            kc2 = k * c2
+            kc12 = kc1 * c2
+            kc13 = kc1 * c3
+            kc23 = kc2 * c3
+            sc1 = s * c1
+            sc2 = s * c2
+            sc3 = s * c3
+            matrix = _array(
+                (
+                    kc1 * c1 + c, kc12 - sc3, kc13 + sc2,
+                    kc12 + sc3, kc2 * c2 + c, kc23 - sc1,
+                    kc13 - sc2, kc23 + sc1, k * c3 * c3 + c,
+                )
+            )  # fmt: skip
+            matrix.shape = (3, 3)
+            return matrix
+    if _is_batch(direction):
+        return _batch(direction, angle, degrees)
+    # Any other single direction: check it, scale it safely, and come back
+    # through the fast path with three unit floats and a reduced angle.
+    unit = unit_components(direction)
+    return matrix_from_axis_angle(unit, check_angle(angle, degrees=degrees))
+
+
+def _is_batch(direction: Any) -> bool:
+    kind = type(direction)
+    if kind is np.ndarray:
+        return bool(direction.ndim == 2)
+    if kind is tuple or kind is list:
+        return bool(direction) and isinstance(direction[0], (list, tuple, np.ndarray))
+    return False
+
+
+def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
+    units = check_directions(direction)
+    thetas = check_angles(angle, units.shape[0], degrees=degrees)
+    c, s = cos_sin_array(thetas)
+    k = 1.0 - c
+    c1, c2, c3 = units.T
+    out = np.empty((units.shape[0], 9))
+    kc1 = k * c1
+    kc2 = k * c2
+    np.multiply(kc1, c1, out=out[:, 0])
+    out[:, 0] += c
+    np.multiply(kc2, c2, out=out[:, 4])
+    out[:, 4] += c
+    np.multiply(k * c3, c3, out=out[:, 8])
+    out[:, 8] += c
+    for (i, j), kcc, sc in (
+        ((1, 3), kc1 * c2, s * c3),
+        ((6, 2), kc1 * c3, s * c2),
+        ((5, 7), kc2 * c3, s * c1),
+    ):
+        np.subtract(kcc, sc, out=out[:, i])
+        np.add(kcc, sc, out=out[:, j])
+    return out.reshape(-1, 3, 3)
+
+
+def paper_formula_as_printed(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:
+    r"""Formula (3) exactly as the paper prints it, misprints included.
+
+    The printed r23 and r32 read :math:`-\sin\theta\,c_1 + (1-\cos\theta)c_2 + c_3`
+    and :math:`\sin\theta\,c_1 + (1-\cos\theta)c_2 + c_3`; the other seven
+    entries are correct. The result is not orthogonal for a general axis.
+    It is here to show the erratum, never to rotate anything.
+
+    Parameters
+    ----------
+    direction : array-like, shape (3,)
+    angle : float
+    degrees : bool, default False
+
+    Returns
+    -------
+    R_printed : ndarray, shape (3, 3)
+    """
+    c1, c2, c3 = unit_components(direction)
+    theta = check_angle(angle, degrees=degrees)
+    printed = matrix_from_axis_angle((c1, c2, c3), theta)
+    cos, s = cos_sin(theta)
+    k = 1.0 - cos
+    printed[1, 2] = -s * c1 + k * c2 + c3
+    printed[2, 1] = s * c1 + k * c2 + c3
+    return printed
+
+
+def transform_about_axis(axis: Axis, angle: Any, *, degrees: bool = False) -> FloatArray:
+    r"""Homogeneous matrix of the rotation about an axis through u.
+
+    A point p moves to R(p − u) + u = Rp + t, with t = u − Ru:
+
+    .. math::
+
+        M = \begin{pmatrix} R & u - Ru \\ 0 & 1 \end{pmatrix}
+
+    Parameters
+    ----------
+    axis : Axis
+    angle : float
+        θ, positive by the right-hand rule about the axis direction.
+    degrees : bool, default False
+
+    Returns
+    -------
+    M : ndarray, shape (4, 4)
+    """
+    check_axis(axis)
+    rotation = matrix_from_axis_angle(axis.direction, angle, degrees=degrees)
+    matrix = np.eye(4)
+    matrix[:3, :3] = rotation
+    u = axis.point
+    matrix[:3, 3] = u - rotation @ u
+    return matrix
+
+
+def check_axis(axis: Any, name: str = "axis") -> Axis:
+    """Check that ``axis`` is an :class:`Axis`.
+
+    Parameters
+    ----------
+    axis : Axis
+    name : str
+
+    Returns
+    -------
+    axis : Axis
+    """
+    if not isinstance(axis, Axis):
+        raise ValueError(
+            f"{name}: expected a freerot.Axis, such as Axis(point, direction), got {describe(axis)}"
+        )
+    return axis

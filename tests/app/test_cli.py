@@ -1,0 +1,243 @@
+import json
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import freerot as fr
+from app.cli import main
+
+AXIS_ARGS = ["--point", "1,2,3", "--direction", "0,1,1", "--angle", "30"]
+
+
+def run(capsys, *args):
+    status = main(list(args))
+    captured = capsys.readouterr()
+    return status, captured.out, captured.err
+
+
+def test_matrix_json_has_the_documented_keys(capsys):
+    status, out, _ = run(capsys, "matrix", *AXIS_ARGS, "--format", "json")
+    assert status == 0
+    document = json.loads(out)
+    assert set(document) >= {
+        "rotation",
+        "matrix",
+        "translation",
+        "point",
+        "direction",
+        "angle_degrees",
+    }
+    expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
+    np.testing.assert_array_equal(document["matrix"], expected)
+    np.testing.assert_array_equal(document["rotation"], expected[:3, :3])
+    np.testing.assert_array_equal(document["translation"], expected[:3, 3])
+    assert document["angle_degrees"] == 30.0
+    assert document["direction"] == pytest.approx([0, 2**-0.5, 2**-0.5])
+
+
+def test_matrix_text_reads_back_exactly(capsys):
+    status, out, _ = run(capsys, "matrix", *AXIS_ARGS)
+    assert status == 0
+    lines = out.splitlines()
+    start = lines.index("M (4x4):") + 1
+    printed = np.array([[float(v) for v in line.split()] for line in lines[start : start + 4]])
+    expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
+    np.testing.assert_array_equal(printed, expected + 0.0)
+
+
+def test_matrix_latex_is_a_pmatrix(capsys):
+    status, out, _ = run(capsys, "matrix", *AXIS_ARGS, "--format", "latex")
+    assert status == 0
+    assert out.count("\\begin{pmatrix}") == 3
+    assert "0.866025 & -0.353553 & 0.353553" in out
+
+
+def test_matrix_numpy_evaluates_to_the_matrix(capsys):
+    status, out, _ = run(capsys, "matrix", *AXIS_ARGS, "--format", "numpy")
+    assert status == 0
+    namespace = {"np": np}
+    exec(out, namespace)
+    expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
+    np.testing.assert_array_equal(namespace["M"], expected)
+
+
+@pytest.mark.parametrize("method", fr.METHODS)
+def test_every_method_agrees(capsys, method):
+    status, out, _ = run(capsys, "matrix", *AXIS_ARGS, "--format", "json", "--method", method)
+    assert status == 0
+    expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
+    np.testing.assert_allclose(json.loads(out)["matrix"], expected, atol=1e-14)
+
+
+def test_negative_values_need_no_equals_sign(capsys):
+    status, out, _ = run(
+        capsys,
+        "matrix",
+        "--point",
+        "-1,-2,-3",
+        "--direction",
+        "-1,0,0",
+        "--angle",
+        "-90",
+        "--format",
+        "json",
+    )
+    assert status == 0
+    document = json.loads(out)
+    assert document["point"] == [-1.0, -2.0, -3.0] and document["angle_degrees"] == -90.0
+
+
+def test_axis_through_two_points(capsys):
+    status, out, _ = run(
+        capsys,
+        "matrix",
+        "--axis-from",
+        "1,1,1",
+        "--axis-to",
+        "1,1,5",
+        "--angle",
+        "90",
+        "--format",
+        "json",
+    )
+    assert status == 0
+    assert json.loads(out)["direction"] == [0.0, 0.0, 1.0]
+
+
+def test_point_defaults_to_the_origin(capsys):
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "0,0,1", "--angle", "90", "--format", "json"
+    )
+    assert status == 0
+    assert json.loads(out)["rotation"] == [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (
+            ["matrix", "--point", "1,2", "--direction", "0,0,1", "--angle", "3"],
+            "--point: expected three numbers X,Y,Z, got '1,2'",
+        ),
+        (
+            ["matrix", "--direction", "0,0,0", "--angle", "3"],
+            "--direction: expected a nonzero vector",
+        ),
+        (
+            ["matrix", "--direction", "0,0,1", "--angle", "abc"],
+            "--angle: expected an angle in degrees, got 'abc'",
+        ),
+        (
+            ["matrix", "--direction", "0,0,1", "--angle", "3", "--format", "xml"],
+            "invalid choice: 'xml'",
+        ),
+        (["matrix", "--direction", "0,0,1"], "the following arguments are required: --angle"),
+        (["matrix", "--angle", "3"], "expected --direction X,Y,Z"),
+        (["matrix", "--direction", "nan,0,1", "--angle", "3"], "expected finite numbers"),
+        (["matrix", "--direction", "0,0,1", "--angle", "inf"], "expected a finite angle"),
+        (
+            ["matrix", "--axis-from", "1,1,1", "--axis-to", "1,1,1", "--angle", "3"],
+            "--axis-to: expected a point different from p",
+        ),
+        (
+            ["matrix", "--axis-from", "1,1,1", "--angle", "3"],
+            "--axis-from and --axis-to go together",
+        ),
+        (
+            [
+                "matrix",
+                "--point",
+                "0,0,0",
+                "--axis-from",
+                "1,1,1",
+                "--axis-to",
+                "1,1,2",
+                "--angle",
+                "3",
+            ],
+            "not both",
+        ),
+        (
+            ["matrix", "--point", "2e300,0,0", "--direction", "0,0,1", "--angle", "3"],
+            "--point: expected coordinates of magnitude at most",
+        ),
+        (
+            ["matrix", "--direction", "0,0,1", "--angle", "3", "--precision", "40"],
+            "expected a whole number 0 to 17",
+        ),
+        (
+            ["steps", "--direction", "0,0,1", "--angle", "3", "--method", "closed_form"],
+            "invalid choice: 'closed_form'",
+        ),
+        (
+            ["matrix", "--direction", "0,0,1", "--angle", "3", "--bogus"],
+            "unrecognized arguments: --bogus",
+        ),
+    ],
+)
+def test_bad_arguments_are_one_line_and_status_2(capsys, args, message):
+    status, out, err = run(capsys, *args)
+    assert status == 2
+    assert out == ""
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert message in err
+    assert re.match(rf"freerot( {args[0]})?: error: ", err)
+
+
+def test_steps_text_lists_seven_steps_and_the_product(capsys):
+    status, out, _ = run(capsys, "steps", *AXIS_ARGS)
+    assert status == 0
+    assert [line.split(".")[0] for line in out.splitlines() if line.startswith("Step ")] == [
+        f"Step {k}" for k in range(1, 8)
+    ]
+    assert "Rotate about X by α  (45.0000°)" in out
+    assert "Product M = S7 · S6 · S5 · S4 · S3 · S2 · S1:" in out
+
+
+def test_steps_json_product_is_the_transform(capsys):
+    status, out, _ = run(capsys, "steps", *AXIS_ARGS, "--format", "json", "--method", "frame")
+    assert status == 0
+    document = json.loads(out)
+    assert len(document["steps"]) == 5
+    product = np.eye(4)
+    for step in document["steps"]:
+        product = np.array(step["matrix"]) @ product
+    expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
+    np.testing.assert_allclose(product, expected, atol=1e-14)
+    np.testing.assert_allclose(document["matrix"], expected, atol=1e-14)
+
+
+def test_steps_latex(capsys):
+    status, out, _ = run(capsys, "steps", *AXIS_ARGS, "--format", "latex")
+    assert status == 0
+    assert out.count("\\begin{pmatrix}") == 8
+    assert "S_{3} = " in out
+
+
+def test_the_installed_command_and_python_dash_m_app(tmp_path):
+    for command in ([sys.executable, "-m", "app"],):
+        result = subprocess.run(
+            [*command, "matrix", *AXIS_ARGS, "--format", "json"],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        assert result.returncode == 0, result.stderr
+        assert "matrix" in json.loads(result.stdout)
+        bad = subprocess.run(
+            [*command, "matrix", "--direction", "0,0,0", "--angle", "1"],
+            capture_output=True,
+            text=True,
+            check=False,
+        )
+        assert bad.returncode == 2 and bad.stderr.count("\n") == 1
+
+
+def test_help_mentions_the_conventions(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["matrix", "--help"])
+    assert exit_info.value.code == 0
+    assert "right-hand rule" in capsys.readouterr().out.replace("\n", " ")

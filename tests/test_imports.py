@@ -1,0 +1,43 @@
+"""The one-way dependencies: freerot never imports app, and the text commands
+and the Qt-free modules never import Qt or pyvista."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+HEAVY = ("PySide6", "pyvista", "vtk", "vtkmodules", "pyvistaqt", "qtpy", "matplotlib")
+
+
+def _modules_after(code: str) -> set[str]:
+    script = f"{code}\nimport sys, json\nprint(json.dumps(sorted(sys.modules)))"
+    result = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, check=True
+    )
+    return set(json.loads(result.stdout.splitlines()[-1]))
+
+
+def _heavy(modules: set[str]) -> set[str]:
+    return {m for m in modules if m.split(".")[0] in HEAVY}
+
+
+def test_freerot_imports_numpy_only():
+    modules = _modules_after("import freerot")
+    assert not _heavy(modules)
+    assert not {m for m in modules if m == "app" or m.startswith("app.")}
+
+
+@pytest.mark.parametrize("subcommand", ["matrix", "steps"])
+def test_text_commands_import_neither_qt_nor_pyvista(subcommand):
+    code = (
+        "import contextlib, io\nfrom app.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        f"    main(['{subcommand}', '--direction', '0,0,1', '--angle', '30'])"
+    )
+    assert not _heavy(_modules_after(code))
+
+
+@pytest.mark.parametrize("module", ["app.cli", "app.formatting"])
+def test_qt_free_modules_stay_qt_free(module):
+    assert not _heavy(_modules_after(f"import {module}"))
