@@ -16,6 +16,7 @@ from typing import Any, NoReturn
 
 import freerot as fr
 from app import formatting as fmt
+from app import report
 
 EXIT_USAGE = 2
 
@@ -218,55 +219,9 @@ def _option_message(error: ValueError, names: dict[str, str]) -> str:
     return f"{names[name]}:{rest}" if colon and name in names else message
 
 
-def _header(axis: fr.Axis, degrees: float) -> str:
-    return (
-        f"Rotation by {fmt.number(degrees)}° about the axis through u = {fmt.vector(axis.point)} "
-        f"along c = {fmt.vector(axis.direction)}"
-    )
-
-
 def _run_matrix(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
     axis = axis_from_arguments(args)
-    matrix = fr.derive(axis, args.angle, args.method, degrees=True)
-    rotation, offset = matrix[:3, :3], matrix[:3, 3]
-    precision = args.precision
-    if args.format == "json":
-        write(
-            fmt.json_document(
-                {
-                    "rotation": fmt.as_lists(rotation),
-                    "matrix": fmt.as_lists(matrix),
-                    "translation": fmt.as_lists(offset),
-                    "point": fmt.as_lists(axis.point),
-                    "direction": fmt.as_lists(axis.direction),
-                    "angle_degrees": args.angle,
-                    "method": args.method,
-                }
-            )
-        )
-    elif args.format == "latex":
-        digits = 6 if precision is None else precision
-        write(
-            f"% {_header(axis, args.angle)}\n"
-            f"R = {fmt.latex_matrix(rotation, digits)}\n\n"
-            f"M = {fmt.latex_matrix(matrix, digits)}\n\n"
-            f"t = {fmt.latex_matrix(offset[:, None], digits)}"
-        )
-    elif args.format == "numpy":
-        write(
-            f"# {_header(axis, args.angle)}\n"
-            f"R = {fmt.numpy_matrix(rotation, precision)}\n"
-            f"M = {fmt.numpy_matrix(matrix, precision)}\n"
-            f"t = np.array({fmt.as_lists(offset)})"
-        )
-    else:
-        write(
-            f"{_header(axis, args.angle)}\n"
-            f"method: {args.method}; a point p goes to R·(p − u) + u = M·(p, 1)\n\n"
-            f"R (3x3):\n{fmt.plain_matrix(rotation, precision)}\n\n"
-            f"M (4x4):\n{fmt.plain_matrix(matrix, precision)}\n\n"
-            f"t = u − R·u:\n  {fmt.vector(offset, precision)}"
-        )
+    write(report.matrix_report(axis, args.angle, args.method, args.format, args.precision))
 
 
 def _step_degrees(step: fr.Step) -> float | None:
@@ -306,14 +261,18 @@ def _run_steps(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
         return
     digits = 6 if args.precision is None else args.precision
     if args.format == "latex":
-        blocks = [f"% {_header(axis, args.angle)}; M = {product_name}"]
+        blocks = [f"% {report.header(axis, args.angle)}; M = {product_name}"]
         for index, step in enumerate(decomposition.steps, start=1):
             matrix = fmt.latex_matrix(step.matrix, digits)
             blocks.append(f"% Step {index}: {step.name}\nS_{{{index}}} = {matrix}")
         blocks.append(f"M = {fmt.latex_matrix(decomposition.matrix, digits)}")
         write("\n\n".join(blocks))
         return
-    lines = [_header(axis, args.angle), f"{args.method}: {count} steps, M = {product_name}", ""]
+    lines = [
+        report.header(axis, args.angle),
+        f"{args.method}: {count} steps, M = {product_name}",
+        "",
+    ]
     for index, step in enumerate(decomposition.steps, start=1):
         angle = _step_degrees(step)
         title = f"Step {index}. {step.name}"
@@ -337,16 +296,16 @@ def _open_app(argv: Sequence[str]) -> int:
     try:
         from app.window import run_app
     except ImportError as error:
-        if error.name == "app.window":
-            raise UsageError(
-                "the desktop window is not part of this version yet; "
-                "'freerot matrix' and 'freerot steps' work"
-            ) from None
         raise UsageError(
             f"the app needs its extra packages ({error.name} is missing): "
             "pip install 'freerot[app]'"
         ) from None
-    status: int = run_app(args.lesson)
+    from app.lesson import LessonError
+
+    try:
+        status: int = run_app(args.lesson)
+    except LessonError as error:
+        raise UsageError(str(error)) from None
     return status
 
 

@@ -17,6 +17,7 @@ towards the point u (the right-hand rule). Angles are in radians unless
 
 from freerot._axis import Axis
 from freerot._closed_form import (
+    closed_form_terms,
     matrix_from_axis_angle,
     paper_formula_as_printed,
     transform_about_axis,
@@ -65,6 +66,7 @@ __all__ = [
     "FrameConstruction",
     "Step",
     "axis_angle_from_matrix",
+    "closed_form_terms",
     "composite_angles",
     "cylindrical_coordinates",
     "decompose",

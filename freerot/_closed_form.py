@@ -151,6 +151,40 @@ def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
     return out.reshape(-1, 3, 3)
 
 
+def closed_form_terms(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:
+    r"""The two parts of each entry of formula (3), for showing where a number comes from.
+
+    .. math::
+
+        R = \underbrace{(1-\cos\theta)\,c\,c^T}_{\text{part 0}}
+          + \underbrace{\cos\theta\,I + \sin\theta\,[c]_\times}_{\text{part 1}}
+
+    so r23 = (1 − cos θ)·c2·c3 + (−sin θ·c1), and r11 = (1 − cos θ)·c1² + cos θ.
+
+    Parameters
+    ----------
+    direction : array-like, shape (3,)
+    angle : float
+    degrees : bool, default False
+
+    Returns
+    -------
+    terms : ndarray, shape (3, 3, 2)
+        ``terms.sum(axis=2)`` is :func:`matrix_from_axis_angle`.
+    """
+    c1, c2, c3 = unit_components(direction)
+    cos, sin = cos_sin(check_angle(angle, degrees=degrees))
+    unit = np.array((c1, c2, c3))
+    terms = np.empty((3, 3, 2))
+    terms[:, :, 0] = (1.0 - cos) * np.outer(unit, unit)
+    terms[:, :, 1] = (
+        (cos, -sin * c3, sin * c2),
+        (sin * c3, cos, -sin * c1),
+        (-sin * c2, sin * c1, cos),
+    )
+    return terms
+
+
 def paper_formula_as_printed(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:
     r"""Formula (3) exactly as the paper prints it, misprints included.
 

@@ -127,3 +127,13 @@ def test_paper_formula_differs_in_exactly_r23_and_r32():
     c1, c2, c3 = np.array(direction) / np.linalg.norm(direction)
     assert printed[1, 2] == pytest.approx(-math.sin(theta) * c1 + (1 - math.cos(theta)) * c2 + c3)
     assert printed[2, 1] == pytest.approx(math.sin(theta) * c1 + (1 - math.cos(theta)) * c2 + c3)
+
+
+def test_closed_form_terms_add_up_to_the_matrix():
+    terms = fr.closed_form_terms((1, 2, 3), 0.8)
+    np.testing.assert_allclose(
+        terms.sum(axis=2), fr.matrix_from_axis_angle((1, 2, 3), 0.8), atol=4 * EPS
+    )
+    c = np.array([1, 2, 3]) / np.sqrt(14)
+    assert terms[1, 2, 0] == pytest.approx((1 - math.cos(0.8)) * c[1] * c[2])
+    assert terms[1, 2, 1] == pytest.approx(-math.sin(0.8) * c[0])

@@ -1,0 +1,458 @@
+"""Draw a Lesson on any pyvista plotter: the window's QtInteractor or an off-screen one. No Qt.
+
+Meshes are built when what they depend on changes: the model's when the model
+changes, the axis arrow's, the orbit's and the frame triad's when the axis
+changes. An angle or step change only sets actors' ``user_matrix``, so
+animation never re-adds a mesh and the camera stays where the user put it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+from numpy.typing import NDArray
+
+import freerot as fr
+from app import models
+from app.lesson import Lesson
+
+FloatArray = NDArray[np.float64]
+
+# Colours chosen to stay apart on a projector and for red-green colour blindness
+# where it matters most: the axis is orange, the moving model blue.
+MODEL_COLOUR = "#3b78c2"
+MODEL_DETAIL_COLOUR = "#1b2a3a"
+GHOST_COLOUR = "#9aa3ad"
+AXIS_COLOUR = "#e07000"
+POINT_COLOUR = "#111111"
+ORBIT_COLOUR = "#c79a00"
+FRAME_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
+WORLD_AXIS_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
+BACKGROUND = "white"
+
+
+@dataclass(frozen=True)
+class Placement:
+    """Where the axis-related items stand, computed from the model and the axis.
+
+    Attributes
+    ----------
+    centre : ndarray, shape (3,)
+        The model's centre.
+    radius : float
+        The model's bounding radius about its centre.
+    foot : ndarray, shape (3,)
+        The model centre's foot on the axis.
+    arrow_start, arrow_end : ndarray, shape (3,)
+        The axis arrow, through u and across the model.
+    orbit_point : ndarray, shape (3,)
+        The point whose orbit is drawn.
+    orbit_foot : ndarray, shape (3,)
+        Its foot on the axis, the orbit's centre.
+    orbit_radius : float
+    frame : ndarray, shape (3, 3)
+        A, with columns a, b, c.
+    """
+
+    centre: FloatArray
+    radius: float
+    foot: FloatArray
+    arrow_start: FloatArray
+    arrow_end: FloatArray
+    orbit_point: FloatArray
+    orbit_foot: FloatArray
+    orbit_radius: float
+    frame: FloatArray
+
+
+def placement(mesh: pv.PolyData, lesson: Lesson) -> Placement:
+    """Lay out the axis arrow, the orbit and the frame for a model and a lesson."""
+    axis = lesson.axis
+    u, c = axis.point, axis.direction
+    points = np.asarray(mesh.points, dtype=np.float64)
+    low, high = points.min(axis=0), points.max(axis=0)
+    centre = (low + high) / 2
+    radius = max(float(np.linalg.norm(high - low)) / 2, 1e-9)
+    foot = u + float((centre - u) @ c) * c
+    # The arrow spans the model and reaches past u, so that u is on it.
+    along_u = float((u - foot) @ c)
+    start = min(-1.35 * radius, along_u - 0.15 * radius)
+    end = max(1.35 * radius, along_u + 0.15 * radius)
+    if lesson.orbit_point is not None:
+        orbit_point = np.array(lesson.orbit_point, dtype=np.float64)
+    else:
+        relative = points - u
+        heights = relative @ c
+        distances = np.einsum("ij,ij->i", relative, relative) - heights**2
+        orbit_point = points[int(np.argmax(distances))]
+    orbit_foot = u + float((orbit_point - u) @ c) * c
+    return Placement(
+        centre=centre,
+        radius=radius,
+        foot=foot,
+        arrow_start=foot + start * c,
+        arrow_end=foot + end * c,
+        orbit_point=orbit_point,
+        orbit_foot=orbit_foot,
+        orbit_radius=float(np.linalg.norm(orbit_point - orbit_foot)),
+        frame=fr.frame_from_axis(c),
+    )
+
+
+def model_matrix(lesson: Lesson, fraction: float = 1.0) -> FloatArray:
+    """The model's 4x4 matrix: the whole rotation, or the steps taken so far.
+
+    Parameters
+    ----------
+    lesson : Lesson
+        With ``step`` 0 the model shows the whole rotation by ``angle``;
+        with step k, the product of the first k steps of ``method``.
+    fraction : float
+        How far step k has run, for animation.
+    """
+    if lesson.step == 0:
+        return fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
+    return fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True).product(
+        lesson.step, fraction
+    )
+
+
+def axis_matrix(lesson: Lesson, fraction: float = 1.0) -> FloatArray:
+    """The axis items' 4x4 matrix: fixed for the whole rotation, carried along by the steps."""
+    if lesson.step == 0:
+        return np.eye(4)
+    return model_matrix(lesson, fraction)
+
+
+def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.PolyData:
+    vector = end - start
+    length = float(np.linalg.norm(vector))
+    return pv.Arrow(
+        start=start,
+        direction=vector,
+        tip_length=min(0.25, 3.5 * tip / length),
+        tip_radius=tip / length,
+        shaft_radius=shaft / length,
+        tip_resolution=24,
+        shaft_resolution=24,
+        scale=length,
+    )
+
+
+def _circle(centre: FloatArray, frame: FloatArray, radius: float, tube: float) -> pv.PolyData:
+    angles = np.linspace(0.0, 2 * np.pi, 121)
+    local = np.column_stack(
+        (radius * np.cos(angles), radius * np.sin(angles), np.zeros_like(angles))
+    )
+    points = fr.from_frame(frame, centre, local)
+    tube_mesh: pv.PolyData = pv.lines_from_points(points).tube(radius=tube, n_sides=12)
+    return tube_mesh
+
+
+def _segment(start: FloatArray, end: FloatArray, tube: float) -> pv.PolyData:
+    tube_mesh: pv.PolyData = pv.Line(start, end).tube(radius=tube, n_sides=12)
+    return tube_mesh
+
+
+class Scene:
+    """The 3D view of a lesson on a pyvista plotter.
+
+    Parameters
+    ----------
+    plotter : pyvista.Plotter or pyvistaqt.QtInteractor
+        Anything with pyvista's plotter API.
+
+    Attributes
+    ----------
+    actors : dict of str to actor
+        Every actor by role: ``"model"``, ``"ghost"``, ``"axis"``, ``"axis_point"``,
+        ``"orbit"``, ``"orbit_foot"``, ``"orbit_radius"``, ``"orbit_marker"``,
+        ``"frame_a"``, ``"frame_b"``, ``"frame_c"``, ``"world_x"`` …
+    """
+
+    def __init__(self, plotter: pv.BasePlotter) -> None:
+        self.plotter = plotter
+        self.actors: dict[str, pv.Actor] = {}
+        self._labels: dict[str, tuple[pv.PolyData, FloatArray]] = {}
+        self._lesson: Lesson | None = None
+        self._mesh: pv.PolyData | None = None
+        self._placement: Placement | None = None
+        plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
+        plotter.enable_lightkit()
+        # pyvista's decorator hides add_axes's signature from mypy.
+        self._orientation = plotter.add_axes(  # type: ignore[call-arg]
+            color="black", line_width=3, labels_off=False, interactive=False
+        )
+
+    @property
+    def lesson(self) -> Lesson | None:
+        """The lesson shown now."""
+        return self._lesson
+
+    @property
+    def placement(self) -> Placement | None:
+        """Where the axis items stand now."""
+        return self._placement
+
+    def show(self, lesson: Lesson, mesh: pv.PolyData | None = None, *, render: bool = True) -> None:
+        """Draw ``lesson``, rebuilding only what changed since the last call.
+
+        Parameters
+        ----------
+        lesson : Lesson
+        mesh : pyvista.PolyData, optional
+            The model's mesh; by default the built-in named by ``lesson.model``.
+        render : bool
+            Whether to render now.
+        """
+        previous = self._lesson
+        new_model = previous is None or previous.model != lesson.model or mesh is not None
+        if new_model:
+            self._set_model(mesh if mesh is not None else models.builtin_model(lesson.model))
+        axis_changed = (
+            new_model
+            or previous is None
+            or (previous.point, previous.direction, previous.orbit_point)
+            != (lesson.point, lesson.direction, lesson.orbit_point)
+        )
+        self._lesson = lesson
+        if axis_changed:
+            self._set_axis(lesson)
+        self._set_visibility(lesson)
+        self.set_motion(lesson)
+        if new_model:
+            self.fit_camera()
+        if render:
+            self.plotter.render()
+
+    def set_motion(self, lesson: Lesson, fraction: float = 1.0) -> None:
+        """Move the actors for the lesson's angle and step; the meshes stay."""
+        moving = model_matrix(lesson, fraction)
+        carried = axis_matrix(lesson, fraction)
+        for role in ("model", "orbit_marker", "orbit_radius"):
+            self.actors[role].user_matrix = moving
+        for role in ("axis", "axis_point", "orbit", "orbit_foot", "frame_a", "frame_b", "frame_c"):
+            self.actors[role].user_matrix = carried
+        self._move_labels("frame", carried)
+
+    def fit_camera(self) -> None:
+        """Look at the model and the axis from the usual oblique view."""
+        if self._placement is None:
+            return
+        centre, radius = self._placement.centre, self._placement.radius
+        camera = self.plotter.camera
+        camera.focal_point = tuple(centre)
+        camera.position = tuple(centre + radius * np.array([2.6, -3.4, 2.2]))
+        camera.up = (0.0, 0.0, 1.0)
+        self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
+        camera.zoom(1.35)  # type: ignore[no-untyped-call]
+        self.plotter.reset_camera_clipping_range()
+
+    def _scene_bounds(self) -> tuple[float, ...]:
+        assert self._placement is not None
+        place = self._placement
+        points = np.vstack(
+            (
+                place.arrow_start,
+                place.arrow_end,
+                place.centre - place.radius,
+                place.centre + place.radius,
+                place.orbit_foot + place.orbit_radius,
+                place.orbit_foot - place.orbit_radius,
+            )
+        )
+        low, high = points.min(axis=0), points.max(axis=0)
+        return (low[0], high[0], low[1], high[1], low[2], high[2])
+
+    def _set_model(self, mesh: pv.PolyData) -> None:
+        self._mesh = mesh
+        for role in ("model", "ghost"):
+            if role in self.actors:
+                self.plotter.remove_actor(self.actors.pop(role), render=False)
+        detail = "part" in mesh.cell_data
+        style: dict[str, Any] = {"smooth_shading": not detail, "show_scalar_bar": False}
+        if detail:
+            style |= {
+                "scalars": "part",
+                "cmap": [MODEL_COLOUR, MODEL_DETAIL_COLOUR],
+                "clim": (0, 1),
+            }
+        else:
+            style |= {"color": MODEL_COLOUR}
+        self.actors["model"] = self.plotter.add_mesh(
+            mesh, name="model", specular=0.3, reset_camera=False, render=False, **style
+        )
+        self.actors["ghost"] = self.plotter.add_mesh(
+            mesh, name="ghost", color=GHOST_COLOUR, opacity=0.22, reset_camera=False, render=False
+        )
+        self._set_world_axes()
+
+    def _replace(self, role: str, mesh: pv.PolyData, **style: Any) -> None:
+        """Give the actor for ``role`` a new mesh, adding the actor the first time."""
+        actor = self.actors.get(role)
+        if actor is None:
+            self.actors[role] = self.plotter.add_mesh(
+                mesh, name=role, reset_camera=False, render=False, **style
+            )
+        else:
+            actor.mapper.dataset = mesh
+
+    def _set_axis(self, lesson: Lesson) -> None:
+        assert self._mesh is not None
+        place = placement(self._mesh, lesson)
+        self._placement = place
+        size = place.radius
+        u = lesson.axis.point
+        self._replace(
+            "axis",
+            _arrow(place.arrow_start, place.arrow_end, 0.012 * size, 0.04 * size),
+            color=AXIS_COLOUR,
+            specular=0.4,
+        )
+        self._replace("axis_point", pv.Sphere(radius=0.035 * size, center=u), color=POINT_COLOUR)
+        tube = 0.006 * size
+        radius = max(place.orbit_radius, 1e-9 * size)
+        self._replace(
+            "orbit", _circle(place.orbit_foot, place.frame, radius, tube), color=ORBIT_COLOUR
+        )
+        self._replace(
+            "orbit_foot",
+            pv.Sphere(radius=0.022 * size, center=place.orbit_foot),
+            color=ORBIT_COLOUR,
+        )
+        self._replace(
+            "orbit_radius",
+            _segment(place.orbit_foot, place.orbit_point, tube),
+            color=ORBIT_COLOUR,
+        )
+        self._replace(
+            "orbit_marker",
+            pv.Sphere(radius=0.03 * size, center=place.orbit_point),
+            color=ORBIT_COLOUR,
+        )
+        length = 0.55 * size
+        tips = []
+        for index, name in enumerate("abc"):
+            tip = u + length * place.frame[:, index]
+            tips.append(tip)
+            self._replace(
+                f"frame_{name}",
+                _arrow(u, tip, 0.01 * size, 0.03 * size),
+                color=FRAME_COLOURS[index],
+            )
+        self._set_labels("frame", np.array(tips), ["a", "b", "c"], FRAME_COLOURS)
+
+    def _set_world_axes(self) -> None:
+        assert self._mesh is not None
+        points = np.asarray(self._mesh.points)
+        reach = 1.25 * float(np.max(np.abs(points))) if len(points) else 1.0
+        tips = []
+        for index, name in enumerate("xyz"):
+            direction = np.zeros(3)
+            direction[index] = 1.0
+            tips.append(reach * direction)
+            line = pv.Line(-reach * direction, reach * direction)
+            role = f"world_{name}"
+            if role in self.actors:
+                self.actors[role].mapper.dataset = line
+            else:
+                self.actors[role] = self.plotter.add_mesh(
+                    line,
+                    name=role,
+                    color=WORLD_AXIS_COLOURS[index],
+                    line_width=2,
+                    opacity=0.7,
+                    reset_camera=False,
+                    render=False,
+                )
+        self._set_labels("world", np.array(tips), ["X", "Y", "Z"], WORLD_AXIS_COLOURS)
+
+    def _set_labels(
+        self, group: str, points: FloatArray, texts: list[str], colours: tuple[str, ...]
+    ) -> None:
+        """Labels at 3D points, one actor per label so that each keeps its colour."""
+        for index, (point, text) in enumerate(zip(points, texts, strict=True)):
+            key = f"{group}_{index}"
+            if key in self._labels:
+                cloud, _ = self._labels[key]
+                cloud.points = point[None, :]
+                self._labels[key] = (cloud, point.copy())
+                continue
+            cloud = pv.PolyData(point[None, :])
+            actor = self.plotter.add_point_labels(
+                cloud,
+                [text],
+                font_size=22,
+                bold=True,
+                text_color=colours[index],
+                shape=None,
+                show_points=False,
+                always_visible=True,
+                name=f"label_{key}",
+                reset_camera=False,
+                render=False,
+            )
+            self.actors[f"label_{key}"] = actor
+            self._labels[key] = (cloud, point.copy())
+
+    def _move_labels(self, group: str, matrix: FloatArray) -> None:
+        for key, (cloud, base) in self._labels.items():
+            if key.startswith(group + "_"):
+                cloud.points = (matrix[:3, :3] @ base + matrix[:3, 3])[None, :]
+
+    def _set_visibility(self, lesson: Lesson) -> None:
+        view = lesson.view
+        groups = {
+            "ghost": (view.ghost, ("ghost",)),
+            "orbit": (view.orbit, ("orbit", "orbit_foot", "orbit_radius", "orbit_marker")),
+            "frame": (
+                view.frame,
+                (
+                    "frame_a",
+                    "frame_b",
+                    "frame_c",
+                    "label_frame_0",
+                    "label_frame_1",
+                    "label_frame_2",
+                ),
+            ),
+            "world": (
+                view.world_axes,
+                (
+                    "world_x",
+                    "world_y",
+                    "world_z",
+                    "label_world_0",
+                    "label_world_1",
+                    "label_world_2",
+                ),
+            ),
+        }
+        for visible, roles in groups.values():
+            for role in roles:
+                if role in self.actors:
+                    self.actors[role].SetVisibility(visible)
+
+
+def renderer_description(plotter: pv.BasePlotter) -> str:
+    """The OpenGL renderer's name, such as ``"llvmpipe (LLVM 15.0.6, 256 bits)"``.
+
+    Call it after the first render: before it, OSMesa's window crashes here.
+    """
+    window = plotter.render_window
+    if window is None:
+        return "unknown"
+    report = str(window.ReportCapabilities())
+    for line in report.splitlines():
+        if "OpenGL renderer string" in line:
+            return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def is_software_renderer(description: str) -> bool:
+    """Whether the OpenGL renderer draws on the CPU (Mesa's llvmpipe, softpipe or swrast)."""
+    lowered = description.lower()
+    return any(name in lowered for name in ("llvmpipe", "softpipe", "swrast", "software"))

@@ -1,0 +1,1 @@
+"""The Qt views: each watches the RotationState and asks it for changes."""

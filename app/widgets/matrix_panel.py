@@ -1,0 +1,156 @@
+"""The matrix panel: R and M live, formula (3) in symbols beside them, other readouts, copy."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QGuiApplication
+from PySide6.QtWidgets import (
+    QFormLayout,
+    QGridLayout,
+    QHBoxLayout,
+    QLabel,
+    QPushButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+import freerot as fr
+from app import report
+from app.lesson import Lesson
+from app.state import RotationState
+from app.widgets.common import MatrixView, heading, number, vector
+
+_ONE_MINUS_COS = "(1−cos θ)"
+
+
+def symbolic_entry(row: int, column: int) -> str:
+    """Entry (row, column) of formula (3), corrected, as rich text in c1, c2, c3, cos θ, sin θ."""
+    ci = f"c<sub>{row + 1}</sub>"
+    if row == column:
+        return f"{_ONE_MINUS_COS}{ci}<sup>2</sup> + cos θ"
+    k = 3 - row - column  # the index not in (row, column)
+    sign = "+" if (column - row) % 3 == 2 else "−"
+    low, high = sorted((row, column))
+    product = f"c<sub>{low + 1}</sub>c<sub>{high + 1}</sub>"
+    return f"{_ONE_MINUS_COS}{product} {sign} sin θ·c<sub>{k + 1}</sub>"
+
+
+def substituted_entry(terms: np.ndarray, row: int, column: int) -> str:
+    """The numbers of one entry's two parts and their sum, for a tooltip."""
+    rank_one, rest = terms[row, column]
+    return f"{number(rank_one)} + {number(rest)} = {number(rank_one + rest)}"
+
+
+class MatrixPanel(QWidget):
+    """The live rotation R, the homogeneous M, formula (3) in symbols and other readouts."""
+
+    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.state = state
+        outer = QHBoxLayout(self)
+
+        numbers = QVBoxLayout()
+        numbers.addWidget(heading("R = rotation (3×3)"))
+        self.rotation = MatrixView(3, 3)
+        numbers.addWidget(self.rotation)
+        numbers.addWidget(heading("M = (R  t; 0  1), t = u − R·u"))
+        self.matrix = MatrixView(4, 4)
+        numbers.addWidget(self.matrix)
+        numbers.addStretch(1)
+        outer.addLayout(numbers)
+
+        symbols = QVBoxLayout()
+        symbols.addWidget(heading("Formula (3), corrected: R in c and θ"))
+        self.symbolic = QWidget()
+        grid = QGridLayout(self.symbolic)
+        grid.setHorizontalSpacing(16)
+        self.symbolic_cells: list[list[QLabel]] = []
+        for i in range(3):
+            row = []
+            for j in range(3):
+                cell = QLabel()
+                cell.setTextFormat(Qt.TextFormat.RichText)
+                cell.setAlignment(Qt.AlignmentFlag.AlignCenter)
+                grid.addWidget(cell, i, j)
+                row.append(cell)
+            self.symbolic_cells.append(row)
+        symbols.addWidget(self.symbolic)
+        self.values = QLabel()
+        self.values.setTextFormat(Qt.TextFormat.RichText)
+        self.values.setWordWrap(True)
+        symbols.addWidget(self.values)
+        symbols.addStretch(1)
+        outer.addLayout(symbols, 1)
+
+        readouts = QVBoxLayout()
+        readouts.addWidget(heading("The same rotation, read other ways"))
+        form = QFormLayout()
+        self.quaternion = QLabel()
+        self.rotation_vector = QLabel()
+        self.axis_angle = QLabel()
+        self.euler = QLabel()
+        self.euler.setWordWrap(True)
+        for label in (self.quaternion, self.rotation_vector, self.axis_angle, self.euler):
+            label.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        form.addRow("Quaternion (w, x, y, z):", self.quaternion)
+        form.addRow("Rotation vector θ·c (rad):", self.rotation_vector)
+        form.addRow("Axis and angle of R:", self.axis_angle)
+        form.addRow("Euler XYZ (extrinsic):", self.euler)
+        readouts.addLayout(form)
+        copy_row = QHBoxLayout()
+        copy_row.addWidget(QLabel("Copy as:"))
+        self.copy_buttons: dict[str, QPushButton] = {}
+        for fmt, title in (("numpy", "NumPy"), ("latex", "LaTeX"), ("text", "Plain text")):
+            button = QPushButton(title)
+            button.setToolTip(f"Copy R, M and t to the clipboard as {title}, with every digit")
+            button.clicked.connect(lambda _=False, f=fmt: self.copy(f))
+            copy_row.addWidget(button)
+            self.copy_buttons[fmt] = button
+        copy_row.addStretch(1)
+        readouts.addLayout(copy_row)
+        readouts.addStretch(1)
+        outer.addLayout(readouts)
+
+        state.changed.connect(self._on_lesson_change)
+        self._on_lesson_change(state.lesson)
+
+    def copy_text(self, fmt: str) -> str:
+        """The text the Copy button for ``fmt`` puts on the clipboard."""
+        lesson = self.state.lesson
+        return report.matrix_report(lesson.axis, lesson.angle, "closed_form", fmt)
+
+    def copy(self, fmt: str) -> None:
+        """Put the matrix on the clipboard as NumPy, LaTeX or plain text."""
+        QGuiApplication.clipboard().setText(self.copy_text(fmt))
+
+    def _on_lesson_change(self, lesson: Lesson) -> None:
+        axis = lesson.axis
+        matrix = fr.transform_about_axis(axis, lesson.angle, degrees=True)
+        rotation = matrix[:3, :3]
+        self.rotation.set_matrix(rotation)
+        self.matrix.set_matrix(matrix)
+        terms = fr.closed_form_terms(axis.direction, lesson.angle, degrees=True)
+        for i in range(3):
+            for j in range(3):
+                cell = self.symbolic_cells[i][j]
+                cell.setText(symbolic_entry(i, j))
+                cell.setToolTip(f"r{i + 1}{j + 1} = {substituted_entry(terms, i, j)}")
+        c1, c2, c3 = axis.direction
+        theta = math.radians(lesson.angle)
+        self.values.setText(
+            f"c<sub>1</sub> = {number(c1)}, c<sub>2</sub> = {number(c2)}, "
+            f"c<sub>3</sub> = {number(c3)};&nbsp; cos θ = {number(math.cos(theta))}, "
+            f"sin θ = {number(math.sin(theta))}"
+        )
+        self.quaternion.setText(vector(fr.quaternion_from_matrix(rotation)))
+        self.rotation_vector.setText(vector(fr.rotation_vector_from_matrix(rotation)))
+        direction, angle = fr.axis_angle_from_matrix(rotation)
+        self.axis_angle.setText(f"{number(math.degrees(angle), 2)}° about {vector(direction, 3)}")
+        euler = fr.euler_xyz_from_matrix(rotation)
+        text = ", ".join(f"{number(math.degrees(v), 2)}°" for v in (euler.x, euler.y, euler.z))
+        if euler.gimbal_lock:
+            text += "  — gimbal lock: Y = ±90°, so only Z ∓ X is defined; X is set to 0"
+        self.euler.setText(text)
