@@ -248,7 +248,7 @@ class Scene:
         camera.position = tuple(centre + radius * np.array([2.6, -3.4, 2.2]))
         camera.up = (0.0, 0.0, 1.0)
         self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
-        camera.zoom(1.35)  # type: ignore[no-untyped-call]
+        camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
 
     def _scene_bounds(self) -> tuple[float, ...]:
