@@ -33,8 +33,10 @@ def main() -> None:
     for _ in range(20):
         application.processEvents()
     window.plotter.render()
-    print(f"window 1280x800, scene {window.plotter.width()}x{window.plotter.height()}, "
-          f"OpenGL: {window.renderer}")
+    print(
+        f"window 1280x800, scene {window.plotter.width()}x{window.plotter.height()}, "
+        f"OpenGL: {window.renderer}"
+    )
     update, static = [], []
     for _ in range(ROUNDS):
         start = time.perf_counter()
@@ -48,7 +50,9 @@ def main() -> None:
             application.processEvents()
         static.append((time.perf_counter() - start) / FRAMES)
     u, s = statistics.median(update), statistics.median(static)
-    print(f"  full angle update: {u * 1e3:6.2f} ms/frame = {1 / u:5.1f} fps (median of {ROUNDS} rounds)")
+    print(
+        f"  full angle update: {u * 1e3:6.2f} ms/frame = {1 / u:5.1f} fps (median of {ROUNDS} rounds)"
+    )
     print(f"  static redraw:     {s * 1e3:6.2f} ms/frame = {1 / s:5.1f} fps")
     print(f"  update / redraw:   {u / s:.2f}x")
     window.close()

@@ -18,8 +18,8 @@ import numpy as np
 
 from freerot import _format as fmt
 from freerot._axis import Axis
-from freerot._elementary import homogeneous, rot_x, rot_y, rot_z, translation
-from freerot._steps import Step
+from freerot._elementary import homogeneous, rot_x, rot_y, rot_z
+from freerot._steps import Step, translation_step
 from freerot._validation import FloatArray
 
 
@@ -106,7 +106,6 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
     alpha, beta = angles.alpha, angles.beta
     rx = _rx(angles.cos_alpha, angles.sin_alpha)
     ry = _ry(angles.cos_beta, angles.sin_beta)
-    at_origin = not u.any()
     along_x = angles.cos_beta == 0.0 and c[1] == 0.0 and c[2] == 0.0
     in_xz = c[1] == 0.0
     along_z = c[0] == 0.0 and c[1] == 0.0 and c[2] > 0.0
@@ -135,18 +134,12 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
     shown_u = fmt.vector(u)
     aligned = rx @ c
     steps = (
-        Step(
-            name="Translate by −u",
-            matrix=translation(-u),
-            angle=None,
-            explanation=(
-                "The origin is already on the axis (u = 0), so nothing moves."
-                if at_origin
-                else f"Move the whole scene by −u = {fmt.vector(-u)}, so that the axis point "
-                f"u = {shown_u} comes to the origin and the axis passes through O."
-            ),
-            degenerate=at_origin,
-            partial=lambda t: translation(-t * u),
+        translation_step(
+            "Translate by −u",
+            -u,
+            f"Move the whole scene by −u = {fmt.vector(-u)}, so that the axis point "
+            f"u = {shown_u} comes to the origin and the axis passes through O.",
+            "The origin is already on the axis (u = 0), so nothing moves.",
         ),
         Step(
             name="Rotate about X by α",
@@ -207,18 +200,12 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             degenerate=bool(alpha_reason),
             partial=lambda t: homogeneous(rot_x(-t * alpha)),
         ),
-        Step(
-            name="Translate back by +u",
-            matrix=translation(u),
-            angle=None,
-            explanation=(
-                "u = 0, so nothing moves: the rotation is complete."
-                if at_origin
-                else f"Move everything back by +u = {shown_u}: the axis is where it started, "
-                "and the object has turned by θ about it."
-            ),
-            degenerate=at_origin,
-            partial=lambda t: translation(t * u),
+        translation_step(
+            "Translate back by +u",
+            u,
+            f"Move everything back by +u = {shown_u}: the axis is where it started, "
+            "and the object has turned by θ about it.",
+            "u = 0, so nothing moves: the rotation is complete.",
         ),
     )
     return steps

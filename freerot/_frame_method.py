@@ -13,9 +13,9 @@ from freerot import _format as fmt
 from freerot._axis import Axis
 from freerot._closed_form import matrix_from_axis_angle
 from freerot._conversions import axis_angle_from_matrix
-from freerot._elementary import homogeneous, rot_z, translation
+from freerot._elementary import homogeneous, rot_z
 from freerot._frame import frame_construction
-from freerot._steps import Step
+from freerot._steps import Step, translation_step
 from freerot._validation import FloatArray, cos_sin
 
 
@@ -59,7 +59,6 @@ def frame_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
     frame = construction.matrix
     turn_axis, turn_angle = axis_angle_from_matrix(frame.T)
     identity_frame = bool(np.array_equal(frame, np.eye(3)))
-    at_origin = not u.any()
     columns = (
         f"a = {fmt.vector(construction.a)}, b = {fmt.vector(construction.b)}, "
         f"c = {fmt.vector(construction.c)}"
@@ -69,18 +68,12 @@ def frame_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
     )
     _, sin = cos_sin(theta)
     steps = (
-        Step(
-            name="Translate by −u",
-            matrix=translation(-u),
-            angle=None,
-            explanation=(
-                "The origin is already on the axis (u = 0), so nothing moves."
-                if at_origin
-                else f"Move the scene by −u = {fmt.vector(-u)}, so that the frame's origin "
-                f"u = {fmt.vector(u)} comes to O: the p − u of equation (1)."
-            ),
-            degenerate=at_origin,
-            partial=lambda t: translation(-t * u),
+        translation_step(
+            "Translate by −u",
+            -u,
+            f"Move the scene by −u = {fmt.vector(-u)}, so that the frame's origin "
+            f"u = {fmt.vector(u)} comes to O: the p − u of equation (1).",
+            "The origin is already on the axis (u = 0), so nothing moves.",
         ),
         Step(
             name="Into the axis frame: Aᵀ",
@@ -116,18 +109,12 @@ def frame_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             degenerate=bool(frame_reason),
             partial=lambda t: _turn(turn_axis, -turn_angle, t),
         ),
-        Step(
-            name="Translate back by +u",
-            matrix=translation(u),
-            angle=None,
-            explanation=(
-                "u = 0, so nothing moves: the rotation is complete."
-                if at_origin
-                else f"Add u = {fmt.vector(u)} back, the + u of equation (2): the point has "
-                "turned by θ about the axis through u."
-            ),
-            degenerate=at_origin,
-            partial=lambda t: translation(t * u),
+        translation_step(
+            "Translate back by +u",
+            u,
+            f"Add u = {fmt.vector(u)} back, the + u of equation (2): the point has "
+            "turned by θ about the axis through u.",
+            "u = 0, so nothing moves: the rotation is complete.",
         ),
     )
     return steps

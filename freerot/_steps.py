@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from freerot._axis import Axis
+from freerot._elementary import translation
 from freerot._validation import FloatArray, check_unit_interval
 
 
@@ -61,6 +62,34 @@ class Step:
         if fraction == 1.0:
             return self.matrix.copy()
         return self.partial(fraction)
+
+
+def translation_step(name: str, offset: FloatArray, explanation: str, when_zero: str) -> Step:
+    """A step that moves everything by ``offset``; the identity, said so, when it is zero.
+
+    Parameters
+    ----------
+    name : str
+    offset : ndarray, shape (3,)
+    explanation : str
+        What the step does.
+    when_zero : str
+        What to say instead when ``offset`` is zero.
+
+    Returns
+    -------
+    step : Step
+        Part-way, it has moved by t·offset.
+    """
+    still = not offset.any()
+    return Step(
+        name=name,
+        matrix=translation(offset),
+        angle=None,
+        explanation=when_zero if still else explanation,
+        degenerate=still,
+        partial=lambda t: translation(t * offset),
+    )
 
 
 @dataclass(frozen=True, eq=False)
