@@ -70,6 +70,9 @@ class MainWindow(QMainWindow):
         # it costs most of the frame; FXAA is switched on instead where the GPU is real.
         self.plotter = QtInteractor(self, multi_samples=0, auto_update=False)
         self.plotter.setAcceptDrops(False)
+        # VTK's one-letter keys (w: wireframe, s: surface, 3: stereo, e/q: quit) would
+        # change the scene behind the lesson's back; the window's own keys stay.
+        self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
         self.setCentralWidget(self.plotter)
         self.renderer = "unknown"

@@ -186,3 +186,12 @@ def test_a_bad_lesson_file_is_one_line_and_status_2(tmp_path):
 def test_every_builtin_model_shows(window, model):
     window.state.set_model(model)
     assert window.scene.actors["model"].mapper.dataset.n_cells > 0
+
+
+def test_vtk_letter_keys_do_not_change_the_scene(window, qtbot):
+    model = window.scene.actors["model"]
+    style = model.prop.style
+    qtbot.keyClick(window.plotter, Qt.Key.Key_W)
+    qtbot.keyClick(window.plotter, Qt.Key.Key_E)
+    assert model.prop.style == style
+    assert window.isVisible()
