@@ -140,7 +140,7 @@ class Lesson:
         step = derivation.get("step")
         if isinstance(step, bool) or not isinstance(step, int):
             raise LessonError(f"derivation.step: expected a whole number, got {step!r}")
-        steps = 7 if method == "composite" else 5
+        steps = fr.STEP_COUNTS[method]
         if not 0 <= step <= steps:
             raise LessonError(f"derivation.step: expected 0 to {steps}, got {step}")
         lesson = cls(

@@ -15,6 +15,8 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 
+import freerot as fr
+
 
 class ModelLoadError(ValueError):
     """A model file that cannot be read, with the reason in one line."""
@@ -79,8 +81,6 @@ def die() -> pv.PolyData:
 
 def _face_along(mesh: pv.PolyData, normal: np.ndarray) -> pv.PolyData:
     """Rotate a mesh facing +Z so that it faces ``normal``, keeping text upright."""
-    import freerot as fr
-
     up = np.array([0.0, 0.0, 1.0]) if abs(normal[2]) < 0.5 else np.array([0.0, 1.0, 0.0])
     z = normal / np.linalg.norm(normal)
     y = up - (up @ z) * z

@@ -120,13 +120,6 @@ def model_matrix(lesson: Lesson, fraction: float = 1.0) -> FloatArray:
     )
 
 
-def axis_matrix(lesson: Lesson, fraction: float = 1.0) -> FloatArray:
-    """The axis items' 4x4 matrix: fixed for the whole rotation, carried along by the steps."""
-    if lesson.step == 0:
-        return np.eye(4)
-    return model_matrix(lesson, fraction)
-
-
 def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.PolyData:
     vector = end - start
     length = float(np.linalg.norm(vector))
@@ -221,7 +214,8 @@ class Scene:
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
-        self._set_visibility(lesson)
+        if previous is None or axis_changed or previous.view != lesson.view:
+            self._set_visibility(lesson)
         self.set_motion(lesson)
         if new_model:
             self.fit_camera()
@@ -231,7 +225,8 @@ class Scene:
     def set_motion(self, lesson: Lesson, fraction: float = 1.0) -> None:
         """Move the actors for the lesson's angle and step; the meshes stay."""
         moving = model_matrix(lesson, fraction)
-        carried = axis_matrix(lesson, fraction)
+        # The axis stays put for the whole rotation; the steps carry it with the scene.
+        carried = np.eye(4) if lesson.step == 0 else moving
         for role in ("model", "orbit_marker", "orbit_radius"):
             self.actors[role].user_matrix = moving
         for role in ("axis", "axis_point", "orbit", "orbit_foot", "frame_a", "frame_b", "frame_c"):

@@ -94,8 +94,11 @@ class RotationState(QObject):
         ValueError
             For an angle that is not a finite number in [-360, 360].
         """
-        fr.matrix_from_axis_angle((0.0, 0.0, 1.0), degrees, degrees=True)  # checks the angle
+        if isinstance(degrees, bool) or not isinstance(degrees, (int, float)):
+            raise ValueError(f"angle: expected a number of degrees, got {degrees!r}")
         value = float(degrees)
+        if not math.isfinite(value):
+            raise ValueError(f"angle: expected a finite number, got {value!r}")
         if not -ANGLE_LIMIT <= value <= ANGLE_LIMIT:
             raise ValueError(f"angle: expected -360 to 360 degrees, got {value:g}")
         self._store(self._lesson.replace(angle=value))
@@ -112,7 +115,7 @@ class RotationState(QObject):
 
     def set_step(self, step: int) -> None:
         """Show the scene after ``step`` steps of the derivation; 0 is the whole rotation."""
-        count = len(fr.decompose(self.axis, 0.0, self._lesson.method).steps)
+        count = fr.STEP_COUNTS[self._lesson.method]
         if not 0 <= step <= count:
             raise ValueError(f"step: expected 0 to {count}, got {step}")
         self._store(self._lesson.replace(step=step))

@@ -24,6 +24,9 @@ POINT_METHODS = (*METHODS, "cylindrical")
 #: The methods :func:`decompose` takes.
 DECOMPOSITIONS = ("composite", "frame")
 
+#: How many steps each decomposition has: §2's 7 and §5's 5.
+STEP_COUNTS = {"composite": 7, "frame": 5}
+
 
 def _check_method(method: Any, allowed: tuple[str, ...]) -> str:
     if method not in allowed:

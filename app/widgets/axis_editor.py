@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 from PySide6.QtCore import QSignalBlocker, Qt
 from PySide6.QtWidgets import (
@@ -141,18 +141,17 @@ class AxisEditor(QWidget):
 
     def apply(self, point: Sequence[float], direction: Sequence[float]) -> bool:
         """Ask the state for this axis; show why if it is refused."""
-        try:
-            self.state.set_axis(point, direction)
-        except ValueError as error:
-            self.show_error(str(error))
-            return False
-        self.message.hide()
-        return True
+        return self._ask(self.state.set_axis, point, direction)
 
     def apply_two_points(self, p: Sequence[float], q: Sequence[float]) -> bool:
         """Ask the state for the axis through p towards q."""
+        return self._ask(self.state.set_axis_through, p, q)
+
+    def _ask(
+        self, change: Callable[[Sequence[float], Sequence[float]], None], *args: Sequence[float]
+    ) -> bool:
         try:
-            self.state.set_axis_through(p, q)
+            change(*args)
         except ValueError as error:
             self.show_error(str(error))
             return False
