@@ -1,4 +1,4 @@
-"""Playing the angle: each frame sets the total angle from the elapsed time.
+"""Playing the angle and the derivation's steps, each frame from the elapsed time alone.
 
 The matrix is never built by multiplying small steps; every frame asks for
 the rotation by the whole angle, so nothing drifts however long it plays.
@@ -10,6 +10,7 @@ import math
 
 from PySide6.QtCore import QElapsedTimer, QObject, QTimer, Signal
 
+import freerot as fr
 from app.state import ANGLE_LIMIT, RotationState
 
 FRAME_INTERVAL_MS = 16
@@ -86,3 +87,137 @@ class Animator(QObject):
 
     def _on_timeout(self) -> None:
         self.show_time(self._clock.elapsed() / 1000.0)
+
+
+#: How long one step takes to run, and the rest between steps of a play-through.
+STEP_SECONDS = 1.0
+STEP_PAUSE_SECONDS = 0.3
+
+
+class StepPlayer(QObject):
+    """Runs the derivation's steps in the scene, each with :meth:`freerot.Step.at`.
+
+    A move is a list of segments ``(step, t_from, t_to)``: the state shows
+    step ``step`` at a fraction going from ``t_from`` to ``t_to`` in
+    ``step_seconds·|t_to − t_from|``, with ``pause_seconds`` between segments.
+    Each frame computes its position from the elapsed time alone.
+
+    Signals
+    -------
+    playing_changed(bool)
+    """
+
+    playing_changed = Signal(bool)
+
+    def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._state = state
+        self.step_seconds = STEP_SECONDS
+        self.pause_seconds = STEP_PAUSE_SECONDS
+        self._segments: list[tuple[int, float, float]] = []
+        self._method = ""
+        self._clock = QElapsedTimer()
+        self._timer = QTimer(self)
+        self._timer.setInterval(FRAME_INTERVAL_MS)
+        self._timer.timeout.connect(self._on_timeout)
+
+    @property
+    def playing(self) -> bool:
+        """Whether a step is running."""
+        return self._timer.isActive()
+
+    @property
+    def _count(self) -> int:
+        return fr.STEP_COUNTS[self._state.lesson.method]
+
+    def next(self) -> None:
+        """Run the next step, from where the scene stands."""
+        self.stop()
+        lesson = self._state.lesson
+        if lesson.step == 0:
+            self._play([(1, 0.0, 1.0)])
+        elif lesson.fraction < 1.0:
+            self._play([(lesson.step, lesson.fraction, 1.0)])
+        elif lesson.step < self._count:
+            self._play([(lesson.step + 1, 0.0, 1.0)])
+
+    def previous(self) -> None:
+        """Run the current step backwards; before step 1, go back to the whole rotation."""
+        self.stop()
+        lesson = self._state.lesson
+        if lesson.step == 0:
+            return
+        if lesson.fraction > 0.0:
+            self._play([(lesson.step, lesson.fraction, 0.0)])
+        elif lesson.step == 1:
+            self._state.set_step(0)
+        else:
+            self._play([(lesson.step - 1, 1.0, 0.0)])
+
+    def play_through(self) -> None:
+        """Run every step in turn from the start pose, ending in the whole rotation."""
+        self.stop()
+        self._play([(k, 0.0, 1.0) for k in range(1, self._count + 1)])
+
+    def stop(self) -> None:
+        """Stop where the scene stands."""
+        if not self.playing:
+            return
+        self._timer.stop()
+        self.playing_changed.emit(False)
+
+    def finish(self) -> None:
+        """Jump to the end of the current move."""
+        if self.playing:
+            self.show_time(float("inf"))
+
+    def position_at(self, seconds: float) -> tuple[int, float, bool]:
+        """The step and fraction ``seconds`` into the move, and whether it has ended."""
+        remaining = seconds
+        for index, (step, start, end) in enumerate(self._segments):
+            if index:
+                remaining -= self.pause_seconds
+                if remaining < 0.0:
+                    previous_step, _, previous_end = self._segments[index - 1]
+                    return previous_step, previous_end, False
+            length = abs(end - start) * self.step_seconds
+            if remaining < length:
+                fraction = start + (end - start) * max(remaining, 0.0) / length
+                return step, _smooth(fraction, start, end), False
+            remaining -= length
+        step, _, end = self._segments[-1]
+        return step, end, True
+
+    def show_time(self, seconds: float) -> None:
+        """Set the state for ``seconds`` into the move."""
+        step, fraction, finished = self.position_at(seconds)
+        if finished and fraction == 0.0 and step > 1:
+            # Step k not yet run is step k − 1 done: the panels then name the step shown.
+            step, fraction = step - 1, 1.0
+        self._state.set_step(step, fraction)
+        if finished:
+            self.stop()
+
+    def _play(self, segments: list[tuple[int, float, float]]) -> None:
+        self._segments = segments
+        self._method = self._state.lesson.method
+        step, start, _ = segments[0]
+        self._state.set_step(step, start)
+        self._clock.start()
+        self._timer.start()
+        self.playing_changed.emit(True)
+
+    def _on_timeout(self) -> None:
+        if self._state.lesson.method != self._method:
+            self.stop()  # another derivation was chosen: these steps no longer exist
+            return
+        self.show_time(self._clock.elapsed() / 1000.0)
+
+
+def _smooth(fraction: float, start: float, end: float) -> float:
+    """Ease in and out within a segment, so that a step starts and stops gently."""
+    low, high = min(start, end), max(start, end)
+    if high == low:
+        return fraction
+    x = (fraction - low) / (high - low)
+    return low + (high - low) * x * x * (3.0 - 2.0 * x)

@@ -247,6 +247,7 @@ def _run_steps(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
                             "name": step.name,
                             "angle_degrees": _step_degrees(step),
                             "formula": step.formula,
+                            "formula_latex": step.formula_latex,
                             "explanation": step.explanation,
                             "degenerate": step.degenerate,
                             "matrix": fmt.as_lists(step.matrix),
@@ -264,7 +265,10 @@ def _run_steps(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
         blocks = [f"% {report.header(axis, args.angle)}; M = {product_name}"]
         for index, step in enumerate(decomposition.steps, start=1):
             matrix = fmt.latex_matrix(step.matrix, digits)
-            blocks.append(f"% Step {index}: {step.name}\nS_{{{index}}} = {matrix}")
+            comment = f"% Step {index}: {step.name}"
+            if step.formula_latex:
+                comment += f"\n% {step.formula_latex}"
+            blocks.append(f"{comment}\nS_{{{index}}} = {matrix}")
         blocks.append(f"M = {fmt.latex_matrix(decomposition.matrix, digits)}")
         write("\n\n".join(blocks))
         return

@@ -84,3 +84,31 @@ def json_document(fields: dict[str, Any]) -> str:
             text = json.dumps(value, ensure_ascii=False)
         lines.append(f"  {json.dumps(key)}: {text}")
     return "{\n" + ",\n".join(lines) + "\n}"
+
+
+def formula_3_entry(row: int, column: int, *, rich: bool = False) -> str:
+    """Entry (row, column), zero-based, of formula (3) corrected, in c1, c2, c3, cos θ and sin θ.
+
+    Parameters
+    ----------
+    row, column : int
+    rich : bool
+        Qt rich text with sub- and superscripts, instead of plain text.
+
+    Returns
+    -------
+    text : str
+        Such as ``"(1−cos θ)·c2·c3 − sin θ·c1"`` for (1, 2).
+    """
+
+    def c(index: int) -> str:
+        return f"c<sub>{index + 1}</sub>" if rich else f"c{index + 1}"
+
+    times = "" if rich else "·"
+    if row == column:
+        square = "<sup>2</sup>" if rich else "²"
+        return f"(1−cos θ){times}{c(row)}{square} + cos θ"
+    k = 3 - row - column  # the index not in (row, column)
+    sign = "+" if (column - row) % 3 == 2 else "−"
+    low, high = sorted((row, column))
+    return f"(1−cos θ){times}{c(low)}{times}{c(high)} {sign} sin θ·{c(k)}"

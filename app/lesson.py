@@ -44,12 +44,16 @@ class ViewOptions:
         The triad a, b, c of the frame A at u.
     world_axes : bool
         The X, Y and Z axes through the origin.
+    wrong_ghost : bool
+        The model as formula (3) *as printed* would move it: the erratum made
+        visible, off by default.
     """
 
     ghost: bool = True
     orbit: bool = True
     frame: bool = True
     world_axes: bool = True
+    wrong_ghost: bool = False
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,8 @@ class Lesson:
         The derivation shown step by step: ``"composite"`` or ``"frame"``.
     step : int
         How many of its steps have been applied; 0 shows the rotation whole.
+    fraction : float
+        How far step ``step`` has run, in [0, 1]: below 1 while it is animated.
     orbit_point : tuple of 3 float or None
         The point whose orbit is drawn; None for the model's point farthest
         from the axis.
@@ -84,6 +90,7 @@ class Lesson:
     model: str = "airplane"
     method: str = "composite"
     step: int = 0
+    fraction: float = 1.0
     orbit_point: Vector | None = None
     view: ViewOptions = field(default_factory=ViewOptions)
     title: str = "Untitled lesson"
@@ -106,7 +113,7 @@ class Lesson:
             "axis": {"point": list(self.point), "direction": list(self.direction)},
             "angle_degrees": self.angle,
             "model": self.model,
-            "derivation": {"method": self.method, "step": self.step},
+            "derivation": {"method": self.method, "step": self.step, "fraction": self.fraction},
             "orbit_point": None if self.orbit_point is None else list(self.orbit_point),
             "view": dataclasses.asdict(self.view),
         }
@@ -143,6 +150,9 @@ class Lesson:
         steps = fr.STEP_COUNTS[method]
         if not 0 <= step <= steps:
             raise LessonError(f"derivation.step: expected 0 to {steps}, got {step}")
+        fraction = _number(derivation.get("fraction", 1.0), "derivation.fraction")
+        if not 0.0 <= fraction <= 1.0:
+            raise LessonError(f"derivation.fraction: expected 0 to 1, got {fraction:g}")
         lesson = cls(
             point=_vector(axis.get("point"), "axis.point"),
             direction=_vector(axis.get("direction"), "axis.direction"),
@@ -150,9 +160,13 @@ class Lesson:
             model=_text(data.get("model"), "model"),
             method=method,
             step=step,
+            fraction=fraction,
             orbit_point=None if orbit is None else _vector(orbit, "orbit_point"),
             view=ViewOptions(
-                **{name: _flag(view.get(name, True), f"view.{name}") for name in _VIEW_FIELDS}
+                **{
+                    name: _flag(view.get(name, default), f"view.{name}")
+                    for name, default in _VIEW_DEFAULTS.items()
+                }
             ),
             title=_text(data.get("title", "Untitled lesson"), "title"),
         )
@@ -163,7 +177,7 @@ class Lesson:
         return lesson
 
 
-_VIEW_FIELDS = tuple(f.name for f in dataclasses.fields(ViewOptions))
+_VIEW_DEFAULTS = {f.name: f.default for f in dataclasses.fields(ViewOptions)}
 
 
 def _check_depth(data: Any, depth: int = 0) -> None:

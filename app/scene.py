@@ -31,7 +31,17 @@ POINT_COLOUR = "#111111"
 ORBIT_COLOUR = "#c79a00"
 FRAME_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
 WORLD_AXIS_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
+WRONG_COLOUR = "#c0392b"
+GUIDE_COLOUR = "#5a4fcf"
 BACKGROUND = "white"
+
+#: What each step aims the axis at, drawn faintly while that step is shown:
+#: the composite turns the axis into the XZ plane (step 2), onto Z (step 3) and
+#: turns about Z (step 4); the frame method carries c onto Z (Aᵀ) and turns about it.
+GUIDES: dict[str, dict[int, tuple[str, ...]]] = {
+    "composite": {2: ("guide_xz",), 3: ("guide_z",), 4: ("guide_z",)},
+    "frame": {2: ("guide_z",), 3: ("guide_z",)},
+}
 
 
 @dataclass(frozen=True)
@@ -102,22 +112,38 @@ def placement(mesh: pv.PolyData, lesson: Lesson) -> Placement:
     )
 
 
-def model_matrix(lesson: Lesson, fraction: float = 1.0) -> FloatArray:
+def model_matrix(lesson: Lesson) -> FloatArray:
     """The model's 4x4 matrix: the whole rotation, or the steps taken so far.
 
     Parameters
     ----------
     lesson : Lesson
         With ``step`` 0 the model shows the whole rotation by ``angle``;
-        with step k, the product of the first k steps of ``method``.
-    fraction : float
-        How far step k has run, for animation.
+        with step k, the product of the first k steps of ``method``, the
+        last of them run to ``fraction``.
     """
     if lesson.step == 0:
         return fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
     return fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True).product(
-        lesson.step, fraction
+        lesson.step, lesson.fraction
     )
+
+
+def printed_matrix(lesson: Lesson) -> FloatArray:
+    """The 4x4 matrix that formula (3) *as printed* gives, about the lesson's axis.
+
+    Returns
+    -------
+    M : ndarray, shape (4, 4)
+        ``(P  u − P·u; 0  1)`` with P = :func:`freerot.paper_formula_as_printed`;
+        P is not a rotation, so it shears the model.
+    """
+    axis = lesson.axis
+    printed = fr.paper_formula_as_printed(axis.direction, lesson.angle, degrees=True)
+    matrix = np.eye(4)
+    matrix[:3, :3] = printed
+    matrix[:3, 3] = axis.point - printed @ axis.point
+    return matrix
 
 
 def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.PolyData:
@@ -222,9 +248,9 @@ class Scene:
         if render:
             self.plotter.render()
 
-    def set_motion(self, lesson: Lesson, fraction: float = 1.0) -> None:
+    def set_motion(self, lesson: Lesson) -> None:
         """Move the actors for the lesson's angle and step; the meshes stay."""
-        moving = model_matrix(lesson, fraction)
+        moving = model_matrix(lesson)
         # The axis stays put for the whole rotation; the steps carry it with the scene.
         carried = np.eye(4) if lesson.step == 0 else moving
         for role in ("model", "orbit_marker", "orbit_radius"):
@@ -232,6 +258,12 @@ class Scene:
         for role in ("axis", "axis_point", "orbit", "orbit_foot", "frame_a", "frame_b", "frame_c"):
             self.actors[role].user_matrix = carried
         self._move_labels("frame", carried)
+        if lesson.view.wrong_ghost:
+            self.actors["wrong_ghost"].user_matrix = printed_matrix(lesson)
+        guides = GUIDES.get(lesson.method, {}).get(lesson.step, ())
+        self.actors["guide_xz"].SetVisibility("guide_xz" in guides)
+        self.actors["label_guide_0"].SetVisibility("guide_xz" in guides)
+        self.actors["guide_z"].SetVisibility("guide_z" in guides)
 
     def fit_camera(self) -> None:
         """Look at the model and the axis from the usual oblique view."""
@@ -282,6 +314,16 @@ class Scene:
         )
         self.actors["ghost"] = self.plotter.add_mesh(
             mesh, name="ghost", color=GHOST_COLOUR, opacity=0.22, reset_camera=False, render=False
+        )
+        if "wrong_ghost" in self.actors:
+            self.plotter.remove_actor(self.actors.pop("wrong_ghost"), render=False)
+        self.actors["wrong_ghost"] = self.plotter.add_mesh(
+            mesh,
+            name="wrong_ghost",
+            color=WRONG_COLOUR,
+            opacity=0.35,
+            reset_camera=False,
+            render=False,
         )
         self._set_world_axes()
 
@@ -339,6 +381,30 @@ class Scene:
                 color=FRAME_COLOURS[index],
             )
         self._set_labels("frame", np.array(tips), ["a", "b", "c"], FRAME_COLOURS)
+        self._set_guides(place, u)
+
+    def _set_guides(self, place: Placement, u: FloatArray) -> None:
+        """The XZ plane and the Z axis through O, as large as the scene after step 1."""
+        reach = 1.15 * max(
+            float(np.linalg.norm(place.arrow_start - u)),
+            float(np.linalg.norm(place.arrow_end - u)),
+            float(np.linalg.norm(place.centre - u)) + place.radius,
+        )
+        plane = pv.Plane(
+            center=(0.0, 0.0, 0.0), direction=(0.0, 1.0, 0.0), i_size=2 * reach, j_size=2 * reach
+        )
+        self._replace("guide_xz", plane, color=GUIDE_COLOUR, opacity=0.12, show_edges=False)
+        # Wider than the axis arrow and faint, so that the arrow shows inside it once aligned.
+        self._replace(
+            "guide_z",
+            _segment(
+                np.array([0.0, 0.0, -reach]), np.array([0.0, 0.0, reach]), 0.03 * place.radius
+            ),
+            color=GUIDE_COLOUR,
+            opacity=0.15,
+        )
+        corner = np.array([[0.92 * reach, 0.0, 0.92 * reach]])
+        self._set_labels("guide", corner, ["XZ plane"], (GUIDE_COLOUR,))
 
     def _set_world_axes(self) -> None:
         assert self._mesh is not None
@@ -391,7 +457,9 @@ class Scene:
                 render=False,
             )
             self.actors[f"label_{key}"] = actor
-            self._labels[key] = (cloud, point.copy())
+            # add_point_labels draws a copy of the cloud: move that copy, not ours.
+            drawn = pv.wrap(actor.GetMapper().GetInputAlgorithm().GetInputDataObject(0, 0))
+            self._labels[key] = (drawn, point.copy())
 
     def _move_labels(self, group: str, matrix: FloatArray) -> None:
         for key, (cloud, base) in self._labels.items():
@@ -414,6 +482,7 @@ class Scene:
                     "label_frame_2",
                 ),
             ),
+            "wrong_ghost": (view.wrong_ghost, ("wrong_ghost",)),
             "world": (
                 view.world_axes,
                 (

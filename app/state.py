@@ -111,14 +111,24 @@ class RotationState(QObject):
         """Choose the derivation shown step by step; the step goes back to 0."""
         if method not in fr.DECOMPOSITIONS:
             raise ValueError(f"method: expected one of {fr.DECOMPOSITIONS}, got {method!r}")
-        self._store(self._lesson.replace(method=method, step=0))
+        self._store(self._lesson.replace(method=method, step=0, fraction=1.0))
 
-    def set_step(self, step: int) -> None:
-        """Show the scene after ``step`` steps of the derivation; 0 is the whole rotation."""
+    def set_step(self, step: int, fraction: float = 1.0) -> None:
+        """Show the scene after ``step`` steps of the derivation; 0 is the whole rotation.
+
+        Parameters
+        ----------
+        step : int
+            From 0 to the method's step count.
+        fraction : float
+            How far that step has run, in [0, 1], while it is animated.
+        """
         count = fr.STEP_COUNTS[self._lesson.method]
-        if not 0 <= step <= count:
-            raise ValueError(f"step: expected 0 to {count}, got {step}")
-        self._store(self._lesson.replace(step=step))
+        if isinstance(step, bool) or not isinstance(step, int) or not 0 <= step <= count:
+            raise ValueError(f"step: expected a whole number from 0 to {count}, got {step!r}")
+        if not 0.0 <= fraction <= 1.0:
+            raise ValueError(f"step fraction: expected 0 to 1, got {fraction!r}")
+        self._store(self._lesson.replace(step=step, fraction=float(fraction)))
 
     def set_orbit_point(self, point: Sequence[float] | None) -> None:
         """Draw the orbit of ``point``, or of the model's point farthest from the axis."""
@@ -131,11 +141,12 @@ class RotationState(QObject):
         self._store(self._lesson.replace(orbit_point=values))
 
     def set_view(self, **options: bool) -> None:
-        """Show or hide parts of the scene: ghost, orbit, frame, world_axes."""
+        """Show or hide parts of the scene: ghost, orbit, frame, world_axes, wrong_ghost."""
         current = self._lesson.view
         unknown = set(options) - set(ViewOptions.__dataclass_fields__)
         if unknown:
             raise ValueError(
-                f"view: expected ghost, orbit, frame or world_axes, got {sorted(unknown)}"
+                "view: expected ghost, orbit, frame, world_axes or wrong_ghost, "
+                f"got {sorted(unknown)}"
             )
         self._store(self._lesson.replace(view=ViewOptions(**{**current.__dict__, **options})))

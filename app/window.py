@@ -19,15 +19,19 @@ from PySide6.QtWidgets import (
 from pyvistaqt import QtInteractor
 
 from app import models
-from app.animation import Animator
+from app.animation import Animator, StepPlayer
 from app.lesson import Lesson, load_lesson
 from app.scene import Scene, is_software_renderer, renderer_description
 from app.state import ANGLE_LIMIT, RotationState
 from app.widgets.angle_control import AngleControl
 from app.widgets.axis_editor import AxisEditor
 from app.widgets.common import vector
+from app.widgets.compare_panel import ComparePanel
+from app.widgets.errata_panel import ErrataPanel
 from app.widgets.frame_panel import FramePanel
 from app.widgets.matrix_panel import MatrixPanel
+from app.widgets.practice_panel import PracticePanel
+from app.widgets.steps_panel import StepsPanel
 
 CONVENTIONS_HTML = """
 <h3>Conventions</h3>
@@ -66,6 +70,7 @@ class MainWindow(QMainWindow):
         self.state = state
         self.settings = settings if settings is not None else QSettings("freerot", "freerot")
         self.animator = Animator(state, self)
+        self.step_player = StepPlayer(state, self)
         # MSAA is off: on software OpenGL (llvmpipe, common on classroom VMs and CI)
         # it costs most of the frame; FXAA is switched on instead where the GPU is real.
         self.plotter = QtInteractor(self, multi_samples=0, auto_update=False)
@@ -81,20 +86,36 @@ class MainWindow(QMainWindow):
         self.angle_control = AngleControl(state, self.animator)
         self.matrix_panel = MatrixPanel(state)
         self.frame_panel = FramePanel(state)
+        self.steps_panel = StepsPanel(state, self.step_player)
+        self.errata_panel = ErrataPanel(state)
+        self.compare_panel = ComparePanel(state)
+        self.practice_panel = PracticePanel(state)
         controls = QWidget()
         controls_layout = QVBoxLayout(controls)
         controls_layout.addWidget(self.axis_editor)
         controls_layout.addWidget(self.angle_control)
         controls_layout.addStretch(1)
+        left = Qt.DockWidgetArea.LeftDockWidgetArea
+        right = Qt.DockWidgetArea.RightDockWidgetArea
+        bottom = Qt.DockWidgetArea.BottomDockWidgetArea
         self.docks = {
-            "controls": self._dock(
-                "Axis and angle", controls, Qt.DockWidgetArea.LeftDockWidgetArea
-            ),
-            "frame": self._dock("Frame A", self.frame_panel, Qt.DockWidgetArea.RightDockWidgetArea),
-            "matrix": self._dock(
-                "Matrix", self.matrix_panel, Qt.DockWidgetArea.BottomDockWidgetArea
-            ),
+            "controls": self._dock("Axis and angle", controls, left),
+            "steps": self._dock("Steps", self.steps_panel, right),
+            "frame": self._dock("Frame A", self.frame_panel, right),
+            "errata": self._dock("Errata", self.errata_panel, right),
+            "practice": self._dock("Practice", self.practice_panel, right),
+            "matrix": self._dock("Matrix", self.matrix_panel, bottom),
+            "compare": self._dock("Derivations side by side", self.compare_panel, bottom),
         }
+        for name in ("frame", "errata", "practice"):
+            self.tabifyDockWidget(self.docks["steps"], self.docks[name])
+        self.tabifyDockWidget(self.docks["matrix"], self.docks["compare"])
+        self.docks["steps"].raise_()
+        self.docks["matrix"].raise_()
+        self.resizeDocks(
+            [self.docks["controls"], self.docks["steps"]], [400, 480], Qt.Orientation.Horizontal
+        )
+        self.resizeDocks([self.docks["matrix"]], [300], Qt.Orientation.Vertical)
         self._default_state = self.saveState()
 
         self.status = QLabel()
@@ -118,6 +139,13 @@ class MainWindow(QMainWindow):
         scroll.setWidget(widget)
         scroll.setWidgetResizable(True)
         scroll.setFrameShape(QScrollArea.Shape.NoFrame)
+        # Wide enough for the content, so that no panel opens with a sideways scroll bar.
+        scroll.setMinimumWidth(
+            min(
+                widget.sizeHint().width() + scroll.verticalScrollBar().sizeHint().width(),
+                520,
+            )
+        )
         dock.setWidget(scroll)
         self.addDockWidget(area, dock)
         return dock
@@ -152,6 +180,7 @@ class MainWindow(QMainWindow):
             ("orbit", "Orbit circle"),
             ("frame", "Frame A triad"),
             ("world_axes", "World axes"),
+            ("wrong_ghost", "Formula (3) as printed: the wrong ghost"),
         ):
             action = QAction(text, self, checkable=True)
             action.toggled.connect(lambda checked, n=name: self.state.set_view(**{n: checked}))
@@ -181,6 +210,10 @@ class MainWindow(QMainWindow):
         self._action(
             "Animation", "Reset the angle to 0°", lambda: self.state.set_angle(0.0), "Home"
         )
+        self.menus["Animation"].addSeparator()
+        self._action("Animation", "Next step", self.step_player.next, "PgDown")
+        self._action("Animation", "Previous step", self.step_player.previous, "PgUp")
+        self._action("Animation", "Play through the steps", self.steps_panel.play_or_stop, "P")
 
         self._action("Help", "&Conventions", self.show_conventions, "F1")
 
@@ -229,6 +262,7 @@ class MainWindow(QMainWindow):
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt's name
         self.animator.stop()
+        self.step_player.stop()
         self.settings.setValue("window/geometry", self.saveGeometry())
         self.settings.setValue("window/state", self.saveState())
         self.settings.sync()

@@ -50,7 +50,12 @@ from freerot._methods import (
 )
 from freerot._plane import rotate_2d
 from freerot._steps import Decomposition, Step
-from freerot.errata import ERRATA, Erratum
+from freerot.errata import (
+    ERRATA,
+    Erratum,
+    printed_composite_product,
+    printed_gram_schmidt,
+)
 
 __version__ = "0.1.0"
 
@@ -79,6 +84,8 @@ __all__ = [
     "from_frame",
     "matrix_from_axis_angle",
     "paper_formula_as_printed",
+    "printed_composite_product",
+    "printed_gram_schmidt",
     "quaternion_from_matrix",
     "rot_x",
     "rot_y",

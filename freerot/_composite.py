@@ -57,6 +57,8 @@ class CompositeAngles:
 
 ALPHA_FORMULA = "α = atan(c2 / c3)"
 BETA_FORMULA = "β = atan2(−c1, sgn(c3)·√(c2² + c3²))"
+ALPHA_LATEX = r"$\alpha = \arctan(c_2 / c_3)$"
+BETA_LATEX = r"$\beta = \mathrm{atan2}\left(-c_1,\ \mathrm{sgn}(c_3)\sqrt{c_2^2 + c_3^2}\right)$"
 
 
 def composite_angles(direction: FloatArray) -> CompositeAngles:
@@ -149,6 +151,7 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             or f"Turn about the X axis by α = {fmt.degrees(alpha)}, until the axis lies in the "
             f"XZ plane: c becomes {fmt.vector(aligned)}.",
             formula=ALPHA_FORMULA,
+            formula_latex=ALPHA_LATEX,
             degenerate=bool(alpha_reason),
             partial=lambda t: homogeneous(rot_x(t * alpha)),
         ),
@@ -160,6 +163,7 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             or f"Turn about the Y axis by β = {fmt.degrees(beta)}, until the axis lies along +Z: "
             "the rotation axis is now the Z axis.",
             formula=BETA_FORMULA,
+            formula_latex=BETA_LATEX,
             degenerate=bool(beta_reason),
             partial=lambda t: homogeneous(rot_y(t * beta)),
         ),
@@ -186,6 +190,7 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             explanation=(beta_reason and "Step 3 was the identity, so is its inverse.")
             or f"Turn back about Y by −β = {fmt.degrees(-beta)}; Ry(−β) = Ry(β)ᵀ.",
             formula="−β",
+            formula_latex=r"$-\beta$",
             degenerate=bool(beta_reason),
             partial=lambda t: homogeneous(rot_y(-t * beta)),
         ),
@@ -197,6 +202,7 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             or f"Turn back about X by −α = {fmt.degrees(-alpha)}; the axis has its own "
             "direction c again.",
             formula="−α",
+            formula_latex=r"$-\alpha$",
             degenerate=bool(alpha_reason),
             partial=lambda t: homogeneous(rot_x(-t * alpha)),
         ),

@@ -83,6 +83,7 @@ def frame_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
             or f"Apply Aᵀ, equation (1): the frame A ({columns}) is carried onto the world "
             "axes, a onto X, b onto Y and the rotation axis c onto Z.",
             formula="A = (a b c), a ⟂ c, b = c × a",
+            formula_latex=r"$A = (a\ b\ c),\quad a \perp c,\quad b = c \times a$",
             degenerate=bool(frame_reason),
             partial=lambda t: _turn(turn_axis, turn_angle, t),
         ),

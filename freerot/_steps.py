@@ -14,7 +14,7 @@ from freerot._validation import FloatArray, check_unit_interval
 
 @dataclass(frozen=True, eq=False)
 class Step:
-    """One step of a derivation: a translation or a rotation, as a 4x4 matrix.
+    r"""One step of a derivation: a translation or a rotation, as a 4x4 matrix.
 
     Attributes
     ----------
@@ -30,6 +30,9 @@ class Step:
     formula : str
         How the step's parameter follows from the axis, such as
         ``"α = atan(c2 / c3)"``; empty when there is nothing to compute.
+    formula_latex : str
+        The same formula in LaTeX (matplotlib's mathtext subset), such as
+        ``"$\alpha = \arctan(c_2 / c_3)$"``; empty with ``formula``.
     degenerate : bool
         Whether the step is the identity because of the axis or the angle
         (the explanation says why).
@@ -40,6 +43,7 @@ class Step:
     angle: float | None
     explanation: str
     formula: str = ""
+    formula_latex: str = ""
     degenerate: bool = False
     partial: Callable[[float], FloatArray] = field(default=lambda t: np.eye(4), repr=False)
 

@@ -7,6 +7,13 @@ the paper's text.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from freerot._composite import composite_angles
+from freerot._elementary import rot_x, rot_y, rot_z
+from freerot._validation import FloatArray, check_angle, check_vector, unit_components
 
 
 @dataclass(frozen=True)
@@ -101,3 +108,52 @@ GRAM_SCHMIDT = Erratum(
 
 #: The paper's three printing errors, in the order DESIGN and the app list them.
 ERRATA: tuple[Erratum, ...] = (FORMULA_3, COMPOSITE_ORDER, GRAM_SCHMIDT)
+
+
+def printed_composite_product(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:
+    """§5's composite in the printed order, X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹, for an axis direction.
+
+    X = Rx(α), Y = Ry(β) and Z = Rz(θ) are the composite's own rotations; in
+    this order each meets its inverse, so the product is the identity up to
+    rounding whatever the axis and the angle.
+
+    Parameters
+    ----------
+    direction : array-like, shape (3,)
+    angle : float
+    degrees : bool, default False
+
+    Returns
+    -------
+    P : ndarray, shape (3, 3)
+    """
+    c = np.array(unit_components(direction))
+    theta = check_angle(angle, degrees=degrees)
+    angles = composite_angles(c)
+    x, y, z = rot_x(angles.alpha), rot_y(angles.beta), rot_z(theta)
+    product: FloatArray = x @ y @ z @ z.T @ y.T @ x.T
+    return product
+
+
+def printed_gram_schmidt(v1: Any, v2: Any) -> FloatArray:
+    r"""§3's step 1 as printed, :math:`v_2' = v_2 - v_2\,(v_1 \cdot v_2)/(|v_1||v_2|)`.
+
+    It scales v2 instead of removing its component along v1, so the result
+    is still parallel to v2 and, unless v2 ⟂ v1 already, not perpendicular to v1.
+
+    Parameters
+    ----------
+    v1, v2 : array-like, shape (3,)
+        The axis direction and the helper vector.
+
+    Returns
+    -------
+    v2_printed : ndarray, shape (3,)
+    """
+    first = check_vector(v1, "v1")
+    second = check_vector(v2, "v2")
+    unit_components(first, "v1")  # refuses a zero vector, naming it
+    unit_components(second, "v2")
+    cosine = float(first @ second) / float(np.linalg.norm(first) * np.linalg.norm(second))
+    result: FloatArray = second - second * cosine
+    return result

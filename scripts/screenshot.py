@@ -1,39 +1,79 @@
-"""Screenshot the whole window with QWidget.grab(): python scripts/screenshot.py OUT.png [WxH].
+"""Screenshot the whole window with QWidget.grab().
 
-Run it on a screen (or under scripts/headless); it opens the default lesson
-with the axis through the model, waits for the first frames, saves and quits.
+    python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
+        [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
+        [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo]
+
+Run it on a screen (or under scripts/headless); it opens the lesson, waits
+for the first frames, saves and quits. ``--practice-demo`` types an answer
+with one wrong entry and checks it, to show the verdicts.
 """
 
-import sys
+import argparse
 import tempfile
 
 from PySide6.QtCore import QSettings, QTimer
 from PySide6.QtWidgets import QApplication
 
 from app.lesson import Lesson
+from app.practice import Exercise
 from app.state import RotationState
 from app.window import MainWindow
 
 
+def _triple(text: str) -> tuple[float, float, float]:
+    x, y, z = (float(v) for v in text.split(","))
+    return (x, y, z)
+
+
 def main() -> None:
-    out = sys.argv[1]
-    width, height = (int(v) for v in (sys.argv[2] if len(sys.argv) > 2 else "1600x1000").split("x"))
-    application = QApplication(sys.argv[:1])
+    parser = argparse.ArgumentParser()
+    parser.add_argument("out")
+    parser.add_argument("--size", default="1600x1000")
+    parser.add_argument("--point", type=_triple, default=(0.2, 0.0, 0.0))
+    parser.add_argument("--direction", type=_triple, default=(1.0, 1.0, 1.0))
+    parser.add_argument("--angle", type=float, default=60.0)
+    parser.add_argument("--method", default="composite")
+    parser.add_argument("--step", type=int, default=0)
+    parser.add_argument("--tab", default="steps")
+    parser.add_argument("--bottom", default="matrix")
+    parser.add_argument("--wrong-ghost", action="store_true")
+    parser.add_argument("--practice-demo", action="store_true")
+    args = parser.parse_args()
+    width, height = (int(v) for v in args.size.split("x"))
+    application = QApplication([])
     font = application.font()
     font.setPointSizeF(11.0)
     application.setFont(font)
     settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)
-    lesson = Lesson(point=(0.2, 0.0, 0.0), direction=(1.0, 1.0, 1.0), angle=60.0)
-    window = MainWindow(RotationState(lesson), settings)
+    lesson = Lesson(
+        point=args.point, direction=args.direction, angle=args.angle, method=args.method
+    )
+    state = RotationState(lesson)
+    window = MainWindow(state, settings)
     window.resize(width, height)
     window.show()
+    state.set_step(args.step)
+    if args.wrong_ghost:
+        state.set_view(wrong_ghost=True)
+    window.docks[args.tab].raise_()
+    window.docks[args.bottom].raise_()
+    if args.practice_demo:
+        panel = window.practice_panel
+        panel.pose(Exercise((1, 2, 2), 90.0))
+        answer = panel.session.exercise.rotation
+        for i, row in enumerate(panel.entries):
+            for j, field in enumerate(row):
+                field.setText(f"{answer[i, j] + 0.0:.3f}")
+        panel.entries[1][2].setText(f"{answer[2, 1]:.3f}")
+        panel.check()
 
     def grab() -> None:
-        window.grab().save(out)
+        window.grab().save(args.out)
         window.close()
         application.quit()
 
-    QTimer.singleShot(1200, grab)
+    QTimer.singleShot(1500, grab)
     application.exec()
 
 

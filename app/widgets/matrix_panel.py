@@ -18,24 +18,15 @@ from PySide6.QtWidgets import (
 )
 
 import freerot as fr
-from app import report
+from app import formatting, report
 from app.lesson import Lesson
 from app.state import RotationState
 from app.widgets.common import MatrixView, heading, number, vector
 
-_ONE_MINUS_COS = "(1−cos θ)"
-
 
 def symbolic_entry(row: int, column: int) -> str:
     """Entry (row, column) of formula (3), corrected, as rich text in c1, c2, c3, cos θ, sin θ."""
-    ci = f"c<sub>{row + 1}</sub>"
-    if row == column:
-        return f"{_ONE_MINUS_COS}{ci}<sup>2</sup> + cos θ"
-    k = 3 - row - column  # the index not in (row, column)
-    sign = "+" if (column - row) % 3 == 2 else "−"
-    low, high = sorted((row, column))
-    product = f"c<sub>{low + 1}</sub>c<sub>{high + 1}</sub>"
-    return f"{_ONE_MINUS_COS}{product} {sign} sin θ·c<sub>{k + 1}</sub>"
+    return formatting.formula_3_entry(row, column, rich=True)
 
 
 def substituted_entry(terms: np.ndarray, row: int, column: int) -> str:
@@ -54,6 +45,9 @@ class MatrixPanel(QWidget):
 
         numbers = QVBoxLayout()
         numbers.addWidget(heading("R = rotation (3×3)"))
+        self.step_note = QLabel()
+        self.step_note.setStyleSheet("color: #7a4a00;")
+        numbers.addWidget(self.step_note)
         self.rotation = MatrixView(3, 3)
         numbers.addWidget(self.rotation)
         numbers.addWidget(heading("M = (R  t; 0  1), t = u − R·u"))
@@ -127,6 +121,11 @@ class MatrixPanel(QWidget):
         QGuiApplication.clipboard().setText(self.copy_text(fmt))
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
+        count = fr.STEP_COUNTS[lesson.method]
+        self.step_note.setVisible(lesson.step > 0)
+        self.step_note.setText(
+            f"The whole rotation; the scene is at step {lesson.step} of {count} (see Steps)."
+        )
         axis = lesson.axis
         matrix = fr.transform_about_axis(axis, lesson.angle, degrees=True)
         rotation = matrix[:3, :3]

@@ -49,9 +49,9 @@ def no_leaks(qapp):
         for o in gc.get_objects()
         if isinstance(o, QtInteractor) and not getattr(o, "_closed", True)
     ]
-    from app.animation import Animator
+    from app.animation import Animator, StepPlayer
 
-    running = [o for o in gc.get_objects() if isinstance(o, Animator) and o.playing]
+    running = [o for o in gc.get_objects() if isinstance(o, (Animator, StepPlayer)) and o.playing]
     assert not open_windows, f"windows left open: {open_windows}"
     assert not open_plotters, f"plotters left unclosed: {open_plotters}"
     assert not running, "an animation timer is still running"

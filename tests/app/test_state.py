@@ -42,7 +42,7 @@ def test_no_signal_when_nothing_changes(qtbot, state):
 def test_view_options_and_model(state):
     state.set_view(ghost=False)
     assert state.lesson.view.ghost is False and state.lesson.view.orbit is True
-    with pytest.raises(ValueError, match="view: expected ghost, orbit, frame or world_axes"):
+    with pytest.raises(ValueError, match="view: expected ghost, orbit, frame, world_axes or"):
         state.set_view(shadow=True)
     state.set_model("die")
     assert state.lesson.model == "die"
@@ -52,7 +52,7 @@ def test_step_range_follows_the_method(state):
     state.set_step(7)
     state.set_method("frame")
     assert state.lesson.step == 0
-    with pytest.raises(ValueError, match="step: expected 0 to 5, got 6"):
+    with pytest.raises(ValueError, match="step: expected a whole number from 0 to 5, got 6"):
         state.set_step(6)
 
 

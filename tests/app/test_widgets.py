@@ -162,3 +162,145 @@ def test_frame_panel_shows_the_construction(qtbot, state):
     assert panel.helper.text().startswith("v2 = (1, 0, 0): X was chosen")
     assert [panel.frame.text_at(i, i) for i in range(3)] == ["1.0000"] * 3
     assert "AᵀA = I" in panel.checks.text() and "ε" in panel.checks.text()
+
+
+def steps_panel(qtbot, state):
+    from app.animation import StepPlayer
+    from app.widgets.steps_panel import StepsPanel
+
+    player = StepPlayer(state)
+    panel = StepsPanel(state, player)
+    qtbot.addWidget(panel)
+    return panel
+
+
+def shown(view, rows, columns):
+    return np.array(
+        [[float(view.text_at(i, j).replace("−", "-")) for j in range(columns)] for i in range(rows)]
+    )
+
+
+@pytest.mark.parametrize("method", fr.DECOMPOSITIONS)
+def test_steps_panel_shows_each_step_and_the_product_so_far(qtbot, state, method):
+    panel = steps_panel(qtbot, state)
+    state.set_axis((1, 2, 3), (0, 1, 1))
+    state.set_method(method)
+    decomposition = fr.decompose(state.axis, state.lesson.angle, method, degrees=True)
+    count = fr.STEP_COUNTS[method]
+    assert panel.list.count() == count + 1
+    assert panel.method.currentData() == method
+    for k in range(1, count + 1):
+        state.set_step(k)
+        assert panel.list.currentRow() == k
+        step = decomposition.steps[k - 1]
+        assert f"Step {k} of {count}: {step.name}" in panel.title.text()
+        assert panel.explanation.text() == step.explanation
+        np.testing.assert_allclose(shown(panel.step_matrix, 4, 4), step.matrix, atol=5e-5)
+        np.testing.assert_allclose(
+            shown(panel.product_matrix, 4, 4), decomposition.product(k), atol=5e-5
+        )
+    assert "P<sub>" in panel.product_heading.text()
+    assert "is M, the whole rotation" in panel.check.text()
+
+
+def test_steps_panel_lists_degenerate_steps_as_identity_with_the_reason(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    state.set_axis((0, 0, 0), (0, 0, 1))
+    titles = [panel.list.item(row).text() for row in range(panel.list.count())]
+    assert titles[1].endswith("— identity") and "Translate by −u" in titles[1]
+    assert titles[2].endswith("— identity") and "α" in titles[2]
+    assert "already lies along +Z" in panel.list.item(3).toolTip()
+    assert not titles[4].endswith("— identity")
+
+
+def test_choosing_a_row_or_a_method_goes_through_the_state(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    panel.list.setCurrentRow(4)
+    assert state.lesson.step == 4
+    panel.method.setCurrentIndex(panel.method.findData("frame"))
+    assert (state.lesson.method, state.lesson.step) == ("frame", 0)
+    assert panel.list.count() == 6
+
+
+def test_steps_panel_shades_what_the_step_changed(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    state.set_axis((1, 2, 3), (0, 1, 1))
+    state.set_step(2)
+    shaded = {
+        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
+    }
+    assert shaded == {(1, 1), (1, 2), (2, 1), (2, 2)}, "Rx(α) is made of the Y–Z block"
+    state.set_step(1)
+    shaded = {
+        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
+    }
+    assert shaded == {(0, 3), (1, 3), (2, 3)}, "a translation is its last column"
+
+
+def test_errata_panel_shows_the_printed_matrix_and_toggles_the_wrong_ghost(qtbot, state):
+    from app.widgets.errata_panel import ErrataPanel
+
+    panel = ErrataPanel(state)
+    qtbot.addWidget(panel)
+    state.set_axis((0.5, 0, 0), (1, 2, 3))
+    state.set_angle(70.0)
+    printed = fr.paper_formula_as_printed(state.axis.direction, 70.0, degrees=True)
+    np.testing.assert_allclose(shown(panel.printed, 3, 3), printed, atol=5e-5)
+    np.testing.assert_allclose(shown(panel.gram, 3, 3), printed.T @ printed, atol=5e-5)
+    wrong = {(i, j) for i in range(3) for j in range(3) if panel.printed.cells[i][j].styleSheet()}
+    assert wrong == {(1, 2), (2, 1)}
+    assert "P is not a rotation" in panel.printed_checks.text()
+    assert f"det P = {number(np.linalg.det(printed))}" in panel.printed_checks.text()
+    np.testing.assert_allclose(shown(panel.cancelled, 3, 3), np.eye(3), atol=5e-5)
+    assert "rotates nothing" in panel.cancelled_check.text()
+    assert "it should be 0" in panel.gram_schmidt.text()
+    panel.wrong_ghost.setChecked(True)
+    assert state.lesson.view.wrong_ghost
+    state.set_view(wrong_ghost=False)
+    assert not panel.wrong_ghost.isChecked()
+
+
+def practice_panel(qtbot, state):
+    from app.practice import PracticeSession
+    from app.widgets.practice_panel import PracticePanel
+
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    return panel
+
+
+def test_practice_accepts_a_correct_matrix_and_names_a_wrong_entry(qtbot, state):
+    from app.widgets.practice_panel import RIGHT_STYLE, WRONG_STYLE
+
+    panel = practice_panel(qtbot, state)
+    before = state.lesson
+    answer = panel.session.exercise.rotation
+    for i, row in enumerate(panel.entries):
+        for j, field in enumerate(row):
+            field.setText(f"{answer[i, j]:.4f}")
+    panel.entries[2][0].setText(f"{answer[2, 0] + 0.3:.4f}")
+    panel.check()
+    assert panel.entries[2][0].styleSheet() == WRONG_STYLE
+    assert panel.entries[0][0].styleSheet() == RIGHT_STYLE
+    assert "r31 is not right: it comes from (1−cos θ)·c1·c3 − sin θ·c2" in panel.feedback.text()
+    assert "Score: 0 of 1 solved" in panel.score.text()
+    panel.entries[2][0].setText(f"{answer[2, 0]:.4f}")
+    panel.check()
+    assert "All right" in panel.feedback.text()
+    assert panel.score.text() == "Score: 1 of 1 solved, 0 at the first check."
+    assert state.lesson == before, "practice does not show the answer in the other panels"
+
+
+def test_practice_angles_reveal_and_show_in_the_scene(qtbot, state):
+    panel = practice_panel(qtbot, state)
+    panel.kind.setCurrentIndex(panel.kind.findData("angles"))
+    exercise = panel.session.exercise
+    assert exercise.kind == "angles" and not panel.matrix_box.isVisibleTo(panel)
+    panel.reveal()
+    alpha, beta = exercise.alignment_angles
+    assert float(panel.alpha.text()) == pytest.approx(alpha, abs=0.01)
+    panel.check()
+    assert "Score: 0 of 1 solved" in panel.score.text(), "a revealed answer does not score"
+    panel.show_in_scene()
+    assert state.lesson.direction == tuple(float(v) for v in exercise.direction)
+    assert state.lesson.angle == exercise.angle and state.lesson.point == (0.0, 0.0, 0.0)

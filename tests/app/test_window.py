@@ -7,6 +7,7 @@ import sys
 import numpy as np
 import pytest
 from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QApplication
 
 import freerot as fr
 from app.widgets.common import number
@@ -195,3 +196,41 @@ def test_vtk_letter_keys_do_not_change_the_scene(window, qtbot):
     qtbot.keyClick(window.plotter, Qt.Key.Key_E)
     assert model.prop.style == style
     assert window.isVisible()
+
+
+def test_page_keys_run_the_steps_in_the_scene(window, qtbot):
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow)
+    window.step_player.step_seconds = 0.02
+    window.step_player.pause_seconds = 0.0
+    qtbot.keyClick(window.plotter, Qt.Key.Key_PageDown)
+    qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
+    assert (window.state.lesson.step, window.state.lesson.fraction) == (1, 1.0)
+    qtbot.keyClick(window.plotter, Qt.Key.Key_PageDown)
+    qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
+    expected = fr.decompose(window.state.axis, 60.0, degrees=True).product(2)
+    np.testing.assert_allclose(window.scene.actors["model"].user_matrix, expected, atol=1e-12)
+    np.testing.assert_allclose(window.scene.actors["axis"].user_matrix, expected, atol=1e-12)
+    assert "Step 2 of 7" in window.steps_panel.title.text()
+    assert "scene is at step 2 of 7" in window.matrix_panel.step_note.text()
+    qtbot.keyClick(window.plotter, Qt.Key.Key_PageUp)
+    qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
+    assert window.state.lesson.step == 1
+
+
+def test_the_teaching_panels_are_docked_as_tabs(window):
+    tabs = window.tabifiedDockWidgets(window.docks["steps"])
+    assert {window.docks[name] for name in ("frame", "errata", "practice")} <= set(tabs)
+    assert window.docks["compare"] in window.tabifiedDockWidgets(window.docks["matrix"])
+    window.docks["compare"].raise_()
+    QApplication.processEvents()
+    assert window.compare_panel.comparisons, "the comparison is computed once shown"
+    window.state.set_angle(12.0)
+    assert window.compare_panel._shown[2] == 12.0
+
+
+def test_the_wrong_ghost_menu_toggle_and_the_errata_checkbox_agree(window):
+    window.view_actions["wrong_ghost"].setChecked(True)
+    assert window.state.lesson.view.wrong_ghost
+    assert window.errata_panel.wrong_ghost.isChecked()
+    assert window.scene.actors["wrong_ghost"].GetVisibility()
