@@ -11,6 +11,7 @@ import math
 from PySide6.QtCore import QElapsedTimer, QObject, QTimer, Signal
 
 import freerot as fr
+from app import timeline
 from app.state import ANGLE_LIMIT, RotationState
 
 FRAME_INTERVAL_MS = 16
@@ -89,18 +90,11 @@ class Animator(QObject):
         self.show_time(self._clock.elapsed() / 1000.0)
 
 
-#: How long one step takes to run, and the rest between steps of a play-through.
-STEP_SECONDS = 1.0
-STEP_PAUSE_SECONDS = 0.3
-
-
 class StepPlayer(QObject):
     """Runs the derivation's steps in the scene, each with :meth:`freerot.Step.at`.
 
-    A move is a list of segments ``(step, t_from, t_to)``: the state shows
-    step ``step`` at a fraction going from ``t_from`` to ``t_to`` in
-    ``step_seconds·|t_to − t_from|``, with ``pause_seconds`` between segments.
-    Each frame computes its position from the elapsed time alone.
+    A move is a list of :mod:`app.timeline` segments; each frame computes its
+    position from the elapsed time alone.
 
     Signals
     -------
@@ -112,9 +106,9 @@ class StepPlayer(QObject):
     def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self._state = state
-        self.step_seconds = STEP_SECONDS
-        self.pause_seconds = STEP_PAUSE_SECONDS
-        self._segments: list[tuple[int, float, float]] = []
+        self.step_seconds = timeline.STEP_SECONDS
+        self.pause_seconds = timeline.STEP_PAUSE_SECONDS
+        self._segments: list[timeline.Segment] = []
         self._method = ""
         self._clock = QElapsedTimer()
         self._timer = QTimer(self)
@@ -157,7 +151,7 @@ class StepPlayer(QObject):
     def play_through(self) -> None:
         """Run every step in turn from the start pose, ending in the whole rotation."""
         self.stop()
-        self._play([(k, 0.0, 1.0) for k in range(1, self._count + 1)])
+        self._play(timeline.play_through(self._count))
 
     def stop(self) -> None:
         """Stop where the scene stands."""
@@ -173,20 +167,7 @@ class StepPlayer(QObject):
 
     def position_at(self, seconds: float) -> tuple[int, float, bool]:
         """The step and fraction ``seconds`` into the move, and whether it has ended."""
-        remaining = seconds
-        for index, (step, start, end) in enumerate(self._segments):
-            if index:
-                remaining -= self.pause_seconds
-                if remaining < 0.0:
-                    previous_step, _, previous_end = self._segments[index - 1]
-                    return previous_step, previous_end, False
-            length = abs(end - start) * self.step_seconds
-            if remaining < length:
-                fraction = start + (end - start) * max(remaining, 0.0) / length
-                return step, _smooth(fraction, start, end), False
-            remaining -= length
-        step, _, end = self._segments[-1]
-        return step, end, True
+        return timeline.position_at(self._segments, seconds, self.step_seconds, self.pause_seconds)
 
     def show_time(self, seconds: float) -> None:
         """Set the state for ``seconds`` into the move."""
@@ -198,7 +179,7 @@ class StepPlayer(QObject):
         if finished:
             self.stop()
 
-    def _play(self, segments: list[tuple[int, float, float]]) -> None:
+    def _play(self, segments: list[timeline.Segment]) -> None:
         self._segments = segments
         self._method = self._state.lesson.method
         step, start, _ = segments[0]
@@ -212,12 +193,3 @@ class StepPlayer(QObject):
             self.stop()  # another derivation was chosen: these steps no longer exist
             return
         self.show_time(self._clock.elapsed() / 1000.0)
-
-
-def _smooth(fraction: float, start: float, end: float) -> float:
-    """Ease in and out within a segment, so that a step starts and stops gently."""
-    low, high = min(start, end), max(start, end)
-    if high == low:
-        return fraction
-    x = (fraction - low) / (high - low)
-    return low + (high - low) * x * x * (3.0 - 2.0 * x)

@@ -80,7 +80,43 @@ def precision_argument(text: str) -> int:
     return value
 
 
-def _axis_parent() -> _Parser:
+def size_argument(text: str) -> tuple[int, int]:
+    """Parse ``WxH`` into a width and a height in pixels."""
+    width, x, height = text.lower().partition("x")
+    try:
+        size = (int(width), int(height))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a size WIDTHxHEIGHT such as 1280x800, got {text!r}"
+        ) from None
+    if not x or not all(16 <= side <= 8192 for side in size):
+        raise argparse.ArgumentTypeError(f"expected 16 to 8192 pixels a side, got {text!r}")
+    return size
+
+
+def fps_argument(text: str) -> float:
+    """Parse frames a second, 1 to 60."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected frames a second, got {text!r}") from None
+    if not 1.0 <= value <= 60.0:
+        raise argparse.ArgumentTypeError(f"expected 1 to 60 frames a second, got {text!r}")
+    return value
+
+
+def seconds_argument(text: str) -> float:
+    """Parse a duration of 0.1 to 600 seconds."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not 0.1 <= value <= 600.0:
+        raise argparse.ArgumentTypeError(f"expected 0.1 to 600 seconds, got {text!r}")
+    return value
+
+
+def _axis_parent(angle_required: bool = True) -> _Parser:
     parent = _Parser(add_help=False)
     group = parent.add_argument_group("the axis and the angle")
     group.add_argument(
@@ -102,8 +138,25 @@ def _axis_parent() -> _Parser:
         "--axis-to", type=vector_argument, metavar="X,Y,Z", help="... towards this point"
     )
     group.add_argument(
-        "--angle", type=angle_argument, required=True, metavar="DEGREES", help="θ in degrees"
+        "--angle",
+        type=angle_argument,
+        required=angle_required,
+        metavar="DEGREES",
+        help="θ in degrees" + ("" if angle_required else " (default: the lesson's, or 30)"),
     )
+    return parent
+
+
+def _scene_parent() -> _Parser:
+    parent = _Parser(add_help=False)
+    group = parent.add_argument_group("the scene")
+    group.add_argument(
+        "--lesson", metavar="LESSON.json", help="start from a saved lesson; options override it"
+    )
+    group.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
+    group.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation for --step")
+    group.add_argument("--presentation", action="store_true", help="thick lines and large labels")
+    group.add_argument("-o", "--output", required=True, metavar="OUT", help="the file to write")
     return parent
 
 
@@ -165,6 +218,43 @@ def build_parser() -> _Parser:
         help="digits after the point (default: 6; every digit for json)",
     )
     steps.set_defaults(run=_run_steps)
+
+    scene = _scene_parent()
+    loose_axis = _axis_parent(angle_required=False)
+    render = commands.add_parser(
+        "render",
+        parents=[loose_axis, scene],
+        help="draw the scene off-screen to a PNG",
+        description="Draw the scene off-screen, with no window and no display needed.",
+        epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png",
+    )
+    render.add_argument("--size", type=size_argument, default=(1280, 800), metavar="WxH")
+    render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")
+    render.set_defaults(run=_run_render)
+
+    animate = commands.add_parser(
+        "animate",
+        parents=[loose_axis, scene],
+        help="write the rotation, or the step-by-step play-through, as a GIF or an MP4",
+        description="Turn the model from --from to --to degrees, or with --steps run every "
+        "step of the derivation, into OUT.gif or OUT.mp4.",
+        epilog="Example: freerot animate --direction 1,1,1 --angle 60 --steps -o steps.gif",
+    )
+    animate.add_argument("--size", type=size_argument, default=(960, 600), metavar="WxH")
+    animate.add_argument(
+        "--from", dest="start", type=angle_argument, default=0.0, metavar="DEGREES"
+    )
+    animate.add_argument(
+        "--to", dest="end", type=angle_argument, metavar="DEGREES", help="default: --angle"
+    )
+    animate.add_argument(
+        "--steps", action="store_true", help="run the derivation's steps at --angle instead"
+    )
+    animate.add_argument("--fps", type=fps_argument, default=20.0)
+    animate.add_argument(
+        "--seconds", type=seconds_argument, default=3.0, help="how long the turn takes"
+    )
+    animate.set_defaults(run=_run_animate)
     return parser
 
 
@@ -293,6 +383,122 @@ def _run_steps(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
     write("\n".join(lines))
 
 
+def lesson_from_arguments(args: argparse.Namespace) -> Any:
+    """The lesson that ``render`` and ``animate`` draw: a saved one, changed by the options."""
+    from app.lesson import Lesson, LessonError, load_lesson
+
+    try:
+        lesson = load_lesson(args.lesson) if args.lesson else Lesson()
+    except LessonError as error:
+        raise UsageError(f"--lesson: {error}") from None
+    changes: dict[str, Any] = {}
+    given_axis = any(
+        value is not None for value in (args.point, args.direction, args.axis_from, args.axis_to)
+    )
+    if given_axis:
+        axis = axis_from_arguments(args)
+        direction = (
+            tuple(float(v) for v in axis.direction)
+            if args.direction is None
+            else tuple(float(v) for v in args.direction)
+        )
+        changes |= {"point": tuple(float(v) for v in axis.point), "direction": direction}
+    if args.angle is not None:
+        if not -360.0 <= args.angle <= 360.0:
+            raise UsageError(f"--angle: expected -360 to 360 degrees, got {args.angle:g}")
+        changes["angle"] = args.angle
+    if args.model is not None:
+        changes["model"] = args.model
+    if args.method is not None:
+        changes |= {"method": args.method, "step": 0}
+    step = getattr(args, "step", None)
+    if step is not None:
+        count = fr.STEP_COUNTS[changes.get("method", lesson.method)]
+        if not 0 <= step <= count:
+            raise UsageError(f"--step: expected 0 to {count}, got {step}")
+        changes["step"] = step
+    return lesson.replace(**changes, fraction=1.0)
+
+
+def _check_model(lesson: Any) -> None:
+    from app import models
+
+    try:
+        models.model_mesh(lesson.model)
+    except models.ModelLoadError as error:
+        raise UsageError(f"--model: {error}") from None
+
+
+def _run_render(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
+    from app import export
+
+    lesson = lesson_from_arguments(args)
+    _check_model(lesson)
+    try:
+        export.render_image(lesson, args.output, args.size, presentation=args.presentation)
+    except export.ExportError as error:
+        raise UsageError(f"-o: {error}") from None
+
+
+def _run_animate(args: argparse.Namespace, write: Callable[[str], Any]) -> None:
+    from app import export
+
+    lesson = lesson_from_arguments(args)
+    _check_model(lesson)
+    if args.steps:
+        frames = list(export.step_frames(lesson, args.fps))
+    else:
+        end = lesson.angle if args.end is None else args.end
+        count = max(2, round(args.seconds * args.fps) + 1)
+        frames = list(export.angle_frames(lesson, args.start, end, count))
+    bar = ProgressBar(sys.stderr, f"{args.output}")
+    try:
+        export.export_animation(
+            frames,
+            args.output,
+            frames=len(frames),
+            fps=args.fps,
+            size=args.size,
+            presentation=args.presentation,
+            progress=bar.update,
+        )
+    except export.ExportError as error:
+        raise UsageError(f"-o: {error}") from None
+    finally:
+        bar.close()
+
+
+class ProgressBar:
+    """A one-line progress bar on a terminal; on anything else, one line at the end."""
+
+    def __init__(self, stream: Any, label: str, width: int = 30) -> None:
+        self.stream = stream
+        self.label = label
+        self.width = width
+        self.live = hasattr(stream, "isatty") and stream.isatty()
+        self.done = 0
+        self.total = 0
+
+    def update(self, done: int, total: int) -> bool:
+        """Show ``done`` of ``total``; always carry on."""
+        self.done, self.total = done, total
+        if self.live:
+            filled = round(self.width * done / total)
+            bar = "#" * filled + "-" * (self.width - filled)
+            self.stream.write(f"\r{self.label} [{bar}] {done}/{total} frames")
+            self.stream.flush()
+        return True
+
+    def close(self) -> None:
+        """End the line."""
+        if self.total:
+            if self.live:
+                self.stream.write("\n")
+            else:
+                self.stream.write(f"{self.label}: {self.done}/{self.total} frames\n")
+            self.stream.flush()
+
+
 def _open_app(argv: Sequence[str]) -> int:
     parser = _Parser(prog="freerot", description="Open the freerot app, optionally with a lesson.")
     parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
@@ -317,7 +523,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the ``freerot`` command and return its exit status."""
     arguments = list(sys.argv[1:] if argv is None else argv)
     parser = build_parser()
-    subcommands = {"matrix", "steps"}
+    subcommands = {"matrix", "steps", "render", "animate"}
     try:
         if not arguments or (
             arguments[0] not in subcommands and arguments[0] not in ("-h", "--help", "--version")

@@ -11,12 +11,12 @@ import dataclasses
 import json
 import math
 import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import freerot as fr
+from app.atomic import write_atomically
 
 FORMAT = "freerot-lesson"
 VERSION = 1
@@ -24,6 +24,8 @@ _MAX_DEPTH = 8
 _MAX_BYTES = 1_000_000
 
 Vector = tuple[float, float, float]
+#: A camera as pyvista gives it: position, focal point and view-up.
+Camera = tuple[Vector, Vector, Vector]
 
 
 class LessonError(ValueError):
@@ -82,6 +84,8 @@ class Lesson:
     view : ViewOptions
     title : str
         The lesson's name, shown in the window title.
+    camera : (position, focal point, view-up) or None
+        Where the scene is seen from; None to fit the model and the axis.
     """
 
     point: Vector = (0.0, 0.0, 0.0)
@@ -94,6 +98,7 @@ class Lesson:
     orbit_point: Vector | None = None
     view: ViewOptions = field(default_factory=ViewOptions)
     title: str = "Untitled lesson"
+    camera: Camera | None = None
 
     @property
     def axis(self) -> fr.Axis:
@@ -116,6 +121,9 @@ class Lesson:
             "derivation": {"method": self.method, "step": self.step, "fraction": self.fraction},
             "orbit_point": None if self.orbit_point is None else list(self.orbit_point),
             "view": dataclasses.asdict(self.view),
+            "camera": None
+            if self.camera is None
+            else dict(zip(_CAMERA_KEYS, (list(v) for v in self.camera), strict=True)),
         }
 
     @classmethod
@@ -169,6 +177,7 @@ class Lesson:
                 }
             ),
             title=_text(data.get("title", "Untitled lesson"), "title"),
+            camera=_camera(data.get("camera")),
         )
         try:
             lesson.axis  # noqa: B018 - the axis must be valid, and this checks it
@@ -178,6 +187,22 @@ class Lesson:
 
 
 _VIEW_DEFAULTS = {f.name: f.default for f in dataclasses.fields(ViewOptions)}
+
+
+_CAMERA_KEYS = ("position", "focal_point", "view_up")
+
+
+def _camera(value: Any) -> Camera | None:
+    if value is None:
+        return None
+    if not isinstance(value, dict):
+        raise LessonError(f"camera: expected an object or null, got {type(value).__name__}")
+    position, focal, up = (_vector(value.get(key), f"camera.{key}") for key in _CAMERA_KEYS)
+    if position == focal:
+        raise LessonError("camera: expected a position apart from the focal point, got the same")
+    if up == (0.0, 0.0, 0.0):
+        raise LessonError("camera.view_up: expected a nonzero vector, got (0, 0, 0)")
+    return (position, focal, up)
 
 
 def _check_depth(data: Any, depth: int = 0) -> None:
@@ -256,6 +281,10 @@ def load_lesson(path: str | os.PathLike[str]) -> Lesson:
     return Lesson.from_dict(data)
 
 
+def _write_text(path: Path, text: str) -> None:
+    path.write_text(text, encoding="utf-8")
+
+
 def save_lesson(lesson: Lesson, path: str | os.PathLike[str]) -> None:
     """Write a lesson file atomically: the old file stays whole until the new one is complete.
 
@@ -265,17 +294,6 @@ def save_lesson(lesson: Lesson, path: str | os.PathLike[str]) -> None:
     file = Path(path)
     text = json.dumps(lesson.to_dict(), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
     try:
-        descriptor, temporary = tempfile.mkstemp(
-            prefix=f".{file.name}.", suffix=".tmp", dir=file.parent
-        )
+        write_atomically(file, lambda temporary: _write_text(temporary, text))
     except OSError as error:
-        raise LessonError(f"{file.name}: cannot be written ({error.strerror})") from None
-    try:
-        with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(temporary, file)
-    except OSError as error:
-        Path(temporary).unlink(missing_ok=True)
         raise LessonError(f"{file.name}: cannot be written ({error.strerror})") from None

@@ -184,3 +184,16 @@ def load_model(path: str | os.PathLike[str]) -> pv.PolyData:
         raise ModelLoadError(f"{file.name}: malformed, some coordinates are not finite")
     triangles: pv.PolyData = surface.triangulate()
     return triangles
+
+
+def model_mesh(name: str) -> pv.PolyData:
+    """The mesh a lesson names: a built-in model, or a file read with :func:`load_model`.
+
+    Raises
+    ------
+    ModelLoadError
+        With a one-line reason.
+    """
+    if name in BUILTIN_MODELS or not Path(name).suffix:
+        return builtin_model(name)  # a name without a suffix is meant as a built-in
+    return load_model(name)

@@ -9,15 +9,17 @@ animation never re-adds a mesh and the camera stays where the user put it.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
+import matplotlib
 import numpy as np
 import pyvista as pv
 from numpy.typing import NDArray
 
 import freerot as fr
 from app import models
-from app.lesson import Lesson
+from app.lesson import Camera, Lesson
 
 FloatArray = NDArray[np.float64]
 
@@ -34,6 +36,8 @@ WORLD_AXIS_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
 WRONG_COLOUR = "#c0392b"
 GUIDE_COLOUR = "#5a4fcf"
 BACKGROUND = "white"
+#: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
+CAPTION_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
 
 #: What each step aims the axis at, drawn faintly while that step is shown:
 #: the composite turns the axis into the XZ plane (step 2), onto Z (step 3) and
@@ -129,6 +133,20 @@ def model_matrix(lesson: Lesson) -> FloatArray:
     )
 
 
+def caption(lesson: Lesson) -> str:
+    """One line on what the scene shows, for exported images and the presentation."""
+    if lesson.step == 0:
+        return f"Rotation by θ = {lesson.angle:g}° about the axis"
+    decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    count = len(decomposition.steps)
+    step = decomposition.steps[lesson.step - 1]
+    text = f"Step {lesson.step} of {count}: {step.name}"
+    if step.angle is not None:
+        degrees = np.degrees(step.angle) + 0.0
+        text += f" ({degrees:.1f}°)"
+    return text.replace("-", "−")
+
+
 def printed_matrix(lesson: Lesson) -> FloatArray:
     """The 4x4 matrix that formula (3) *as printed* gives, about the lesson's axis.
 
@@ -199,6 +217,9 @@ class Scene:
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
         self._placement: Placement | None = None
+        self.presentation = False
+        self.captions = False
+        self._caption_shown: tuple[object, ...] | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
         # pyvista's decorator hides add_axes's signature from mypy.
@@ -230,7 +251,7 @@ class Scene:
         previous = self._lesson
         new_model = previous is None or previous.model != lesson.model or mesh is not None
         if new_model:
-            self._set_model(mesh if mesh is not None else models.builtin_model(lesson.model))
+            self._set_model(mesh if mesh is not None else models.model_mesh(lesson.model))
         axis_changed = (
             new_model
             or previous is None
@@ -243,7 +264,11 @@ class Scene:
         if previous is None or axis_changed or previous.view != lesson.view:
             self._set_visibility(lesson)
         self.set_motion(lesson)
-        if new_model:
+        if self.captions:
+            self.refresh_caption(lesson)
+        if lesson.camera is not None and (previous is None or previous.camera != lesson.camera):
+            self.set_camera(lesson.camera)
+        elif new_model:
             self.fit_camera()
         if render:
             self.plotter.render()
@@ -264,6 +289,59 @@ class Scene:
         self.actors["guide_xz"].SetVisibility("guide_xz" in guides)
         self.actors["label_guide_0"].SetVisibility("guide_xz" in guides)
         self.actors["guide_z"].SetVisibility("guide_z" in guides)
+
+    def refresh_caption(self, lesson: Lesson) -> None:
+        """Write the caption for ``lesson``, or remove it when captions are off."""
+        if not self.captions:
+            if "caption" in self.actors:
+                self.plotter.remove_actor(self.actors.pop("caption"), render=False)
+            self._caption_shown = None
+            return
+        text = caption(lesson)
+        width, height = self.plotter.window_size
+        if self._caption_shown == (text, width, height, self.presentation):
+            return
+        self._caption_shown = (text, width, height, self.presentation)
+        # About one point of type per pixel of width per character keeps the line inside.
+        size = min(20 if self.presentation else 14, max(8, int(width / (1.25 * len(text) + 1))))
+        self.actors["caption"] = self.plotter.add_text(
+            text,
+            position=(16, height - 2.4 * size - 12),
+            font_size=size,
+            color="black",
+            name="caption",
+            font_file=CAPTION_FONT,
+            render=False,
+        )
+
+    def camera(self) -> Camera:
+        """Where the scene is seen from now, as a lesson stores it."""
+        camera = self.plotter.camera
+        position, focal, up = (
+            (float(x), float(y), float(z))
+            for x, y, z in (camera.position, camera.focal_point, camera.up)
+        )
+        return (position, focal, up)
+
+    def set_camera(self, camera: Camera) -> None:
+        """Look from a stored camera."""
+        self.plotter.camera_position = [tuple(v) for v in camera]
+        self.plotter.reset_camera_clipping_range()
+
+    @property
+    def _line_width(self) -> float:
+        return 5.0 if self.presentation else 2.0
+
+    def set_presentation(self, on: bool) -> None:
+        """Thick lines and large labels for a projector, or the usual ones."""
+        self.presentation = on
+        for name in "xyz":
+            if f"world_{name}" in self.actors:
+                self.actors[f"world_{name}"].prop.line_width = self._line_width
+        size = 34 if on else 22
+        for role, actor in self.actors.items():
+            if role.startswith("label_"):
+                actor.GetMapper().GetInputAlgorithm().GetTextProperty().SetFontSize(size)
 
     def fit_camera(self) -> None:
         """Look at the model and the axis from the usual oblique view."""
@@ -424,7 +502,7 @@ class Scene:
                     line,
                     name=role,
                     color=WORLD_AXIS_COLOURS[index],
-                    line_width=2,
+                    line_width=self._line_width,
                     opacity=0.7,
                     reset_camera=False,
                     render=False,
@@ -446,7 +524,7 @@ class Scene:
             actor = self.plotter.add_point_labels(
                 cloud,
                 [text],
-                font_size=22,
+                font_size=34 if self.presentation else 22,
                 bold=True,
                 text_color=colours[index],
                 shape=None,

@@ -20,7 +20,9 @@ from pyvistaqt import QtInteractor
 
 from app import models
 from app.animation import Animator, StepPlayer
+from app.documents import LessonDocument
 from app.lesson import Lesson, load_lesson
+from app.presentation import Presentation
 from app.scene import Scene, is_software_renderer, renderer_description
 from app.state import ANGLE_LIMIT, RotationState
 from app.widgets.angle_control import AngleControl
@@ -118,6 +120,9 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.docks["matrix"]], [300], Qt.Orientation.Vertical)
         self._default_state = self.saveState()
 
+        self.document = LessonDocument(self, state, self.scene)
+        self.document.modified_changed.connect(lambda _: self._update_title())
+        self.presentation = Presentation(self)
         self.status = QLabel()
         self.statusBar().addPermanentWidget(self.status, 1)
         self._build_menus()
@@ -167,6 +172,15 @@ class MainWindow(QMainWindow):
             title: bar.addMenu(f"&{title}")
             for title in ("File", "View", "Model", "Animation", "Help")
         }
+        self._action("File", "&Open lesson…", lambda: self.document.open(), "Ctrl+O")
+        self._action("File", "&Save lesson", self.document.save, "Ctrl+S")
+        self._action("File", "Save lesson &as…", lambda: self.document.save_as(), "Ctrl+Shift+S")
+        self.menus["File"].addSeparator()
+        self._action("File", "Export &image…", lambda: self.document.export_image(), "Ctrl+E")
+        self._action(
+            "File", "Export a&nimation…", lambda: self.document.export_animation(), "Ctrl+Shift+E"
+        )
+        self.menus["File"].addSeparator()
         self._action("File", "&Quit", self.close, "Ctrl+Q")
 
         view = self.menus["View"]
@@ -188,6 +202,10 @@ class MainWindow(QMainWindow):
             self.view_actions[name] = action
         view.addSeparator()
         self._action("View", "Fit the camera", self.scene.fit_camera, "F")
+        self._action("View", "Presentation", self.presentation.toggle, "F11")
+        self.leave_action = self._action(
+            "View", "Leave the presentation", self.presentation.leave, "Esc"
+        )
 
         group = QActionGroup(self)
         self.model_actions: dict[str, QAction] = {}
@@ -234,7 +252,7 @@ class MainWindow(QMainWindow):
             action.blockSignals(False)
         if lesson.model in self.model_actions:
             self.model_actions[lesson.model].setChecked(True)
-        self.setWindowTitle(f"{lesson.title} — freerot")
+        self._update_title()
         axis = lesson.axis
         model = models.BUILTIN_TITLES.get(lesson.model, lesson.model)
         self.status.setText(
@@ -242,6 +260,10 @@ class MainWindow(QMainWindow):
             f"   ·   θ = {lesson.angle:.1f}°   ·   model: {model}"
             f"   ·   OpenGL: {self.renderer}"
         )
+
+    def _update_title(self) -> None:
+        self.setWindowTitle(f"{self.document.name}[*] — freerot")
+        self.setWindowModified(self.document.modified)
 
     def _after_first_frame(self) -> None:
         if getattr(self.plotter, "_closed", True):
@@ -261,6 +283,10 @@ class MainWindow(QMainWindow):
             self.restoreState(layout)
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802 - Qt's name
+        if not self.document.maybe_save():
+            event.ignore()
+            return
+        self.presentation.leave()
         self.animator.stop()
         self.step_player.stop()
         self.settings.setValue("window/geometry", self.saveGeometry())
@@ -273,6 +299,12 @@ class MainWindow(QMainWindow):
 def run_app(lesson_path: str | None = None) -> int:
     """Open the window, with a saved lesson if given, and run until it closes."""
     lesson = load_lesson(lesson_path) if lesson_path else Lesson()
+    missing = ""
+    try:
+        models.model_mesh(lesson.model)
+    except models.ModelLoadError as error:
+        missing = f"{error}. The airplane is shown instead; the rest of the lesson is as saved."
+        lesson = lesson.replace(model="airplane", orbit_point=None)
     application = QApplication.instance() or QApplication(sys.argv[:1])
     assert isinstance(application, QApplication)
     application.setApplicationName("freerot")
@@ -281,5 +313,11 @@ def run_app(lesson_path: str | None = None) -> int:
     font.setPointSizeF(max(font.pointSizeF(), 11.0))
     application.setFont(font)
     window = MainWindow(RotationState(lesson))
+    if lesson_path:
+        window.document.adopt(lesson_path)
     window.show()
+    if missing:
+        QTimer.singleShot(
+            0, lambda: window.document.show_error("The lesson's model is missing", missing)
+        )
     return application.exec()

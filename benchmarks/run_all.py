@@ -1,10 +1,12 @@
 """Run every benchmark and print its table."""
 
-from benchmarks import single_matrix
+from benchmarks import render_start, single_matrix
 
 
 def main() -> None:
     single_matrix.main()
+    print()
+    render_start.main()
 
 
 if __name__ == "__main__":

@@ -2,7 +2,7 @@
 
     python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
         [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
-        [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo]
+        [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--practice-demo`` types an answer
@@ -39,6 +39,7 @@ def main() -> None:
     parser.add_argument("--bottom", default="matrix")
     parser.add_argument("--wrong-ghost", action="store_true")
     parser.add_argument("--practice-demo", action="store_true")
+    parser.add_argument("--presentation", action="store_true")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -67,6 +68,9 @@ def main() -> None:
                 field.setText(f"{answer[i, j] + 0.0:.3f}")
         panel.entries[1][2].setText(f"{answer[2, 1]:.3f}")
         panel.check()
+
+    if args.presentation:
+        window.presentation.enter()
 
     def grab() -> None:
         window.grab().save(args.out)

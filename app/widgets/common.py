@@ -92,7 +92,9 @@ class MatrixView(QFrame):
         """Draw square brackets around the entries."""
         super().paintEvent(event)
         painter = QPainter(self)
-        painter.setPen(QPen(self.palette().text().color(), 1.6))
+        # Thicker with larger type, so that the brackets carry on a projector.
+        width = max(1.6, self.cells[0][0].font().pointSizeF() / 7.0)
+        painter.setPen(QPen(self.palette().text().color(), width))
         top = self.cells[0][0].geometry().top() - 2
         bottom = self.cells[-1][0].geometry().bottom() + 2
         left, right, arm = 3, self.width() - 4, 5

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from PySide6.QtCore import QEvent
 from PySide6.QtGui import QPixmap
 from PySide6.QtWidgets import QLabel, QWidget
 
@@ -32,6 +33,7 @@ class FormulaLabel(QLabel):
         self.scale = scale
         self.colour = colour
         self.latex = ""
+        self.fallback = ""
         self.set_formula(latex)
 
     def set_formula(self, latex: str, fallback: str = "") -> None:
@@ -40,9 +42,20 @@ class FormulaLabel(QLabel):
         If mathtext cannot set it, ``fallback`` (or the LaTeX source) is shown
         as text, so a formula is never silently missing.
         """
-        if latex == self.latex and (self.pixmap() is not None and not self.pixmap().isNull()):
+        if latex == self.latex and not self.pixmap().isNull():
             return
         self.latex = latex
+        self.fallback = fallback
+        self._draw()
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Draw again at the new size when the font or the style sheet changes."""
+        super().changeEvent(event)
+        if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange) and self.latex:
+            self._draw()
+
+    def _draw(self) -> None:
+        latex, fallback = self.latex, self.fallback
         if not latex:
             self.clear()
             return

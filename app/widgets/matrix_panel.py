@@ -8,6 +8,7 @@ import numpy as np
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import (
+    QBoxLayout,
     QFormLayout,
     QGridLayout,
     QHBoxLayout,
@@ -43,20 +44,30 @@ class MatrixPanel(QWidget):
         self.state = state
         outer = QHBoxLayout(self)
 
-        numbers = QVBoxLayout()
-        numbers.addWidget(heading("R = rotation (3×3)"))
+        # R above M, or side by side in presentation mode, where height is short.
+        self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
+        rotation_block = QVBoxLayout()
+        rotation_block.addWidget(heading("R = rotation (3×3)"))
         self.step_note = QLabel()
         self.step_note.setStyleSheet("color: #7a4a00;")
-        numbers.addWidget(self.step_note)
+        rotation_block.addWidget(self.step_note)
         self.rotation = MatrixView(3, 3)
-        numbers.addWidget(self.rotation)
-        numbers.addWidget(heading("M = (R  t; 0  1), t = u − R·u"))
+        rotation_block.addWidget(self.rotation)
+        rotation_block.addStretch(1)
+        rotation_block.setAlignment(Qt.AlignmentFlag.AlignTop)
+        self.numbers.addLayout(rotation_block)
+        matrix_block = QVBoxLayout()
+        matrix_block.addWidget(heading("M = (R  t; 0  1), t = u − R·u"))
         self.matrix = MatrixView(4, 4)
-        numbers.addWidget(self.matrix)
-        numbers.addStretch(1)
-        outer.addLayout(numbers)
+        matrix_block.addWidget(self.matrix)
+        matrix_block.addStretch(1)
+        matrix_block.setAlignment(Qt.AlignmentFlag.AlignTop)
+        self.numbers.addLayout(matrix_block)
+        outer.addLayout(self.numbers)
 
-        symbols = QVBoxLayout()
+        self.symbols_column = QWidget()
+        symbols = QVBoxLayout(self.symbols_column)
+        symbols.setContentsMargins(0, 0, 0, 0)
         symbols.addWidget(heading("Formula (3), corrected: R in c and θ"))
         self.symbolic = QWidget()
         grid = QGridLayout(self.symbolic)
@@ -77,9 +88,11 @@ class MatrixPanel(QWidget):
         self.values.setWordWrap(True)
         symbols.addWidget(self.values)
         symbols.addStretch(1)
-        outer.addLayout(symbols, 1)
+        outer.addWidget(self.symbols_column, 1)
 
-        readouts = QVBoxLayout()
+        self.readouts_column = QWidget()
+        readouts = QVBoxLayout(self.readouts_column)
+        readouts.setContentsMargins(0, 0, 0, 0)
         readouts.addWidget(heading("The same rotation, read other ways"))
         form = QFormLayout()
         self.quaternion = QLabel()
@@ -106,10 +119,19 @@ class MatrixPanel(QWidget):
         copy_row.addStretch(1)
         readouts.addLayout(copy_row)
         readouts.addStretch(1)
-        outer.addLayout(readouts)
+        outer.addWidget(self.readouts_column)
 
         state.changed.connect(self._on_lesson_change)
         self._on_lesson_change(state.lesson)
+
+    def set_compact(self, compact: bool) -> None:
+        """Show R and M alone, as in presentation mode, or everything."""
+        self.symbols_column.setVisible(not compact)
+        self.readouts_column.setVisible(not compact)
+        self.numbers.setDirection(
+            QBoxLayout.Direction.LeftToRight if compact else QBoxLayout.Direction.TopToBottom
+        )
+        self.numbers.setSpacing(40 if compact else 6)
 
     def copy_text(self, fmt: str) -> str:
         """The text the Copy button for ``fmt`` puts on the clipboard."""

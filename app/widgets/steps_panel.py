@@ -83,7 +83,9 @@ class StepsPanel(QWidget):
         self.player = player
         layout = QVBoxLayout(self)
 
-        method_row = QHBoxLayout()
+        self.method_row = QWidget()
+        method_row = QHBoxLayout(self.method_row)
+        method_row.setContentsMargins(0, 0, 0, 0)
         method_row.addWidget(QLabel("Derivation:"))
         self.method = QComboBox()
         for method in fr.DECOMPOSITIONS:
@@ -92,14 +94,16 @@ class StepsPanel(QWidget):
             lambda index: self.state.set_method(self.method.itemData(index))
         )
         method_row.addWidget(self.method, 1)
-        layout.addLayout(method_row)
+        layout.addWidget(self.method_row)
 
         self.list = QListWidget()
         self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.list.currentRowChanged.connect(self._on_row_chosen)
         layout.addWidget(self.list)
 
-        buttons = QHBoxLayout()
+        self.buttons = QWidget()
+        buttons = QHBoxLayout(self.buttons)
+        buttons.setContentsMargins(0, 0, 0, 0)
         self.previous_button = QPushButton("◀ Previous")
         self.previous_button.setToolTip("Run the step backwards (Page Up)")
         self.previous_button.clicked.connect(player.previous)
@@ -111,7 +115,7 @@ class StepsPanel(QWidget):
         self.play_button.clicked.connect(self.play_or_stop)
         for button in (self.previous_button, self.next_button, self.play_button):
             buttons.addWidget(button)
-        layout.addLayout(buttons)
+        layout.addWidget(self.buttons)
 
         self.title = QLabel()
         self.title.setTextFormat(Qt.TextFormat.RichText)
@@ -145,6 +149,11 @@ class StepsPanel(QWidget):
         player.playing_changed.connect(self._on_playing_changed)
         state.changed.connect(self._on_lesson_change)
         self._on_lesson_change(state.lesson)
+
+    def set_compact(self, compact: bool) -> None:
+        """Only the current step and its matrices, as in presentation mode, or everything."""
+        for widget in (self.method_row, self.list, self.buttons):
+            widget.setVisible(not compact)
 
     def play_or_stop(self) -> None:
         """Play every step from the start, or stop a play-through."""

@@ -32,6 +32,9 @@ def window(qtbot, settings):
     main_window.show()
     qtbot.waitExposed(main_window)
     yield main_window
+    from PySide6.QtWidgets import QMessageBox
+
+    main_window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
     main_window.close()
 
 

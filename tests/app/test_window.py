@@ -30,7 +30,8 @@ def test_matrix_panel_and_model_actor_agree_with_freerot(window):
         for j in range(4):
             assert window.matrix_panel.matrix.text_at(i, j) == number(expected[i, j])
     assert "θ = 30.0°" in window.status.text()
-    assert window.windowTitle() == "Untitled lesson — freerot"
+    assert window.windowTitle() == "Untitled lesson[*] — freerot"  # Qt shows * when modified
+    assert window.isWindowModified()
 
 
 def test_the_axis_arrow_passes_through_u_along_c(window):
