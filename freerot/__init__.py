@@ -32,6 +32,7 @@ from freerot._conversions import (
 )
 from freerot._cylindrical import cylindrical_coordinates
 from freerot._elementary import rot_x, rot_y, rot_z, translation
+from freerot._fast import backend
 from freerot._frame import (
     FrameConstruction,
     frame_construction,
@@ -73,6 +74,7 @@ __all__ = [
     "FrameConstruction",
     "Step",
     "axis_angle_from_matrix",
+    "backend",
     "closed_form_terms",
     "composite_angles",
     "cylindrical_coordinates",

@@ -7,9 +7,11 @@ from typing import Any
 
 import numpy as np
 
+from freerot import _fast
 from freerot._axis import Axis
 from freerot._validation import (
     FloatArray,
+    as_real_array,
     check_angle,
     check_angles,
     check_directions,
@@ -127,28 +129,69 @@ def _is_batch(direction: Any) -> bool:
 
 
 def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
-    units = check_directions(direction)
-    thetas = check_angles(angle, units.shape[0], degrees=degrees)
-    c, s = cos_sin_array(thetas)
-    k = 1.0 - c
-    c1, c2, c3 = units.T
-    out = np.empty((units.shape[0], 9))
-    kc1 = k * c1
-    kc2 = k * c2
-    np.multiply(kc1, c1, out=out[:, 0])
-    out[:, 0] += c
-    np.multiply(kc2, c2, out=out[:, 4])
-    out[:, 4] += c
-    np.multiply(k * c3, c3, out=out[:, 8])
-    out[:, 8] += c
-    for (i, j), kcc, sc in (
-        ((1, 3), kc1 * c2, s * c3),
-        ((6, 2), kc1 * c3, s * c2),
-        ((5, 7), kc2 * c3, s * c1),
+    directions = as_real_array(direction, "direction")
+    if directions.ndim != 2 or directions.shape[1] != 3:
+        check_directions(directions)  # raises, naming the shape
+    count = directions.shape[0]
+    thetas = check_angles(angle, count, degrees=degrees)
+    kernels = _fast.kernels() if count >= _fast.THRESHOLD else None
+    if kernels is not None:
+        out = np.empty((count, 3, 3))
+        if kernels.batch_matrices(directions, thetas, out) >= 0:
+            check_directions(directions)  # raises, naming the row
+        return out
+    out = np.empty((count, 9))
+    for start in range(0, count, _BLOCK):
+        stop = min(start + _BLOCK, count)
+        _block_matrices(directions[start:stop], thetas[start:stop], out[start:stop], start)
+    return out.reshape(count, 3, 3)
+
+
+# Rows per block: a block's working arrays (about 20 of them) fit in the L2
+# cache, so each of the ~30 ufunc passes reads cache, not memory.
+_BLOCK = 4096
+
+
+def _block_matrices(directions: FloatArray, thetas: FloatArray, out: FloatArray, row: int) -> None:
+    """Formula (3) for one block of rows, into ``out`` of shape (n, 9)."""
+    columns = np.ascontiguousarray(directions.T)
+    squares = np.einsum("ij,ij->j", columns, columns)
+    low, high = squares.min(initial=np.inf), squares.max(initial=0.0)
+    if low > _SMALLEST_SQUARES and high < _LARGEST_SQUARES:
+        columns /= np.sqrt(squares)
+    else:  # tiny, huge, zero or not finite: the careful path, which names a bad row
+        try:
+            columns = np.ascontiguousarray(check_directions(directions).T)
+        except ValueError as error:
+            raise ValueError(_shift_row(str(error), row)) from None
+    c1, c2, c3 = columns
+    cos, sin = cos_sin_array(thetas)
+    k = 1.0 - cos
+    kc1, kc2, kc3 = k * c1, k * c2, k * c3
+    entries = np.empty((9, len(thetas)))
+    np.multiply(kc1, c1, out=entries[0])
+    np.multiply(kc2, c2, out=entries[4])
+    np.multiply(kc3, c3, out=entries[8])
+    entries[0::4] += cos
+    term = k  # no longer needed as itself: reused for the sine terms
+    for (minus, plus), (first, second), sine_of in (
+        ((1, 3), (kc1, c2), c3),
+        ((6, 2), (kc1, c3), c2),
+        ((5, 7), (kc2, c3), c1),
     ):
-        np.subtract(kcc, sc, out=out[:, i])
-        np.add(kcc, sc, out=out[:, j])
-    return out.reshape(-1, 3, 3)
+        np.multiply(first, second, out=entries[minus])
+        np.multiply(sin, sine_of, out=term)
+        np.add(entries[minus], term, out=entries[plus])
+        entries[minus] -= term
+    out[...] = entries.T
+
+
+def _shift_row(message: str, offset: int) -> str:
+    """A block's error message with its row counted from the start of the whole input."""
+    head, marker, tail = message.rpartition(" in row ")
+    if not marker or not tail.isdigit():
+        return message
+    return f"{head}{marker}{int(tail) + offset}"
 
 
 def closed_form_terms(direction: Any, angle: Any, *, degrees: bool = False) -> FloatArray:

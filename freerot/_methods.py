@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from freerot import _fast
 from freerot._axis import Axis
 from freerot._closed_form import check_axis, transform_about_axis
 from freerot._composite import composite_steps
@@ -13,7 +14,14 @@ from freerot._cylindrical import rotate_cylindrical
 from freerot._elementary import homogeneous
 from freerot._frame_method import frame_rotation, frame_steps
 from freerot._steps import Decomposition
-from freerot._validation import FloatArray, check_angle, check_points, describe
+from freerot._validation import (
+    MAX_COORDINATE,
+    FloatArray,
+    as_real_array,
+    check_angle,
+    check_points,
+    describe,
+)
 
 #: The methods that give a 4x4 matrix, in the paper's order (§2, §5, §6).
 METHODS = ("composite", "frame", "closed_form")
@@ -122,10 +130,15 @@ def rotate_points(
     check_axis(axis)
     theta = check_angle(angle, degrees=degrees)
     chosen = _check_method(method, POINT_METHODS)
-    array = check_points(points, "points")
+    array = as_real_array(points, "points")
+    if array.shape != (3,) and (array.ndim != 2 or array.shape[1] != 3):
+        check_points(array, "points")  # raises, naming the shape
     if out is not None:
         _check_out(out, array.shape)
     rows = array.reshape(-1, 3)
+    kernels = _fast.kernels() if len(rows) >= _fast.THRESHOLD and chosen != "cylindrical" else None
+    if kernels is None:
+        check_points(array, "points")
     if chosen == "cylindrical":
         rotated = rotate_cylindrical(rows, axis.direction, axis.point, theta).reshape(array.shape)
         if out is None:
@@ -134,6 +147,23 @@ def rotate_points(
         return out
     matrix = derive(axis, theta, chosen)
     rotation, offset = matrix[:3, :3], matrix[:3, 3]
+    if kernels is not None:
+        # One pass reads each point, checks it and writes it. In place, a bad row
+        # found half-way would leave the input half rotated, so check first.
+        target = np.empty_like(rows) if out is None else out.reshape(-1, 3)
+        in_place = out is not None and np.shares_memory(out, array)
+        if in_place and kernels.first_bad_row(rows, MAX_COORDINATE) >= 0:
+            check_points(array, "points")  # raises, naming what is wrong
+        rotate = (
+            kernels.rotate_rows_parallel
+            if len(rows) >= _fast.PARALLEL_THRESHOLD
+            else kernels.rotate_rows
+        )
+        # Contiguous copies of the 3x3 and the offset let numba compile for plain C arrays.
+        rotation, offset = np.ascontiguousarray(rotation), np.ascontiguousarray(offset)
+        if rotate(rows, rotation, offset, MAX_COORDINATE, target) >= 0:
+            check_points(array, "points")
+        return target.reshape(array.shape) if out is None else out
     if out is None:
         result: FloatArray = rows @ rotation.T
         result += offset

@@ -301,13 +301,17 @@ def cos_sin_array(thetas: FloatArray) -> tuple[FloatArray, FloatArray]:
     """
     cos = np.cos(thetas)
     sin = np.sin(thetas)
-    magnitude = np.abs(thetas)
-    quarter = magnitude == _HALF_PI
+    # Only the floats nearest ±π/2 have |cos| below 1e-16, and only ±π (and 0,
+    # whose sine is exact already) have |sin| below 1.3e-16: one pass each finds them.
+    quarter = np.abs(cos) < 1e-16
     if quarter.any():
         cos[quarter] = 0.0
         sin[quarter] = np.sign(thetas[quarter])
-    half = magnitude == math.pi
-    if half.any():
+    small = np.abs(sin) < 1.3e-16
+    if small.any():
+        # Tiny angles have tiny sines too, and keep them: only ±π is a half turn.
+        half = np.flatnonzero(small)
+        half = half[np.abs(thetas[half]) == math.pi]
         cos[half] = -1.0
         sin[half] = 0.0
     return cos, sin
@@ -335,6 +339,8 @@ def check_angles(
         raise ValueError(
             f"{name}: expected shape ({count},) to match the directions, got {describe(angles)}"
         )
+    if not degrees and array.size and -math.pi <= array.min() and array.max() <= math.pi:
+        return array  # finite and already reduced: the usual case, with two passes, not six
     _finite_check(array, name, "angles", angles)
     period = 360.0 if degrees else math.tau
     # fmod is exact, so the reduction adds no rounding of its own.

@@ -1,0 +1,156 @@
+"""Compiled loops for large batches, when numba is installed (``pip install 'freerot[fast]'``).
+
+numpy cannot move points at memory speed: ``(N, 3) @ (3, 3)`` runs at about
+a fifth of a plain copy, and every ufunc pass reads and writes the whole
+array again. These loops read each point once and write it once, and check
+the input as they go. They are optional: without numba, or with
+``FREEROT_BACKEND=numpy`` in the environment, the numpy code is used, and
+both give the same results to rounding.
+
+Each kernel returns -1 when all went well, or the index of the first row it
+refused, so that the caller can raise the same ValueError as the numpy path.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import functools
+import math
+import os
+from collections.abc import Iterator
+from types import SimpleNamespace
+from typing import Any
+
+#: Below this many rows numba's call overhead is not worth it.
+THRESHOLD = 2048
+#: From this many points, all cores share the work: a copy-speed loop on one
+#: core does not reach the memory's bandwidth, and threads pay off above this.
+PARALLEL_THRESHOLD = 200_000
+
+_HALF_PI = math.pi / 2
+
+
+_numpy_only = False
+
+
+def backend() -> str:
+    """The backend for large batches: ``"numba X.Y"`` or ``"numpy"``."""
+    compiled = kernels()
+    return "numpy" if compiled is None else f"numba {compiled.version}"
+
+
+def kernels() -> Any:
+    """The compiled kernels to use now, or None for the numpy code."""
+    if _numpy_only or os.environ.get("FREEROT_BACKEND", "").lower() == "numpy":
+        return None
+    return load()
+
+
+@contextlib.contextmanager
+def numpy_only() -> Iterator[None]:
+    """Use the numpy code inside the block, as without numba; for tests and benchmarks."""
+    global _numpy_only
+    previous, _numpy_only = _numpy_only, True
+    try:
+        yield
+    finally:
+        _numpy_only = previous
+
+
+@functools.cache
+def load() -> Any:
+    """The compiled kernels, or None without numba.
+
+    Compiling takes about a second the first time; numba caches the result on disk.
+    """
+    try:
+        import numba
+    except ImportError:
+        return None
+    jit = numba.njit(cache=True, nogil=True, error_model="numpy")
+
+    @jit
+    def rotate_rows(points: Any, rotation: Any, offset: Any, limit: float, out: Any) -> int:
+        r00, r01, r02 = rotation[0, 0], rotation[0, 1], rotation[0, 2]
+        r10, r11, r12 = rotation[1, 0], rotation[1, 1], rotation[1, 2]
+        r20, r21, r22 = rotation[2, 0], rotation[2, 1], rotation[2, 2]
+        t0, t1, t2 = offset[0], offset[1], offset[2]
+        for i in range(points.shape[0]):
+            x, y, z = points[i, 0], points[i, 1], points[i, 2]
+            # A NaN fails every comparison, so this refuses NaN, inf and huge values at once.
+            if not (abs(x) <= limit and abs(y) <= limit and abs(z) <= limit):
+                return i
+            out[i, 0] = r00 * x + r01 * y + r02 * z + t0
+            out[i, 1] = r10 * x + r11 * y + r12 * z + t1
+            out[i, 2] = r20 * x + r21 * y + r22 * z + t2
+        return -1
+
+    @numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)
+    def rotate_rows_parallel(
+        points: Any, rotation: Any, offset: Any, limit: float, out: Any
+    ) -> int:
+        r00, r01, r02 = rotation[0, 0], rotation[0, 1], rotation[0, 2]
+        r10, r11, r12 = rotation[1, 0], rotation[1, 1], rotation[1, 2]
+        r20, r21, r22 = rotation[2, 0], rotation[2, 1], rotation[2, 2]
+        t0, t1, t2 = offset[0], offset[1], offset[2]
+        bad = 0
+        for i in numba.prange(points.shape[0]):
+            x, y, z = points[i, 0], points[i, 1], points[i, 2]
+            if not (abs(x) <= limit and abs(y) <= limit and abs(z) <= limit):
+                bad += 1
+            out[i, 0] = r00 * x + r01 * y + r02 * z + t0
+            out[i, 1] = r10 * x + r11 * y + r12 * z + t1
+            out[i, 2] = r20 * x + r21 * y + r22 * z + t2
+        return 0 if bad else -1
+
+    @jit
+    def first_bad_row(points: Any, limit: float) -> int:
+        for i in range(points.shape[0]):
+            if not (
+                abs(points[i, 0]) <= limit
+                and abs(points[i, 1]) <= limit
+                and abs(points[i, 2]) <= limit
+            ):
+                return i
+        return -1
+
+    @jit
+    def batch_matrices(directions: Any, thetas: Any, out: Any) -> int:
+        for i in range(directions.shape[0]):
+            x, y, z = directions[i, 0], directions[i, 1], directions[i, 2]
+            largest = max(abs(x), abs(y), abs(z))
+            if not (0.0 < largest < math.inf):
+                return i
+            x, y, z = x / largest, y / largest, z / largest
+            length = math.sqrt(x * x + y * y + z * z)
+            c1, c2, c3 = x / length, y / length, z / length
+            theta = thetas[i]
+            magnitude = abs(theta)
+            if magnitude == _HALF_PI:
+                c, s = 0.0, math.copysign(1.0, theta)
+            elif magnitude == math.pi:
+                c, s = -1.0, 0.0
+            else:
+                c, s = math.cos(theta), math.sin(theta)
+            k = 1.0 - c
+            kc1, kc2 = k * c1, k * c2
+            kc12, kc13, kc23 = kc1 * c2, kc1 * c3, kc2 * c3
+            sc1, sc2, sc3 = s * c1, s * c2, s * c3
+            out[i, 0, 0] = kc1 * c1 + c
+            out[i, 0, 1] = kc12 - sc3
+            out[i, 0, 2] = kc13 + sc2
+            out[i, 1, 0] = kc12 + sc3
+            out[i, 1, 1] = kc2 * c2 + c
+            out[i, 1, 2] = kc23 - sc1
+            out[i, 2, 0] = kc13 - sc2
+            out[i, 2, 1] = kc23 + sc1
+            out[i, 2, 2] = k * c3 * c3 + c
+        return -1
+
+    return SimpleNamespace(
+        version=numba.__version__,
+        rotate_rows=rotate_rows,
+        rotate_rows_parallel=rotate_rows_parallel,
+        first_bad_row=first_bad_row,
+        batch_matrices=batch_matrices,
+    )

@@ -1,0 +1,116 @@
+"""The compiled path (numba) and the numpy path agree, check the same things and say the same."""
+
+import math
+
+import numpy as np
+import pytest
+
+import freerot as fr
+from freerot import _fast
+from freerot._fast import numpy_only
+
+EPS = np.finfo(np.float64).eps
+N = 3 * _fast.THRESHOLD  # large enough for the compiled path, several numpy blocks
+
+pytestmark = pytest.mark.skipif(_fast.load() is None, reason="numba is not installed")
+
+
+@pytest.fixture
+def batch():
+    rng = np.random.default_rng(5)
+    directions = rng.normal(size=(N, 3)) * rng.choice([1e-200, 1e-3, 1.0, 1e150], size=(N, 1))
+    angles = rng.uniform(-10, 10, N)
+    angles[:4] = (math.pi / 2, -math.pi / 2, math.pi, -math.pi)
+    return directions, angles
+
+
+def both(function):
+    fast = function()
+    with numpy_only():
+        slow = function()
+    return fast, slow
+
+
+def test_the_backend_is_named():
+    assert fr.backend().startswith("numba ")
+    with numpy_only():
+        assert fr.backend() == "numpy"
+
+
+def test_batches_agree_to_rounding_and_are_rotations(batch):
+    directions, angles = batch
+    fast, slow = both(lambda: fr.matrix_from_axis_angle(directions, angles))
+    np.testing.assert_allclose(fast, slow, rtol=0, atol=4 * EPS)
+    for matrices in (fast, slow):
+        gram = np.einsum("nji,njk->nik", matrices, matrices)
+        assert np.max(np.abs(gram - np.eye(3))) <= 16 * EPS
+        assert np.max(np.abs(np.linalg.det(matrices) - 1)) <= 16 * EPS
+    quarter = fr.matrix_from_axis_angle(directions[:1], angles[:1])[0]
+    single = fr.matrix_from_axis_angle(tuple(directions[0]), float(angles[0]))
+    np.testing.assert_array_equal(quarter, single)
+    np.testing.assert_array_equal(fast[2], fast[2].T)  # a half turn is exactly symmetric
+
+
+def test_batches_agree_with_the_single_matrix_formula(batch):
+    directions, angles = batch
+    fast, slow = both(lambda: fr.matrix_from_axis_angle(directions, angles))
+    for row in range(0, N, 997):
+        single = fr.matrix_from_axis_angle(tuple(directions[row]), float(angles[row]))
+        np.testing.assert_allclose(fast[row], single, rtol=0, atol=4 * EPS)
+        np.testing.assert_allclose(slow[row], single, rtol=0, atol=4 * EPS)
+
+
+@pytest.mark.parametrize(
+    ("bad", "message"),
+    [
+        ((0.0, 0.0, 0.0), "direction: expected nonzero vectors, got a zero vector in row 5000"),
+        ((np.nan, 1.0, 0.0), "direction: expected directions with finite values"),
+        ((np.inf, 1.0, 0.0), "direction: expected directions with finite values"),
+    ],
+)
+def test_both_paths_refuse_a_bad_row_with_the_same_message(batch, bad, message):
+    directions, angles = batch
+    directions = directions.copy()
+    directions[5000] = bad
+    for context in (numpy_only, lambda: __import__("contextlib").nullcontext()):
+        with context(), pytest.raises(ValueError, match=message.replace("(", r"\(")):
+            fr.matrix_from_axis_angle(directions, angles)
+
+
+@pytest.mark.parametrize("count", [N, _fast.PARALLEL_THRESHOLD])
+def test_points_agree_and_in_place_works(count):
+    rng = np.random.default_rng(9)
+    points = rng.normal(size=(count, 3)) * 100
+    axis = fr.Axis((1.0, -2.0, 0.5), (0.3, 0.1, -1.0))
+    fast, slow = both(lambda: fr.rotate_points(points, axis, 2.0))
+    np.testing.assert_allclose(fast, slow, rtol=4 * EPS, atol=4 * EPS * 100)  # a few ulp
+    moved = points.copy()
+    assert fr.rotate_points(moved, axis, 2.0, out=moved) is moved
+    np.testing.assert_array_equal(moved, fast)
+
+
+@pytest.mark.parametrize("count", [N, _fast.PARALLEL_THRESHOLD])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, 2e300])
+def test_a_bad_point_leaves_the_input_untouched_in_place(bad, count):
+    rng = np.random.default_rng(2)
+    points = rng.normal(size=(count, 3))
+    points[count - 10, 1] = bad
+    before = points.copy()
+    axis = fr.Axis((0, 0, 0), (0, 0, 1))
+    for context in (numpy_only, lambda: __import__("contextlib").nullcontext()):
+        with context(), pytest.raises(ValueError, match="points: expected"):
+            fr.rotate_points(points, axis, 1.0, out=points)
+        np.testing.assert_array_equal(points, before)
+
+
+def test_the_environment_can_choose_numpy(monkeypatch):
+    monkeypatch.setenv("FREEROT_BACKEND", "numpy")
+    assert fr.backend() == "numpy"
+
+
+def test_a_bad_point_is_refused_when_writing_elsewhere_too():
+    points = np.zeros((_fast.PARALLEL_THRESHOLD, 3))
+    points[3, 0] = np.nan
+    out = np.empty_like(points)
+    with pytest.raises(ValueError, match="points: expected points with finite values"):
+        fr.rotate_points(points, fr.Axis((0, 0, 0), (1, 0, 0)), 1.0, out=out)
