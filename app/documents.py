@@ -70,6 +70,8 @@ class LessonDocument(QObject):
         self.choose_animation_kind: Callable[[], str | None] = self._choose_animation_kind
         self.ask_to_save: Callable[[], QMessageBox.StandardButton] = self._ask_to_save
         self.show_error: Callable[[str, str], None] = self._show_error
+        #: Reads a lesson's model, to check that it can be shown before the lesson opens.
+        self.read_model: Callable[[str], object] = models.model_mesh
         state.changed.connect(self._on_lesson_change)
 
     @property
@@ -126,7 +128,7 @@ class LessonDocument(QObject):
     def with_available_model(self, lesson: Lesson) -> Lesson:
         """The lesson, or with the airplane instead of a model file that cannot be read."""
         try:
-            models.model_mesh(lesson.model)
+            self.read_model(lesson.model)
         except models.ModelLoadError as error:
             self.show_error(
                 "The lesson's model is missing",

@@ -16,10 +16,9 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-
-
-class ModelLoadError(ValueError):
-    """A model file that cannot be read, with the reason in one line."""
+from app.mesh_files import SUPPORTED_SUFFIXES as SUPPORTED_SUFFIXES
+from app.mesh_files import ModelLoadError as ModelLoadError
+from app.mesh_files import read_mesh
 
 
 def _centred(mesh: pv.PolyData, radius: float = 1.0) -> pv.PolyData:
@@ -108,16 +107,52 @@ def letter_f() -> pv.PolyData:
     return _centred(pv.PolyData(solid.extract_surface(algorithm=None)).clean())
 
 
+def chair() -> pv.PolyData:
+    """A chair: seat, four legs and a back on one side, so that front, back and up all show."""
+    seat = pv.Box(bounds=(-0.5, 0.5, -0.5, 0.5, 0.0, 0.1))
+    legs = [
+        pv.Box(bounds=(x - 0.05, x + 0.05, y - 0.05, y + 0.05, -0.8, 0.0))
+        for x in (-0.42, 0.42)
+        for y in (-0.42, 0.42)
+    ]
+    back = pv.Box(bounds=(-0.5, 0.5, 0.4, 0.5, 0.1, 1.0))
+    rail = pv.Box(bounds=(-0.4, 0.4, 0.42, 0.48, 1.0, 1.08))
+    merged = seat.merge([*legs, back, rail]).triangulate()
+    return _centred(pv.PolyData(merged.extract_surface(algorithm=None)))
+
+
 #: Built-in models by name, in the order the app lists them.
 BUILTIN_MODELS: dict[str, Callable[[], pv.PolyData]] = {
     "airplane": airplane,
     "ant": ant,
     "die": die,
     "letter F": letter_f,
+    "chair": chair,
 }
 
 #: Readable names of the built-in models.
-BUILTIN_TITLES = {"airplane": "Airplane", "ant": "Ant", "die": "Die", "letter F": "Letter F"}
+BUILTIN_TITLES = {
+    "airplane": "Airplane",
+    "ant": "Ant",
+    "die": "Die",
+    "letter F": "Letter F",
+    "chair": "Chair",
+}
+
+#: Above this many triangles the window shows a decimated copy, for smooth animation.
+DECIMATE_ABOVE = 500_000
+
+
+def display_copy(mesh: pv.PolyData, limit: int | None = None) -> pv.PolyData:
+    """The mesh itself, or a decimated copy of about ``limit`` triangles when it has more.
+
+    ``limit`` is :data:`DECIMATE_ABOVE` unless given.
+    """
+    limit = DECIMATE_ABOVE if limit is None else limit
+    if mesh.n_cells <= limit:
+        return mesh
+    reduced: pv.PolyData = mesh.decimate(1.0 - limit / mesh.n_cells)
+    return reduced
 
 
 @functools.cache
@@ -141,49 +176,18 @@ def builtin_model(name: str) -> pv.PolyData:
     return BUILTIN_MODELS[name]()
 
 
-SUPPORTED_SUFFIXES = (".stl", ".obj", ".ply", ".vtk", ".vtp", ".gltf", ".glb")
-
-
 def load_model(path: str | os.PathLike[str]) -> pv.PolyData:
-    """Read a mesh file into triangles, in its own coordinates.
+    """Read a mesh file into triangles, in its own coordinates, safely.
 
-    Parameters
-    ----------
-    path : str or path-like
-        An STL, OBJ, PLY, VTK, VTP or glTF file.
-
-    Returns
-    -------
-    mesh : pyvista.PolyData
-        The surface, triangulated.
+    The file is parsed in a child process with memory and time limits
+    (:mod:`app.mesh_files`), so a malformed file is an error, never a crash.
 
     Raises
     ------
     ModelLoadError
-        With a one-line reason: missing, unsupported format, unreadable, or
-        without any triangles.
+        With a one-line reason.
     """
-    file = Path(path)
-    if not file.is_file():
-        raise ModelLoadError(f"{file.name}: no such file")
-    if file.suffix.lower() not in SUPPORTED_SUFFIXES:
-        raise ModelLoadError(
-            f"{file.name}: expected one of {', '.join(SUPPORTED_SUFFIXES)}, "
-            f"got {file.suffix or 'no suffix'}"
-        )
-    try:
-        data = pv.read(file)
-    except Exception as error:  # VTK's readers raise many kinds
-        raise ModelLoadError(f"{file.name}: unreadable ({error})") from None
-    if isinstance(data, pv.MultiBlock):
-        data = data.combine()
-    surface = data.extract_surface(algorithm=None) if not isinstance(data, pv.PolyData) else data
-    if surface.n_points == 0 or surface.n_cells == 0:
-        raise ModelLoadError(f"{file.name}: the file has no surface to show")
-    if not np.isfinite(np.asarray(surface.points)).all():
-        raise ModelLoadError(f"{file.name}: malformed, some coordinates are not finite")
-    triangles: pv.PolyData = surface.triangulate()
-    return triangles
+    return read_mesh(path)
 
 
 def model_mesh(name: str) -> pv.PolyData:

@@ -8,6 +8,7 @@ animation never re-adds a mesh and the camera stays where the user put it.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -218,6 +219,8 @@ class Scene:
         self._mesh: pv.PolyData | None = None
         self._placement: Placement | None = None
         self.presentation = False
+        #: Where meshes come from by model name; the window puts its cache of files here.
+        self.mesh_source: Callable[[str], pv.PolyData] = models.model_mesh
         self.captions = False
         self._caption_shown: tuple[object, ...] | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
@@ -251,7 +254,7 @@ class Scene:
         previous = self._lesson
         new_model = previous is None or previous.model != lesson.model or mesh is not None
         if new_model:
-            self._set_model(mesh if mesh is not None else models.model_mesh(lesson.model))
+            self._set_model(mesh if mesh is not None else self.mesh_source(lesson.model))
         axis_changed = (
             new_model
             or previous is None
@@ -289,6 +292,11 @@ class Scene:
         self.actors["guide_xz"].SetVisibility("guide_xz" in guides)
         self.actors["label_guide_0"].SetVisibility("guide_xz" in guides)
         self.actors["guide_z"].SetVisibility("guide_z" in guides)
+
+    def mark(self, point: FloatArray) -> None:
+        """Mark a picked point in the scene."""
+        size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
+        self._replace("picked", pv.Sphere(radius=size, center=point), color="#e6007e")
 
     def refresh_caption(self, lesson: Lesson) -> None:
         """Write the caption for ``lesson``, or remove it when captions are off."""
@@ -369,7 +377,10 @@ class Scene:
                 place.orbit_foot - place.orbit_radius,
             )
         )
-        low, high = points.min(axis=0), points.max(axis=0)
+        # Symmetric about the model's centre, so that the model is in the middle of
+        # the view and the axis, wherever it is, within it.
+        reach = np.max(np.abs(points - place.centre), axis=0)
+        low, high = place.centre - reach, place.centre + reach
         return (low[0], high[0], low[1], high[1], low[2], high[2])
 
     def _set_model(self, mesh: pv.PolyData) -> None:

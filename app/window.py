@@ -2,10 +2,18 @@
 
 from __future__ import annotations
 
+import functools
 import sys
 
-from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer
-from PySide6.QtGui import QAction, QActionGroup, QCloseEvent, QKeySequence
+from PySide6.QtCore import QByteArray, QMimeData, QSettings, Qt, QTimer
+from PySide6.QtGui import (
+    QAction,
+    QActionGroup,
+    QCloseEvent,
+    QDragEnterEvent,
+    QDropEvent,
+    QKeySequence,
+)
 from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
@@ -20,8 +28,11 @@ from pyvistaqt import QtInteractor
 
 from app import models
 from app.animation import Animator, StepPlayer
+from app.axis_handles import AxisHandles
 from app.documents import LessonDocument
 from app.lesson import Lesson, load_lesson
+from app.model_library import Gallery, ModelLibrary
+from app.picking import SurfacePicker
 from app.presentation import Presentation
 from app.scene import Scene, is_software_renderer, renderer_description
 from app.state import ANGLE_LIMIT, RotationState
@@ -76,11 +87,21 @@ class MainWindow(QMainWindow):
         # MSAA is off: on software OpenGL (llvmpipe, common on classroom VMs and CI)
         # it costs most of the frame; FXAA is switched on instead where the GPU is real.
         self.plotter = QtInteractor(self, multi_samples=0, auto_update=False)
+        # Files are dropped on the window, which tells models from lessons.
         self.plotter.setAcceptDrops(False)
+        self.setAcceptDrops(True)
         # VTK's one-letter keys (w: wireframe, s: surface, 3: stereo, e/q: quit) would
         # change the scene behind the lesson's back; the window's own keys stay.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
+        self.handles = AxisHandles(self.plotter, self._request_axis, self._shift_pressed)
+        self.picker = SurfacePicker(self.scene, self._on_pick, self._on_prompt)
+        # Drags come faster than frames: keep the last one and apply it once per frame.
+        self._pending_axis: tuple[tuple[float, ...], tuple[float, ...]] | None = None
+        self._axis_timer = QTimer(self)
+        self._axis_timer.setSingleShot(True)
+        self._axis_timer.setInterval(16)
+        self._axis_timer.timeout.connect(self.apply_pending_axis)
         self.setCentralWidget(self.plotter)
         self.renderer = "unknown"
 
@@ -120,7 +141,10 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.docks["matrix"]], [300], Qt.Orientation.Vertical)
         self._default_state = self.saveState()
 
+        self.library = ModelLibrary(self, state, self.settings)
+        self.scene.mesh_source = self.library.mesh_for
         self.document = LessonDocument(self, state, self.scene)
+        self.document.read_model = self.library.mesh_for
         self.document.modified_changed.connect(lambda _: self._update_title())
         self.presentation = Presentation(self)
         self.status = QLabel()
@@ -176,6 +200,8 @@ class MainWindow(QMainWindow):
         self._action("File", "&Save lesson", self.document.save, "Ctrl+S")
         self._action("File", "Save lesson &as…", lambda: self.document.save_as(), "Ctrl+Shift+S")
         self.menus["File"].addSeparator()
+        self._action("File", "Open &model…", lambda: self.library.open_model(), "Ctrl+M")
+        self.menus["File"].addSeparator()
         self._action("File", "Export &image…", lambda: self.document.export_image(), "Ctrl+E")
         self._action(
             "File", "Export a&nimation…", lambda: self.document.export_animation(), "Ctrl+Shift+E"
@@ -201,12 +227,31 @@ class MainWindow(QMainWindow):
             view.addAction(action)
             self.view_actions[name] = action
         view.addSeparator()
+        self.handles_action = QAction("Axis handles (drag u and the tip; Shift snaps)", self)
+        self.handles_action.setCheckable(True)
+        self.handles_action.setChecked(True)
+        self.handles_action.toggled.connect(self._show_handles)
+        view.addAction(self.handles_action)
         self._action("View", "Fit the camera", self.scene.fit_camera, "F")
         self._action("View", "Presentation", self.presentation.toggle, "F11")
         self.leave_action = self._action(
-            "View", "Leave the presentation", self.presentation.leave, "Esc"
+            "View", "Leave the presentation or the picking", self._escape, "Esc"
         )
 
+        self._action("Model", "&Gallery…", self.show_gallery, "Ctrl+G")
+        self.menus["Model"].addSeparator()
+        for mode, text, key in (
+            ("point", "Pick the axis point u on the model", "U"),
+            ("orbit", "Pick the orbit point on the model", "O"),
+            ("two", "Pick two points for the axis", "T"),
+        ):
+            self._action("Model", text, functools.partial(self.picker.start, mode), key)
+        self.menus["Model"].addSeparator()
+        self.menus["Model"].addAction("Open a model file…", lambda: self.library.open_model())
+        self.recent_menu = self.menus["Model"].addMenu("Recent model files")
+        self.library.recent_changed.connect(self._fill_recent)
+        self._fill_recent()
+        self.menus["Model"].addSeparator()
         group = QActionGroup(self)
         self.model_actions: dict[str, QAction] = {}
         for name in models.BUILTIN_MODELS:
@@ -235,6 +280,94 @@ class MainWindow(QMainWindow):
 
         self._action("Help", "&Conventions", self.show_conventions, "F1")
 
+    def _show_handles(self, on: bool) -> None:
+        self.handles.set_enabled(on, self.state.lesson)
+        self.plotter.render()
+
+    def _escape(self) -> None:
+        self.picker.cancel()
+        self.presentation.leave()
+
+    def _shift_pressed(self) -> bool:
+        interactor = self.plotter.iren.interactor if self.plotter.iren is not None else None
+        return bool(interactor is not None and interactor.GetShiftKey())
+
+    def _request_axis(self, point: tuple[float, ...], direction: tuple[float, ...]) -> None:
+        self._pending_axis = (point, direction)
+        if not self._axis_timer.isActive():
+            self._axis_timer.start()
+
+    def apply_pending_axis(self) -> None:
+        """Apply the last axis a handle asked for."""
+        if self._pending_axis is None:
+            return
+        point, direction = self._pending_axis
+        self._pending_axis = None
+        try:
+            self.state.set_axis(point, direction)
+        except ValueError as error:
+            self.statusBar().showMessage(str(error), 4000)
+
+    def _on_pick(self, mode: str, points: list[tuple[float, float, float]]) -> None:
+        try:
+            if mode == "point":
+                self.state.set_axis(points[0], self.state.lesson.direction)
+            elif mode == "orbit":
+                self.state.set_orbit_point(points[0])
+            else:
+                self.state.set_axis_through(points[0], points[1])
+        except ValueError as error:
+            self.statusBar().showMessage(f"Not changed: {error}", 6000)
+
+    def _on_prompt(self, text: str) -> None:
+        if text:
+            self.statusBar().showMessage(text)
+        else:
+            self.statusBar().clearMessage()
+
+    def show_gallery(self) -> None:
+        """Choose a built-in model by its picture."""
+        Gallery(self.state, self).exec()
+
+    def _fill_recent(self) -> None:
+        self.recent_menu.clear()
+        paths = self.library.recent()
+        for path in paths:
+            action = self.recent_menu.addAction(path)
+            action.setData(path)
+            action.triggered.connect(self._open_recent)
+        self.recent_menu.setEnabled(bool(paths))
+
+    def _open_recent(self) -> None:
+        action = self.sender()
+        if isinstance(action, QAction):
+            self.library.open_model(str(action.data()))
+
+    def dragEnterEvent(self, event: QDragEnterEvent) -> None:  # noqa: N802 - Qt's name
+        """Accept one dropped file: a lesson or a mesh."""
+        if self._dropped_path(event.mimeData()) is not None:
+            event.acceptProposedAction()
+
+    def dropEvent(self, event: QDropEvent) -> None:  # noqa: N802 - Qt's name
+        """Open a dropped lesson, or read a dropped mesh as the model."""
+        path = self._dropped_path(event.mimeData())
+        if path is None:
+            return
+        event.acceptProposedAction()
+        if path.lower().endswith(".json"):
+            self.document.open(path)
+        else:
+            self.library.open_model(path)
+
+    @staticmethod
+    def _dropped_path(data: QMimeData) -> str | None:
+        urls = [url for url in data.urls() if url.isLocalFile()]
+        if len(urls) != 1:
+            return None
+        path = urls[0].toLocalFile()
+        suffixes = (*models.SUPPORTED_SUFFIXES, ".json")
+        return path if path.lower().endswith(suffixes) else None
+
     def nudge_angle(self, degrees: float) -> None:
         """Step the angle, staying within ±360°."""
         angle = self.state.lesson.angle + degrees
@@ -245,7 +378,9 @@ class MainWindow(QMainWindow):
         QMessageBox.information(self, "freerot conventions", CONVENTIONS_HTML)
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
-        self.scene.show(lesson)
+        self.scene.show(lesson, render=False)
+        self.handles.show(lesson, self.scene.placement)
+        self.plotter.render()
         for name, action in self.view_actions.items():
             action.blockSignals(True)
             action.setChecked(getattr(lesson.view, name))
@@ -254,7 +389,7 @@ class MainWindow(QMainWindow):
             self.model_actions[lesson.model].setChecked(True)
         self._update_title()
         axis = lesson.axis
-        model = models.BUILTIN_TITLES.get(lesson.model, lesson.model)
+        model = self.library.description(lesson.model)
         self.status.setText(
             f"Axis through u = {vector(axis.point, 3)} along c = {vector(axis.direction, 3)}"
             f"   ·   θ = {lesson.angle:.1f}°   ·   model: {model}"

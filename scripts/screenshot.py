@@ -3,6 +3,7 @@
     python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
         [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
+        [--model FILE] [--drag X,Y,Z]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--practice-demo`` types an answer
@@ -13,7 +14,7 @@ import argparse
 import tempfile
 
 from PySide6.QtCore import QSettings, QTimer
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QMessageBox
 
 from app.lesson import Lesson
 from app.practice import Exercise
@@ -40,6 +41,8 @@ def main() -> None:
     parser.add_argument("--wrong-ghost", action="store_true")
     parser.add_argument("--practice-demo", action="store_true")
     parser.add_argument("--presentation", action="store_true")
+    parser.add_argument("--model", help="a mesh file to load as the model")
+    parser.add_argument("--drag", type=_triple, help="drag the tip handle to this point")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -69,11 +72,20 @@ def main() -> None:
         panel.entries[1][2].setText(f"{answer[2, 1]:.3f}")
         panel.check()
 
+    if args.model:
+        from app.models import load_model
+
+        window.library.adopt(args.model, load_model(args.model))
+        state.set_model(args.model)
+    if args.drag:
+        window.handles._moved_tip(args.drag)
+        window.apply_pending_axis()
     if args.presentation:
         window.presentation.enter()
 
     def grab() -> None:
         window.grab().save(args.out)
+        window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         window.close()
         application.quit()
 

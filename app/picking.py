@@ -1,0 +1,121 @@
+"""Picking points on the model's surface with the mouse: u, the orbit point, or two points."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import pyvista as pv
+import vtk
+from PySide6.QtCore import QPointF
+from PySide6.QtWidgets import QWidget
+
+from app.scene import Scene
+
+MODES = {
+    "point": "Click on the model to put the axis point u there (Esc cancels).",
+    "orbit": "Click on the model to choose the point whose orbit is drawn (Esc cancels).",
+    "two": "Click on the model at the first point of the axis (Esc cancels).",
+}
+SECOND_PROMPT = "Click on the model at the second point; the axis goes from the first towards it."
+MARK_COLOUR = "#e6007e"
+
+
+def display_point(widget: QWidget, position: QPointF) -> tuple[float, float]:
+    """A position in the widget's logical pixels as VTK's display coordinates.
+
+    VTK counts device pixels from the bottom left; on a high-DPI screen one
+    logical pixel is ``devicePixelRatioF()`` of them, so the widget's own
+    ratio is used, not the screen's.
+    """
+    ratio = widget.devicePixelRatioF()
+    return position.x() * ratio, (widget.height() - position.y()) * ratio
+
+
+class SurfacePicker:
+    """Picks on the model actor only, in a mode, and reports model coordinates.
+
+    Parameters
+    ----------
+    scene : Scene
+    on_pick : callable
+        ``on_pick(mode, points)``: one point in the model's own coordinates
+        (undoing what the scene shows it turned by), or two for ``"two"``.
+    on_prompt : callable
+        ``on_prompt(text)`` with what to do next; "" when no mode is on.
+    """
+
+    def __init__(
+        self,
+        scene: Scene,
+        on_pick: Callable[[str, list[tuple[float, float, float]]], None],
+        on_prompt: Callable[[str], None],
+    ) -> None:
+        self.scene = scene
+        self.on_pick = on_pick
+        self.on_prompt = on_prompt
+        self.mode = ""
+        self._first: tuple[float, float, float] | None = None
+        self._picker = vtk.vtkCellPicker()
+        self._picker.SetTolerance(0.0005)
+        self._picker.PickFromListOn()
+        assert scene.plotter.iren is not None
+        interactor = scene.plotter.iren.interactor
+        interactor.AddObserver("LeftButtonPressEvent", self._on_press, 10.0)
+
+    def start(self, mode: str) -> None:
+        """Wait for clicks in ``mode``: ``"point"``, ``"orbit"`` or ``"two"``."""
+        if mode not in MODES:
+            raise ValueError(f"mode: expected one of {sorted(MODES)}, got {mode!r}")
+        self.mode = mode
+        self._first = None
+        self.on_prompt(MODES[mode])
+
+    def cancel(self) -> None:
+        """Leave the picking mode."""
+        self.mode = ""
+        self._first = None
+        self.on_prompt("")
+
+    def pick_at(self, x: float, y: float) -> np.ndarray | None:
+        """The world point of the model under display position (x, y), or None."""
+        model = self.scene.actors.get("model")
+        if model is None:
+            return None
+        self._picker.InitializePickList()
+        self._picker.AddPickList(model)
+        if not self._picker.Pick(x, y, 0.0, self.scene.plotter.renderer):
+            return None
+        return np.array(self._picker.GetPickPosition(), dtype=np.float64)
+
+    def _on_press(self, interactor: object, _event: str) -> None:
+        if not self.mode:
+            return
+        x, y = interactor.GetEventPosition()  # type: ignore[attr-defined]
+        self.click(float(x), float(y))
+
+    def click(self, x: float, y: float) -> bool:
+        """Handle a click at display position (x, y); whether it landed on the model."""
+        world = self.pick_at(x, y)
+        if world is None:
+            return False
+        self.scene.mark(world)
+        matrix = np.asarray(self.scene.actors["model"].user_matrix, dtype=np.float64)
+        rest = np.linalg.solve(matrix, np.append(world, 1.0))[:3]
+        point = (float(rest[0]), float(rest[1]), float(rest[2]))
+        if self.mode == "two" and self._first is None:
+            self._first = point
+            self.on_prompt(SECOND_PROMPT)
+            return True
+        mode, points = self.mode, [point] if self._first is None else [self._first, point]
+        self.mode, self._first = "", None
+        self.on_prompt("")
+        self.on_pick(mode, points)
+        return True
+
+
+def on_surface(mesh: pv.PolyData, point: np.ndarray) -> float:
+    """How far ``point`` is from the surface of ``mesh``."""
+    found = mesh.find_closest_cell(point, return_closest_point=True)
+    closest = np.asarray(found[1])  # type: ignore[index]
+    return float(np.linalg.norm(closest - point))
