@@ -17,8 +17,8 @@ from app.state import ANGLE_LIMIT, RotationState
 FRAME_INTERVAL_MS = 16
 
 
-class Animator(QObject):
-    """Plays the state's angle at ``speed`` degrees per second.
+class _FramePlayer(QObject):
+    """A timer at the frame rate and a clock: what both players share.
 
     Signals
     -------
@@ -30,9 +30,6 @@ class Animator(QObject):
     def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self._state = state
-        self.speed = 45.0
-        self.loop = True
-        self._start_angle = 0.0
         self._clock = QElapsedTimer()
         self._timer = QTimer(self)
         self._timer.setInterval(FRAME_INTERVAL_MS)
@@ -40,8 +37,42 @@ class Animator(QObject):
 
     @property
     def playing(self) -> bool:
-        """Whether the angle is playing."""
+        """Whether it is playing."""
         return self._timer.isActive()
+
+    def stop(self) -> None:
+        """Stop where the scene stands."""
+        if not self.playing:
+            return
+        self._timer.stop()
+        self.playing_changed.emit(False)
+
+    def _begin(self) -> None:
+        self._clock.start()
+        self._timer.start()
+        self.playing_changed.emit(True)
+
+    def _on_timeout(self) -> None:
+        self.show_time(self._clock.elapsed() / 1000.0)
+
+    def show_time(self, seconds: float) -> None:
+        """Show the scene ``seconds`` after the start."""
+        raise NotImplementedError
+
+
+class Animator(_FramePlayer):
+    """Plays the state's angle at ``speed`` degrees per second.
+
+    Signals
+    -------
+    playing_changed(bool)
+    """
+
+    def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
+        super().__init__(state, parent)
+        self.speed = 45.0
+        self.loop = True
+        self._start_angle = 0.0
 
     def start(self) -> None:
         """Play from the current angle; at ±360° without loop, start again from 0."""
@@ -52,16 +83,7 @@ class Animator(QObject):
             self._state.set_angle(0.0)
             angle = 0.0
         self._start_angle = angle
-        self._clock.start()
-        self._timer.start()
-        self.playing_changed.emit(True)
-
-    def stop(self) -> None:
-        """Pause where the angle is."""
-        if not self.playing:
-            return
-        self._timer.stop()
-        self.playing_changed.emit(False)
+        self._begin()
 
     def toggle(self) -> None:
         """Play or pause."""
@@ -86,11 +108,8 @@ class Animator(QObject):
         if finished:
             self.stop()
 
-    def _on_timeout(self) -> None:
-        self.show_time(self._clock.elapsed() / 1000.0)
 
-
-class StepPlayer(QObject):
+class StepPlayer(_FramePlayer):
     """Runs the derivation's steps in the scene, each with :meth:`freerot.Step.at`.
 
     A move is a list of :mod:`app.timeline` segments; each frame computes its
@@ -101,24 +120,12 @@ class StepPlayer(QObject):
     playing_changed(bool)
     """
 
-    playing_changed = Signal(bool)
-
     def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
-        super().__init__(parent)
-        self._state = state
+        super().__init__(state, parent)
         self.step_seconds = timeline.STEP_SECONDS
         self.pause_seconds = timeline.STEP_PAUSE_SECONDS
         self._segments: list[timeline.Segment] = []
         self._method = ""
-        self._clock = QElapsedTimer()
-        self._timer = QTimer(self)
-        self._timer.setInterval(FRAME_INTERVAL_MS)
-        self._timer.timeout.connect(self._on_timeout)
-
-    @property
-    def playing(self) -> bool:
-        """Whether a step is running."""
-        return self._timer.isActive()
 
     @property
     def _count(self) -> int:
@@ -153,13 +160,6 @@ class StepPlayer(QObject):
         self.stop()
         self._play(timeline.play_through(self._count))
 
-    def stop(self) -> None:
-        """Stop where the scene stands."""
-        if not self.playing:
-            return
-        self._timer.stop()
-        self.playing_changed.emit(False)
-
     def finish(self) -> None:
         """Jump to the end of the current move."""
         if self.playing:
@@ -184,12 +184,10 @@ class StepPlayer(QObject):
         self._method = self._state.lesson.method
         step, start, _ = segments[0]
         self._state.set_step(step, start)
-        self._clock.start()
-        self._timer.start()
-        self.playing_changed.emit(True)
+        self._begin()
 
     def _on_timeout(self) -> None:
         if self._state.lesson.method != self._method:
             self.stop()  # another derivation was chosen: these steps no longer exist
             return
-        self.show_time(self._clock.elapsed() / 1000.0)
+        super()._on_timeout()

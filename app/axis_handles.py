@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -69,19 +70,14 @@ class AxisHandles:
         self.length = 1.0
         self._point: Vector = (0.0, 0.0, 0.0)
         self._direction: Vector = (0.0, 0.0, 1.0)
-        # pyvista's decorator hides add_sphere_widget's signature from mypy.
-        self.point_widget = plotter.add_sphere_widget(
-            self._moved_point,  # type: ignore[arg-type]
+        self.point_widget = self._handle(self._moved_point)
+        self.tip_widget = self._handle(self._moved_tip)
+
+    def _handle(self, on_drag: Callable[[Vector], None]) -> Any:
+        """One sphere widget that calls ``on_drag`` with its centre at every move."""
+        return self.plotter.add_sphere_widget(
+            on_drag,  # type: ignore[arg-type] # pyvista's decorator hides the signature
             center=(0.0, 0.0, 0.0),
-            radius=0.05,
-            color=HANDLE_COLOUR,
-            selected_color=SELECTED_COLOUR,
-            test_callback=False,
-            interaction_event="always",
-        )
-        self.tip_widget = plotter.add_sphere_widget(
-            self._moved_tip,  # type: ignore[arg-type]
-            center=(0.0, 0.0, 1.0),
             radius=0.05,
             color=HANDLE_COLOUR,
             selected_color=SELECTED_COLOUR,

@@ -94,26 +94,23 @@ def size_argument(text: str) -> tuple[int, int]:
     return size
 
 
-def fps_argument(text: str) -> float:
-    """Parse frames a second, 1 to 60."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected frames a second, got {text!r}") from None
-    if not 1.0 <= value <= 60.0:
-        raise argparse.ArgumentTypeError(f"expected 1 to 60 frames a second, got {text!r}")
-    return value
+def _ranged_number(what: str, low: float, high: float) -> Callable[[str], float]:
+    """A parser of a number from ``low`` to ``high``, its errors naming ``what``."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"expected {low:g} to {high:g} {what}, got {text!r}")
+        return value
+
+    return parse
 
 
-def seconds_argument(text: str) -> float:
-    """Parse a duration of 0.1 to 600 seconds."""
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
-    if not 0.1 <= value <= 600.0:
-        raise argparse.ArgumentTypeError(f"expected 0.1 to 600 seconds, got {text!r}")
-    return value
+fps_argument = _ranged_number("frames a second", 1.0, 60.0)
+seconds_argument = _ranged_number("seconds", 0.1, 600.0)
 
 
 def _axis_parent(angle_required: bool = True) -> _Parser:
