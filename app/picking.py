@@ -7,7 +7,8 @@ from collections.abc import Callable
 import numpy as np
 import pyvista as pv
 import vtk
-from PySide6.QtCore import QPointF
+from PySide6.QtCore import QEvent, QObject, QPointF, Qt
+from PySide6.QtGui import QMouseEvent
 from PySide6.QtWidgets import QWidget
 
 from app.scene import Scene
@@ -48,10 +49,12 @@ class SurfacePicker:
     def __init__(
         self,
         scene: Scene,
+        widget: QWidget,
         on_pick: Callable[[str, list[tuple[float, float, float]]], None],
         on_prompt: Callable[[str], None],
     ) -> None:
         self.scene = scene
+        self.widget = widget
         self.on_pick = on_pick
         self.on_prompt = on_prompt
         self.mode = ""
@@ -59,9 +62,10 @@ class SurfacePicker:
         self._picker = vtk.vtkCellPicker()
         self._picker.SetTolerance(0.0005)
         self._picker.PickFromListOn()
-        assert scene.plotter.iren is not None
-        interactor = scene.plotter.iren.interactor
-        interactor.AddObserver("LeftButtonPressEvent", self._on_press, 10.0)
+        # Clicks are taken from Qt, not from VTK: VTK's Qt interactor scales by the
+        # ratio of the screen under the cursor, which is wrong on mixed-DPI desks.
+        self._filter = _ClickFilter(self)
+        widget.installEventFilter(self._filter)
 
     def start(self, mode: str) -> None:
         """Wait for clicks in ``mode``: ``"point"``, ``"orbit"`` or ``"two"``."""
@@ -88,12 +92,6 @@ class SurfacePicker:
             return None
         return np.array(self._picker.GetPickPosition(), dtype=np.float64)
 
-    def _on_press(self, interactor: object, _event: str) -> None:
-        if not self.mode:
-            return
-        x, y = interactor.GetEventPosition()  # type: ignore[attr-defined]
-        self.click(float(x), float(y))
-
     def click(self, x: float, y: float) -> bool:
         """Handle a click at display position (x, y); whether it landed on the model."""
         world = self.pick_at(x, y)
@@ -112,6 +110,26 @@ class SurfacePicker:
         self.on_prompt("")
         self.on_pick(mode, points)
         return True
+
+
+class _ClickFilter(QObject):
+    """Takes a left click on the scene while a picking mode is on, before the camera sees it."""
+
+    def __init__(self, picker: SurfacePicker) -> None:
+        super().__init__(picker.widget)
+        self.picker = picker
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Pick at a left click in picking mode; let everything else through."""
+        if (
+            self.picker.mode
+            and event.type() == QEvent.Type.MouseButtonPress
+            and isinstance(event, QMouseEvent)
+            and event.button() == Qt.MouseButton.LeftButton
+        ):
+            self.picker.click(*display_point(self.picker.widget, event.position()))
+            return True
+        return False
 
 
 def on_surface(mesh: pv.PolyData, point: np.ndarray) -> float:

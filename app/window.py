@@ -95,7 +95,7 @@ class MainWindow(QMainWindow):
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
         self.handles = AxisHandles(self.plotter, self._request_axis, self._shift_pressed)
-        self.picker = SurfacePicker(self.scene, self._on_pick, self._on_prompt)
+        self.picker = SurfacePicker(self.scene, self.plotter, self._on_pick, self._on_prompt)
         # Drags come faster than frames: keep the last one and apply it once per frame.
         self._pending_axis: tuple[tuple[float, ...], tuple[float, ...]] | None = None
         self._axis_timer = QTimer(self)

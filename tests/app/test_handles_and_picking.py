@@ -124,6 +124,23 @@ def test_a_click_beside_the_model_changes_nothing(window):
     assert window.picker.mode == ""
 
 
+def test_a_real_click_picks_where_the_cursor_is(window, qtbot):
+    from PySide6.QtCore import QPoint, Qt
+
+    window.state.set_model("die")
+    window.state.set_angle(0.0)
+    window.plotter.render()
+    x, y = centre_on_screen(window)
+    ratio = window.plotter.devicePixelRatioF()
+    at = QPoint(round(x / ratio), round(window.plotter.height() - y / ratio))
+    camera = window.plotter.camera_position
+    window.picker.start("point")
+    qtbot.mouseClick(window.plotter, Qt.MouseButton.LeftButton, pos=at)
+    assert window.picker.mode == "", "the click was taken"
+    assert window.plotter.camera_position == camera, "the camera did not turn"
+    assert "picked" in window.scene.actors
+
+
 def test_display_points_use_the_widgets_own_pixel_ratio(window, monkeypatch):
     widget = window.plotter
     monkeypatch.setattr(widget, "devicePixelRatioF", lambda: 2.0)
