@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from app import mesh_files
-from app.fuzz_cases import FORMATS, cases, write_valid
 from app.mesh_files import ModelLoadError, read_mesh
+from tests.app.fuzz_cases import FORMATS, cases, write_valid
 
 
 def reader_children() -> list[int]:

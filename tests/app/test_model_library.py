@@ -6,7 +6,7 @@ from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
 from PySide6.QtGui import QDropEvent
 
 from app import models
-from app.fuzz_cases import write_valid
+from tests.app.fuzz_cases import write_valid
 from tests.app.test_mesh_files import reader_children
 
 

@@ -3,7 +3,7 @@
 ``cases(folder)`` writes a valid file per format and variants of it:
 truncations, byte flips, inflated header counts, out-of-range and negative
 indices, NaN coordinates, an empty file and garbage. The tests load every
-one, and ``scripts/fuzz_models.py`` prints how each ended.
+one, and ``scripts/fuzz_models.py`` (run from the repository root) prints how each ended.
 """
 
 from __future__ import annotations
