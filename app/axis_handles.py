@@ -70,6 +70,7 @@ class AxisHandles:
         self.length = 1.0
         self._point: Vector = (0.0, 0.0, 0.0)
         self._direction: Vector = (0.0, 0.0, 1.0)
+        self._shown: tuple[object, ...] = ()
         self.point_widget = self._handle(self._moved_point)
         self.tip_widget = self._handle(self._moved_tip)
 
@@ -92,6 +93,10 @@ class AxisHandles:
 
     def show(self, lesson: Lesson, place: Placement | None) -> None:
         """Put the handles on the lesson's axis; hide them while a step is shown."""
+        key = (lesson.point, lesson.direction, lesson.step, self.enabled, place and place.radius)
+        if key == self._shown:
+            return  # an angle change moves nothing here
+        self._shown = key
         axis = lesson.axis
         self._point = (float(axis.point[0]), float(axis.point[1]), float(axis.point[2]))
         c = axis.direction
@@ -109,6 +114,7 @@ class AxisHandles:
     def set_enabled(self, enabled: bool, lesson: Lesson) -> None:
         """Show or hide the handles."""
         self.enabled = enabled
+        self._shown = ()
         for widget in self.widgets:
             widget.SetEnabled(int(enabled and lesson.step == 0))  # type: ignore[attr-defined]
 
