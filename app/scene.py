@@ -37,6 +37,8 @@ WORLD_AXIS_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
 WRONG_COLOUR = "#c0392b"
 GUIDE_COLOUR = "#5a4fcf"
 BACKGROUND = "white"
+#: The longest caption, "Step 6 of 7: Undo the X rotation: −α (−45.0°)" and its like.
+CAPTION_CHARACTERS = 48
 #: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
 CAPTION_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
 
@@ -310,8 +312,10 @@ class Scene:
         if self._caption_shown == (text, width, height, self.presentation):
             return
         self._caption_shown = (text, width, height, self.presentation)
-        # About one point of type per pixel of width per character keeps the line inside.
-        size = min(20 if self.presentation else 14, max(8, int(width / (1.25 * len(text) + 1))))
+        # One size for every step, chosen so that the longest caption fits the width:
+        # about one point of type per 1.25 pixels of width and character.
+        fitting = int(width / (1.25 * CAPTION_CHARACTERS))
+        size = min(20 if self.presentation else 14, max(8, fitting))
         self.actors["caption"] = self.plotter.add_text(
             text,
             position=(16, height - 2.4 * size - 12),
