@@ -74,11 +74,18 @@ def composite_angles(direction: FloatArray) -> CompositeAngles:
     angles : CompositeAngles
     """
     c1, c2, c3 = (float(v) for v in direction)
-    d = math.hypot(c2, c3)
     sign = -1.0 if c3 < 0.0 else 1.0
-    if d == 0.0:
+    largest = max(abs(c2), abs(c3))
+    if largest == 0.0:
         return CompositeAngles(1.0, 0.0, 0.0, -c1)
-    return CompositeAngles(abs(c3) / d, sign * c2 / d, sign * d, -c1)
+    # α depends only on the ratio c2 : c3. For an axis within 1e-308 of ±X,
+    # c2, c3 and d are subnormal and carry as few as one significant bit, so
+    # c2/d and c3/d would be a rotation by a wrong angle or no rotation at
+    # all. Divided by the larger of them first, both are normal numbers
+    # (the division is exact or correctly rounded) and d lies in [1, √2].
+    y, z = c2 / largest, c3 / largest
+    d = math.hypot(y, z)
+    return CompositeAngles(abs(z) / d, sign * y / d, sign * largest * d, -c1)
 
 
 def _rx(cos: float, sin: float) -> FloatArray:

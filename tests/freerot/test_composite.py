@@ -1,9 +1,14 @@
+import contextlib
 import math
 
 import numpy as np
 import pytest
 
 import freerot as fr
+from freerot import _fast
+from freerot._fast import numpy_only
+
+EPS = float(np.finfo(np.float64).eps)
 
 
 def _aligned(direction):
@@ -84,3 +89,46 @@ def test_zero_angle_and_origin_are_explained():
 def test_half_turn_is_explained():
     steps = fr.decompose(fr.Axis((0, 0, 0), (1, 2, 3)), math.pi).steps
     assert "half turn" in steps[3].explanation
+
+
+# Axes whose other components are subnormal (below 2.2e-308), tiny or huge
+# beside the largest: c2, c3 and √(c2² + c3²) may carry a single significant bit.
+EXTREME_DIRECTIONS = [
+    (1.0, 2.2e-313, 2.2e-313),
+    (1.0, 5e-324, 5e-324),
+    (-1.0, 5e-324, -1e-323),
+    (1.0, 2.2e-313, -3.3e-320),
+    (1.0, 0.0, 2.2e-313),
+    (1.0, 1e-300, 1e-300),
+    (1.0, 1e-160, -1e-160),
+    (1e300, 1.0, 1.0),
+    (1e300, 1e300, 1.0),
+    (2.2e-313, 1.0, 2.2e-313),
+    (5e-324, 5e-324, -1.0),
+    (1e-300, 1e-160, 1e300),
+]
+
+
+@pytest.mark.parametrize("direction", EXTREME_DIRECTIONS)
+@pytest.mark.parametrize("backend", [numpy_only, contextlib.nullcontext])
+def test_axes_near_a_world_axis_agree_on_every_path(direction, backend):
+    axis = fr.Axis((1.0, -2.0, 3.0), direction)
+    angles = fr.composite_angles(axis.direction)
+    cos_alpha, sin_alpha = angles.cos_alpha, angles.sin_alpha
+    assert abs(math.hypot(cos_alpha, sin_alpha) - 1.0) <= 2 * EPS
+    points = np.resize(np.array([[4.0, 5.0, -6.0], [0.5, -0.25, 2.0]]), (_fast.THRESHOLD, 3))
+    with backend():
+        for angle in (0.7, -2.5, math.pi):
+            reference = fr.transform_about_axis(axis, angle)
+            expected = points @ reference[:3, :3].T + reference[:3, 3]
+            for method in fr.METHODS:
+                assert np.abs(fr.derive(axis, angle, method) - reference).max() <= 16 * EPS
+                moved = fr.rotate_points(points, axis, angle, method)
+                assert np.abs(moved - expected).max() <= 64 * EPS
+            moved = fr.rotate_points(points[:2], axis, angle, "cylindrical")
+            assert np.abs(moved - expected[:2]).max() <= 64 * EPS
+            for count in (3, _fast.THRESHOLD):
+                batch = fr.matrix_from_axis_angle(
+                    np.tile(direction, (count, 1)), np.full(count, angle)
+                )
+                assert np.abs(batch - reference[:3, :3]).max() <= 4 * EPS
