@@ -1,14 +1,24 @@
 """Properties every rotation about an axis has, over random axes and angles."""
 
 import numpy as np
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import freerot as fr
 from tests.freerot.strategies import EPS, angles, axes, directions, points
 
-settings.register_profile("freerot", max_examples=200, deadline=None, derandomize=True)
+settings.register_profile("freerot", max_examples=200, deadline=None)
 settings.load_profile("freerot")
+
+# Directions once drawn here: beside the largest component the others are
+# subnormal, tiny or huge, and √(c2² + c3²) may be subnormal too.
+EXTREME_AXES = [
+    fr.Axis((0.0, 0.0, 0.0), (1.0, 2.2e-313, 2.2e-313)),
+    fr.Axis((1.0, -2.0, 3.0), (-1.0, 5e-324, 5e-324)),
+    fr.Axis((0.0, 0.0, 0.0), (1.0, 1e-300, -1e-300)),
+    fr.Axis((50.0, 0.0, -50.0), (1.0, 1e-160, 1e-160)),
+    fr.Axis((0.0, 0.0, 0.0), (1e300, 1.0, 1e300)),
+]
 
 
 @given(directions(), angles)
@@ -40,6 +50,8 @@ def test_the_direction_itself_is_fixed(direction, angle):
 
 
 @given(axes(), angles, st.floats(-50, 50))
+@example(EXTREME_AXES[0], 1.0, 3.0)
+@example(EXTREME_AXES[1], -2.5, -40.0)
 def test_points_on_the_axis_are_fixed(axis, angle, s):
     on_axis = axis.point + s * axis.direction
     scale = max(1.0, np.abs(on_axis).max())
@@ -49,6 +61,11 @@ def test_points_on_the_axis_are_fixed(axis, angle, s):
 
 
 @given(axes(), angles, points())
+@example(EXTREME_AXES[0], 1.0, np.array([1.0, 2.0, 3.0]))
+@example(EXTREME_AXES[1], -2.5, np.array([-7.0, 0.5, 2.0]))
+@example(EXTREME_AXES[2], np.pi, np.array([0.0, 1.0, 0.0]))
+@example(EXTREME_AXES[3], 0.3, np.array([100.0, -100.0, 100.0]))
+@example(EXTREME_AXES[4], -0.7, np.array([1.0, 1.0, 1.0]))
 def test_all_methods_agree(axis, angle, point):
     scale = max(1.0, np.abs(point).max(), np.abs(axis.point).max())
     reference = fr.transform_about_axis(axis, angle)
@@ -64,6 +81,9 @@ def test_all_methods_agree(axis, angle, point):
 
 
 @given(axes(), angles, st.sampled_from(fr.DECOMPOSITIONS))
+@example(EXTREME_AXES[0], 1.0, "composite")
+@example(EXTREME_AXES[1], -2.5, "composite")
+@example(EXTREME_AXES[3], 0.3, "frame")
 def test_decomposition_product_is_the_transform(axis, angle, method):
     decomposition = fr.decompose(axis, angle, method)
     scale = max(1.0, np.abs(axis.point).max())
@@ -77,6 +97,7 @@ def test_decomposition_product_is_the_transform(axis, angle, method):
 
 
 @given(axes(), angles, st.floats(0, 1))
+@example(EXTREME_AXES[1], -2.5, 0.5)
 def test_partial_steps_are_rigid_motions(axis, angle, t):
     for method in fr.DECOMPOSITIONS:
         for step in fr.decompose(axis, angle, method).steps:
