@@ -2,6 +2,11 @@
 
 scipy is timed from the same input, so its time includes making the rotation
 vectors θ·c/|c| that it needs; its ``as_matrix`` alone is shown too.
+
+``FREEROT_BACKEND=numpy python -m benchmarks.batch_matrices`` measures what a
+plain ``pip install freerot`` without numba runs: the numpy code, called as a
+user calls it (the "numpy only" column otherwise switches numba off inside
+each timed call).
 """
 
 from __future__ import annotations
@@ -32,9 +37,10 @@ def candidates(count: int) -> dict[str, object]:
     directions = rng.normal(size=(count, 3))
     angles = rng.uniform(-np.pi, np.pi, count)
     rotvecs = directions / np.linalg.norm(directions, axis=1)[:, None] * angles[:, None]
+    # Without numba FAST and NUMPY are one name, and the plain call is timed.
     chosen = {
-        FAST: lambda: fr.matrix_from_axis_angle(directions, angles),
         NUMPY: lambda: _numpy(directions, angles),
+        FAST: lambda: fr.matrix_from_axis_angle(directions, angles),
         SCIPY: lambda: _scipy(directions, angles),
     }
     if count <= 10**5:  # the peers that are not the goal, where they cost little time
@@ -49,7 +55,7 @@ def candidates(count: int) -> dict[str, object]:
 
 
 FAST = f"freerot ({fr.backend()})"
-NUMPY = "freerot (numpy only)"
+NUMPY = "freerot (numpy)" if fr.backend() == "numpy" else "freerot (numpy only)"
 SCIPY = "scipy from_rotvec(θ·c/|c|).as_matrix()"
 SIZES = tuple(10**k for k in range(8))
 
@@ -66,7 +72,7 @@ def main() -> None:
         results = rounds(candidates(count), count=repeats, target_seconds=0.05)
         print(f"{count:.0e} matrices from (direction, angle), ms per batch")
         print(table(results, unit="ms", scale=1e3))
-        for name in (FAST, NUMPY):
+        for name in dict.fromkeys((FAST, NUMPY)):
             median, low, high = ratio_stats(results, SCIPY, name)
             rate = count / np.median(results[name]) / 1e6
             print(
@@ -78,8 +84,9 @@ def main() -> None:
     print(
         "Speed of freerot ÷ speed of scipy (scipy's time / freerot's), median [min–max] of rounds"
     )
-    print("| batch | " + " | ".join((FAST, NUMPY)) + " |")
-    print("|---:|---:|---:|")
+    names = tuple(dict.fromkeys((FAST, NUMPY)))
+    print("| batch | " + " | ".join(names) + " |")
+    print("|---:|" + "---:|" * len(names))
     for count in sizes:
         cells = [f"{m:.2f} [{lo:.2f}–{hi:.2f}]" for c, _, m, lo, hi in summary if c == count]
         print(f"| {count:.0e} | " + " | ".join(cells) + " |")

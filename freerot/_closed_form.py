@@ -171,11 +171,17 @@ def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
         few = _few_matrices(directions, thetas)
         if few is not None:
             return few
-    thetas = check_angles(thetas, count)
+    # Finite and already reduced is the usual case: one reduction (NaN fails
+    # the comparison), and no second conversion of a float64 array.
+    if not _largest(np.abs(thetas)) <= _pi:
+        thetas = check_angles(thetas, count)
     out = np.empty((count, 9))
-    for start in range(0, count, _BLOCK):
-        stop = min(start + _BLOCK, count)
-        _block_matrices(directions[start:stop], thetas[start:stop], out[start:stop], start)
+    if count <= _BLOCK:
+        _block_matrices(directions, thetas, out, 0)
+    else:
+        for start in range(0, count, _BLOCK):
+            stop = min(start + _BLOCK, count)
+            _block_matrices(directions[start:stop], thetas[start:stop], out[start:stop], start)
     return out.reshape(count, 3, 3)
 
 
@@ -199,43 +205,80 @@ def _few_matrices(directions: FloatArray, thetas: FloatArray) -> FloatArray | No
     return matrices
 
 
-# Rows per block: a block's working arrays (about 20 of them) fit in the L2
-# cache, so each of the ~30 ufunc passes reads cache, not memory.
-_BLOCK = 4096
+# Rows per block: a block's working arrays fit in a core's L2 cache, so each
+# of the ufunc passes reads cache, not memory. Not a power of two: rows of
+# the (3, n) columns that far apart would share L1 cache sets.
+_BLOCK = 5000
+
+_multiply = np.multiply
+_add = np.add
+_subtract = np.subtract
+_divide = np.divide
+_smallest = np.minimum.reduce
+_largest = np.maximum.reduce
+#: Components below this give x² + y² + z² below _LARGEST_SQUARES.
+_LARGEST_COMPONENT = 5e144
 
 
 def _block_matrices(directions: FloatArray, thetas: FloatArray, out: FloatArray, row: int) -> None:
-    """Formula (3) for one block of rows, into ``out`` of shape (n, 9)."""
+    """Formula (3) for one block of rows, into ``out`` of shape (n, 9).
+
+    Each entry is computed as in :func:`_entries`, with the same operations
+    in the same order, one contiguous row of n values per ufunc call, and
+    written straight into its strided column of ``out``: no (n, 3, 3)
+    temporaries and no transposing copy at the end. The output arrays are
+    passed by position, which numpy parses faster than ``out=``.
+    """
     columns = np.ascontiguousarray(directions.T)
-    squares = np.einsum("ij,ij->j", columns, columns)
-    low, high = squares.min(initial=np.inf), squares.max(initial=0.0)
-    if low > _SMALLEST_SQUARES and high < _LARGEST_SQUARES:
-        columns /= np.sqrt(squares)
+    c1, c2, c3 = columns
+    work = np.empty((5, len(thetas)))
+    a, b, k, p, q = work
+    # Below 5e144 no square overflows (which numpy would warn about); a NaN
+    # fails every comparison, so it goes to the careful path too.
+    np.abs(columns, work[2:])
+    fits = _largest(work[2:], None) < _LARGEST_COMPONENT
+    if fits:
+        _multiply(c1, c1, a)
+        _multiply(c2, c2, b)
+        _add(a, b, a)
+        _multiply(c3, c3, b)
+        _add(a, b, a)
+        fits = _smallest(a) > _SMALLEST_SQUARES
+    if fits:
+        np.sqrt(a, a)
+        _divide(c1, a, c1)
+        _divide(c2, a, c2)
+        _divide(c3, a, c3)
     else:  # tiny, huge, zero or not finite: the careful path, which names a bad row
         try:
             columns = np.ascontiguousarray(check_directions(directions).T)
         except ValueError as error:
             raise ValueError(_shift_row(str(error), row)) from None
-    c1, c2, c3 = columns
-    cos, sin = cos_sin_array(thetas)
-    k = 1.0 - cos
-    kc1, kc2, kc3 = k * c1, k * c2, k * c3
-    entries = np.empty((9, len(thetas)))
-    np.multiply(kc1, c1, out=entries[0])
-    np.multiply(kc2, c2, out=entries[4])
-    np.multiply(kc3, c3, out=entries[8])
-    entries[0::4] += cos
-    term = k  # no longer needed as itself: reused for the sine terms
-    for (minus, plus), (first, second), sine_of in (
-        ((1, 3), (kc1, c2), c3),
-        ((6, 2), (kc1, c3), c2),
-        ((5, 7), (kc2, c3), c1),
+        c1, c2, c3 = columns
+    cos = np.cos(thetas)
+    sin = np.sin(thetas)
+    # Only the exact quarter and half turns (and 0) have |cos θ·sin θ| below
+    # 1.3e-16: one product finds whether any row needs cos_sin_array's care.
+    np.abs(_multiply(cos, sin, b), b)
+    if _smallest(b) < 1.3e-16:
+        cos, sin = cos_sin_array(thetas)
+    _subtract(1.0, cos, k)
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = out.T
+    kc1 = _multiply(k, c1, a)
+    kc2 = _multiply(k, c2, b)
+    _add(_multiply(kc1, c1, e0), cos, e0)
+    _add(_multiply(kc2, c2, e4), cos, e4)
+    kc3 = _multiply(k, c3, k)
+    _add(_multiply(kc3, c3, e8), cos, e8)
+    for minus, plus, first, second, sine_of in (
+        (e1, e3, kc1, c2, c3),
+        (e6, e2, kc1, c3, c2),
+        (e5, e7, kc2, c3, c1),
     ):
-        np.multiply(first, second, out=entries[minus])
-        np.multiply(sin, sine_of, out=term)
-        np.add(entries[minus], term, out=entries[plus])
-        entries[minus] -= term
-    out[...] = entries.T
+        _multiply(first, second, p)
+        _multiply(sin, sine_of, q)
+        _subtract(p, q, minus)
+        _add(p, q, plus)
 
 
 def _shift_row(message: str, offset: int) -> str:
