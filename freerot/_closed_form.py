@@ -139,15 +139,22 @@ def _entries(
 _FEW = 24
 
 
+def _float64(value: Any, name: str) -> FloatArray:
+    """``value`` itself when it is a float64 array already, else :func:`as_real_array`."""
+    if type(value) is np.ndarray and value.dtype == np.float64:
+        return value
+    return as_real_array(value, name)
+
+
 def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
-    directions = as_real_array(direction, "direction")
+    directions = _float64(direction, "direction")
     if directions.ndim != 2 or directions.shape[1] != 3:
         check_directions(directions)  # raises, naming the shape
     count = directions.shape[0]
     if degrees:
         thetas = check_angles(angle, count, degrees=True)
     else:
-        thetas = as_real_array(angle, "angle")
+        thetas = _float64(angle, "angle")
         if thetas.shape != (count,):
             check_angles(angle, count)  # raises, naming the shape
     kernels = _fast.kernels()
