@@ -1,32 +1,142 @@
 """The scene's and the panels' colours, in one place so that every view agrees."""
 
-# Colours chosen to stay apart on a projector and for red-green colour blindness
-# where it matters most: the axis is orange, the moving model blue.
-MODEL_COLOUR = "#3b78c2"
-MODEL_DETAIL_COLOUR = "#1b2a3a"
-GHOST_COLOUR = "#9aa3ad"
-AXIS_COLOUR = "#e07000"
-POINT_COLOUR = "#111111"
-ORBIT_COLOUR = "#c79a00"
-FRAME_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
-WORLD_AXIS_COLOURS = ("#d62728", "#2ca02c", "#1f5fd6")
-WRONG_COLOUR = "#c0392b"
-GUIDE_COLOUR = "#5a4fcf"
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+
+@dataclass(frozen=True)
+class Palette:
+    """The colours of everything the scene draws and the panels mark, as ``#rrggbb``.
+
+    Attributes
+    ----------
+    name : str
+        ``"default"`` or ``"classic"``.
+    world, frame : tuple of 3 str
+        The world axes X, Y, Z and the axis frame's a, b, c, in that order.
+    axis, point, orbit, model, model_detail, ghost, wrong_ghost, guide, mark : str
+        The rotation axis, u and the fixed points, the orbit, the model (and its
+        second part), the ghost at the start, the ghost moved by the printed
+        formula, the guides of the composite's steps, a picked point.
+    angles : dict of str to str
+        The arcs of θ, α and β, by ``"theta"``, ``"alpha"``, ``"beta"``.
+    wrong_ink, right_ink : str
+        Text that is wrong (the printed formula, a wrong answer) and right (the
+        correction, a right answer), on a light panel.
+    dark_wrong_ink, dark_right_ink : str
+        The same on a dark panel.
+    changed_accent, wrong_accent, right_accent : str
+        Light pastels behind matrix entries that a step changed, that are wrong
+        and that are right; :func:`shade` tones them to the panel.
+    """
+
+    name: str
+    world: tuple[str, str, str]
+    frame: tuple[str, str, str]
+    axis: str
+    point: str
+    orbit: str
+    model: str
+    model_detail: str
+    ghost: str
+    wrong_ghost: str
+    guide: str
+    mark: str
+    angles: dict[str, str] = field(hash=False)
+    wrong_ink: str
+    right_ink: str
+    dark_wrong_ink: str
+    dark_right_ink: str
+    changed_accent: str
+    wrong_accent: str
+    right_accent: str
+
+    def inks(self, dark: bool) -> tuple[str, str]:
+        """The wrong and the right ink for a dark or a light panel."""
+        if dark:
+            return self.dark_wrong_ink, self.dark_right_ink
+        return self.wrong_ink, self.right_ink
+
+
+#: Red, green and blue for X, Y, Z and a, b, c, and red against green for wrong
+#: and right: the colours of the textbooks, which one man in twelve sees as two.
+CLASSIC = Palette(
+    name="classic",
+    world=("#d62728", "#2ca02c", "#1f5fd6"),
+    frame=("#d62728", "#2ca02c", "#1f5fd6"),
+    axis="#e07000",
+    point="#111111",
+    orbit="#c79a00",
+    model="#3b78c2",
+    model_detail="#1b2a3a",
+    ghost="#9aa3ad",
+    wrong_ghost="#c0392b",
+    guide="#5a4fcf",
+    mark="#e6007e",
+    angles={"theta": "#b35900", "alpha": "#5a4fcf", "beta": "#8e44ad"},
+    wrong_ink="#b03020",
+    right_ink="#1d7a33",
+    dark_wrong_ink="#ff8a7a",
+    dark_right_ink="#6fd08c",
+    changed_accent="#fde7c8",
+    wrong_accent="#f6c9c2",
+    right_accent="#d4f5d9",
+)
+
+#: The default: colours that stay apart with protanopia, deuteranopia and
+#: tritanopia as well as with normal vision. X, Y, Z (and a, b, c) are a red, a
+#: teal and a violet that differ in lightness and along the blue-yellow axis,
+#: the one a red-green deficiency keeps; they were chosen by their least
+#: CIEDE2000 under Machado's simulation (app.core.colour_vision), each with a
+#: contrast of at least 3:1 on the light and on the dark scene background.
+#: Wrong and right are Okabe and Ito's vermilion and blue, never red and green.
+DEFAULT = replace(
+    CLASSIC,
+    name="default",
+    world=("#f02d00", "#2da596", "#961eff"),
+    frame=("#f02d00", "#2da596", "#961eff"),
+    axis="#e69f00",
+    orbit="#cc79a7",
+    wrong_ghost="#d55e00",
+    wrong_ink="#a63c00",
+    right_ink="#005a9c",
+    dark_wrong_ink="#ffa066",
+    dark_right_ink="#8ccaf5",
+    wrong_accent="#f9d2b8",
+    right_accent="#cde6f7",
+)
+
+PALETTES = {p.name: p for p in (DEFAULT, CLASSIC)}
+
+#: The default palette's colours by their old names, for what never switches palette.
+MODEL_COLOUR = DEFAULT.model
+MODEL_DETAIL_COLOUR = DEFAULT.model_detail
+GHOST_COLOUR = DEFAULT.ghost
+AXIS_COLOUR = DEFAULT.axis
+POINT_COLOUR = DEFAULT.point
+ORBIT_COLOUR = DEFAULT.orbit
+FRAME_COLOURS = DEFAULT.frame
+WORLD_AXIS_COLOURS = DEFAULT.world
+WRONG_COLOUR = DEFAULT.wrong_ghost
+GUIDE_COLOUR = DEFAULT.guide
 #: A point picked on the model.
-MARK_COLOUR = "#e6007e"
+MARK_COLOUR = DEFAULT.mark
 BACKGROUND = "white"
 #: The angles in the scene: θ in the axis colour family, α and β in the guide violet.
-ANGLE_COLOURS = {"theta": "#b35900", "alpha": "#5a4fcf", "beta": "#8e44ad"}
+ANGLE_COLOURS = DEFAULT.angles
 #: The scene's captions and the orientation axes' letters on BACKGROUND.
 TEXT_COLOUR = "#000000"
 
 #: The scene's background and text in the dark theme.
 DARK_BACKGROUND = "#1f2226"
 DARK_TEXT_COLOUR = "#eeeeee"
+#: The scene's background and text in a high-contrast theme: black and white.
+HIGH_CONTRAST_BACKGROUNDS = {"light": ("#ffffff", "#000000"), "dark": ("#000000", "#ffffff")}
 #: The shade behind matrix entries a step changed, behind a wrong entry, and behind a right one.
-CHANGED_ACCENT = "#fde7c8"
-WRONG_ACCENT = "#f6c9c2"
-RIGHT_ACCENT = "#d4f5d9"
+CHANGED_ACCENT = DEFAULT.changed_accent
+WRONG_ACCENT = DEFAULT.wrong_accent
+RIGHT_ACCENT = DEFAULT.right_accent
 #: The least contrast between a shaded entry and its text: WCAG's level AA for body text.
 MINIMUM_CONTRAST = 4.5
 

@@ -200,7 +200,12 @@ def steps_data(lesson: Lesson, method: str) -> list[dict[str, Any]]:
     return result
 
 
-def page_data(lesson: Lesson, mesh: pv.PolyData, limit: int = WEB_TRIANGLE_LIMIT) -> dict[str, Any]:
+def page_data(
+    lesson: Lesson,
+    mesh: pv.PolyData,
+    limit: int = WEB_TRIANGLE_LIMIT,
+    colours: palette.Palette = palette.DEFAULT,
+) -> dict[str, Any]:
     """Everything the page shows, as JSON-ready data.
 
     Parameters
@@ -210,6 +215,8 @@ def page_data(lesson: Lesson, mesh: pv.PolyData, limit: int = WEB_TRIANGLE_LIMIT
         The model's mesh.
     limit : int
         The page's triangle limit.
+    colours : Palette
+        The scene's colours.
     """
     axis = lesson.axis
     surface = _triangles(mesh)
@@ -254,15 +261,15 @@ def page_data(lesson: Lesson, mesh: pv.PolyData, limit: int = WEB_TRIANGLE_LIMIT
             [_short(formula_3_entry(row, column)) for column in range(3)] for row in range(3)
         ],
         "palette": {
-            "model": palette.MODEL_COLOUR,
-            "detail": palette.MODEL_DETAIL_COLOUR,
-            "ghost": palette.GHOST_COLOUR,
-            "axis": palette.AXIS_COLOUR,
-            "point": palette.POINT_COLOUR,
-            "orbit": palette.ORBIT_COLOUR,
-            "frame": list(palette.FRAME_COLOURS),
-            "world": list(palette.WORLD_AXIS_COLOURS),
-            "guide": palette.GUIDE_COLOUR,
+            "model": colours.model,
+            "detail": colours.model_detail,
+            "ghost": colours.ghost,
+            "axis": colours.axis,
+            "point": colours.point,
+            "orbit": colours.orbit,
+            "frame": list(colours.frame),
+            "world": list(colours.world),
+            "guide": colours.guide,
             "background": "#ffffff",
         },
     }
@@ -280,7 +287,10 @@ def _script_json(data: dict[str, Any]) -> str:
 
 
 def build_page(
-    lesson: Lesson, mesh: pv.PolyData | None = None, limit: int = WEB_TRIANGLE_LIMIT
+    lesson: Lesson,
+    mesh: pv.PolyData | None = None,
+    limit: int = WEB_TRIANGLE_LIMIT,
+    colours: palette.Palette = palette.DEFAULT,
 ) -> str:
     """The lesson's web page as HTML text.
 
@@ -291,16 +301,25 @@ def build_page(
         The model's mesh, as the window holds it; read from ``lesson.model`` if not given.
     limit : int
         The page's triangle limit, :data:`WEB_TRIANGLE_LIMIT` unless given.
+    colours : Palette
+        The scene's colours, as the window shows them.
     """
-    return _render(_data(lesson, mesh, limit))
+    return _render(_data(lesson, mesh, limit, colours))
 
 
-def _data(lesson: Lesson, mesh: pv.PolyData | None, limit: int) -> dict[str, Any]:
+def _data(
+    lesson: Lesson,
+    mesh: pv.PolyData | None,
+    limit: int,
+    colours: palette.Palette = palette.DEFAULT,
+) -> dict[str, Any]:
     if isinstance(limit, bool) or not isinstance(limit, int) or limit < MIN_TRIANGLE_LIMIT:
         raise WebExportError(
             f"limit: expected a whole number of at least {MIN_TRIANGLE_LIMIT}, got {limit!r}"
         )
-    return page_data(lesson, mesh if mesh is not None else models.model_mesh(lesson.model), limit)
+    if mesh is None:
+        mesh = models.model_mesh(lesson.model)
+    return page_data(lesson, mesh, limit, colours)
 
 
 def _render(data: dict[str, Any]) -> str:
@@ -334,6 +353,7 @@ def export_html(
     *,
     mesh: pv.PolyData | None = None,
     limit: int = WEB_TRIANGLE_LIMIT,
+    colours: palette.Palette = palette.DEFAULT,
 ) -> WebPage:
     """Write the lesson as one self-contained web page, atomically.
 
@@ -346,6 +366,8 @@ def export_html(
         The model's mesh; read from ``lesson.model`` if not given.
     limit : int
         Above this many triangles the page holds a decimated copy.
+    colours : Palette
+        The scene's colours, as the window shows them.
 
     Returns
     -------
@@ -361,7 +383,7 @@ def export_html(
         raise WebExportError(f"{target.name}: expected a .html file, got {target.suffix or 'none'}")
     if target.is_dir():
         raise WebExportError(f"{target.name}: expected a file, got a folder")
-    data = _data(lesson, mesh, limit)
+    data = _data(lesson, mesh, limit, colours)
     encoded = _render(data).encode("utf-8")
     try:
         write_atomically(target, lambda temporary: _write_bytes(temporary, encoded))

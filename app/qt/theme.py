@@ -1,14 +1,17 @@
 """Themes: the system's colours, or a light or dark palette chosen in View > Theme.
 
 The choice is remembered in the settings. Everything drawn in the app's own
-colours asks here, so that text keeps its contrast on either background.
+colours asks here, so that text keeps its contrast on either background. When
+the system asks for high contrast (its accessibility hint, or a palette of pure
+black and white), Light and Dark become black-on-white and white-on-black and
+the scene follows: the user's need outranks the app's taste.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 
-from PySide6.QtCore import QCoreApplication, QSettings
+from PySide6.QtCore import QCoreApplication, QSettings, Qt
 from PySide6.QtGui import QAction, QActionGroup, QColor, QGuiApplication, QPalette
 from PySide6.QtWidgets import QApplication, QMenu, QWidget
 
@@ -18,8 +21,81 @@ from app.core import palette
 THEMES = ("system", "light", "dark")
 SETTING = "view/theme"
 
+#: The least contrast between a palette's text and its window, and between its
+#: entered text and the fields' base, for the palette to count as high contrast.
+HIGH_CONTRAST = 15.0
+
 _system_palette: QPalette | None = None
 _system_style = ""
+
+
+def _contrast(colours: QPalette, back: QPalette.ColorRole, front: QPalette.ColorRole) -> float:
+    return palette.contrast_ratio(colours.color(back).name(), colours.color(front).name())
+
+
+def is_high_contrast(colours: QPalette | None = None, *, ask_system: bool = True) -> bool:
+    """Whether a palette (by default the application's) is a high-contrast one.
+
+    It is when the system says so (Qt's accessibility hint, from Windows' and
+    macOS's high-contrast settings) or when its text and window are far apart
+    and the window is black or white, as in Windows' high-contrast themes; the
+    usual light greys (#efefef) and dark greys (#2b2d31) are not.
+
+    Parameters
+    ----------
+    colours : QPalette, optional
+    ask_system : bool
+        Whether the system's accessibility hint counts as well as the colours.
+    """
+    if ask_system:
+        application = QGuiApplication.instance()
+        if isinstance(application, QGuiApplication):
+            # The style hints own the accessibility hints: keep them alive while asking.
+            style_hints = QGuiApplication.styleHints()
+            preference = style_hints.accessibility().contrastPreference()
+            if preference == Qt.ContrastPreference.HighContrast:
+                return True
+    colours = colours if colours is not None else QGuiApplication.palette()
+    role = QPalette.ColorRole
+    least = min(
+        _contrast(colours, role.Window, role.WindowText), _contrast(colours, role.Base, role.Text)
+    )
+    window = colours.color(role.Window).value()
+    return least >= HIGH_CONTRAST and (window <= 16 or window >= 248)
+
+
+def high_contrast_palette(dark: bool) -> QPalette:
+    """White on black (``dark``) or black on white, with a yellow or blue highlight."""
+    back, front = ("#000000", "#ffffff") if dark else ("#ffffff", "#000000")
+    highlight, highlighted = ("#ffff00", "#000000") if dark else ("#0000c0", "#ffffff")
+    result = QPalette(QColor(back))
+    role = QPalette.ColorRole
+    for group in (QPalette.ColorGroup.Active, QPalette.ColorGroup.Inactive):
+        for name in (role.Window, role.Base, role.AlternateBase, role.Button, role.ToolTipBase):
+            result.setColor(group, name, QColor(back))
+        for name in (role.WindowText, role.Text, role.ButtonText, role.ToolTipText):
+            result.setColor(group, name, QColor(front))
+        result.setColor(group, role.PlaceholderText, QColor(front))
+        result.setColor(group, role.Highlight, QColor(highlight))
+        result.setColor(group, role.HighlightedText, QColor(highlighted))
+        result.setColor(group, role.Link, QColor("#ffff00" if dark else "#0000c0"))
+    disabled = QPalette.ColorGroup.Disabled
+    for name in (role.WindowText, role.Text, role.ButtonText):
+        result.setColor(disabled, name, QColor("#a0a0a0" if dark else "#606060"))
+    return result
+
+
+def theme_palette(name: str, system: QPalette, high_contrast: bool) -> QPalette:
+    """The palette theme ``name`` gives on a system with palette ``system``.
+
+    A high-contrast system keeps its own colours for "system" and gets black and
+    white for "light" and "dark", never the app's softer greys.
+    """
+    if name == "system":
+        return QPalette(system)
+    if high_contrast:
+        return high_contrast_palette(name == "dark")
+    return dark_palette() if name == "dark" else light_palette()
 
 
 def dark_palette() -> QPalette:
@@ -104,7 +180,8 @@ def apply_theme(name: str) -> None:
         return
     # Fusion draws every control from the palette, so the colours hold on every platform.
     application.setStyle("Fusion")
-    application.setPalette(dark_palette() if name == "dark" else light_palette())
+    high = is_high_contrast(_system_palette)
+    application.setPalette(theme_palette(name, _system_palette, high))
 
 
 def text_colour(colours: QPalette | None = None) -> str:
@@ -134,6 +211,8 @@ def shade(accent: str, colours: QPalette | None = None) -> tuple[str, str]:
 
 def scene_colours(colours: QPalette | None = None) -> tuple[str, str]:
     """The scene's background and text colours for the palette: dark on dark themes."""
+    if is_high_contrast(colours):
+        return palette.HIGH_CONTRAST_BACKGROUNDS["dark" if is_dark(colours) else "light"]
     if is_dark(colours):
         return palette.DARK_BACKGROUND, palette.DARK_TEXT_COLOUR
     return palette.BACKGROUND, palette.TEXT_COLOUR

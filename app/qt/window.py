@@ -36,7 +36,7 @@ from pyvistaqt import QtInteractor
 from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
 from app.io import models
-from app.qt import i18n, theme
+from app.qt import colours, i18n, theme
 from app.qt.about import add_about_action, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
@@ -108,6 +108,7 @@ class MainWindow(QMainWindow):
         self.state = state
         self.settings = settings if settings is not None else QSettings("freerot", "freerot")
         theme.apply_theme(theme.saved_theme(self.settings))
+        colours.use(colours.saved_palette(self.settings))
         i18n.install(i18n.saved_language(self.settings))
         self.animator = Animator(state, self)
         self.step_player = StepPlayer(state, self)
@@ -126,6 +127,7 @@ class MainWindow(QMainWindow):
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
         self.scene.set_colours(*theme.scene_colours())
+        self.scene.set_palette(colours.current(), render=False)
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
         self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
@@ -295,6 +297,10 @@ class MainWindow(QMainWindow):
         view.addSeparator()
         self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
         view.addMenu(self.theme_menu)
+        self.classic_colours = colours.ClassicColoursAction(
+            self.settings, self.scene.set_palette, self
+        )
+        view.addAction(self.classic_colours)
         self.language_menu = i18n.LanguageMenu(self.settings, self)
         view.addMenu(self.language_menu)
         view.addSeparator()

@@ -26,22 +26,7 @@ from app.core.angles import ARC_POINTS, angle_marks
 from app.core.camera_views import camera_for
 from app.core.label_layout import Box
 from app.core.lesson import Camera, Lesson
-from app.core.palette import (
-    ANGLE_COLOURS,
-    AXIS_COLOUR,
-    BACKGROUND,
-    FRAME_COLOURS,
-    GHOST_COLOUR,
-    GUIDE_COLOUR,
-    MARK_COLOUR,
-    MODEL_COLOUR,
-    MODEL_DETAIL_COLOUR,
-    ORBIT_COLOUR,
-    POINT_COLOUR,
-    TEXT_COLOUR,
-    WORLD_AXIS_COLOURS,
-    WRONG_COLOUR,
-)
+from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette
 from app.core.placement import (
     GUIDES,
     Placement,
@@ -132,6 +117,8 @@ class Scene:
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
+        #: The colours of the axes, the triad, the ghosts and the arcs.
+        self.colours: Palette = DEFAULT
         self.caption_points = 0
         self.caption_fits = True
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
@@ -249,7 +236,7 @@ class Scene:
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
         size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
-        self._replace("picked", pv.Sphere(radius=size, center=point), color=MARK_COLOUR)
+        self._replace("picked", pv.Sphere(radius=size, center=point), color=self.colours.mark)
 
     def _caption_box(self) -> list[Box]:
         """Where the caption stands, in the renderer's pixels, so that labels keep off it."""
@@ -307,6 +294,56 @@ class Scene:
             self.labels.actor("fixed_0").GetTextProperty().SetColor(pv.Color(text).float_rgb)
         if self.captions and self._lesson is not None:
             self.refresh_caption(self._lesson)
+
+    def set_palette(self, colours: Palette, *, render: bool = True) -> None:
+        """Draw everything in ``colours`` from now on, recolouring the actors in place."""
+        self.colours = colours
+        if self._mesh is not None and "part" in self._mesh.cell_data:
+            # A model of two parts is coloured through a lookup table: add it again.
+            self._set_model(self._mesh)
+            if self._lesson is not None:
+                self._set_visibility(self._lesson)
+                self.set_motion(self._lesson)
+        for role, colour in self._role_colours().items():
+            if role in self.actors:
+                self.actors[role].prop.color = colour
+        labels = {f"frame_{i}": colours.frame[i] for i in range(3)}
+        labels |= {f"world_{i}": colours.world[i] for i in range(3)}
+        labels |= {"guide_0": colours.guide}
+        labels |= {
+            f"angle_{i}": colours.angles[n] for i, n in enumerate(("theta", "alpha", "beta"))
+        }
+        for key, colour in labels.items():
+            with contextlib.suppress(KeyError):  # not drawn yet: drawn in the new colours
+                self.labels.actor(key).GetTextProperty().SetColor(pv.Color(colour).float_rgb)
+        if render:
+            self.plotter.render()
+
+    def _role_colours(self) -> dict[str, str]:
+        """The colour of each actor by its role, in the scene's palette."""
+        colours = self.colours
+        roles = {
+            "axis": colours.axis,
+            "axis_point": colours.point,
+            "fixed_points": colours.point,
+            "ghost": colours.ghost,
+            "wrong_ghost": colours.wrong_ghost,
+            "guide_xz": colours.guide,
+            "guide_z": colours.guide,
+            "picked": colours.mark,
+        }
+        roles |= dict.fromkeys(
+            ("orbit", "orbit_foot", "orbit_radius", "orbit_marker"), colours.orbit
+        )
+        if self._mesh is None or "part" not in self._mesh.cell_data:
+            roles |= dict.fromkeys(("model", "model_light"), colours.model)
+        for index, name in enumerate("abc"):
+            roles[f"frame_{name}"] = roles[f"coordinate_{name}"] = colours.frame[index]
+        for index, name in enumerate("xyz"):
+            roles[f"world_{name}"] = colours.world[index]
+        for name, colour in colours.angles.items():
+            roles[f"arc_{name}"] = roles[f"sector_{name}"] = colour
+        return roles
 
     def _dpi_scale(self) -> float:
         window = getattr(self.plotter, "render_window", None)
@@ -473,11 +510,11 @@ class Scene:
         if detail:
             style |= {
                 "scalars": "part",
-                "cmap": [MODEL_COLOUR, MODEL_DETAIL_COLOUR],
+                "cmap": [self.colours.model, self.colours.model_detail],
                 "clim": (0, 1),
             }
         else:
-            style |= {"color": MODEL_COLOUR}
+            style |= {"color": self.colours.model}
         self.actors["model"] = self.plotter.add_mesh(
             mesh, name="model", specular=0.3, reset_camera=False, render=False, **style
         )
@@ -490,14 +527,19 @@ class Scene:
         # a translucent million triangles would cost as much as the model again.
         shadow = light if light is not None else mesh
         self.actors["ghost"] = self.plotter.add_mesh(
-            shadow, name="ghost", color=GHOST_COLOUR, opacity=0.22, reset_camera=False, render=False
+            shadow,
+            name="ghost",
+            color=self.colours.ghost,
+            opacity=0.22,
+            reset_camera=False,
+            render=False,
         )
         if "wrong_ghost" in self.actors:
             self.plotter.remove_actor(self.actors.pop("wrong_ghost"), render=False)
         self.actors["wrong_ghost"] = self.plotter.add_mesh(
             shadow,
             name="wrong_ghost",
-            color=WRONG_COLOUR,
+            color=self.colours.wrong_ghost,
             opacity=0.35,
             reset_camera=False,
             render=False,
@@ -523,29 +565,31 @@ class Scene:
         self._replace(
             "axis",
             _arrow(place.arrow_start, place.arrow_end, 0.012 * size, 0.04 * size),
-            color=AXIS_COLOUR,
+            color=self.colours.axis,
             specular=0.4,
         )
-        self._replace("axis_point", pv.Sphere(radius=0.035 * size, center=u), color=POINT_COLOUR)
+        self._replace(
+            "axis_point", pv.Sphere(radius=0.035 * size, center=u), color=self.colours.point
+        )
         tube = 0.006 * size
         radius = max(place.orbit_radius, 1e-9 * size)
         self._replace(
-            "orbit", _circle(place.orbit_foot, place.frame, radius, tube), color=ORBIT_COLOUR
+            "orbit", _circle(place.orbit_foot, place.frame, radius, tube), color=self.colours.orbit
         )
         self._replace(
             "orbit_foot",
             pv.Sphere(radius=0.022 * size, center=place.orbit_foot),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         self._replace(
             "orbit_radius",
             _segment(place.orbit_foot, place.orbit_point, tube),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         self._replace(
             "orbit_marker",
             pv.Sphere(radius=0.03 * size, center=place.orbit_point),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         length = 0.55 * size
         tips = []
@@ -555,14 +599,18 @@ class Scene:
             self._replace(
                 f"frame_{name}",
                 _arrow(u, tip, 0.01 * size, 0.03 * size),
-                color=FRAME_COLOURS[index],
+                color=self.colours.frame[index],
+                # Lit mostly by ambient light, so that a, b and c keep their own colours
+                # whichever way they point: the colours are how the three are told apart.
+                ambient=0.45,
+                diffuse=0.6,
             )
-        self._set_labels("frame", np.array(tips), ["a", "b", "c"], FRAME_COLOURS)
+        self._set_labels("frame", np.array(tips), ["a", "b", "c"], self.colours.frame)
         self._set_coordinates(place, u, tube)
         # Points on the axis stay where they are while everything else turns.
         marks = np.linspace(place.arrow_start, place.arrow_end, 7)[1:-1]
         fixed = pv.merge([pv.Sphere(radius=0.018 * size, center=m) for m in marks])
-        self._replace("fixed_points", fixed, color=POINT_COLOUR)
+        self._replace("fixed_points", fixed, color=self.colours.point)
         # The word, unlike the dots, is text: it takes the theme's text colour to stay readable.
         self._set_labels("fixed", marks[-1:], [self.fixed_text], (self.text_colour,))
         self._set_guides(place, u)
@@ -577,18 +625,18 @@ class Scene:
         plane = pv.Plane(
             center=(0.0, 0.0, 0.0), direction=(0.0, 1.0, 0.0), i_size=2 * reach, j_size=2 * reach
         )
-        self._replace("guide_xz", plane, color=GUIDE_COLOUR, opacity=0.12, show_edges=False)
+        self._replace("guide_xz", plane, color=self.colours.guide, opacity=0.12, show_edges=False)
         # Wider than the axis arrow and faint, so that the arrow shows inside it once aligned.
         self._replace(
             "guide_z",
             _segment(
                 np.array([0.0, 0.0, -reach]), np.array([0.0, 0.0, reach]), 0.03 * place.radius
             ),
-            color=GUIDE_COLOUR,
+            color=self.colours.guide,
             opacity=0.15,
         )
         corner = np.array([[0.92 * reach, 0.0, 0.92 * reach]])
-        self._set_labels("guide", corner, ["XZ plane"], (GUIDE_COLOUR,))
+        self._set_labels("guide", corner, ["XZ plane"], (self.colours.guide,))
 
     def _set_world_axes(self) -> None:
         assert self._mesh is not None
@@ -607,13 +655,13 @@ class Scene:
                 self.actors[role] = self.plotter.add_mesh(
                     line,
                     name=role,
-                    color=WORLD_AXIS_COLOURS[index],
+                    color=self.colours.world[index],
                     line_width=self._line_width,
                     opacity=0.7,
                     reset_camera=False,
                     render=False,
                 )
-        self._set_labels("world", np.array(tips), ["X", "Y", "Z"], WORLD_AXIS_COLOURS)
+        self._set_labels("world", np.array(tips), ["X", "Y", "Z"], self.colours.world)
 
     def _set_labels(
         self, group: str, points: FloatArray, texts: list[str], colours: tuple[str, ...]
@@ -641,7 +689,7 @@ class Scene:
             self._replace(
                 f"coordinate_{name}",
                 _segment(start, end, 0.8 * tube),
-                color=FRAME_COLOURS[index],
+                color=self.colours.frame[index],
             )
 
     def _set_angles(self, lesson: Lesson, triad: FloatArray) -> None:
@@ -657,7 +705,7 @@ class Scene:
                 self.actors[role] = self.plotter.add_mesh(
                     pv.lines_from_points(mark.points),
                     name=role,
-                    color=ANGLE_COLOURS[name],
+                    color=self.colours.angles[name],
                     line_width=5,
                     reset_camera=False,
                     render=False,
@@ -668,7 +716,7 @@ class Scene:
                 self.actors[f"sector_{name}"] = self.plotter.add_mesh(
                     pv.PolyData(sector_points, faces=fan),
                     name=f"sector_{name}",
-                    color=ANGLE_COLOURS[name],
+                    color=self.colours.angles[name],
                     opacity=0.25,
                     lighting=False,
                     reset_camera=False,
@@ -684,7 +732,7 @@ class Scene:
                 self.actors[part].user_matrix = carried
                 self.actors[part].SetVisibility(mark.visible)
             key = f"angle_{index}"
-            label = self.labels.set(key, mark.label_point, mark.text, ANGLE_COLOURS[name], 0)
+            label = self.labels.set(key, mark.label_point, mark.text, self.colours.angles[name], 0)
             self.actors[f"label_{key}"] = label
             self.labels.move(key, carried)
             label.SetVisibility(mark.visible)

@@ -215,7 +215,8 @@ class MatrixView(QFrame):
         """Shade some entries with ``accent``, toned to the palette so that their text reads."""
         self._shaded = (set(entries), accent)
         background, text = theme.shade(accent, self.palette())
-        style = f"background: {background}; color: {text};"
+        # Underlined as well as shaded, so that a marked entry shows without its colour.
+        style = f"background: {background}; color: {text}; text-decoration: underline;"
         for i, row in enumerate(self.cells):
             for j, cell in enumerate(row):
                 sheet = style if (i, j) in entries else ""

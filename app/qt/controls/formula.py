@@ -56,6 +56,13 @@ class FormulaLabel(QLabel):
         self.fallback = fallback
         self._redraw()
 
+    def set_colour(self, colour: str | None) -> None:
+        """Draw the formula in ``colour`` (None: the palette's text colour) from now on."""
+        if colour != self.colour:
+            self.colour = colour
+            if self.latex:
+                self._redraw()
+
     @property
     def drawn(self) -> bool:
         """Whether the label shows its formula now (as an image or, failing that, as text)."""

@@ -3,35 +3,27 @@
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QSignalBlocker, Qt
+from PySide6.QtCore import QEvent, QSignalBlocker, Qt
 from PySide6.QtWidgets import QCheckBox, QFrame, QGridLayout, QLabel, QVBoxLayout, QWidget
 
 import freerot as fr
 from app.core.lesson import Lesson
-from app.core.palette import WRONG_COLOUR
 from app.core.placement import printed_matrix
-from app.qt import theme
+from app.qt import colours, theme
 from app.qt.controls.common import EPS, MatrixView, heading, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 
-PRINTED_INK = "#b03020"
-CORRECTED_INK = "#1d7a33"
-#: The same inks on a dark theme, with a contrast of at least 4.5:1 there.
-DARK_PRINTED_INK = "#ff8a7a"
-DARK_CORRECTED_INK = "#6fd08c"
+#: Beside the words "Printed" and "Correct", so that the two differ by more than their ink.
+PRINTED_MARK = "✗"
+CORRECTED_MARK = "✓"
 
 
 def inks() -> tuple[str, str]:
-    """The printed and the corrected ink for the current theme."""
-    if theme.is_dark():
-        return DARK_PRINTED_INK, DARK_CORRECTED_INK
-    return PRINTED_INK, CORRECTED_INK
-
-
-WRONG_ENTRY = "#f6c9c2"
+    """The printed and the corrected ink for the current theme and palette."""
+    return colours.current().inks(theme.is_dark())
 
 
 def _rule() -> QFrame:
@@ -51,6 +43,12 @@ def _formula_lines(latex: str, colour: str) -> QWidget:
     return box
 
 
+def _ink_formulas(box: QWidget, colour: str) -> None:
+    """Draw the formulas of a :func:`_formula_lines` box in ``colour``."""
+    for label in box.findChildren(FormulaLabel):
+        label.set_colour(colour)
+
+
 class ErratumView(QWidget):
     """One erratum: where it is, the printed and the corrected formula, and why."""
 
@@ -61,21 +59,42 @@ class ErratumView(QWidget):
         title = QLabel(f"<b>{library_text(erratum.section)}</b>: {library_text(erratum.title)}")
         title.setWordWrap(True)
         layout.addWidget(title, 0, 0, 1, 2)
-        printed = self.tr("Printed")
         printed_ink, corrected_ink = inks()
-        layout.addWidget(QLabel(f"<span style='color:{printed_ink}'><b>{printed}</b></span>"), 1, 0)
+        #: The word and mark before each formula: what tells them apart without colour.
+        self.printed_word = QLabel()
+        layout.addWidget(self.printed_word, 1, 0)
         self.printed = _formula_lines(erratum.printed_latex, printed_ink)
         layout.addWidget(self.printed, 1, 1)
-        correct = self.tr("Correct")
-        layout.addWidget(
-            QLabel(f"<span style='color:{corrected_ink}'><b>{correct}</b></span>"), 2, 0
-        )
+        self.corrected_word = QLabel()
+        layout.addWidget(self.corrected_word, 2, 0)
         self.corrected = _formula_lines(erratum.corrected_latex, corrected_ink)
         layout.addWidget(self.corrected, 2, 1)
         why = QLabel(library_text(erratum.explanation))
         why.setWordWrap(True)
         layout.addWidget(why, 3, 0, 1, 2)
         layout.setColumnStretch(1, 1)
+        self.restyle()
+        colours.notifier().changed.connect(self.restyle)
+
+    def restyle(self, *_: object) -> None:
+        """Ink the words and formulas in the current theme's and palette's colours."""
+        printed_ink, corrected_ink = inks()
+        printed, correct = self.tr("Printed"), self.tr("Correct")
+        # The printed word is struck through as well as marked, as in a proof correction.
+        self.printed_word.setText(
+            f"<span style='color:{printed_ink}'><b>{PRINTED_MARK} <s>{printed}</s></b></span>"
+        )
+        self.corrected_word.setText(
+            f"<span style='color:{corrected_ink}'><b>{CORRECTED_MARK} {correct}</b></span>"
+        )
+        _ink_formulas(self.printed, printed_ink)
+        _ink_formulas(self.corrected, corrected_ink)
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Ink again for a new theme."""
+        super().changeEvent(event)
+        if event.type() == QEvent.Type.PaletteChange and hasattr(self, "corrected"):
+            self.restyle()
 
 
 class ErrataPanel(QWidget):
@@ -98,8 +117,8 @@ class ErrataPanel(QWidget):
         self.printed_checks.setWordWrap(True)
         self.printed_checks.setTextFormat(Qt.TextFormat.RichText)
         layout.addWidget(self.printed_checks)
-        self.wrong_ghost = QCheckBox(self.tr("Show the red ghost: the model moved by P"))
-        self.wrong_ghost.setStyleSheet(f"color: {WRONG_COLOUR};")
+        self.wrong_ghost = QCheckBox(self.tr("Show the ghost of P: the model as P moves it"))
+        self.wrong_ghost.setStyleSheet(f"color: {inks()[0]};")
         self.wrong_ghost.toggled.connect(lambda on: self.state.set_view(wrong_ghost=on))
         layout.addWidget(self.wrong_ghost)
 
@@ -122,6 +141,19 @@ class ErrataPanel(QWidget):
 
         self._shown: tuple[object, ...] = ()
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
+        colours.notifier().changed.connect(self.restyle)
+
+    def restyle(self, *_: object) -> None:
+        """Mark again in the current theme's and palette's colours."""
+        self.wrong_ghost.setStyleSheet(f"color: {inks()[0]};")
+        self._shown = ()
+        self.updates.request(self.state.lesson)
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Mark again for a new theme."""
+        super().changeEvent(event)
+        if event.type() == QEvent.Type.PaletteChange and hasattr(self, "updates"):
+            self.restyle()
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         with QSignalBlocker(self.wrong_ghost):
@@ -134,11 +166,11 @@ class ErrataPanel(QWidget):
         c = axis.direction
         printed = fr.paper_formula_as_printed(c, lesson.angle, degrees=True)
         self.printed.set_matrix(printed)
-        self.printed.highlight(set(fr.ERRATA[0].entries), WRONG_ENTRY)
+        self.printed.highlight(set(fr.ERRATA[0].entries), colours.current().wrong_accent)
         gram = printed.T @ printed
         self.gram.set_matrix(gram)
         off_identity = {(int(i), int(j)) for i, j in np.argwhere(np.abs(gram - np.eye(3)) > 1e-9)}
-        self.gram.highlight(off_identity, WRONG_ENTRY)
+        self.gram.highlight(off_identity, colours.current().wrong_accent)
         self.printed_checks.setText(self._printed_effect(lesson, printed, gram))
 
         cancelled = fr.printed_composite_product(c, lesson.angle, degrees=True)
@@ -160,9 +192,9 @@ class ErrataPanel(QWidget):
             tr_args(
                 self.tr(
                     "With v<sub>1</sub> = c and the helper v<sub>2</sub> = %1:<br>"
-                    "<span style='color:%2'>printed v<sub>2</sub>′ = %3, "
+                    "<span style='color:%2'>✗ printed v<sub>2</sub>′ = %3, "
                     "v<sub>1</sub>·v<sub>2</sub>′ = %4</span> — it should be 0;<br>"
-                    "<span style='color:%5'>correct v<sub>2</sub>′ = %6, "
+                    "<span style='color:%5'>✓ correct v<sub>2</sub>′ = %6, "
                     "v<sub>1</sub>·v<sub>2</sub>′ = %7</span>."
                 ),
                 vector(construction.helper, 0),

@@ -7,12 +7,12 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
 
 import freerot as fr
 from app.core.lesson import Lesson
-from app.core.palette import FRAME_COLOURS
 from app.core.sections import frame_coordinates
+from app.qt import colours
 from app.qt.controls.common import MatrixView, heading, in_eps, vector
 from app.qt.controls.point_in_frame import PointInFrame
 from app.qt.controls.updates import ShownUpdates
@@ -35,12 +35,9 @@ class FramePanel(QWidget):
         self.point_of = point_of
         layout = QVBoxLayout(self)
         layout.addWidget(heading(self.tr("A = (a  b  c), the axis frame")))
-        titles = tuple(
-            f"<b style='color:{colour}'>{name}</b>"
-            for name, colour in zip("abc", FRAME_COLOURS, strict=True)
-        )
-        self.frame = MatrixView(3, 3, column_titles=titles)
+        self.frame = MatrixView(3, 3, column_titles=self._titles())
         layout.addWidget(self.frame)
+        colours.notifier().changed.connect(self._on_colours_change)
         layout.addWidget(heading(self.tr("Helper vector v2")))
         self.helper = QLabel()
         self.helper.setWordWrap(True)
@@ -61,6 +58,23 @@ class FramePanel(QWidget):
         layout.addWidget(self.point_in_frame)
         layout.addStretch(1)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
+
+    @staticmethod
+    def _titles() -> tuple[str, ...]:
+        """The columns' letters, each in its colour in the scene."""
+        return tuple(
+            f"<b style='color:{colour}'>{name}</b>"
+            for name, colour in zip("abc", colours.current().frame, strict=True)
+        )
+
+    def _on_colours_change(self, *_: object) -> None:
+        grid = self.frame.layout()
+        assert isinstance(grid, QGridLayout)
+        for column, title in enumerate(self._titles()):
+            item = grid.itemAtPosition(0, column)
+            header = item.widget() if item is not None else None
+            if isinstance(header, QLabel):
+                header.setText(title)
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         construction = fr.frame_construction(lesson.axis.direction)

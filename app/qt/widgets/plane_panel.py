@@ -12,8 +12,8 @@ from PySide6.QtGui import QColor, QPainter, QPaintEvent, QPen, QShowEvent
 from PySide6.QtWidgets import QLabel, QSizePolicy, QVBoxLayout, QWidget
 
 from app.core.lesson import Lesson
-from app.core.palette import AXIS_COLOUR, FRAME_COLOURS, MODEL_COLOUR, ORBIT_COLOUR
 from app.core.sections import PlaneTurn, frame_coordinates, plane_turn
+from app.qt import colours
 from app.qt.controls.common import heading, in_eps, monospace, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.i18n import tr_args
@@ -43,6 +43,7 @@ class PlaneDrawing(QWidget):
         self.turn: PlaneTurn | None = None
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.setMinimumHeight(220)
+        colours.notifier().changed.connect(lambda _: self.update())
 
     def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
         """Square enough to read the angle."""
@@ -69,16 +70,17 @@ class PlaneDrawing(QWidget):
             return QPointF(centre.x() + scale * x, centre.y() - scale * y)
 
         ink = self.palette().windowText().color()
+        scheme = colours.current()
         for index, (dx, dy, name) in enumerate(((1.0, 0.0, "a (X)"), (0.0, 1.0, "b (Y)"))):
-            painter.setPen(QPen(QColor(FRAME_COLOURS[index]), 2))
+            painter.setPen(QPen(QColor(scheme.frame[index]), 2))
             tip = QPointF(centre.x() + 1.15 * reach * dx, centre.y() - 1.15 * reach * dy)
             painter.drawLine(centre, tip)
             painter.drawText(tip + QPointF(-30 * dx + 4, 14 * dx - 4), name)
-        painter.setPen(QPen(QColor(ORBIT_COLOUR), 2))
+        painter.setPen(QPen(QColor(scheme.orbit), 2))
         painter.drawEllipse(centre, scale * radius, scale * radius)
         start = math.degrees(math.atan2(*self.turn.xy[::-1]))
         arc = QRectF(centre.x() - 0.45 * reach, centre.y() - 0.45 * reach, 0.9 * reach, 0.9 * reach)
-        painter.setPen(QPen(QColor(AXIS_COLOUR), 2.5))
+        painter.setPen(QPen(QColor(scheme.axis), 2.5))
         # Qt's angles are in 1/16 degree, counter-clockwise on the screen as θ is.
         painter.drawArc(arc, round(16 * start), round(16 * self.turn.angle))
         middle = math.radians(start + self.turn.angle / 2)
@@ -91,7 +93,7 @@ class PlaneDrawing(QWidget):
         )
         for (x, y), name, colour in (
             (self.turn.xy, "p", ink),
-            (self.turn.turned, "p′", QColor(MODEL_COLOUR)),
+            (self.turn.turned, "p′", QColor(scheme.model)),
         ):
             point = screen(float(x), float(y))
             painter.setPen(QPen(colour, 1.5))
@@ -99,8 +101,8 @@ class PlaneDrawing(QWidget):
             painter.setBrush(colour)
             painter.drawEllipse(point, 4.5, 4.5)
             painter.drawText(point + QPointF(7, -7), name)
-        painter.setBrush(QColor(AXIS_COLOUR))
-        painter.setPen(QPen(QColor(AXIS_COLOUR), 1))
+        painter.setBrush(QColor(scheme.axis))
+        painter.setPen(QPen(QColor(scheme.axis), 1))
         painter.drawEllipse(centre, 4, 4)
         painter.end()
 

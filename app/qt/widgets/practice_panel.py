@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QSignalBlocker, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -28,13 +28,27 @@ from app.core.practice import (
     check_angles,
     check_matrix,
 )
+from app.qt import colours, theme
 from app.qt.controls.common import heading, monospace
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.qt.texts import verdict_text
 
-RIGHT_STYLE = "background: #d4f5d9; color: #0d4d1c;"
-WRONG_STYLE = "background: #fbd5d0; color: #6b1208;"
+
+def field_style(correct: bool) -> str:
+    """The style of a checked answer field: shaded, and framed solid (right) or dashed (wrong).
+
+    The frame's line tells right from wrong where its colour cannot; the field's
+    tooltip and the feedback say which in words.
+    """
+    palette = colours.current()
+    accent = palette.right_accent if correct else palette.wrong_accent
+    background, text = theme.shade(accent)
+    wrong_ink, right_ink = palette.inks(theme.is_dark())
+    border = f"2px solid {right_ink}" if correct else f"2px dashed {wrong_ink}"
+    return f"background: {background}; color: {text}; border: {border};"
+
+
 KIND_TITLES = {
     "matrix": QT_TRANSLATE_NOOP("PracticePanel", "the matrix R"),
     "angles": QT_TRANSLATE_NOOP("PracticePanel", "the composite's α and β"),
@@ -152,8 +166,11 @@ class PracticePanel(QWidget):
         layout.addWidget(self.score)
         layout.addStretch(1)
 
+        self._checked: list[tuple[QLineEdit, bool]] = []
+        self._wrong: list[str] = []
         self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
         self.new_exercise()
+        colours.notifier().changed.connect(self.restyle)
 
     @property
     def fields(self) -> list[QLineEdit]:
@@ -176,6 +193,7 @@ class PracticePanel(QWidget):
         self.statement.setText(library_text(exercise.statement()))
         self.matrix_box.setVisible(kind == "matrix")
         self.angles_box.setVisible(kind == "angles")
+        self._checked = []
         for field in [*self.alpha_beta(), *(f for row in self.entries for f in row)]:
             field.clear()
             field.setStyleSheet("")
@@ -209,26 +227,48 @@ class PracticePanel(QWidget):
         else:
             verdicts = check_matrix(exercise, [[f.text() for f in row] for row in self.entries])
         for field, verdict in zip(self.fields, verdicts, strict=True):
-            field.setStyleSheet(RIGHT_STYLE if verdict.correct else WRONG_STYLE)
             # Rich text, so that Qt does not guess: what was typed is escaped, never markup.
             message = verdict_text(verdict.message) if verdict.message else ""
             field.setToolTip(f"<p>{html.escape(message)}</p>" if message else "")
-        right = self.session.submit(verdicts)
-        wrong = [
+        self._checked = [(field, v.correct) for field, v in zip(self.fields, verdicts, strict=True)]
+        self.session.submit(verdicts)
+        self._wrong = [
             html.escape(verdict_text(verdict.message))
             for verdict in verdicts
             if not verdict.correct
         ]
-        if right:
+        self.restyle()
+        self.score.setText(library_text(self.session.score.text()))
+
+    def restyle(self, *_: object) -> None:
+        """Mark the checked fields and the verdict in the current theme's and palette's colours."""
+        checked = getattr(self, "_checked", [])
+        for field, correct in checked:
+            field.setStyleSheet(field_style(correct))
+        if not checked:
+            return
+        wrong_ink, right_ink = colours.current().inks(theme.is_dark())
+        if not self._wrong:
             self.feedback.setText(
-                self.tr("<b style='color:#0d4d1c'>All right.</b> Try a new exercise.")
+                tr_args(
+                    self.tr("<b style='color:%1'>✓ All right.</b> Try a new exercise."), right_ink
+                )
             )
         else:
             self.feedback.setText(
-                tr_args(self.tr("<b style='color:#6b1208'>%1 not right yet:</b><br>"), len(wrong))
-                + "<br>".join(wrong)
+                tr_args(
+                    self.tr("<b style='color:%1'>✗ %2 not right yet:</b><br>"),
+                    wrong_ink,
+                    len(self._wrong),
+                )
+                + "<br>".join(self._wrong)
             )
-        self.score.setText(library_text(self.session.score.text()))
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Mark again for a new theme."""
+        super().changeEvent(event)
+        if event.type() == QEvent.Type.PaletteChange:
+            self.restyle()
 
     def reveal(self) -> None:
         """Fill in the answer; the exercise then no longer counts as solved."""
@@ -244,6 +284,7 @@ class PracticePanel(QWidget):
             for i, row in enumerate(self.entries):
                 for j, field in enumerate(row):
                     field.setText(number(answer[i, j], 4))
+        self._checked = []
         for field in self.fields:
             field.setStyleSheet("")
         self.feedback.setText(

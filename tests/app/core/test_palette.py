@@ -30,3 +30,42 @@ def test_the_light_theme_keeps_the_accent_itself():
 def test_a_malformed_colour_says_what_was_expected():
     with pytest.raises(ValueError, match="expected '#rrggbb', got 'red'"):
         palette.rgb("red")
+
+
+@pytest.mark.parametrize("background", ["#ffffff", palette.DARK_BACKGROUND])
+def test_the_axes_and_the_triad_show_on_either_scene_background(background):
+    # About WCAG's 3:1 for graphics, so that a thin axis line is seen on a projector.
+    for colour in (*palette.DEFAULT.world, *palette.DEFAULT.frame):
+        assert palette.contrast_ratio(colour, background) >= 2.9, (colour, background)
+
+
+@pytest.mark.parametrize("colours", [palette.DEFAULT, palette.CLASSIC])
+def test_the_wrong_and_right_inks_read_on_light_and_dark_panels(colours):
+    for dark, base in ((False, "#ffffff"), (False, "#efefef"), (True, "#2b2d31")):
+        for ink in colours.inks(dark):
+            assert palette.contrast_ratio(ink, base) >= palette.MINIMUM_CONTRAST, (ink, base)
+
+
+def test_the_default_palette_never_tells_wrong_from_right_by_red_and_green():
+    from app.core import colour_vision as cv
+
+    default = palette.DEFAULT
+    for deficiency in cv.DEFICIENCIES:
+        for first, second in (
+            (default.wrong_ink, default.right_ink),
+            (default.dark_wrong_ink, default.dark_right_ink),
+            (default.wrong_accent, default.right_accent),
+        ):
+            assert cv.difference(palette.rgb(first), palette.rgb(second), deficiency) >= 10
+    classic = palette.CLASSIC
+    assert (
+        cv.difference(
+            palette.rgb(classic.wrong_ink), palette.rgb(classic.right_ink), "deuteranopia"
+        )
+        < 10
+    )
+
+
+def test_the_palettes_are_found_by_name():
+    assert palette.PALETTES["default"] is palette.DEFAULT
+    assert palette.PALETTES["classic"].world == ("#d62728", "#2ca02c", "#1f5fd6")

@@ -3,7 +3,7 @@
 import re
 
 import pytest
-from PySide6.QtGui import QColor, QImage
+from PySide6.QtGui import QColor, QImage, QPalette
 
 from app.core import palette
 from app.qt import theme
@@ -82,3 +82,50 @@ def test_the_errata_inks_read_on_the_dark_theme(dark):
     window = theme.base_colour()
     for ink in inks():
         assert palette.contrast_ratio(ink, window) >= 4.5, ink
+
+
+def _system_palette(window, text, base=None, entered=None):
+    """A palette as a system theme hands it to Qt: its window, text and fields' colours."""
+    colours = QPalette(QColor(window))
+    for group in (QPalette.ColorGroup.Active, QPalette.ColorGroup.Inactive):
+        colours.setColor(group, QPalette.ColorRole.Window, QColor(window))
+        colours.setColor(group, QPalette.ColorRole.WindowText, QColor(text))
+        colours.setColor(group, QPalette.ColorRole.Base, QColor(base or window))
+        colours.setColor(group, QPalette.ColorRole.Text, QColor(entered or text))
+    return colours
+
+
+@pytest.mark.parametrize(
+    "window, text",
+    [("#000000", "#ffffff"), ("#000000", "#ffff00"), ("#ffffff", "#000000")],
+    ids=["high-contrast-black", "high-contrast-1", "high-contrast-white"],
+)
+def test_a_high_contrast_system_palette_gets_black_and_white_not_our_greys(qapp, window, text):
+    system = _system_palette(window, text)
+    assert theme.is_high_contrast(system, ask_system=False)
+    for name, back in (("light", "#ffffff"), ("dark", "#000000")):
+        chosen = theme.theme_palette(name, system, high_contrast=True)
+        ink = chosen.color(QPalette.ColorRole.WindowText).name()
+        assert chosen.color(QPalette.ColorRole.Window).name() == back
+        assert palette.contrast_ratio(back, ink) == pytest.approx(21.0)
+    kept = theme.theme_palette("system", system, high_contrast=True)
+    assert kept.color(QPalette.ColorRole.WindowText).name() == text
+    # The scene follows: pure black or white behind the model, not DARK_BACKGROUND.
+    background, _ = theme.scene_colours(system)
+    assert background == ("#000000" if window == "#000000" else "#ffffff")
+
+
+def test_the_usual_light_and_dark_palettes_are_not_high_contrast(qapp):
+    for colours in (
+        theme.light_palette(),
+        theme.dark_palette(),
+        _system_palette("#efefef", "#000000", "#ffffff"),
+        _system_palette("#fafafa", "#2e3436", "#ffffff"),
+    ):
+        assert not theme.is_high_contrast(colours, ask_system=False)
+        assert (
+            theme.theme_palette("dark", colours, high_contrast=False)
+            .color(QPalette.ColorRole.Window)
+            .name()
+            == "#2b2d31"
+        )

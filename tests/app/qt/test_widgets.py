@@ -299,7 +299,7 @@ def practice_panel(qtbot, state):
 
 
 def test_practice_accepts_a_correct_matrix_and_names_a_wrong_entry(qtbot, state):
-    from app.qt.widgets.practice_panel import RIGHT_STYLE, WRONG_STYLE
+    from app.qt.widgets.practice_panel import field_style
 
     panel = practice_panel(qtbot, state)
     before = state.lesson
@@ -309,8 +309,11 @@ def test_practice_accepts_a_correct_matrix_and_names_a_wrong_entry(qtbot, state)
             field.setText(f"{answer[i, j]:.4f}")
     panel.entries[2][0].setText(f"{answer[2, 0] + 0.3:.4f}")
     panel.check()
-    assert panel.entries[2][0].styleSheet() == WRONG_STYLE
-    assert panel.entries[0][0].styleSheet() == RIGHT_STYLE
+    assert panel.entries[2][0].styleSheet() == field_style(False)
+    assert panel.entries[0][0].styleSheet() == field_style(True)
+    # Told apart by the frame's line and in words, not by the shade alone.
+    assert "dashed" in field_style(False) and "solid" in field_style(True)
+    assert "✗ 1 not right yet" in panel.feedback.text()
     assert "r31 is not right: it comes from (1−cos θ)·c1·c3 − sin θ·c2" in panel.feedback.text()
     assert "Score: 0 of 1 solved" in panel.score.text()
     panel.entries[2][0].setText(f"{answer[2, 0]:.4f}")
