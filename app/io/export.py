@@ -25,6 +25,7 @@ import freerot as fr
 from app.core import timeline
 from app.core.atomic import write_atomically
 from app.core.lesson import Lesson
+from app.core.palette import DEFAULT, Palette
 from app.io import models
 from app.scene.offscreen import DEFAULT_SIZE, Image, OffscreenScene, check_size
 from app.scene.offscreen import ExportError as ExportError
@@ -115,6 +116,7 @@ def render_image(
     *,
     presentation: bool = False,
     mesh: pv.PolyData | None = None,
+    colours: Palette = DEFAULT,
 ) -> Image:
     """Draw a lesson off-screen, and write it as a PNG if ``path`` is given.
 
@@ -127,13 +129,15 @@ def render_image(
     presentation : bool
     mesh : pyvista.PolyData, optional
         The model's mesh, as the window holds it; read from ``lesson.model`` if not given.
+    colours : Palette
+        The scene's colours.
 
     Returns
     -------
     image : ndarray, shape (height, width, 3), uint8
     """
     target = _check_target(path, IMAGE_SUFFIXES) if path is not None else None
-    with OffscreenScene(size, presentation) as offscreen:
+    with OffscreenScene(size, presentation, colours) as offscreen:
         image = offscreen.draw(
             lesson, mesh if mesh is not None else models.model_mesh(lesson.model)
         )
@@ -181,6 +185,7 @@ def export_animation(
     presentation: bool = False,
     progress: Progress | None = None,
     mesh: pv.PolyData | None = None,
+    colours: Palette = DEFAULT,
 ) -> Path:
     """Write the lessons as the frames of a GIF or an MP4.
 
@@ -201,6 +206,8 @@ def export_animation(
         ``progress(done, total)`` after each frame; returning False cancels.
     mesh : pyvista.PolyData, optional
         The model's mesh; read from the first lesson's model if not given.
+    colours : Palette
+        The scene's colours.
 
     Returns
     -------
@@ -238,7 +245,7 @@ def export_animation(
             )
         else:
             writer = GifWriter(temporary, fps)
-        with writer, OffscreenScene((width, height), presentation) as offscreen:
+        with writer, OffscreenScene((width, height), presentation, colours) as offscreen:
             for index, lesson in enumerate(lessons, start=1):
                 frame_mesh = None
                 if index == 1:

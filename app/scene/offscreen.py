@@ -14,6 +14,7 @@ import pyvista as pv
 from numpy.typing import NDArray
 
 from app.core.lesson import Lesson
+from app.core.palette import DEFAULT, Palette
 from app.scene.scene import Scene
 
 DEFAULT_SIZE = (1280, 800)
@@ -127,9 +128,16 @@ class OffscreenScene:
         Width and height in pixels.
     presentation : bool
         Thick lines and large labels, as in the window's presentation mode.
+    colours : Palette
+        The scene's colours: the default palette, or the classic one.
     """
 
-    def __init__(self, size: tuple[int, int] = DEFAULT_SIZE, presentation: bool = False) -> None:
+    def __init__(
+        self,
+        size: tuple[int, int] = DEFAULT_SIZE,
+        presentation: bool = False,
+        colours: Palette = DEFAULT,
+    ) -> None:
         use_offscreen_window()
         theme = pv.themes.Theme()
         theme.multi_samples = 0
@@ -137,6 +145,7 @@ class OffscreenScene:
         theme.font.family = "arial"
         self.plotter = pv.Plotter(off_screen=True, window_size=list(check_size(size)), theme=theme)
         self.scene = Scene(self.plotter)
+        self.scene.set_palette(colours, render=False)
         self.scene.captions = True
         self.scene.set_presentation(presentation)
 

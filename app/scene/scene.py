@@ -127,6 +127,7 @@ class Scene:
         self._orientation = plotter.add_axes(  # type: ignore[call-arg]
             color="black", line_width=3, labels_off=False, interactive=False
         )
+        self.set_palette(self.colours, render=False)
 
     @property
     def lesson(self) -> Lesson | None:
@@ -316,6 +317,12 @@ class Scene:
         for key, colour in labels.items():
             with contextlib.suppress(KeyError):  # not drawn yet: drawn in the new colours
                 self.labels.actor(key).GetTextProperty().SetColor(pv.Color(colour).float_rgb)
+        # The corner axes too, so that X, Y and Z are one colour each wherever they are drawn.
+        for name, colour in zip("XYZ", colours.world, strict=True):
+            for part in ("Shaft", "Tip"):
+                getter = getattr(self._orientation, f"Get{name}Axis{part}Property", None)
+                if getter is not None:
+                    getter().SetColor(pv.Color(colour).float_rgb)
         if render:
             self.plotter.render()
 
