@@ -130,6 +130,8 @@ class MainWindow(QMainWindow):
         self.scene.set_palette(colours.current(), render=False)
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
+        self.scene.ghost_text = self.tr("start")
+        self.scene.printed_ghost_text = self.tr("as printed")
         self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
         self.keyboard = KeyboardFocus(self, self.plotter, self.blank)
         self.detail = MotionDetail(

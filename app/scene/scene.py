@@ -113,6 +113,9 @@ class Scene:
         self.caption_text: Callable[[Lesson], str] = caption
         #: The word beside the axis's fixed points, in the interface's language.
         self.fixed_text = "fixed"
+        #: The words beside the ghost of the start pose and beside the printed formula's ghost.
+        self.ghost_text = "start"
+        self.printed_ghost_text = "as printed"
         #: A font with the caption's and labels' letters: Greek, and CJK where needed.
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
@@ -207,7 +210,9 @@ class Scene:
         self.labels.move("fixed_", carried)
         self._set_angles(lesson, triad)
         if lesson.view.wrong_ghost:
-            self.actors["wrong_ghost"].user_matrix = printed_matrix(lesson)
+            printed = printed_matrix(lesson)
+            self.actors["wrong_ghost"].user_matrix = printed
+            self.labels.move("wrong_", printed)
         guides = GUIDES.get(lesson.method, {}).get(lesson.step, ())
         self.actors["guide_xz"].SetVisibility("guide_xz" in guides)
         self.actors["label_guide_0"].SetVisibility("guide_xz" in guides)
@@ -291,8 +296,9 @@ class Scene:
             getter = getattr(axes, name, None)
             if getter is not None:
                 getter().GetCaptionTextProperty().SetColor(pv.Color(text).float_rgb)
-        with contextlib.suppress(KeyError):  # the axis, and its label, may not be drawn yet
-            self.labels.actor("fixed_0").GetTextProperty().SetColor(pv.Color(text).float_rgb)
+        for key in ("fixed_0", "ghost_0", "wrong_0"):
+            with contextlib.suppress(KeyError):  # the axis, and its labels, may not be drawn yet
+                self.labels.actor(key).GetTextProperty().SetColor(pv.Color(text).float_rgb)
         if self.captions and self._lesson is not None:
             self.refresh_caption(self._lesson)
 
@@ -620,7 +626,24 @@ class Scene:
         self._replace("fixed_points", fixed, color=self.colours.point)
         # The word, unlike the dots, is text: it takes the theme's text colour to stay readable.
         self._set_labels("fixed", marks[-1:], [self.fixed_text], (self.text_colour,))
+        # A ghost is told from the model by a word as well as by being faint: at the
+        # model's point farthest from the axis, where the poses lie farthest apart.
+        far = self._farthest_from_axis(lesson)[None, :]
+        self._set_labels("ghost", far, [self.ghost_text], (self.text_colour,))
+        self._set_labels("wrong", far, [self.printed_ghost_text], (self.text_colour,))
         self._set_guides(place, u)
+
+    def _farthest_from_axis(self, lesson: Lesson) -> FloatArray:
+        """The model's point at rest farthest from the axis, shape (3,)."""
+        assert self._mesh is not None
+        points = np.asarray(self._mesh.points, dtype=np.float64)
+        if len(points) == 0:
+            return np.asarray(lesson.axis.point, dtype=np.float64)
+        axis = lesson.axis
+        relative = points - axis.point
+        off_axis = relative - np.outer(relative @ axis.direction, axis.direction)
+        farthest: FloatArray = points[int(np.argmax(np.einsum("ij,ij->i", off_axis, off_axis)))]
+        return farthest
 
     def _set_guides(self, place: Placement, u: FloatArray) -> None:
         """The XZ plane and the Z axis through O, as large as the scene after step 1."""
@@ -747,7 +770,7 @@ class Scene:
     def _set_visibility(self, lesson: Lesson) -> None:
         view = lesson.view
         groups = {
-            "ghost": (view.ghost, ("ghost",)),
+            "ghost": (view.ghost, ("ghost", "label_ghost_0")),
             "orbit": (view.orbit, ("orbit", "orbit_foot", "orbit_radius", "orbit_marker")),
             "frame": (
                 view.frame,
@@ -760,7 +783,7 @@ class Scene:
                     "label_frame_2",
                 ),
             ),
-            "wrong_ghost": (view.wrong_ghost, ("wrong_ghost",)),
+            "wrong_ghost": (view.wrong_ghost, ("wrong_ghost", "label_wrong_0")),
             "coordinates": (view.coordinates, ("coordinate_a", "coordinate_b", "coordinate_c")),
             "world": (
                 view.world_axes,

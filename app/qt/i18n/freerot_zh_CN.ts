@@ -507,322 +507,332 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>不动点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="170"/>
+        <location filename="../window.py" line="133"/>
+        <source>start</source>
+        <translation>起始</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="134"/>
+        <source>as printed</source>
+        <translation>按印刷公式</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="172"/>
         <source>Axis and angle</source>
         <translation>旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../window.py" line="171"/>
+        <location filename="../window.py" line="173"/>
         <source>Steps</source>
         <translation>步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="172"/>
+        <location filename="../window.py" line="174"/>
         <source>Frame A</source>
         <translation>坐标系 A</translation>
     </message>
     <message>
-        <location filename="../window.py" line="173"/>
+        <location filename="../window.py" line="175"/>
         <source>§1 Plane</source>
         <translation>§1 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="174"/>
+        <location filename="../window.py" line="176"/>
         <source>Errata</source>
         <translation>勘误</translation>
     </message>
     <message>
-        <location filename="../window.py" line="175"/>
+        <location filename="../window.py" line="177"/>
         <source>Practice</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location filename="../window.py" line="176"/>
+        <location filename="../window.py" line="178"/>
         <source>Matrix</source>
         <translation>矩阵</translation>
     </message>
     <message>
-        <location filename="../window.py" line="177"/>
+        <location filename="../window.py" line="179"/>
         <source>Compare</source>
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="255"/>
+        <location filename="../window.py" line="257"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="256"/>
+        <location filename="../window.py" line="258"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="257"/>
+        <location filename="../window.py" line="259"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="258"/>
+        <location filename="../window.py" line="260"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="259"/>
+        <location filename="../window.py" line="261"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="260"/>
+        <location filename="../window.py" line="262"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="261"/>
+        <location filename="../window.py" line="263"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="264"/>
+        <location filename="../window.py" line="266"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="265"/>
+        <location filename="../window.py" line="267"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="267"/>
+        <location filename="../window.py" line="269"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="269"/>
+        <location filename="../window.py" line="271"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="271"/>
+        <location filename="../window.py" line="273"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="274"/>
+        <location filename="../window.py" line="276"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="278"/>
+        <location filename="../window.py" line="280"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="283"/>
+        <location filename="../window.py" line="285"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="285"/>
+        <location filename="../window.py" line="287"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="287"/>
+        <location filename="../window.py" line="289"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="296"/>
+        <location filename="../window.py" line="298"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="309"/>
+        <location filename="../window.py" line="311"/>
         <source>Ghost of the start pose</source>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="310"/>
+        <location filename="../window.py" line="312"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="311"/>
+        <location filename="../window.py" line="313"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="312"/>
+        <location filename="../window.py" line="314"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="313"/>
+        <location filename="../window.py" line="315"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="321"/>
+        <location filename="../window.py" line="323"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="327"/>
+        <location filename="../window.py" line="329"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="329"/>
+        <location filename="../window.py" line="331"/>
         <source>Look along the axis (down c, from its tip)</source>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="330"/>
+        <location filename="../window.py" line="332"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="331"/>
+        <location filename="../window.py" line="333"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="332"/>
+        <location filename="../window.py" line="334"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="333"/>
+        <location filename="../window.py" line="335"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="339"/>
+        <location filename="../window.py" line="341"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="343"/>
+        <location filename="../window.py" line="345"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="344"/>
+        <location filename="../window.py" line="346"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../window.py" line="348"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="349"/>
+        <location filename="../window.py" line="351"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="352"/>
+        <location filename="../window.py" line="354"/>
         <source>Pick the axis point u on the model</source>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="353"/>
+        <location filename="../window.py" line="355"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="354"/>
+        <location filename="../window.py" line="356"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="359"/>
+        <location filename="../window.py" line="361"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="361"/>
+        <location filename="../window.py" line="363"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="375"/>
+        <location filename="../window.py" line="377"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="378"/>
+        <location filename="../window.py" line="380"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="381"/>
+        <location filename="../window.py" line="383"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="385"/>
+        <location filename="../window.py" line="387"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="391"/>
+        <location filename="../window.py" line="393"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="396"/>
+        <location filename="../window.py" line="398"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="399"/>
+        <location filename="../window.py" line="401"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="400"/>
+        <location filename="../window.py" line="402"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../window.py" line="404"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="408"/>
+        <location filename="../window.py" line="410"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="410"/>
+        <location filename="../window.py" line="412"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="413"/>
+        <location filename="../window.py" line="415"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="471"/>
+        <location filename="../window.py" line="473"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="531"/>
+        <location filename="../window.py" line="533"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="567"/>
+        <location filename="../window.py" line="569"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="577"/>
+        <location filename="../window.py" line="579"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>

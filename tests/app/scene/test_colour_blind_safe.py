@@ -104,3 +104,18 @@ def test_the_letters_are_shown_with_their_colours(offscreen):
         actor = scene.labels.actor(key)
         assert actor.GetVisibility() and actor.GetInput() == text
     assert scene.labels.boxes().keys() >= {"world_0", "world_1", "world_2"}
+
+
+def test_the_ghosts_are_named_in_words_and_shown_with_them(offscreen):
+    from app.core.lesson import ViewOptions
+
+    scene = offscreen.scene
+    offscreen.draw(LESSON.replace(view=ViewOptions(wrong_ghost=True)))
+    ghost, printed = scene.labels.actor("ghost_0"), scene.labels.actor("wrong_0")
+    assert (ghost.GetInput(), printed.GetInput()) == ("start", "as printed")
+    assert ghost.GetVisibility() and printed.GetVisibility()
+    # The start pose is translucent, the model solid.
+    assert scene.actors["ghost"].prop.opacity < 0.5 <= scene.actors["model"].prop.opacity
+    offscreen.draw(LESSON.replace(view=ViewOptions(ghost=False)))
+    assert not scene.labels.actor("ghost_0").GetVisibility()
+    assert not scene.labels.actor("wrong_0").GetVisibility()
