@@ -28,6 +28,7 @@ import pyvista as pv
 import freerot as fr
 from app.core import formatting as fmt
 from app.core.lesson import ANGLE_LIMIT, Lesson
+from app.core.palette import DEFAULT, Palette
 from app.core.placement import caption, model_matrix
 from app.io import models
 from app.scene.offscreen import OffscreenScene
@@ -141,6 +142,8 @@ class NotebookView:
         One of :data:`BACKENDS`.
     size : (int, int)
         The scene's width and height in pixels.
+    colours : Palette
+        The scene's colours: :data:`app.core.palette.DEFAULT` or ``CLASSIC``.
 
     Attributes
     ----------
@@ -159,6 +162,7 @@ class NotebookView:
         mesh: pv.PolyData | None = None,
         backend: str = "auto",
         size: tuple[int, int] = DEFAULT_SIZE,
+        colours: Palette = DEFAULT,
     ) -> None:
         import ipywidgets as widgets
 
@@ -166,6 +170,7 @@ class NotebookView:
         self._mesh = mesh if mesh is not None else models.model_mesh(self.lesson.model)
         self.backend = choose_backend(backend)
         self.size = size
+        self.colours = colours
         self._offscreen: OffscreenScene | None = None
         self._viewer: Any = None
         self.scene = self._build_scene()
@@ -260,10 +265,11 @@ class NotebookView:
 
     def _build_scene(self) -> Scene:
         if self.backend == "static":
-            self._offscreen = OffscreenScene(self.size)
+            self._offscreen = OffscreenScene(self.size, colours=self.colours)
             return self._offscreen.scene
         plotter = pv.Plotter(notebook=True, window_size=list(self.size))
         scene = Scene(plotter)
+        scene.set_palette(self.colours, render=False)
         scene.captions = True
         scene.show(self.lesson, self._mesh, render=False)
         return scene
@@ -296,7 +302,7 @@ class NotebookView:
             first = self._offscreen.scene.lesson is None
             image = self._offscreen.draw(self.lesson, self._mesh if first else None)
         else:
-            with OffscreenScene(self.size) as offscreen:
+            with OffscreenScene(self.size, colours=self.colours) as offscreen:
                 image = offscreen.draw(self.lesson, self._mesh)
         buffer = io.BytesIO()
         iio.imwrite(buffer, image, extension=".png")
@@ -326,6 +332,7 @@ def show(
     mesh: pv.PolyData | None = None,
     backend: str = "auto",
     size: tuple[int, int] = DEFAULT_SIZE,
+    colours: Palette = DEFAULT,
     **changes: Any,
 ) -> NotebookView:
     """Show a lesson's scene in a notebook, with widgets for the axis, the angle and the step.
@@ -340,6 +347,8 @@ def show(
         ``"auto"``, ``"trame"`` (interactive, needs a live Jupyter front end) or
         ``"static"`` (an off-screen image, redrawn when a widget changes).
     size : (int, int)
+    colours : Palette
+        The scene's colours: the colour-blind-safe default, or ``CLASSIC``.
     **changes
         Fields of the lesson to change, such as ``point=(1, 0, 0)``,
         ``direction=(0, 1, 1)``, ``angle=60`` or ``model="die"``.
@@ -353,4 +362,4 @@ def show(
     if changes:
         chosen = chosen.replace(**changes)
         chosen.axis  # noqa: B018 - a bad axis raises here, naming the argument
-    return NotebookView(chosen, mesh=mesh, backend=backend, size=size)
+    return NotebookView(chosen, mesh=mesh, backend=backend, size=size, colours=colours)

@@ -299,6 +299,7 @@ class Scene:
         for key in ("fixed_0", "ghost_0", "wrong_0"):
             with contextlib.suppress(KeyError):  # the axis, and its labels, may not be drawn yet
                 self.labels.actor(key).GetTextProperty().SetColor(pv.Color(text).float_rgb)
+        self._veil_ghost_labels()
         if self.captions and self._lesson is not None:
             self.refresh_caption(self._lesson)
 
@@ -631,7 +632,16 @@ class Scene:
         far = self._farthest_from_axis(lesson)[None, :]
         self._set_labels("ghost", far, [self.ghost_text], (self.text_colour,))
         self._set_labels("wrong", far, [self.printed_ghost_text], (self.text_colour,))
+        self._veil_ghost_labels()
         self._set_guides(place, u)
+
+    def _veil_ghost_labels(self) -> None:
+        """A veil of the background behind the ghosts' words, which often lie over the model."""
+        for key in ("ghost_0", "wrong_0"):
+            with contextlib.suppress(KeyError):
+                prop = self.labels.actor(key).GetTextProperty()
+                prop.SetBackgroundColor(pv.Color(self.background_colour).float_rgb)
+                prop.SetBackgroundOpacity(0.6)
 
     def _farthest_from_axis(self, lesson: Lesson) -> FloatArray:
         """The model's point at rest farthest from the axis, shape (3,)."""

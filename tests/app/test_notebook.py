@@ -5,6 +5,7 @@ from pathlib import Path
 import nbformat
 import numpy as np
 import pytest
+import pyvista as pv
 from nbclient import NotebookClient
 
 import freerot as fr
@@ -98,3 +99,14 @@ def test_the_backend_is_chosen_by_name_or_environment(monkeypatch):
     assert choose_backend("trame") == "trame"
     with pytest.raises(ValueError, match="backend: expected one of"):
         NotebookView(Lesson(), backend="vtk.js")
+
+
+def test_the_scene_can_be_drawn_in_the_classic_colours():
+    from app.core.palette import CLASSIC
+
+    shown = show(model="letter F", backend="static", size=(160, 100), colours=CLASSIC)
+    try:
+        actor = shown.scene.actors["world_x"]
+        assert pv.Color(actor.prop.color).hex_rgb == CLASSIC.world[0]
+    finally:
+        shown.close()

@@ -340,3 +340,14 @@ def test_the_command_reads_a_saved_lesson(tmp_path, capsys):
     assert main(["export-html", str(saved), "-o", str(target)]) == 0
     data = page_data_of(target)
     assert (data["method"], data["step"], data["angle"]) == ("frame", 2, 120.0)
+
+
+def test_the_page_draws_in_the_palette_it_is_given():
+    from app.core.palette import CLASSIC, DEFAULT
+
+    mesh = pv.Cube().triangulate()
+    lesson = Lesson(point=(0.0, 0.0, 0.0), direction=(0.0, 0.0, 1.0), angle=30.0)
+    assert web_export.page_data(lesson, mesh)["palette"]["world"] == list(DEFAULT.world)
+    classic = web_export.page_data(lesson, mesh, colours=CLASSIC)["palette"]
+    assert classic["world"] == list(CLASSIC.world) and classic["frame"] == list(CLASSIC.frame)
+    assert classic["axis"] == CLASSIC.axis and classic["orbit"] == CLASSIC.orbit

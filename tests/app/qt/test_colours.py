@@ -64,3 +64,27 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(win
     assert _colour(scene.actors["world_y"]) == DEFAULT.world[1]
     errata = window.errata_panel.findChildren(ErratumView)
     assert all(DEFAULT.wrong_ink in view.printed_word.text() for view in errata)
+
+
+def test_the_practice_verdicts_are_marked_again_in_a_new_palette(qtbot, state):
+    from app.core.practice import PracticeSession
+    from app.qt.widgets.practice_panel import PracticePanel
+
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    answer = panel.session.exercise.rotation
+    for i, row in enumerate(panel.entries):
+        for j, field in enumerate(row):
+            field.setText(f"{answer[i, j] + (0.3 if (i, j) == (0, 1) else 0.0):.4f}")
+    panel.check()
+    wrong, right = panel.entries[0][1], panel.entries[0][0]
+    assert DEFAULT.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
+    assert _plain(panel.feedback.text()).startswith("✗ 1 not right yet")
+    try:
+        colours.use(CLASSIC)
+        assert CLASSIC.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
+        assert CLASSIC.right_ink in right.styleSheet() and "solid" in right.styleSheet()
+        assert CLASSIC.wrong_ink in panel.feedback.text()
+    finally:
+        colours.use(DEFAULT)
+    assert DEFAULT.right_ink in right.styleSheet()
