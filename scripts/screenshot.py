@@ -5,7 +5,7 @@
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
-        [--theme system|light|dark] [--language en|zh_CN] [--first-launch]
+        [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
@@ -57,6 +57,7 @@ def main() -> None:
     parser.add_argument("--scroll", action="store_true", help="scroll the tab to its end")
     parser.add_argument("--theme", default="system")
     parser.add_argument("--language", default="")
+    parser.add_argument("--classic-colours", action="store_true")
     parser.add_argument("--first-launch", action="store_true")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
@@ -67,6 +68,7 @@ def main() -> None:
     application.setFont(font)
     settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)
     settings.setValue("view/theme", args.theme)
+    settings.setValue("view/classic_colours", args.classic_colours)
     if args.language:
         settings.setValue("view/language", args.language)
     lesson = Lesson(

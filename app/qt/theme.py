@@ -249,6 +249,13 @@ class ThemeMenu(QMenu):
             group.addAction(action)
             self.addAction(action)
             self.theme_actions[name] = action
+        # A high-contrast setting switched on or off while the app runs is followed at once.
+        self._style_hints = QGuiApplication.styleHints()
+        self._accessibility = self._style_hints.accessibility()
+        self._accessibility.contrastPreferenceChanged.connect(self._on_contrast_change)
+
+    def _on_contrast_change(self, *_: object) -> None:
+        self.choose(saved_theme(self.settings))
 
     def choose(self, name: str) -> None:
         """Apply theme ``name`` and remember it."""

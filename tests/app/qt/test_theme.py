@@ -129,3 +129,15 @@ def test_the_usual_light_and_dark_palettes_are_not_high_contrast(qapp):
             .name()
             == "#2b2d31"
         )
+
+
+def test_a_change_of_the_systems_contrast_setting_applies_the_theme_again(qapp, settings):
+    from PySide6.QtCore import Qt
+    from PySide6.QtGui import QGuiApplication
+
+    changes = []
+    menu = theme.ThemeMenu(settings, lambda: changes.append(True))
+    hints = QGuiApplication.styleHints()
+    hints.accessibility().contrastPreferenceChanged.emit(Qt.ContrastPreference.HighContrast)
+    assert changes == [True]
+    menu.deleteLater()
