@@ -209,6 +209,20 @@ def shade(accent: str, colours: QPalette | None = None) -> tuple[str, str]:
     return palette.shade(accent, base_colour(colours), text), text
 
 
+#: The type size, in points, that the scene's labels and captions are drawn for.
+BASE_POINTS = 11.0
+
+
+def text_scale() -> float:
+    """How much larger than :data:`BASE_POINTS` the system's font is, never less than 1.
+
+    Windows' and macOS's text scaling make the system font larger; the scene's
+    labels, which are drawn by VTK and not by Qt, follow it through this factor.
+    """
+    points = QGuiApplication.font().pointSizeF()
+    return min(4.0, max(1.0, points / BASE_POINTS)) if points > 0 else 1.0
+
+
 def scene_colours(colours: QPalette | None = None) -> tuple[str, str]:
     """The scene's background and text colours for the palette: dark on dark themes."""
     if is_high_contrast(colours):

@@ -128,6 +128,7 @@ class MainWindow(QMainWindow):
         self.scene = Scene(self.plotter)
         self.scene.set_colours(*theme.scene_colours())
         self.scene.set_palette(colours.current(), render=False)
+        self.scene.set_text_scale(theme.text_scale())
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
         self.scene.ghost_text = self.tr("start")

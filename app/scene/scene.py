@@ -123,6 +123,8 @@ class Scene:
         #: The colours of the axes, the triad, the ghosts and the arcs.
         self.colours: Palette = DEFAULT
         self.caption_points = 0
+        #: How much larger than usual the labels and captions are set, from the system's font.
+        self.text_scale = 1.0
         self.caption_fits = True
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
@@ -384,7 +386,7 @@ class Scene:
         count = fr.STEP_COUNTS[lesson.method]
         texts = [self.caption_text(lesson.replace(step=k, fraction=1.0)) for k in range(count + 1)]
         scale = self._dpi_scale()
-        largest = 26 if self.presentation else 14
+        largest = round((26 if self.presentation else 14) * self.text_scale)
         size = int(max(8, min(largest, width / (34 * scale))))
         room = width - 32
         widest = max(self._caption_width(t, size) for t in texts)
@@ -474,7 +476,23 @@ class Scene:
         for name in "xyz":
             if f"world_{name}" in self.actors:
                 self.actors[f"world_{name}"].prop.line_width = self._line_width
-        self.labels.set_font_size(34 if on else 22)
+        self.labels.set_font_size(round((34 if on else 22) * self.text_scale))
+
+    def set_text_scale(self, scale: float) -> None:
+        """Labels and captions ``scale`` times their usual size, as the system's text scaling asks.
+
+        Raises
+        ------
+        ValueError
+            For a scale that is not finite or not in [0.5, 4].
+        """
+        if not (0.5 <= scale <= 4.0):
+            raise ValueError(f"scale: expected a number from 0.5 to 4, got {scale!r}")
+        self.text_scale = float(scale)
+        self.set_presentation(self.presentation)
+        self._caption_shown = None
+        if self.captions and self._lesson is not None:
+            self.refresh_caption(self._lesson)
 
     def fit_camera(self) -> None:
         """Look at the model and the axis from the usual oblique view."""

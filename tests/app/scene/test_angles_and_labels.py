@@ -147,3 +147,23 @@ def test_labels_keep_off_the_caption():
         assert not [key for key, box in boxes.items() if box.overlaps(caption, 0.0)]
     finally:
         plotter.close()
+
+
+def test_labels_and_the_caption_grow_with_the_systems_text_scaling(scene):
+    scene.captions = True
+    scene.show(Lesson())
+    scene.plotter.screenshot(return_img=True)
+    usual = scene.labels.boxes()["world_0"]
+    caption = scene.caption_points
+    scene.set_text_scale(1.5)
+    # A label's size is measured at a render, so the new size is laid out at the next.
+    scene.plotter.render()
+    scene.plotter.screenshot(return_img=True)
+    larger = scene.labels.boxes()["world_0"]
+    assert scene.labels.font_size == 33
+    assert larger.y1 - larger.y0 > 1.3 * (usual.y1 - usual.y0)
+    assert scene.caption_points >= caption
+    scene.set_presentation(True)
+    assert scene.labels.font_size == 51
+    with pytest.raises(ValueError, match="scale: expected a number from 0.5 to 4, got nan"):
+        scene.set_text_scale(float("nan"))
