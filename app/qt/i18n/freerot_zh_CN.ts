@@ -234,47 +234,47 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ErrataPanel</name>
     <message>
-        <location filename="../widgets/errata_panel.py" line="110"/>
+        <location filename="../widgets/errata_panel.py" line="91"/>
         <source>Formula (3) as printed, for this axis and angle</source>
         <translation>论文印刷的公式 (3)，用于当前的轴和角度</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="113"/>
+        <location filename="../widgets/errata_panel.py" line="94"/>
         <source>Its PᵀP, which a rotation has equal to I</source>
         <translation>它的 PᵀP（旋转矩阵的 PᵀP 应等于 I）</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="127"/>
-        <source>X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis</source>
-        <translation>当前轴的 X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹</translation>
-    </message>
-    <message>
-        <location filename="../widgets/errata_panel.py" line="182"/>
-        <source>max |product − I| = %1 ε: every point stays where it is, so the printed order rotates nothing, whatever θ.</source>
-        <translation>max |乘积 − I| = %1 ε：每个点都留在原处，所以无论 θ 为何值，按印刷的顺序什么也不旋转。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/errata_panel.py" line="120"/>
+        <location filename="../widgets/errata_panel.py" line="101"/>
         <source>Show the ghost of P: the model as P moves it</source>
         <translation>显示 P 的虚影：按 P 变换后的模型</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="194"/>
+        <location filename="../widgets/errata_panel.py" line="108"/>
+        <source>X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis</source>
+        <translation>当前轴的 X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/errata_panel.py" line="150"/>
+        <source>max |product − I| = %1 ε: every point stays where it is, so the printed order rotates nothing, whatever θ.</source>
+        <translation>max |乘积 − I| = %1 ε：每个点都留在原处，所以无论 θ 为何值，按印刷的顺序什么也不旋转。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/errata_panel.py" line="162"/>
         <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
         <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ 印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ 正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="216"/>
+        <location filename="../widgets/errata_panel.py" line="184"/>
         <source>P is not a rotation: it stretches and shears the model.</source>
         <translation>P 不是旋转：它使模型伸缩并错切。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="218"/>
+        <location filename="../widgets/errata_panel.py" line="186"/>
         <source>for this axis the misprint happens to vanish (c2·c3 = c2 + c3).</source>
         <translation>对这条轴，印刷错误恰好不起作用（c2·c3 = c2 + c3）。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="228"/>
+        <location filename="../widgets/errata_panel.py" line="196"/>
         <source>max |PᵀP − I| = %1 and det P = %2: %3&lt;br&gt;The point p = u + a = %4 is 1 from the axis, and a rotation keeps it 1 away; the printed formula moves it to %5, &lt;b&gt;%6&lt;/b&gt; from the axis.</source>
         <translation>max |PᵀP − I| = %1，det P = %2：%3&lt;br&gt;点 p = u + a = %4 到旋转轴的距离为 1，旋转后应仍为 1；印刷的公式却把它移到 %5，到轴的距离为 &lt;b&gt;%6&lt;/b&gt;。</translation>
     </message>
@@ -282,13 +282,13 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ErratumView</name>
     <message>
-        <location filename="../widgets/errata_panel.py" line="82"/>
+        <location filename="../widgets/errata_panel.py" line="64"/>
         <source>Printed</source>
-        <extracomment>Beside the words &quot;Printed&quot; and &quot;Correct&quot;, so that the two differ by more than their ink. The word and mark before each formula: what tells them apart without colour.</extracomment>
+        <extracomment>The same inks on a dark theme, with a contrast of at least 4.5:1 there.</extracomment>
         <translation>印刷版</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="82"/>
+        <location filename="../widgets/errata_panel.py" line="69"/>
         <source>Correct</source>
         <translation>正确版</translation>
     </message>
@@ -302,27 +302,27 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>A = (a  b  c)，旋转轴坐标系</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="41"/>
+        <location filename="../widgets/frame_panel.py" line="44"/>
         <source>Helper vector v2</source>
         <translation>辅助向量 v2</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="45"/>
+        <location filename="../widgets/frame_panel.py" line="48"/>
         <source>Gram–Schmidt (§3)</source>
         <translation>格拉姆–施密特正交化（§3）</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="50"/>
+        <location filename="../widgets/frame_panel.py" line="53"/>
         <source>Checks</source>
         <translation>检验</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="87"/>
+        <location filename="../widgets/frame_panel.py" line="73"/>
         <source>v2 = %1: %2. Any v2 not parallel to c gives a frame, and the same R. When c moves so that another world axis becomes the most nearly perpendicular, v2 switches to it and a, b turn to another pair about c; the rotation does not change.</source>
         <translation>v2 = %1：%2。任何不与 c 平行的 v2 都能给出一个坐标系，且得到同一个 R。当 c 移动、使另一条世界坐标轴变为与它最接近垂直时，v2 就换成那条轴，a、b 绕 c 转到另一对方向；旋转本身不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="118"/>
+        <location filename="../widgets/frame_panel.py" line="104"/>
         <source>A·Rz(θ)·Aᵀ = formula (3): max difference %1</source>
         <translation>A·Rz(θ)·Aᵀ = 公式 (3)：最大差 %1</translation>
     </message>
@@ -502,7 +502,7 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="132"/>
+        <location filename="../window.py" line="130"/>
         <source>fixed</source>
         <translation>不动点</translation>
     </message>
@@ -517,322 +517,322 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>按印刷公式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="172"/>
+        <location filename="../window.py" line="168"/>
         <source>Axis and angle</source>
         <translation>旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../window.py" line="173"/>
+        <location filename="../window.py" line="169"/>
         <source>Steps</source>
         <translation>步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="174"/>
+        <location filename="../window.py" line="170"/>
         <source>Frame A</source>
         <translation>坐标系 A</translation>
     </message>
     <message>
-        <location filename="../window.py" line="175"/>
+        <location filename="../window.py" line="171"/>
         <source>§1 Plane</source>
         <translation>§1 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="176"/>
+        <location filename="../window.py" line="172"/>
         <source>Errata</source>
         <translation>勘误</translation>
     </message>
     <message>
-        <location filename="../window.py" line="177"/>
+        <location filename="../window.py" line="173"/>
         <source>Practice</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location filename="../window.py" line="178"/>
+        <location filename="../window.py" line="174"/>
         <source>Matrix</source>
         <translation>矩阵</translation>
     </message>
     <message>
-        <location filename="../window.py" line="179"/>
+        <location filename="../window.py" line="175"/>
         <source>Compare</source>
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="257"/>
+        <location filename="../window.py" line="253"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="258"/>
+        <location filename="../window.py" line="254"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="259"/>
+        <location filename="../window.py" line="255"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="260"/>
+        <location filename="../window.py" line="256"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="261"/>
+        <location filename="../window.py" line="257"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="262"/>
+        <location filename="../window.py" line="258"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="263"/>
+        <location filename="../window.py" line="259"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="266"/>
+        <location filename="../window.py" line="262"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="267"/>
+        <location filename="../window.py" line="263"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="269"/>
+        <location filename="../window.py" line="265"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="271"/>
+        <location filename="../window.py" line="267"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="273"/>
+        <location filename="../window.py" line="269"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="276"/>
+        <location filename="../window.py" line="272"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="280"/>
+        <location filename="../window.py" line="276"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="285"/>
+        <location filename="../window.py" line="281"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="287"/>
+        <location filename="../window.py" line="283"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="289"/>
+        <location filename="../window.py" line="285"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="298"/>
+        <location filename="../window.py" line="294"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="311"/>
+        <location filename="../window.py" line="303"/>
         <source>Ghost of the start pose</source>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="312"/>
+        <location filename="../window.py" line="304"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="313"/>
+        <location filename="../window.py" line="305"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="314"/>
+        <location filename="../window.py" line="306"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="315"/>
+        <location filename="../window.py" line="307"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="323"/>
+        <location filename="../window.py" line="315"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="329"/>
+        <location filename="../window.py" line="321"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="331"/>
+        <location filename="../window.py" line="323"/>
         <source>Look along the axis (down c, from its tip)</source>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="332"/>
+        <location filename="../window.py" line="324"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="333"/>
+        <location filename="../window.py" line="325"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="334"/>
+        <location filename="../window.py" line="326"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="335"/>
+        <location filename="../window.py" line="327"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="341"/>
+        <location filename="../window.py" line="333"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="345"/>
+        <location filename="../window.py" line="337"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../window.py" line="338"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="348"/>
+        <location filename="../window.py" line="340"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="351"/>
+        <location filename="../window.py" line="343"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="354"/>
+        <location filename="../window.py" line="346"/>
         <source>Pick the axis point u on the model</source>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="355"/>
+        <location filename="../window.py" line="347"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="356"/>
+        <location filename="../window.py" line="348"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="361"/>
+        <location filename="../window.py" line="353"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="363"/>
+        <location filename="../window.py" line="355"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="377"/>
+        <location filename="../window.py" line="369"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="380"/>
+        <location filename="../window.py" line="372"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="383"/>
+        <location filename="../window.py" line="375"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="387"/>
+        <location filename="../window.py" line="379"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="393"/>
+        <location filename="../window.py" line="385"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="398"/>
+        <location filename="../window.py" line="390"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="401"/>
+        <location filename="../window.py" line="393"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../window.py" line="394"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="404"/>
+        <location filename="../window.py" line="396"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="410"/>
+        <location filename="../window.py" line="402"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="412"/>
+        <location filename="../window.py" line="404"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="415"/>
+        <location filename="../window.py" line="407"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="473"/>
+        <location filename="../window.py" line="465"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="533"/>
+        <location filename="../window.py" line="525"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="569"/>
+        <location filename="../window.py" line="561"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="579"/>
+        <location filename="../window.py" line="571"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
@@ -1039,22 +1039,22 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PlanePanel</name>
     <message>
-        <location filename="../widgets/plane_panel.py" line="130"/>
+        <location filename="../widgets/plane_panel.py" line="128"/>
         <source>§1: the turn in the plane perpendicular to c</source>
         <translation>§1：在垂直于 c 的平面内的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="133"/>
+        <location filename="../widgets/plane_panel.py" line="131"/>
         <source>Looking down the axis (View ▸ Look along the axis, key A), every point turns in its own plane, through its foot on the axis and perpendicular to c. In the frame (a, b) of that plane the turn is §1&apos;s rotation of a point in a plane; the third coordinate Z, along c, does not change.</source>
         <translation>沿旋转轴向下看（视图 ▸ 沿旋转轴观察，按键 A），每个点都在自己的平面内旋转，该平面经过此点在轴上的垂足并垂直于 c。在该平面的坐标系 (a, b) 中，这一旋转就是 §1 中平面内一点的旋转；沿 c 的第三个坐标 Z 不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="188"/>
+        <location filename="../widgets/plane_panel.py" line="186"/>
         <source>p = %1, in the frame (a, b, c) at u: (X, Y, Z) = %2; its distance from the axis r = %3.</source>
         <translation>p = %1，在以 u 为原点的坐标系 (a, b, c) 中：(X, Y, Z) = %2；它到旋转轴的距离 r = %3。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="206"/>
+        <location filename="../widgets/plane_panel.py" line="204"/>
         <source>θ = %1°, Z = %2 kept. Back in the world, A·(X′, Y′, Z) + u = %3, and the 4×4 matrix M moves p to %4: they differ by %5.</source>
         <translation>θ = %1°，Z = %2 保持不变。回到世界坐标系，A·(X′, Y′, Z) + u = %3，而 4×4 矩阵 M 把 p 移到 %4：两者相差 %5。</translation>
     </message>
@@ -1109,92 +1109,92 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PracticePanel</name>
     <message>
-        <location filename="../widgets/practice_panel.py" line="53"/>
+        <location filename="../widgets/practice_panel.py" line="39"/>
         <source>the matrix R</source>
         <translation>矩阵 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="54"/>
+        <location filename="../widgets/practice_panel.py" line="40"/>
         <source>the composite&apos;s α and β</source>
         <translation>复合旋转中的 α 和 β</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="83"/>
+        <location filename="../widgets/practice_panel.py" line="69"/>
         <source>Find</source>
         <translation>求</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="90"/>
+        <location filename="../widgets/practice_panel.py" line="76"/>
         <source>Round numbers</source>
         <translation>整数题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="92"/>
+        <location filename="../widgets/practice_panel.py" line="78"/>
         <source>Axes such as (1, 2, 2) and (2, 3, 6), whose lengths are whole</source>
         <translation>如 (1, 2, 2) 和 (2, 3, 6) 这样长度为整数的轴</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="96"/>
+        <location filename="../widgets/practice_panel.py" line="82"/>
         <source>New exercise</source>
         <translation>新题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="130"/>
+        <location filename="../widgets/practice_panel.py" line="116"/>
         <source>α (degrees)</source>
         <translation>α（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="130"/>
+        <location filename="../widgets/practice_panel.py" line="116"/>
         <source>β (degrees)</source>
         <translation>β（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="139"/>
+        <location filename="../widgets/practice_panel.py" line="125"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="142"/>
+        <location filename="../widgets/practice_panel.py" line="128"/>
         <source>Reveal the answer</source>
         <translation>显示答案</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="144"/>
+        <location filename="../widgets/practice_panel.py" line="130"/>
         <source>Show in the scene</source>
         <translation>在场景中显示</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="146"/>
+        <location filename="../widgets/practice_panel.py" line="132"/>
         <source>Open this exercise as the lesson: the panels then show R</source>
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="164"/>
+        <location filename="../widgets/practice_panel.py" line="150"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="204"/>
+        <location filename="../widgets/practice_panel.py" line="186"/>
         <source>Each entry is right within ±%1. Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>每个元素误差在 ±%1 以内即为正确。可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="210"/>
+        <location filename="../widgets/practice_panel.py" line="192"/>
         <source>Each angle is right within ±%1°.</source>
         <translation>每个角度误差在 ±%1° 以内即为正确。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="254"/>
+        <location filename="../widgets/practice_panel.py" line="224"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="260"/>
+        <location filename="../widgets/practice_panel.py" line="228"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="291"/>
+        <location filename="../widgets/practice_panel.py" line="250"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1335,23 +1335,23 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ThemeMenu</name>
     <message>
-        <location filename="../theme.py" line="234"/>
+        <location filename="../theme.py" line="155"/>
         <source>&amp;Theme</source>
-        <extracomment>The themes offered, in menu order. The least contrast between a palette&apos;s text and its window, and between its entered text and the fields&apos; base, for the palette to count as high contrast.</extracomment>
+        <extracomment>The themes offered, in menu order.</extracomment>
         <translation>主题(&amp;T)</translation>
     </message>
     <message>
-        <location filename="../theme.py" line="239"/>
+        <location filename="../theme.py" line="160"/>
         <source>System</source>
         <translation>跟随系统</translation>
     </message>
     <message>
-        <location filename="../theme.py" line="240"/>
+        <location filename="../theme.py" line="161"/>
         <source>Light</source>
         <translation>浅色</translation>
     </message>
     <message>
-        <location filename="../theme.py" line="241"/>
+        <location filename="../theme.py" line="162"/>
         <source>Dark</source>
         <translation>深色</translation>
     </message>
@@ -1448,12 +1448,12 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>WebPage</name>
     <message>
-        <location filename="../web_page.py" line="12"/>
+        <location filename="../web_page.py" line="11"/>
         <source>Web page (*.html)</source>
         <translation>网页 (*.html)</translation>
     </message>
     <message>
-        <location filename="../web_page.py" line="48"/>
+        <location filename="../web_page.py" line="47"/>
         <source>The web page cannot be exported</source>
         <translation>无法导出网页</translation>
     </message>
