@@ -26,22 +26,7 @@ from app.core.angles import ARC_POINTS, angle_marks
 from app.core.camera_views import camera_for
 from app.core.label_layout import Box
 from app.core.lesson import Camera, Lesson
-from app.core.palette import (
-    ANGLE_COLOURS,
-    AXIS_COLOUR,
-    BACKGROUND,
-    FRAME_COLOURS,
-    GHOST_COLOUR,
-    GUIDE_COLOUR,
-    MARK_COLOUR,
-    MODEL_COLOUR,
-    MODEL_DETAIL_COLOUR,
-    ORBIT_COLOUR,
-    POINT_COLOUR,
-    TEXT_COLOUR,
-    WORLD_AXIS_COLOURS,
-    WRONG_COLOUR,
-)
+from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette
 from app.core.placement import (
     GUIDES,
     Placement,
@@ -128,11 +113,18 @@ class Scene:
         self.caption_text: Callable[[Lesson], str] = caption
         #: The word beside the axis's fixed points, in the interface's language.
         self.fixed_text = "fixed"
+        #: The words beside the ghost of the start pose and beside the printed formula's ghost.
+        self.ghost_text = "start"
+        self.printed_ghost_text = "as printed"
         #: A font with the caption's and labels' letters: Greek, and CJK where needed.
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
+        #: The colours of the axes, the triad, the ghosts and the arcs.
+        self.colours: Palette = DEFAULT
         self.caption_points = 0
+        #: How much larger than usual the labels and captions are set, from the system's font.
+        self.text_scale = 1.0
         self.caption_fits = True
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
@@ -140,6 +132,7 @@ class Scene:
         self._orientation = plotter.add_axes(  # type: ignore[call-arg]
             color="black", line_width=3, labels_off=False, interactive=False
         )
+        self.set_palette(self.colours, render=False)
 
     @property
     def lesson(self) -> Lesson | None:
@@ -219,7 +212,9 @@ class Scene:
         self.labels.move("fixed_", carried)
         self._set_angles(lesson, triad)
         if lesson.view.wrong_ghost:
-            self.actors["wrong_ghost"].user_matrix = printed_matrix(lesson)
+            printed = printed_matrix(lesson)
+            self.actors["wrong_ghost"].user_matrix = printed
+            self.labels.move("wrong_", printed)
         guides = GUIDES.get(lesson.method, {}).get(lesson.step, ())
         self.actors["guide_xz"].SetVisibility("guide_xz" in guides)
         self.actors["label_guide_0"].SetVisibility("guide_xz" in guides)
@@ -249,7 +244,7 @@ class Scene:
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
         size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
-        self._replace("picked", pv.Sphere(radius=size, center=point), color=MARK_COLOUR)
+        self._replace("picked", pv.Sphere(radius=size, center=point), color=self.colours.mark)
 
     def _caption_box(self) -> list[Box]:
         """Where the caption stands, in the renderer's pixels, so that labels keep off it."""
@@ -303,10 +298,68 @@ class Scene:
             getter = getattr(axes, name, None)
             if getter is not None:
                 getter().GetCaptionTextProperty().SetColor(pv.Color(text).float_rgb)
-        with contextlib.suppress(KeyError):  # the axis, and its label, may not be drawn yet
-            self.labels.actor("fixed_0").GetTextProperty().SetColor(pv.Color(text).float_rgb)
+        for key in ("fixed_0", "ghost_0", "wrong_0"):
+            with contextlib.suppress(KeyError):  # the axis, and its labels, may not be drawn yet
+                self.labels.actor(key).GetTextProperty().SetColor(pv.Color(text).float_rgb)
+        self._veil_ghost_labels()
         if self.captions and self._lesson is not None:
             self.refresh_caption(self._lesson)
+
+    def set_palette(self, colours: Palette, *, render: bool = True) -> None:
+        """Draw everything in ``colours`` from now on, recolouring the actors in place."""
+        self.colours = colours
+        if self._mesh is not None and "part" in self._mesh.cell_data:
+            # A model of two parts is coloured through a lookup table: add it again.
+            self._set_model(self._mesh)
+            if self._lesson is not None:
+                self._set_visibility(self._lesson)
+                self.set_motion(self._lesson)
+        for role, colour in self._role_colours().items():
+            if role in self.actors:
+                self.actors[role].prop.color = colour
+        labels = {f"frame_{i}": colours.frame[i] for i in range(3)}
+        labels |= {f"world_{i}": colours.world[i] for i in range(3)}
+        labels |= {"guide_0": colours.guide}
+        labels |= {
+            f"angle_{i}": colours.angles[n] for i, n in enumerate(("theta", "alpha", "beta"))
+        }
+        for key, colour in labels.items():
+            with contextlib.suppress(KeyError):  # not drawn yet: drawn in the new colours
+                self.labels.actor(key).GetTextProperty().SetColor(pv.Color(colour).float_rgb)
+        # The corner axes too, so that X, Y and Z are one colour each wherever they are drawn.
+        for name, colour in zip("XYZ", colours.world, strict=True):
+            for part in ("Shaft", "Tip"):
+                getter = getattr(self._orientation, f"Get{name}Axis{part}Property", None)
+                if getter is not None:
+                    getter().SetColor(pv.Color(colour).float_rgb)
+        if render:
+            self.plotter.render()
+
+    def _role_colours(self) -> dict[str, str]:
+        """The colour of each actor by its role, in the scene's palette."""
+        colours = self.colours
+        roles = {
+            "axis": colours.axis,
+            "axis_point": colours.point,
+            "fixed_points": colours.point,
+            "ghost": colours.ghost,
+            "wrong_ghost": colours.wrong_ghost,
+            "guide_xz": colours.guide,
+            "guide_z": colours.guide,
+            "picked": colours.mark,
+        }
+        roles |= dict.fromkeys(
+            ("orbit", "orbit_foot", "orbit_radius", "orbit_marker"), colours.orbit
+        )
+        if self._mesh is None or "part" not in self._mesh.cell_data:
+            roles |= dict.fromkeys(("model", "model_light"), colours.model)
+        for index, name in enumerate("abc"):
+            roles[f"frame_{name}"] = roles[f"coordinate_{name}"] = colours.frame[index]
+        for index, name in enumerate("xyz"):
+            roles[f"world_{name}"] = colours.world[index]
+        for name, colour in colours.angles.items():
+            roles[f"arc_{name}"] = roles[f"sector_{name}"] = colour
+        return roles
 
     def _dpi_scale(self) -> float:
         window = getattr(self.plotter, "render_window", None)
@@ -333,7 +386,7 @@ class Scene:
         count = fr.STEP_COUNTS[lesson.method]
         texts = [self.caption_text(lesson.replace(step=k, fraction=1.0)) for k in range(count + 1)]
         scale = self._dpi_scale()
-        largest = 26 if self.presentation else 14
+        largest = round((26 if self.presentation else 14) * self.text_scale)
         size = int(max(8, min(largest, width / (34 * scale))))
         room = width - 32
         widest = max(self._caption_width(t, size) for t in texts)
@@ -423,7 +476,23 @@ class Scene:
         for name in "xyz":
             if f"world_{name}" in self.actors:
                 self.actors[f"world_{name}"].prop.line_width = self._line_width
-        self.labels.set_font_size(34 if on else 22)
+        self.labels.set_font_size(round((34 if on else 22) * self.text_scale))
+
+    def set_text_scale(self, scale: float) -> None:
+        """Labels and captions ``scale`` times their usual size, as the system's text scaling asks.
+
+        Raises
+        ------
+        ValueError
+            For a scale that is not finite or not in [0.5, 4].
+        """
+        if not (0.5 <= scale <= 4.0):
+            raise ValueError(f"scale: expected a number from 0.5 to 4, got {scale!r}")
+        self.text_scale = float(scale)
+        self.set_presentation(self.presentation)
+        self._caption_shown = None
+        if self.captions and self._lesson is not None:
+            self.refresh_caption(self._lesson)
 
     def fit_camera(self) -> None:
         """Look at the model and the axis from the usual oblique view."""
@@ -473,11 +542,11 @@ class Scene:
         if detail:
             style |= {
                 "scalars": "part",
-                "cmap": [MODEL_COLOUR, MODEL_DETAIL_COLOUR],
+                "cmap": [self.colours.model, self.colours.model_detail],
                 "clim": (0, 1),
             }
         else:
-            style |= {"color": MODEL_COLOUR}
+            style |= {"color": self.colours.model}
         self.actors["model"] = self.plotter.add_mesh(
             mesh, name="model", specular=0.3, reset_camera=False, render=False, **style
         )
@@ -490,14 +559,19 @@ class Scene:
         # a translucent million triangles would cost as much as the model again.
         shadow = light if light is not None else mesh
         self.actors["ghost"] = self.plotter.add_mesh(
-            shadow, name="ghost", color=GHOST_COLOUR, opacity=0.22, reset_camera=False, render=False
+            shadow,
+            name="ghost",
+            color=self.colours.ghost,
+            opacity=0.22,
+            reset_camera=False,
+            render=False,
         )
         if "wrong_ghost" in self.actors:
             self.plotter.remove_actor(self.actors.pop("wrong_ghost"), render=False)
         self.actors["wrong_ghost"] = self.plotter.add_mesh(
             shadow,
             name="wrong_ghost",
-            color=WRONG_COLOUR,
+            color=self.colours.wrong_ghost,
             opacity=0.35,
             reset_camera=False,
             render=False,
@@ -523,29 +597,31 @@ class Scene:
         self._replace(
             "axis",
             _arrow(place.arrow_start, place.arrow_end, 0.012 * size, 0.04 * size),
-            color=AXIS_COLOUR,
+            color=self.colours.axis,
             specular=0.4,
         )
-        self._replace("axis_point", pv.Sphere(radius=0.035 * size, center=u), color=POINT_COLOUR)
+        self._replace(
+            "axis_point", pv.Sphere(radius=0.035 * size, center=u), color=self.colours.point
+        )
         tube = 0.006 * size
         radius = max(place.orbit_radius, 1e-9 * size)
         self._replace(
-            "orbit", _circle(place.orbit_foot, place.frame, radius, tube), color=ORBIT_COLOUR
+            "orbit", _circle(place.orbit_foot, place.frame, radius, tube), color=self.colours.orbit
         )
         self._replace(
             "orbit_foot",
             pv.Sphere(radius=0.022 * size, center=place.orbit_foot),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         self._replace(
             "orbit_radius",
             _segment(place.orbit_foot, place.orbit_point, tube),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         self._replace(
             "orbit_marker",
             pv.Sphere(radius=0.03 * size, center=place.orbit_point),
-            color=ORBIT_COLOUR,
+            color=self.colours.orbit,
         )
         length = 0.55 * size
         tips = []
@@ -555,17 +631,47 @@ class Scene:
             self._replace(
                 f"frame_{name}",
                 _arrow(u, tip, 0.01 * size, 0.03 * size),
-                color=FRAME_COLOURS[index],
+                color=self.colours.frame[index],
+                # Lit mostly by ambient light, so that a, b and c keep their own colours
+                # whichever way they point: the colours are how the three are told apart.
+                ambient=0.45,
+                diffuse=0.6,
             )
-        self._set_labels("frame", np.array(tips), ["a", "b", "c"], FRAME_COLOURS)
+        self._set_labels("frame", np.array(tips), ["a", "b", "c"], self.colours.frame)
         self._set_coordinates(place, u, tube)
         # Points on the axis stay where they are while everything else turns.
         marks = np.linspace(place.arrow_start, place.arrow_end, 7)[1:-1]
         fixed = pv.merge([pv.Sphere(radius=0.018 * size, center=m) for m in marks])
-        self._replace("fixed_points", fixed, color=POINT_COLOUR)
+        self._replace("fixed_points", fixed, color=self.colours.point)
         # The word, unlike the dots, is text: it takes the theme's text colour to stay readable.
         self._set_labels("fixed", marks[-1:], [self.fixed_text], (self.text_colour,))
+        # A ghost is told from the model by a word as well as by being faint: at the
+        # model's point farthest from the axis, where the poses lie farthest apart.
+        far = self._farthest_from_axis(lesson)[None, :]
+        self._set_labels("ghost", far, [self.ghost_text], (self.text_colour,))
+        self._set_labels("wrong", far, [self.printed_ghost_text], (self.text_colour,))
+        self._veil_ghost_labels()
         self._set_guides(place, u)
+
+    def _veil_ghost_labels(self) -> None:
+        """A veil of the background behind the ghosts' words, which often lie over the model."""
+        for key in ("ghost_0", "wrong_0"):
+            with contextlib.suppress(KeyError):
+                prop = self.labels.actor(key).GetTextProperty()
+                prop.SetBackgroundColor(pv.Color(self.background_colour).float_rgb)
+                prop.SetBackgroundOpacity(0.6)
+
+    def _farthest_from_axis(self, lesson: Lesson) -> FloatArray:
+        """The model's point at rest farthest from the axis, shape (3,)."""
+        assert self._mesh is not None
+        points = np.asarray(self._mesh.points, dtype=np.float64)
+        if len(points) == 0:
+            return np.asarray(lesson.axis.point, dtype=np.float64)
+        axis = lesson.axis
+        relative = points - axis.point
+        off_axis = relative - np.outer(relative @ axis.direction, axis.direction)
+        farthest: FloatArray = points[int(np.argmax(np.einsum("ij,ij->i", off_axis, off_axis)))]
+        return farthest
 
     def _set_guides(self, place: Placement, u: FloatArray) -> None:
         """The XZ plane and the Z axis through O, as large as the scene after step 1."""
@@ -577,18 +683,18 @@ class Scene:
         plane = pv.Plane(
             center=(0.0, 0.0, 0.0), direction=(0.0, 1.0, 0.0), i_size=2 * reach, j_size=2 * reach
         )
-        self._replace("guide_xz", plane, color=GUIDE_COLOUR, opacity=0.12, show_edges=False)
+        self._replace("guide_xz", plane, color=self.colours.guide, opacity=0.12, show_edges=False)
         # Wider than the axis arrow and faint, so that the arrow shows inside it once aligned.
         self._replace(
             "guide_z",
             _segment(
                 np.array([0.0, 0.0, -reach]), np.array([0.0, 0.0, reach]), 0.03 * place.radius
             ),
-            color=GUIDE_COLOUR,
+            color=self.colours.guide,
             opacity=0.15,
         )
         corner = np.array([[0.92 * reach, 0.0, 0.92 * reach]])
-        self._set_labels("guide", corner, ["XZ plane"], (GUIDE_COLOUR,))
+        self._set_labels("guide", corner, ["XZ plane"], (self.colours.guide,))
 
     def _set_world_axes(self) -> None:
         assert self._mesh is not None
@@ -607,13 +713,13 @@ class Scene:
                 self.actors[role] = self.plotter.add_mesh(
                     line,
                     name=role,
-                    color=WORLD_AXIS_COLOURS[index],
+                    color=self.colours.world[index],
                     line_width=self._line_width,
                     opacity=0.7,
                     reset_camera=False,
                     render=False,
                 )
-        self._set_labels("world", np.array(tips), ["X", "Y", "Z"], WORLD_AXIS_COLOURS)
+        self._set_labels("world", np.array(tips), ["X", "Y", "Z"], self.colours.world)
 
     def _set_labels(
         self, group: str, points: FloatArray, texts: list[str], colours: tuple[str, ...]
@@ -641,7 +747,7 @@ class Scene:
             self._replace(
                 f"coordinate_{name}",
                 _segment(start, end, 0.8 * tube),
-                color=FRAME_COLOURS[index],
+                color=self.colours.frame[index],
             )
 
     def _set_angles(self, lesson: Lesson, triad: FloatArray) -> None:
@@ -657,7 +763,7 @@ class Scene:
                 self.actors[role] = self.plotter.add_mesh(
                     pv.lines_from_points(mark.points),
                     name=role,
-                    color=ANGLE_COLOURS[name],
+                    color=self.colours.angles[name],
                     line_width=5,
                     reset_camera=False,
                     render=False,
@@ -668,7 +774,7 @@ class Scene:
                 self.actors[f"sector_{name}"] = self.plotter.add_mesh(
                     pv.PolyData(sector_points, faces=fan),
                     name=f"sector_{name}",
-                    color=ANGLE_COLOURS[name],
+                    color=self.colours.angles[name],
                     opacity=0.25,
                     lighting=False,
                     reset_camera=False,
@@ -684,7 +790,7 @@ class Scene:
                 self.actors[part].user_matrix = carried
                 self.actors[part].SetVisibility(mark.visible)
             key = f"angle_{index}"
-            label = self.labels.set(key, mark.label_point, mark.text, ANGLE_COLOURS[name], 0)
+            label = self.labels.set(key, mark.label_point, mark.text, self.colours.angles[name], 0)
             self.actors[f"label_{key}"] = label
             self.labels.move(key, carried)
             label.SetVisibility(mark.visible)
@@ -692,7 +798,7 @@ class Scene:
     def _set_visibility(self, lesson: Lesson) -> None:
         view = lesson.view
         groups = {
-            "ghost": (view.ghost, ("ghost",)),
+            "ghost": (view.ghost, ("ghost", "label_ghost_0")),
             "orbit": (view.orbit, ("orbit", "orbit_foot", "orbit_radius", "orbit_marker")),
             "frame": (
                 view.frame,
@@ -705,7 +811,7 @@ class Scene:
                     "label_frame_2",
                 ),
             ),
-            "wrong_ghost": (view.wrong_ghost, ("wrong_ghost",)),
+            "wrong_ghost": (view.wrong_ghost, ("wrong_ghost", "label_wrong_0")),
             "coordinates": (view.coordinates, ("coordinate_a", "coordinate_b", "coordinate_c")),
             "world": (
                 view.world_axes,

@@ -161,6 +161,19 @@ Spin: turn on from the current angle.</source>
     </message>
 </context>
 <context>
+    <name>ClassicColours</name>
+    <message>
+        <location filename="../colours.py" line="78"/>
+        <source>Classic colours (red, green, blue)</source>
+        <translation>经典配色（红、绿、蓝）</translation>
+    </message>
+    <message>
+        <location filename="../colours.py" line="85"/>
+        <source>Red, green and blue for X, Y, Z and a, b, c; off, colours that stay apart with every common colour blindness.</source>
+        <translation>X、Y、Z 和 a、b、c 用红、绿、蓝；关闭时使用在各种常见色盲下仍能区分的颜色。</translation>
+    </message>
+</context>
+<context>
     <name>ComparePanel</name>
     <message>
         <location filename="../widgets/compare_panel.py" line="101"/>
@@ -232,8 +245,8 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/errata_panel.py" line="101"/>
-        <source>Show the red ghost: the model moved by P</source>
-        <translation>显示红色虚影：按 P 变换后的模型</translation>
+        <source>Show the ghost of P: the model as P moves it</source>
+        <translation>显示 P 的虚影：按 P 变换后的模型</translation>
     </message>
     <message>
         <location filename="../widgets/errata_panel.py" line="108"/>
@@ -247,8 +260,8 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/errata_panel.py" line="162"/>
-        <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
-        <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
+        <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
+        <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ 印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ 正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
     </message>
     <message>
         <location filename="../widgets/errata_panel.py" line="184"/>
@@ -492,6 +505,16 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../window.py" line="130"/>
         <source>fixed</source>
         <translation>不动点</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="133"/>
+        <source>start</source>
+        <translation>起始</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="134"/>
+        <source>as printed</source>
+        <translation>按印刷公式</translation>
     </message>
     <message>
         <location filename="../window.py" line="168"/>
@@ -1162,13 +1185,13 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/practice_panel.py" line="224"/>
-        <source>&lt;b style=&apos;color:#0d4d1c&apos;&gt;All right.&lt;/b&gt; Try a new exercise.</source>
-        <translation>&lt;b style=&apos;color:#0d4d1c&apos;&gt;全部正确。&lt;/b&gt;试试新题目吧。</translation>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
         <location filename="../widgets/practice_panel.py" line="228"/>
-        <source>&lt;b style=&apos;color:#6b1208&apos;&gt;%1 not right yet:&lt;/b&gt;&lt;br&gt;</source>
-        <translation>&lt;b style=&apos;color:#6b1208&apos;&gt;还有 %1 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
         <location filename="../widgets/practice_panel.py" line="250"/>
