@@ -47,7 +47,7 @@ class GltfRefused(ValueError):
     """A glTF that is not given to VTK, with the field and the reason in one line."""
 
 
-def check_gltf(path: Path, max_points: int) -> None:
+def check_gltf(path: Path, max_points: int) -> tuple[str, ...]:
     """Refuse a glTF or GLB whose URIs leave its folder or whose sizes do not fit its buffers.
 
     Parameters
@@ -56,6 +56,13 @@ def check_gltf(path: Path, max_points: int) -> None:
         A ``.gltf`` or ``.glb`` file.
     max_points : int
         The most points an accessor may declare.
+
+    Returns
+    -------
+    companions : tuple of str
+        The external buffers and images, each once percent-decoded as VTK
+        opens it: a relative path, with ``/``, to a regular file in the
+        model's folder.
 
     Raises
     ------
@@ -75,12 +82,19 @@ def check_gltf(path: Path, max_points: int) -> None:
         raise GltfRefused("expected a glTF JSON object at the top, got something else")
     folder = path.resolve().parent
     buffer_lengths = _check_buffers(document, folder, binary_length)
+    companions = [
+        unquote(buffer["uri"])
+        for buffer in _list(document, "buffers")
+        if isinstance(buffer.get("uri"), str) and not buffer["uri"].startswith("data:")
+    ]
     for index, image in enumerate(_list(document, "images")):
         uri = image.get("uri") if isinstance(image, dict) else None
         if isinstance(uri, str) and not uri.startswith("data:"):
             _external_size(folder, uri, f"images[{index}].uri")
+            companions.append(unquote(uri))
     view_lengths = _check_buffer_views(document, buffer_lengths)
     _check_accessors(document, view_lengths, max_points)
+    return tuple(dict.fromkeys(companions))
 
 
 def _parse_json(data: bytes) -> Any:
@@ -207,7 +221,14 @@ def _external_size(folder: Path, uri: str, where: str) -> int:
                 f"{where} {shown}: expected a plain relative path, got control characters, "
                 "a query or a fragment"
             )
-    target = (folder / stages[-1]).resolve()
+        try:
+            stage.encode("utf-8")
+        except UnicodeEncodeError:
+            raise GltfRefused(
+                f"{where} {shown}: expected a name in UTF-8, got a lone surrogate"
+            ) from None
+    # VTK decodes a URI once, so that is the file to check, whatever a second decoding shows.
+    target = (folder / stages[1]).resolve()
     if not target.is_relative_to(folder):
         raise GltfRefused(
             f"{where} {shown}: expected a file inside the model's folder, "

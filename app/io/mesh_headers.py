@@ -51,8 +51,15 @@ def format_name(path: str | Path) -> str:
     return FORMAT_NAMES.get(Path(path).suffix.lower(), Path(path).suffix or "mesh")
 
 
-def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> None:
+def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> tuple[str, ...]:
     """Refuse a file whose header declares more than it holds or more than the caps allow.
+
+    Returns
+    -------
+    companions : tuple of str
+        The other files the reader will open, relative to the model's folder
+        and checked to be regular files inside it: a glTF's external buffers
+        and images; none for the other formats.
 
     Raises
     ------
@@ -62,8 +69,7 @@ def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> Non
     suffix = path.suffix.lower()
     try:
         if suffix in (".gltf", ".glb"):
-            check_gltf(path, max_points)
-            return
+            return check_gltf(path, max_points)
         size = path.stat().st_size
         head = read_part(path, 0, HEADER_BYTES, size)
     except (GltfRefused, FileRefused) as error:
@@ -76,6 +82,7 @@ def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> Non
         _check_vtk(head, size, max_points)
     elif suffix == ".vtp":
         _check_vtp(head, max_points, max_triangles)
+    return ()
 
 
 def check_counts(points: int, triangles: int, max_points: int, max_triangles: int) -> None:

@@ -17,8 +17,6 @@ exit status 3; a crash is the parent's to report.
 
 from __future__ import annotations
 
-import os
-import shutil
 import sys
 import tempfile
 from pathlib import Path
@@ -33,29 +31,6 @@ MAX_TRIANGLES = 40_000_000
 READER_SUBCOMMAND = "_read-mesh"
 #: The last line on stderr when the memory ran out (RLIMIT_AS, on Linux).
 MEMORY_MESSAGE = "too large to read within the memory limit"
-
-
-def _utf8_name(source: Path, folder: str) -> Path:
-    """A name VTK can open for ``source``: itself, or a link to it when the name is not UTF-8.
-
-    VTK takes file names as UTF-8, and a name from a USB stick may hold bytes
-    that are not (kept by Python as lone surrogates).
-    """
-    try:
-        str(source).encode("utf-8")
-    except UnicodeEncodeError:
-        pass
-    else:
-        return source
-    if source.suffix.lower() in (".gltf", ".glb"):
-        raise ValueError("a glTF whose name is not UTF-8 cannot be read; rename it")
-    link = Path(folder) / f"model{source.suffix.lower()}"
-    # A hard link, since pyvista resolves symbolic ones back to the name; a copy across devices.
-    try:
-        os.link(source, link)
-    except OSError:
-        shutil.copyfile(source, link)
-    return link
 
 
 if TYPE_CHECKING:
@@ -182,6 +157,7 @@ def main(arguments: list[str]) -> int:
         return EXIT_USAGE
     try:
         from app.io.mesh_headers import MeshRefused, check_before_parsing, check_counts
+        from app.io.staging import stage
     except ImportError as error:
         print(f"the reader is incomplete ({error})", file=sys.stderr)
         return EXIT_UNREADABLE
@@ -189,9 +165,9 @@ def main(arguments: list[str]) -> int:
         import numpy as np
         import pyvista as pv
 
-        check_before_parsing(Path(source), MAX_POINTS, MAX_TRIANGLES)
+        companions = check_before_parsing(Path(source), MAX_POINTS, MAX_TRIANGLES)
         with tempfile.TemporaryDirectory(prefix="freerot-name-") as folder:
-            data = pv.read(_utf8_name(Path(source), folder))
+            data = pv.read(stage(Path(source), Path(folder), companions))
         if isinstance(data, pv.MultiBlock):
             data = data.combine()
         check_counts(data.n_points, 0, MAX_POINTS, MAX_TRIANGLES)
