@@ -181,9 +181,42 @@ def _check_vtk(head: bytes, size: int, max_points: int) -> None:
         raise _short(f"{count} points", match.end() + count * each, size)
 
 
+def _check_vtp_references(text: str) -> None:
+    """Refuse a VTP that is another XML kind or declares entities, naming what it refers to.
+
+    VTK's serial PolyData reader opens only the file it is given: under strace
+    a ``PPolyData`` whose pieces are ``../outside.vtp`` and ``/etc/passwd``, a
+    multiblock's ``file=``, an external entity and an external DOCTYPE opened
+    nothing else. These are refused all the same, so that no reader the file
+    could reach ever follows them.
+    """
+    declaration = re.search(r"<!ENTITY\b[^>]*>?", text) or re.search(r"<!DOCTYPE\b[^>\[]*", text)
+    if declaration is not None:
+        raise MeshRefused(
+            f"refused: a VTP file declares no DOCTYPE or entities, got "
+            f"{printable(declaration.group(0))!r}; export it again as VTP or STL"
+        )
+    root = re.search(r"<VTKFile\b[^>]*>", text)
+    kind = None if root is None else re.search(r'\btype\s*=\s*["\']([^"\']*)["\']', root.group(0))
+    if root is None or kind is None:
+        raise MeshRefused(
+            f'malformed: expected <VTKFile type="PolyData"> in its first {HEADER_BYTES >> 10} '
+            "KiB; export it again"
+        )
+    if kind.group(1) != "PolyData":
+        reference = re.search(r'\b(Source|file|FileName)\s*=\s*["\'][^"\']*["\']', text)
+        names = "" if reference is None else f", which names {printable(reference.group(0))}"
+        raise MeshRefused(
+            f"refused: expected a VTKFile of type 'PolyData', got "
+            f"{printable(kind.group(1), 40)!r}{names}; a model is read from one file only, "
+            "so save the whole surface as one VTP or STL"
+        )
+
+
 def _check_vtp(head: bytes, max_points: int, max_triangles: int) -> None:
-    # A compressed VTP may inflate a thousandfold, so its size says nothing: the counts do.
     text = head.decode("latin-1")
+    _check_vtp_references(text)
+    # A compressed VTP may inflate a thousandfold, so its size says nothing: the counts do.
     points = sum(int(n) for n in re.findall(r'NumberOfPoints\s*=\s*"(\d+)"', text))
     polys = sum(int(n) for n in re.findall(r'NumberOfPolys\s*=\s*"(\d+)"', text))
     strips = sum(int(n) for n in re.findall(r'NumberOfStrips\s*=\s*"(\d+)"', text))
