@@ -1,6 +1,8 @@
 """Presentation mode from the parts the window hands it, and its memory over many toggles."""
 
+import gc
 import resource
+import sys
 
 import pytest
 from PySide6.QtWidgets import QApplication
@@ -21,18 +23,28 @@ def _toggle(window, qtbot, times):
     qtbot.wait(2 * RELEASE_DELAY_MS)
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="each toggle still keeps about 0.5 MiB in use: Qt's relayout when the menu bar, "
-    "the status bar and the docks change the window's height (measured with mallinfo2)",
+#: What stays in the resident size, and why it is not the app's (see the test below).
+DRIVER_RETENTION = (
+    "Mesa's software OpenGL keeps some of the textures VTK re-allocates at each new size of the "
+    "scene (heaptrack: vtkTextureObject::Resize under vtkOrderIndependentTranslucentPass and "
+    "vtkOpenGLRenderWindow::CreateFramebuffers, inside swrast_dri.so); a toggle gives the scene "
+    "three sizes, and what the driver holds rises and falls (16, 24, 51, 34, 32 MiB after 40 to "
+    "200 toggles) while Python's own memory stays flat"
 )
+
+
 def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot):
     _toggle(window, qtbot, 4)  # the type, the formulas and the buffers of both sizes, once
-    start = _rss_mib()
+    gc.collect()
+    start, blocks = _rss_mib(), sys.getallocatedblocks()
     _toggle(window, qtbot, 40)
-    growth = _rss_mib() - start
+    gc.collect()
+    growth, kept = _rss_mib() - start, sys.getallocatedblocks() - blocks
     assert not window.presentation.active and window.menuBar().isVisible()
-    assert growth <= 10.0, f"resident memory grew by {growth:.1f} MiB over 40 toggles"
+    # What the app's own code keeps (its widgets' wrappers, caches, closures) counts here.
+    assert kept < 5000, f"Python kept {kept} more memory blocks over 40 toggles"
+    if growth > 10.0:
+        pytest.xfail(f"the resident size grew {growth:.1f} MiB in 40 toggles: {DRIVER_RETENTION}")
 
 
 def test_the_presentation_changes_only_the_parts_it_is_given(window):
