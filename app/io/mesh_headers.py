@@ -51,8 +51,15 @@ def format_name(path: str | Path) -> str:
     return FORMAT_NAMES.get(Path(path).suffix.lower(), Path(path).suffix or "mesh")
 
 
-def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> None:
+def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> tuple[str, ...]:
     """Refuse a file whose header declares more than it holds or more than the caps allow.
+
+    Returns
+    -------
+    companions : tuple of str
+        The other files the reader will open, relative to the model's folder
+        and checked to be regular files inside it: a glTF's external buffers
+        and images; none for the other formats.
 
     Raises
     ------
@@ -62,8 +69,7 @@ def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> Non
     suffix = path.suffix.lower()
     try:
         if suffix in (".gltf", ".glb"):
-            check_gltf(path, max_points)
-            return
+            return check_gltf(path, max_points)
         size = path.stat().st_size
         head = read_part(path, 0, HEADER_BYTES, size)
     except (GltfRefused, FileRefused) as error:
@@ -76,6 +82,7 @@ def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> Non
         _check_vtk(head, size, max_points)
     elif suffix == ".vtp":
         _check_vtp(head, max_points, max_triangles)
+    return ()
 
 
 def check_counts(points: int, triangles: int, max_points: int, max_triangles: int) -> None:
@@ -174,9 +181,42 @@ def _check_vtk(head: bytes, size: int, max_points: int) -> None:
         raise _short(f"{count} points", match.end() + count * each, size)
 
 
+def _check_vtp_references(text: str) -> None:
+    """Refuse a VTP that is another XML kind or declares entities, naming what it refers to.
+
+    VTK's serial PolyData reader opens only the file it is given: under strace
+    a ``PPolyData`` whose pieces are ``../outside.vtp`` and ``/etc/passwd``, a
+    multiblock's ``file=``, an external entity and an external DOCTYPE opened
+    nothing else. These are refused all the same, so that no reader the file
+    could reach ever follows them.
+    """
+    declaration = re.search(r"<!ENTITY\b[^>]*>?", text) or re.search(r"<!DOCTYPE\b[^>\[]*", text)
+    if declaration is not None:
+        raise MeshRefused(
+            f"refused: a VTP file declares no DOCTYPE or entities, got "
+            f"{printable(declaration.group(0))!r}; export it again as VTP or STL"
+        )
+    root = re.search(r"<VTKFile\b[^>]*>", text)
+    kind = None if root is None else re.search(r'\btype\s*=\s*["\']([^"\']*)["\']', root.group(0))
+    if root is None or kind is None:
+        raise MeshRefused(
+            f'malformed: expected <VTKFile type="PolyData"> in its first {HEADER_BYTES >> 10} '
+            "KiB; export it again"
+        )
+    if kind.group(1) != "PolyData":
+        reference = re.search(r'\b(Source|file|FileName)\s*=\s*["\'][^"\']*["\']', text)
+        names = "" if reference is None else f", which names {printable(reference.group(0))}"
+        raise MeshRefused(
+            f"refused: expected a VTKFile of type 'PolyData', got "
+            f"{printable(kind.group(1), 40)!r}{names}; a model is read from one file only, "
+            "so save the whole surface as one VTP or STL"
+        )
+
+
 def _check_vtp(head: bytes, max_points: int, max_triangles: int) -> None:
-    # A compressed VTP may inflate a thousandfold, so its size says nothing: the counts do.
     text = head.decode("latin-1")
+    _check_vtp_references(text)
+    # A compressed VTP may inflate a thousandfold, so its size says nothing: the counts do.
     points = sum(int(n) for n in re.findall(r'NumberOfPoints\s*=\s*"(\d+)"', text))
     polys = sum(int(n) for n in re.findall(r'NumberOfPolys\s*=\s*"(\d+)"', text))
     strips = sum(int(n) for n in re.findall(r'NumberOfStrips\s*=\s*"(\d+)"', text))
