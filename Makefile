@@ -31,7 +31,7 @@ lint: $(STAMP)
 	$(BIN)/python scripts/check_translations.py
 
 test: lint
-	scripts/headless $(BIN)/python -m pytest
+	scripts/headless $(BIN)/python -m pytest -n 2 --dist loadfile
 
 bench: $(STAMP)
 	scripts/headless $(BIN)/python -m benchmarks.run_all

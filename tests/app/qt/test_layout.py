@@ -36,7 +36,16 @@ def _start(width, height, scale, folder):
     command = [sys.executable, "-m", "tests.app.qt.layout_probe", str(folder / "settings.ini")]
     if shutil.which("openbox"):
         # A window manager, as on a real desktop, so that maximising and frames are real.
-        command = ["sh", "-c", 'openbox >/dev/null 2>&1 & sleep 0.5; exec "$@"', "sh", *command]
+        # The window must not be mapped before the manager runs, or it stays unmanaged and
+        # a later full-screen request is decorated instead: wait for the manager's mark.
+        wait_for_manager = (
+            "openbox >/dev/null 2>&1 & "
+            "for _ in $(seq 300); do "
+            "xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -q 'window id' && break; "
+            "sleep 0.1; done; "
+            'exec "$@"'
+        )
+        command = ["sh", "-c", wait_for_manager, "sh", *command]
     return subprocess.Popen(
         ["xvfb-run", "-a", "-s", f"-screen 0 {width}x{height}x24 -nolisten tcp", *command],
         cwd=ROOT,
