@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 from PySide6.QtCore import QEventLoop, QTimer
+from PySide6.QtWidgets import QApplication
 from pyvistaqt import QtInteractor
 
 from app.qt.window import MainWindow
@@ -49,12 +50,21 @@ def bracket_stl(folder: Path) -> Path:
     return path
 
 
-def open_in_window(window: MainWindow, path: Path) -> tuple[float, float]:
-    """Seconds to open ``path`` until its first frame is drawn, and the longest stall in them."""
+def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float]:
+    """Open ``path`` until its full model is drawn: seconds, the longest stall, the full frame.
+
+    A big model's first frame draws its lighter copy, and the full one follows
+    once the window has shown it; the full frame is the one stall that the
+    window cannot split, so it is given apart from the longest other stall.
+    """
     ticks: list[float] = []
     probe = QTimer()
     probe.setInterval(5)
     probe.timeout.connect(lambda: ticks.append(time.perf_counter()))
+    full: list[float] = []
+    settle_timer = window.detail._settle
+    # Connected after the detail's own slot: the time at which the full frame is drawn.
+    settle_timer.timeout.connect(lambda: full.append(time.perf_counter()))
     loop = QEventLoop()
     window.library.finished.connect(loop.quit)
     probe.start()
@@ -63,12 +73,22 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float]:
     window.library.open_model(str(path))
     if window.library.busy:
         loop.exec()
+    while window.scene.has_light_copy and (window.detail.settling or window.scene.moving):
+        QApplication.processEvents(QEventLoop.ProcessEventsFlag.WaitForMoreEvents, 5)
     end = time.perf_counter()
     ticks.append(end)
     probe.stop()
+    settle_timer.timeout.disconnect()
+    settle_timer.timeout.connect(window.detail.settle)
     window.library.finished.disconnect(loop.quit)
     assert window.state.lesson.model == str(path), "the model was opened"
-    return end - start, float(np.max(np.diff(ticks)))
+    gaps = np.diff(ticks)
+    frame = 0.0
+    if full:
+        index = int(np.searchsorted(ticks, full[-1]))
+        frame = float(gaps[index - 1])
+        gaps = np.delete(gaps, index - 1)
+    return end - start, float(np.max(gaps)), frame
 
 
 def _reset(window: MainWindow) -> None:
@@ -80,7 +100,7 @@ def _reset(window: MainWindow) -> None:
 def opening(window: MainWindow, paths: dict[str, Path]) -> None:
     """Open each file in turns with ``pv.read``, and print the ratios and stalls."""
     for name, path in paths.items():
-        opens, reads, stalls = [], [], []
+        opens, reads, stalls, frames = [], [], [], []
         for index in range(ROUNDS):
             order = ("app", "read") if index % 2 == 0 else ("read", "app")
             for what in order:
@@ -90,14 +110,17 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
                     reads.append(time.perf_counter() - start)
                 else:
                     _reset(window)
-                    seconds, stall = open_in_window(window, path)
+                    seconds, stall, frame = open_in_window(window, path)
                     opens.append(seconds)
                     stalls.append(stall)
+                    frames.append(frame)
         ratios = [a / b for a, b in zip(opens, reads, strict=True)]
         print(
             f"  open {name}: {statistics.median(opens):.3f} s, pv.read {statistics.median(reads):.3f} s,"
             f" open ÷ read {spread(ratios)}; longest stall {statistics.median(stalls) * 1e3:.0f} ms"
-            f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}]"
+            f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}] besides the full frame,"
+            f" full frame {statistics.median(frames) * 1e3:.0f} ms"
+            f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
         )
 
 

@@ -5,7 +5,10 @@ renderer, so while anything moves the scene draws the model's lighter copy, and
 once nothing has moved for :data:`SETTLE_MS` it draws the full model again.
 Movement is any lesson change but a new model (an angle, a step, an axis being
 dragged) and any camera interaction (a drag of the view, the mouse wheel). A
-model without a lighter copy is always drawn whole, so this costs nothing then.
+new model arrives light too: its first frame draws the lighter copy and the
+full one follows once the window has shown it, so that opening a big model
+does not wait for a frame of the full mesh. A model without a lighter copy is
+always drawn whole, so this costs nothing then.
 """
 
 from __future__ import annotations
@@ -77,6 +80,11 @@ class MotionDetail(QObject):
             self.scene.set_moving(True)
         self._settle.start()
 
+    def arrive(self) -> None:
+        """A new model is about to be shown: draw its lighter copy first, the full one after."""
+        self.scene.set_moving(True)
+        self._settle.start()
+
     def settle(self) -> None:
         """Draw the full model now, unless the camera is still being dragged."""
         self._settle.stop()
@@ -87,12 +95,15 @@ class MotionDetail(QObject):
             return
         if self.scene.moving:
             self.scene.set_moving(False)
-            self.scene.plotter.render()
+            if self.scene.has_light_copy:
+                self.scene.plotter.render()
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         model, self._model = self._model, lesson.model
         if model == lesson.model:
             self.moved()
+        else:
+            self.arrive()
 
     def _on_drag_start(self, *_: Any) -> None:
         self._dragging = True

@@ -188,7 +188,7 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.docks["matrix"]], [300], Qt.Orientation.Vertical)
         self.layout_policy = LayoutPolicy(self)
 
-        self.library.loaded.connect(lambda *_: self._on_lesson_change(self.state.lesson))
+        self.library.loaded.connect(self._on_file_read)
         self.scene.light_source = self.library.light_for
         self.orbit_point = OrbitPoint(self.library.mesh_for)
         self.frame_panel.point_of = self.plane_panel.point_of = self.orbit_point
@@ -541,6 +541,12 @@ class MainWindow(QMainWindow):
         else:
             self.scene.show(lesson, render=False)
         return True
+
+    def _on_file_read(self, _: str, mesh: object) -> None:
+        # A file named by the lesson, read after the lesson came: shown now, light first.
+        if mesh is not self._shown_mesh:
+            self.detail.arrive()
+            self._on_lesson_change(self.state.lesson)
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         if not self._show_model(lesson):

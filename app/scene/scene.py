@@ -196,7 +196,7 @@ class Scene:
         if lesson.camera is not None and (previous is None or previous.camera != lesson.camera):
             self.set_camera(lesson.camera)
         elif new_model:
-            self.fit_camera()
+            self.fit_camera(render=False)
         if render:
             self.plotter.render()
 
@@ -425,8 +425,8 @@ class Scene:
                 self.actors[f"world_{name}"].prop.line_width = self._line_width
         self.labels.set_font_size(34 if on else 22)
 
-    def fit_camera(self) -> None:
-        """Look at the model and the axis from the usual oblique view."""
+    def fit_camera(self, *, render: bool = True) -> None:
+        """Look at the model and the axis from the usual oblique view, rendering if ``render``."""
         if self._placement is None:
             return
         centre, radius = self._placement.centre, self._placement.radius
@@ -434,9 +434,13 @@ class Scene:
         camera.focal_point = tuple(centre)
         camera.position = tuple(centre + radius * np.array([2.6, -3.4, 2.2]))
         camera.up = (0.0, 0.0, 1.0)
-        self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
+        # The renderer's, since the plotter's renders: a frame of the full mesh
+        # before the new model's first frame would double the wait for a big one.
+        self.plotter.renderer.reset_camera(render=False, bounds=self._scene_bounds())
         camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
+        if render:
+            self.plotter.render()
 
     def _scene_bounds(self) -> tuple[float, ...]:
         assert self._placement is not None

@@ -97,6 +97,9 @@ def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(
     assert full.GetNumberOfCells() == window.library.original(str(path)).n_cells > 3000
     assert 0.6 * 400 <= light.GetNumberOfCells() <= 400, "the child made the lighter copy"
     assert scene.actors["ghost"].GetMapper().GetInput().GetNumberOfCells() <= 400
+    assert scene.moving and window.detail.settling, "its first frame draws the lighter copy"
+    assert scene.actors["model_light"].GetVisibility() and not scene.actors["model"].GetVisibility()
+    qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
     assert scene.actors["model"].GetVisibility() and not scene.actors["model_light"].GetVisibility()
     assert (
         "ball.ply (3," in window.status.full_text()
