@@ -18,6 +18,7 @@ overrun with the same message.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import signal
 import subprocess
@@ -190,12 +191,18 @@ def start_reader(
     one beside ``log``, so nothing the user keeps in the current folder can be
     imported or read by a relative name.
     """
+    command = reader_command(Path(source).absolute(), Path(target).absolute(), display_limit)
+    return _spawn(command, log, subprocess.DEVNULL)
+
+
+def _spawn(command: list[str], log: Path, stdin: int) -> subprocess.Popen[bytes]:
+    """Start a reader child: isolated, in a new empty folder beside ``log``, with its limits."""
     work = Path(tempfile.mkdtemp(prefix="work-", dir=log.parent))
     limits = _child_limits()
     with open(log, "wb") as messages:
         return subprocess.Popen(
-            reader_command(Path(source).absolute(), Path(target).absolute(), display_limit),
-            stdin=subprocess.DEVNULL,
+            command,
+            stdin=stdin,
             stdout=subprocess.DEVNULL,
             stderr=messages,
             cwd=work,
@@ -203,6 +210,48 @@ def start_reader(
             preexec_fn=limits,  # noqa: PLW1509 - the limits must be set before exec
             start_new_session=_posix(),
         )
+
+
+def waiting_reader_command() -> list[str]:
+    """The command line of a reader that waits on its stdin for the file to read."""
+    if getattr(sys, "frozen", False):
+        return [sys.executable, READER_SUBCOMMAND, mesh_reader.WAIT_FLAG]
+    root = str(Path(__file__).resolve().parents[2])
+    return [sys.executable, "-I", "-c", _BOOTSTRAP, root, mesh_reader.WAIT_FLAG]
+
+
+def start_waiting_reader(log: Path) -> subprocess.Popen[bytes]:
+    """Start a reader ahead of time, isolated and limited as :func:`start_reader`'s child.
+
+    It imports what a read needs and then waits on its stdin for one request
+    (:func:`send_request`); it reads one file and ends. It ends too when its
+    stdin closes unused, as when the app ends, however the app ends.
+    """
+    return _spawn(waiting_reader_command(), log, subprocess.PIPE)
+
+
+def send_request(
+    child: subprocess.Popen[bytes], source: Path, target: Path, display_limit: int | None = None
+) -> None:
+    """Ask a waiting reader to read ``source`` into ``target``; its stdin is closed after.
+
+    Raises
+    ------
+    OSError
+        If the child has ended (BrokenPipeError): start another.
+    """
+    arguments = [str(Path(source).absolute()), str(Path(target).absolute())]
+    if display_limit is not None:
+        arguments += ["--display-limit", str(int(display_limit))]
+    # ASCII JSON: a file name's bytes that are not UTF-8 travel as escapes and come back whole.
+    request = json.dumps(arguments).encode("ascii") + b"\n"
+    assert child.stdin is not None
+    try:
+        child.stdin.write(request)
+        child.stdin.flush()
+    finally:
+        with contextlib.suppress(OSError):
+            child.stdin.close()
 
 
 def _other_format(name: str) -> str:

@@ -31,6 +31,9 @@ MAX_POINTS = 20_000_000
 MAX_TRIANGLES = 40_000_000
 #: ``freerot _read-mesh IN OUT.npz`` runs :func:`main` in a frozen bundle.
 READER_SUBCOMMAND = "_read-mesh"
+#: ``mesh_reader --wait`` imports what a read needs, then reads its arguments
+#: from one line of stdin (a JSON list of strings), so the start is paid ahead.
+WAIT_FLAG = "--wait"
 #: The last line on stderr when the memory ran out (RLIMIT_AS, on Linux).
 MEMORY_MESSAGE = "too large to read within the memory limit"
 
@@ -170,11 +173,62 @@ def _arguments(arguments: list[str]) -> tuple[str, str, int | None]:
     raise ValueError(f"expected IN OUT.npz [--display-limit N], got {' '.join(arguments)!r}")
 
 
+#: What a read imports, so that a waiting reader has imported it before the request.
+_READ_MODULES = (
+    "numpy",
+    "pyvista",
+    "app.io.mesh_headers",
+    "vtkmodules.vtkCommonMisc",
+    "vtkmodules.vtkFiltersCore",
+    "vtkmodules.vtkIOCore",
+    "vtkmodules.vtkIOGeometry",
+    "vtkmodules.vtkIOLegacy",
+    "vtkmodules.vtkIOPLY",
+    "vtkmodules.vtkIOXML",
+    "vtkmodules.vtkIOCellGrid",
+    "vtkmodules.vtkFiltersCellGrid",
+)
+
+
+def wait_for_request() -> int:
+    """Import what a read needs, then read the file named on one line of stdin.
+
+    An empty stdin (the parent ended or let this reader go) ends it quietly.
+    """
+    import contextlib
+    import importlib
+    import json
+
+    # pyvista imports VTK's readers and filters on first use: here, before the request.
+    # What is missing, main() reports.
+    for module in _READ_MODULES:
+        with contextlib.suppress(ImportError):
+            importlib.import_module(module)
+    line = sys.stdin.readline()
+    if not line.strip():
+        return 0
+    try:
+        arguments = json.loads(line)
+    except ValueError:
+        arguments = None
+    if not isinstance(arguments, list) or not all(isinstance(a, str) for a in arguments):
+        print(f"expected a JSON list of arguments, got {line.strip()[:100]!r}", file=sys.stderr)
+        return EXIT_USAGE
+    status = main(arguments)
+    sys.stderr.flush()
+    # The result is written and closed: the parent waits for the exit, and tearing
+    # down pyvista's and VTK's modules would add a tenth of a second to every open.
+    os._exit(status)
+
+
 def main(arguments: list[str]) -> int:
     """Read ``arguments[0]`` and write its triangles to ``arguments[1]``.
 
-    ``--display-limit N`` after them adds a lighter copy of at most N triangles.
+    ``--display-limit N`` after them adds a lighter copy of at most N triangles;
+    ``--wait`` alone reads the arguments from stdin (:func:`wait_for_request`).
     """
+    if arguments == [WAIT_FLAG]:
+        return wait_for_request()
     try:
         source, target, display_limit = _arguments(arguments)
     except ValueError as error:

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
+import atexit
+import contextlib
+import functools
 import subprocess
 import tempfile
 import time
+import weakref
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
@@ -18,6 +22,28 @@ from app.io.mesh_files import ModelLoadError
 
 POLL_MS = 50
 CHECK_POLL_MS = 10
+#: How long after an open (or the window's first frame) the next reader is started:
+#: its start competes for the cores with the first frames of the model just opened.
+WARM_DELAY_MS = 1000
+
+#: Every waiting reader of the process, stopped at exit (they also end when their
+#: stdin closes, which is how they end if the app is killed).
+_WAITING: weakref.WeakSet[subprocess.Popen[bytes]] = weakref.WeakSet()
+
+
+def _stop_waiting_reader(child: subprocess.Popen[bytes]) -> None:
+    if child.stdin is not None:
+        with contextlib.suppress(OSError):
+            child.stdin.close()
+    with contextlib.suppress(OSError):
+        mesh_files.stop_reader(child)
+
+
+@atexit.register
+def _stop_waiting_readers() -> None:
+    for child in list(_WAITING):
+        _stop_waiting_reader(child)
+
 
 _CHECKER: ThreadPoolExecutor | None = None
 
@@ -61,6 +87,15 @@ class ModelLoader(QObject):
     display : pyvista.PolyData or None
         That copy for the mesh of the last ``loaded``, set before it is emitted;
         None when the mesh is light enough or no limit was given.
+
+    Notes
+    -----
+    After :meth:`warm_up` the loader keeps one reader started ahead of time,
+    isolated and limited as every reader (:func:`app.io.mesh_files.start_waiting_reader`),
+    so that an open does not wait for a new Python to import pyvista. Each
+    waiting reader belongs to this loader alone, reads one file and ends; the
+    next one is started :data:`WARM_DELAY_MS` after an open. With another
+    ``start_reader`` every open starts its own child.
     """
 
     loaded = Signal(str, object)
@@ -80,6 +115,15 @@ class ModelLoader(QObject):
         self._timer = QTimer(self)
         self._timer.setInterval(POLL_MS)
         self._timer.timeout.connect(self._poll)
+        self._warm: tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]] | None = None
+        self._keep_warm = False
+        self._warm_timer = QTimer(self)
+        self._warm_timer.setSingleShot(True)
+        self._warm_timer.setInterval(WARM_DELAY_MS)
+        self._warm_timer.timeout.connect(self._start_waiting)
+        # The waiting reader, also where the loader's deletion can find it.
+        self._waiting_box: list[subprocess.Popen[bytes]] = []
+        self.destroyed.connect(functools.partial(_stop_all, self._waiting_box))
 
     @property
     def busy(self) -> bool:
@@ -90,6 +134,62 @@ class ModelLoader(QObject):
     def child_pid(self) -> int | None:
         """The reading child's process id, while there is one."""
         return None if self._child is None else self._child.pid
+
+    @property
+    def waiting_pid(self) -> int | None:
+        """The process id of the reader waiting for the next file, if there is one."""
+        return None if self._warm is None else self._warm[0].pid
+
+    def warm_up(self, delay_ms: int = WARM_DELAY_MS) -> None:
+        """Keep a reader waiting for the next file from now on, starting one after ``delay_ms``."""
+        self._keep_warm = True
+        if self._warm is None and not self._warm_timer.isActive():
+            self._warm_timer.start(delay_ms)
+
+    def stop_waiting(self) -> None:
+        """Stop the waiting reader, and keep none from now on."""
+        self._keep_warm = False
+        self._warm_timer.stop()
+        warm, self._warm = self._warm, None
+        self._waiting_box.clear()
+        if warm is not None:
+            _discard(warm)
+
+    def _start_waiting(self) -> None:
+        if not self._keep_warm or self._warm is not None:
+            return
+        if self.start_reader is not mesh_files.start_reader:
+            return
+        folder = tempfile.TemporaryDirectory(prefix="freerot-mesh-")
+        try:
+            child = mesh_files.start_waiting_reader(Path(folder.name) / "reader.log")
+        except OSError:
+            folder.cleanup()
+            return  # the next open starts its own child, and says why if it cannot
+        _WAITING.add(child)
+        self._warm = (child, folder)
+        self._waiting_box[:] = [child]
+
+    def _take_waiting(
+        self, file: Path
+    ) -> tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]] | None:
+        """Hand ``file`` to the waiting reader; None if there is none or it has ended."""
+        warm, self._warm = self._warm, None
+        self._waiting_box.clear()
+        if warm is None or self.start_reader is not mesh_files.start_reader:
+            if warm is not None:
+                _discard(warm)
+            return None
+        child, folder = warm
+        target = Path(folder.name) / "mesh.npz"
+        try:
+            if child.poll() is not None:
+                raise BrokenPipeError
+            mesh_files.send_request(child, file, target, self.display_limit)
+        except OSError:
+            _discard(warm)
+            return None
+        return warm
 
     def load(self, path: str) -> None:
         """Start reading ``path``; the result comes as ``loaded`` or ``failed``."""
@@ -102,10 +202,18 @@ class ModelLoader(QObject):
             self.failed.emit(path, str(error))
             self.finished.emit()
             return
+        self._started = time.monotonic()
+        warm = self._take_waiting(file)
+        if warm is not None:
+            self._child, self._folder = warm
+            self._target = Path(self._folder.name) / "mesh.npz"
+            self._log = Path(self._folder.name) / "reader.log"
+            # A warm reader answers a small file in a few tens of milliseconds.
+            self._timer.start(CHECK_POLL_MS)
+            return
         self._folder = tempfile.TemporaryDirectory(prefix="freerot-mesh-")
         self._target = Path(self._folder.name) / "mesh.npz"
         self._log = Path(self._folder.name) / "reader.log"
-        self._started = time.monotonic()
         self._child = self.start_reader(file, self._target, self._log, self.display_limit)
         self._timer.start()
 
@@ -124,7 +232,11 @@ class ModelLoader(QObject):
     def _cleanup(self) -> None:
         self._timer.stop()
         self._timer.setInterval(POLL_MS)
+        if self._child is not None:
+            _WAITING.discard(self._child)
         self._child = None
+        if self._keep_warm:
+            self.warm_up()
         checking, self._checking = self._checking, None
         if self._folder is not None:
             folder, self._folder = self._folder, None
@@ -169,3 +281,17 @@ class ModelLoader(QObject):
             self.display = display
             self.loaded.emit(self._path, mesh)
         self.finished.emit()
+
+
+def _discard(warm: tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]]) -> None:
+    child, folder = warm
+    _WAITING.discard(child)
+    _stop_waiting_reader(child)
+    with contextlib.suppress(OSError):
+        folder.cleanup()
+
+
+def _stop_all(children: list[subprocess.Popen[bytes]]) -> None:
+    """Stop the waiting readers in ``children``: a deleted loader's, which no one else holds."""
+    for child in children:
+        _stop_waiting_reader(child)

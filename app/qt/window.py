@@ -585,6 +585,8 @@ class MainWindow(QMainWindow):
         if not is_software_renderer(self.renderer):
             self.plotter.enable_anti_aliasing("fxaa")
         self._on_lesson_change(self.state.lesson)
+        # From now on a reader waits, started at idle, so that an open need not start one.
+        self.library.warm_up()
 
     def _restore_settings(self) -> None:
         geometry = self.settings.value("window/geometry")
@@ -611,6 +613,7 @@ class MainWindow(QMainWindow):
         self.settings.setValue("window/compact", self.layout_policy.compact)
         self.settings.sync()
         self.plotter.close()
+        self.library.stop_waiting()
         super().closeEvent(event)
 
 

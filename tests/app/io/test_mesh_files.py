@@ -12,12 +12,17 @@ from app.io.mesh_files import ModelLoadError, read_mesh
 from tests.app.io.fuzz_cases import FORMATS, cases, write_valid
 
 
-def reader_children() -> list[int]:
-    """Process ids of this process's mesh reader children still alive (not other runs')."""
+def reader_children(ignore: int | None = None) -> list[int]:
+    """Process ids of this process's mesh reader children still alive (not other runs').
+
+    ``ignore`` is a reader waiting for the next file, which is meant to stay.
+    """
     found = []
     for child in psutil.Process().children(recursive=True):
         try:
-            if any("app.io.mesh_reader" in part for part in child.cmdline()):
+            if child.pid != ignore and any(
+                "app.io.mesh_reader" in part for part in child.cmdline()
+            ):
                 found.append(child.pid)
         except (psutil.NoSuchProcess, psutil.ZombieProcess):
             continue

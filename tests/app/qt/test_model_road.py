@@ -80,7 +80,7 @@ def test_a_slow_lesson_model_keeps_the_window_turning_and_cancel_keeps_the_old_l
     finally:
         timer.stop()
     assert len(ticks) >= 20
-    assert not window.library.busy and not reader_children()
+    assert not window.library.busy and not reader_children(ignore=window.library.waiting_pid)
     assert window.state.lesson == before and window.document.path is None
     assert window.library.start_reader.calls and len(window.library.start_reader.calls) == 1
     assert not errors

@@ -1,0 +1,116 @@
+"""The loader's waiting reader: started ahead, isolated as every reader, used once, never left."""
+
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import psutil
+import pytest
+
+from app.io import mesh_files
+from app.qt.loader import ModelLoader
+from tests.app.io.fuzz_cases import write_valid
+from tests.app.io.test_mesh_files import reader_children
+
+
+def _gone(pid, seconds=10.0):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            if psutil.Process(pid).status() == psutil.STATUS_ZOMBIE:
+                return True
+        except psutil.NoSuchProcess:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+@pytest.fixture
+def loader(qtbot):
+    loader = ModelLoader()
+    results = []
+    loader.loaded.connect(lambda path, mesh: results.append(mesh))
+    loader.failed.connect(lambda path, message: results.append(message))
+    loader.results = results
+    loader.warm_up(0)
+    qtbot.waitUntil(lambda: loader.waiting_pid is not None, timeout=5000)
+    yield loader
+    loader.stop_waiting()
+    loader.cancel()
+
+
+def _read(loader, qtbot, path):
+    loader.load(str(path))
+    qtbot.waitUntil(lambda: not loader.busy, timeout=20000)
+    return loader.results.pop()
+
+
+def test_an_open_uses_the_waiting_reader_and_the_next_one_is_started_after(loader, qtbot, tmp_path):
+    waiting = loader.waiting_pid
+    assert reader_children() == [waiting], "one reader, waiting"
+    command = psutil.Process(waiting).cmdline()
+    assert command[1] == "-I" and command[-1] == "--wait", "isolated as every reader"
+    assert psutil.Process(waiting).cwd() != str(tmp_path)
+    path = write_valid("obj", tmp_path)
+    loader.load(str(path))
+    assert loader.child_pid == waiting and loader.waiting_pid is None, "no new child for it"
+    qtbot.waitUntil(lambda: not loader.busy, timeout=20000)
+    mesh = loader.results.pop()
+    assert mesh.n_points == 74 and mesh.n_cells == 144
+    assert _gone(waiting), "used once"
+    qtbot.waitUntil(lambda: loader.waiting_pid is not None, timeout=10000)
+    assert loader.waiting_pid != waiting and reader_children() == [loader.waiting_pid]
+
+
+def test_a_crash_of_the_waiting_reader_is_reported_as_a_crash_of_any_reader(
+    loader, qtbot, tmp_path
+):
+    data = write_valid("ply-binary", tmp_path).read_bytes()
+    broken = tmp_path / "broken.ply"
+    broken.write_bytes(data[: int(len(data) * 0.9)])
+    waiting = loader.waiting_pid
+    warm = _read(loader, qtbot, broken)
+    assert _gone(waiting)
+    with pytest.raises(mesh_files.ModelLoadError) as cold:
+        mesh_files.read_mesh(broken)
+    crashed = "the reader crashed on this PLY file (SIGSEGV); try exporting it again as STL"
+    assert warm == str(cold.value) == f"broken.ply: {crashed}"
+
+
+def test_cancel_and_stop_leave_no_reader(loader, qtbot, tmp_path):
+    waiting = loader.waiting_pid
+    loader.load(str(write_valid("vtp", tmp_path)))
+    loader.cancel()
+    assert _gone(waiting, 0.5), "cancel kills the reader at work"
+    qtbot.waitUntil(lambda: loader.waiting_pid is not None, timeout=10000)
+    waiting = loader.waiting_pid
+    loader.stop_waiting()
+    assert _gone(waiting, 0.5) and loader.waiting_pid is None and not reader_children()
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
+def test_a_waiting_reader_ends_with_the_app_however_it_ends(tmp_path):
+    script = textwrap.dedent(
+        """
+        import os, signal, sys
+        from pathlib import Path
+        from app.io import mesh_files
+        child = mesh_files.start_waiting_reader(Path(sys.argv[1]) / "reader.log")
+        print(child.pid, flush=True)
+        sys.stdin.readline()
+        os.kill(os.getpid(), signal.SIGKILL)
+        """
+    )
+    app = subprocess.Popen(
+        [sys.executable, "-c", script, str(tmp_path)],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        cwd=mesh_files.Path(mesh_files.__file__).parents[2],
+    )
+    waiting = int(app.stdout.readline())
+    assert not _gone(waiting, 0.2)
+    app.communicate(b"\n", timeout=20)
+    assert app.returncode == -signal.SIGKILL
+    assert _gone(waiting), "killed, the app leaves no reader behind"
