@@ -91,6 +91,31 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float]
     return end - start, float(np.max(gaps)), frame
 
 
+def wait_for_reader(window: MainWindow, timeout: float = 30.0) -> None:
+    """Wait until the window's waiting reader has started and imported all it needs.
+
+    It is idle then: its CPU time stops growing. A user's next open comes
+    seconds after the last; a benchmark's comes at once, so it waits here.
+    """
+    import psutil
+
+    deadline = time.monotonic() + timeout
+    last = -1.0
+    while time.monotonic() < deadline:
+        settle(2)
+        pid = window.library.waiting_pid
+        if pid is not None:
+            try:
+                times = psutil.Process(pid).cpu_times()
+            except psutil.NoSuchProcess:
+                continue
+            used = times.user + times.system
+            if used == last:
+                return
+            last = used
+        time.sleep(0.1)
+
+
 def _reset(window: MainWindow) -> None:
     window.state.set_model("airplane")
     window.state.set_angle(0.0)
@@ -198,6 +223,7 @@ def main() -> None:
             times = []
             for _ in range(5):
                 _reset(window)
+                wait_for_reader(window)
                 times.append(open_in_window(window, bracket)[0])
             print(f"  open the bracket STL: {spread(times)} s")
         finally:
