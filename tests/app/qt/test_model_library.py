@@ -89,16 +89,24 @@ def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(
     window.library.display_limit = 400
     path = tmp_path / "ball.ply"
     pv.Sphere(theta_resolution=40, phi_resolution=40).save(path)
-    load(window, qtbot, path)
-    assert not messages
     scene = window.scene
+    first = []
+
+    def on_loaded(*_):  # after the window has drawn the new model's first frame
+        actors = scene.actors
+        first.append((scene.moving, window.detail.settling, actors["model_light"].GetVisibility()))
+        first.append(actors["model"].GetVisibility())
+
+    window.library.loaded.connect(on_loaded)
+    load(window, qtbot, path)
+    window.library.loaded.disconnect(on_loaded)
+    assert not messages
     full = scene.actors["model"].GetMapper().GetInput()
     light = scene.actors["model_light"].GetMapper().GetInput()
     assert full.GetNumberOfCells() == window.library.original(str(path)).n_cells > 3000
     assert 0.6 * 400 <= light.GetNumberOfCells() <= 400, "the child made the lighter copy"
     assert scene.actors["ghost"].GetMapper().GetInput().GetNumberOfCells() <= 400
-    assert scene.moving and window.detail.settling, "its first frame draws the lighter copy"
-    assert scene.actors["model_light"].GetVisibility() and not scene.actors["model"].GetVisibility()
+    assert first == [(True, True, True), False], "its first frame draws the lighter copy"
     qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
     assert scene.actors["model"].GetVisibility() and not scene.actors["model_light"].GetVisibility()
     assert (
