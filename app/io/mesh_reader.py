@@ -101,10 +101,11 @@ def lighter(
         return np.asarray(points, dtype=np.float64), np.asarray(triangles, dtype=np.int64)
     low = points.min(axis=0)
     span = float(np.max(points.max(axis=0) - low)) or 1.0
+    normals = _vertex_normals(points, triangles)
     divisions = 64
     best: tuple[NDArray[np.float64], NDArray[np.int64]] | None = None
     for _ in range(5):
-        result = _clustered(points, triangles, low, span, divisions)
+        result = _clustered(points, triangles, normals, low, span, divisions)
         count = len(result[1])
         if count <= limit:
             if best is None or count > len(best[1]):
@@ -120,14 +121,50 @@ def lighter(
     if best is None:
         while divisions > 4 and len(result[1]) > limit:
             divisions = max(4, int(divisions * 0.8))
-            result = _clustered(points, triangles, low, span, divisions)
+            result = _clustered(points, triangles, normals, low, span, divisions)
         return result
     return best
+
+
+def _vertex_normals(
+    points: NDArray[np.float64], triangles: NDArray[np.integer]
+) -> NDArray[np.float64]:
+    """Each vertex's normal, shape (N, 3): the sum of its triangles', weighted by area.
+
+    Only its direction against its neighbours' matters, so single precision
+    does: the passes over a million triangles take half the time.
+    """
+    import numpy as np
+
+    x, y, z = (np.ascontiguousarray(points[:, axis], dtype=np.float32) for axis in range(3))
+    i, j, k = (np.ascontiguousarray(triangles[:, corner]) for corner in range(3))
+    ax, ay, az = x[j] - x[i], y[j] - y[i], z[j] - z[i]
+    bx, by, bz = x[k] - x[i], y[k] - y[i], z[k] - z[i]
+    faces = (ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
+    normals = np.zeros((len(points), 3))
+    for axis, face in enumerate(faces):
+        for corner in (i, j, k):
+            normals[:, axis] += np.bincount(corner, weights=face, minlength=len(points))
+    return normals
+
+
+def _compact(key: NDArray[np.int64], size: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Numbers 0… for the distinct values of ``key`` (all below ``size``), and their counts."""
+    import numpy as np
+
+    if size <= 4 * len(key):
+        counts = np.bincount(key, minlength=size)
+        occupied = counts > 0
+        return (np.cumsum(occupied) - 1)[key], counts[occupied]
+    # A fine grid is mostly empty: sort the occupied cells instead.
+    _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    return inverse.reshape(-1), counts
 
 
 def _clustered(
     points: NDArray[np.float64],
     triangles: NDArray[np.integer],
+    normals: NDArray[np.float64],
     low: NDArray[np.float64],
     span: float,
     divisions: int,
@@ -137,13 +174,16 @@ def _clustered(
     cell = ((points - low) * ((divisions - 1e-6) / span)).astype(np.int64)
     np.clip(cell, 0, divisions - 1, out=cell)
     key = (cell[:, 0] * divisions + cell[:, 1]) * divisions + cell[:, 2]
-    if divisions**3 <= 4 * len(points):
-        counts = np.bincount(key, minlength=divisions**3)
-        occupied = counts > 0
-        inverse = (np.cumsum(occupied) - 1)[key]
-        counts = counts[occupied]
-    else:  # a fine grid is mostly empty: sort the occupied cells instead
-        _, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    inverse, counts = _compact(key, divisions**3)
+    # A wall thinner than a cell has both its sides in the cell: merged into one
+    # point, their vertices would make a jagged surface between the two sides,
+    # drawn as dark specks. The vertices facing against the cell's mean normal
+    # are a cluster of their own, so each side stays a surface.
+    mean = np.empty((len(counts), 3))
+    for axis in range(3):
+        mean[:, axis] = np.bincount(inverse, weights=normals[:, axis], minlength=len(counts))
+    against = np.einsum("ij,ij->i", normals, mean[inverse]) < 0
+    inverse, counts = _compact(2 * inverse + against, 2 * len(counts))
     size = len(counts)
     merged = np.empty((size, 3))
     for axis in range(3):

@@ -169,3 +169,28 @@ def test_lighter_keeps_within_the_limit_and_the_bounds():
     assert len(same_points) == len(points) and len(same) == len(triangles)
     with pytest.raises(ValueError, match="limit: expected at least 1 triangle, got 0"):
         lighter(points, triangles, 0)
+
+
+def test_the_lighter_copy_keeps_both_sides_of_a_wall_thinner_than_its_cells():
+    import pyvista as pv
+
+    from app.io.mesh_reader import lighter
+
+    outer = pv.Sphere(radius=1.0, theta_resolution=80, phi_resolution=80)
+    inner = pv.Sphere(radius=0.9, theta_resolution=80, phi_resolution=80)
+    count = len(outer.points)
+    points = np.vstack((outer.points, inner.points))
+    # The inner side faces the hollow: its triangles turn the other way.
+    triangles = np.vstack((outer.regular_faces, inner.regular_faces[:, ::-1] + count))
+    light_points, light_triangles = lighter(points, triangles, 600)
+    assert 0.6 * 600 <= len(light_triangles) <= 600
+    radii = np.linalg.norm(light_points, axis=1)
+    # Each point is a mean of one side's vertices, on that side: none half-way, where
+    # a mixed cell's mean would fall and make the jagged surface drawn as dark specks.
+    assert np.minimum(abs(radii - 1.0), abs(radii - 0.9)).max() < 0.03
+    corners = light_points[light_triangles]
+    normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    outward = np.einsum("ij,ij->i", normals, corners.mean(axis=1)) > 0
+    on_outer = np.linalg.norm(corners.mean(axis=1), axis=1) > 0.95
+    # Clustering turns over a few thin triangles anywhere; a merged wall, half of them.
+    assert (outward != on_outer).mean() < 0.2, "each side still faces its own way"
