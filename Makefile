@@ -34,7 +34,7 @@ test: lint
 	scripts/headless $(BIN)/python -m pytest
 
 bench: $(STAMP)
-	scripts/headless $(BIN)/python -m benchmarks.run_all
+	scripts/headless $(BIN)/python -m benchmarks.run_all $(if $(QUICK),--quick)
 
 bundle: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,bundle]'

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import statistics
 
+from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window, per_frame, spread
 
 FRAMES = 60
@@ -41,6 +42,11 @@ def main() -> None:
             f"    full angle update {statistics.median(update) * 1e3:6.2f} ms, "
             f"static redraw {statistics.median(static) * 1e3:6.2f} ms, "
             f"ratio {spread(ratios)} (median [min–max] of {ROUNDS} rounds)"
+        )
+        summary.record(
+            f"full angle update ÷ static redraw, airplane, {size[0]}×{size[1]}",
+            "≤ 1.10",
+            summary.ratio(ratios),
         )
         close_window(window)
 

@@ -16,6 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchmarks import summary
 from benchmarks.big_model import sphere_stl
 from benchmarks.window_harness import spread
 
@@ -102,8 +103,9 @@ def _run(script: str, *arguments: str) -> tuple[float, float]:
     return time.perf_counter() - start, float(done.stdout.split()[-1])
 
 
-def _compare(label: str, arguments: tuple[str, ...], use: int, unit: str) -> None:
-    app, bare = [], []
+def _compare(label: str, arguments: tuple[str, ...], use: int, unit: str) -> list[float]:
+    app: list[float] = []
+    bare: list[float] = []
     for index in range(ROUNDS):
         order = ((APP, app), (BARE, bare))
         for script, values in order if index % 2 == 0 else reversed(order):
@@ -113,15 +115,20 @@ def _compare(label: str, arguments: tuple[str, ...], use: int, unit: str) -> Non
         f"  {label}: app {statistics.median(app):.2f} {unit}, bare "
         f"{statistics.median(bare):.2f} {unit}, app ÷ bare {spread(ratios)}"
     )
+    return ratios
 
 
 def main() -> None:
     """Print the start-to-first-frame and memory ratios."""
     print(f"The window against a bare QtInteractor window, new processes, {ROUNDS} rounds")
-    _compare("start to first frame (goal ≤ 1.15)", (), 0, "s")
+    ratios = _compare("start to first frame (goal ≤ 1.15)", (), 0, "s")
+    summary.record(
+        "start to first frame ÷ bare `QtInteractor` window", "≤ 1.15", summary.ratio(ratios)
+    )
     with tempfile.TemporaryDirectory() as folder:
         path = sphere_stl(Path(folder), 1_000_000)
-        _compare("RSS with the 1 M model (goal ≤ 1.25)", (str(path),), 1, "MiB")
+        ratios = _compare("RSS with the 1 M model (goal ≤ 1.25)", (str(path),), 1, "MiB")
+    summary.record("RSS with the 1 M model ÷ bare `QtInteractor`", "≤ 1.25", summary.ratio(ratios))
 
 
 if __name__ == "__main__":

@@ -13,6 +13,7 @@ import pytransform3d.batch_rotations as pbr
 from scipy.spatial.transform import Rotation
 
 import freerot as fr
+from benchmarks import summary as speed
 from benchmarks.harness import ratio_stats, rounds, table
 from freerot._fast import numpy_only
 
@@ -83,6 +84,12 @@ def main() -> None:
     for count in sizes:
         cells = [f"{m:.2f} [{lo:.2f}–{hi:.2f}]" for c, _, m, lo, hi in summary if c == count]
         print(f"| {count:.0e} | " + " | ".join(cells) + " |")
+    for count, name, median, low, high in summary:
+        speed.record(
+            f"freerot ÷ scipy, {count:.0e} matrices, {name}",
+            "≥ 1.0",
+            f"{median:.2f} [{low:.2f}–{high:.2f}]",
+        )
 
 
 if __name__ == "__main__":

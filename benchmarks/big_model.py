@@ -22,6 +22,7 @@ from PySide6.QtWidgets import QApplication
 from pyvistaqt import QtInteractor
 
 from app.qt.window import MainWindow
+from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window, per_frame, settle, spread
 
 SIZE = (1280, 800)
@@ -147,6 +148,21 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
             f" full frame {statistics.median(frames) * 1e3:.0f} ms"
             f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
         )
+        summary.record(
+            f"open the {name} model ÷ `pv.read` of it",
+            "≤ 2" if name == "1 M" else "",
+            spread(ratios),
+        )
+        summary.record(
+            f"longest event-loop stall opening the {name} model, besides its full frame",
+            "≤ 50 ms",
+            f"{summary.ratio([s * 1e3 for s in stalls], 0)} ms",
+        )
+        summary.record(
+            f"the {name} model's first full frame (one stall, drawn after the light one)",
+            "≤ 50 ms",
+            f"{summary.ratio([f * 1e3 for f in frames], 0)} ms",
+        )
 
 
 def play_seconds(window: MainWindow, seconds: float = 3.0) -> float:
@@ -199,6 +215,14 @@ def playing(window: MainWindow, path: Path) -> None:
         f"  play {mesh.n_cells:,} triangles (lighter copy {light:,}) in a "
         f"{window.plotter.width()}x{window.plotter.height()} scene: {spread(fps)} fps"
     )
+    summary.record(
+        f"playing the 1 M model (lighter copy {light:,} triangles)",
+        "≥ 30 fps",
+        f"{spread(fps)} fps",
+    )
+    summary.record(
+        "full-detail frame of the 1 M model ÷ bare `QtInteractor`", "≤ 1.10", spread(ratios)
+    )
     print(
         f"  full-detail frame {statistics.median(full) * 1e3:.1f} ms ÷ bare QtInteractor "
         f"{statistics.median(plain) * 1e3:.1f} ms: {spread(ratios)}"
@@ -226,6 +250,11 @@ def main() -> None:
                 wait_for_reader(window)
                 times.append(open_in_window(window, bracket)[0])
             print(f"  open the bracket STL: {spread(times)} s")
+            summary.record(
+                "open the bracket STL (a few hundred triangles), a reader waiting",
+                "≤ 0.10 s",
+                f"{spread(times)} s",
+            )
         finally:
             close_window(window)
 

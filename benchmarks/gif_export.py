@@ -15,6 +15,7 @@ from pathlib import Path
 from app.core.lesson import Lesson
 from app.io import export, models
 from app.scene.offscreen import OffscreenScene
+from benchmarks import summary
 from benchmarks.window_harness import spread
 
 FRAMES = 40
@@ -79,9 +80,17 @@ def main() -> None:
             f"  export {statistics.median(gif):.2f} s, rendering alone "
             f"{statistics.median(plain):.2f} s, export ÷ render {spread(ratios)}"
         )
+        summary.record(
+            f"GIF export ÷ rendering its frames, {FRAMES} frames {SIZE[0]}×{SIZE[1]}",
+            "≤ 1.2",
+            summary.ratio(ratios),
+        )
+        growths = []
         for frames in (40, 160):
             _, growth = export_gif(Path(folder), frames)
+            growths.append(f"{growth:+.1f} MiB")
             print(f"  memory growth from frame 10 to frame {frames}: {growth:+.1f} MiB")
+        summary.record("GIF memory growth, frame 10 → 40 / → 160", "flat", " / ".join(growths))
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 import freerot as fr
+from benchmarks import summary as speed
 from benchmarks.harness import rounds, table
 from freerot._fast import numpy_only
 
@@ -94,6 +95,12 @@ def main() -> None:
                 f"  {name}: {np.median(fractions):.2f} of the two-thread copy's bandwidth "
                 f"(rounds {min(fractions):.2f} to {max(fractions):.2f})"
             )
+            if count == max(size for size, _ in sizes):
+                speed.record(
+                    f"`rotate_points` {count:.0e} points, {name}, ÷ the two-thread copy",
+                    "≥ 0.8",
+                    speed.ratio(fractions),
+                )
         for name in (TWO_THREAD_COPY, "numpy copy of the same bytes"):
             bandwidth = 2 * points.nbytes / np.median(results[name]) / 1e9
             print(f"  {name}: {bandwidth:.1f} GB/s")

@@ -1,10 +1,17 @@
-"""Run every benchmark and print its table: ``make bench``.
+"""Run every benchmark, print each one's report and then the speed table: ``make bench``.
 
-The window's benchmarks need a display: run ``make bench`` on a screen or
-under scripts/headless (Xvfb with Mesa's llvmpipe); without one they are skipped.
+The table at the end (markdown) is what the README's speed section shows, from
+one run. ``--quick`` takes fewer rounds and frames of the window's benchmarks,
+for a loaded machine; the table says which run made it. The window's
+benchmarks need a display: run ``make bench`` on a screen or under
+scripts/headless (Xvfb with Mesa's llvmpipe); without one they are skipped.
 """
 
+import argparse
 import os
+import platform
+import sys
+import time
 
 import freerot as fr
 from benchmarks import (
@@ -13,22 +20,55 @@ from benchmarks import (
     rotate_points,
     single_matrix,
     startup,
+    summary,
 )
+
+#: The window's benchmarks' rounds (and frames) in a ``--quick`` run.
+QUICK = {
+    "animation_fps": {"ROUNDS": 3, "FRAMES": 30},
+    "big_model": {"ROUNDS": 2, "FRAMES": 20},
+    "app_start": {"ROUNDS": 3},
+    "gif_export": {"ROUNDS": 3},
+}
+
+
+def _load() -> str:
+    try:
+        return " ".join(f"{value:.1f}" for value in os.getloadavg())
+    except (AttributeError, OSError):
+        return "unknown"
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="fewer rounds of the window's ones")
+    options = parser.parse_args()
+    # The benchmarks read their own command line when run alone.
+    del sys.argv[1:]
+    started = time.monotonic()
     print(f"freerot {fr.__version__}, large batches on {fr.backend()}\n")
     for module in (single_matrix, batch_matrices, rotate_points, startup, render_start):
         module.main()
         print()
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        print("No display: the window's benchmarks are skipped (run under scripts/headless).")
-        return
-    from benchmarks import animation_fps, app_start, big_model, gif_export
+    windows = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    if windows:
+        from benchmarks import animation_fps, app_start, big_model, gif_export
 
-    for window_module in (animation_fps, big_model, app_start, gif_export):
-        window_module.main()
-        print()
+        for window_module in (animation_fps, big_model, app_start, gif_export):
+            if options.quick:
+                for name, value in QUICK[window_module.__name__.rpartition(".")[2]].items():
+                    setattr(window_module, name, value)
+            window_module.main()
+            print()
+    else:
+        print("No display: the window's benchmarks are skipped (run under scripts/headless).\n")
+    minutes = (time.monotonic() - started) / 60
+    print(
+        f"Speed table: `make bench{' QUICK=1' if options.quick else ''}`, {minutes:.0f} min, "
+        f"{os.cpu_count()} cores, {platform.system()}, load average at the end {_load()}"
+    )
+    print()
+    print(summary.markdown())
 
 
 if __name__ == "__main__":
