@@ -22,9 +22,9 @@ from app.io.mesh_files import ModelLoadError
 
 POLL_MS = 50
 CHECK_POLL_MS = 10
-#: How long after an open (or the window's first frame) the next reader is started:
+#: How long after an open (or the window's first frame) the next reader is started, at idle:
 #: its start competes for the cores with the first frames of the model just opened.
-WARM_DELAY_MS = 1000
+WARM_DELAY_MS = 3000
 
 #: Every waiting reader of the process, stopped at exit (they also end when their
 #: stdin closes, which is how they end if the app is killed).
