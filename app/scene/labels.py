@@ -16,8 +16,9 @@ from pathlib import Path
 import matplotlib
 import numpy as np
 import pyvista as pv
-import vtk
 from numpy.typing import NDArray
+from vtkmodules.vtkCommonCore import VTK_FONT_FILE
+from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from app.core.label_layout import Box, place_labels
 
@@ -29,7 +30,7 @@ LABEL_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSan
 
 @dataclass
 class _Label:
-    actor: vtk.vtkTextActor
+    actor: vtkTextActor
     base: FloatArray
     matrix: FloatArray
     priority: int
@@ -58,16 +59,16 @@ class ScreenLabels:
 
     def set(
         self, key: str, point: FloatArray, text: str, colour: str, priority: int = 5
-    ) -> vtk.vtkTextActor:
+    ) -> vtkTextActor:
         """Add or move the label ``key`` at ``point`` (world, before its matrix), showing ``text``.
 
         Lower ``priority`` labels are placed first and so stay nearest their points.
         """
         label = self._labels.get(key)
         if label is None:
-            actor = vtk.vtkTextActor()
+            actor = vtkTextActor()
             prop = actor.GetTextProperty()
-            prop.SetFontFamily(vtk.VTK_FONT_FILE)
+            prop.SetFontFamily(VTK_FONT_FILE)
             prop.SetFontSize(self.font_size)
             prop.SetColor(pv.Color(colour).float_rgb)
             prop.SetJustificationToLeft()
@@ -87,7 +88,7 @@ class ScreenLabels:
         label.priority = priority
         return label.actor
 
-    def actor(self, key: str) -> vtk.vtkTextActor:
+    def actor(self, key: str) -> vtkTextActor:
         """The text actor of one label."""
         return self._labels[key].actor
 
