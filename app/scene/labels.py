@@ -12,6 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 import numpy as np
@@ -59,7 +60,7 @@ class ScreenLabels:
 
     def set(
         self, key: str, point: FloatArray, text: str, colour: str, priority: int = 5
-    ) -> vtkTextActor:
+    ) -> Any:  # a vtkTextActor, which the scene keeps among its actors by role
         """Add or move the label ``key`` at ``point`` (world, before its matrix), showing ``text``.
 
         Lower ``priority`` labels are placed first and so stay nearest their points.
@@ -88,7 +89,7 @@ class ScreenLabels:
         label.priority = priority
         return label.actor
 
-    def actor(self, key: str) -> vtkTextActor:
+    def actor(self, key: str) -> Any:
         """The text actor of one label."""
         return self._labels[key].actor
 
