@@ -51,8 +51,8 @@ def bracket_stl(folder: Path) -> Path:
     return path
 
 
-def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float]:
-    """Open ``path`` until its full model is drawn: seconds, the longest stall, the full frame.
+def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float, float]:
+    """Open ``path``: seconds to its first frame, to its full one, the longest stall, the full frame.
 
     A big model's first frame draws its lighter copy, and the full one follows
     once the window has shown it; the full frame is the one stall that the
@@ -74,6 +74,7 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float]
     window.library.open_model(str(path))
     if window.library.busy:
         loop.exec()
+    shown = time.perf_counter()
     while window.scene.has_light_copy and (window.detail.settling or window.scene.moving):
         QApplication.processEvents(QEventLoop.ProcessEventsFlag.WaitForMoreEvents, 5)
     end = time.perf_counter()
@@ -89,7 +90,7 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float]
         index = int(np.searchsorted(ticks, full[-1]))
         frame = float(gaps[index - 1])
         gaps = np.delete(gaps, index - 1)
-    return end - start, float(np.max(gaps)), frame
+    return shown - start, end - start, float(np.max(gaps)), frame
 
 
 def wait_for_reader(window: MainWindow, timeout: float = 30.0) -> None:
@@ -126,7 +127,7 @@ def _reset(window: MainWindow) -> None:
 def opening(window: MainWindow, paths: dict[str, Path]) -> None:
     """Open each file in turns with ``pv.read``, and print the ratios and stalls."""
     for name, path in paths.items():
-        opens, reads, stalls, frames = [], [], [], []
+        opens, wholes, reads, stalls, frames = [], [], [], [], []
         for index in range(ROUNDS):
             order = ("app", "read") if index % 2 == 0 else ("read", "app")
             for what in order:
@@ -136,22 +137,26 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
                     reads.append(time.perf_counter() - start)
                 else:
                     _reset(window)
-                    seconds, stall, frame = open_in_window(window, path)
+                    seconds, whole, stall, frame = open_in_window(window, path)
                     opens.append(seconds)
+                    wholes.append(whole)
                     stalls.append(stall)
                     frames.append(frame)
         ratios = [a / b for a, b in zip(opens, reads, strict=True)]
+        full_ratios = [a / b for a, b in zip(wholes, reads, strict=True)]
         print(
-            f"  open {name}: {statistics.median(opens):.3f} s, pv.read {statistics.median(reads):.3f} s,"
-            f" open ÷ read {spread(ratios)}; longest stall {statistics.median(stalls) * 1e3:.0f} ms"
+            f"  open {name}: {statistics.median(opens):.3f} s to the first frame,"
+            f" {statistics.median(wholes):.3f} s to the full one, pv.read"
+            f" {statistics.median(reads):.3f} s, open ÷ read {spread(ratios)} (full:"
+            f" {spread(full_ratios)}); longest stall {statistics.median(stalls) * 1e3:.0f} ms"
             f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}] besides the full frame,"
             f" full frame {statistics.median(frames) * 1e3:.0f} ms"
             f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
         )
         summary.record(
-            f"open the {name} model ÷ `pv.read` of it",
+            f"open the {name} model to its first frame ÷ `pv.read` of it (to the full frame)",
             "≤ 2" if name == "1 M" else "",
-            spread(ratios),
+            f"{spread(ratios)} ({spread(full_ratios)})",
         )
         summary.record(
             f"longest event-loop stall opening the {name} model, besides its full frame",
