@@ -21,6 +21,7 @@ from PySide6.QtCore import QEventLoop, QTimer
 from PySide6.QtWidgets import QApplication
 from pyvistaqt import QtInteractor
 
+from app.qt.animation import SPIN
 from app.qt.window import MainWindow
 from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window, per_frame, settle, spread
@@ -171,7 +172,12 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
 
 
 def play_seconds(window: MainWindow, seconds: float = 3.0) -> float:
-    """Seconds per frame while the window's animator plays for ``seconds``."""
+    """Seconds per frame while the window's animator spins the model for ``seconds``.
+
+    A spin, since the turn from 0 to θ of a lesson at θ = 0 ends at its first frame.
+    """
+    window.animator.mode = SPIN
+    window.animator.loop = True
     frames = []
     window.state.changed.connect(frames.append)
     loop = QEventLoop()
