@@ -119,7 +119,8 @@ class ModelLoader(QObject):
         self._keep_warm = False
         self._warm_timer = QTimer(self)
         self._warm_timer.setSingleShot(True)
-        self._warm_timer.setInterval(WARM_DELAY_MS)
+        #: How long after an open (or :meth:`warm_up`) the next waiting reader starts.
+        self.warm_delay_ms = WARM_DELAY_MS
         self._warm_timer.timeout.connect(self._start_waiting)
         # The waiting reader, also where the loader's deletion can find it.
         self._waiting_box: list[subprocess.Popen[bytes]] = []
@@ -140,11 +141,14 @@ class ModelLoader(QObject):
         """The process id of the reader waiting for the next file, if there is one."""
         return None if self._warm is None else self._warm[0].pid
 
-    def warm_up(self, delay_ms: int = WARM_DELAY_MS) -> None:
-        """Keep a reader waiting for the next file from now on, starting one after ``delay_ms``."""
+    def warm_up(self, delay_ms: int | None = None) -> None:
+        """Keep a reader waiting for the next file from now on, starting one after ``delay_ms``.
+
+        By default after :attr:`warm_delay_ms`, as after each open.
+        """
         self._keep_warm = True
         if self._warm is None and not self._warm_timer.isActive():
-            self._warm_timer.start(delay_ms)
+            self._warm_timer.start(self.warm_delay_ms if delay_ms is None else delay_ms)
 
     def stop_waiting(self) -> None:
         """Stop the waiting reader, and keep none from now on."""

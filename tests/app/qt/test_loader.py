@@ -34,7 +34,8 @@ def loader(qtbot):
     loader.loaded.connect(lambda path, mesh: results.append(mesh))
     loader.failed.connect(lambda path, message: results.append(message))
     loader.results = results
-    loader.warm_up(0)
+    loader.warm_delay_ms = 0
+    loader.warm_up()
     qtbot.waitUntil(lambda: loader.waiting_pid is not None, timeout=5000)
     yield loader
     loader.stop_waiting()
