@@ -18,9 +18,12 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 from PySide6.QtCore import QEventLoop, QTimer
+from PySide6.QtWidgets import QApplication
 from pyvistaqt import QtInteractor
 
+from app.qt.animation import SPIN
 from app.qt.window import MainWindow
+from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window, per_frame, settle, spread
 
 SIZE = (1280, 800)
@@ -49,12 +52,21 @@ def bracket_stl(folder: Path) -> Path:
     return path
 
 
-def open_in_window(window: MainWindow, path: Path) -> tuple[float, float]:
-    """Seconds to open ``path`` until its first frame is drawn, and the longest stall in them."""
+def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float, float]:
+    """Open ``path``: seconds to its first frame, to its full one, the longest stall, the full frame.
+
+    A big model's first frame draws its lighter copy, and the full one follows
+    once the window has shown it; the full frame is the one stall that the
+    window cannot split, so it is given apart from the longest other stall.
+    """
     ticks: list[float] = []
     probe = QTimer()
     probe.setInterval(5)
     probe.timeout.connect(lambda: ticks.append(time.perf_counter()))
+    full: list[float] = []
+    settle_timer = window.detail._settle
+    # Connected after the detail's own slot: the time at which the full frame is drawn.
+    settle_timer.timeout.connect(lambda: full.append(time.perf_counter()))
     loop = QEventLoop()
     window.library.finished.connect(loop.quit)
     probe.start()
@@ -63,12 +75,48 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float]:
     window.library.open_model(str(path))
     if window.library.busy:
         loop.exec()
+    shown = time.perf_counter()
+    while window.scene.has_light_copy and (window.detail.settling or window.scene.moving):
+        QApplication.processEvents(QEventLoop.ProcessEventsFlag.WaitForMoreEvents, 5)
     end = time.perf_counter()
     ticks.append(end)
     probe.stop()
+    settle_timer.timeout.disconnect()
+    settle_timer.timeout.connect(window.detail.settle)
     window.library.finished.disconnect(loop.quit)
     assert window.state.lesson.model == str(path), "the model was opened"
-    return end - start, float(np.max(np.diff(ticks)))
+    gaps = np.diff(ticks)
+    frame = 0.0
+    if full:
+        index = int(np.searchsorted(ticks, full[-1]))
+        frame = float(gaps[index - 1])
+        gaps = np.delete(gaps, index - 1)
+    return shown - start, end - start, float(np.max(gaps)), frame
+
+
+def wait_for_reader(window: MainWindow, timeout: float = 30.0) -> None:
+    """Wait until the window's waiting reader has started and imported all it needs.
+
+    It is idle then: its CPU time stops growing. A user's next open comes
+    seconds after the last; a benchmark's comes at once, so it waits here.
+    """
+    import psutil
+
+    deadline = time.monotonic() + timeout
+    last = -1.0
+    while time.monotonic() < deadline:
+        settle(2)
+        pid = window.library.waiting_pid
+        if pid is not None:
+            try:
+                times = psutil.Process(pid).cpu_times()
+            except psutil.NoSuchProcess:
+                continue
+            used = times.user + times.system
+            if used == last:
+                return
+            last = used
+        time.sleep(0.1)
 
 
 def _reset(window: MainWindow) -> None:
@@ -80,7 +128,7 @@ def _reset(window: MainWindow) -> None:
 def opening(window: MainWindow, paths: dict[str, Path]) -> None:
     """Open each file in turns with ``pv.read``, and print the ratios and stalls."""
     for name, path in paths.items():
-        opens, reads, stalls = [], [], []
+        opens, wholes, reads, stalls, frames = [], [], [], [], []
         for index in range(ROUNDS):
             order = ("app", "read") if index % 2 == 0 else ("read", "app")
             for what in order:
@@ -90,19 +138,46 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
                     reads.append(time.perf_counter() - start)
                 else:
                     _reset(window)
-                    seconds, stall = open_in_window(window, path)
+                    seconds, whole, stall, frame = open_in_window(window, path)
                     opens.append(seconds)
+                    wholes.append(whole)
                     stalls.append(stall)
+                    frames.append(frame)
         ratios = [a / b for a, b in zip(opens, reads, strict=True)]
+        full_ratios = [a / b for a, b in zip(wholes, reads, strict=True)]
         print(
-            f"  open {name}: {statistics.median(opens):.3f} s, pv.read {statistics.median(reads):.3f} s,"
-            f" open ÷ read {spread(ratios)}; longest stall {statistics.median(stalls) * 1e3:.0f} ms"
-            f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}]"
+            f"  open {name}: {statistics.median(opens):.3f} s to the first frame,"
+            f" {statistics.median(wholes):.3f} s to the full one, pv.read"
+            f" {statistics.median(reads):.3f} s, open ÷ read {spread(ratios)} (full:"
+            f" {spread(full_ratios)}); longest stall {statistics.median(stalls) * 1e3:.0f} ms"
+            f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}] besides the full frame,"
+            f" full frame {statistics.median(frames) * 1e3:.0f} ms"
+            f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
+        )
+        summary.record(
+            f"open the {name} model to its first frame ÷ `pv.read` of it (to the full frame)",
+            "≤ 2" if name == "1 M" else "",
+            f"{spread(ratios)} ({spread(full_ratios)})",
+        )
+        summary.record(
+            f"longest event-loop stall opening the {name} model, besides its full frame",
+            "≤ 50 ms",
+            f"{summary.ratio([s * 1e3 for s in stalls], 0)} ms",
+        )
+        summary.record(
+            f"the {name} model's first full frame (one stall, drawn after the light one)",
+            "≤ 50 ms",
+            f"{summary.ratio([f * 1e3 for f in frames], 0)} ms",
         )
 
 
 def play_seconds(window: MainWindow, seconds: float = 3.0) -> float:
-    """Seconds per frame while the window's animator plays for ``seconds``."""
+    """Seconds per frame while the window's animator spins the model for ``seconds``.
+
+    A spin, since the turn from 0 to θ of a lesson at θ = 0 ends at its first frame.
+    """
+    window.animator.mode = SPIN
+    window.animator.loop = True
     frames = []
     window.state.changed.connect(frames.append)
     loop = QEventLoop()
@@ -151,6 +226,14 @@ def playing(window: MainWindow, path: Path) -> None:
         f"  play {mesh.n_cells:,} triangles (lighter copy {light:,}) in a "
         f"{window.plotter.width()}x{window.plotter.height()} scene: {spread(fps)} fps"
     )
+    summary.record(
+        f"playing the 1 M model (lighter copy {light:,} triangles)",
+        "≥ 30 fps",
+        f"{spread(fps)} fps",
+    )
+    summary.record(
+        "full-detail frame of the 1 M model ÷ bare `QtInteractor`", "≤ 1.10", spread(ratios)
+    )
     print(
         f"  full-detail frame {statistics.median(full) * 1e3:.1f} ms ÷ bare QtInteractor "
         f"{statistics.median(plain) * 1e3:.1f} ms: {spread(ratios)}"
@@ -175,8 +258,14 @@ def main() -> None:
             times = []
             for _ in range(5):
                 _reset(window)
+                wait_for_reader(window)
                 times.append(open_in_window(window, bracket)[0])
             print(f"  open the bracket STL: {spread(times)} s")
+            summary.record(
+                "open the bracket STL (a few hundred triangles), a reader waiting",
+                "≤ 0.10 s",
+                f"{spread(times)} s",
+            )
         finally:
             close_window(window)
 

@@ -193,7 +193,7 @@ class MainWindow(QMainWindow):
         self.resizeDocks([self.docks["matrix"]], [300], Qt.Orientation.Vertical)
         self.layout_policy = LayoutPolicy(self)
 
-        self.library.loaded.connect(lambda *_: self._on_lesson_change(self.state.lesson))
+        self.library.loaded.connect(self._on_file_read)
         self.scene.light_source = self.library.light_for
         self.orbit_point = OrbitPoint(self.library.mesh_for)
         self.frame_panel.point_of = self.plane_panel.point_of = self.orbit_point
@@ -551,6 +551,12 @@ class MainWindow(QMainWindow):
             self.scene.show(lesson, render=False)
         return True
 
+    def _on_file_read(self, _: str, mesh: object) -> None:
+        # A file named by the lesson, read after the lesson came: shown now, light first.
+        if mesh is not self._shown_mesh:
+            self.detail.arrive()
+            self._on_lesson_change(self.state.lesson)
+
     def _on_lesson_change(self, lesson: Lesson) -> None:
         if not self._show_model(lesson):
             return
@@ -588,6 +594,8 @@ class MainWindow(QMainWindow):
         if not is_software_renderer(self.renderer):
             self.plotter.enable_anti_aliasing("fxaa")
         self._on_lesson_change(self.state.lesson)
+        # From now on a reader waits, started at idle, so that an open need not start one.
+        self.library.warm_up()
 
     def _restore_settings(self) -> None:
         geometry = self.settings.value("window/geometry")
@@ -614,6 +622,7 @@ class MainWindow(QMainWindow):
         self.settings.setValue("window/compact", self.layout_policy.compact)
         self.settings.sync()
         self.plotter.close()
+        self.library.stop_waiting()
         super().closeEvent(event)
 
 
