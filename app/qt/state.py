@@ -93,14 +93,25 @@ class RotationState(QObject):
         ValueError
             For an angle that is not a finite number in [-360, 360].
         """
-        if isinstance(degrees, bool) or not isinstance(degrees, (int, float)):
-            raise ValueError(f"angle: expected a number of degrees, got {degrees!r}")
-        value = float(degrees)
-        if not math.isfinite(value):
-            raise ValueError(f"angle: expected a finite number, got {value!r}")
-        if not -ANGLE_LIMIT <= value <= ANGLE_LIMIT:
-            raise ValueError(f"angle: expected -360 to 360 degrees, got {value:g}")
-        self._store(self._lesson.replace(angle=value))
+        self._store(self._lesson.replace(angle=_checked_angle(degrees)))
+
+    def set_turn(self, point: Sequence[float], direction: Sequence[float], degrees: float) -> None:
+        """Set the axis and θ together, as one change (one undo step).
+
+        Raises
+        ------
+        ValueError
+            As :meth:`set_axis` and :meth:`set_angle` do; the lesson is then unchanged.
+        """
+        fr.Axis(point, direction)
+        angle = _checked_angle(degrees)
+        self._store(
+            self._lesson.replace(
+                point=tuple(float(v) for v in point),
+                direction=tuple(float(v) for v in direction),
+                angle=angle,
+            )
+        )
 
     def set_model(self, model: str) -> None:
         """Show another model, a built-in's name or a file's path."""
@@ -147,3 +158,14 @@ class RotationState(QObject):
         if unknown:
             raise ValueError(f"view: expected some of {', '.join(names)}, got {sorted(unknown)}")
         self._store(self._lesson.replace(view=ViewOptions(**{**current.__dict__, **options})))
+
+
+def _checked_angle(degrees: float) -> float:
+    if isinstance(degrees, bool) or not isinstance(degrees, (int, float)):
+        raise ValueError(f"angle: expected a number of degrees, got {degrees!r}")
+    value = float(degrees)
+    if not math.isfinite(value):
+        raise ValueError(f"angle: expected a finite number, got {value!r}")
+    if not -ANGLE_LIMIT <= value <= ANGLE_LIMIT:
+        raise ValueError(f"angle: expected -360 to 360 degrees, got {value:g}")
+    return value

@@ -53,6 +53,71 @@ def _screw_label(kind: str) -> str:
     return QCoreApplication.translate("TwoTurns", "screw axis")
 
 
+class ReadingView(QWidget):
+    """A motion read as a screw, and the button that makes its turn the lesson's.
+
+    Parameters
+    ----------
+    state : RotationState
+        Changed only by the button, in one undo step.
+
+    Attributes
+    ----------
+    summary : QLabel
+    use : QPushButton
+        Enabled only for a turn about an axis: a slide cannot be a lesson.
+    """
+
+    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.state = state
+        self.reading: ScrewReading | None = None
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        self.summary = QLabel()
+        self.summary.setWordWrap(True)
+        self.summary.setTextFormat(Qt.TextFormat.RichText)
+        self.summary.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        layout.addWidget(self.summary)
+        row = QHBoxLayout()
+        self.use = QPushButton(
+            QCoreApplication.translate("TwoTurns", "Use as the lesson's axis and angle")
+        )
+        self.use.setEnabled(False)
+        self.use.clicked.connect(self.use_in_lesson)
+        row.addWidget(self.use)
+        row.addStretch(1)
+        layout.addLayout(row)
+
+    def show_reading(self, reading: ScrewReading | None) -> None:
+        """Show ``reading``, or nothing."""
+        self.reading = reading
+        if reading is None:
+            self.summary.clear()
+            self.use.setEnabled(False)
+            return
+        self.summary.setText(_reading_text(reading))
+        rotation = reading.kind == "rotation"
+        self.use.setEnabled(rotation)
+        self.use.setToolTip(
+            ""
+            if rotation
+            else QCoreApplication.translate(
+                "TwoTurns",
+                "A lesson is a turn about an axis: a screw's slide or a translation cannot be one.",
+            )
+        )
+
+    def use_in_lesson(self) -> None:
+        """Make the found turn the lesson's axis and angle, in one undo step."""
+        if self.reading is None or self.reading.kind != "rotation":
+            return
+        screw = self.reading.screw
+        self.state.set_turn(
+            tuple(screw.axis.point), tuple(screw.axis.direction), float(np.degrees(screw.angle))
+        )
+
+
 def _vector_fields(values: tuple[float, float, float]) -> tuple[QWidget, list[ExactSpinBox]]:
     row = QWidget()
     layout = QHBoxLayout(row)
@@ -134,11 +199,9 @@ class TwoTurnsDialog(QDialog):
             self.matrices[key] = view
         layout.addLayout(matrices)
         layout.addWidget(heading(self.tr("As one motion")))
-        self.summary = QLabel()
-        self.summary.setWordWrap(True)
-        self.summary.setTextFormat(Qt.TextFormat.RichText)
-        self.summary.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        layout.addWidget(self.summary)
+        self.product = ReadingView(state)
+        self.summary, self.use = self.product.summary, self.product.use
+        layout.addWidget(self.product)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.close)
         layout.addWidget(buttons)
@@ -177,7 +240,7 @@ class TwoTurnsDialog(QDialog):
         self.matrices["first"].set_matrix(result.first)
         self.matrices["second"].set_matrix(result.second)
         self.matrices["product"].set_matrix(result.product.matrix)
-        self.summary.setText(_reading_text(result.product))
+        self.product.show_reading(result.product)
         if self.isVisible():
             self._draw()
 
@@ -251,21 +314,15 @@ class MatrixToAxisDialog(QDialog):
         self.from_lesson = QPushButton(self.tr("Take the lesson's matrix"))
         self.from_lesson.clicked.connect(self.take_lesson)
         row.addWidget(self.from_lesson)
-        self.use = QPushButton(self.tr("Use as the lesson's axis and angle"))
-        self.use.setEnabled(False)
-        self.use.clicked.connect(self.use_in_lesson)
-        row.addWidget(self.use)
         row.addStretch(1)
         layout.addLayout(row)
         self.message = QLabel()
         self.message.setStyleSheet(ERROR_STYLE)
         self.message.setWordWrap(True)
         layout.addWidget(self.message)
-        self.summary = QLabel()
-        self.summary.setWordWrap(True)
-        self.summary.setTextFormat(Qt.TextFormat.RichText)
-        self.summary.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        layout.addWidget(self.summary)
+        self.found = ReadingView(state)
+        self.summary, self.use = self.found.summary, self.found.use
+        layout.addWidget(self.found)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.close)
         layout.addWidget(buttons)
@@ -292,34 +349,17 @@ class MatrixToAxisDialog(QDialog):
             return False
         self.reading = reading
         self.message.clear()
-        self.summary.setText(_reading_text(reading))
-        self.use.setEnabled(reading.kind == "rotation")
-        self.use.setToolTip(
-            ""
-            if reading.kind == "rotation"
-            else self.tr(
-                "A lesson is a turn about an axis: a screw's slide or a translation cannot be one."
-            )
-        )
+        self.found.show_reading(reading)
         if reading.kind == "identity":
             self.display.hide()
         else:
             self.display.show(reading.screw, reading.matrix, label=_screw_label(reading.kind))
         return True
 
-    def use_in_lesson(self) -> None:
-        """Make the found turn the lesson's axis and angle (one undo step each)."""
-        if self.reading is None or self.reading.kind != "rotation":
-            return
-        screw = self.reading.screw
-        self.state.set_axis(tuple(screw.axis.point), tuple(screw.axis.direction))
-        self.state.set_angle(float(np.degrees(screw.angle)))
-
     def _refuse(self, text: str) -> None:
         self.reading = None
         self.message.setText(text)
-        self.summary.clear()
-        self.use.setEnabled(False)
+        self.found.show_reading(None)
         self.display.hide()
 
     def hideEvent(self, event: QHideEvent) -> None:  # noqa: N802 - Qt's name

@@ -891,54 +891,52 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="222"/>
+        <location filename="../two_turns.py" line="285"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="229"/>
+        <location filename="../two_turns.py" line="292"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="237"/>
+        <location filename="../two_turns.py" line="300"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="242"/>
+        <location filename="../two_turns.py" line="305"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="247"/>
+        <location filename="../two_turns.py" line="310"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="251"/>
+        <location filename="../two_turns.py" line="314"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="254"/>
         <source>Use as the lesson&apos;s axis and angle</source>
-        <translation>用作课件的旋转轴与角度</translation>
+        <translation type="vanished">用作课件的旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="288"/>
+        <location filename="../two_turns.py" line="345"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="291"/>
+        <location filename="../two_turns.py" line="348"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="301"/>
         <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
-        <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
+        <translation type="vanished">课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
     </message>
 </context>
 <context>
@@ -1373,51 +1371,61 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>screw axis</source>
         <translation>螺旋轴</translation>
     </message>
+    <message>
+        <location filename="../two_turns.py" line="84"/>
+        <source>Use as the lesson&apos;s axis and angle</source>
+        <translation>用作课件的旋转轴与角度</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="105"/>
+        <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
+        <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
+    </message>
 </context>
 <context>
     <name>TwoTurnsDialog</name>
     <message>
-        <location filename="../two_turns.py" line="84"/>
+        <location filename="../two_turns.py" line="149"/>
         <source>Two turns make one</source>
         <translation>两次旋转合为一次</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="91"/>
+        <location filename="../two_turns.py" line="156"/>
         <source>First the lesson&apos;s turn, then a second one about another axis. Together they are one rigid motion, and every rigid motion is a turn about one line and a slide along it (Chasles): about parallel axes one turn, or a translation when the angles cancel; about skew axes a screw. The screw axis is drawn in the scene, and the model as the two turns leave it, in green.</source>
         <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="102"/>
+        <location filename="../two_turns.py" line="167"/>
         <source>Second turn: point</source>
         <translation>第二次旋转：点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="105"/>
+        <location filename="../two_turns.py" line="170"/>
         <source>direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="108"/>
+        <location filename="../two_turns.py" line="173"/>
         <source>angle</source>
         <translation>角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="125"/>
+        <location filename="../two_turns.py" line="190"/>
         <source>M₁: the lesson&apos;s turn</source>
         <translation>M₁：课件的旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="126"/>
+        <location filename="../two_turns.py" line="191"/>
         <source>M₂: the second turn</source>
         <translation>M₂：第二次旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="136"/>
+        <location filename="../two_turns.py" line="201"/>
         <source>As one motion</source>
         <translation>合为一个运动</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="169"/>
+        <location filename="../two_turns.py" line="232"/>
         <source>Second turn: %1. The last product is kept.</source>
         <translation>第二次旋转：%1。保留上一次的乘积。</translation>
     </message>

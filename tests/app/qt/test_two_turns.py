@@ -74,9 +74,33 @@ def test_matrix_to_axis_finds_the_turn_and_can_make_it_the_lesson(window, qtbot)
     np.testing.assert_allclose(
         fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True), motion, atol=1e-12
     )
-    window.history.stack.undo()
+    assert window.history.stack.count() == 1, "the axis and the angle are one change"
     window.history.stack.undo()
     assert window.state.lesson.angle == 60.0
+    assert window.state.lesson.point == (0.2, 0.0, 0.0)
+    dialog.close()
+
+
+def test_a_product_that_is_one_turn_can_become_the_lesson_in_one_undo_step(window, qtbot):
+    window.state.set_axis((0, 0, 0), (0, 0, 1))
+    window.state.set_angle(90.0)
+    before = window.history.stack.count()
+    dialog = window.two_turns
+    dialog.show()
+    _set(dialog.point, (1.0, 0.0, 0.0))
+    dialog.angle.setValue(90.0)
+    assert dialog.use.isEnabled()
+    product = dialog.turns.product.matrix
+    dialog.use.click()
+    lesson = window.state.lesson
+    np.testing.assert_allclose(
+        fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True), product, atol=1e-12
+    )
+    assert window.history.stack.count() == before + 1
+    window.history.stack.undo()
+    assert window.state.lesson.angle == 90.0 and window.state.lesson.point == (0, 0, 0)
+    dialog.angle.setValue(-90.0)
+    assert not dialog.use.isEnabled(), "a translation cannot be the lesson"
     dialog.close()
 
 
