@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
-from app.core.lesson import Camera, Lesson
+from app.core.lesson import CAMERA_VIEWS, Camera, Lesson
 
 FloatArray = NDArray[np.float64]
 
@@ -22,6 +22,10 @@ VIEWS: dict[str, tuple[str, str]] = {
     "z": ("Look along Z, from above", "Z"),
     "iso": ("Isometric", "I"),
 }
+assert tuple(VIEWS) == CAMERA_VIEWS, "the lesson remembers exactly these views"
+#: How far the camera may turn from a named view, in radians, and still keep it:
+#: a hand on the mouse turns it further at once, rounding never does.
+VIEW_TOLERANCE = 1e-6
 
 
 def view_direction(name: str, lesson: Lesson) -> tuple[FloatArray, FloatArray]:
@@ -76,3 +80,80 @@ def camera_for(name: str, lesson: Lesson, focal: FloatArray, distance: float) ->
     fx, fy, fz = (float(v) for v in focal)
     ux, uy, uz = (float(v) for v in up)
     return ((px, py, pz), (fx, fy, fz), (ux, uy, uz))
+
+
+def keeps_view(name: str, lesson: Lesson, camera: Camera) -> bool:
+    """Whether ``camera`` still looks as view ``name`` does for ``lesson``.
+
+    Zooming and panning keep a view; turning the camera by hand does not.
+    """
+    towards, up = view_direction(name, lesson)
+    position, focal, view_up = (np.asarray(v, dtype=np.float64) for v in camera)
+    offset = position - focal
+    length, up_length = float(np.linalg.norm(offset)), float(np.linalg.norm(view_up))
+    if length == 0.0 or up_length == 0.0:
+        return False
+    # A camera's up need not be perpendicular to its direction: compare its projection.
+    seen_up = view_up / up_length - (view_up / up_length @ towards) * towards
+    seen = float(np.linalg.norm(seen_up))
+    return bool(
+        np.linalg.norm(offset / length - towards) <= VIEW_TOLERANCE
+        and seen > 0.0
+        and np.linalg.norm(seen_up / seen - up) <= VIEW_TOLERANCE
+    )
+
+
+def fit(
+    points: FloatArray,
+    towards: FloatArray,
+    up: FloatArray,
+    view_angle: float,
+    aspect: float,
+    margin: float = 1.1,
+) -> tuple[Camera, float]:
+    """A camera looking along ``-towards`` that shows every one of ``points``.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+        What must be in view.
+    towards, up : ndarray, shape (3,)
+        Unit vectors: from the focal point to the camera, and up on the screen.
+    view_angle : float
+        The perspective camera's vertical angle of view, in degrees.
+    aspect : float
+        The view's width over its height.
+    margin : float
+        How much larger than the points' extent the view is.
+
+    Returns
+    -------
+    camera : (position, focal point, view-up)
+        The focal point is the middle of the points' extent across the view,
+        so that they are centred; the distance fits them in perspective.
+    parallel_scale : float
+        Half the view's height for a parallel projection of the same points.
+    """
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    towards = np.asarray(towards, dtype=np.float64)
+    up = np.asarray(up, dtype=np.float64)
+    right = np.cross(up, towards)
+    low, high = points.min(axis=0), points.max(axis=0)
+    size = max(float(np.linalg.norm(high - low)), 1e-9)
+    across = points @ np.column_stack((right, up, towards))
+    middle = (across.min(axis=0) + across.max(axis=0)) / 2
+    focal = np.column_stack((right, up, towards)) @ middle
+    x, y, z = (across - middle).T
+    aspect = max(float(aspect), 1e-3)
+    half_height = margin * max(float(np.abs(y).max()), float(np.abs(x).max()) / aspect, 1e-9 * size)
+    slope = float(np.tan(np.radians(view_angle) / 2))
+    # In perspective a point at depth z before the focal plane needs the camera further back.
+    reach = np.maximum(np.abs(y), np.abs(x) / aspect) * margin / slope + z
+    distance = max(float(reach.max()), half_height / slope, 1e-9 * size)
+    position = focal + distance * towards
+    camera = (
+        tuple(float(v) for v in position),
+        tuple(float(v) for v in focal),
+        tuple(float(v) for v in up),
+    )
+    return camera, half_height  # type: ignore[return-value]

@@ -34,6 +34,9 @@ _MAX_BYTES = 1_000_000
 #: Longer JSON integers are not even converted: no limit above has so many digits.
 _MAX_NUMBER_CHARACTERS = 40
 
+#: The named camera views a lesson can remember (see app.core.camera_views).
+CAMERA_VIEWS = ("axis", "x", "y", "z", "iso")
+
 Vector = tuple[float, float, float]
 #: A camera as pyvista gives it: position, focal point and view-up.
 Camera = tuple[Vector, Vector, Vector]
@@ -105,6 +108,13 @@ class Lesson:
         The lesson's name, shown in the window title.
     camera : (position, focal point, view-up) or None
         Where the scene is seen from; None to fit the model and the axis.
+    camera_view : str or None
+        The named view the camera keeps, one of :data:`CAMERA_VIEWS`: along
+        the axis it follows the axis when it moves. None when the camera was
+        placed by hand.
+    probe_point : tuple of 3 float or None
+        The point p that §4 takes into the frame A and §1 turns in its plane;
+        None for the orbit point.
     """
 
     point: Vector = (0.0, 0.0, 0.0)
@@ -118,6 +128,8 @@ class Lesson:
     view: ViewOptions = field(default_factory=ViewOptions)
     title: str = "Untitled lesson"
     camera: Camera | None = None
+    camera_view: str | None = None
+    probe_point: Vector | None = None
 
     @property
     def axis(self) -> fr.Axis:
@@ -143,6 +155,8 @@ class Lesson:
             "camera": None
             if self.camera is None
             else dict(zip(_CAMERA_KEYS, (list(v) for v in self.camera), strict=True)),
+            "camera_view": self.camera_view,
+            "probe_point": None if self.probe_point is None else list(self.probe_point),
         }
 
     @classmethod
@@ -176,6 +190,13 @@ class Lesson:
         derivation = _object(data, "derivation", _DERIVATION_KEYS, required=("method", "step"))
         view = _object(data, "view", _VIEW_KEYS, required=())
         orbit = data.get("orbit_point")
+        probe = data.get("probe_point")
+        camera_view = data.get("camera_view")
+        if camera_view is not None and camera_view not in CAMERA_VIEWS:
+            raise LessonError(
+                f"camera_view: expected one of {', '.join(CAMERA_VIEWS)} or null, "
+                f"got {_shown(camera_view)}"
+            )
         method = derivation.get("method")
         if not isinstance(method, str) or method not in fr.DECOMPOSITIONS:
             raise LessonError(
@@ -208,6 +229,8 @@ class Lesson:
             ),
             title=_text(data.get("title", "Untitled lesson"), "title", TITLE_LENGTH_LIMIT),
             camera=_camera(data.get("camera")),
+            camera_view=camera_view,
+            probe_point=None if probe is None else _vector(probe, "probe_point", COORDINATE_LIMIT),
         )
         try:
             lesson.axis  # noqa: B018 - the axis must be valid, and this checks it
@@ -228,6 +251,8 @@ _TOP_KEYS = (
     "orbit_point",
     "view",
     "camera",
+    "camera_view",
+    "probe_point",
 )
 _AXIS_KEYS = ("point", "direction")
 _DERIVATION_KEYS = ("method", "step", "fraction")

@@ -42,7 +42,7 @@ FALLBACK_MODEL = "airplane"
 
 def comparable(lesson: Lesson) -> Lesson:
     """The lesson without what is not a change of the lesson: the camera and a running step."""
-    return lesson.replace(camera=None, fraction=1.0)
+    return lesson.replace(camera=None, camera_view=None, fraction=1.0)
 
 
 class LessonDocument(QObject):
@@ -108,8 +108,10 @@ class LessonDocument(QObject):
         self.modified_changed.emit(False)  # also when it was not modified: the name changed
 
     def current_lesson(self) -> Lesson:
-        """The lesson with the camera the scene has now."""
-        return self.state.lesson.replace(camera=self.scene.camera(), fraction=1.0)
+        """The lesson with the camera, and the named view it keeps, as the scene has them now."""
+        return self.state.lesson.replace(
+            camera=self.scene.camera(), camera_view=self.scene.active_view(), fraction=1.0
+        )
 
     # Opening and saving
 

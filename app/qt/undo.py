@@ -153,7 +153,10 @@ class LessonHistory(QObject):
         """Show ``lesson`` without recording it, as undo and redo do."""
         self._applying = True
         try:
-            self.state.set_lesson(lesson.replace(camera=self.state.lesson.camera))
+            current = self.state.lesson
+            self.state.set_lesson(
+                lesson.replace(camera=current.camera, camera_view=current.camera_view)
+            )
         finally:
             self._applying = False
             self._last = self.state.lesson

@@ -23,7 +23,7 @@ from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
 import freerot as fr
 from app.core.angles import ARC_POINTS, angle_marks
-from app.core.camera_views import camera_for
+from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.label_layout import Box
 from app.core.lesson import Camera, Lesson
 from app.core.palette import (
@@ -57,6 +57,8 @@ FloatArray = NDArray[np.float64]
 
 #: The longest caption, "Step 6 of 7: Undo the X rotation: −α (−45.0°)" and its like.
 CAPTION_CHARACTERS = 48
+#: The usual view's direction from the model towards the camera.
+_OBLIQUE = np.array([2.6, -3.4, 2.2])
 #: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
 CAPTION_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
 
@@ -134,6 +136,8 @@ class Scene:
         self.background_colour = BACKGROUND
         self.caption_points = 0
         self.caption_fits = True
+        #: The named view the camera keeps (along the axis it follows the axis), or None.
+        self.view_name: str | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
         # pyvista's decorator hides add_axes's signature from mypy.
@@ -183,6 +187,14 @@ class Scene:
             or (previous.point, previous.direction, previous.orbit_point)
             != (lesson.point, lesson.direction, lesson.orbit_point)
         )
+        # Looking down the axis follows the axis, until the camera is turned by hand.
+        follow = (
+            self.view_name == "axis"
+            and previous is not None
+            and (previous.point, previous.direction) != (lesson.point, lesson.direction)
+            and keeps_view("axis", previous, self.camera())
+        )
+        kept_view = self.active_view() if new_model and previous is not None else None
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
@@ -193,8 +205,13 @@ class Scene:
         self.set_motion(lesson)
         if self.captions:
             self.refresh_caption(lesson)
-        if lesson.camera is not None and (previous is None or previous.camera != lesson.camera):
-            self.set_camera(lesson.camera)
+        stored = (lesson.camera, lesson.camera_view)
+        if previous is None or (previous.camera, previous.camera_view) != stored:
+            self._restore_camera(lesson)
+        elif follow:
+            self.look("axis")
+        elif kept_view is not None:
+            self.look(kept_view)
         elif new_model:
             self.fit_camera()
         if render:
@@ -356,24 +373,81 @@ class Scene:
         return (position, focal, up)
 
     def set_camera(self, camera: Camera) -> None:
-        """Look from a stored camera."""
+        """Look from a stored camera; in parallel projection, at the same size as in perspective."""
         self.plotter.camera_position = [tuple(v) for v in camera]
+        pv_camera = self.plotter.camera
+        if pv_camera.parallel_projection:
+            distance = float(np.linalg.norm(np.subtract(camera[0], camera[1])))
+            pv_camera.parallel_scale = distance * np.tan(np.radians(pv_camera.view_angle) / 2)
         self.plotter.reset_camera_clipping_range()
+
+    def _restore_camera(self, lesson: Lesson) -> None:
+        """The lesson's camera and named view: the view wins over a camera that left it."""
+        name, camera = lesson.camera_view, lesson.camera
+        if camera is not None and (name is None or keeps_view(name, lesson, camera)):
+            self.set_camera(camera)
+            self.view_name = name
+        elif name is not None:
+            self.look(name)
+        else:
+            self.fit_camera()
+
+    def active_view(self) -> str | None:
+        """The named view the camera keeps now, or None once it was turned by hand."""
+        if self.view_name is not None and (
+            self._lesson is None or not keeps_view(self.view_name, self._lesson, self.camera())
+        ):
+            self.view_name = None
+        return self.view_name
 
     def look(self, name: str) -> None:
         """Turn the camera to a named view of :data:`app.core.camera_views.VIEWS`.
 
-        The camera looks at the middle of the model and the axis from the same
-        distance as now, and then fits them in.
+        The camera looks at the middle of what :meth:`framed_points` gives and
+        stands back just far enough to show it all.
         """
         if self._placement is None or self._lesson is None:
             return
+        towards, up = view_direction(name, self._lesson)
+        self._frame(towards, up)
+        self.view_name = name
+
+    def _frame(self, towards: FloatArray, up: FloatArray) -> None:
         camera = self.plotter.camera
-        focal = np.array(self._placement.centre)
-        distance = float(np.linalg.norm(np.array(camera.position) - np.array(camera.focal_point)))
-        self.set_camera(camera_for(name, self._lesson, focal, max(distance, 1e-9)))
-        self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
+        width, height = self.plotter.window_size
+        position, scale = fit(
+            self.framed_points(), towards, up, float(camera.view_angle), width / max(height, 1)
+        )
+        self.plotter.camera_position = [tuple(v) for v in position]
+        camera.parallel_scale = scale
         self.plotter.reset_camera_clipping_range()
+
+    def framed_points(self) -> FloatArray:
+        """What the camera frames: the model at rest and as shown, and the axis near it.
+
+        Returns
+        -------
+        points : ndarray, shape (N, 3)
+            The corners of the model's box at rest and moved as the lesson
+            shows it, the axis from 1.35 model radii before the foot of the
+            model's centre to as far after it, and the orbit when it is no
+            larger than the model. A far u or a far orbit is left out, so
+            that a far axis does not shrink the model to a dot.
+        """
+        assert self._placement is not None and self._mesh is not None
+        place = self._placement
+        x0, x1, y0, y1, z0, z1 = self._mesh.bounds
+        corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+        parts = [corners]
+        if self._lesson is not None:
+            matrix = model_matrix(self._lesson)
+            parts.append(corners @ matrix[:3, :3].T + matrix[:3, 3])
+        c = place.frame[:, 2]
+        parts.append(place.foot + np.outer((-1.35 * place.radius, 1.35 * place.radius), c))
+        if place.orbit_radius <= 3 * place.radius:
+            ring = place.orbit_radius * np.vstack((place.frame[:, 0], place.frame[:, 1]))
+            parts.append(place.orbit_foot + np.vstack((ring, -ring)))
+        return np.vstack(parts)
 
     def blank(self, colour: str | None, *, render: bool = True) -> None:
         """Blank the scene to one colour ("black", "white"), or with None show it again."""
@@ -426,15 +500,27 @@ class Scene:
         self.labels.set_font_size(34 if on else 22)
 
     def fit_camera(self) -> None:
-        """Look at the model and the axis from the usual oblique view."""
+        """Look at the model and the axis from the usual oblique view.
+
+        An axis far from the model (or a u far along it) would make the usual
+        bounds many times the model's size: then only the model and the axis
+        near it are framed.
+        """
+        self.view_name = None
         if self._placement is None:
             return
         centre, radius = self._placement.centre, self._placement.radius
+        bounds = self._scene_bounds()
+        if max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]) > 6 * radius:
+            towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
+            up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
+            self._frame(towards, up / np.linalg.norm(up))
+            return
         camera = self.plotter.camera
         camera.focal_point = tuple(centre)
-        camera.position = tuple(centre + radius * np.array([2.6, -3.4, 2.2]))
+        camera.position = tuple(centre + radius * _OBLIQUE)
         camera.up = (0.0, 0.0, 1.0)
-        self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
+        self.plotter.reset_camera(bounds=bounds)  # type: ignore[call-arg]
         camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import freerot as fr
-from app.core.camera_views import VIEWS, camera_for, view_direction
+from app.core.camera_views import VIEWS, camera_for, fit, keeps_view, view_direction
 from app.core.lesson import Lesson
 
 EXPECTED = {
@@ -49,3 +49,53 @@ def test_camera_for_stands_at_the_distance_along_the_view():
 def test_an_unknown_view_is_refused():
     with pytest.raises(ValueError, match="view: expected one of axis, x, y, z, iso, got 'w'"):
         view_direction("w", Lesson())
+
+
+def test_a_view_is_kept_through_zoom_and_pan_but_not_a_turn_by_hand():
+    lesson = Lesson(direction=(1, 2, 2))
+    camera = camera_for("axis", lesson, np.array([1.0, 0.0, 0.0]), 5.0)
+    assert keeps_view("axis", lesson, camera)
+    position, focal, up = (np.array(v) for v in camera)
+    closer = camera_for("axis", lesson, focal + (0.3, 0.1, 0.0), 2.0)
+    assert keeps_view("axis", lesson, closer), "zoom and pan keep the view"
+    turned = fr.matrix_from_axis_angle(up, 0.5, degrees=True)
+    assert not keeps_view("axis", lesson, (tuple(turned @ position), camera[1], camera[2]))
+    rolled = fr.matrix_from_axis_angle(position - focal, 0.5, degrees=True) @ up
+    assert not keeps_view("axis", lesson, (camera[0], camera[1], tuple(rolled)))
+    assert not keeps_view("axis", lesson.replace(direction=(1, 2, 2.01)), camera)
+    assert keeps_view("z", lesson, camera_for("z", lesson, focal, 3.0))
+
+
+def _projected(camera, scale, points, view_angle, aspect, parallel):
+    position, focal, up = (np.array(v) for v in camera)
+    towards = (position - focal) / np.linalg.norm(position - focal)
+    right = np.cross(up, towards)
+    relative = points - position
+    depth = -(relative @ towards)
+    x, y = relative @ right, relative @ up
+    if parallel:
+        return x / (scale * aspect), y / scale
+    slope = np.tan(np.radians(view_angle) / 2)
+    return x / (depth * slope * aspect), y / (depth * slope)
+
+
+@pytest.mark.parametrize("parallel", [False, True])
+@pytest.mark.parametrize("aspect", [0.5, 4 / 3, 2.4])
+def test_fit_shows_every_point_and_touches_the_margin(parallel, aspect):
+    rng = np.random.default_rng(7)
+    points = rng.normal(size=(200, 3)) * (1.0, 3.0, 0.2) + (50.0, 0.0, 0.0)
+    towards, up = view_direction("iso", Lesson())
+    camera, scale = fit(points, towards, up, 30.0, aspect, margin=1.1)
+    x, y = _projected(camera, scale, points, 30.0, aspect, parallel)
+    reach = max(np.abs(x).max(), np.abs(y).max())
+    # In view with the margin, and no larger than needed: one point is at the margin.
+    assert reach <= 1 / 1.1 + 1e-9
+    if parallel:
+        assert reach == pytest.approx(1 / 1.1)
+    else:
+        assert reach > 0.8 / 1.1
+    np.testing.assert_allclose(
+        (np.array(camera[0]) - camera[1]) / np.linalg.norm(np.subtract(camera[0], camera[1])),
+        towards,
+        atol=1e-12,
+    )

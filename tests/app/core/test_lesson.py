@@ -45,6 +45,8 @@ FULL = Lesson(
     view=ViewOptions(ghost=False, frame=False),
     title="Lesson 3: the frame method",
     camera=((4.0, -5.0, 3.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
+    camera_view="iso",
+    probe_point=(0.25, -1.0, 2.0),
 )
 
 
@@ -78,6 +80,19 @@ def test_save_then_open_gives_an_equal_lesson(tmp_path):
             "camera: expected a position apart from the focal point",
         ),
         (lambda d: d["derivation"].update(step=2.5), "derivation.step: expected a whole number"),
+        (
+            lambda d: d.update(camera_view="top"),
+            "camera_view: expected one of axis, x, y, z, iso or null, got 'top'",
+        ),
+        (
+            lambda d: d.update(camera_view=["axis"]),
+            "camera_view: expected one of axis, x, y, z, iso or null, got a list",
+        ),
+        (
+            lambda d: d.update(probe_point=[0, 0, 1e7]),
+            "probe_point\\[2\\]: expected a number from -1e\\+06 to 1e\\+06, got 10000000",
+        ),
+        (lambda d: d.update(probe_point=[0, 0]), "probe_point: expected a list of 3 numbers"),
         (
             lambda d: d.update(title={"a": {"b": {"c": {"d": {"e": {"f": {"g": {"h": 1}}}}}}}}),
             "nesting",
@@ -144,3 +159,11 @@ def test_the_parallel_projection_and_coordinates_toggles_are_kept_and_old_files_
     del old["view"]["parallel"], old["view"]["coordinates"]
     loaded = Lesson.from_dict(old)
     assert not loaded.view.parallel and not loaded.view.coordinates
+
+
+def test_lessons_from_before_the_named_view_and_the_probe_point_load_with_none():
+    old = FULL.to_dict()
+    del old["camera_view"], old["probe_point"]
+    loaded = Lesson.from_dict(old)
+    assert loaded.camera_view is None and loaded.probe_point is None
+    assert loaded == FULL.replace(camera_view=None, probe_point=None)

@@ -1,9 +1,11 @@
 """The window's keys with focus in a field or not, the camera views, undo keys and blanking."""
 
+import json
+
 import numpy as np
 import pytest
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QMessageBox
 
 from app.core.camera_views import VIEWS, view_direction
 
@@ -112,3 +114,24 @@ def test_f5_starts_the_presentation(window, qtbot):
     qtbot.keyClick(window.plotter, Qt.Key.Key_F5)
     assert window.presentation.active
     window.presentation.leave()
+
+
+def test_along_the_axis_follows_the_axis_until_turned_by_hand_and_is_saved(window, qtbot, tmp_path):
+    window.plotter.setFocus()
+    qtbot.keyClick(window.plotter, "A")
+    window.state.set_axis((1.0, 0.0, 0.0), (0.0, 1.0, 2.0))
+    np.testing.assert_allclose(_towards_camera(window), window.state.axis.direction, atol=1e-9)
+    window.state.set_axis((0.0, 2.0, 0.0), (0.0, 1.0, 2.0))
+    np.testing.assert_allclose(_towards_camera(window), window.state.axis.direction, atol=1e-9)
+    path = tmp_path / "along.json"
+    assert window.document.save_as(str(path))
+    assert json.loads(path.read_text(encoding="utf-8"))["camera_view"] == "axis"
+    window.plotter.camera.azimuth = 20.0  # a turn by hand, as a mouse drag makes
+    window.state.set_axis((0.0, 2.0, 0.0), (1.0, 0.0, 0.0))
+    assert abs(_towards_camera(window) @ (1.0, 0.0, 0.0)) < 0.9, "no longer followed"
+    assert window.document.current_lesson().camera_view is None
+    window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+    assert window.document.open(str(path))
+    np.testing.assert_allclose(_towards_camera(window), (0.0, 0.2**0.5, 0.8**0.5), atol=1e-9)
+    window.state.set_axis((0.0, 0.0, 0.0), (1.0, 1.0, 0.0))
+    np.testing.assert_allclose(_towards_camera(window), window.state.axis.direction, atol=1e-9)
