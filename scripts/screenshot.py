@@ -3,7 +3,7 @@
     python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
         [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
-        [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
+        [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z] [--probe X,Y,Z]
         [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch]
 
@@ -51,7 +51,8 @@ def main() -> None:
     parser.add_argument("--drag", type=_triple, help="drag the tip handle to this point")
     parser.add_argument("--about", action="store_true", help="show Help > About over the window")
     parser.add_argument("--look", help="a camera view: axis, x, y, z or iso")
-    parser.add_argument("--orbit", type=_triple, help="the orbit point p")
+    parser.add_argument("--orbit", type=_triple, help="the orbit point")
+    parser.add_argument("--probe", type=_triple, help="the point p of §1 and §4")
     parser.add_argument("--coordinates", action="store_true", help="draw p's coordinates")
     parser.add_argument("--two-turns", help="a second turn, POINT:DIRECTION:DEGREES")
     parser.add_argument("--scroll", action="store_true", help="scroll the tab to its end")
@@ -102,6 +103,8 @@ def main() -> None:
         window.apply_pending_axis()
     if args.orbit:
         state.set_orbit_point(args.orbit)
+    if args.probe:
+        state.set_probe_point(args.probe)
     if args.coordinates:
         state.set_view(coordinates=True)
     if args.look:

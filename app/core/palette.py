@@ -14,6 +14,8 @@ WRONG_COLOUR = "#c0392b"
 GUIDE_COLOUR = "#5a4fcf"
 #: A point picked on the model.
 MARK_COLOUR = "#e6007e"
+#: The point p of §1 and §4, when it is not the orbit point: picked, so in the picking colour.
+PROBE_COLOUR = MARK_COLOUR
 BACKGROUND = "white"
 #: The angles in the scene: θ in the axis colour family, α and β in the guide violet.
 ANGLE_COLOURS = {"theta": "#b35900", "alpha": "#5a4fcf", "beta": "#8e44ad"}

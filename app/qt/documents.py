@@ -170,7 +170,7 @@ class LessonDocument(QObject):
                 reason,
             ),
         )
-        self._show(lesson.replace(model=FALLBACK_MODEL, orbit_point=None), path)
+        self._show(lesson.replace(model=FALLBACK_MODEL, orbit_point=None, probe_point=None), path)
 
     def save(self) -> bool:
         """Save to the lesson's file, asking for one the first time."""

@@ -1,4 +1,4 @@
-"""Picking points on the model's surface with the mouse: u, the orbit point, or two points."""
+"""Picking points on the model's surface with the mouse: u, the orbit point, p, or two points."""
 
 from __future__ import annotations
 
@@ -22,6 +22,10 @@ MODES = {
     "orbit": QT_TRANSLATE_NOOP(
         "SurfacePicker",
         "Click on the model to choose the point whose orbit is drawn (Esc cancels).",
+    ),
+    "probe": QT_TRANSLATE_NOOP(
+        "SurfacePicker",
+        "Click on the model to choose the point p that §1 and §4 follow (Esc cancels).",
     ),
     "two": QT_TRANSLATE_NOOP(
         "SurfacePicker", "Click on the model at the first point of the axis (Esc cancels)."
@@ -79,7 +83,7 @@ class SurfacePicker:
         widget.installEventFilter(self._filter)
 
     def start(self, mode: str) -> None:
-        """Wait for clicks in ``mode``: ``"point"``, ``"orbit"`` or ``"two"``."""
+        """Wait for clicks in ``mode``: ``"point"``, ``"orbit"``, ``"probe"`` or ``"two"``."""
         if mode not in MODES:
             raise ValueError(f"mode: expected one of {sorted(MODES)}, got {mode!r}")
         self.mode = mode

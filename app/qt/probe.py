@@ -1,7 +1,7 @@
-"""The point p that the §1 and §4 panels follow: the lesson's orbit point.
+"""The point p that the §1 and §4 panels follow: the lesson's own p, or its orbit point.
 
-When the lesson names none, the orbit point is the model's vertex farthest
-from the axis, as the scene draws it; it is found once per model and axis.
+When the lesson names no orbit point, the orbit point is the model's vertex
+farthest from the axis, as the scene draws it; it is found once per model and axis.
 """
 
 from __future__ import annotations
@@ -18,8 +18,8 @@ from app.core.placement import placement
 FloatArray = NDArray[np.float64]
 
 
-class OrbitPoint:
-    """The orbit point of a lesson, as the scene finds it.
+class ProbePoint:
+    """The point p of a lesson, and its orbit point as the scene finds it.
 
     Parameters
     ----------
@@ -33,7 +33,13 @@ class OrbitPoint:
         self._point = np.zeros(3)
 
     def __call__(self, lesson: Lesson) -> FloatArray:
-        """The point for ``lesson``, shape (3,)."""
+        """The point p for ``lesson``, shape (3,): its own, or else its orbit point."""
+        if lesson.probe_point is not None:
+            return np.array(lesson.probe_point, dtype=np.float64)
+        return self.orbit(lesson)
+
+    def orbit(self, lesson: Lesson) -> FloatArray:
+        """The orbit point for ``lesson``, shape (3,)."""
         if lesson.orbit_point is not None:
             return np.array(lesson.orbit_point, dtype=np.float64)
         key = (lesson.model, lesson.point, lesson.direction)

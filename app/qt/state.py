@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from PySide6.QtCore import QObject, Signal
 
 import freerot as fr
-from app.core.lesson import ANGLE_LIMIT, Lesson, ViewOptions
+from app.core.lesson import ANGLE_LIMIT, COORDINATE_LIMIT, Lesson, ViewOptions
 
 #: The angle control's range, in degrees.
 
@@ -114,8 +114,8 @@ class RotationState(QObject):
         )
 
     def set_model(self, model: str) -> None:
-        """Show another model, a built-in's name or a file's path."""
-        self._store(self._lesson.replace(model=model, orbit_point=None))
+        """Show another model, a built-in's name or a file's path; its points start afresh."""
+        self._store(self._lesson.replace(model=model, orbit_point=None, probe_point=None))
 
     def set_method(self, method: str) -> None:
         """Choose the derivation shown step by step; the step goes back to 0."""
@@ -149,6 +149,27 @@ class RotationState(QObject):
         if len(values) != 3 or not all(math.isfinite(v) for v in values):
             raise ValueError(f"orbit point: expected three finite numbers, got {point!r}")
         self._store(self._lesson.replace(orbit_point=values))
+
+    def set_probe_point(self, point: Sequence[float] | None) -> None:
+        """Follow ``point`` in §4 and §1, or with None the orbit point.
+
+        Raises
+        ------
+        ValueError
+            For anything but three finite numbers within the lesson's limits.
+        """
+        if point is None:
+            self._store(self._lesson.replace(probe_point=None))
+            return
+        values = tuple(float(v) for v in point)
+        if len(values) != 3 or not all(
+            math.isfinite(v) and abs(v) <= COORDINATE_LIMIT for v in values
+        ):
+            raise ValueError(
+                f"probe point: expected three finite numbers within ±{COORDINATE_LIMIT:g}, "
+                f"got {point!r}"
+            )
+        self._store(self._lesson.replace(probe_point=values))
 
     def set_view(self, **options: bool) -> None:
         """Show or hide parts of the scene: the fields of :class:`ViewOptions`."""

@@ -29,6 +29,7 @@ KINDS: tuple[tuple[str, tuple[str, ...], object], ...] = (
     ("method", ("method",), QT_TRANSLATE_NOOP("LessonHistory", "change of the derivation")),
     ("step", ("step", "fraction"), QT_TRANSLATE_NOOP("LessonHistory", "change of the step")),
     ("orbit", ("orbit_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the orbit point")),
+    ("probe", ("probe_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the point p")),
     ("view", ("view",), QT_TRANSLATE_NOOP("LessonHistory", "change of what the scene shows")),
     ("title", ("title",), QT_TRANSLATE_NOOP("LessonHistory", "change of the title")),
 )
@@ -49,8 +50,8 @@ def change_kind(before: Lesson, after: Lesson) -> str | None:
     ]
     if not kinds:
         return None
-    # Choosing a model forgets its orbit point; a derivation restarts at step 0.
-    for main, implied in (("model", "orbit"), ("method", "step")):
+    # Choosing a model forgets its orbit point and p; a derivation restarts at step 0.
+    for main, implied in (("model", "orbit"), ("model", "probe"), ("method", "step")):
         if main in kinds and implied in kinds:
             kinds.remove(implied)
     return kinds[0] if len(kinds) == 1 else "lesson"

@@ -40,6 +40,7 @@ from app.qt import i18n, theme
 from app.qt.about import add_about_action, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
+from app.qt.controls.probe_row import PICK_KEY
 from app.qt.detail import MotionDetail
 from app.qt.documents import FALLBACK_MODEL, LessonDocument
 from app.qt.i18n import tr_args
@@ -48,7 +49,7 @@ from app.qt.layout import LayoutPolicy
 from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import Presentation, Stage
-from app.qt.probe import OrbitPoint
+from app.qt.probe import ProbePoint
 from app.qt.state import RotationState
 from app.qt.texts import caption_text, model_title
 from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsDialog
@@ -190,8 +191,10 @@ class MainWindow(QMainWindow):
 
         self.library.loaded.connect(lambda *_: self._on_lesson_change(self.state.lesson))
         self.scene.light_source = self.library.light_for
-        self.orbit_point = OrbitPoint(self.library.mesh_for)
-        self.frame_panel.point_of = self.plane_panel.point_of = self.orbit_point
+        self.probe_point = ProbePoint(self.library.mesh_for)
+        self.frame_panel.point_of = self.plane_panel.point_of = self.probe_point
+        for row in (self.frame_panel.probe_row, self.plane_panel.probe_row):
+            row.pick_requested.connect(functools.partial(self.picker.start, "probe"))
         self.frame_panel.refresh_point()
         self.plane_panel.refresh()
         self.document = LessonDocument(self, state, self.scene, self.library)
@@ -346,6 +349,7 @@ class MainWindow(QMainWindow):
             ("point", self.tr("Pick the axis point u on the model"), "U"),
             ("orbit", self.tr("Pick the orbit point on the model"), "O"),
             ("two", self.tr("Pick two points for the axis"), "T"),
+            ("probe", self.tr("Pick the point p of §1 and §4 on the model"), PICK_KEY),
         ):
             self._action("Model", text, functools.partial(self.picker.start, mode), key)
         self.menus["Model"].addSeparator()
@@ -459,6 +463,8 @@ class MainWindow(QMainWindow):
                 self.state.set_axis(points[0], self.state.lesson.direction)
             elif mode == "orbit":
                 self.state.set_orbit_point(points[0])
+            elif mode == "probe":
+                self.state.set_probe_point(points[0])
             else:
                 self.state.set_axis_through(points[0], points[1])
         except ValueError as error:

@@ -38,6 +38,7 @@ from app.core.palette import (
     MODEL_DETAIL_COLOUR,
     ORBIT_COLOUR,
     POINT_COLOUR,
+    PROBE_COLOUR,
     TEXT_COLOUR,
     WORLD_AXIS_COLOURS,
     WRONG_COLOUR,
@@ -184,8 +185,8 @@ class Scene:
         axis_changed = (
             new_model
             or previous is None
-            or (previous.point, previous.direction, previous.orbit_point)
-            != (lesson.point, lesson.direction, lesson.orbit_point)
+            or (previous.point, previous.direction, previous.orbit_point, previous.probe_point)
+            != (lesson.point, lesson.direction, lesson.orbit_point, lesson.probe_point)
         )
         # Looking down the axis follows the axis, until the camera is turned by hand.
         follow = (
@@ -232,7 +233,10 @@ class Scene:
         for name in "abc":
             self.actors[f"frame_{name}"].user_matrix = triad
             self.actors[f"coordinate_{name}"].user_matrix = triad
+        # p stands where §4 takes it, at rest, at the end of its coordinates.
+        self.actors["probe"].user_matrix = triad
         self.labels.move("frame_", triad)
+        self.labels.move("probe_", triad)
         self.labels.move("fixed_", carried)
         self._set_angles(lesson, triad)
         if lesson.view.wrong_ghost:
@@ -644,7 +648,10 @@ class Scene:
                 color=FRAME_COLOURS[index],
             )
         self._set_labels("frame", np.array(tips), ["a", "b", "c"], FRAME_COLOURS)
-        self._set_coordinates(place, u, tube)
+        probe = place.orbit_point if lesson.probe_point is None else np.array(lesson.probe_point)
+        self._set_coordinates(place, u, probe, tube)
+        self._replace("probe", pv.Sphere(radius=0.03 * size, center=probe), color=PROBE_COLOUR)
+        self._set_labels("probe", probe[None, :], ["p"], (PROBE_COLOUR,))
         # Points on the axis stay where they are while everything else turns.
         marks = np.linspace(place.arrow_start, place.arrow_end, 7)[1:-1]
         fixed = pv.merge([pv.Sphere(radius=0.018 * size, center=m) for m in marks])
@@ -705,16 +712,20 @@ class Scene:
         self, group: str, points: FloatArray, texts: list[str], colours: tuple[str, ...]
     ) -> None:
         """Labels at 3D points, one text actor per label so that each keeps its colour."""
-        priority = {"angle": 0, "frame": 1, "world": 2, "guide": 3, "fixed": 4}.get(group, 5)
+        priority = {"angle": 0, "frame": 1, "probe": 1, "world": 2, "guide": 3, "fixed": 4}.get(
+            group, 5
+        )
         self.labels.wide_font = self.caption_font
         for index, (point, text) in enumerate(zip(points, texts, strict=True)):
             key = f"{group}_{index}"
             actor = self.labels.set(key, point, text, colours[index], priority)
             self.actors[f"label_{key}"] = actor
 
-    def _set_coordinates(self, place: Placement, u: FloatArray, tube: float) -> None:
-        """§4's p = X·a + Y·b + Z·c + u as three segments from u to the orbit point at rest."""
-        x = fr.to_frame(place.frame, u, place.orbit_point)
+    def _set_coordinates(
+        self, place: Placement, u: FloatArray, probe: FloatArray, tube: float
+    ) -> None:
+        """§4's p = X·a + Y·b + Z·c + u as three segments from u to p at rest."""
+        x = fr.to_frame(place.frame, u, probe)
         corners = [u]
         for index in range(3):
             corners.append(corners[-1] + x[index] * place.frame[:, index])
@@ -793,6 +804,7 @@ class Scene:
             ),
             "wrong_ghost": (view.wrong_ghost, ("wrong_ghost",)),
             "coordinates": (view.coordinates, ("coordinate_a", "coordinate_b", "coordinate_c")),
+            "probe": (lesson.probe_point is not None, ("probe", "label_probe_0")),
             "world": (
                 view.world_axes,
                 (

@@ -9,7 +9,9 @@ from app.core.lesson import Lesson
 from app.core.sections import FrameCoordinates
 from app.qt.controls.common import heading, in_eps, number, vector
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.probe_row import ProbePointRow
 from app.qt.i18n import tr_args
+from app.qt.state import RotationState
 
 NAMING = QT_TRANSLATE_NOOP(
     "PointInFrame",
@@ -23,21 +25,26 @@ NAMING = QT_TRANSLATE_NOOP(
 class PointInFrame(QWidget):
     """Equations (1) and (2) of §4 for the point p, live.
 
+    Parameters
+    ----------
+    state : RotationState
+        Where the row of p asks for a new p.
+
     Attributes
     ----------
+    probe_row : ProbePointRow
+        p, typed or picked.
     show_in_scene : QCheckBox
         Draws p's coordinates along a, b and c in the scene.
     """
 
-    def __init__(self, parent: QWidget | None = None) -> None:
+    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(heading(self.tr("§4: a point p in the frame A, and back")))
-        self.point = QLabel()
-        self.point.setWordWrap(True)
-        self.point.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
-        layout.addWidget(self.point)
+        self.probe_row = ProbePointRow(state)
+        layout.addWidget(self.probe_row)
         layout.addWidget(FormulaLabel(r"$(1)\quad x = A^{T}\,(p - u)$", scale=1.2))
         self.to_frame = QLabel()
         layout.addWidget(
@@ -61,25 +68,22 @@ class PointInFrame(QWidget):
         naming = QLabel(QCoreApplication.translate("PointInFrame", str(NAMING)))
         naming.setWordWrap(True)
         layout.addWidget(naming)
-        self._shown: tuple[bytes, ...] | None = None
+        self._shown: tuple[object, ...] | None = None
 
     def show_point(self, lesson: Lesson, coordinates: FrameCoordinates) -> None:
         """Show (1) and (2) for ``coordinates`` of the lesson's frame."""
         self._show_check(lesson.view.coordinates)
-        key = (coordinates.p.tobytes(), coordinates.u.tobytes(), coordinates.frame.tobytes())
+        key = (
+            coordinates.p.tobytes(),
+            coordinates.u.tobytes(),
+            coordinates.frame.tobytes(),
+            lesson.probe_point is None,
+        )
         if key == self._shown:
             return  # θ does not enter (1) or (2): nothing to redo while it plays
         self._shown = key
         x = coordinates.x
-        self.point.setText(
-            tr_args(
-                self.tr(
-                    "p = %1: the orbit point. Pick another with "
-                    "Model ▸ Pick the orbit point on the model (O)."
-                ),
-                vector(coordinates.p, 4),
-            )
-        )
+        self.probe_row.show_point(lesson, coordinates.p)
         self.to_frame.setText(
             f"x = Aᵀ·{vector(coordinates.p - coordinates.u, 3)} = <b>{vector(x)}</b>"
         )

@@ -187,7 +187,7 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>Conventions</name>
     <message>
-        <location filename="../window.py" line="71"/>
+        <location filename="../window.py" line="72"/>
         <source>
 &lt;h3&gt;Conventions&lt;/h3&gt;
 &lt;ul&gt;
@@ -283,33 +283,33 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>FramePanel</name>
     <message>
-        <location filename="../widgets/frame_panel.py" line="37"/>
+        <location filename="../widgets/frame_panel.py" line="38"/>
         <source>A = (a  b  c), the axis frame</source>
-        <extracomment>The point p of §4 for a lesson; by default the orbit point, or u + a.</extracomment>
+        <extracomment>The point p of §4 for a lesson; by default its own, the orbit point, or u + a.</extracomment>
         <translation>A = (a  b  c)，旋转轴坐标系</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="44"/>
+        <location filename="../widgets/frame_panel.py" line="45"/>
         <source>Helper vector v2</source>
         <translation>辅助向量 v2</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="48"/>
+        <location filename="../widgets/frame_panel.py" line="49"/>
         <source>Gram–Schmidt (§3)</source>
         <translation>格拉姆–施密特正交化（§3）</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="53"/>
+        <location filename="../widgets/frame_panel.py" line="54"/>
         <source>Checks</source>
         <translation>检验</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="73"/>
+        <location filename="../widgets/frame_panel.py" line="75"/>
         <source>v2 = %1: %2. Any v2 not parallel to c gives a frame, and the same R. When c moves so that another world axis becomes the most nearly perpendicular, v2 switches to it and a, b turn to another pair about c; the rotation does not change.</source>
         <translation>v2 = %1：%2。任何不与 c 平行的 v2 都能给出一个坐标系，且得到同一个 R。当 c 移动、使另一条世界坐标轴变为与它最接近垂直时，v2 就换成那条轴，a、b 绕 c 转到另一对方向；旋转本身不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="104"/>
+        <location filename="../widgets/frame_panel.py" line="106"/>
         <source>A·Rz(θ)·Aᵀ = formula (3): max difference %1</source>
         <translation>A·Rz(θ)·Aᵀ = 公式 (3)：最大差 %1</translation>
     </message>
@@ -359,79 +359,79 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>从 0° 旋转到 θ</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="133"/>
+        <location filename="../documents.py" line="135"/>
         <source>The lesson cannot be opened</source>
         <extracomment>What a lesson shows when its model cannot be.</extracomment>
         <translation>无法打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="156"/>
+        <location filename="../documents.py" line="158"/>
         <source>Open lesson</source>
         <translation>打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="165"/>
+        <location filename="../documents.py" line="167"/>
         <source>The lesson&apos;s model is missing</source>
         <translation>课件所用的模型缺失</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="167"/>
+        <location filename="../documents.py" line="169"/>
         <source>%1. The airplane is shown instead; the rest of the lesson is as saved.</source>
         <translation>%1。改为显示飞机模型；课件的其余内容与保存时相同。</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="195"/>
+        <location filename="../documents.py" line="197"/>
         <source>The lesson cannot be saved</source>
         <translation>无法保存课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="224"/>
+        <location filename="../documents.py" line="226"/>
         <source>The image cannot be exported</source>
         <translation>无法导出图像</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="244"/>
+        <location filename="../documents.py" line="246"/>
         <source>Drawing the frames…</source>
         <translation>正在绘制各帧…</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="244"/>
+        <location filename="../documents.py" line="246"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="246"/>
-        <location filename="../documents.py" line="291"/>
+        <location filename="../documents.py" line="248"/>
+        <location filename="../documents.py" line="293"/>
         <source>Export animation</source>
         <translation>导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="269"/>
+        <location filename="../documents.py" line="271"/>
         <source>The animation cannot be exported</source>
         <translation>无法导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="279"/>
+        <location filename="../documents.py" line="281"/>
         <source>Open a lesson</source>
         <translation>打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="285"/>
+        <location filename="../documents.py" line="287"/>
         <source>Save as</source>
         <translation>另存为</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="291"/>
+        <location filename="../documents.py" line="293"/>
         <source>Animate:</source>
         <translation>动画内容：</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="305"/>
+        <location filename="../documents.py" line="307"/>
         <source>Unsaved changes</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="306"/>
+        <location filename="../documents.py" line="308"/>
         <source>Save the changes to %1?</source>
         <translation>是否保存对 %1 的更改？</translation>
     </message>
@@ -471,16 +471,21 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../undo.py" line="32"/>
+        <source>change of the point p</source>
+        <translation>更改点 p</translation>
+    </message>
+    <message>
+        <location filename="../undo.py" line="33"/>
         <source>change of what the scene shows</source>
         <translation>更改场景显示内容</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="33"/>
+        <location filename="../undo.py" line="34"/>
         <source>change of the title</source>
         <translation>更改标题</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="36"/>
+        <location filename="../undo.py" line="37"/>
         <source>change of the lesson</source>
         <extracomment>The words for a change of several kinds at once.</extracomment>
         <translation>更改课件</translation>
@@ -489,327 +494,332 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="130"/>
+        <location filename="../window.py" line="131"/>
         <source>fixed</source>
         <translation>不动点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="168"/>
+        <location filename="../window.py" line="169"/>
         <source>Axis and angle</source>
         <translation>旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../window.py" line="169"/>
+        <location filename="../window.py" line="170"/>
         <source>Steps</source>
         <translation>步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="170"/>
+        <location filename="../window.py" line="171"/>
         <source>Frame A</source>
         <translation>坐标系 A</translation>
     </message>
     <message>
-        <location filename="../window.py" line="171"/>
+        <location filename="../window.py" line="172"/>
         <source>§1 Plane</source>
         <translation>§1 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="172"/>
+        <location filename="../window.py" line="173"/>
         <source>Errata</source>
         <translation>勘误</translation>
     </message>
     <message>
-        <location filename="../window.py" line="173"/>
+        <location filename="../window.py" line="174"/>
         <source>Practice</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location filename="../window.py" line="174"/>
+        <location filename="../window.py" line="175"/>
         <source>Matrix</source>
         <translation>矩阵</translation>
     </message>
     <message>
-        <location filename="../window.py" line="175"/>
+        <location filename="../window.py" line="176"/>
         <source>Compare</source>
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="253"/>
+        <location filename="../window.py" line="256"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="254"/>
+        <location filename="../window.py" line="257"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="255"/>
+        <location filename="../window.py" line="258"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="256"/>
+        <location filename="../window.py" line="259"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="257"/>
+        <location filename="../window.py" line="260"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="258"/>
+        <location filename="../window.py" line="261"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="259"/>
+        <location filename="../window.py" line="262"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="262"/>
+        <location filename="../window.py" line="265"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="263"/>
+        <location filename="../window.py" line="266"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="265"/>
+        <location filename="../window.py" line="268"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="267"/>
+        <location filename="../window.py" line="270"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="269"/>
+        <location filename="../window.py" line="272"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="272"/>
+        <location filename="../window.py" line="275"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="276"/>
+        <location filename="../window.py" line="279"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="281"/>
+        <location filename="../window.py" line="284"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="283"/>
+        <location filename="../window.py" line="286"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="285"/>
+        <location filename="../window.py" line="288"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="294"/>
+        <location filename="../window.py" line="297"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="303"/>
+        <location filename="../window.py" line="306"/>
         <source>Ghost of the start pose</source>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="304"/>
+        <location filename="../window.py" line="307"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="305"/>
+        <location filename="../window.py" line="308"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="306"/>
+        <location filename="../window.py" line="309"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="307"/>
+        <location filename="../window.py" line="310"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="315"/>
+        <location filename="../window.py" line="318"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="321"/>
+        <location filename="../window.py" line="324"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="323"/>
+        <location filename="../window.py" line="326"/>
         <source>Look along the axis (down c, from its tip)</source>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="324"/>
+        <location filename="../window.py" line="327"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="325"/>
+        <location filename="../window.py" line="328"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="326"/>
+        <location filename="../window.py" line="329"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="327"/>
+        <location filename="../window.py" line="330"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="333"/>
+        <location filename="../window.py" line="336"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="337"/>
+        <location filename="../window.py" line="340"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="338"/>
+        <location filename="../window.py" line="341"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="340"/>
+        <location filename="../window.py" line="343"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="343"/>
+        <location filename="../window.py" line="346"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../window.py" line="349"/>
         <source>Pick the axis point u on the model</source>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="347"/>
+        <location filename="../window.py" line="350"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="348"/>
+        <location filename="../window.py" line="351"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="353"/>
+        <location filename="../window.py" line="352"/>
+        <source>Pick the point p of §1 and §4 on the model</source>
+        <translation>在模型上选取 §1 和 §4 所用的点 p</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="357"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="355"/>
+        <location filename="../window.py" line="359"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="369"/>
+        <location filename="../window.py" line="373"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="372"/>
+        <location filename="../window.py" line="376"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="375"/>
+        <location filename="../window.py" line="379"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="379"/>
+        <location filename="../window.py" line="383"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="385"/>
+        <location filename="../window.py" line="389"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="390"/>
+        <location filename="../window.py" line="394"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="393"/>
+        <location filename="../window.py" line="397"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="394"/>
+        <location filename="../window.py" line="398"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="396"/>
+        <location filename="../window.py" line="400"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../window.py" line="406"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="404"/>
+        <location filename="../window.py" line="408"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="407"/>
+        <location filename="../window.py" line="411"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="465"/>
+        <location filename="../window.py" line="471"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="525"/>
+        <location filename="../window.py" line="531"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="561"/>
+        <location filename="../window.py" line="567"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="571"/>
+        <location filename="../window.py" line="577"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
@@ -1014,22 +1024,22 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PlanePanel</name>
     <message>
-        <location filename="../widgets/plane_panel.py" line="128"/>
+        <location filename="../widgets/plane_panel.py" line="121"/>
         <source>§1: the turn in the plane perpendicular to c</source>
         <translation>§1：在垂直于 c 的平面内的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="131"/>
+        <location filename="../widgets/plane_panel.py" line="124"/>
         <source>Looking down the axis (View ▸ Look along the axis, key A), every point turns in its own plane, through its foot on the axis and perpendicular to c. In the frame (a, b) of that plane the turn is §1&apos;s rotation of a point in a plane; the third coordinate Z, along c, does not change.</source>
         <translation>沿旋转轴向下看（视图 ▸ 沿旋转轴观察，按键 A），每个点都在自己的平面内旋转，该平面经过此点在轴上的垂足并垂直于 c。在该平面的坐标系 (a, b) 中，这一旋转就是 §1 中平面内一点的旋转；沿 c 的第三个坐标 Z 不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="186"/>
+        <location filename="../widgets/plane_panel.py" line="182"/>
         <source>p = %1, in the frame (a, b, c) at u: (X, Y, Z) = %2; its distance from the axis r = %3.</source>
         <translation>p = %1，在以 u 为原点的坐标系 (a, b, c) 中：(X, Y, Z) = %2；它到旋转轴的距离 r = %3。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="204"/>
+        <location filename="../widgets/plane_panel.py" line="200"/>
         <source>θ = %1°, Z = %2 kept. Back in the world, A·(X′, Y′, Z) + u = %3, and the 4×4 matrix M moves p to %4: they differ by %5.</source>
         <translation>θ = %1°，Z = %2 保持不变。回到世界坐标系，A·(X′, Y′, Z) + u = %3，而 4×4 矩阵 M 把 p 移到 %4：两者相差 %5。</translation>
     </message>
@@ -1037,32 +1047,31 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PointInFrame</name>
     <message>
-        <location filename="../controls/point_in_frame.py" line="14"/>
+        <location filename="../controls/point_in_frame.py" line="16"/>
         <source>§3 calls v1 the new X axis, v2′ the new Y and v3 = v1 × v2′ the new Z. This app, like §5, puts the axis last: c = v1 is the new Z, and a = v2′/|v2′|, b = c × a = v3 span the plane of the turn. So (a, b, c) is §3&apos;s (Y, Z, X) renamed in turn, still right-handed, and (X, Y, Z) here are §3&apos;s (y, z, x).</source>
         <translation>§3 把 v1 称为新的 X 轴，v2′ 为新的 Y 轴，v3 = v1 × v2′ 为新的 Z 轴。本程序与 §5 一样把旋转轴放在最后：c = v1 是新的 Z 轴，a = v2′/|v2′| 与 b = c × a = v3 张成旋转所在的平面。因此 (a, b, c) 是 §3 的 (Y, Z, X) 依次改名而来，仍是右手系，这里的 (X, Y, Z) 即 §3 的 (y, z, x)。</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="36"/>
+        <location filename="../controls/point_in_frame.py" line="45"/>
         <source>§4: a point p in the frame A, and back</source>
         <translation>§4：点 p 在坐标系 A 中的坐标，以及变换回来</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="57"/>
+        <location filename="../controls/point_in_frame.py" line="64"/>
         <source>Draw p&apos;s coordinates along a, b and c in the scene</source>
         <translation>在场景中画出 p 沿 a、b、c 的坐标</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="60"/>
+        <location filename="../controls/point_in_frame.py" line="67"/>
         <source>§3&apos;s names and §5&apos;s</source>
         <translation>§3 与 §5 的命名</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="77"/>
         <source>p = %1: the orbit point. Pick another with Model ▸ Pick the orbit point on the model (O).</source>
-        <translation>p = %1：轨迹点。可用 模型 ▸ 在模型上选取轨迹点（O）另选一点。</translation>
+        <translation type="vanished">p = %1：轨迹点。可用 模型 ▸ 在模型上选取轨迹点（O）另选一点。</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="93"/>
+        <location filename="../controls/point_in_frame.py" line="97"/>
         <source>Back through (2): max |A·x + u − p| = %1. A is orthonormal, so Aᵀ undoes A: (1) and (2) are inverse.</source>
         <translation>经 (2) 变换回来：max |A·x + u − p| = %1。A 是正交矩阵，所以 Aᵀ 抵消 A：(1) 与 (2) 互为逆变换。</translation>
     </message>
@@ -1172,6 +1181,35 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../widgets/practice_panel.py" line="250"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
+    </message>
+</context>
+<context>
+    <name>ProbePointRow</name>
+    <message>
+        <location filename="../controls/probe_row.py" line="66"/>
+        <source>Pick on the model (%1)</source>
+        <extracomment>The key that starts picking p on the model, as the window&apos;s Model menu gives it.</extracomment>
+        <translation>在模型上选取（%1）</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="69"/>
+        <source>Use the orbit point</source>
+        <translation>使用轨迹点</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="92"/>
+        <source>p is a point of its own, drawn in the scene with its letter.</source>
+        <translation>p 是单独选定的点，在场景中以字母 p 标出。</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="94"/>
+        <source>p is the orbit point; type or pick another.</source>
+        <translation>p 即轨迹点；可以输入或选取另一个点。</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="101"/>
+        <source>Not changed: %1</source>
+        <translation>未更改：%1</translation>
     </message>
 </context>
 <context>
@@ -1298,11 +1336,16 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../picking.py" line="26"/>
+        <source>Click on the model to choose the point p that §1 and §4 follow (Esc cancels).</source>
+        <translation>点击模型，选取 §1 和 §4 所用的点 p（Esc 取消）。</translation>
+    </message>
+    <message>
+        <location filename="../picking.py" line="30"/>
         <source>Click on the model at the first point of the axis (Esc cancels).</source>
         <translation>点击模型上旋转轴的第一个点（Esc 取消）。</translation>
     </message>
     <message>
-        <location filename="../picking.py" line="30"/>
+        <location filename="../picking.py" line="34"/>
         <source>Click on the model at the second point; the axis goes from the first towards it.</source>
         <translation>点击模型上的第二个点；旋转轴从第一个点指向它。</translation>
     </message>

@@ -15,6 +15,7 @@ from app.core.palette import FRAME_COLOURS
 from app.core.sections import frame_coordinates
 from app.qt.controls.common import MatrixView, heading, in_eps, vector
 from app.qt.controls.point_in_frame import PointInFrame
+from app.qt.controls.probe_row import default_point
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -31,8 +32,8 @@ class FramePanel(QWidget):
     ) -> None:
         super().__init__(parent)
         self.state = state
-        #: The point p of §4 for a lesson; by default the orbit point, or u + a.
-        self.point_of = point_of
+        #: The point p of §4 for a lesson; by default its own, the orbit point, or u + a.
+        self.point_of = point_of if point_of is not None else default_point
         layout = QVBoxLayout(self)
         layout.addWidget(heading(self.tr("A = (a  b  c), the axis frame")))
         titles = tuple(
@@ -54,7 +55,8 @@ class FramePanel(QWidget):
         self.checks = QLabel()
         self.checks.setTextFormat(Qt.TextFormat.RichText)
         layout.addWidget(self.checks)
-        self.point_in_frame = PointInFrame()
+        self.point_in_frame = PointInFrame(state)
+        self.probe_row = self.point_in_frame.probe_row
         self.point_in_frame.show_in_scene.toggled.connect(
             lambda on: self.state.set_view(coordinates=on)
         )
@@ -112,10 +114,4 @@ class FramePanel(QWidget):
     def refresh_point(self, lesson: Lesson | None = None) -> None:
         """Show §4 for the point p again, as when p has moved."""
         lesson = lesson if lesson is not None else self.state.lesson
-        if self.point_of is not None:
-            p = self.point_of(lesson)
-        elif lesson.orbit_point is not None:
-            p = np.array(lesson.orbit_point)
-        else:
-            p = lesson.axis.point + fr.frame_from_axis(lesson.axis.direction)[:, 0]
-        self.point_in_frame.show_point(lesson, frame_coordinates(lesson, p))
+        self.point_in_frame.show_point(lesson, frame_coordinates(lesson, self.point_of(lesson)))

@@ -13,22 +13,15 @@ from PySide6.QtWidgets import QLabel, QSizePolicy, QVBoxLayout, QWidget
 
 from app.core.lesson import Lesson
 from app.core.palette import AXIS_COLOUR, FRAME_COLOURS, MODEL_COLOUR, ORBIT_COLOUR
-from app.core.sections import PlaneTurn, frame_coordinates, plane_turn
+from app.core.sections import PlaneTurn, plane_turn
 from app.qt.controls.common import heading, in_eps, monospace, number, vector
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.probe_row import ProbePointRow, default_point
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
 
 FloatArray = NDArray[np.float64]
 PointOf = Callable[[Lesson], FloatArray]
-
-
-def default_point(lesson: Lesson) -> FloatArray:
-    """The lesson's orbit point, or one unit along a from u when there is none."""
-    if lesson.orbit_point is not None:
-        return np.array(lesson.orbit_point, dtype=np.float64)
-    axis = lesson.axis
-    return axis.point + frame_coordinates(lesson, axis.point).frame[:, 0]
 
 
 class PlaneDrawing(QWidget):
@@ -112,7 +105,7 @@ class PlanePanel(QWidget):
     ----------
     state : RotationState
     point_of : callable, optional
-        The point p to follow for a lesson; by default its orbit point.
+        The point p to follow for a lesson; by default its own, or its orbit point.
     """
 
     def __init__(
@@ -136,6 +129,8 @@ class PlanePanel(QWidget):
         )
         intro.setWordWrap(True)
         layout.addWidget(intro)
+        self.probe_row = ProbePointRow(state)
+        layout.addWidget(self.probe_row)
         self.drawing = PlaneDrawing()
         layout.addWidget(self.drawing)
         self.point = QLabel()
@@ -177,6 +172,7 @@ class PlanePanel(QWidget):
             return  # drawn when shown
         turn = plane_turn(lesson, self.point_of(lesson))
         self.turn = turn
+        self.probe_row.show_point(lesson, turn.coordinates.p)
         big_x, big_y, big_z = (float(v) for v in turn.coordinates.x)
         x_turned, y_turned = (float(v) for v in turn.turned)
         theta = lesson.angle

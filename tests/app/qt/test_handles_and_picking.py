@@ -148,3 +148,23 @@ def test_display_points_use_the_widgets_own_pixel_ratio(window, monkeypatch):
     monkeypatch.setattr(widget, "devicePixelRatioF", lambda: 2.0)
     x, y = display_point(widget, QPointF(10.0, 5.0))
     assert (x, y) == (20.0, (widget.height() - 5.0) * 2.0)
+
+
+def test_p_is_picked_on_the_model_apart_from_the_orbit_point_and_undone_in_one_step(window):
+    window.state.set_model("die")
+    window.state.set_angle(0.0)
+    window.plotter.render()
+    orbit = window.scene.placement.orbit_point.copy()
+    window.frame_panel.probe_row.pick.click()
+    assert window.picker.mode == "probe"
+    assert window.picker.click(*centre_on_screen(window))
+    p = np.array(window.state.lesson.probe_point)
+    mesh = pv.wrap(window.scene.actors["model"].GetMapper().GetInput())
+    _, closest = mesh.find_closest_cell(p, return_closest_point=True)
+    assert np.linalg.norm(np.asarray(closest) - p) < 1e-6, "p lies on the surface"
+    np.testing.assert_allclose(window.scene.placement.orbit_point, orbit)
+    np.testing.assert_allclose(window.plane_panel.turn.coordinates.p, p)
+    assert window.scene.actors["probe"].GetVisibility()
+    window.history.stack.undo()
+    assert window.state.lesson.probe_point is None
+    assert not window.scene.actors["probe"].GetVisibility()

@@ -33,6 +33,7 @@ CHANGES = [
     ("method", lambda s: s.set_method("frame")),
     ("step", lambda s: s.set_step(3)),
     ("orbit", lambda s: s.set_orbit_point((0.5, 0.5, 0.0))),
+    ("probe", lambda s: s.set_probe_point((0.25, -0.5, 1.0))),
     ("view", lambda s: s.set_view(ghost=False)),
     ("view", lambda s: s.set_view(parallel=True)),
 ]
@@ -143,3 +144,19 @@ def test_undo_after_opening_a_lesson_goes_back_to_the_work_before(state, history
     assert change_kind(Lesson(angle=12.0), opened) == "lesson"
     history.stack.undo()
     assert state.lesson.angle == 12.0
+
+
+def test_a_new_model_forgets_p_in_the_same_step(state, history):
+    state.set_probe_point((0.25, -0.5, 1.0))
+    state.set_model("die")
+    assert state.lesson.probe_point is None and history.stack.count() == 2
+    assert history.stack.undoText().endswith("change of the model")
+    history.stack.undo()
+    assert state.lesson.probe_point == (0.25, -0.5, 1.0)
+
+
+@pytest.mark.parametrize("point", [(0.0, float("nan"), 1.0), (0.0, 0.0, 2e6), (1.0, 2.0)])
+def test_a_probe_point_that_no_lesson_could_save_is_refused(state, point):
+    with pytest.raises(ValueError, match="probe point: expected three finite numbers"):
+        state.set_probe_point(point)
+    assert state.lesson.probe_point is None

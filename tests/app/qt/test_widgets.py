@@ -420,3 +420,31 @@ def test_the_frame_panel_shows_section_4_both_ways_for_the_orbit_point(qtbot, st
     state.set_orbit_point((3.0, 0.0, 0.0))
     x = fr.to_frame(frame, state.axis.point, np.array([3.0, 0.0, 0.0]))
     assert f"<b>{vector(x)}</b>" in section.to_frame.text()
+
+
+def test_p_is_the_orbit_point_until_typed_and_both_panels_follow_it(qtbot, state):
+    from app.qt.widgets.plane_panel import PlanePanel
+
+    state.set_lesson(state.lesson.replace(point=(1, 2, 3), direction=(1, 2, 2)))
+    state.set_orbit_point((0.5, 0.25, -2.0))
+    frame_panel, plane_panel = FramePanel(state), PlanePanel(state)
+    for panel in (frame_panel, plane_panel):
+        qtbot.addWidget(panel)
+        panel.show()
+    row = frame_panel.probe_row
+    assert row.value() == (0.5, 0.25, -2.0) and not row.follow.isEnabled()
+    row.boxes[2].setValue(4.0)
+    assert state.lesson.probe_point == (0.5, 0.25, 4.0)
+    assert state.lesson.orbit_point == (0.5, 0.25, -2.0), "the orbit point stays"
+    x = fr.to_frame(fr.frame_from_axis(state.axis.direction), state.axis.point, (0.5, 0.25, 4.0))
+    qtbot.waitUntil(
+        lambda: f"<b>{vector(x)}</b>" in frame_panel.point_in_frame.to_frame.text(), timeout=2000
+    )
+    np.testing.assert_allclose(plane_panel.turn.coordinates.x, x, atol=1e-15)
+    assert plane_panel.probe_row.value() == (0.5, 0.25, 4.0)
+    assert plane_panel.probe_row.follow.isEnabled()
+    plane_panel.probe_row.follow.click()
+    assert state.lesson.probe_point is None
+    qtbot.waitUntil(lambda: row.value() == (0.5, 0.25, -2.0), timeout=2000)
+    with qtbot.waitSignal(plane_panel.probe_row.pick_requested):
+        plane_panel.probe_row.pick.click()

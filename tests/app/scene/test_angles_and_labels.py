@@ -7,7 +7,7 @@ import pytest
 import pyvista as pv
 
 import freerot as fr
-from app.core.lesson import Lesson
+from app.core.lesson import Lesson, ViewOptions
 from app.io import models
 from app.scene.scene import Scene
 
@@ -147,3 +147,21 @@ def test_labels_keep_off_the_caption():
         assert not [key for key, box in boxes.items() if box.overlaps(caption, 0.0)]
     finally:
         plotter.close()
+
+
+def test_p_of_its_own_is_drawn_with_its_letter_at_the_end_of_its_coordinates(scene):
+    assert not scene.actors["probe"].GetVisibility(), "p is the orbit point until chosen"
+    assert not scene.actors["label_probe_0"].GetVisibility()
+    lesson = Lesson(angle=60.0, probe_point=(0.3, -0.4, 0.2), view=ViewOptions(coordinates=True))
+    scene.show(lesson)
+    scene.plotter.screenshot(return_img=True)
+    probe = scene.actors["probe"]
+    assert probe.GetVisibility() and scene.actors["label_probe_0"].GetVisibility()
+    assert scene.actors["label_probe_0"].GetInput() == "p"
+    np.testing.assert_allclose(probe.mapper.dataset.center, (0.3, -0.4, 0.2), atol=1e-6)
+    np.testing.assert_allclose(scene.labels.anchor("probe_0"), (0.3, -0.4, 0.2))
+    # The coordinates run u → along a → along b → along c and end at p, not at the orbit point.
+    ends = np.asarray(scene.actors["coordinate_c"].mapper.dataset.points)
+    assert np.linalg.norm(ends - (0.3, -0.4, 0.2), axis=1).min() < 0.01
+    assert scene.actors["orbit_marker"].GetVisibility(), "the orbit point stays, apart"
+    assert "probe_0" in scene.labels.boxes()
