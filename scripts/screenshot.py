@@ -3,8 +3,8 @@
     python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
         [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
-        [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z] [--probe X,Y,Z]
-        [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
+        [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
+        [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
