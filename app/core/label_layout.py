@@ -1,14 +1,19 @@
 """Where labels go on the screen, after projection: never on one another, never off the scene.
 
 Pure numpy: the scene projects each label's 3D anchor to pixels and asks
-here for a place; the tests check the boxes it gives.
+here for a place; the tests check the boxes it gives. Where there is room
+near its anchor, a label also keeps off the model, so that it reads on the
+background rather than on the surface.
 """
 
 from __future__ import annotations
 
+import itertools
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 #: Offsets from the anchor tried in turn, in units of the label's height:
 #: beside it first, then further out all round.
@@ -23,6 +28,9 @@ _DIRECTIONS = (
     (-0.5, -1.35),
 )
 _RINGS = (1.0, 1.8, 2.8, 4.2, 6.0, 8.5, 12.0)
+#: How far out (rings of _RINGS) a label may move to keep off the model: further
+#: than this, a label on the model beside its point reads better than one far away.
+_AVOID_RINGS = 3
 
 
 @dataclass(frozen=True)
@@ -59,6 +67,125 @@ class Box:
         )
 
 
+class Occupancy:
+    """Where the model covers the screen, on a grid of square cells.
+
+    Parameters
+    ----------
+    cells : ndarray of bool, shape (rows, columns)
+        Row 0 at the bottom of the view, as the boxes count.
+    size : float
+        A cell's side in pixels.
+    """
+
+    def __init__(self, cells: NDArray[np.bool_], size: float) -> None:
+        self.cells = np.asarray(cells, dtype=bool)
+        self.size = float(size)
+
+    @classmethod
+    def from_points(
+        cls,
+        points: NDArray[np.float64],
+        view: tuple[float, float],
+        least: float = 6.0,
+        most: float = 32.0,
+    ) -> Occupancy:
+        """The cells that projected points of a surface fall in, widened by one cell.
+
+        Parameters
+        ----------
+        points : ndarray, shape (N, 2)
+            Points of the surface on the screen, in pixels from the bottom left;
+            those off the view or not finite are left out.
+        view : (width, height)
+        least, most : float
+            The smallest and largest cell, in pixels. Cells grow with the points'
+            spread, so that samples a few pixels apart leave no holes on a large model.
+        """
+        width, height = (max(float(v), 1.0) for v in view)
+        xy = np.asarray(points, dtype=np.float64).reshape(-1, 2)
+        xy = xy[np.isfinite(xy).all(axis=1)]
+        xy = xy[(xy[:, 0] >= 0) & (xy[:, 0] < width) & (xy[:, 1] >= 0) & (xy[:, 1] < height)]
+        size = float(least)
+        if len(xy):
+            spread = np.ptp(xy, axis=0)
+            # About three samples to a cell where the surface faces the camera.
+            size = min(max(size, float(np.sqrt(spread[0] * spread[1] * 3.0 / len(xy)))), most)
+        rows, columns = int(np.ceil(height / size)), int(np.ceil(width / size))
+        cells = np.zeros((rows, columns), dtype=bool)
+        if len(xy):
+            cells[(xy[:, 1] // size).astype(int), (xy[:, 0] // size).astype(int)] = True
+            grown = cells.copy()
+            grown[1:, :] |= cells[:-1, :]
+            grown[:-1, :] |= cells[1:, :]
+            grown[:, 1:] |= cells[:, :-1]
+            grown[:, :-1] |= cells[:, 1:]
+            cells = grown
+        return cls(cells, size)
+
+    def _under(self, box: Box) -> NDArray[np.bool_]:
+        rows, columns = self.cells.shape
+        row0, row1 = max(int(box.y0 // self.size), 0), min(int(box.y1 // self.size) + 1, rows)
+        column0 = max(int(box.x0 // self.size), 0)
+        column1 = min(int(box.x1 // self.size) + 1, columns)
+        return self.cells[row0 : max(row0, row1), column0 : max(column0, column1)]
+
+    def covers(self, box: Box) -> bool:
+        """Whether any cell under ``box`` is taken."""
+        return bool(self._under(box).any())
+
+    def fraction(self, box: Box) -> float:
+        """The share of the cells under ``box`` that are taken, in [0, 1]."""
+        under = self._under(box)
+        return float(under.mean()) if under.size else 0.0
+
+
+def surface_samples(
+    points: NDArray[np.float64], triangles: NDArray[np.int64], count: int = 1500
+) -> NDArray[np.float64]:
+    """About ``count`` points spread over a triangulated surface, the same on every call.
+
+    Points are drawn over the triangles by area, so that large faces (a die's)
+    are covered as well as finely meshed parts; without triangles every k-th
+    vertex stands for the surface.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+    triangles : ndarray, shape (M, 3)
+        Indices into ``points``; may be empty.
+    count : int
+
+    Returns
+    -------
+    samples : ndarray, shape (K, 3)
+        K ≤ ``count``.
+    """
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    if len(triangles) == 0:
+        return points[:: max(1, len(points) // count)].copy()
+    corners = points[np.asarray(triangles, dtype=np.int64).reshape(-1, 3)]
+    areas = np.linalg.norm(
+        np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]), axis=1
+    )
+    total = float(areas.sum())
+    if not total > 0:
+        return points[:: max(1, len(points) // count)].copy()
+    rng = np.random.default_rng(0)
+    chosen = rng.choice(len(corners), size=count, p=areas / total)
+    r1, r2 = rng.random(count), rng.random(count)
+    # Uniform over each triangle: fold the unit square's far half back onto it.
+    fold = r1 + r2 > 1
+    r1[fold], r2[fold] = 1 - r1[fold], 1 - r2[fold]
+    picked = corners[chosen]
+    inside = (
+        picked[:, 0]
+        + r1[:, None] * (picked[:, 1] - picked[:, 0])
+        + r2[:, None] * (picked[:, 2] - picked[:, 0])
+    )
+    return inside
+
+
 def place_labels(
     anchors: list[tuple[float, float]],
     sizes: list[tuple[float, float]],
@@ -66,13 +193,14 @@ def place_labels(
     margin: float = 4.0,
     gap: float = 2.0,
     keep_clear: list[Box] | None = None,
+    avoid: Occupancy | None = None,
 ) -> list[Box]:
     """Boxes for labels near their anchors, apart from one another and inside the view.
 
     Labels are placed in the order given, so the first keep the places
     nearest their anchors. A label is tried beside its anchor, then ever
     further out; if no place is free it goes to the free place nearest its
-    anchor along the view's edge rows.
+    anchor anywhere in the view.
 
     Parameters
     ----------
@@ -87,6 +215,10 @@ def place_labels(
         Kept free between labels.
     keep_clear : list of Box, optional
         Places already taken, such as a caption, that no label may cover.
+    avoid : Occupancy, optional
+        Where the model is on the screen. A label keeps off it if a place a few
+        label heights from its anchor is free; if none is, it is placed as if
+        the model were not there.
 
     Returns
     -------
@@ -103,9 +235,24 @@ def place_labels(
         h = min(float(h), height - 2 * margin)
         ax = float(np.clip(ax, margin, width - margin)) if np.isfinite(ax) else width / 2
         ay = float(np.clip(ay, margin, height - margin)) if np.isfinite(ay) else height / 2
-        choice = _first_free(ax, ay, w, h, taken, width, height, margin, gap)
+
+        def free(box: Box) -> bool:
+            return not any(box.overlaps(other, gap) for other in taken)
+
+        choice = None
+        if avoid is not None:
+            reach = len(_DIRECTIONS) * (_AVOID_RINGS + 1)
+            nearest = itertools.islice(_near(ax, ay, w, h, width, height, margin), reach)
+            choice = next((b for b in nearest if not avoid.covers(b) and free(b)), None)
         if choice is None:
-            choice = _scan(ax, ay, w, h, taken, width, height, margin, gap)
+            choice = next((b for b in _near(ax, ay, w, h, width, height, margin) if free(b)), None)
+        if choice is None:
+            choice = next(
+                (b for b in _everywhere(ax, ay, w, h, width, height, margin) if free(b)), None
+            )
+        if choice is None:
+            # A view too small for every label: the last one goes where it is nearest.
+            choice = _clamped(ax, ay, w, h, width, height, margin)
         taken.append(choice)
         placed.append(choice)
     return placed
@@ -119,51 +266,29 @@ def _clamped(
     return Box(x0, y0, x0 + w, y0 + h)
 
 
-def _free(box: Box, placed: list[Box], gap: float) -> bool:
-    return not any(box.overlaps(other, gap) for other in placed)
-
-
-def _first_free(
-    ax: float,
-    ay: float,
-    w: float,
-    h: float,
-    placed: list[Box],
-    width: float,
-    height: float,
-    margin: float,
-    gap: float,
-) -> Box | None:
+def _near(
+    ax: float, ay: float, w: float, h: float, width: float, height: float, margin: float
+) -> Iterator[Box]:
+    """The places beside the anchor, ring by ring outwards."""
     for ring in (0.0, *_RINGS):
         for dx, dy in _DIRECTIONS:
             # dx, dy place the box's corner relative to the anchor; the ring pushes it out.
             sx = dx * h * (1 + ring) if dx > 0 else dx * w - ring * h
             sy = dy * h * (1 + ring) if dy > 0 else dy * h - ring * h
-            box = _clamped(ax + sx, ay + sy, w, h, width, height, margin)
-            if _free(box, placed, gap):
-                return box
-    return None
+            yield _clamped(ax + sx, ay + sy, w, h, width, height, margin)
 
 
-def _scan(
-    ax: float,
-    ay: float,
-    w: float,
-    h: float,
-    placed: list[Box],
-    width: float,
-    height: float,
-    margin: float,
-    gap: float,
-) -> Box:
-    best: Box | None = None
-    best_distance = float("inf")
+def _everywhere(
+    ax: float, ay: float, w: float, h: float, width: float, height: float, margin: float
+) -> Iterator[Box]:
+    """Every place on a grid of half a label's height over the view, nearest the anchor first."""
     step = max(2.0, h / 2)
-    for y0 in np.arange(margin, height - margin - h + 1e-9, step):
-        for x0 in np.arange(margin, width - margin - w + 1e-9, step):
-            box = Box(float(x0), float(y0), float(x0) + w, float(y0) + h)
-            distance = (x0 + w / 2 - ax) ** 2 + (y0 + h / 2 - ay) ** 2
-            if distance < best_distance and _free(box, placed, gap):
-                best, best_distance = box, distance
-    # A view too small for every label: the last one goes where it is nearest.
-    return best if best is not None else _clamped(ax, ay, w, h, width, height, margin)
+    xs = np.arange(margin, width - margin - w + 1e-9, step)
+    ys = np.arange(margin, height - margin - h + 1e-9, step)
+    if not len(xs) or not len(ys):
+        return
+    x0, y0 = (grid.ravel() for grid in np.meshgrid(xs, ys))
+    distance = (x0 + w / 2 - ax) ** 2 + (y0 + h / 2 - ay) ** 2
+    for index in np.argsort(distance, kind="stable"):
+        x, y = float(x0[index]), float(y0[index])
+        yield Box(x, y, x + w, y + h)

@@ -4,7 +4,8 @@ Each label belongs to a 3D point (an axis tip, an angle's arc). Before each
 frame the points are projected to pixels and :func:`app.core.label_layout.place_labels`
 finds each label a box near its point, apart from the others and inside the
 view: the c label no longer sits on the Y label, and "XZ plane" is never cut
-at the scene's edge.
+at the scene's edge. Where there is room, labels also keep off the model's
+footprint on the screen, found from sample points of its surface.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import pyvista as pv
 import vtk
 from numpy.typing import NDArray
 
-from app.core.label_layout import Box, place_labels
+from app.core.label_layout import Box, Occupancy, place_labels
 
 FloatArray = NDArray[np.float64]
 
@@ -54,6 +55,11 @@ class ScreenLabels:
         self._boxes: dict[str, Box] = {}
         #: The places no label may cover (a caption), in the renderer's pixels, asked at layout.
         self.keep_clear: Callable[[], list[Box]] | None = None
+        #: Points of the model's surface as shown (world, shape (N, 3)), asked at layout;
+        #: labels keep off where they fall when there is room. None for no model.
+        self.avoid: Callable[[], FloatArray | None] | None = None
+        #: Where the model was on the screen at the last layout, or None.
+        self.occupancy: Occupancy | None = None
         self._observer = plotter.renderer.AddObserver("StartEvent", self._on_render)
 
     def set(
@@ -136,12 +142,42 @@ class ScreenLabels:
             label.actor.GetSize(renderer, size)
             sizes.append((size[0], size[1]))
         clear = [] if self.keep_clear is None else self.keep_clear()
-        boxes = place_labels(anchors, sizes, (width, height), keep_clear=clear)
+        surface = None if self.avoid is None else self.avoid()
+        self.occupancy = (
+            None
+            if surface is None or not len(surface)
+            else Occupancy.from_points(self.project(surface), (width, height))
+        )
+        boxes = place_labels(
+            anchors, sizes, (width, height), keep_clear=clear, avoid=self.occupancy
+        )
         origin_x, origin_y = renderer.GetOrigin()
         self._boxes = {}
         for (key, label), box in zip(shown, boxes, strict=True):
             label.actor.SetDisplayPosition(round(box.x0 + origin_x), round(box.y0 + origin_y))
             self._boxes[key] = box
+
+    def project(self, points: FloatArray) -> FloatArray:
+        """World points as the renderer's pixels from its bottom left, shape (N, 2).
+
+        Points behind the camera come out as NaN.
+        """
+        renderer = self.plotter.renderer
+        width, height = (int(v) for v in renderer.GetSize())
+        matrix = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(
+            renderer.GetTiledAspectRatio(), -1.0, 1.0
+        )
+        composite = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+        points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+        clip = points @ composite[:3, :3].T + composite[:3, 3]
+        w = points @ composite[3, :3] + composite[3, 3]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            x = (clip[:, 0] / w + 1.0) * width / 2
+            y = (clip[:, 1] / w + 1.0) * height / 2
+        behind = w <= 0
+        x[behind] = np.nan
+        y[behind] = np.nan
+        return np.column_stack((x, y))
 
     def _on_render(self, *_: object) -> None:
         self.layout()

@@ -24,7 +24,7 @@ from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 import freerot as fr
 from app.core.angles import ARC_POINTS, angle_marks
 from app.core.camera_views import fit, keeps_view, view_direction
-from app.core.label_layout import Box
+from app.core.label_layout import Box, surface_samples
 from app.core.lesson import Camera, Lesson
 from app.core.palette import (
     ANGLE_COLOURS,
@@ -58,6 +58,10 @@ FloatArray = NDArray[np.float64]
 
 #: The longest caption, "Step 6 of 7: Undo the X rotation: −α (−45.0°)" and its like.
 CAPTION_CHARACTERS = 48
+#: How many points of the model's surface stand for it when labels keep off it.
+SURFACE_SAMPLES = 1500
+#: Up to this many cells (the light copy's are fewer) they are drawn over the faces.
+SURFACE_CELLS = 300_000
 #: The usual view's direction from the model towards the camera.
 _OBLIQUE = np.array([2.6, -3.4, 2.2])
 #: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
@@ -116,6 +120,8 @@ class Scene:
         #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
+        self.labels.avoid = self._model_surface
+        self._surface = np.zeros((0, 3))
         self._caption_rect: Box | None = None
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
@@ -272,6 +278,14 @@ class Scene:
         size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
         self._replace("picked", pv.Sphere(radius=size, center=point), color=MARK_COLOUR)
 
+    def _model_surface(self) -> FloatArray | None:
+        """Sample points of the model's surface where it is drawn now, for the labels."""
+        model = self.actors.get("model_light" if self._moving else "model")
+        if model is None or not model.GetVisibility() or not len(self._surface):
+            return None
+        matrix = np.asarray(model.user_matrix, dtype=np.float64)
+        return self._surface @ matrix[:3, :3].T + matrix[:3, 3]
+
     def _caption_box(self) -> list[Box]:
         """Where the caption stands, in the renderer's pixels, so that labels keep off it."""
         if "caption" not in self.actors or self._caption_rect is None:
@@ -419,8 +433,10 @@ class Scene:
     def _frame(self, towards: FloatArray, up: FloatArray) -> None:
         camera = self.plotter.camera
         width, height = self.plotter.window_size
+        # A widget not yet laid out reports a size such as 1 × 480: fit a usual shape then.
+        aspect = width / height if min(width, height) >= 64 else 4 / 3
         position, scale = fit(
-            self.framed_points(), towards, up, float(camera.view_angle), width / max(height, 1)
+            self.framed_points(), towards, up, float(camera.view_angle), min(max(aspect, 0.5), 3.0)
         )
         self.plotter.camera_position = [tuple(v) for v in position]
         camera.parallel_scale = scale
@@ -576,6 +592,14 @@ class Scene:
                 light, name="model_light", specular=0.3, reset_camera=False, render=False, **style
             )
         self.set_moving(self._moving)
+        # Labels keep off the model: points spread over its surface stand for it on the
+        # screen. Over the faces, by area, since a die's large faces have no vertices inside.
+        outline = light if light is not None else mesh
+        triangles = np.zeros((0, 3), dtype=np.int64)
+        if outline.n_cells <= SURFACE_CELLS:
+            faces = np.asarray(outline.triangulate().faces, dtype=np.int64)
+            triangles = faces.reshape(-1, 4)[:, 1:]
+        self._surface = surface_samples(np.asarray(outline.points), triangles, SURFACE_SAMPLES)
         # The ghosts are faint and translucent: their lighter copy looks the same, and
         # a translucent million triangles would cost as much as the model again.
         shadow = light if light is not None else mesh

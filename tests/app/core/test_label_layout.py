@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from app.core.label_layout import Box, place_labels
+from app.core.label_layout import Box, Occupancy, place_labels, surface_samples
 
 
 def _check(boxes, view):
@@ -50,3 +50,49 @@ def test_box_overlap_and_inside():
     a = Box(0, 0, 10, 10)
     assert a.overlaps(Box(9, 9, 20, 20)) and not a.overlaps(Box(10, 0, 20, 10))
     assert a.inside(10, 10) and not a.inside(9, 10)
+
+
+def _block(x0, y0, x1, y1, view):
+    xs, ys = np.meshgrid(np.arange(x0, x1, 3.0), np.arange(y0, y1, 3.0))
+    return Occupancy.from_points(np.column_stack((xs.ravel(), ys.ravel())), view)
+
+
+def test_a_label_keeps_off_the_model_where_there_is_room_beside_its_point():
+    view = (400, 300)
+    model = _block(100, 100, 200, 200, view)
+    # An anchor on the model's right edge: its usual place, up and right, is on the model's top.
+    anchor, size = [(195, 150)], [(30, 16)]
+    (plain,) = place_labels(anchor, size, view)
+    (clear,) = place_labels(anchor, size, view, avoid=model)
+    assert model.covers(plain), "without the footprint the label sits on the model"
+    assert not model.covers(clear)
+    assert abs(clear.x0 - 195) < 4 * 16 and abs(clear.y0 - 150) < 4 * 16, "and stays near"
+
+
+def test_a_label_deep_inside_the_model_stays_by_its_point():
+    view = (400, 300)
+    model = _block(0, 0, 400, 300, view)
+    anchors, sizes = [(200, 150), (200, 150)], [(30, 16), (30, 16)]
+    assert place_labels(anchors, sizes, view, avoid=model) == place_labels(anchors, sizes, view)
+
+
+def test_the_footprint_leaves_out_points_off_the_view_and_covers_what_it_is_given():
+    view = (200, 100)
+    points = np.array([[50.0, 50.0], [np.nan, 1.0], [-5.0, 10.0], [500.0, 50.0], [190.0, 5.0]])
+    footprint = Occupancy.from_points(points, view)
+    assert footprint.covers(Box(45, 45, 55, 55)) and footprint.covers(Box(185, 0, 199, 9))
+    assert not footprint.covers(Box(100, 40, 120, 60))
+    assert 0 < footprint.fraction(Box(0, 0, 200, 100)) < 0.5
+    assert not Occupancy.from_points(np.zeros((0, 2)), view).covers(Box(0, 0, 200, 100))
+
+
+def test_surface_samples_cover_a_large_face_with_no_vertex_inside():
+    square = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+    samples = surface_samples(square, np.array([[0, 1, 2], [0, 2, 3]]), 400)
+    assert samples.shape == (400, 3) and np.all(samples[:, 2] == 0)
+    assert samples[:, :2].min() >= 0 and samples[:, :2].max() <= 1
+    counts, _, _ = np.histogram2d(samples[:, 0], samples[:, 1], bins=4, range=[[0, 1], [0, 1]])
+    assert counts.min() > 0, "every part of the face has samples"
+    np.testing.assert_array_equal(samples, surface_samples(square, [[0, 1, 2], [0, 2, 3]], 400))
+    dense = np.random.default_rng(1).random((5000, 3))
+    assert len(surface_samples(dense, np.zeros((0, 3), dtype=int), 1000)) == 1000

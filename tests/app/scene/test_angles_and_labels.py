@@ -7,7 +7,9 @@ import pytest
 import pyvista as pv
 
 import freerot as fr
+from app.core.label_layout import surface_samples
 from app.core.lesson import Lesson, ViewOptions
+from app.core.placement import model_matrix
 from app.io import models
 from app.scene.scene import Scene
 
@@ -165,3 +167,61 @@ def test_p_of_its_own_is_drawn_with_its_letter_at_the_end_of_its_coordinates(sce
     assert np.linalg.norm(ends - (0.3, -0.4, 0.2), axis=1).min() < 0.01
     assert scene.actors["orbit_marker"].GetVisibility(), "the orbit point stays, apart"
     assert "probe_0" in scene.labels.boxes()
+
+
+def _vertices_in(scene, box):
+    """How many of 20 000 points over the model's surface, as drawn, fall in a label's box."""
+    model = scene.actors["model"]
+    matrix = np.asarray(model.user_matrix)
+    mesh = scene.mesh.triangulate()
+    surface = surface_samples(mesh.points, mesh.faces.reshape(-1, 4)[:, 1:], 20_000)
+    points = surface @ matrix[:3, :3].T + matrix[:3, 3]
+    renderer = scene.plotter.renderer
+    xy = scene.labels.project(points)
+    # The projection is the renderer's own.
+    renderer.SetWorldPoint(*points[0], 1.0)
+    renderer.WorldToDisplay()
+    np.testing.assert_allclose(xy[0], renderer.GetDisplayPoint()[:2], atol=1e-6)
+    inside = (xy[:, 0] >= box.x0) & (xy[:, 0] <= box.x1) & (xy[:, 1] >= box.y0)
+    return int((inside & (xy[:, 1] <= box.y1)).sum())
+
+
+def test_labels_keep_off_the_model_where_there_is_room(scene):
+    lesson = Lesson(point=(0.2, 0.0, 0.0), direction=(1, 1, 1), angle=60.0)
+    scene.show(lesson)
+    scene.plotter.screenshot(return_img=True)
+    shown = scene.labels.boxes()
+    assert len(shown) >= 7
+    assert {key: _vertices_in(scene, box) for key, box in shown.items()} == dict.fromkeys(shown, 0)
+    scene.labels.avoid = None
+    scene.plotter.render()
+    covered = [k for k, b in scene.labels.boxes().items() if _vertices_in(scene, b)]
+    assert covered, "without the footprint some labels sit on the model"
+
+
+@pytest.mark.parametrize(
+    ("point", "direction", "share"),
+    # Before, the view took in u and the whole orbit: the model was 4, 21 and 13 pixels wide.
+    [
+        ((50.0, 0.0, 0.0), (1, 1, 1), 0.03),
+        ((6.0, -4.0, 0.0), (0, 0, 1), 0.15),
+        ((0, 0, 30), (0, 0, 1), 0.2),
+    ],
+)
+def test_a_far_axis_frames_the_model_and_the_axis_near_it_not_a_far_u(
+    scene, point, direction, share
+):
+    width, height = scene.plotter.window_size
+    lesson = Lesson(point=point, direction=direction, angle=60.0)
+    scene.show(lesson)
+    scene.fit_camera()
+    scene.plotter.render()
+    xy = scene.labels.project(scene.framed_points())
+    assert np.all((xy >= 0) & (xy <= (width, height))), "the model at rest, turned, and the foot"
+    shown = (
+        np.asarray(scene.mesh.points) @ model_matrix(lesson)[:3, :3].T + model_matrix(lesson)[:3, 3]
+    )
+    assert np.ptp(scene.labels.project(shown), axis=0).max() > share * width
+    if point == (0, 0, 30):
+        u = scene.labels.project(np.array([point]))[0]
+        assert not (0 <= u[0] <= width and 0 <= u[1] <= height), "u far along the axis is left out"
