@@ -110,7 +110,10 @@ class ScreenLabels:
             label.actor.GetTextProperty().SetFontSize(size)
 
     def boxes(self) -> dict[str, Box]:
-        """The screen box of each label shown at the last render, by key."""
+        """The screen box of each label shown at the last render, by key.
+
+        A label whose point was well out of view is not drawn and has no box.
+        """
         return dict(self._boxes)
 
     def anchor(self, key: str) -> FloatArray:
@@ -124,22 +127,25 @@ class ScreenLabels:
         width, height = (int(v) for v in renderer.GetSize())
         if width <= 0 or height <= 0:
             return
-        shown = sorted(
+        visible = sorted(
             (item for item in self._labels.items() if item[1].actor.GetVisibility()),
             key=lambda item: item[1].priority,
         )
-        anchors, sizes = [], []
+        shown, anchors, sizes = [], [], []
         size = [0.0, 0.0]
-        for key, label in shown:
-            world = self.anchor(key)
-            renderer.SetWorldPoint(*world, 1.0)
-            renderer.WorldToDisplay()
-            x, y, depth = renderer.GetDisplayPoint()
-            if not 0.0 <= depth <= 1.0:  # behind the camera: keep it in view, at the middle
-                x, y = width / 2, height / 2
-            origin_x, origin_y = renderer.GetOrigin()
-            anchors.append((x - origin_x, y - origin_y))
+        origin_x, origin_y = renderer.GetOrigin()
+        points = self.project(np.array([self.anchor(key) for key, _ in visible]).reshape(-1, 3))
+        for (key, label), (x, y) in zip(visible, points, strict=True):
             label.actor.GetSize(renderer, size)
+            # A label whose point is behind the camera or well out of view (a far u) would
+            # stand at the edge beside nothing of its own: it is left out until it comes back.
+            reach = 2 * size[1]
+            away = not (-reach <= x <= width + reach and -reach <= y <= height + reach)
+            label.actor.GetTextProperty().SetOpacity(0.0 if away else 1.0)
+            if away:
+                continue
+            shown.append((key, label))
+            anchors.append((float(x), float(y)))
             sizes.append((size[0], size[1]))
         clear = [] if self.keep_clear is None else self.keep_clear()
         surface = None if self.avoid is None else self.avoid()
@@ -151,7 +157,6 @@ class ScreenLabels:
         boxes = place_labels(
             anchors, sizes, (width, height), keep_clear=clear, avoid=self.occupancy
         )
-        origin_x, origin_y = renderer.GetOrigin()
         self._boxes = {}
         for (key, label), box in zip(shown, boxes, strict=True):
             label.actor.SetDisplayPosition(round(box.x0 + origin_x), round(box.y0 + origin_y))

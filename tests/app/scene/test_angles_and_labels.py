@@ -116,6 +116,8 @@ def test_labels_are_inside_the_scene_and_never_on_one_another(scene, name, chang
     scene.plotter.window_size = size
     lesson = Lesson(point=(0.2, 0.0, 0.0), direction=(1, 1, 1), angle=60.0).replace(**changes)
     scene.show(lesson)
+    if name == "far axis":
+        scene.fit_camera()  # the axis moved out of the view fitted to the model before
     scene.plotter.screenshot(return_img=True)
     boxes = scene.labels.boxes()
     shown = {key for key in boxes if scene.actors[f"label_{key}"].GetVisibility()}
@@ -215,7 +217,7 @@ def test_a_far_axis_frames_the_model_and_the_axis_near_it_not_a_far_u(
     lesson = Lesson(point=point, direction=direction, angle=60.0)
     scene.show(lesson)
     scene.fit_camera()
-    scene.plotter.render()
+    scene.plotter.screenshot(return_img=True)
     xy = scene.labels.project(scene.framed_points())
     assert np.all((xy >= 0) & (xy <= (width, height))), "the model at rest, turned, and the foot"
     shown = (
@@ -225,3 +227,9 @@ def test_a_far_axis_frames_the_model_and_the_axis_near_it_not_a_far_u(
     if point == (0, 0, 30):
         u = scene.labels.project(np.array([point]))[0]
         assert not (0 <= u[0] <= width and 0 <= u[1] <= height), "u far along the axis is left out"
+        # The triad at u is out of view: its letters are not pinned to the edge beside nothing.
+        boxes = scene.labels.boxes()
+        assert not {"frame_0", "frame_1", "frame_2"} & set(boxes) and "world_0" in boxes
+        assert scene.labels.actor("frame_0").GetTextProperty().GetOpacity() == 0.0
+        scene.show(lesson.replace(point=(0.0, 0.0, 0.5)))
+        assert scene.labels.actor("frame_2").GetTextProperty().GetOpacity() == 1.0
