@@ -122,6 +122,8 @@ WRONG_COLOUR = DEFAULT.wrong_ghost
 GUIDE_COLOUR = DEFAULT.guide
 #: A point picked on the model.
 MARK_COLOUR = DEFAULT.mark
+#: The point p of §1 and §4, when it is not the orbit point: picked, so in the picking colour.
+PROBE_COLOUR = MARK_COLOUR
 BACKGROUND = "white"
 #: The angles in the scene: θ in the axis colour family, α and β in the guide violet.
 ANGLE_COLOURS = DEFAULT.angles

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from PySide6.QtCore import QObject, Signal
 
 import freerot as fr
-from app.core.lesson import ANGLE_LIMIT, Lesson, ViewOptions
+from app.core.lesson import ANGLE_LIMIT, COORDINATE_LIMIT, Lesson, ViewOptions
 
 #: The angle control's range, in degrees.
 
@@ -93,18 +93,29 @@ class RotationState(QObject):
         ValueError
             For an angle that is not a finite number in [-360, 360].
         """
-        if isinstance(degrees, bool) or not isinstance(degrees, (int, float)):
-            raise ValueError(f"angle: expected a number of degrees, got {degrees!r}")
-        value = float(degrees)
-        if not math.isfinite(value):
-            raise ValueError(f"angle: expected a finite number, got {value!r}")
-        if not -ANGLE_LIMIT <= value <= ANGLE_LIMIT:
-            raise ValueError(f"angle: expected -360 to 360 degrees, got {value:g}")
-        self._store(self._lesson.replace(angle=value))
+        self._store(self._lesson.replace(angle=_checked_angle(degrees)))
+
+    def set_turn(self, point: Sequence[float], direction: Sequence[float], degrees: float) -> None:
+        """Set the axis and θ together, as one change (one undo step).
+
+        Raises
+        ------
+        ValueError
+            As :meth:`set_axis` and :meth:`set_angle` do; the lesson is then unchanged.
+        """
+        fr.Axis(point, direction)
+        angle = _checked_angle(degrees)
+        self._store(
+            self._lesson.replace(
+                point=tuple(float(v) for v in point),
+                direction=tuple(float(v) for v in direction),
+                angle=angle,
+            )
+        )
 
     def set_model(self, model: str) -> None:
-        """Show another model, a built-in's name or a file's path."""
-        self._store(self._lesson.replace(model=model, orbit_point=None))
+        """Show another model, a built-in's name or a file's path; its points start afresh."""
+        self._store(self._lesson.replace(model=model, orbit_point=None, probe_point=None))
 
     def set_method(self, method: str) -> None:
         """Choose the derivation shown step by step; the step goes back to 0."""
@@ -139,6 +150,27 @@ class RotationState(QObject):
             raise ValueError(f"orbit point: expected three finite numbers, got {point!r}")
         self._store(self._lesson.replace(orbit_point=values))
 
+    def set_probe_point(self, point: Sequence[float] | None) -> None:
+        """Follow ``point`` in §4 and §1, or with None the orbit point.
+
+        Raises
+        ------
+        ValueError
+            For anything but three finite numbers within the lesson's limits.
+        """
+        if point is None:
+            self._store(self._lesson.replace(probe_point=None))
+            return
+        values = tuple(float(v) for v in point)
+        if len(values) != 3 or not all(
+            math.isfinite(v) and abs(v) <= COORDINATE_LIMIT for v in values
+        ):
+            raise ValueError(
+                f"probe point: expected three finite numbers within ±{COORDINATE_LIMIT:g}, "
+                f"got {point!r}"
+            )
+        self._store(self._lesson.replace(probe_point=values))
+
     def set_view(self, **options: bool) -> None:
         """Show or hide parts of the scene: the fields of :class:`ViewOptions`."""
         current = self._lesson.view
@@ -147,3 +179,14 @@ class RotationState(QObject):
         if unknown:
             raise ValueError(f"view: expected some of {', '.join(names)}, got {sorted(unknown)}")
         self._store(self._lesson.replace(view=ViewOptions(**{**current.__dict__, **options})))
+
+
+def _checked_angle(degrees: float) -> float:
+    if isinstance(degrees, bool) or not isinstance(degrees, (int, float)):
+        raise ValueError(f"angle: expected a number of degrees, got {degrees!r}")
+    value = float(degrees)
+    if not math.isfinite(value):
+        raise ValueError(f"angle: expected a finite number, got {value!r}")
+    if not -ANGLE_LIMIT <= value <= ANGLE_LIMIT:
+        raise ValueError(f"angle: expected -360 to 360 degrees, got {value:g}")
+    return value

@@ -23,8 +23,8 @@ from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
 import freerot as fr
 from app.core.angles import ARC_POINTS, angle_marks
-from app.core.camera_views import camera_for
-from app.core.label_layout import Box
+from app.core.camera_views import fit, keeps_view, view_direction
+from app.core.label_layout import Box, surface_samples
 from app.core.lesson import Camera, Lesson
 from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette
 from app.core.placement import (
@@ -42,6 +42,12 @@ FloatArray = NDArray[np.float64]
 
 #: The longest caption, "Step 6 of 7: Undo the X rotation: −α (−45.0°)" and its like.
 CAPTION_CHARACTERS = 48
+#: How many points of the model's surface stand for it when labels keep off it.
+SURFACE_SAMPLES = 1500
+#: Up to this many cells (the light copy's are fewer) they are drawn over the faces.
+SURFACE_CELLS = 300_000
+#: The usual view's direction from the model towards the camera.
+_OBLIQUE = np.array([2.6, -3.4, 2.2])
 #: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
 CAPTION_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
 
@@ -98,6 +104,8 @@ class Scene:
         #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
+        self.labels.avoid = self._model_surface
+        self._surface = np.zeros((0, 3))
         self._caption_rect: Box | None = None
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
@@ -126,6 +134,8 @@ class Scene:
         #: How much larger than usual the labels and captions are set, from the system's font.
         self.text_scale = 1.0
         self.caption_fits = True
+        #: The named view the camera keeps (along the axis it follows the axis), or None.
+        self.view_name: str | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
         # pyvista's decorator hides add_axes's signature from mypy.
@@ -173,9 +183,17 @@ class Scene:
         axis_changed = (
             new_model
             or previous is None
-            or (previous.point, previous.direction, previous.orbit_point)
-            != (lesson.point, lesson.direction, lesson.orbit_point)
+            or (previous.point, previous.direction, previous.orbit_point, previous.probe_point)
+            != (lesson.point, lesson.direction, lesson.orbit_point, lesson.probe_point)
         )
+        # Looking down the axis follows the axis, until the camera is turned by hand.
+        follow = (
+            self.view_name == "axis"
+            and previous is not None
+            and (previous.point, previous.direction) != (lesson.point, lesson.direction)
+            and keeps_view("axis", previous, self.camera())
+        )
+        kept_view = self.active_view() if new_model and previous is not None else None
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
@@ -186,8 +204,13 @@ class Scene:
         self.set_motion(lesson)
         if self.captions:
             self.refresh_caption(lesson)
-        if lesson.camera is not None and (previous is None or previous.camera != lesson.camera):
-            self.set_camera(lesson.camera)
+        stored = (lesson.camera, lesson.camera_view)
+        if previous is None or (previous.camera, previous.camera_view) != stored:
+            self._restore_camera(lesson)
+        elif follow:
+            self.look("axis")
+        elif kept_view is not None:
+            self.look(kept_view)
         elif new_model:
             self.fit_camera(render=False)
         if render:
@@ -208,7 +231,10 @@ class Scene:
         for name in "abc":
             self.actors[f"frame_{name}"].user_matrix = triad
             self.actors[f"coordinate_{name}"].user_matrix = triad
+        # p stands where §4 takes it, at rest, at the end of its coordinates.
+        self.actors["probe"].user_matrix = triad
         self.labels.move("frame_", triad)
+        self.labels.move("probe_", triad)
         self.labels.move("fixed_", carried)
         self._set_angles(lesson, triad)
         if lesson.view.wrong_ghost:
@@ -245,6 +271,14 @@ class Scene:
         """Mark a picked point in the scene."""
         size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
         self._replace("picked", pv.Sphere(radius=size, center=point), color=self.colours.mark)
+
+    def _model_surface(self) -> FloatArray | None:
+        """Sample points of the model's surface where it is drawn now, for the labels."""
+        model = self.actors.get("model_light" if self._moving else "model")
+        if model is None or not model.GetVisibility() or not len(self._surface):
+            return None
+        matrix = np.asarray(model.user_matrix, dtype=np.float64)
+        return self._surface @ matrix[:3, :3].T + matrix[:3, 3]
 
     def _caption_box(self) -> list[Box]:
         """Where the caption stands, in the renderer's pixels, so that labels keep off it."""
@@ -409,24 +443,83 @@ class Scene:
         return (position, focal, up)
 
     def set_camera(self, camera: Camera) -> None:
-        """Look from a stored camera."""
+        """Look from a stored camera; in parallel projection, at the same size as in perspective."""
         self.plotter.camera_position = [tuple(v) for v in camera]
+        pv_camera = self.plotter.camera
+        if pv_camera.parallel_projection:
+            distance = float(np.linalg.norm(np.subtract(camera[0], camera[1])))
+            pv_camera.parallel_scale = distance * np.tan(np.radians(pv_camera.view_angle) / 2)
         self.plotter.reset_camera_clipping_range()
+
+    def _restore_camera(self, lesson: Lesson) -> None:
+        """The lesson's camera and named view: the view wins over a camera that left it."""
+        name, camera = lesson.camera_view, lesson.camera
+        if camera is not None and (name is None or keeps_view(name, lesson, camera)):
+            self.set_camera(camera)
+            self.view_name = name
+        elif name is not None:
+            self.look(name)
+        else:
+            self.fit_camera()
+
+    def active_view(self) -> str | None:
+        """The named view the camera keeps now, or None once it was turned by hand."""
+        if self.view_name is not None and (
+            self._lesson is None or not keeps_view(self.view_name, self._lesson, self.camera())
+        ):
+            self.view_name = None
+        return self.view_name
 
     def look(self, name: str) -> None:
         """Turn the camera to a named view of :data:`app.core.camera_views.VIEWS`.
 
-        The camera looks at the middle of the model and the axis from the same
-        distance as now, and then fits them in.
+        The camera looks at the middle of what :meth:`framed_points` gives and
+        stands back just far enough to show it all.
         """
         if self._placement is None or self._lesson is None:
             return
+        towards, up = view_direction(name, self._lesson)
+        self._frame(towards, up)
+        self.view_name = name
+
+    def _frame(self, towards: FloatArray, up: FloatArray) -> None:
         camera = self.plotter.camera
-        focal = np.array(self._placement.centre)
-        distance = float(np.linalg.norm(np.array(camera.position) - np.array(camera.focal_point)))
-        self.set_camera(camera_for(name, self._lesson, focal, max(distance, 1e-9)))
-        self.plotter.reset_camera(bounds=self._scene_bounds())  # type: ignore[call-arg]
+        width, height = self.plotter.window_size
+        # A widget not yet laid out reports a size such as 1 × 480: fit a usual shape then.
+        aspect = width / height if min(width, height) >= 64 else 4 / 3
+        position, scale = fit(
+            self.framed_points(), towards, up, float(camera.view_angle), min(max(aspect, 0.5), 3.0)
+        )
+        self.plotter.camera_position = [tuple(v) for v in position]
+        camera.parallel_scale = scale
         self.plotter.reset_camera_clipping_range()
+
+    def framed_points(self) -> FloatArray:
+        """What the camera frames: the model at rest and as shown, and the axis near it.
+
+        Returns
+        -------
+        points : ndarray, shape (N, 3)
+            The corners of the model's box at rest and moved as the lesson
+            shows it, the axis from 1.35 model radii before the foot of the
+            model's centre to as far after it, and the orbit when it is no
+            larger than the model. A far u or a far orbit is left out, so
+            that a far axis does not shrink the model to a dot.
+        """
+        assert self._placement is not None and self._mesh is not None
+        place = self._placement
+        x0, x1, y0, y1, z0, z1 = self._mesh.bounds
+        corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+        parts = [corners]
+        if self._lesson is not None:
+            matrix = model_matrix(self._lesson)
+            parts.append(corners @ matrix[:3, :3].T + matrix[:3, 3])
+        c = place.frame[:, 2]
+        parts.append(place.foot + np.outer((-1.35 * place.radius, 1.35 * place.radius), c))
+        if place.orbit_radius <= 3 * place.radius:
+            ring = place.orbit_radius * np.vstack((place.frame[:, 0], place.frame[:, 1]))
+            parts.append(place.orbit_foot + np.vstack((ring, -ring)))
+        return np.vstack(parts)
 
     def blank(self, colour: str | None, *, render: bool = True) -> None:
         """Blank the scene to one colour ("black", "white"), or with None show it again."""
@@ -495,17 +588,31 @@ class Scene:
             self.refresh_caption(self._lesson)
 
     def fit_camera(self, *, render: bool = True) -> None:
-        """Look at the model and the axis from the usual oblique view, rendering if ``render``."""
+        """Look at the model and the axis from the usual oblique view, rendering if ``render``.
+
+        An axis far from the model (or a u far along it) would make the usual
+        bounds many times the model's size: then only the model and the axis
+        near it are framed.
+        """
+        self.view_name = None
         if self._placement is None:
             return
         centre, radius = self._placement.centre, self._placement.radius
+        bounds = self._scene_bounds()
+        if max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]) > 6 * radius:
+            towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
+            up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
+            self._frame(towards, up / np.linalg.norm(up))
+            if render:
+                self.plotter.render()
+            return
         camera = self.plotter.camera
         camera.focal_point = tuple(centre)
-        camera.position = tuple(centre + radius * np.array([2.6, -3.4, 2.2]))
+        camera.position = tuple(centre + radius * _OBLIQUE)
         camera.up = (0.0, 0.0, 1.0)
         # The renderer's, since the plotter's renders: a frame of the full mesh
         # before the new model's first frame would double the wait for a big one.
-        self.plotter.renderer.reset_camera(render=False, bounds=self._scene_bounds())
+        self.plotter.renderer.reset_camera(render=False, bounds=bounds)
         camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
         if render:
@@ -559,6 +666,14 @@ class Scene:
                 light, name="model_light", specular=0.3, reset_camera=False, render=False, **style
             )
         self.set_moving(self._moving)
+        # Labels keep off the model: points spread over its surface stand for it on the
+        # screen. Over the faces, by area, since a die's large faces have no vertices inside.
+        outline = light if light is not None else mesh
+        triangles = np.zeros((0, 3), dtype=np.int64)
+        if outline.n_cells <= SURFACE_CELLS:
+            faces = np.asarray(outline.triangulate().faces, dtype=np.int64)
+            triangles = faces.reshape(-1, 4)[:, 1:]
+        self._surface = surface_samples(np.asarray(outline.points), triangles, SURFACE_SAMPLES)
         # The ghosts are faint and translucent: their lighter copy looks the same, and
         # a translucent million triangles would cost as much as the model again.
         shadow = light if light is not None else mesh
@@ -642,7 +757,10 @@ class Scene:
                 diffuse=0.6,
             )
         self._set_labels("frame", np.array(tips), ["a", "b", "c"], self.colours.frame)
-        self._set_coordinates(place, u, tube)
+        probe = place.orbit_point if lesson.probe_point is None else np.array(lesson.probe_point)
+        self._set_coordinates(place, u, probe, tube)
+        self._replace("probe", pv.Sphere(radius=0.03 * size, center=probe), color=self.colours.mark)
+        self._set_labels("probe", probe[None, :], ["p"], (self.colours.mark,))
         # Points on the axis stay where they are while everything else turns.
         marks = np.linspace(place.arrow_start, place.arrow_end, 7)[1:-1]
         fixed = pv.merge([pv.Sphere(radius=0.018 * size, center=m) for m in marks])
@@ -729,16 +847,20 @@ class Scene:
         self, group: str, points: FloatArray, texts: list[str], colours: tuple[str, ...]
     ) -> None:
         """Labels at 3D points, one text actor per label so that each keeps its colour."""
-        priority = {"angle": 0, "frame": 1, "world": 2, "guide": 3, "fixed": 4}.get(group, 5)
+        priority = {"angle": 0, "frame": 1, "probe": 1, "world": 2, "guide": 3, "fixed": 4}.get(
+            group, 5
+        )
         self.labels.wide_font = self.caption_font
         for index, (point, text) in enumerate(zip(points, texts, strict=True)):
             key = f"{group}_{index}"
             actor = self.labels.set(key, point, text, colours[index], priority)
             self.actors[f"label_{key}"] = actor
 
-    def _set_coordinates(self, place: Placement, u: FloatArray, tube: float) -> None:
-        """§4's p = X·a + Y·b + Z·c + u as three segments from u to the orbit point at rest."""
-        x = fr.to_frame(place.frame, u, place.orbit_point)
+    def _set_coordinates(
+        self, place: Placement, u: FloatArray, probe: FloatArray, tube: float
+    ) -> None:
+        """§4's p = X·a + Y·b + Z·c + u as three segments from u to p at rest."""
+        x = fr.to_frame(place.frame, u, probe)
         corners = [u]
         for index in range(3):
             corners.append(corners[-1] + x[index] * place.frame[:, index])
@@ -817,6 +939,7 @@ class Scene:
             ),
             "wrong_ghost": (view.wrong_ghost, ("wrong_ghost", "label_wrong_0")),
             "coordinates": (view.coordinates, ("coordinate_a", "coordinate_b", "coordinate_c")),
+            "probe": (lesson.probe_point is not None, ("probe", "label_probe_0")),
             "world": (
                 view.world_axes,
                 (
