@@ -17,6 +17,7 @@ exit status 3; a crash is the parent's to report.
 
 from __future__ import annotations
 
+import os
 import sys
 import tempfile
 from pathlib import Path
