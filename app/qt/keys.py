@@ -83,3 +83,22 @@ class KeyboardFocus(QObject):
     def _give_keys_to_scene(self) -> None:
         if self._scene.isVisible():
             self._scene.setFocus(Qt.FocusReason.OtherFocusReason)
+
+
+#: Keys for the View menu's toggles, by the name of the lesson's view option.
+VIEW_KEYS = {
+    "ghost": "G",
+    "orbit": "C",
+    "frame": "Shift+A",
+    "world_axes": "Shift+X",
+    "wrong_ghost": "Shift+P",
+}
+#: The key for the axis handles in the scene.
+HANDLES_KEY = "H"
+#: Alt+1 … Alt+8 show or hide the docks, in the order of the View menu.
+DOCK_KEYS = {
+    name: f"Alt+{index}"
+    for index, name in enumerate(
+        ("controls", "steps", "frame", "plane", "errata", "practice", "matrix", "compare"), 1
+    )
+}

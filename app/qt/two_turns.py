@@ -27,6 +27,7 @@ from PySide6.QtWidgets import (
 import freerot as fr
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
+from app.qt.controls import accessible
 from app.qt.controls.common import MatrixView, heading, number, vector
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import library_text, tr_args
@@ -105,6 +106,8 @@ class TwoTurnsDialog(QDialog):
         form.addWidget(heading(self.tr("direction")), 1, 0)
         direction_row, self.direction = _vector_fields((0.0, 0.0, 1.0))
         form.addWidget(direction_row, 1, 1)
+        accessible.name_components(self.point, self.tr("Second turn, point"))
+        accessible.name_components(self.direction, self.tr("Second turn, direction"))
         form.addWidget(heading(self.tr("angle")), 2, 0)
         self.angle = QDoubleSpinBox()
         self.angle.setRange(-ANGLE_LIMIT, ANGLE_LIMIT)
@@ -112,6 +115,7 @@ class TwoTurnsDialog(QDialog):
         self.angle.setSuffix("°")
         self.angle.setValue(90.0)
         self.angle.setKeyboardTracking(False)
+        accessible.name(self.angle, self.tr("Second turn, angle in degrees"))
         form.addWidget(self.angle, 2, 1)
         layout.addLayout(form)
         self.message = QLabel()
@@ -129,7 +133,7 @@ class TwoTurnsDialog(QDialog):
         ):
             # One above another, so that the dialog is narrow enough to stand beside the scene.
             matrices.addWidget(heading(title), 2 * column, 0)
-            view = MatrixView(4, 4, decimals=3)
+            view = MatrixView(4, 4, decimals=3, name=title)
             matrices.addWidget(view, 2 * column + 1, 0)
             self.matrices[key] = view
         layout.addLayout(matrices)
@@ -238,10 +242,16 @@ class MatrixToAxisDialog(QDialog):
         self.matrix = QPlainTextEdit()
         self.matrix.setPlaceholderText("1 0 0 0\n0 0 -1 0\n0 1 0 0\n0 0 0 1")
         self.matrix.setTabChangesFocus(True)
+        accessible.name(
+            self.matrix,
+            self.tr("M, or R"),
+            self.tr("Rows on lines, numbers apart by spaces or commas"),
+        )
         layout.addWidget(self.matrix)
         layout.addWidget(heading(self.tr("t (with a 3×3 R)")))
         self.translation = QLineEdit()
         self.translation.setPlaceholderText("0 0 0")
+        accessible.name(self.translation, self.tr("t, with a 3×3 R"))
         layout.addWidget(self.translation)
         row = QHBoxLayout()
         self.find_button = QPushButton(self.tr("Find the axis"))

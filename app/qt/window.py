@@ -36,7 +36,7 @@ from pyvistaqt import QtInteractor
 from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
 from app.io import models
-from app.qt import i18n, theme
+from app.qt import i18n, keyboard_access, theme
 from app.qt.about import add_about_action, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
@@ -209,6 +209,7 @@ class MainWindow(QMainWindow):
         self.status = ElidedLabel()
         self.statusBar().addPermanentWidget(self.status, 1)
         self._build_menus()
+        self.access = keyboard_access.install(self)
         self._restore_settings()
 
         state.changed.connect(self._on_lesson_change)
@@ -264,7 +265,12 @@ class MainWindow(QMainWindow):
         self._action(
             "File", self.tr("Save lesson &as…"), lambda: self.document.save_as(), "Ctrl+Shift+S"
         )
-        self._action("File", self.tr("Export &web page…"), lambda: export_web_page(self.document))
+        self._action(
+            "File",
+            self.tr("Export &web page…"),
+            lambda: export_web_page(self.document),
+            "Ctrl+Shift+H",
+        )
         self.menus["File"].addSeparator()
         self._action("File", self.tr("Open &model…"), lambda: self.library.open_model(), "Ctrl+M")
         self.menus["File"].addSeparator()
@@ -291,7 +297,9 @@ class MainWindow(QMainWindow):
         view = self.menus["View"]
         for dock in self.docks.values():
             view.addAction(dock.toggleViewAction())
-        view.addAction(self.tr("Restore the default layout"), self.layout_policy.fit)
+        self._action(
+            "View", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
+        )
         view.addSeparator()
         self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
         view.addMenu(self.theme_menu)
@@ -598,6 +606,7 @@ class MainWindow(QMainWindow):
             return
         self.presentation.leave()
         self.keyboard.detach()
+        self.access.detach()
         self.animator.stop()
         self.step_player.stop()
         self.settings.setValue("window/geometry", self.saveGeometry())

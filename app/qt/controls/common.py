@@ -4,13 +4,23 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from PySide6.QtCore import QEvent, QSize, Qt
-from PySide6.QtGui import QFont, QFontDatabase, QPainter, QPaintEvent, QPen, QResizeEvent
+from PySide6.QtCore import QEvent, QObject, QSize, Qt
+from PySide6.QtGui import (
+    QFont,
+    QFontDatabase,
+    QKeyEvent,
+    QPainter,
+    QPaintEvent,
+    QPen,
+    QResizeEvent,
+)
 from PySide6.QtWidgets import QApplication, QFrame, QGridLayout, QLabel, QSizePolicy, QWidget
 
 from app.core import formatting, palette
 from app.core.compare import EPS as EPS
 from app.qt import theme
+from app.qt.focus_ring import focus_colour
+from app.qt.i18n import tr_args
 
 
 def number(value: float, decimals: int = 4) -> str:
@@ -137,14 +147,31 @@ class ElidedLabel(QLabel):
         self.setText(metrics.elidedText(self._full, Qt.TextElideMode.ElideRight, self.width()))
 
 
+#: The keys that move between a matrix's entries, as (rows, columns) to move by.
+_MOVES = {
+    Qt.Key.Key_Left: (0, -1),
+    Qt.Key.Key_Right: (0, 1),
+    Qt.Key.Key_Up: (-1, 0),
+    Qt.Key.Key_Down: (1, 0),
+}
+
+
 class MatrixView(QFrame):
     """A matrix of numbers between brackets, one label per entry.
+
+    The matrix is one stop of the Tab key; the arrow keys then move from entry
+    to entry (Home and End to the first and the last), and a screen reader
+    reads each as "R, row 2, column 3, 0.3660".
 
     Parameters
     ----------
     rows, columns : int
     decimals : int
         Digits after the point.
+    column_titles : tuple of str, optional
+        Rich-text headers above the columns.
+    name : str, optional
+        What a screen reader calls the matrix, such as "R".
     """
 
     def __init__(
@@ -154,9 +181,11 @@ class MatrixView(QFrame):
         decimals: int = 4,
         column_titles: tuple[str, ...] = (),
         parent: QWidget | None = None,
+        name: str = "",
     ):
         super().__init__(parent)
         self.decimals = decimals
+        self._current = (0, 0)
         self._shaded: tuple[set[tuple[int, int]], str] = (set(), palette.CHANGED_ACCENT)
         self.setFrameShape(QFrame.Shape.NoFrame)
         layout = QGridLayout(self)
@@ -179,9 +208,79 @@ class MatrixView(QFrame):
                 cell.setFont(font)
                 cell.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
                 cell.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+                # Only the current entry is a Tab stop; the arrows reach the others.
+                cell.setFocusPolicy(
+                    Qt.FocusPolicy.StrongFocus if (i, j) == (0, 0) else Qt.FocusPolicy.ClickFocus
+                )
+                cell.setProperty("matrixEntry", True)
+                cell.installEventFilter(self)
                 layout.addWidget(cell, i + self._first_row, j)
                 row.append(cell)
             self.cells.append(row)
+        self.set_name(name)
+
+    def set_name(self, name: str) -> None:
+        """Call the matrix ``name`` for a screen reader, and each entry by its row and column."""
+        self.name = name
+        self.setAccessibleName(
+            tr_args(self.tr("%1, %2 by %3 matrix"), name, len(self.cells), len(self.cells[0]))
+        )
+        pattern = self.tr("%1, row %2, column %3, %4")
+        # The value comes last in every language, so it is the only part filled in per frame.
+        self._cell_names = [
+            [tr_args(pattern, name, i + 1, j + 1, "%4") for j in range(len(row))]
+            for i, row in enumerate(self.cells)
+        ]
+        for i, row in enumerate(self.cells):
+            for j, cell in enumerate(row):
+                cell.setAccessibleName(self._cell_names[i][j].replace("%4", cell.text()))
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Move between the entries with the arrow keys; show which one has the focus."""
+        kind = event.type()
+        if kind in (QEvent.Type.FocusIn, QEvent.Type.FocusOut):
+            if kind == QEvent.Type.FocusIn:
+                self._make_current(watched)
+            self.update()
+        elif kind in (QEvent.Type.KeyPress, QEvent.Type.ShortcutOverride) and isinstance(
+            event, QKeyEvent
+        ):
+            target = self._target(Qt.Key(event.key()))
+            if target is None or event.modifiers() & ~Qt.KeyboardModifier.KeypadModifier:
+                return False
+            if kind == QEvent.Type.ShortcutOverride:
+                # The window's Left, Right and Home turn the model; here they move between entries.
+                event.accept()
+                return True
+            self.cells[target[0]][target[1]].setFocus(Qt.FocusReason.OtherFocusReason)
+            return True
+        return False
+
+    def _target(self, key: Qt.Key) -> tuple[int, int] | None:
+        rows, columns = len(self.cells), len(self.cells[0])
+        if key == Qt.Key.Key_Home:
+            return (0, 0)
+        if key == Qt.Key.Key_End:
+            return (rows - 1, columns - 1)
+        move = _MOVES.get(key)
+        if move is None:
+            return None
+        i, j = self._current
+        return (min(max(i + move[0], 0), rows - 1), min(max(j + move[1], 0), columns - 1))
+
+    def _make_current(self, cell: QObject) -> None:
+        for i, row in enumerate(self.cells):
+            for j, candidate in enumerate(row):
+                if candidate is cell and (i, j) != self._current:
+                    old = self.cells[self._current[0]][self._current[1]]
+                    old.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
+                    candidate.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+                    self._current = (i, j)
+                    return
+
+    def current_cell(self) -> FixedLabel:
+        """The entry the Tab key comes to, and the arrow keys move from."""
+        return self.cells[self._current[0]][self._current[1]]
 
     def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt's name
         """Draw square brackets around the entries."""
@@ -197,13 +296,22 @@ class MatrixView(QFrame):
             painter.drawLine(x, top, x, bottom)
             painter.drawLine(x, top, x + sign * arm, top)
             painter.drawLine(x, bottom, x + sign * arm, bottom)
+        cell = self.current_cell()
+        if cell.hasFocus():
+            # The entries have no frame of their own, so the matrix rings the focused one.
+            painter.setPen(QPen(focus_colour(self.palette()), 2))
+            painter.drawRect(cell.geometry().adjusted(-4, -1, 3, 0))
         painter.end()
 
     def set_matrix(self, matrix: NDArray[np.float64]) -> None:
-        """Show the values of ``matrix``."""
+        """Show the values of ``matrix``, and tell a screen reader the entries that changed."""
+        names = self._cell_names
         for i, row in enumerate(self.cells):
             for j, cell in enumerate(row):
-                cell.setText(number(matrix[i, j], self.decimals))
+                text = number(matrix[i, j], self.decimals)
+                if text != cell.text():
+                    cell.setText(text)
+                    cell.setAccessibleName(names[i][j].replace("%4", text))
 
     def text_at(self, row: int, column: int) -> str:
         """The shown text of one entry."""

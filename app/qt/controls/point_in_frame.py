@@ -7,6 +7,7 @@ from PySide6.QtWidgets import QCheckBox, QLabel, QVBoxLayout, QWidget
 
 from app.core.lesson import Lesson
 from app.core.sections import FrameCoordinates
+from app.qt.controls import accessible
 from app.qt.controls.common import heading, in_eps, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.i18n import tr_args
@@ -56,6 +57,7 @@ class PointInFrame(QWidget):
         self.show_in_scene = QCheckBox(
             self.tr("Draw p's coordinates along a, b and c in the scene")
         )
+        accessible.name(self.show_in_scene, self.tr("Draw p's coordinates in the scene"))
         layout.addWidget(self.show_in_scene)
         layout.addWidget(heading(self.tr("§3's names and §5's")))
         naming = QLabel(QCoreApplication.translate("PointInFrame", str(NAMING)))

@@ -51,98 +51,214 @@
     </message>
 </context>
 <context>
+    <name>Accessible</name>
+    <message>
+        <location filename="../controls/accessible.py" line="36"/>
+        <source>%1, %2 component</source>
+        <extracomment>The components of a vector field, in order.</extracomment>
+        <translation>%1，%2 分量</translation>
+    </message>
+</context>
+<context>
     <name>AngleControl</name>
     <message>
-        <location filename="../widgets/angle_control.py" line="26"/>
+        <location filename="../widgets/angle_control.py" line="27"/>
         <source>Turn from 0 to θ</source>
         <extracomment>The names of the Play modes (the texts of :data:`app.qt.animation.MODES`), for the translation.</extracomment>
         <translation>从 0 转到 θ</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="27"/>
+        <location filename="../widgets/angle_control.py" line="28"/>
         <source>Spin</source>
         <translation>持续旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="41"/>
+        <location filename="../widgets/angle_control.py" line="42"/>
         <source>Angle θ</source>
         <translation>角度 θ</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="57"/>
-        <location filename="../widgets/angle_control.py" line="117"/>
+        <location filename="../widgets/angle_control.py" line="58"/>
+        <location filename="../widgets/angle_control.py" line="130"/>
         <source>▶ Play</source>
         <translation>▶ 播放</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="58"/>
+        <location filename="../widgets/angle_control.py" line="59"/>
+        <location filename="../widgets/angle_control.py" line="93"/>
         <source>Play or pause (Space)</source>
         <translation>播放或暂停（空格键）</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="65"/>
+        <location filename="../widgets/angle_control.py" line="66"/>
         <source>Turn from 0 to θ: show the turn and stop at θ, the lesson unchanged.
 Spin: turn on from the current angle.</source>
         <translation>从 0 转到 θ：演示旋转过程并停在 θ，课件不变。
 持续旋转：从当前角度继续旋转。</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="71"/>
+        <location filename="../widgets/angle_control.py" line="72"/>
         <source>Speed</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="78"/>
+        <location filename="../widgets/angle_control.py" line="79"/>
         <source>Loop</source>
         <translation>循环</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="117"/>
+        <location filename="../widgets/angle_control.py" line="86"/>
+        <source>Angle θ, in degrees</source>
+        <translation>角度 θ，单位为度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="86"/>
+        <source>From −360 to 360; Enter applies</source>
+        <translation>从 −360 到 360；按回车键应用</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="90"/>
+        <source>Angle θ slider, in tenths of a degree</source>
+        <translation>角度 θ 滑块，以 0.1° 为单位</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="91"/>
+        <source>Left and Right turn by 1°, Up and Down by 0.1°</source>
+        <translation>左右方向键每次转 1°，上下方向键每次转 0.1°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="93"/>
+        <location filename="../widgets/angle_control.py" line="131"/>
+        <source>Play</source>
+        <translation>播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="94"/>
+        <source>Play mode</source>
+        <translation>播放方式</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="95"/>
+        <source>Speed, in degrees per second</source>
+        <translation>速度，单位为度每秒</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="96"/>
+        <source>Loop the spin</source>
+        <translation>循环旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="130"/>
         <source>⏸ Pause</source>
         <translation>⏸ 暂停</translation>
+    </message>
+    <message>
+        <location filename="../widgets/angle_control.py" line="131"/>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+</context>
+<context>
+    <name>Announcer</name>
+    <message>
+        <location filename="../announcer.py" line="85"/>
+        <source>The whole rotation, θ = %1°</source>
+        <extracomment>The shortest time between two announcements, in seconds. How long a burst of changes must pause before it is announced, in seconds.</extracomment>
+        <translation>整个旋转，θ = %1°</translation>
+    </message>
+    <message>
+        <location filename="../announcer.py" line="88"/>
+        <source>Step %1 of %2: %3. θ = %4°</source>
+        <translation>第 %1 步，共 %2 步：%3。θ = %4°</translation>
     </message>
 </context>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="110"/>
-        <location filename="../widgets/axis_editor.py" line="167"/>
+        <location filename="../widgets/axis_editor.py" line="118"/>
+        <location filename="../widgets/axis_editor.py" line="146"/>
+        <location filename="../widgets/axis_editor.py" line="210"/>
         <source>Point u</source>
+        <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="112"/>
-        <location filename="../widgets/axis_editor.py" line="166"/>
+        <location filename="../widgets/axis_editor.py" line="120"/>
+        <location filename="../widgets/axis_editor.py" line="151"/>
+        <location filename="../widgets/axis_editor.py" line="209"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="124"/>
+        <location filename="../widgets/axis_editor.py" line="123"/>
+        <location filename="../widgets/axis_editor.py" line="139"/>
+        <location filename="../widgets/axis_editor.py" line="212"/>
+        <source>Orbit point p</source>
+        <translation>轨迹点 p</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="126"/>
+        <source>Farthest</source>
+        <translation>最远点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="128"/>
+        <location filename="../widgets/axis_editor.py" line="133"/>
+        <source>Follow the model&apos;s vertex farthest from the axis, as at the start</source>
+        <translation>跟随模型上离轴最远的顶点，与开始时相同</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="132"/>
+        <source>Orbit point: the farthest vertex</source>
+        <translation>轨迹点：最远的顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="140"/>
+        <source>The point whose circle about the axis is drawn, picked with O or typed</source>
+        <translation>绘制其绕轴圆周的点，可按 O 拾取或直接输入</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="147"/>
+        <source>A point on the axis; the arrow keys move it by 0.1</source>
+        <translation>轴上的一点；方向键每次移动 0.1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="152"/>
+        <source>The axis direction; any length but zero</source>
+        <translation>轴的方向；长度任意但不能为零</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="164"/>
         <source>Along:</source>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="129"/>
+        <location filename="../widgets/axis_editor.py" line="169"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="134"/>
+        <location filename="../widgets/axis_editor.py" line="171"/>
+        <source>Direction along %1</source>
+        <translation>方向沿 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="175"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="168"/>
+        <location filename="../widgets/axis_editor.py" line="211"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="171"/>
+        <location filename="../widgets/axis_editor.py" line="215"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="189"/>
+        <location filename="../widgets/axis_editor.py" line="241"/>
         <source>unit c = %1</source>
         <translation>单位向量 c = %1</translation>
     </message>
@@ -226,9 +342,19 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>论文印刷的公式 (3)，用于当前的轴和角度</translation>
     </message>
     <message>
+        <location filename="../widgets/errata_panel.py" line="92"/>
+        <source>P, formula (3) as printed</source>
+        <translation>P，原文印刷的公式 (3)</translation>
+    </message>
+    <message>
         <location filename="../widgets/errata_panel.py" line="94"/>
         <source>Its PᵀP, which a rotation has equal to I</source>
         <translation>它的 PᵀP（旋转矩阵的 PᵀP 应等于 I）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/errata_panel.py" line="95"/>
+        <source>P transposed times P</source>
+        <translation>P 的转置乘以 P</translation>
     </message>
     <message>
         <location filename="../widgets/errata_panel.py" line="101"/>
@@ -236,32 +362,42 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>显示红色虚影：按 P 变换后的模型</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="108"/>
+        <location filename="../widgets/errata_panel.py" line="103"/>
+        <source>Show the ghost moved by the printed P</source>
+        <translation>显示按印刷的 P 移动的虚影</translation>
+    </message>
+    <message>
+        <location filename="../widgets/errata_panel.py" line="109"/>
         <source>X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis</source>
         <translation>当前轴的 X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="150"/>
+        <location filename="../widgets/errata_panel.py" line="110"/>
+        <source>The printed composite</source>
+        <translation>原文印刷的复合变换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/errata_panel.py" line="151"/>
         <source>max |product − I| = %1 ε: every point stays where it is, so the printed order rotates nothing, whatever θ.</source>
         <translation>max |乘积 − I| = %1 ε：每个点都留在原处，所以无论 θ 为何值，按印刷的顺序什么也不旋转。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="162"/>
+        <location filename="../widgets/errata_panel.py" line="163"/>
         <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
         <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="184"/>
+        <location filename="../widgets/errata_panel.py" line="185"/>
         <source>P is not a rotation: it stretches and shears the model.</source>
         <translation>P 不是旋转：它使模型伸缩并错切。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="186"/>
+        <location filename="../widgets/errata_panel.py" line="187"/>
         <source>for this axis the misprint happens to vanish (c2·c3 = c2 + c3).</source>
         <translation>对这条轴，印刷错误恰好不起作用（c2·c3 = c2 + c3）。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="196"/>
+        <location filename="../widgets/errata_panel.py" line="197"/>
         <source>max |PᵀP − I| = %1 and det P = %2: %3&lt;br&gt;The point p = u + a = %4 is 1 from the axis, and a rotation keeps it 1 away; the printed formula moves it to %5, &lt;b&gt;%6&lt;/b&gt; from the axis.</source>
         <translation>max |PᵀP − I| = %1，det P = %2：%3&lt;br&gt;点 p = u + a = %4 到旋转轴的距离为 1，旋转后应仍为 1；印刷的公式却把它移到 %5，到轴的距离为 &lt;b&gt;%6&lt;/b&gt;。</translation>
     </message>
@@ -281,12 +417,35 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
 </context>
 <context>
+    <name>FocusCycle</name>
+    <message>
+        <location filename="../focus_cycle.py" line="88"/>
+        <source>Next pane</source>
+        <translation>下一个窗格</translation>
+    </message>
+    <message>
+        <location filename="../focus_cycle.py" line="91"/>
+        <source>Previous pane</source>
+        <translation>上一个窗格</translation>
+    </message>
+    <message>
+        <location filename="../focus_cycle.py" line="178"/>
+        <source>%1 panel</source>
+        <translation>%1面板</translation>
+    </message>
+</context>
+<context>
     <name>FramePanel</name>
     <message>
         <location filename="../widgets/frame_panel.py" line="37"/>
         <source>A = (a  b  c), the axis frame</source>
         <extracomment>The point p of §4 for a lesson; by default the orbit point, or u + a.</extracomment>
         <translation>A = (a  b  c)，旋转轴坐标系</translation>
+    </message>
+    <message>
+        <location filename="../widgets/frame_panel.py" line="42"/>
+        <source>A</source>
+        <translation>A</translation>
     </message>
     <message>
         <location filename="../widgets/frame_panel.py" line="44"/>
@@ -320,6 +479,24 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../model_library.py" line="266"/>
         <source>Model gallery</source>
         <translation>模型库</translation>
+    </message>
+</context>
+<context>
+    <name>KeyboardAccess</name>
+    <message>
+        <location filename="../keyboard_access.py" line="38"/>
+        <source>3D scene</source>
+        <translation>三维场景</translation>
+    </message>
+    <message>
+        <location filename="../keyboard_access.py" line="41"/>
+        <source>Space plays, Left and Right turn by 1°, Page Up and Page Down run the steps, U and O pick points, F6 goes to the panels</source>
+        <translation>空格键播放，左右方向键每次转 1°，Page Up 和 Page Down 逐步运行，U 和 O 拾取点，F6 切换到面板</translation>
+    </message>
+    <message>
+        <location filename="../keyboard_access.py" line="45"/>
+        <source>Status</source>
+        <translation>状态</translation>
     </message>
 </context>
 <context>
@@ -534,282 +711,282 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="253"/>
+        <location filename="../window.py" line="254"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="254"/>
+        <location filename="../window.py" line="255"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="255"/>
+        <location filename="../window.py" line="256"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="256"/>
+        <location filename="../window.py" line="257"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="257"/>
+        <location filename="../window.py" line="258"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="258"/>
+        <location filename="../window.py" line="259"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="259"/>
+        <location filename="../window.py" line="260"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="262"/>
+        <location filename="../window.py" line="263"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="263"/>
+        <location filename="../window.py" line="264"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="265"/>
+        <location filename="../window.py" line="266"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="267"/>
+        <location filename="../window.py" line="270"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="269"/>
+        <location filename="../window.py" line="275"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="272"/>
+        <location filename="../window.py" line="278"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="276"/>
+        <location filename="../window.py" line="282"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="281"/>
+        <location filename="../window.py" line="287"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="283"/>
+        <location filename="../window.py" line="289"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="285"/>
+        <location filename="../window.py" line="291"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="294"/>
+        <location filename="../window.py" line="301"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="303"/>
+        <location filename="../window.py" line="311"/>
         <source>Ghost of the start pose</source>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="304"/>
+        <location filename="../window.py" line="312"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="305"/>
+        <location filename="../window.py" line="313"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="306"/>
+        <location filename="../window.py" line="314"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="307"/>
+        <location filename="../window.py" line="315"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="315"/>
+        <location filename="../window.py" line="323"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="321"/>
+        <location filename="../window.py" line="329"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="323"/>
+        <location filename="../window.py" line="331"/>
         <source>Look along the axis (down c, from its tip)</source>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="324"/>
+        <location filename="../window.py" line="332"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="325"/>
+        <location filename="../window.py" line="333"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="326"/>
+        <location filename="../window.py" line="334"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="327"/>
+        <location filename="../window.py" line="335"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="333"/>
+        <location filename="../window.py" line="341"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="337"/>
+        <location filename="../window.py" line="345"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="338"/>
+        <location filename="../window.py" line="346"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="340"/>
+        <location filename="../window.py" line="348"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="343"/>
+        <location filename="../window.py" line="351"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../window.py" line="354"/>
         <source>Pick the axis point u on the model</source>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="347"/>
+        <location filename="../window.py" line="355"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="348"/>
+        <location filename="../window.py" line="356"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="353"/>
+        <location filename="../window.py" line="361"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="355"/>
+        <location filename="../window.py" line="363"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="369"/>
+        <location filename="../window.py" line="377"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="372"/>
+        <location filename="../window.py" line="380"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="375"/>
+        <location filename="../window.py" line="383"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="379"/>
+        <location filename="../window.py" line="387"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="385"/>
+        <location filename="../window.py" line="393"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="390"/>
+        <location filename="../window.py" line="398"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="393"/>
+        <location filename="../window.py" line="401"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="394"/>
+        <location filename="../window.py" line="402"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="396"/>
+        <location filename="../window.py" line="404"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../window.py" line="410"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="404"/>
+        <location filename="../window.py" line="412"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="407"/>
+        <location filename="../window.py" line="415"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="465"/>
+        <location filename="../window.py" line="473"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="525"/>
+        <location filename="../window.py" line="533"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="561"/>
+        <location filename="../window.py" line="569"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="571"/>
+        <location filename="../window.py" line="579"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
@@ -817,73 +994,88 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixPanel</name>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="43"/>
+        <location filename="../widgets/matrix_panel.py" line="44"/>
         <source>Gimbal lock: Y = ±90°, so only Z ∓ X is defined; X is set to 0.</source>
         <translation>万向节锁：Y = ±90°，只有 Z ∓ X 有定义；X 取 0。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="72"/>
+        <location filename="../widgets/matrix_panel.py" line="73"/>
         <source>R = rotation (3×3)</source>
         <translation>R = 旋转矩阵（3×3）</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="84"/>
+        <location filename="../widgets/matrix_panel.py" line="79"/>
+        <source>R</source>
+        <translation>R</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="85"/>
         <source>M = (R  t; 0  1), t = u − R·u</source>
         <translation>M = (R  t; 0  1)，t = u − R·u</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="95"/>
+        <location filename="../widgets/matrix_panel.py" line="86"/>
+        <source>M</source>
+        <translation>M</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="96"/>
         <source>Formula (3), corrected: R in c and θ</source>
         <translation>公式 (3)（已更正）：用 c 和 θ 表示的 R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="119"/>
+        <location filename="../widgets/matrix_panel.py" line="120"/>
         <source>The same rotation, read other ways</source>
         <translation>同一旋转的其他表示</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="132"/>
+        <location filename="../widgets/matrix_panel.py" line="133"/>
         <source>Quaternion (w, x, y, z):</source>
         <translation>四元数 (w, x, y, z)：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="133"/>
+        <location filename="../widgets/matrix_panel.py" line="134"/>
         <source>Rotation vector θ·c (rad):</source>
         <translation>旋转向量 θ·c（弧度）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="134"/>
+        <location filename="../widgets/matrix_panel.py" line="135"/>
         <source>Axis and angle of R:</source>
         <translation>R 的旋转轴与角度：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="135"/>
+        <location filename="../widgets/matrix_panel.py" line="136"/>
         <source>Euler XYZ (extrinsic):</source>
         <translation>欧拉角 XYZ（外旋）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="139"/>
+        <location filename="../widgets/matrix_panel.py" line="140"/>
         <source>Copy as:</source>
         <translation>复制为：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="141"/>
+        <location filename="../widgets/matrix_panel.py" line="142"/>
         <source>Plain text</source>
         <translation>纯文本</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="144"/>
+        <location filename="../widgets/matrix_panel.py" line="145"/>
         <source>Copy R, M and t to the clipboard as %1, with every digit</source>
         <translation>将 R、M 和 t 以 %1 格式完整复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="187"/>
+        <location filename="../widgets/matrix_panel.py" line="147"/>
+        <source>Copy as %1</source>
+        <translation>复制为 %1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="189"/>
         <source>The whole rotation; the scene is at step %1 of %2 (see Steps).</source>
         <translation>整体旋转；场景处于第 %1 步（共 %2 步，见“步骤”）。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="124"/>
-        <location filename="../widgets/matrix_panel.py" line="210"/>
+        <location filename="../widgets/matrix_panel.py" line="125"/>
+        <location filename="../widgets/matrix_panel.py" line="212"/>
         <source>%1° about %2</source>
         <translation>绕 %2 旋转 %1°</translation>
     </message>
@@ -891,54 +1083,79 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="222"/>
+        <location filename="../two_turns.py" line="226"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="229"/>
+        <location filename="../two_turns.py" line="233"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="237"/>
+        <location filename="../two_turns.py" line="241"/>
+        <location filename="../two_turns.py" line="247"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="242"/>
+        <location filename="../two_turns.py" line="248"/>
+        <source>Rows on lines, numbers apart by spaces or commas</source>
+        <translation>每行一行矩阵，数字之间用空格或逗号分隔</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="251"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="247"/>
+        <location filename="../two_turns.py" line="254"/>
+        <source>t, with a 3×3 R</source>
+        <translation>t（配合 3×3 的 R）</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="257"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="251"/>
+        <location filename="../two_turns.py" line="261"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="254"/>
+        <location filename="../two_turns.py" line="264"/>
         <source>Use as the lesson&apos;s axis and angle</source>
         <translation>用作课件的旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="288"/>
+        <location filename="../two_turns.py" line="298"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="291"/>
+        <location filename="../two_turns.py" line="301"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="301"/>
+        <location filename="../two_turns.py" line="311"/>
         <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
         <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
+    </message>
+</context>
+<context>
+    <name>MatrixView</name>
+    <message>
+        <location filename="../controls/common.py" line="226"/>
+        <source>%1, %2 by %3 matrix</source>
+        <extracomment>The keys that move between a matrix&apos;s entries, as (rows, columns) to move by.</extracomment>
+        <translation>%1，%2 行 %3 列矩阵</translation>
+    </message>
+    <message>
+        <location filename="../controls/common.py" line="228"/>
+        <source>%1, row %2, column %3, %4</source>
+        <translation>%1，第 %2 行，第 %3 列，%4</translation>
     </message>
 </context>
 <context>
@@ -1039,32 +1256,37 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PointInFrame</name>
     <message>
-        <location filename="../controls/point_in_frame.py" line="14"/>
+        <location filename="../controls/point_in_frame.py" line="15"/>
         <source>§3 calls v1 the new X axis, v2′ the new Y and v3 = v1 × v2′ the new Z. This app, like §5, puts the axis last: c = v1 is the new Z, and a = v2′/|v2′|, b = c × a = v3 span the plane of the turn. So (a, b, c) is §3&apos;s (Y, Z, X) renamed in turn, still right-handed, and (X, Y, Z) here are §3&apos;s (y, z, x).</source>
         <translation>§3 把 v1 称为新的 X 轴，v2′ 为新的 Y 轴，v3 = v1 × v2′ 为新的 Z 轴。本程序与 §5 一样把旋转轴放在最后：c = v1 是新的 Z 轴，a = v2′/|v2′| 与 b = c × a = v3 张成旋转所在的平面。因此 (a, b, c) 是 §3 的 (Y, Z, X) 依次改名而来，仍是右手系，这里的 (X, Y, Z) 即 §3 的 (y, z, x)。</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="36"/>
+        <location filename="../controls/point_in_frame.py" line="37"/>
         <source>§4: a point p in the frame A, and back</source>
         <translation>§4：点 p 在坐标系 A 中的坐标，以及变换回来</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="57"/>
+        <location filename="../controls/point_in_frame.py" line="58"/>
         <source>Draw p&apos;s coordinates along a, b and c in the scene</source>
         <translation>在场景中画出 p 沿 a、b、c 的坐标</translation>
     </message>
     <message>
         <location filename="../controls/point_in_frame.py" line="60"/>
+        <source>Draw p&apos;s coordinates in the scene</source>
+        <translation>在场景中画出 p 的坐标</translation>
+    </message>
+    <message>
+        <location filename="../controls/point_in_frame.py" line="62"/>
         <source>§3&apos;s names and §5&apos;s</source>
         <translation>§3 与 §5 的命名</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="77"/>
+        <location filename="../controls/point_in_frame.py" line="79"/>
         <source>p = %1: the orbit point. Pick another with Model ▸ Pick the orbit point on the model (O).</source>
         <translation>p = %1：轨迹点。可用 模型 ▸ 在模型上选取轨迹点（O）另选一点。</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="93"/>
+        <location filename="../controls/point_in_frame.py" line="95"/>
         <source>Back through (2): max |A·x + u − p| = %1. A is orthonormal, so Aᵀ undoes A: (1) and (2) are inverse.</source>
         <translation>经 (2) 变换回来：max |A·x + u − p| = %1。A 是正交矩阵，所以 Aᵀ 抵消 A：(1) 与 (2) 互为逆变换。</translation>
     </message>
@@ -1086,92 +1308,113 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PracticePanel</name>
     <message>
-        <location filename="../widgets/practice_panel.py" line="39"/>
+        <location filename="../widgets/practice_panel.py" line="40"/>
         <source>the matrix R</source>
         <translation>矩阵 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="40"/>
+        <location filename="../widgets/practice_panel.py" line="41"/>
         <source>the composite&apos;s α and β</source>
         <translation>复合旋转中的 α 和 β</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="69"/>
+        <location filename="../widgets/practice_panel.py" line="70"/>
+        <location filename="../widgets/practice_panel.py" line="75"/>
         <source>Find</source>
         <translation>求</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="76"/>
+        <location filename="../widgets/practice_panel.py" line="75"/>
+        <source>What the exercise asks for</source>
+        <translation>练习要求求出的内容</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="78"/>
         <source>Round numbers</source>
         <translation>整数题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="78"/>
+        <location filename="../widgets/practice_panel.py" line="80"/>
         <source>Axes such as (1, 2, 2) and (2, 3, 6), whose lengths are whole</source>
         <translation>如 (1, 2, 2) 和 (2, 3, 6) 这样长度为整数的轴</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="82"/>
+        <location filename="../widgets/practice_panel.py" line="84"/>
         <source>New exercise</source>
         <translation>新题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="116"/>
+        <location filename="../widgets/practice_panel.py" line="108"/>
+        <source>Your R, row %1, column %2</source>
+        <translation>你的 R，第 %1 行，第 %2 列</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="109"/>
+        <source>A number, a fraction or a root; Enter checks</source>
+        <translation>数字、分数或根式；按回车键检查</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="122"/>
         <source>α (degrees)</source>
         <translation>α（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="116"/>
+        <location filename="../widgets/practice_panel.py" line="122"/>
         <source>β (degrees)</source>
         <translation>β（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="125"/>
+        <location filename="../widgets/practice_panel.py" line="126"/>
+        <source>Enter checks</source>
+        <translation>按回车键检查</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="132"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="128"/>
+        <location filename="../widgets/practice_panel.py" line="135"/>
         <source>Reveal the answer</source>
         <translation>显示答案</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="130"/>
+        <location filename="../widgets/practice_panel.py" line="137"/>
         <source>Show in the scene</source>
         <translation>在场景中显示</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="132"/>
+        <location filename="../widgets/practice_panel.py" line="139"/>
         <source>Open this exercise as the lesson: the panels then show R</source>
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="150"/>
+        <location filename="../widgets/practice_panel.py" line="157"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="186"/>
+        <location filename="../widgets/practice_panel.py" line="193"/>
         <source>Each entry is right within ±%1. Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>每个元素误差在 ±%1 以内即为正确。可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="192"/>
+        <location filename="../widgets/practice_panel.py" line="199"/>
         <source>Each angle is right within ±%1°.</source>
         <translation>每个角度误差在 ±%1° 以内即为正确。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="224"/>
+        <location filename="../widgets/practice_panel.py" line="231"/>
         <source>&lt;b style=&apos;color:#0d4d1c&apos;&gt;All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:#0d4d1c&apos;&gt;全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="228"/>
+        <location filename="../widgets/practice_panel.py" line="235"/>
         <source>&lt;b style=&apos;color:#6b1208&apos;&gt;%1 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:#6b1208&apos;&gt;还有 %1 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="250"/>
+        <location filename="../widgets/practice_panel.py" line="257"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1179,109 +1422,155 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepsPanel</name>
     <message>
-        <location filename="../widgets/steps_panel.py" line="33"/>
+        <location filename="../widgets/steps_panel.py" line="34"/>
         <source>Composite: 7 steps (§2)</source>
         <translation>复合变换：7 步（§2）</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="34"/>
+        <location filename="../widgets/steps_panel.py" line="35"/>
         <source>Change of frame: A·Rz(θ)·Aᵀ, 5 steps (§5)</source>
         <translation>坐标系变换：A·Rz(θ)·Aᵀ，5 步（§5）</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="68"/>
+        <location filename="../widgets/steps_panel.py" line="69"/>
         <source>  — identity</source>
         <extracomment>The whole product in symbols, for the heading at step 0.</extracomment>
         <translation>  — 单位变换</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="93"/>
+        <location filename="../widgets/steps_panel.py" line="94"/>
         <source>Derivation:</source>
         <translation>推导方法：</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="111"/>
+        <location filename="../widgets/steps_panel.py" line="102"/>
+        <source>Derivation</source>
+        <translation>推导方法</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="109"/>
+        <source>Steps</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="109"/>
+        <source>Choose a step to show the scene at its end</source>
+        <translation>选择一步，场景显示该步结束时的状态</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="116"/>
         <source>◀ Previous</source>
         <translation>◀ 上一步</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="112"/>
+        <location filename="../widgets/steps_panel.py" line="117"/>
         <source>Run the step backwards (Page Up)</source>
         <translation>倒放这一步（Page Up）</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="114"/>
+        <location filename="../widgets/steps_panel.py" line="119"/>
         <source>Next ▶</source>
         <translation>下一步 ▶</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="115"/>
+        <location filename="../widgets/steps_panel.py" line="120"/>
         <source>Run the next step (Page Down)</source>
         <translation>执行下一步（Page Down）</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="117"/>
-        <location filename="../widgets/steps_panel.py" line="169"/>
+        <location filename="../widgets/steps_panel.py" line="122"/>
+        <location filename="../widgets/steps_panel.py" line="179"/>
         <source>▶ Play through</source>
         <translation>▶ 依次播放</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="118"/>
+        <location filename="../widgets/steps_panel.py" line="123"/>
         <source>Run every step in turn from the start (P)</source>
         <translation>从头依次执行每一步（P）</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="169"/>
+        <location filename="../widgets/steps_panel.py" line="126"/>
+        <source>Previous step</source>
+        <translation>上一步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="127"/>
+        <source>Next step</source>
+        <translation>下一步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="128"/>
+        <location filename="../widgets/steps_panel.py" line="181"/>
+        <source>Play through the steps</source>
+        <translation>依次播放各步骤</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="150"/>
+        <source>This step</source>
+        <translation>本步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="155"/>
+        <source>Product</source>
+        <translation>乘积</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="179"/>
         <source>■ Stop</source>
         <translation>■ 停止</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="183"/>
+        <location filename="../widgets/steps_panel.py" line="181"/>
+        <source>Stop the steps</source>
+        <translation>停止逐步播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="196"/>
         <source>0.  The whole rotation: θ = %1° at once</source>
         <translation>0.  整体旋转：一次转过 θ = %1°</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="222"/>
+        <location filename="../widgets/steps_panel.py" line="235"/>
         <source> — running, %1%</source>
         <translation> — 进行中，%1%</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="225"/>
+        <location filename="../widgets/steps_panel.py" line="238"/>
         <source> — not yet run</source>
         <translation> — 尚未执行</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="226"/>
+        <location filename="../widgets/steps_panel.py" line="239"/>
         <source>Step %1 of %2: %3</source>
         <translation>第 %1 步（共 %2 步）：%3</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="231"/>
+        <location filename="../widgets/steps_panel.py" line="244"/>
         <source>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;, this step&lt;/b&gt;</source>
         <translation>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;，本步&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="242"/>
+        <location filename="../widgets/steps_panel.py" line="255"/>
         <source>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;, where the scene stands; the entries this step changed are shaded</source>
         <translation>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;，即场景当前所处的位置；本步改变的元素以底色标出</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="256"/>
+        <location filename="../widgets/steps_panel.py" line="269"/>
         <source>All %1 steps taken: P&lt;sub&gt;%1&lt;/sub&gt; is M, the whole rotation (max difference from formula (3): %2 ε).</source>
         <translation>%1 步全部完成：P&lt;sub&gt;%1&lt;/sub&gt; 就是整体旋转 M（与公式 (3) 的最大差：%2 ε）。</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="270"/>
+        <location filename="../widgets/steps_panel.py" line="283"/>
         <source>&lt;b&gt;The whole rotation&lt;/b&gt;: θ = %1° about the axis at once</source>
         <translation>&lt;b&gt;整体旋转&lt;/b&gt;：绕旋转轴一次转过 θ = %1°</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="277"/>
+        <location filename="../widgets/steps_panel.py" line="290"/>
         <source>The %1 steps below build the same M one at a time. Press Next (Page Down) to run the first step, or Play through to run them all.</source>
         <translation>下面的 %1 个步骤逐一构成同一个 M。按“下一步”（Page Down）执行第一步，或按“依次播放”执行全部步骤。</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="287"/>
+        <location filename="../widgets/steps_panel.py" line="300"/>
         <source>&lt;b&gt;M, the whole rotation&lt;/b&gt;</source>
         <translation>&lt;b&gt;M，整体旋转&lt;/b&gt;</translation>
     </message>
@@ -1336,22 +1625,32 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoPointsDialog</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="68"/>
+        <location filename="../widgets/axis_editor.py" line="72"/>
         <source>Axis through two points</source>
         <translation>经过两点的旋转轴</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="73"/>
+        <location filename="../widgets/axis_editor.py" line="77"/>
+        <source>Point p</source>
+        <translation>点 p</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="78"/>
+        <source>Point q</source>
+        <translation>点 q</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="79"/>
         <source>From p:</source>
         <translation>起点 p：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="74"/>
+        <location filename="../widgets/axis_editor.py" line="80"/>
         <source>Towards q:</source>
         <translation>指向 q：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="87"/>
+        <location filename="../widgets/axis_editor.py" line="93"/>
         <source>q must differ from p: they are the same point.</source>
         <translation>q 必须不同于 p：二者是同一个点。</translation>
     </message>
@@ -1359,17 +1658,17 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoTurns</name>
     <message>
-        <location filename="../two_turns.py" line="41"/>
+        <location filename="../two_turns.py" line="42"/>
         <source>slide d</source>
         <translation>滑移 d</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="52"/>
+        <location filename="../two_turns.py" line="53"/>
         <source>slide direction</source>
         <translation>滑移方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="53"/>
+        <location filename="../two_turns.py" line="54"/>
         <source>screw axis</source>
         <translation>螺旋轴</translation>
     </message>
@@ -1377,47 +1676,62 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoTurnsDialog</name>
     <message>
-        <location filename="../two_turns.py" line="84"/>
+        <location filename="../two_turns.py" line="85"/>
         <source>Two turns make one</source>
         <translation>两次旋转合为一次</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="91"/>
+        <location filename="../two_turns.py" line="92"/>
         <source>First the lesson&apos;s turn, then a second one about another axis. Together they are one rigid motion, and every rigid motion is a turn about one line and a slide along it (Chasles): about parallel axes one turn, or a translation when the angles cancel; about skew axes a screw. The screw axis is drawn in the scene, and the model as the two turns leave it, in green.</source>
         <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="102"/>
+        <location filename="../two_turns.py" line="103"/>
         <source>Second turn: point</source>
         <translation>第二次旋转：点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="105"/>
+        <location filename="../two_turns.py" line="106"/>
         <source>direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="108"/>
+        <location filename="../two_turns.py" line="109"/>
+        <source>Second turn, point</source>
+        <translation>第二次旋转，点</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="110"/>
+        <source>Second turn, direction</source>
+        <translation>第二次旋转，方向</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="111"/>
         <source>angle</source>
         <translation>角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="125"/>
+        <location filename="../two_turns.py" line="118"/>
+        <source>Second turn, angle in degrees</source>
+        <translation>第二次旋转，角度（度）</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="129"/>
         <source>M₁: the lesson&apos;s turn</source>
         <translation>M₁：课件的旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="126"/>
+        <location filename="../two_turns.py" line="130"/>
         <source>M₂: the second turn</source>
         <translation>M₂：第二次旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="136"/>
+        <location filename="../two_turns.py" line="140"/>
         <source>As one motion</source>
         <translation>合为一个运动</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="169"/>
+        <location filename="../two_turns.py" line="173"/>
         <source>Second turn: %1. The last product is kept.</source>
         <translation>第二次旋转：%1。保留上一次的乘积。</translation>
     </message>

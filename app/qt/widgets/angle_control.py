@@ -17,6 +17,7 @@ from PySide6.QtWidgets import (
 
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.qt.animation import MODES, SPIN, Animator
+from app.qt.controls import accessible
 from app.qt.controls.common import heading
 from app.qt.state import RotationState
 
@@ -81,6 +82,18 @@ class AngleControl(QWidget):
         play_row.addWidget(self.loop)
         play_row.addStretch(1)
         layout.addLayout(play_row, 2, 0, 1, 2)
+        accessible.name(
+            self.spin, self.tr("Angle θ, in degrees"), self.tr("From −360 to 360; Enter applies")
+        )
+        accessible.name(
+            self.slider,
+            self.tr("Angle θ slider, in tenths of a degree"),
+            self.tr("Left and Right turn by 1°, Up and Down by 0.1°"),
+        )
+        accessible.name(self.play, self.tr("Play"), self.tr("Play or pause (Space)"))
+        accessible.name(self.mode, self.tr("Play mode"))
+        accessible.name(self.speed, self.tr("Speed, in degrees per second"))
+        accessible.name(self.loop, self.tr("Loop the spin"))
 
         self.slider.valueChanged.connect(self._on_slider_change)
         self.spin.valueChanged.connect(self._on_spin_change)
@@ -115,6 +128,7 @@ class AngleControl(QWidget):
 
     def _on_playing_change(self, playing: bool) -> None:
         self.play.setText(self.tr("⏸ Pause") if playing else self.tr("▶ Play"))
+        self.play.setAccessibleName(self.tr("Pause") if playing else self.tr("Play"))
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         ticks = round(lesson.angle * TICKS_PER_DEGREE)

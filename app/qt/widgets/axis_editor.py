@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 
+import numpy as np
+from numpy.typing import NDArray
 from PySide6.QtCore import QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QDialog,
@@ -19,6 +21,8 @@ from PySide6.QtWidgets import (
 )
 
 from app.core.lesson import Lesson
+from app.io.models import ModelLoadError
+from app.qt.controls import accessible
 from app.qt.controls.common import heading, vector
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import tr_args
@@ -70,6 +74,8 @@ class TwoPointsDialog(QDialog):
         self.p = VectorEdit()
         self.q = VectorEdit()
         self.q.set_value((0.0, 0.0, 1.0))
+        accessible.name_components(self.p.boxes, self.tr("Point p"))
+        accessible.name_components(self.q.boxes, self.tr("Point q"))
         form.addRow(self.tr("From p:"), self.p)
         form.addRow(self.tr("Towards q:"), self.q)
         self.message = QLabel("")
@@ -97,8 +103,10 @@ class AxisEditor(QWidget):
     """
 
     def set_compact(self, compact: bool) -> None:
-        """Leave out the unit direction, which the status bar also shows, to save a row."""
+        """Leave out the unit direction and the orbit point, to save rows on a projector."""
         self.unit.setVisible(not compact)
+        for widget in (self.orbit_label, self.orbit, self.farthest):
+            widget.setVisible(not compact)
 
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -111,6 +119,38 @@ class AxisEditor(QWidget):
         grid.addWidget(self.point, 0, 1)
         grid.addWidget(heading(self.tr("Direction c")), 1, 0)
         grid.addWidget(self.direction, 1, 1)
+        self.orbit = VectorEdit()
+        self.orbit_label = heading(self.tr("Orbit point p"))
+        grid.addWidget(self.orbit_label, 2, 0)
+        grid.addWidget(self.orbit, 2, 1)
+        self.farthest = QPushButton(self.tr("Farthest"))
+        self.farthest.setToolTip(
+            self.tr("Follow the model's vertex farthest from the axis, as at the start")
+        )
+        accessible.name(
+            self.farthest,
+            self.tr("Orbit point: the farthest vertex"),
+            self.tr("Follow the model's vertex farthest from the axis, as at the start"),
+        )
+        self.farthest.clicked.connect(lambda: self._set_orbit(None))
+        grid.addWidget(self.farthest, 2, 2)
+        accessible.name_components(
+            self.orbit.boxes,
+            self.tr("Orbit point p"),
+            self.tr("The point whose circle about the axis is drawn, picked with O or typed"),
+        )
+        #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
+        self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
+        accessible.name_components(
+            self.point.boxes,
+            self.tr("Point u"),
+            self.tr("A point on the axis; the arrow keys move it by 0.1"),
+        )
+        accessible.name_components(
+            self.direction.boxes,
+            self.tr("Direction c"),
+            self.tr("The axis direction; any length but zero"),
+        )
         layout.addLayout(grid)
         self.unit = QLabel()
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
@@ -123,20 +163,23 @@ class AxisEditor(QWidget):
         presets = QHBoxLayout()
         presets.addWidget(QLabel(self.tr("Along:")))
         self.preset_buttons: dict[str, QPushButton] = {}
-        for name, direction in PRESETS:
-            button = QPushButton(name)
+        for name_text, direction in PRESETS:
+            button = QPushButton(name_text)
             button.setToolTip(
                 tr_args(self.tr("Direction c = %1, through the current u"), vector(direction, 0))
             )
+            accessible.name(button, tr_args(self.tr("Direction along %1"), name_text))
             button.clicked.connect(lambda _=False, d=direction: self.apply(self.point.value(), d))
             presets.addWidget(button)
-            self.preset_buttons[name] = button
+            self.preset_buttons[name_text] = button
         self.two_points = QPushButton(self.tr("Through two points…"))
         self.two_points.clicked.connect(self._ask_two_points)
         presets.addWidget(self.two_points)
         layout.addLayout(presets)
         for box in (*self.point.boxes, *self.direction.boxes):
             box.valueChanged.connect(self._on_edit)
+        for box in self.orbit.boxes:
+            box.valueChanged.connect(lambda _: self._set_orbit(self.orbit.value()))
         state.changed.connect(self._on_lesson_change)
         self._on_lesson_change(state.lesson)
 
@@ -166,11 +209,20 @@ class AxisEditor(QWidget):
             "direction": self.tr("Direction c"),
             "point": self.tr("Point u"),
             "q": self.tr("Point q"),
+            "orbit point": self.tr("Orbit point p"),
         }.get(name, name)
         self.message.setText(
             tr_args(self.tr("%1: %2. The last valid axis is kept."), readable, reason)
         )
         self.message.show()
+
+    def _set_orbit(self, point: Sequence[float] | None) -> None:
+        try:
+            self.state.set_orbit_point(point)
+        except ValueError as error:
+            self.show_error(str(error))
+            return
+        self.message.hide()
 
     def _on_edit(self) -> None:
         self.apply(self.point.value(), self.direction.value())
@@ -187,3 +239,20 @@ class AxisEditor(QWidget):
         if self.direction.value() != tuple(lesson.direction):
             self.direction.set_value(lesson.direction)
         self.unit.setText(tr_args(self.tr("unit c = %1"), vector(lesson.axis.direction)))
+        self.refresh_orbit(lesson)
+
+    def refresh_orbit(self, lesson: Lesson | None = None) -> None:
+        """Show the orbit point the scene draws, as when the model has been read."""
+        lesson = lesson if lesson is not None else self.state.lesson
+        if lesson.orbit_point is not None:
+            point = tuple(lesson.orbit_point)
+        elif self.orbit_of is not None:
+            try:
+                point = tuple(float(v) for v in self.orbit_of(lesson))
+            except ModelLoadError:
+                return  # the model is being read: shown once it is
+        else:
+            point = self.orbit.value()
+        if self.orbit.value() != point:
+            self.orbit.set_value(point)
+        self.farthest.setEnabled(lesson.orbit_point is not None)

@@ -63,7 +63,7 @@ class ComparePanel(QWidget):
                 grid.addWidget(holder, 1, column)
                 self.points_note = holder
             else:
-                view = MatrixView(4, 4)
+                view = MatrixView(4, 4, name=library_text(title))
                 grid.addWidget(view, 1, column)
                 self.matrices[method] = view
             measure = QLabel()

@@ -39,7 +39,7 @@ class FramePanel(QWidget):
             f"<b style='color:{colour}'>{name}</b>"
             for name, colour in zip("abc", FRAME_COLOURS, strict=True)
         )
-        self.frame = MatrixView(3, 3, column_titles=titles)
+        self.frame = MatrixView(3, 3, column_titles=titles, name=self.tr("A"))
         layout.addWidget(self.frame)
         layout.addWidget(heading(self.tr("Helper vector v2")))
         self.helper = QLabel()

@@ -22,6 +22,7 @@ import freerot as fr
 from app.core import formatting, report
 from app.core.lesson import Lesson
 from app.qt import theme
+from app.qt.controls import accessible
 from app.qt.controls.common import FixedLabel, MatrixView, heading, number, vector
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
@@ -75,14 +76,14 @@ class MatrixPanel(QWidget):
         self.step_note.setWordWrap(True)
         self.compact = False
         rotation_block.addWidget(self.step_note)
-        self.rotation = MatrixView(3, 3)
+        self.rotation = MatrixView(3, 3, name=self.tr("R"))
         rotation_block.addWidget(self.rotation)
         rotation_block.addStretch(1)
         rotation_block.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.numbers.addLayout(rotation_block)
         matrix_block = QVBoxLayout()
         matrix_block.addWidget(heading(self.tr("M = (R  t; 0  1), t = u − R·u")))
-        self.matrix = MatrixView(4, 4)
+        self.matrix = MatrixView(4, 4, name=self.tr("M"))
         matrix_block.addWidget(self.matrix)
         matrix_block.addStretch(1)
         matrix_block.setAlignment(Qt.AlignmentFlag.AlignTop)
@@ -143,6 +144,7 @@ class MatrixPanel(QWidget):
             button.setToolTip(
                 tr_args(self.tr("Copy R, M and t to the clipboard as %1, with every digit"), title)
             )
+            accessible.name(button, tr_args(self.tr("Copy as %1"), title))
             button.clicked.connect(lambda _=False, f=fmt: self.copy(f))
             copy_row.addWidget(button)
             self.copy_buttons[fmt] = button

@@ -28,6 +28,7 @@ from app.core.practice import (
     check_angles,
     check_matrix,
 )
+from app.qt.controls import accessible
 from app.qt.controls.common import heading, monospace
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -71,6 +72,7 @@ class PracticePanel(QWidget):
         for kind, title in KIND_TITLES.items():
             self.kind.addItem(self.tr(str(title)), kind)
         choose.addWidget(self.kind, 1)
+        accessible.name(self.kind, self.tr("Find"), self.tr("What the exercise asks for"))
         layout.addLayout(choose)
         starts = QHBoxLayout()
         self.presets = QCheckBox(self.tr("Round numbers"))
@@ -101,7 +103,11 @@ class PracticePanel(QWidget):
                 field = QLineEdit()
                 field.setFont(monospace())
                 field.setPlaceholderText(f"r{i + 1}{j + 1}")
-                field.setAccessibleName(f"r{i + 1}{j + 1}")
+                accessible.name(
+                    field,
+                    tr_args(self.tr("Your R, row %1, column %2"), i + 1, j + 1),
+                    self.tr("A number, a fraction or a root; Enter checks"),
+                )
                 field.returnPressed.connect(self.check)
                 grid.addWidget(field, i, j)
                 row.append(field)
@@ -117,6 +123,7 @@ class PracticePanel(QWidget):
         for index, (name, angle_field) in enumerate(named):
             angles.addWidget(QLabel(name), index, 0)
             angle_field.setFont(monospace())
+            accessible.name(angle_field, name, self.tr("Enter checks"))
             angle_field.returnPressed.connect(self.check)
             angles.addWidget(angle_field, index, 1)
         layout.addWidget(self.angles_box)

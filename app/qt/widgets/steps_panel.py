@@ -22,6 +22,7 @@ import freerot as fr
 from app.core import palette
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
+from app.qt.controls import accessible
 from app.qt.controls.common import EPS, MatrixView, heading, number
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
@@ -98,11 +99,15 @@ class StepsPanel(QWidget):
             lambda index: self.state.set_method(self.method.itemData(index))
         )
         method_row.addWidget(self.method, 1)
+        accessible.name(self.method, self.tr("Derivation"))
         layout.addWidget(self.method_row)
 
         self.list = QListWidget()
         self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.list.currentRowChanged.connect(self._on_row_chosen)
+        accessible.name(
+            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
+        )
         layout.addWidget(self.list)
 
         self.buttons = QWidget()
@@ -117,7 +122,12 @@ class StepsPanel(QWidget):
         self.play_button = QPushButton(self.tr("▶ Play through"))
         self.play_button.setToolTip(self.tr("Run every step in turn from the start (P)"))
         self.play_button.clicked.connect(self.play_or_stop)
-        for button in (self.previous_button, self.next_button, self.play_button):
+        for button, button_name in (
+            (self.previous_button, self.tr("Previous step")),
+            (self.next_button, self.tr("Next step")),
+            (self.play_button, self.tr("Play through the steps")),
+        ):
+            accessible.name(button, button_name, button.toolTip())
             buttons.addWidget(button)
         layout.addWidget(self.buttons)
 
@@ -137,12 +147,12 @@ class StepsPanel(QWidget):
 
         self.step_heading = heading("")
         layout.addWidget(self.step_heading)
-        self.step_matrix = MatrixView(4, 4)
+        self.step_matrix = MatrixView(4, 4, name=self.tr("This step"))
         layout.addWidget(self.step_matrix)
         self.product_heading = heading("")
         self.product_heading.setWordWrap(True)
         layout.addWidget(self.product_heading)
-        self.product_matrix = MatrixView(4, 4)
+        self.product_matrix = MatrixView(4, 4, name=self.tr("Product"))
         layout.addWidget(self.product_matrix)
         self.check = QLabel()
         self.check.setWordWrap(True)
@@ -167,6 +177,9 @@ class StepsPanel(QWidget):
 
     def _on_playing_changed(self, playing: bool) -> None:
         self.play_button.setText(self.tr("■ Stop") if playing else self.tr("▶ Play through"))
+        self.play_button.setAccessibleName(
+            self.tr("Stop the steps") if playing else self.tr("Play through the steps")
+        )
 
     def _on_row_chosen(self, row: int) -> None:
         if row >= 0 and row != self.state.lesson.step:

@@ -1,0 +1,270 @@
+"""A screen reader's names, the Tab order, F6 between panes, the menu keys and the announcements."""
+
+import pytest
+from PySide6.QtCore import Qt
+from PySide6.QtGui import QAccessible, QKeySequence
+from PySide6.QtWidgets import (
+    QAbstractButton,
+    QAbstractItemView,
+    QAbstractSlider,
+    QAbstractSpinBox,
+    QApplication,
+    QComboBox,
+    QLabel,
+    QLineEdit,
+    QPlainTextEdit,
+    QScrollBar,
+    QTabBar,
+    QWidget,
+)
+
+from app.qt.announcer import Announcer
+from app.qt.controls.common import MatrixView
+from app.qt.controls.updates import on_screen
+from app.qt.focus_cycle import enclosing_dock
+
+INTERACTIVE = (
+    QAbstractButton,
+    QLineEdit,
+    QPlainTextEdit,
+    QAbstractSpinBox,
+    QAbstractSlider,
+    QComboBox,
+    QTabBar,
+    QAbstractItemView,
+)
+
+
+@pytest.fixture(autouse=True)
+def active(request, qtbot):
+    # Keys and shortcuts reach only the active window.
+    if "window" in request.fixturenames:
+        window = request.getfixturevalue("window")
+        window.activateWindow()
+        qtbot.waitUntil(window.isActiveWindow)
+        window.plotter.setFocus()
+
+
+def spoken_name(widget):
+    """The name a screen reader gets for ``widget``, from its accessible interface."""
+    return QAccessible.queryAccessibleInterface(widget).text(QAccessible.Text.Name)
+
+
+def shown(widget, top):
+    """Whether ``widget`` can be seen in ``top``: visible, and not in a dock behind a tab."""
+    if not widget.isVisible() or widget.window() is not top:
+        return False
+    dock = enclosing_dock(widget)
+    return dock is None or on_screen(dock)
+
+
+def controls_of(top):
+    """The interactive widgets of a window that can be seen, and its matrix entries."""
+    found = []
+    for widget in top.findChildren(QWidget):
+        if isinstance(widget, QLineEdit) and isinstance(widget.parentWidget(), QAbstractSpinBox):
+            continue  # the spin box's own field; the spin box is the control
+        # A scroll bar takes no focus and is read by its role; the scroll area is the stop.
+        interactive = isinstance(widget, INTERACTIVE) and not isinstance(widget, QScrollBar)
+        interactive = interactive or bool(widget.property("matrixEntry"))
+        if interactive and shown(widget, top):
+            found.append(widget)
+    return found
+
+
+def groups(window):
+    """The docks that share a place as tabs, each group in its tabs' order."""
+    right = [window.docks[n] for n in ("steps", "frame", "plane", "errata", "practice")]
+    bottom = [window.docks["matrix"], window.docks["compare"]]
+    return right, bottom
+
+
+def show_tabs(window, qtbot, index):
+    """Bring the ``index``-th tab of each group to the front."""
+    for group in groups(window):
+        group[index % len(group)].raise_()
+    qtbot.waitUntil(lambda: all(on_screen(g[index % len(g)]) for g in groups(window)))
+
+
+def unnamed(top):
+    return [
+        f"{type(w).__name__} {w.objectName()!r} in {type(w.parentWidget()).__name__}"
+        for w in controls_of(top)
+        if not spoken_name(w).strip()
+    ]
+
+
+def test_every_control_and_matrix_entry_has_a_spoken_name(window, qtbot):
+    missing = []
+    for index in range(5):
+        show_tabs(window, qtbot, index)
+        missing += unnamed(window)
+    assert missing == []
+    for dialog in (window.two_turns, window.matrix_to_axis):
+        dialog.show()
+        qtbot.waitExposed(dialog)
+        assert unnamed(dialog) == [], dialog.windowTitle()
+        assert len(controls_of(dialog)) >= 4
+        dialog.close()
+
+    box = window.axis_editor.direction.boxes[0]
+    assert box.accessibleName() == "Direction c, x component"
+    assert QAccessible.queryAccessibleInterface(box).text(QAccessible.Text.Value) == "1"
+    assert window.axis_editor.point.boxes[2].accessibleName() == "Point u, z component"
+
+    window.docks["matrix"].raise_()
+    window.state.set_axis((0, 0, 0), (1, 0, 0))
+    window.state.set_angle(-21.47)
+    entry = window.matrix_panel.rotation.cells[1][2]
+    # r23 = −sin θ for a turn about X: the name follows the shown value.
+    qtbot.waitUntil(lambda: entry.text() == "0.3660")
+    assert entry.accessibleName() == "R, row 2, column 3, 0.3660"
+    assert spoken_name(entry) == "R, row 2, column 3, 0.3660"
+    window.state.set_angle(30.0)
+    qtbot.waitUntil(lambda: entry.text() == "−0.5000")
+    assert entry.accessibleName() == "R, row 2, column 3, −0.5000"
+    corner = window.matrix_panel.matrix.cells[3][3]
+    assert corner.accessibleName() == "M, row 4, column 4, 1.0000"
+
+
+def walk(window, qtbot, key, modifier=Qt.KeyboardModifier.NoModifier, limit=400):
+    """Press ``key`` from the scene until the focus comes back to it; the widgets on the way."""
+    window.plotter.setFocus()
+    qtbot.waitUntil(window.plotter.hasFocus)
+    visited = []
+    for _ in range(limit):
+        qtbot.keyClick(QApplication.focusWidget(), key, modifier)
+        focus = QApplication.focusWidget()
+        if focus is window.plotter:
+            return visited
+        assert focus is not None and focus.window() is window, "Tab left the window"
+        visited.append(focus)
+    raise AssertionError(f"Tab did not come back to the scene: a trap at {visited[-3:]}")
+
+
+def test_tab_goes_round_every_control_of_every_panel_in_a_stable_order(window, qtbot):
+    for index in range(5):
+        show_tabs(window, qtbot, index)
+        forward = walk(window, qtbot, Qt.Key.Key_Tab)
+        assert all(shown(w, window) for w in forward), "Tab went into a hidden tab"
+        assert len(set(forward)) == len(forward), "a control was reached twice in one round"
+        expected = {
+            w
+            for w in controls_of(window)
+            if w.isEnabled()
+            and not (isinstance(w, QTabBar) and w.parentWidget() is window)
+            and (w.focusPolicy() & Qt.FocusPolicy.TabFocus)
+        }
+        # Of a matrix only the current entry is a stop; the arrow keys reach the others.
+        expected = {w for w in expected if not w.property("matrixEntry")}
+        entries = [w for w in forward if w.property("matrixEntry")]
+        assert expected - set(forward) == set(), f"not reached with tabs at {index}"
+        assert entries, "no matrix is reachable"
+        # Pane by pane: the scene, then the docks in the order F6 visits them.
+        docks = [enclosing_dock(w) for w in forward]
+        order = [d for i, d in enumerate(docks) if d is not None and d not in docks[:i]]
+        assert order == [d for d in window.docks.values() if d in order]
+        assert walk(window, qtbot, Qt.Key.Key_Tab) == forward, "the order changed"
+        backward = walk(window, qtbot, Qt.Key.Key_Backtab, Qt.KeyboardModifier.ShiftModifier)
+        assert backward == forward[::-1]
+
+
+def test_f6_goes_scene_each_dock_scene_and_matrix_arrows_are_not_the_angle(window, qtbot):
+    window.docks["plane"].close()
+    expected = [d for d in window.docks.values() if d is not window.docks["plane"]]
+    for dock in expected:
+        qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_F6)
+        qtbot.waitUntil(lambda d=dock: QApplication.focusWidget() is d.widget())
+        assert on_screen(dock), f"{dock.windowTitle()} was not brought to the front"
+    qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_F6)
+    assert QApplication.focusWidget() is window.plotter
+    qtbot.keyClick(window.plotter, Qt.Key.Key_F6, Qt.KeyboardModifier.ShiftModifier)
+    assert QApplication.focusWidget() is expected[-1].widget()
+    assert window.access.cycle.next_action in window.menus["View"].actions()
+
+    window.docks["matrix"].raise_()
+    rotation = window.matrix_panel.rotation
+    qtbot.waitUntil(lambda: on_screen(rotation))
+    rotation.current_cell().setFocus()
+    angle = window.state.lesson.angle
+    for key in (Qt.Key.Key_Right, Qt.Key.Key_Down, Qt.Key.Key_Right):
+        qtbot.keyClick(QApplication.focusWidget(), key)
+    assert QApplication.focusWidget() is rotation.cells[1][2]
+    qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Home)
+    assert QApplication.focusWidget() is rotation.cells[0][0]
+    qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_End)
+    assert QApplication.focusWidget() is rotation.cells[2][2]
+    assert window.state.lesson.angle == angle, "the arrows in a matrix turned the model"
+    # The Tab stop is now the last entry visited, so Tab comes back where the reader was.
+    assert rotation.cells[2][2].focusPolicy() & Qt.FocusPolicy.TabFocus
+    assert not rotation.cells[0][0].focusPolicy() & Qt.FocusPolicy.TabFocus
+
+
+def menu_actions(menu, found):
+    for action in menu.actions():
+        if action.menu() is not None:
+            menu_actions(action.menu(), found)
+        elif not action.isSeparator():
+            found.append((menu.title(), action))
+    return found
+
+
+def test_no_two_actions_share_a_key_and_menu_actions_have_keys(window):
+    keys = {}
+    for action in window.findChildren(type(window.play_action)):
+        for sequence in action.shortcuts():
+            text = sequence.toString(QKeySequence.SequenceFormat.PortableText)
+            assert keys.setdefault(text, action.text()) == action.text(), f"{text} twice"
+    assert {"F6", "Shift+F6", "G", "C", "H", "Alt+1", "Ctrl+Shift+H"} <= set(keys)
+    found = []
+    for top in window.menuBar().actions():
+        menu_actions(top.menu(), found)
+    # One choice among many (a theme, a language, a built-in model) is made in its menu,
+    # opened with its Alt key; so are the About box and the second way to open a model file.
+    keyless = [
+        (title, action.text())
+        for title, action in found
+        if action.shortcut().isEmpty()
+        and not (action.actionGroup() is not None and action.actionGroup().isExclusive())
+    ]
+    assert sorted(keyless) == [("&Help", "&About freerot"), ("&Model", "Open a model file…")]
+
+
+def test_a_play_is_announced_at_most_once_a_interval_and_where_it_stops(state, qtbot):
+    label = QLabel()
+    qtbot.addWidget(label)
+    announcer = Announcer(state, label, interval=0.3, settle=0.05)
+    for tenth in range(200):
+        state.set_angle(tenth / 10)
+    qtbot.waitUntil(lambda: bool(announcer.announced), timeout=2000)
+    assert announcer.announced == ["The whole rotation, θ = 19.9°"]
+    assert label.accessibleName() == announcer.announced[-1]
+
+    from app.qt.animation import Animator
+
+    animator = Animator(state)
+    announcer.watch_player(animator.playing_changed)
+    animator.mode = "spin"
+    animator.speed = 90.0
+    animator.start()
+    qtbot.wait(1000)
+    animator.stop()
+    during = announcer.announced[1:]
+    assert 1 <= len(during) <= 1.0 / 0.3 + 2
+    assert during[-1] == f"The whole rotation, θ = {state.lesson.angle:.1f}°".replace("-", "−")
+
+    state.set_step(3)
+    qtbot.waitUntil(lambda: announcer.announced[-1].startswith("Step 3 of 7: "), timeout=2000)
+    assert announcer.announced[-1].endswith(f"θ = {state.lesson.angle:.1f}°".replace("-", "−"))
+
+
+def test_a_matrix_is_one_tab_stop_whose_arrows_move_between_named_entries(qtbot):
+    view = MatrixView(2, 3, name="S")
+    qtbot.addWidget(view)
+    import numpy as np
+
+    view.set_matrix(np.arange(6.0).reshape(2, 3) / 4)
+    stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
+    assert stops == [view.cells[0][0]]
+    assert view.cells[1][2].accessibleName() == "S, row 2, column 3, 1.2500"
+    assert view.accessibleName() == "S, 2 by 3 matrix"
