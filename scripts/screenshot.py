@@ -5,11 +5,12 @@
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
-        [--theme system|light|dark] [--language en|zh_CN] [--first-launch]
+        [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--tabs N]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
-to the screen as a first launch does, instead of ``--size``. ``--about`` opens
+to the screen as a first launch does, instead of ``--size``. ``--tabs N`` presses Tab N
+times from the scene, to show where the focus ring stands. ``--about`` opens
 Help > About and paints it over the middle of the window. ``--practice-demo`` types an answer
 with one wrong entry and checks it, to show the verdicts.
 """
@@ -58,6 +59,7 @@ def main() -> None:
     parser.add_argument("--theme", default="system")
     parser.add_argument("--language", default="")
     parser.add_argument("--first-launch", action="store_true")
+    parser.add_argument("--tabs", type=int, default=0, help="press Tab this many times")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -124,6 +126,15 @@ def main() -> None:
         QTimer.singleShot(1000, lambda: about_dialog.append(window.show_about()))
 
     def grab() -> None:
+        if args.tabs:
+            from PySide6.QtCore import Qt
+            from PySide6.QtTest import QTest
+
+            window.activateWindow()
+            window.plotter.setFocus()
+            for _ in range(args.tabs):
+                QTest.keyClick(window.focusWidget() or window.plotter, Qt.Key.Key_Tab)
+            QApplication.processEvents()
         if args.scroll:
             from PySide6.QtWidgets import QScrollArea
 

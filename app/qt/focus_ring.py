@@ -80,7 +80,8 @@ class FocusRing(QWidget):
         if widget is None or not widget.isVisible():
             self.hide()
             return
-        margin = WIDTH + GAP
+        # A pane's scroll area fills its dock, where a ring outside it would be cut off.
+        margin = 0 if isinstance(widget, QAbstractScrollArea) else WIDTH + GAP
         self.setGeometry(widget.geometry().adjusted(-margin, -margin, margin, margin))
         self.show()
         self.raise_()

@@ -54,6 +54,7 @@ class KeyboardAccess(QObject):
         self._key(window, window.handles_action, keys.HANDLES_KEY)
         for name, key in keys.DOCK_KEYS.items():
             self._key(window, window.docks[name].toggleViewAction(), key)
+        self._type_orbit(window)
         self.announcer = Announcer(window.state, window.status)
         self.announcer.watch_player(window.animator.playing_changed)
         self.announcer.watch_player(window.step_player.playing_changed)
@@ -61,6 +62,21 @@ class KeyboardAccess(QObject):
         editor.orbit_of = window.orbit_point
         window.library.loaded.connect(lambda *_: editor.refresh_orbit())
         editor.refresh_orbit()
+
+    def _type_orbit(self, window: MainWindow) -> None:
+        """Model ▸ Type the orbit point, beside picking it, for the keyboard and small screens."""
+        menu = window.menus["Model"]
+        action = QAction(self.tr("Type the orbit point p…"), window)
+        action.triggered.connect(window.axis_editor.ask_orbit_point)
+        picks = menu.actions()
+        # After the picking actions, which end at the second separator.
+        separators = [a for a in picks if a.isSeparator()]
+        if len(separators) > 1:
+            menu.insertAction(separators[1], action)
+        else:
+            menu.addAction(action)
+        self._key(window, action, keys.TYPE_ORBIT_KEY)
+        self.type_orbit_action = action
 
     @staticmethod
     def _key(window: MainWindow, action: QAction, key: str) -> None:

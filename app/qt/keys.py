@@ -93,6 +93,8 @@ VIEW_KEYS = {
     "world_axes": "Shift+X",
     "wrong_ghost": "Shift+P",
 }
+#: The key to type the orbit point, beside O that picks it.
+TYPE_ORBIT_KEY = "Shift+O"
 #: The key for the axis handles in the scene.
 HANDLES_KEY = "H"
 #: Alt+1 … Alt+8 show or hide the docks, in the order of the View menu.

@@ -175,90 +175,90 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="118"/>
-        <location filename="../widgets/axis_editor.py" line="146"/>
-        <location filename="../widgets/axis_editor.py" line="210"/>
+        <location filename="../widgets/axis_editor.py" line="137"/>
+        <location filename="../widgets/axis_editor.py" line="165"/>
+        <location filename="../widgets/axis_editor.py" line="229"/>
         <source>Point u</source>
         <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="120"/>
-        <location filename="../widgets/axis_editor.py" line="151"/>
-        <location filename="../widgets/axis_editor.py" line="209"/>
+        <location filename="../widgets/axis_editor.py" line="139"/>
+        <location filename="../widgets/axis_editor.py" line="170"/>
+        <location filename="../widgets/axis_editor.py" line="228"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="123"/>
-        <location filename="../widgets/axis_editor.py" line="139"/>
-        <location filename="../widgets/axis_editor.py" line="212"/>
+        <location filename="../widgets/axis_editor.py" line="142"/>
+        <location filename="../widgets/axis_editor.py" line="158"/>
+        <location filename="../widgets/axis_editor.py" line="231"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="126"/>
+        <location filename="../widgets/axis_editor.py" line="145"/>
         <source>Farthest</source>
         <translation>最远点</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="128"/>
-        <location filename="../widgets/axis_editor.py" line="133"/>
+        <location filename="../widgets/axis_editor.py" line="147"/>
+        <location filename="../widgets/axis_editor.py" line="152"/>
         <source>Follow the model&apos;s vertex farthest from the axis, as at the start</source>
         <translation>跟随模型上离轴最远的顶点，与开始时相同</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="132"/>
+        <location filename="../widgets/axis_editor.py" line="151"/>
         <source>Orbit point: the farthest vertex</source>
         <translation>轨迹点：最远的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="140"/>
+        <location filename="../widgets/axis_editor.py" line="159"/>
         <source>The point whose circle about the axis is drawn, picked with O or typed</source>
         <translation>绘制其绕轴圆周的点，可按 O 拾取或直接输入</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="147"/>
+        <location filename="../widgets/axis_editor.py" line="166"/>
         <source>A point on the axis; the arrow keys move it by 0.1</source>
         <translation>轴上的一点；方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="152"/>
+        <location filename="../widgets/axis_editor.py" line="171"/>
         <source>The axis direction; any length but zero</source>
         <translation>轴的方向；长度任意但不能为零</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="164"/>
+        <location filename="../widgets/axis_editor.py" line="183"/>
         <source>Along:</source>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="169"/>
+        <location filename="../widgets/axis_editor.py" line="188"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="171"/>
+        <location filename="../widgets/axis_editor.py" line="190"/>
         <source>Direction along %1</source>
         <translation>方向沿 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="175"/>
+        <location filename="../widgets/axis_editor.py" line="194"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="211"/>
+        <location filename="../widgets/axis_editor.py" line="230"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="215"/>
+        <location filename="../widgets/axis_editor.py" line="234"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="241"/>
+        <location filename="../widgets/axis_editor.py" line="268"/>
         <source>unit c = %1</source>
         <translation>单位向量 c = %1</translation>
     </message>
@@ -497,6 +497,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../keyboard_access.py" line="45"/>
         <source>Status</source>
         <translation>状态</translation>
+    </message>
+    <message>
+        <location filename="../keyboard_access.py" line="69"/>
+        <source>Type the orbit point p…</source>
+        <translation>输入轨迹点 p…</translation>
     </message>
 </context>
 <context>
@@ -1228,6 +1233,20 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../texts.py" line="233"/>
         <source>Chair</source>
         <translation>椅子</translation>
+    </message>
+</context>
+<context>
+    <name>OrbitPointDialog</name>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="103"/>
+        <location filename="../widgets/axis_editor.py" line="107"/>
+        <source>Orbit point p</source>
+        <translation>轨迹点 p</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="108"/>
+        <source>p:</source>
+        <translation>p：</translation>
     </message>
 </context>
 <context>

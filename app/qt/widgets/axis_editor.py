@@ -95,6 +95,25 @@ class TwoPointsDialog(QDialog):
         self.accept()
 
 
+class OrbitPointDialog(QDialog):
+    """Type the orbit point p, for a keyboard or a screen where the axis panel has no room."""
+
+    def __init__(self, point: Sequence[float], parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Orbit point p"))
+        form = QFormLayout(self)
+        self.point = VectorEdit()
+        self.point.set_value(point)
+        accessible.name_components(self.point.boxes, self.tr("Orbit point p"))
+        form.addRow(self.tr("p:"), self.point)
+        buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
+        )
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+
+
 class AxisEditor(QWidget):
     """Edit the axis: u and c as three fields each, with inline validation.
 
@@ -139,6 +158,9 @@ class AxisEditor(QWidget):
             self.tr("Orbit point p"),
             self.tr("The point whose circle about the axis is drawn, picked with O or typed"),
         )
+        # Shown by set_compact(False) only: on a small screen the row would cost the scene a row.
+        for widget in (self.orbit_label, self.orbit, self.farthest):
+            widget.setVisible(False)
         #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
         self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
         accessible.name_components(
@@ -216,13 +238,21 @@ class AxisEditor(QWidget):
         )
         self.message.show()
 
-    def _set_orbit(self, point: Sequence[float] | None) -> None:
+    def ask_orbit_point(self) -> bool:
+        """Ask for the orbit point in a dialog; whether one was set."""
+        dialog = OrbitPointDialog(self.orbit.value(), self)
+        if not dialog.exec():
+            return False
+        return self._set_orbit(dialog.point.value())
+
+    def _set_orbit(self, point: Sequence[float] | None) -> bool:
         try:
             self.state.set_orbit_point(point)
         except ValueError as error:
             self.show_error(str(error))
-            return
+            return False
         self.message.hide()
+        return True
 
     def _on_edit(self) -> None:
         self.apply(self.point.value(), self.direction.value())

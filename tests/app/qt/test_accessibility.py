@@ -215,7 +215,7 @@ def test_no_two_actions_share_a_key_and_menu_actions_have_keys(window):
         for sequence in action.shortcuts():
             text = sequence.toString(QKeySequence.SequenceFormat.PortableText)
             assert keys.setdefault(text, action.text()) == action.text(), f"{text} twice"
-    assert {"F6", "Shift+F6", "G", "C", "H", "Alt+1", "Ctrl+Shift+H"} <= set(keys)
+    assert {"F6", "Shift+F6", "G", "C", "H", "Alt+1", "Ctrl+Shift+H", "Shift+O"} <= set(keys)
     found = []
     for top in window.menuBar().actions():
         menu_actions(top.menu(), found)
@@ -268,3 +268,41 @@ def test_a_matrix_is_one_tab_stop_whose_arrows_move_between_named_entries(qtbot)
     assert stops == [view.cells[0][0]]
     assert view.cells[1][2].accessibleName() == "S, row 2, column 3, 1.2500"
     assert view.accessibleName() == "S, 2 by 3 matrix"
+
+
+def test_the_axis_point_and_the_orbit_point_are_set_by_keys_alone(state, qtbot):
+    from PySide6.QtCore import QTimer
+
+    from app.qt.widgets.axis_editor import AxisEditor, OrbitPointDialog
+
+    editor = AxisEditor(state)
+    editor.set_compact(False)
+    qtbot.addWidget(editor)
+    editor.show()
+    qtbot.waitExposed(editor)
+    editor.activateWindow()
+    box = editor.point.boxes[0]
+    box.setFocus()
+    qtbot.keyClick(box, Qt.Key.Key_Up)
+    qtbot.keyClick(box, Qt.Key.Key_Up)
+    assert state.lesson.point[0] == 0.2, "Up moves u by 0.1"
+    orbit_y = editor.orbit.boxes[1]
+    orbit_y.setFocus()
+    orbit_y.selectAll()
+    qtbot.keyClicks(orbit_y, "1e-9")
+    qtbot.keyClick(orbit_y, Qt.Key.Key_Return)
+    assert state.lesson.orbit_point == (0.0, 1e-9, 0.0)
+    assert editor.farthest.isEnabled()
+    qtbot.keyClick(editor.farthest, Qt.Key.Key_Space)
+    assert state.lesson.orbit_point is None
+
+    def answer():
+        dialog = QApplication.activeModalWidget()
+        assert isinstance(dialog, OrbitPointDialog)
+        assert unnamed(dialog) == []
+        dialog.point.boxes[2].setValue(-2.5)
+        dialog.accept()
+
+    QTimer.singleShot(0, answer)
+    assert editor.ask_orbit_point()
+    assert state.lesson.orbit_point == (0.0, 1e-9, -2.5)
