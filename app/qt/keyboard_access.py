@@ -58,10 +58,7 @@ class KeyboardAccess(QObject):
         self.announcer = Announcer(window.state, window.status)
         self.announcer.watch_player(window.animator.playing_changed)
         self.announcer.watch_player(window.step_player.playing_changed)
-        editor = window.axis_editor
-        editor.orbit_of = window.orbit_point
-        window.library.loaded.connect(lambda *_: editor.refresh_orbit())
-        editor.refresh_orbit()
+        window.axis_editor.orbit_of = window.orbit_point
 
     def _type_orbit(self, window: MainWindow) -> None:
         """Model ▸ Type the orbit point, beside picking it, for the keyboard and small screens."""

@@ -175,65 +175,42 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="137"/>
-        <location filename="../widgets/axis_editor.py" line="165"/>
-        <location filename="../widgets/axis_editor.py" line="229"/>
+        <location filename="../widgets/axis_editor.py" line="160"/>
+        <location filename="../widgets/axis_editor.py" line="166"/>
+        <location filename="../widgets/axis_editor.py" line="230"/>
         <source>Point u</source>
-        <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="139"/>
-        <location filename="../widgets/axis_editor.py" line="170"/>
-        <location filename="../widgets/axis_editor.py" line="228"/>
+        <location filename="../widgets/axis_editor.py" line="162"/>
+        <location filename="../widgets/axis_editor.py" line="171"/>
+        <location filename="../widgets/axis_editor.py" line="229"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="142"/>
-        <location filename="../widgets/axis_editor.py" line="158"/>
-        <location filename="../widgets/axis_editor.py" line="231"/>
+        <location filename="../widgets/axis_editor.py" line="232"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="145"/>
-        <source>Farthest</source>
-        <translation>最远点</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="147"/>
-        <location filename="../widgets/axis_editor.py" line="152"/>
-        <source>Follow the model&apos;s vertex farthest from the axis, as at the start</source>
-        <translation>跟随模型上离轴最远的顶点，与开始时相同</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="151"/>
-        <source>Orbit point: the farthest vertex</source>
-        <translation>轨迹点：最远的顶点</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="159"/>
-        <source>The point whose circle about the axis is drawn, picked with O or typed</source>
-        <translation>绘制其绕轴圆周的点，可按 O 拾取或直接输入</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="166"/>
+        <location filename="../widgets/axis_editor.py" line="167"/>
         <source>A point on the axis; the arrow keys move it by 0.1</source>
         <translation>轴上的一点；方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="171"/>
+        <location filename="../widgets/axis_editor.py" line="172"/>
         <source>The axis direction; any length but zero</source>
         <translation>轴的方向；长度任意但不能为零</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="183"/>
+        <location filename="../widgets/axis_editor.py" line="186"/>
         <source>Along:</source>
+        <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="188"/>
+        <location filename="../widgets/axis_editor.py" line="192"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
@@ -243,22 +220,22 @@ Spin: turn on from the current angle.</source>
         <translation>方向沿 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="194"/>
+        <location filename="../widgets/axis_editor.py" line="197"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="230"/>
+        <location filename="../widgets/axis_editor.py" line="231"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="234"/>
+        <location filename="../widgets/axis_editor.py" line="235"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="268"/>
+        <location filename="../widgets/axis_editor.py" line="275"/>
         <source>unit c = %1</source>
         <translation>单位向量 c = %1</translation>
     </message>
@@ -499,7 +476,7 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../keyboard_access.py" line="69"/>
+        <location filename="../keyboard_access.py" line="66"/>
         <source>Type the orbit point p…</source>
         <translation>输入轨迹点 p…</translation>
     </message>
@@ -1238,15 +1215,30 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>OrbitPointDialog</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="103"/>
-        <location filename="../widgets/axis_editor.py" line="107"/>
+        <location filename="../widgets/axis_editor.py" line="112"/>
+        <location filename="../widgets/axis_editor.py" line="119"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="108"/>
+        <location filename="../widgets/axis_editor.py" line="120"/>
+        <source>The arrow keys move it by 0.1</source>
+        <translation>方向键每次移动 0.1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="122"/>
         <source>p:</source>
         <translation>p：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="127"/>
+        <source>Farthest vertex</source>
+        <translation>最远的顶点</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="130"/>
+        <source>Follow the model&apos;s vertex farthest from the axis, as at the start</source>
+        <translation>跟随模型上离轴最远的顶点，与开始时相同</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -96,22 +97,47 @@ class TwoPointsDialog(QDialog):
 
 
 class OrbitPointDialog(QDialog):
-    """Type the orbit point p, for a keyboard or a screen where the axis panel has no room."""
+    """Type the orbit point p, whose circle about the axis the scene draws.
+
+    Picking it on the model (O) needs a mouse; here three fields do, and
+    "Farthest vertex" goes back to the point the scene chooses by itself.
+
+    Attributes
+    ----------
+    farthest : bool
+        Whether the dialog was left with "Farthest vertex".
+    """
 
     def __init__(self, point: Sequence[float], parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWindowTitle(self.tr("Orbit point p"))
+        self.farthest = False
         form = QFormLayout(self)
         self.point = VectorEdit()
         self.point.set_value(point)
-        accessible.name_components(self.point.boxes, self.tr("Orbit point p"))
+        accessible.name_components(
+            self.point.boxes,
+            self.tr("Orbit point p"),
+            self.tr("The arrow keys move it by 0.1"),
+        )
         form.addRow(self.tr("p:"), self.point)
         buttons = QDialogButtonBox(
             QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
         )
+        self.farthest_button = buttons.addButton(
+            self.tr("Farthest vertex"), QDialogButtonBox.ButtonRole.ResetRole
+        )
+        self.farthest_button.setToolTip(
+            self.tr("Follow the model's vertex farthest from the axis, as at the start")
+        )
+        self.farthest_button.clicked.connect(self._choose_farthest)
         buttons.accepted.connect(self.accept)
         buttons.rejected.connect(self.reject)
         form.addRow(buttons)
+
+    def _choose_farthest(self) -> None:
+        self.farthest = True
+        self.accept()
 
 
 class AxisEditor(QWidget):
@@ -122,10 +148,8 @@ class AxisEditor(QWidget):
     """
 
     def set_compact(self, compact: bool) -> None:
-        """Leave out the unit direction and the orbit point, to save rows on a projector."""
+        """Leave out the unit direction, which the status bar also shows, to save a row."""
         self.unit.setVisible(not compact)
-        for widget in (self.orbit_label, self.orbit, self.farthest):
-            widget.setVisible(not compact)
 
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -138,31 +162,6 @@ class AxisEditor(QWidget):
         grid.addWidget(self.point, 0, 1)
         grid.addWidget(heading(self.tr("Direction c")), 1, 0)
         grid.addWidget(self.direction, 1, 1)
-        self.orbit = VectorEdit()
-        self.orbit_label = heading(self.tr("Orbit point p"))
-        grid.addWidget(self.orbit_label, 2, 0)
-        grid.addWidget(self.orbit, 2, 1)
-        self.farthest = QPushButton(self.tr("Farthest"))
-        self.farthest.setToolTip(
-            self.tr("Follow the model's vertex farthest from the axis, as at the start")
-        )
-        accessible.name(
-            self.farthest,
-            self.tr("Orbit point: the farthest vertex"),
-            self.tr("Follow the model's vertex farthest from the axis, as at the start"),
-        )
-        self.farthest.clicked.connect(lambda: self._set_orbit(None))
-        grid.addWidget(self.farthest, 2, 2)
-        accessible.name_components(
-            self.orbit.boxes,
-            self.tr("Orbit point p"),
-            self.tr("The point whose circle about the axis is drawn, picked with O or typed"),
-        )
-        # Shown by set_compact(False) only: on a small screen the row would cost the scene a row.
-        for widget in (self.orbit_label, self.orbit, self.farthest):
-            widget.setVisible(False)
-        #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
-        self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
         accessible.name_components(
             self.point.boxes,
             self.tr("Point u"),
@@ -173,6 +172,8 @@ class AxisEditor(QWidget):
             self.tr("Direction c"),
             self.tr("The axis direction; any length but zero"),
         )
+        #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
+        self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
         layout.addLayout(grid)
         self.unit = QLabel()
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
@@ -185,23 +186,21 @@ class AxisEditor(QWidget):
         presets = QHBoxLayout()
         presets.addWidget(QLabel(self.tr("Along:")))
         self.preset_buttons: dict[str, QPushButton] = {}
-        for name_text, direction in PRESETS:
-            button = QPushButton(name_text)
+        for name, direction in PRESETS:
+            button = QPushButton(name)
+            accessible.name(button, tr_args(self.tr("Direction along %1"), name))
             button.setToolTip(
                 tr_args(self.tr("Direction c = %1, through the current u"), vector(direction, 0))
             )
-            accessible.name(button, tr_args(self.tr("Direction along %1"), name_text))
             button.clicked.connect(lambda _=False, d=direction: self.apply(self.point.value(), d))
             presets.addWidget(button)
-            self.preset_buttons[name_text] = button
+            self.preset_buttons[name] = button
         self.two_points = QPushButton(self.tr("Through two points…"))
         self.two_points.clicked.connect(self._ask_two_points)
         presets.addWidget(self.two_points)
         layout.addLayout(presets)
         for box in (*self.point.boxes, *self.direction.boxes):
             box.valueChanged.connect(self._on_edit)
-        for box in self.orbit.boxes:
-            box.valueChanged.connect(lambda _: self._set_orbit(self.orbit.value()))
         state.changed.connect(self._on_lesson_change)
         self._on_lesson_change(state.lesson)
 
@@ -239,15 +238,20 @@ class AxisEditor(QWidget):
         self.message.show()
 
     def ask_orbit_point(self) -> bool:
-        """Ask for the orbit point in a dialog; whether one was set."""
-        dialog = OrbitPointDialog(self.orbit.value(), self)
+        """Ask for the orbit point in a dialog, from the one drawn now; whether it changed."""
+        lesson = self.state.lesson
+        point: Sequence[float] = (0.0, 0.0, 0.0)
+        if lesson.orbit_point is not None:
+            point = lesson.orbit_point
+        elif self.orbit_of is not None:
+            # While the model is being read, start from the origin.
+            with contextlib.suppress(ModelLoadError):
+                point = tuple(float(v) for v in self.orbit_of(lesson))
+        dialog = OrbitPointDialog(point, self)
         if not dialog.exec():
             return False
-        return self._set_orbit(dialog.point.value())
-
-    def _set_orbit(self, point: Sequence[float] | None) -> bool:
         try:
-            self.state.set_orbit_point(point)
+            self.state.set_orbit_point(None if dialog.farthest else dialog.point.value())
         except ValueError as error:
             self.show_error(str(error))
             return False
@@ -269,20 +273,3 @@ class AxisEditor(QWidget):
         if self.direction.value() != tuple(lesson.direction):
             self.direction.set_value(lesson.direction)
         self.unit.setText(tr_args(self.tr("unit c = %1"), vector(lesson.axis.direction)))
-        self.refresh_orbit(lesson)
-
-    def refresh_orbit(self, lesson: Lesson | None = None) -> None:
-        """Show the orbit point the scene draws, as when the model has been read."""
-        lesson = lesson if lesson is not None else self.state.lesson
-        if lesson.orbit_point is not None:
-            point = tuple(lesson.orbit_point)
-        elif self.orbit_of is not None:
-            try:
-                point = tuple(float(v) for v in self.orbit_of(lesson))
-            except ModelLoadError:
-                return  # the model is being read: shown once it is
-        else:
-            point = self.orbit.value()
-        if self.orbit.value() != point:
-            self.orbit.set_value(point)
-        self.farthest.setEnabled(lesson.orbit_point is not None)

@@ -1,5 +1,6 @@
 """A screen reader's names, the Tab order, F6 between panes, the menu keys and the announcements."""
 
+import numpy as np
 import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAccessible, QKeySequence
@@ -170,6 +171,13 @@ def test_tab_goes_round_every_control_of_every_panel_in_a_stable_order(window, q
 
 
 def test_f6_goes_scene_each_dock_scene_and_matrix_arrows_are_not_the_angle(window, qtbot):
+    # The VTK widget itself lets Tab go: QWidget.event moves the focus before VTK sees the key.
+    cycle = window.access.cycle
+    QApplication.instance().removeEventFilter(cycle)
+    qtbot.keyClick(window.plotter, Qt.Key.Key_Tab)
+    assert QApplication.focusWidget() is not window.plotter
+    QApplication.instance().installEventFilter(cycle)
+    window.plotter.setFocus()
     window.docks["plane"].close()
     expected = [d for d in window.docks.values() if d is not window.docks["plane"]]
     for dock in expected:
@@ -261,8 +269,6 @@ def test_a_play_is_announced_at_most_once_a_interval_and_where_it_stops(state, q
 def test_a_matrix_is_one_tab_stop_whose_arrows_move_between_named_entries(qtbot):
     view = MatrixView(2, 3, name="S")
     qtbot.addWidget(view)
-    import numpy as np
-
     view.set_matrix(np.arange(6.0).reshape(2, 3) / 4)
     stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
     assert stops == [view.cells[0][0]]
@@ -276,7 +282,6 @@ def test_the_axis_point_and_the_orbit_point_are_set_by_keys_alone(state, qtbot):
     from app.qt.widgets.axis_editor import AxisEditor, OrbitPointDialog
 
     editor = AxisEditor(state)
-    editor.set_compact(False)
     qtbot.addWidget(editor)
     editor.show()
     qtbot.waitExposed(editor)
@@ -286,23 +291,32 @@ def test_the_axis_point_and_the_orbit_point_are_set_by_keys_alone(state, qtbot):
     qtbot.keyClick(box, Qt.Key.Key_Up)
     qtbot.keyClick(box, Qt.Key.Key_Up)
     assert state.lesson.point[0] == 0.2, "Up moves u by 0.1"
-    orbit_y = editor.orbit.boxes[1]
-    orbit_y.setFocus()
-    orbit_y.selectAll()
-    qtbot.keyClicks(orbit_y, "1e-9")
-    qtbot.keyClick(orbit_y, Qt.Key.Key_Return)
-    assert state.lesson.orbit_point == (0.0, 1e-9, 0.0)
-    assert editor.farthest.isEnabled()
-    qtbot.keyClick(editor.farthest, Qt.Key.Key_Space)
-    assert state.lesson.orbit_point is None
 
-    def answer():
+    def type_into_dialog(keys):
         dialog = QApplication.activeModalWidget()
         assert isinstance(dialog, OrbitPointDialog)
         assert unnamed(dialog) == []
-        dialog.point.boxes[2].setValue(-2.5)
-        dialog.accept()
+        keys(dialog)
 
-    QTimer.singleShot(0, answer)
+    def type_y(dialog):
+        z = dialog.point.boxes[2]
+        z.setFocus()
+        qtbot.keyClick(z, Qt.Key.Key_Down)  # a key moves p by 0.1
+        field = dialog.point.boxes[1]
+        field.setFocus()
+        field.selectAll()
+        qtbot.keyClicks(field, "1e-9")
+        qtbot.keyClick(field, Qt.Key.Key_Return)  # the value, then the dialog's OK
+
+    editor.orbit_of = lambda lesson: np.array([0.5, 0.0, 0.0])
+    QTimer.singleShot(0, lambda: type_into_dialog(type_y))
     assert editor.ask_orbit_point()
-    assert state.lesson.orbit_point == (0.0, 1e-9, -2.5)
+    assert state.lesson.orbit_point == (0.5, 1e-9, -0.1)
+
+    QTimer.singleShot(0, lambda: type_into_dialog(lambda d: d.farthest_button.click()))
+    assert editor.ask_orbit_point()
+    assert state.lesson.orbit_point is None
+
+    QTimer.singleShot(0, lambda: type_into_dialog(lambda d: d.reject()))
+    assert not editor.ask_orbit_point()
+    assert state.lesson.orbit_point is None
