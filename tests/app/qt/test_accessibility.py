@@ -170,7 +170,30 @@ def test_tab_goes_round_every_control_of_every_panel_in_a_stable_order(window, q
         assert backward == forward[::-1]
 
 
-def test_f6_goes_scene_each_dock_scene_and_matrix_arrows_are_not_the_angle(window, qtbot):
+def check_menu_keys(window):
+    """No two actions share a key, and every menu action has one but the menu-only choices."""
+    keys = {}
+    for action in window.findChildren(type(window.play_action)):
+        for sequence in action.shortcuts():
+            text = sequence.toString(QKeySequence.SequenceFormat.PortableText)
+            assert keys.setdefault(text, action.text()) == action.text(), f"{text} twice"
+    assert {"F6", "Shift+F6", "G", "C", "H", "Alt+1", "Ctrl+Shift+H", "Shift+O"} <= set(keys)
+    found = []
+    for top in window.menuBar().actions():
+        menu_actions(top.menu(), found)
+    # One choice among many (a theme, a language, a built-in model) is made in its menu,
+    # opened with its Alt key; so are the About box and the second way to open a model file.
+    keyless = [
+        (title, action.text())
+        for title, action in found
+        if action.shortcut().isEmpty()
+        and not (action.actionGroup() is not None and action.actionGroup().isExclusive())
+    ]
+    assert sorted(keyless) == [("&Help", "&About freerot"), ("&Model", "Open a model file…")]
+
+
+def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_stay(window, qtbot):
+    check_menu_keys(window)
     # The VTK widget itself lets Tab go: QWidget.event moves the focus before VTK sees the key.
     cycle = window.access.cycle
     QApplication.instance().removeEventFilter(cycle)
@@ -215,27 +238,6 @@ def menu_actions(menu, found):
         elif not action.isSeparator():
             found.append((menu.title(), action))
     return found
-
-
-def test_no_two_actions_share_a_key_and_menu_actions_have_keys(window):
-    keys = {}
-    for action in window.findChildren(type(window.play_action)):
-        for sequence in action.shortcuts():
-            text = sequence.toString(QKeySequence.SequenceFormat.PortableText)
-            assert keys.setdefault(text, action.text()) == action.text(), f"{text} twice"
-    assert {"F6", "Shift+F6", "G", "C", "H", "Alt+1", "Ctrl+Shift+H", "Shift+O"} <= set(keys)
-    found = []
-    for top in window.menuBar().actions():
-        menu_actions(top.menu(), found)
-    # One choice among many (a theme, a language, a built-in model) is made in its menu,
-    # opened with its Alt key; so are the About box and the second way to open a model file.
-    keyless = [
-        (title, action.text())
-        for title, action in found
-        if action.shortcut().isEmpty()
-        and not (action.actionGroup() is not None and action.actionGroup().isExclusive())
-    ]
-    assert sorted(keyless) == [("&Help", "&About freerot"), ("&Model", "Open a model file…")]
 
 
 def test_a_play_is_announced_at_most_once_a_interval_and_where_it_stops(state, qtbot):
