@@ -175,62 +175,62 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="160"/>
-        <location filename="../widgets/axis_editor.py" line="166"/>
-        <location filename="../widgets/axis_editor.py" line="230"/>
+        <location filename="../widgets/axis_editor.py" line="161"/>
+        <location filename="../widgets/axis_editor.py" line="167"/>
+        <location filename="../widgets/axis_editor.py" line="231"/>
         <source>Point u</source>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="162"/>
-        <location filename="../widgets/axis_editor.py" line="171"/>
-        <location filename="../widgets/axis_editor.py" line="229"/>
+        <location filename="../widgets/axis_editor.py" line="163"/>
+        <location filename="../widgets/axis_editor.py" line="172"/>
+        <location filename="../widgets/axis_editor.py" line="230"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="232"/>
+        <location filename="../widgets/axis_editor.py" line="233"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="167"/>
+        <location filename="../widgets/axis_editor.py" line="168"/>
         <source>A point on the axis; the arrow keys move it by 0.1</source>
         <translation>轴上的一点；方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="172"/>
+        <location filename="../widgets/axis_editor.py" line="173"/>
         <source>The axis direction; any length but zero</source>
         <translation>轴的方向；长度任意但不能为零</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="186"/>
+        <location filename="../widgets/axis_editor.py" line="187"/>
         <source>Along:</source>
         <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="192"/>
+        <location filename="../widgets/axis_editor.py" line="193"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="190"/>
+        <location filename="../widgets/axis_editor.py" line="191"/>
         <source>Direction along %1</source>
         <translation>方向沿 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="197"/>
+        <location filename="../widgets/axis_editor.py" line="198"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="231"/>
+        <location filename="../widgets/axis_editor.py" line="232"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="235"/>
+        <location filename="../widgets/axis_editor.py" line="236"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
@@ -1215,28 +1215,28 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>OrbitPointDialog</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="112"/>
-        <location filename="../widgets/axis_editor.py" line="119"/>
+        <location filename="../widgets/axis_editor.py" line="113"/>
+        <location filename="../widgets/axis_editor.py" line="120"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="120"/>
+        <location filename="../widgets/axis_editor.py" line="121"/>
         <source>The arrow keys move it by 0.1</source>
         <translation>方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="122"/>
+        <location filename="../widgets/axis_editor.py" line="123"/>
         <source>p:</source>
         <translation>p：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="127"/>
+        <location filename="../widgets/axis_editor.py" line="128"/>
         <source>Farthest vertex</source>
         <translation>最远的顶点</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="130"/>
+        <location filename="../widgets/axis_editor.py" line="131"/>
         <source>Follow the model&apos;s vertex farthest from the axis, as at the start</source>
         <translation>跟随模型上离轴最远的顶点，与开始时相同</translation>
     </message>
@@ -1516,16 +1516,6 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="150"/>
-        <source>This step</source>
-        <translation>本步</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="155"/>
-        <source>Product</source>
-        <translation>乘积</translation>
-    </message>
-    <message>
         <location filename="../widgets/steps_panel.py" line="179"/>
         <source>■ Stop</source>
         <translation>■ 停止</translation>
@@ -1561,27 +1551,27 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;，本步&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="255"/>
+        <location filename="../widgets/steps_panel.py" line="256"/>
         <source>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;, where the scene stands; the entries this step changed are shaded</source>
         <translation>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;，即场景当前所处的位置；本步改变的元素以底色标出</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="269"/>
+        <location filename="../widgets/steps_panel.py" line="270"/>
         <source>All %1 steps taken: P&lt;sub&gt;%1&lt;/sub&gt; is M, the whole rotation (max difference from formula (3): %2 ε).</source>
         <translation>%1 步全部完成：P&lt;sub&gt;%1&lt;/sub&gt; 就是整体旋转 M（与公式 (3) 的最大差：%2 ε）。</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="283"/>
+        <location filename="../widgets/steps_panel.py" line="290"/>
         <source>&lt;b&gt;The whole rotation&lt;/b&gt;: θ = %1° about the axis at once</source>
         <translation>&lt;b&gt;整体旋转&lt;/b&gt;：绕旋转轴一次转过 θ = %1°</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="290"/>
+        <location filename="../widgets/steps_panel.py" line="297"/>
         <source>The %1 steps below build the same M one at a time. Press Next (Page Down) to run the first step, or Play through to run them all.</source>
         <translation>下面的 %1 个步骤逐一构成同一个 M。按“下一步”（Page Down）执行第一步，或按“依次播放”执行全部步骤。</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="300"/>
+        <location filename="../widgets/steps_panel.py" line="307"/>
         <source>&lt;b&gt;M, the whole rotation&lt;/b&gt;</source>
         <translation>&lt;b&gt;M，整体旋转&lt;/b&gt;</translation>
     </message>
@@ -1636,32 +1626,32 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoPointsDialog</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="72"/>
+        <location filename="../widgets/axis_editor.py" line="73"/>
         <source>Axis through two points</source>
         <translation>经过两点的旋转轴</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="77"/>
+        <location filename="../widgets/axis_editor.py" line="78"/>
         <source>Point p</source>
         <translation>点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="78"/>
+        <location filename="../widgets/axis_editor.py" line="79"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="79"/>
+        <location filename="../widgets/axis_editor.py" line="80"/>
         <source>From p:</source>
         <translation>起点 p：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="80"/>
+        <location filename="../widgets/axis_editor.py" line="81"/>
         <source>Towards q:</source>
         <translation>指向 q：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="93"/>
+        <location filename="../widgets/axis_editor.py" line="94"/>
         <source>q must differ from p: they are the same point.</source>
         <translation>q 必须不同于 p：二者是同一个点。</translation>
     </message>

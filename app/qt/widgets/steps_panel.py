@@ -147,12 +147,12 @@ class StepsPanel(QWidget):
 
         self.step_heading = heading("")
         layout.addWidget(self.step_heading)
-        self.step_matrix = MatrixView(4, 4, name=self.tr("This step"))
+        self.step_matrix = MatrixView(4, 4, name="S1")
         layout.addWidget(self.step_matrix)
         self.product_heading = heading("")
         self.product_heading.setWordWrap(True)
         layout.addWidget(self.product_heading)
-        self.product_matrix = MatrixView(4, 4, name=self.tr("Product"))
+        self.product_matrix = MatrixView(4, 4, name="M")
         layout.addWidget(self.product_matrix)
         self.check = QLabel()
         self.check.setWordWrap(True)
@@ -244,6 +244,7 @@ class StepsPanel(QWidget):
         self.step_heading.setText(tr_args(self.tr("<b>S<sub>%1</sub>, this step</b>"), k))
         self.step_heading.show()
         self.step_matrix.show()
+        self._name_matrices(f"S{k}", f"P{k}")
         self.step_matrix.set_matrix(step.at(lesson.fraction))
         self.step_matrix.highlight(step_entries(step), CHANGED_COLOUR)
         before = decomposition.product(k - 1)
@@ -277,6 +278,12 @@ class StepsPanel(QWidget):
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
 
+    def _name_matrices(self, step: str, product: str) -> None:
+        """Call the matrices by the heading's names, S3 and P3, when the step changes."""
+        for view, name in ((self.step_matrix, step), (self.product_matrix, product)):
+            if view.name != name:
+                view.set_name(name)
+
     def _show_whole(self, lesson: Lesson, count: int, whole: NDArray[np.float64]) -> None:
         self.title.setText(
             tr_args(
@@ -298,6 +305,7 @@ class StepsPanel(QWidget):
         self.step_heading.hide()
         self.step_matrix.hide()
         self.product_heading.setText(self.tr("<b>M, the whole rotation</b>"))
+        self._name_matrices(self.step_matrix.name, "M")
         self.product_matrix.set_matrix(whole)
         self.product_matrix.highlight(set())
         self.check.setText("")

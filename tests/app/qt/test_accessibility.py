@@ -126,6 +126,12 @@ def test_every_control_and_matrix_entry_has_a_spoken_name(window, qtbot):
     assert entry.accessibleName() == "R, row 2, column 3, −0.5000"
     corner = window.matrix_panel.matrix.cells[3][3]
     assert corner.accessibleName() == "M, row 4, column 4, 1.0000"
+    # The step's matrices are read by the names of their headings, S3 and P3.
+    window.docks["steps"].raise_()
+    window.state.set_step(3)
+    steps = window.steps_panel
+    qtbot.waitUntil(lambda: steps.product_matrix.name == "P3")
+    assert steps.step_matrix.cells[3][3].accessibleName() == "S3, row 4, column 4, 1.0000"
 
 
 def walk(window, qtbot, key, modifier=Qt.KeyboardModifier.NoModifier, limit=400):
