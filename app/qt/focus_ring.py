@@ -12,6 +12,7 @@ in either theme (WCAG 2.1, 1.4.11).
 
 from __future__ import annotations
 
+import shiboken6
 from PySide6.QtCore import QEvent, QObject, QRect, Qt
 from PySide6.QtGui import QColor, QPainter, QPaintEvent, QPalette, QPen
 from PySide6.QtWidgets import QAbstractScrollArea, QApplication, QWidget
@@ -32,59 +33,98 @@ def focus_colour(colours: QPalette | None = None) -> QColor:
     return QColor(DARK_RING if window.lightness() < text.lightness() else LIGHT_RING)
 
 
-class FocusRing(QWidget):
+class _Ring(QWidget):
+    """The ring itself: an outline with rounded corners, transparent to the mouse."""
+
+    def __init__(self, parent: QWidget) -> None:
+        super().__init__(parent)
+        self.setAttribute(Qt.WidgetAttribute.WA_TransparentForMouseEvents)
+        self.setAttribute(Qt.WidgetAttribute.WA_NoSystemBackground)
+        self.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+
+    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt's name
+        """The ring, inside the widget's edges."""
+        painter = QPainter(self)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        painter.setPen(QPen(focus_colour(self.palette()), WIDTH))
+        half = WIDTH / 2
+        rect = QRect(0, 0, self.width(), self.height())
+        painter.drawRoundedRect(rect.toRectF().adjusted(half, half, -half, -half), 4, 4)
+        painter.end()
+
+
+class FocusRing(QObject):
     """Draws the ring around the focused widget of any window of the application.
 
     The ring is a sibling laid over the focused widget, so that a scroll area
     clips it as it clips the widget. It follows the widget as it moves or is
-    resized, and hides when the focus leaves or the widget is hidden.
+    resized, and hides when the focus leaves or the widget is hidden. A sibling
+    goes with its parent: when a message box that held it is closed, the next
+    focus gets a new ring.
+
+    Parameters
+    ----------
+    parent : QObject
+        The window that owns the ring's watch.
     """
 
-    def __init__(self) -> None:
-        super().__init__(None)
-        self.setAttribute(Qt.WidgetAttribute.WA_TransparentForMouseEvents)
-        self.setAttribute(Qt.WidgetAttribute.WA_NoSystemBackground)
-        self.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
         self.target: QWidget | None = None
+        self.ring: _Ring | None = None
         application = QApplication.instance()
         assert isinstance(application, QApplication)
         application.focusChanged.connect(self._on_focus_change)
 
     def detach(self) -> None:
-        """Stop following the focus, as the application's last window closes."""
+        """Stop following the focus, as the window closes."""
         application = QApplication.instance()
         if isinstance(application, QApplication):
             application.focusChanged.disconnect(self._on_focus_change)
         self._follow(None)
-        self.deleteLater()
+        if self._alive():
+            assert self.ring is not None
+            self.ring.deleteLater()
+        self.ring = None
+
+    def _alive(self) -> bool:
+        return self.ring is not None and shiboken6.isValid(self.ring)
 
     def _on_focus_change(self, _old: QWidget | None, new: QWidget | None) -> None:
         self._follow(new if _ringed(new) else None)
 
     def _follow(self, widget: QWidget | None) -> None:
-        if self.target is not None:
+        if self.target is not None and shiboken6.isValid(self.target):
             self.target.removeEventFilter(self)
-        self.target = widget
-        if widget is None or widget.parentWidget() is None:
-            self.target = None
-            self.hide()
+        self.target = None
+        parent = widget.parentWidget() if widget is not None else None
+        if widget is None or parent is None:
+            if self._alive():
+                assert self.ring is not None
+                self.ring.hide()
             return
+        self.target = widget
         widget.installEventFilter(self)
-        parent = widget.parentWidget()
-        if self.parentWidget() is not parent:
-            self.setParent(parent)
+        if not self._alive():
+            self.ring = _Ring(parent)
+        assert self.ring is not None
+        if self.ring.parentWidget() is not parent:
+            self.ring.setParent(parent)
         self._place()
 
     def _place(self) -> None:
         widget = self.target
+        if not self._alive():
+            return
+        assert self.ring is not None
         if widget is None or not widget.isVisible():
-            self.hide()
+            self.ring.hide()
             return
         # A pane's scroll area fills its dock, where a ring outside it would be cut off.
         margin = 0 if isinstance(widget, QAbstractScrollArea) else WIDTH + GAP
-        self.setGeometry(widget.geometry().adjusted(-margin, -margin, margin, margin))
-        self.show()
-        self.raise_()
+        self.ring.setGeometry(widget.geometry().adjusted(-margin, -margin, margin, margin))
+        self.ring.show()
+        self.ring.raise_()
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
         """Follow the ringed widget as it moves, resizes, hides or goes."""
@@ -92,22 +132,12 @@ class FocusRing(QWidget):
             kind = event.type()
             if kind in (QEvent.Type.Move, QEvent.Type.Resize, QEvent.Type.Show):
                 self._place()
-            elif kind == QEvent.Type.Hide:
-                self.hide()
+            elif kind == QEvent.Type.Hide and self._alive():
+                assert self.ring is not None
+                self.ring.hide()
             elif kind == QEvent.Type.ParentChange:
                 self._follow(self.target)
         return False
-
-    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt's name
-        """The ring, with rounded corners."""
-        painter = QPainter(self)
-        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
-        pen = QPen(focus_colour(self.palette()), WIDTH)
-        painter.setPen(pen)
-        half = WIDTH / 2
-        rect = QRect(0, 0, self.width(), self.height())
-        painter.drawRoundedRect(rect.toRectF().adjusted(half, half, -half, -half), 4, 4)
-        painter.end()
 
 
 def _ringed(widget: QWidget | None) -> bool:

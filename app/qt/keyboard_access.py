@@ -43,7 +43,7 @@ class KeyboardAccess(QObject):
             )
         )
         window.status.setAccessibleName(self.tr("Status"))
-        self.ring = FocusRing()
+        self.ring = FocusRing(self)
         self.cycle = FocusCycle(window, window.plotter, list(window.docks.values()))
         view = window.menus["View"]
         view.addSeparator()

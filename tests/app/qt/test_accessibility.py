@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import shiboken6
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QAccessible, QKeySequence
 from PySide6.QtWidgets import (
@@ -13,6 +14,7 @@ from PySide6.QtWidgets import (
     QComboBox,
     QLabel,
     QLineEdit,
+    QMessageBox,
     QPlainTextEdit,
     QScrollBar,
     QTabBar,
@@ -198,8 +200,34 @@ def check_menu_keys(window):
     assert sorted(keyless) == [("&Help", "&About freerot"), ("&Model", "Open a model file…")]
 
 
+def check_focus_ring(window, qtbot):
+    """The ring follows the focus, and outlives a message box that held it."""
+    ring = window.access.ring
+    field = window.axis_editor.direction.boxes[1]
+    field.setFocus()
+    qtbot.waitUntil(lambda: ring.target is field)
+    assert ring.ring.isVisible() and ring.ring.geometry().contains(field.geometry())
+    box = QMessageBox(QMessageBox.Icon.Information, "freerot", "—", parent=window)
+    box.show()
+    qtbot.waitExposed(box)
+    box.activateWindow()
+    button = box.buttons()[0]
+    button.setFocus()
+    qtbot.waitUntil(lambda: ring.target is button)
+    box.done(0)
+    box.deleteLater()
+    qtbot.waitUntil(lambda: not shiboken6.isValid(box))
+    window.activateWindow()
+    qtbot.waitUntil(window.isActiveWindow)
+    field.setFocus()
+    qtbot.waitUntil(lambda: ring.target is field)
+    assert ring.ring.isVisible() and ring.ring.parentWidget() is field.parentWidget()
+
+
 def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_stay(window, qtbot):
     check_menu_keys(window)
+    check_focus_ring(window, qtbot)
+    window.plotter.setFocus()
     # The VTK widget itself lets Tab go: QWidget.event moves the focus before VTK sees the key.
     cycle = window.access.cycle
     QApplication.instance().removeEventFilter(cycle)
