@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Callable, Sequence
 
+import numpy as np
+from numpy.typing import NDArray
 from PySide6.QtCore import QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QDialog,
@@ -19,6 +22,8 @@ from PySide6.QtWidgets import (
 )
 
 from app.core.lesson import Lesson
+from app.io.models import ModelLoadError
+from app.qt.controls import accessible
 from app.qt.controls.common import heading, vector
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import tr_args
@@ -70,6 +75,8 @@ class TwoPointsDialog(QDialog):
         self.p = VectorEdit()
         self.q = VectorEdit()
         self.q.set_value((0.0, 0.0, 1.0))
+        accessible.name_components(self.p.boxes, self.tr("Point p"))
+        accessible.name_components(self.q.boxes, self.tr("Point q"))
         form.addRow(self.tr("From p:"), self.p)
         form.addRow(self.tr("Towards q:"), self.q)
         self.message = QLabel("")
@@ -86,6 +93,50 @@ class TwoPointsDialog(QDialog):
         if self.p.value() == self.q.value():
             self.message.setText(self.tr("q must differ from p: they are the same point."))
             return
+        self.accept()
+
+
+class OrbitPointDialog(QDialog):
+    """Type the orbit point p, whose circle about the axis the scene draws.
+
+    Picking it on the model (O) needs a mouse; here three fields do, and
+    "Farthest vertex" goes back to the point the scene chooses by itself.
+
+    Attributes
+    ----------
+    farthest : bool
+        Whether the dialog was left with "Farthest vertex".
+    """
+
+    def __init__(self, point: Sequence[float], parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setWindowTitle(self.tr("Orbit point p"))
+        self.farthest = False
+        form = QFormLayout(self)
+        self.point = VectorEdit()
+        self.point.set_value(point)
+        accessible.name_components(
+            self.point.boxes,
+            self.tr("Orbit point p"),
+            self.tr("The arrow keys move it by 0.1"),
+        )
+        form.addRow(self.tr("p:"), self.point)
+        buttons = QDialogButtonBox(
+            QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
+        )
+        self.farthest_button = buttons.addButton(
+            self.tr("Farthest vertex"), QDialogButtonBox.ButtonRole.ResetRole
+        )
+        self.farthest_button.setToolTip(
+            self.tr("Follow the model's vertex farthest from the axis, as at the start")
+        )
+        self.farthest_button.clicked.connect(self._choose_farthest)
+        buttons.accepted.connect(self.accept)
+        buttons.rejected.connect(self.reject)
+        form.addRow(buttons)
+
+    def _choose_farthest(self) -> None:
+        self.farthest = True
         self.accept()
 
 
@@ -111,6 +162,18 @@ class AxisEditor(QWidget):
         grid.addWidget(self.point, 0, 1)
         grid.addWidget(heading(self.tr("Direction c")), 1, 0)
         grid.addWidget(self.direction, 1, 1)
+        accessible.name_components(
+            self.point.boxes,
+            self.tr("Point u"),
+            self.tr("A point on the axis; the arrow keys move it by 0.1"),
+        )
+        accessible.name_components(
+            self.direction.boxes,
+            self.tr("Direction c"),
+            self.tr("The axis direction; any length but zero"),
+        )
+        #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
+        self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
         layout.addLayout(grid)
         self.unit = QLabel()
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
@@ -125,6 +188,7 @@ class AxisEditor(QWidget):
         self.preset_buttons: dict[str, QPushButton] = {}
         for name, direction in PRESETS:
             button = QPushButton(name)
+            accessible.name(button, tr_args(self.tr("Direction along %1"), name))
             button.setToolTip(
                 tr_args(self.tr("Direction c = %1, through the current u"), vector(direction, 0))
             )
@@ -166,11 +230,33 @@ class AxisEditor(QWidget):
             "direction": self.tr("Direction c"),
             "point": self.tr("Point u"),
             "q": self.tr("Point q"),
+            "orbit point": self.tr("Orbit point p"),
         }.get(name, name)
         self.message.setText(
             tr_args(self.tr("%1: %2. The last valid axis is kept."), readable, reason)
         )
         self.message.show()
+
+    def ask_orbit_point(self) -> bool:
+        """Ask for the orbit point in a dialog, from the one drawn now; whether it changed."""
+        lesson = self.state.lesson
+        point: Sequence[float] = (0.0, 0.0, 0.0)
+        if lesson.orbit_point is not None:
+            point = lesson.orbit_point
+        elif self.orbit_of is not None:
+            # While the model is being read, start from the origin.
+            with contextlib.suppress(ModelLoadError):
+                point = tuple(float(v) for v in self.orbit_of(lesson))
+        dialog = OrbitPointDialog(point, self)
+        if not dialog.exec():
+            return False
+        try:
+            self.state.set_orbit_point(None if dialog.farthest else dialog.point.value())
+        except ValueError as error:
+            self.show_error(str(error))
+            return False
+        self.message.hide()
+        return True
 
     def _on_edit(self) -> None:
         self.apply(self.point.value(), self.direction.value())

@@ -36,7 +36,7 @@ class FramePanel(QWidget):
         self.point_of = point_of if point_of is not None else default_point
         layout = QVBoxLayout(self)
         layout.addWidget(heading(self.tr("A = (a  b  c), the axis frame")))
-        self.frame = MatrixView(3, 3, column_titles=self._titles())
+        self.frame = MatrixView(3, 3, column_titles=self._titles(), name=self.tr("A"))
         layout.addWidget(self.frame)
         colours.notifier().changed.connect(self._on_colours_change)
         layout.addWidget(heading(self.tr("Helper vector v2")))

@@ -22,6 +22,7 @@ import freerot as fr
 from app.core import palette
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
+from app.qt.controls import accessible
 from app.qt.controls.common import EPS, MatrixView, heading, number
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
@@ -98,11 +99,15 @@ class StepsPanel(QWidget):
             lambda index: self.state.set_method(self.method.itemData(index))
         )
         method_row.addWidget(self.method, 1)
+        accessible.name(self.method, self.tr("Derivation"))
         layout.addWidget(self.method_row)
 
         self.list = QListWidget()
         self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.list.currentRowChanged.connect(self._on_row_chosen)
+        accessible.name(
+            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
+        )
         layout.addWidget(self.list)
 
         self.buttons = QWidget()
@@ -117,7 +122,12 @@ class StepsPanel(QWidget):
         self.play_button = QPushButton(self.tr("▶ Play through"))
         self.play_button.setToolTip(self.tr("Run every step in turn from the start (P)"))
         self.play_button.clicked.connect(self.play_or_stop)
-        for button in (self.previous_button, self.next_button, self.play_button):
+        for button, button_name in (
+            (self.previous_button, self.tr("Previous step")),
+            (self.next_button, self.tr("Next step")),
+            (self.play_button, self.tr("Play through the steps")),
+        ):
+            accessible.name(button, button_name, button.toolTip())
             buttons.addWidget(button)
         layout.addWidget(self.buttons)
 
@@ -137,12 +147,12 @@ class StepsPanel(QWidget):
 
         self.step_heading = heading("")
         layout.addWidget(self.step_heading)
-        self.step_matrix = MatrixView(4, 4)
+        self.step_matrix = MatrixView(4, 4, name="S1")
         layout.addWidget(self.step_matrix)
         self.product_heading = heading("")
         self.product_heading.setWordWrap(True)
         layout.addWidget(self.product_heading)
-        self.product_matrix = MatrixView(4, 4)
+        self.product_matrix = MatrixView(4, 4, name="M")
         layout.addWidget(self.product_matrix)
         self.check = QLabel()
         self.check.setWordWrap(True)
@@ -167,6 +177,9 @@ class StepsPanel(QWidget):
 
     def _on_playing_changed(self, playing: bool) -> None:
         self.play_button.setText(self.tr("■ Stop") if playing else self.tr("▶ Play through"))
+        self.play_button.setAccessibleName(
+            self.tr("Stop the steps") if playing else self.tr("Play through the steps")
+        )
 
     def _on_row_chosen(self, row: int) -> None:
         if row >= 0 and row != self.state.lesson.step:
@@ -231,6 +244,7 @@ class StepsPanel(QWidget):
         self.step_heading.setText(tr_args(self.tr("<b>S<sub>%1</sub>, this step</b>"), k))
         self.step_heading.show()
         self.step_matrix.show()
+        self._name_matrices(f"S{k}", f"P{k}")
         self.step_matrix.set_matrix(step.at(lesson.fraction))
         self.step_matrix.highlight(step_entries(step), CHANGED_COLOUR)
         before = decomposition.product(k - 1)
@@ -264,6 +278,12 @@ class StepsPanel(QWidget):
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
 
+    def _name_matrices(self, step: str, product: str) -> None:
+        """Call the matrices by the heading's names, S3 and P3, when the step changes."""
+        for view, name in ((self.step_matrix, step), (self.product_matrix, product)):
+            if view.name != name:
+                view.set_name(name)
+
     def _show_whole(self, lesson: Lesson, count: int, whole: NDArray[np.float64]) -> None:
         self.title.setText(
             tr_args(
@@ -285,6 +305,7 @@ class StepsPanel(QWidget):
         self.step_heading.hide()
         self.step_matrix.hide()
         self.product_heading.setText(self.tr("<b>M, the whole rotation</b>"))
+        self._name_matrices(self.step_matrix.name, "M")
         self.product_matrix.set_matrix(whole)
         self.product_matrix.highlight(set())
         self.check.setText("")
