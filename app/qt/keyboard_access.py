@@ -58,7 +58,7 @@ class KeyboardAccess(QObject):
         self.announcer = Announcer(window.state, window.status)
         self.announcer.watch_player(window.animator.playing_changed)
         self.announcer.watch_player(window.step_player.playing_changed)
-        window.axis_editor.orbit_of = window.orbit_point
+        window.axis_editor.orbit_of = window.probe_point.orbit
 
     def _type_orbit(self, window: MainWindow) -> None:
         """Model ▸ Type the orbit point, beside picking it, for the keyboard and small screens."""
