@@ -21,7 +21,7 @@ from PySide6.QtWidgets import (
 
 from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
-from app.qt import file_dialogs
+from app.qt import colours, file_dialogs
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
 from app.qt.state import RotationState
@@ -221,7 +221,13 @@ class LessonDocument(QObject):
             size = (round(widget.width() * ratio), round(widget.height() * ratio))
         try:
             lesson = self.current_lesson()
-            export.render_image(lesson, chosen, size, mesh=self.library.original(lesson.model))
+            export.render_image(
+                lesson,
+                chosen,
+                size,
+                mesh=self.library.original(lesson.model),
+                colours=colours.current(),
+            )
         except (export.ExportError, models.ModelLoadError) as error:
             self.show_error(self.tr("The image cannot be exported"), str(error))
             return False
@@ -264,6 +270,7 @@ class LessonDocument(QObject):
                 size=(960, 600),
                 progress=progress,
                 mesh=self.library.original(lesson.model),
+                colours=colours.current(),
             )
         except export.ExportCancelled:
             return False
