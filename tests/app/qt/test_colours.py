@@ -2,7 +2,9 @@
 
 import re
 
+import numpy as np
 import pyvista as pv
+from PIL import Image
 
 from app.core.palette import CLASSIC, DEFAULT
 from app.qt import colours
@@ -37,7 +39,16 @@ def _colour(actor) -> str:
     return pv.Color(actor.prop.color).hex_rgb
 
 
-def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(window, settings):
+def _pixels_near(path, colour: str) -> int:
+    """How many pixels of a PNG are within a small distance of ``colour``."""
+    image = np.asarray(Image.open(path).convert("RGB"), dtype=float)
+    target = np.array(pv.Color(colour).int_rgb, dtype=float)
+    return int((np.linalg.norm(image - target, axis=2) < 12).sum())
+
+
+def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
+    window, settings, tmp_path
+):
     action = window.classic_colours
     scene = window.scene
     assert not action.isChecked() and colours.current() is DEFAULT
@@ -57,6 +68,11 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(win
         assert all(CLASSIC.right_ink in view.corrected_word.text() for view in errata)
         header = window.frame_panel.frame.layout().itemAtPosition(0, 0).widget()
         assert CLASSIC.frame[0] in header.text()
+        # An image exported from the window is in the colours the window shows.
+        out = tmp_path / "classic.png"
+        assert window.document.export_image(str(out), size=(320, 200))
+        assert _pixels_near(out, CLASSIC.world[1]) > 20
+        assert _pixels_near(out, DEFAULT.world[1]) == 0
     finally:
         action.trigger()
     assert not action.isChecked() and colours.current() is DEFAULT
