@@ -64,7 +64,9 @@ def _step_row(number: int | None, step: Step) -> str:
     name = html.escape(step.name)
     if step.degenerate:
         name += " <em>(identity)</em>"
-    formula = f"<br><code>{html.escape(step.formula)}</code>" if step.formula else ""
+    # An undo step's formula (−β) is already its name's end.
+    shown = step.formula and step.formula not in step.name
+    formula = f"<br><code>{html.escape(step.formula)}</code>" if shown else ""
     return (
         f'<tr><td style="text-align:right">{"" if number is None else number}</td>'
         f'<td style="text-align:left">{name}{formula}</td>'

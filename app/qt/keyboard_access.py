@@ -52,6 +52,7 @@ class KeyboardAccess(QObject):
         for name, key in keys.VIEW_KEYS.items():
             self._key(window, window.view_actions[name], key)
         self._key(window, window.handles_action, keys.HANDLES_KEY)
+        self._key(window, window.classic_colours, keys.CLASSIC_COLOURS_KEY)
         for name, key in keys.DOCK_KEYS.items():
             self._key(window, window.docks[name].toggleViewAction(), key)
         self._type_orbit(window)

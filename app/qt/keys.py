@@ -95,6 +95,8 @@ VIEW_KEYS = {
 }
 #: The key to type the orbit point, beside O that picks it.
 TYPE_ORBIT_KEY = "Shift+O"
+#: The key for View > Classic colours.
+CLASSIC_COLOURS_KEY = "Ctrl+Shift+K"
 #: The key for the axis handles in the scene.
 HANDLES_KEY = "H"
 #: Alt+1 … Alt+8 show or hide the docks, in the order of the View menu.

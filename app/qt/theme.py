@@ -269,6 +269,10 @@ class ThemeMenu(QMenu):
         self._accessibility.contrastPreferenceChanged.connect(self._on_contrast_change)
 
     def _on_contrast_change(self, *_: object) -> None:
+        owner = self.parentWidget()
+        # The theme is the application's: the shown window's menu applies it, once.
+        if owner is not None and not owner.isVisible():
+            return
         self.choose(saved_theme(self.settings))
 
     def choose(self, name: str) -> None:

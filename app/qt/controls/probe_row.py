@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QGridLayout, QHBoxLayout, QLabel, QPushButton, QWi
 
 import freerot as fr
 from app.core.lesson import Lesson
+from app.qt.controls import accessible
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
@@ -62,6 +63,11 @@ class ProbePointRow(QWidget):
             box.valueChanged.connect(self._on_edit)
             fields.addWidget(box)
         layout.addLayout(fields, 0, 1)
+        accessible.name_components(
+            self.boxes,
+            self.tr("Point p"),
+            self.tr("The point of §1 and §4; typing one makes it the lesson's own"),
+        )
         buttons = QHBoxLayout()
         self.pick = QPushButton(tr_args(self.tr("Pick on the model (%1)"), PICK_KEY))
         self.pick.clicked.connect(self.pick_requested)

@@ -489,7 +489,7 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../keyboard_access.py" line="66"/>
+        <location filename="../keyboard_access.py" line="67"/>
         <source>Type the orbit point p…</source>
         <translation>输入轨迹点 p…</translation>
     </message>
@@ -557,53 +557,53 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>无法保存课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="226"/>
+        <location filename="../documents.py" line="232"/>
         <source>The image cannot be exported</source>
         <translation>无法导出图像</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="246"/>
+        <location filename="../documents.py" line="252"/>
         <source>Drawing the frames…</source>
         <translation>正在绘制各帧…</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="246"/>
+        <location filename="../documents.py" line="252"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="248"/>
-        <location filename="../documents.py" line="293"/>
+        <location filename="../documents.py" line="254"/>
+        <location filename="../documents.py" line="300"/>
         <source>Export animation</source>
         <translation>导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="271"/>
+        <location filename="../documents.py" line="278"/>
         <source>The animation cannot be exported</source>
         <translation>无法导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="281"/>
+        <location filename="../documents.py" line="288"/>
         <source>Open a lesson</source>
         <translation>打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="287"/>
+        <location filename="../documents.py" line="294"/>
         <source>Save as</source>
         <translation>另存为</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="293"/>
+        <location filename="../documents.py" line="300"/>
         <source>Animate:</source>
         <translation>动画内容：</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="307"/>
+        <location filename="../documents.py" line="314"/>
         <source>Unsaved changes</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="308"/>
+        <location filename="../documents.py" line="315"/>
         <source>Save the changes to %1?</source>
         <translation>是否保存对 %1 的更改？</translation>
     </message>
@@ -1267,22 +1267,22 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PlanePanel</name>
     <message>
-        <location filename="../widgets/plane_panel.py" line="123"/>
+        <location filename="../widgets/plane_panel.py" line="127"/>
         <source>§1: the turn in the plane perpendicular to c</source>
         <translation>§1：在垂直于 c 的平面内的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="126"/>
+        <location filename="../widgets/plane_panel.py" line="130"/>
         <source>Looking down the axis (View ▸ Look along the axis, key A), every point turns in its own plane, through its foot on the axis and perpendicular to c. In the frame (a, b) of that plane the turn is §1&apos;s rotation of a point in a plane; the third coordinate Z, along c, does not change.</source>
         <translation>沿旋转轴向下看（视图 ▸ 沿旋转轴观察，按键 A），每个点都在自己的平面内旋转，该平面经过此点在轴上的垂足并垂直于 c。在该平面的坐标系 (a, b) 中，这一旋转就是 §1 中平面内一点的旋转；沿 c 的第三个坐标 Z 不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="184"/>
+        <location filename="../widgets/plane_panel.py" line="188"/>
         <source>p = %1, in the frame (a, b, c) at u: (X, Y, Z) = %2; its distance from the axis r = %3.</source>
         <translation>p = %1，在以 u 为原点的坐标系 (a, b, c) 中：(X, Y, Z) = %2；它到旋转轴的距离 r = %3。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="202"/>
+        <location filename="../widgets/plane_panel.py" line="206"/>
         <source>θ = %1°, Z = %2 kept. Back in the world, A·(X′, Y′, Z) + u = %3, and the 4×4 matrix M moves p to %4: they differ by %5.</source>
         <translation>θ = %1°，Z = %2 保持不变。回到世界坐标系，A·(X′, Y′, Z) + u = %3，而 4×4 矩阵 M 把 p 移到 %4：两者相差 %5。</translation>
     </message>
@@ -1451,28 +1451,38 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ProbePointRow</name>
     <message>
-        <location filename="../controls/probe_row.py" line="66"/>
-        <source>Pick on the model (%1)</source>
+        <location filename="../controls/probe_row.py" line="68"/>
+        <source>Point p</source>
         <extracomment>The key that starts picking p on the model, as the window&apos;s Model menu gives it.</extracomment>
-        <translation>在模型上选取（%1）</translation>
+        <translation>点 p</translation>
     </message>
     <message>
         <location filename="../controls/probe_row.py" line="69"/>
+        <source>The point of §1 and §4; typing one makes it the lesson&apos;s own</source>
+        <translation>§1 与 §4 所用的点；输入坐标后它就成为本课自己的点</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="72"/>
+        <source>Pick on the model (%1)</source>
+        <translation>在模型上选取（%1）</translation>
+    </message>
+    <message>
+        <location filename="../controls/probe_row.py" line="75"/>
         <source>Use the orbit point</source>
         <translation>使用轨迹点</translation>
     </message>
     <message>
-        <location filename="../controls/probe_row.py" line="92"/>
+        <location filename="../controls/probe_row.py" line="98"/>
         <source>p is a point of its own, drawn in the scene with its letter.</source>
         <translation>p 是单独选定的点，在场景中以字母 p 标出。</translation>
     </message>
     <message>
-        <location filename="../controls/probe_row.py" line="94"/>
+        <location filename="../controls/probe_row.py" line="100"/>
         <source>p is the orbit point; type or pick another.</source>
         <translation>p 即轨迹点；可以输入或选取另一个点。</translation>
     </message>
     <message>
-        <location filename="../controls/probe_row.py" line="101"/>
+        <location filename="../controls/probe_row.py" line="107"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>

@@ -36,7 +36,11 @@ class PlaneDrawing(QWidget):
         self.turn: PlaneTurn | None = None
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.setMinimumHeight(220)
-        colours.notifier().changed.connect(lambda _: self.update())
+        # A bound slot, not a lambda: Qt disconnects it when the drawing is deleted.
+        colours.notifier().changed.connect(self._on_colours_change)
+
+    def _on_colours_change(self, _colours: object) -> None:
+        self.update()
 
     def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
         """Square enough to read the angle."""
