@@ -1,5 +1,7 @@
 """The whole window, headless under Xvfb."""
 
+import ctypes
+import ctypes.util
 import resource
 import subprocess
 import sys
@@ -14,6 +16,11 @@ from app.qt.controls.common import number
 
 
 def _rss_mib():
+    """The resident size, after glibc gives back its free heap: memory kept, not fragments."""
+    name = ctypes.util.find_library("c")
+    trim = getattr(ctypes.CDLL(name), "malloc_trim", None) if name else None
+    if trim is not None:
+        trim(0)
     with open("/proc/self/statm") as handle:
         pages = int(handle.read().split()[1])
     return pages * resource.getpagesize() / 2**20
