@@ -225,6 +225,11 @@ class Presentation:
         # The window manager makes the window full screen in its own time; fit to the screen
         # only once the window covers it.
         if window.size() != window.screen().geometry().size() and tries < 300:
+            if tries in (10, 30):
+                # A window manager still busy with the window's maximising can drop the
+                # request; Qt thinks it granted, so it is asked again from the start.
+                window.setWindowState(window.windowState() & ~Qt.WindowState.WindowFullScreen)
+                window.showFullScreen()
             QTimer.singleShot(100, lambda: self._refresh(tries + 1))
             return
         self._size_docks()
