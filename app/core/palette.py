@@ -143,9 +143,13 @@ RIGHT_ACCENT = DEFAULT.right_accent
 MINIMUM_CONTRAST = 4.5
 
 
+#: The named colours the palette itself uses, such as BACKGROUND.
+_NAMED = {"white": "#ffffff", "black": "#000000"}
+
+
 def rgb(colour: str) -> tuple[float, float, float]:
     """A ``#rrggbb`` colour as red, green and blue in [0, 1]."""
-    text = colour.lstrip("#")
+    text = _NAMED.get(colour, colour).lstrip("#")
     if len(text) != 6:
         raise ValueError(f"colour: expected '#rrggbb', got {colour!r}")
     return (int(text[0:2], 16) / 255, int(text[2:4], 16) / 255, int(text[4:6], 16) / 255)
@@ -199,3 +203,36 @@ def shade(accent: str, base: str, text: str, minimum: float = MINIMUM_CONTRAST) 
         if contrast_ratio(candidate, text) >= minimum:
             return candidate
     return base
+
+
+#: The least contrast of a label in the scene with the background: WCAG's level AA for
+#: large text, which the scene's bold labels are.
+LABEL_CONTRAST = 3.0
+
+
+def readable(colour: str, background: str, minimum: float = LABEL_CONTRAST) -> str:
+    """``colour`` itself where it reads on ``background``, else lifted towards white or black.
+
+    Parameters
+    ----------
+    colour : str
+        The text's colour, as ``#rrggbb``.
+    background : str
+        What it is drawn on.
+    minimum : float
+        The least contrast ratio between the result and ``background``.
+
+    Returns
+    -------
+    str
+        ``#rrggbb``: ``colour`` blended with white on a dark background (black on a light
+        one) by the least amount, in steps of 5 %, that gives ``minimum``.
+    """
+    if contrast_ratio(colour, background) >= minimum:
+        return colour
+    towards = "#ffffff" if relative_luminance(background) < 0.18 else "#000000"
+    for step in range(5, 101, 5):
+        candidate = blend(towards, colour, step / 100)
+        if contrast_ratio(candidate, background) >= minimum:
+            return candidate
+    return towards

@@ -26,7 +26,7 @@ from app.core.angles import ARC_POINTS, angle_marks
 from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.label_layout import Box, surface_samples
 from app.core.lesson import Camera, Lesson
-from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette
+from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette, readable
 from app.core.placement import (
     GUIDES,
     Placement,
@@ -853,7 +853,9 @@ class Scene:
         self.labels.wide_font = self.caption_font
         for index, (point, text) in enumerate(zip(points, texts, strict=True)):
             key = f"{group}_{index}"
-            actor = self.labels.set(key, point, text, colours[index], priority)
+            # The letters must read on the background, as a thin line of the same hue need not.
+            colour = readable(colours[index], self.background_colour)
+            actor = self.labels.set(key, point, text, colour, priority)
             self.actors[f"label_{key}"] = actor
 
     def _set_coordinates(

@@ -69,3 +69,19 @@ def test_the_default_palette_never_tells_wrong_from_right_by_red_and_green():
 def test_the_palettes_are_found_by_name():
     assert palette.PALETTES["default"] is palette.DEFAULT
     assert palette.PALETTES["classic"].world == ("#d62728", "#2ca02c", "#1f5fd6")
+
+
+@pytest.mark.parametrize("background", [palette.BACKGROUND, palette.DARK_BACKGROUND])
+@pytest.mark.parametrize("colours", [palette.DEFAULT, palette.CLASSIC])
+def test_every_label_colour_reads_on_either_scene_background(colours, background):
+    labels = [*colours.world, *colours.frame, *colours.angles.values(), colours.mark]
+    for colour in labels:
+        shown = palette.readable(colour, background)
+        assert palette.contrast_ratio(shown, background) >= palette.LABEL_CONTRAST
+        if palette.contrast_ratio(colour, background) >= palette.LABEL_CONTRAST:
+            assert shown == colour, "a colour that reads is left as it is"
+    # α and β's violets are darker than the dark background allows, so they are lifted.
+    assert (
+        palette.readable(palette.DEFAULT.angles["alpha"], palette.DARK_BACKGROUND)
+        != (palette.DEFAULT.angles["alpha"])
+    )
