@@ -8,8 +8,8 @@ it is first painted, and the images are cached by text, size, colour and resolut
 
 from __future__ import annotations
 
-from PySide6.QtCore import QEvent
-from PySide6.QtGui import QPaintEvent, QPixmap
+from PySide6.QtCore import QEvent, QSize, Qt
+from PySide6.QtGui import QPaintEvent, QPixmap, QResizeEvent
 from PySide6.QtWidgets import QLabel, QWidget
 
 from app.qt.controls.updates import on_screen
@@ -42,7 +42,55 @@ class FormulaLabel(QLabel):
         self.latex = ""
         self.fallback = ""
         self._stale = False
+        #: The formula at its own size; the label shows it smaller where it is given less width.
+        self._full: QPixmap | None = None
         self.set_formula(latex)
+
+    #: How far a formula may shrink to fit its panel's width, rather than push the panel
+    #: wider than its dock, where every wrapped line beside it would run off the edge.
+    SHRINK = 0.6
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The formula's own size."""
+        if self._full is None:
+            return super().sizeHint()
+        size = self._full.deviceIndependentSize().toSize()
+        margins = self.contentsMargins()
+        return size.grownBy(margins)
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """As narrow as the formula may shrink, as high as it is."""
+        if self._full is None:
+            hint = super().minimumSizeHint()
+            if self._stale:
+                # The source standing in for a formula not yet drawn must not widen the
+                # panel: below the fold it stays undrawn, and its text is long.
+                return QSize(min(hint.width(), 120), hint.height())
+            return hint
+        full = self.sizeHint()
+        return QSize(round(self.SHRINK * full.width()), round(self.SHRINK * full.height()))
+
+    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
+        """Show the formula whole in the width given, smaller if it must be."""
+        super().resizeEvent(event)
+        self._fit()
+
+    def _fit(self) -> None:
+        full = self._full
+        if full is None:
+            return
+        width = self.contentsRect().width()
+        natural = full.deviceIndependentSize().width()
+        if width >= natural or width <= 0:
+            shown = full
+        else:
+            ratio = full.devicePixelRatio()
+            shown = full.scaledToWidth(
+                max(1, round(width * ratio)), Qt.TransformationMode.SmoothTransformation
+            )
+            shown.setDevicePixelRatio(ratio)
+        if self.pixmap().cacheKey() != shown.cacheKey():
+            super().setPixmap(shown)
 
     def set_formula(self, latex: str, fallback: str = "") -> None:
         """Show ``latex``; an empty formula clears the label.
@@ -93,11 +141,13 @@ class FormulaLabel(QLabel):
             self._draw()
         else:
             self._stale = True
+            self._full = None
             # The source stands in, so that the label has a size and so gets painted.
             self.setText(self.fallback or self.latex)
 
     def _draw(self) -> None:
         self._stale = False
+        self._full = None
         latex, fallback = self.latex, self.fallback
         if not latex:
             self.clear()
@@ -113,4 +163,7 @@ class FormulaLabel(QLabel):
         pixmap = QPixmap()
         pixmap.loadFromData(png, "PNG")
         pixmap.setDevicePixelRatio(ratio)
+        self._full = pixmap
         self.setPixmap(pixmap)
+        self.updateGeometry()
+        self._fit()

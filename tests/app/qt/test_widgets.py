@@ -451,3 +451,34 @@ def test_p_is_the_orbit_point_until_typed_and_both_panels_follow_it(qtbot, state
     qtbot.waitUntil(lambda: row.value() == (0.5, 0.25, -2.0), timeout=2000)
     with qtbot.waitSignal(plane_panel.probe_row.pick_requested):
         plane_panel.probe_row.pick.click()
+
+
+def test_the_errata_fit_a_narrow_dock_with_their_formulas_drawn_smaller(qtbot, state):
+    from PySide6.QtCore import Qt
+    from PySide6.QtWidgets import QScrollArea
+
+    from app.qt.controls.formula import FormulaLabel
+    from app.qt.widgets.errata_panel import ErrataPanel
+
+    scroll = QScrollArea()
+    scroll.setWidgetResizable(True)
+    panel = ErrataPanel(state)
+    scroll.setWidget(panel)
+    qtbot.addWidget(scroll)
+    scroll.resize(360, 500)
+    scroll.show()
+    qtbot.waitExposed(scroll)
+    formulas = panel.findChildren(FormulaLabel)
+    # Formulas below the fold stay undrawn, and their stand-in text must not widen the panel.
+    qtbot.waitUntil(lambda: any(f.drawn for f in formulas))
+    assert not all(f.drawn for f in formulas)
+    assert scroll.horizontalScrollBar().maximum() == 0, "every wrapped line fits the dock"
+    scroll.ensureWidgetVisible(formulas[-1])
+    qtbot.waitUntil(lambda: formulas[-1].drawn)
+    assert scroll.horizontalScrollBar().maximum() == 0, "and so do the formulas once drawn"
+    drawn = [f for f in formulas if f.drawn and f.isVisible()]
+    shrunk = [f for f in drawn if f.pixmap().deviceIndependentSize().width() < f.sizeHint().width()]
+    assert shrunk, "the widest formulas are drawn smaller, not cut"
+    for label in shrunk:
+        assert label.pixmap().deviceIndependentSize().width() <= label.contentsRect().width() + 1
+    assert scroll.horizontalScrollBarPolicy() == Qt.ScrollBarPolicy.ScrollBarAsNeeded
