@@ -1015,82 +1015,94 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/matrix_panel.py" line="73"/>
+        <location filename="../widgets/matrix_panel.py" line="181"/>
         <source>R = rotation (3×3)</source>
         <translation>R = 旋转矩阵（3×3）</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="79"/>
+        <location filename="../widgets/matrix_panel.py" line="80"/>
         <source>R</source>
         <translation>R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="85"/>
+        <location filename="../widgets/matrix_panel.py" line="86"/>
+        <location filename="../widgets/matrix_panel.py" line="182"/>
         <source>M = (R  t; 0  1), t = u − R·u</source>
         <translation>M = (R  t; 0  1)，t = u − R·u</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="86"/>
+        <location filename="../widgets/matrix_panel.py" line="88"/>
         <source>M</source>
         <translation>M</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="96"/>
+        <location filename="../widgets/matrix_panel.py" line="98"/>
         <source>Formula (3), corrected: R in c and θ</source>
         <translation>公式 (3)（已更正）：用 c 和 θ 表示的 R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="120"/>
+        <location filename="../widgets/matrix_panel.py" line="122"/>
         <source>The same rotation, read other ways</source>
         <translation>同一旋转的其他表示</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="133"/>
+        <location filename="../widgets/matrix_panel.py" line="135"/>
         <source>Quaternion (w, x, y, z):</source>
         <translation>四元数 (w, x, y, z)：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="134"/>
+        <location filename="../widgets/matrix_panel.py" line="136"/>
         <source>Rotation vector θ·c (rad):</source>
         <translation>旋转向量 θ·c（弧度）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="135"/>
+        <location filename="../widgets/matrix_panel.py" line="137"/>
         <source>Axis and angle of R:</source>
         <translation>R 的旋转轴与角度：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="136"/>
+        <location filename="../widgets/matrix_panel.py" line="138"/>
         <source>Euler XYZ (extrinsic):</source>
         <translation>欧拉角 XYZ（外旋）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="140"/>
+        <location filename="../widgets/matrix_panel.py" line="142"/>
         <source>Copy as:</source>
         <translation>复制为：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="142"/>
+        <location filename="../widgets/matrix_panel.py" line="144"/>
         <source>Plain text</source>
         <translation>纯文本</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="145"/>
+        <location filename="../widgets/matrix_panel.py" line="147"/>
         <source>Copy R, M and t to the clipboard as %1, with every digit</source>
         <translation>将 R、M 和 t 以 %1 格式完整复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="147"/>
+        <location filename="../widgets/matrix_panel.py" line="149"/>
         <source>Copy as %1</source>
         <translation>复制为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="189"/>
+        <location filename="../widgets/matrix_panel.py" line="181"/>
+        <source>R, the whole turn</source>
+        <translation>R，整体旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="182"/>
+        <source>M, the whole turn</source>
+        <translation>M，整体旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="201"/>
         <source>The whole rotation; the scene is at step %1 of %2 (see Steps).</source>
         <translation>整体旋转；场景处于第 %1 步（共 %2 步，见“步骤”）。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="125"/>
-        <location filename="../widgets/matrix_panel.py" line="212"/>
+        <location filename="../widgets/matrix_panel.py" line="127"/>
+        <location filename="../widgets/matrix_panel.py" line="224"/>
         <source>%1° about %2</source>
         <translation>绕 %2 旋转 %1°</translation>
     </message>

@@ -70,7 +70,8 @@ class MatrixPanel(QWidget):
         # R above M, or side by side in presentation mode, where height is short.
         self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
         rotation_block = QVBoxLayout()
-        rotation_block.addWidget(heading(self.tr("R = rotation (3×3)")))
+        self.rotation_heading = heading(self.tr("R = rotation (3×3)"))
+        rotation_block.addWidget(self.rotation_heading)
         self.step_note = QLabel()
         self.step_note.setStyleSheet(f"color: {note_colour()};")
         self.step_note.setWordWrap(True)
@@ -82,7 +83,8 @@ class MatrixPanel(QWidget):
         rotation_block.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.numbers.addLayout(rotation_block)
         matrix_block = QVBoxLayout()
-        matrix_block.addWidget(heading(self.tr("M = (R  t; 0  1), t = u − R·u")))
+        self.matrix_heading = heading(self.tr("M = (R  t; 0  1), t = u − R·u"))
+        matrix_block.addWidget(self.matrix_heading)
         self.matrix = MatrixView(4, 4, name=self.tr("M"))
         matrix_block.addWidget(self.matrix)
         matrix_block.addStretch(1)
@@ -165,12 +167,21 @@ class MatrixPanel(QWidget):
         """Show R and M alone, as in presentation mode, or everything."""
         self.compact = compact
         self.step_note.setVisible(not compact and self.state.lesson.step > 0)
+        self._set_headings(self.state.lesson.step)
         self.symbols_column.setVisible(not compact)
         self.readouts_column.setVisible(not compact)
         self.numbers.setDirection(
             QBoxLayout.Direction.LeftToRight if compact else QBoxLayout.Direction.TopToBottom
         )
         self.numbers.setSpacing(40 if compact else 6)
+
+    def _set_headings(self, step: int) -> None:
+        """In presentation, where the note has no room, the headings say R and M are whole."""
+        whole = self.compact and step > 0
+        rotation = self.tr("R, the whole turn") if whole else self.tr("R = rotation (3×3)")
+        matrix = self.tr("M, the whole turn") if whole else self.tr("M = (R  t; 0  1), t = u − R·u")
+        self.rotation_heading.setText(f"<b>{rotation}</b>")
+        self.matrix_heading.setText(f"<b>{matrix}</b>")
 
     def copy_text(self, fmt: str) -> str:
         """The text the Copy button for ``fmt`` puts on the clipboard."""
@@ -184,6 +195,7 @@ class MatrixPanel(QWidget):
     def _on_lesson_change(self, lesson: Lesson) -> None:
         count = fr.STEP_COUNTS[lesson.method]
         self.step_note.setVisible(not self.compact and lesson.step > 0)
+        self._set_headings(lesson.step)
         self.step_note.setText(
             tr_args(
                 self.tr("The whole rotation; the scene is at step %1 of %2 (see Steps)."),

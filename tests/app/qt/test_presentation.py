@@ -55,6 +55,19 @@ def test_the_presentation_changes_only_the_parts_it_is_given(window):
         dock.isVisible() == (name in ("steps", "matrix")) for name, dock in stage.docks.items()
     )
     assert window.matrix_panel.symbols_column.isHidden(), "the matrix panel shows only R and M"
+    # While the scene shows a step, R and M beneath it say they are the whole turn.
+    panel = window.matrix_panel
+    window.state.set_step(3)
+    QApplication.processEvents()
+    assert "whole turn" in panel.rotation_heading.text()
+    assert "whole turn" in panel.matrix_heading.text()
+    window.state.set_step(0)
+    QApplication.processEvents()
+    assert panel.rotation_heading.text() == "<b>R = rotation (3×3)</b>"
     window.presentation.leave()
     assert not window.matrix_panel.symbols_column.isHidden()
+    window.state.set_step(3)
+    QApplication.processEvents()
+    assert panel.rotation_heading.text() == "<b>R = rotation (3×3)</b>"
+    assert panel.step_note.isVisible(), "outside presentation the note says so"
     assert window.statusBar().isVisible() and window.styleSheet() == ""
