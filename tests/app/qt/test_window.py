@@ -161,8 +161,14 @@ def test_geometry_and_layout_are_remembered(qtbot, settings):
 def test_memory_stays_flat_over_slider_changes_and_ticks(window):
     slider = window.angle_control.slider
     animator = window.animator
-    for k in range(200):  # warm-up
+    # Warm-up of both kinds of change: a play's first frames make what every later one
+    # reuses (its lighter drawing, its timers), which is not memory kept per change.
+    for k in range(200):
         slider.setValue((k * 37) % 7200 - 3600)
+    animator.start()
+    for k in range(100):
+        animator.show_time(k / 60.0)
+    animator.stop()
     start = _rss_mib()
     for k in range(1000):
         slider.setValue((k * 37) % 7200 - 3600)
