@@ -109,24 +109,7 @@ DEFAULT = replace(
 
 PALETTES = {p.name: p for p in (DEFAULT, CLASSIC)}
 
-#: The default palette's colours by their old names, for what never switches palette.
-MODEL_COLOUR = DEFAULT.model
-MODEL_DETAIL_COLOUR = DEFAULT.model_detail
-GHOST_COLOUR = DEFAULT.ghost
-AXIS_COLOUR = DEFAULT.axis
-POINT_COLOUR = DEFAULT.point
-ORBIT_COLOUR = DEFAULT.orbit
-FRAME_COLOURS = DEFAULT.frame
-WORLD_AXIS_COLOURS = DEFAULT.world
-WRONG_COLOUR = DEFAULT.wrong_ghost
-GUIDE_COLOUR = DEFAULT.guide
-#: A point picked on the model.
-MARK_COLOUR = DEFAULT.mark
-#: The point p of §1 and §4, when it is not the orbit point: picked, so in the picking colour.
-PROBE_COLOUR = MARK_COLOUR
 BACKGROUND = "white"
-#: The angles in the scene: θ in the axis colour family, α and β in the guide violet.
-ANGLE_COLOURS = DEFAULT.angles
 #: The scene's captions and the orientation axes' letters on BACKGROUND.
 TEXT_COLOUR = "#000000"
 
