@@ -140,6 +140,7 @@ class MainWindow(QMainWindow):
             self.scene, state, self, lambda: self.animator.playing or self.step_player.playing
         )
         self.handles = AxisHandles(self.plotter, self._request_axis, self._shift_pressed)
+        self.scene.labels.grips = self.handles.footprint
         self.picker = SurfacePicker(self.scene, self.plotter, self._on_pick, self._on_prompt)
         # Drags come faster than frames: keep the last one and apply it once per frame.
         self._pending_axis: tuple[tuple[float, ...], tuple[float, ...]] | None = None

@@ -88,6 +88,17 @@ class AxisHandles:
         """The VTK sphere widgets at u and at the tip."""
         return self.point_widget, self.tip_widget
 
+    def footprint(self) -> list[tuple[np.ndarray, float]]:
+        """The shown handles as spheres, (centre in the world, shape (3,), radius) each.
+
+        Labels keep off them: a label over a handle hides what the user would grab.
+        """
+        return [
+            (np.array(widget.GetCenter(), dtype=np.float64), float(widget.GetRadius()))
+            for widget in (self.point_widget, self.tip_widget)
+            if widget.GetEnabled()
+        ]
+
     def show(self, lesson: Lesson, place: Placement | None) -> None:
         """Put the handles on the lesson's axis; hide them while a step is shown."""
         key = (lesson.point, lesson.direction, lesson.step, self.enabled, place and place.radius)

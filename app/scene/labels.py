@@ -5,7 +5,8 @@ frame the points are projected to pixels and :func:`app.core.label_layout.place_
 finds each label a box near its point, apart from the others and inside the
 view: the c label no longer sits on the Y label, and "XZ plane" is never cut
 at the scene's edge. Where there is room, labels also keep off the model's
-footprint on the screen, found from sample points of its surface.
+footprint on the screen, found from sample points of its surface, and off the
+handles the user grabs.
 """
 
 from __future__ import annotations
@@ -28,6 +29,9 @@ FloatArray = NDArray[np.float64]
 
 #: Bold DejaVu Sans: it has θ, α, β and the primes that VTK's own fonts lack.
 LABEL_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans-Bold.ttf")
+
+#: Kept between labels, in lines: letters a couple of pixels apart read as one word ("cZ").
+GAP = 0.25
 
 
 @dataclass
@@ -62,6 +66,9 @@ class ScreenLabels:
         self.avoid: Callable[[], FloatArray | None] | None = None
         #: Where the model was on the screen at the last layout, or None.
         self.occupancy: Occupancy | None = None
+        #: Spheres the user grabs (the axis handles), as (centre in the world, shape (3,),
+        #: radius) pairs, asked at layout: labels keep off their footprint on the screen.
+        self.grips: Callable[[], list[tuple[FloatArray, float]]] | None = None
         self._observer = plotter.renderer.AddObserver("StartEvent", self._on_render)
 
     def set(
@@ -133,36 +140,69 @@ class ScreenLabels:
             (item for item in self._labels.items() if item[1].actor.GetVisibility()),
             key=lambda item: item[1].priority,
         )
-        shown, anchors, sizes = [], [], []
-        size = [0.0, 0.0]
+        shown, anchors, sizes, offsets = [], [], [], []
         origin_x, origin_y = renderer.GetOrigin()
+        extent = [0.0] * 4
         points = self.project(np.array([self.anchor(key) for key, _ in visible]).reshape(-1, 3))
         for (key, label), (x, y) in zip(visible, points, strict=True):
-            label.actor.GetSize(renderer, size)
+            # A label's text may start left of or below its position (a veil's margin).
+            label.actor.GetBoundingBox(renderer, extent)
+            x0, x1, y0, y1 = extent
             # A label whose point is behind the camera or well out of view (a far u) would
             # stand at the edge beside nothing of its own: it is left out until it comes back.
-            reach = 2 * size[1]
+            reach = 2 * (y1 - y0)
             away = not (-reach <= x <= width + reach and -reach <= y <= height + reach)
             label.actor.GetTextProperty().SetOpacity(0.0 if away else 1.0)
             if away:
                 continue
             shown.append((key, label))
             anchors.append((float(x), float(y)))
-            sizes.append((size[0], size[1]))
+            sizes.append((x1 - x0, y1 - y0))
+            offsets.append((x0, y0))
         clear = [] if self.keep_clear is None else self.keep_clear()
+        clear += self._grip_boxes()
         surface = None if self.avoid is None else self.avoid()
         self.occupancy = (
             None
             if surface is None or not len(surface)
             else Occupancy.from_points(self.project(surface), (width, height))
         )
+        line = max((h for _, h in sizes), default=0.0)
         boxes = place_labels(
-            anchors, sizes, (width, height), keep_clear=clear, avoid=self.occupancy
+            anchors,
+            sizes,
+            (width, height),
+            gap=max(2.0, GAP * line),
+            keep_clear=clear,
+            avoid=self.occupancy,
         )
         self._boxes = {}
-        for (key, label), box in zip(shown, boxes, strict=True):
-            label.actor.SetDisplayPosition(round(box.x0 + origin_x), round(box.y0 + origin_y))
+        for (key, label), box, (dx, dy) in zip(shown, boxes, offsets, strict=True):
+            label.actor.SetDisplayPosition(
+                round(box.x0 - dx + origin_x), round(box.y0 - dy + origin_y)
+            )
             self._boxes[key] = box
+
+    def _grip_boxes(self) -> list[Box]:
+        """The squares about the grips' footprints on the screen, in the renderer's pixels."""
+        if self.grips is None:
+            return []
+        grips = self.grips()
+        if not grips:
+            return []
+        camera = self.plotter.renderer.GetActiveCamera()
+        up = np.asarray(camera.GetViewUp(), dtype=np.float64)
+        centres = np.array([centre for centre, _ in grips], dtype=np.float64).reshape(-1, 3)
+        radii = np.array([radius for _, radius in grips], dtype=np.float64)
+        # A sphere's outline on the screen is about as wide as a radius across the view.
+        middle = self.project(centres)
+        rim = self.project(centres + radii[:, None] * up)
+        reach = np.linalg.norm(rim - middle, axis=1)
+        return [
+            Box(x - r, y - r, x + r, y + r)
+            for (x, y), r in zip(middle, reach, strict=True)
+            if np.isfinite([x, y, r]).all()
+        ]
 
     def project(self, points: FloatArray) -> FloatArray:
         """World points as the renderer's pixels from its bottom left, shape (N, 2).

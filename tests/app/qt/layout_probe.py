@@ -23,6 +23,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson
 from app.qt.state import RotationState
 from app.qt.window import MainWindow
+from tests.app.scene.label_boxes import drawn_boxes
 
 
 def _inside_scroll_area(widget: QWidget) -> bool:
@@ -95,6 +96,8 @@ def measure(window: MainWindow) -> dict[str, object]:
         "scrolling": scrolling_docks(window),
         "compact": window.layout_policy.compact,
         "minimum_width": window.minimumSizeHint().width(),
+        "labels": drawn_boxes(window.scene),
+        "renderer": list(window.scene.plotter.renderer.GetSize()),
     }
 
 

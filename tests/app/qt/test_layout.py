@@ -14,6 +14,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.app.scene.label_boxes import assert_apart_and_inside
+
 ROOT = Path(__file__).resolve().parents[3]
 
 #: (screen width, height, QT_SCALE_FACTOR, the scene's least share of the screen in normal mode)
@@ -108,3 +110,13 @@ def test_leaving_presentation_restores_the_layout_that_fits(probe):
     assert after["scene_share"] >= least
     assert after["cut"] == []
     assert after["compact"] == result["normal"]["compact"]
+
+
+def test_the_scenes_labels_as_drawn_keep_apart_and_inside_at_step_3(probe):
+    result, _, _ = probe
+    for mode in ("normal", "presentation"):
+        shown = result[mode]
+        boxes, (width, height) = shown["labels"], shown["renderer"]
+        assert {"frame_2", "world_2"} <= boxes.keys(), (mode, boxes)
+        where = f"{mode} at {width}x{height}"
+        assert_apart_and_inside(boxes, (width, height), where)

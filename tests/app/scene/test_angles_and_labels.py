@@ -12,6 +12,7 @@ from app.core.lesson import Lesson, ViewOptions
 from app.core.placement import model_matrix
 from app.io import models
 from app.scene.scene import Scene
+from tests.app.scene.label_boxes import assert_apart_and_inside, drawn_boxes
 
 VISIBLE_AT = {
     # step: which arcs show, for the composite method
@@ -127,6 +128,21 @@ def test_labels_are_inside_the_scene_and_never_on_one_another(scene, name, chang
         assert box.inside(width, height), (key, box)
     for (k1, b1), (k2, b2) in itertools.combinations(boxes.items(), 2):
         assert not b1.overlaps(b2), (k1, b1, k2, b2)
+
+
+@pytest.mark.parametrize("step", [0, 3])
+def test_labels_as_drawn_in_presentation_keep_apart_and_inside_the_scene(scene, step):
+    # The scene's size in presentation on a 1024×768 projector, where at step 3 c and Z
+    # both lie on the Z axis.
+    scene.plotter.window_size = (680, 600)
+    scene.captions = True
+    scene.show(Lesson(point=(0.2, 0.0, 0.0), direction=(1, 1, 1), angle=60.0, step=step))
+    scene.set_presentation(True)
+    scene.plotter.screenshot(return_img=True)
+    boxes = assert_apart_and_inside(
+        drawn_boxes(scene), scene.plotter.renderer.GetSize(), f"step {step}"
+    )
+    assert boxes["world_2"][3] - boxes["world_2"][1] > 30, "the letters are a projector's"
 
 
 def test_a_label_box_is_the_size_of_its_text_and_near_its_point(scene):
