@@ -160,7 +160,7 @@ class ScreenLabels:
             sizes.append((x1 - x0, y1 - y0))
             offsets.append((x0, y0))
         clear = [] if self.keep_clear is None else self.keep_clear()
-        clear += self._grip_boxes()
+        clear += self.grip_boxes()
         surface = None if self.avoid is None else self.avoid()
         self.occupancy = (
             None
@@ -183,7 +183,7 @@ class ScreenLabels:
             )
             self._boxes[key] = box
 
-    def _grip_boxes(self) -> list[Box]:
+    def grip_boxes(self) -> list[Box]:
         """The squares about the grips' footprints on the screen, in the renderer's pixels."""
         if self.grips is None:
             return []

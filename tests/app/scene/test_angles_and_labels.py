@@ -145,6 +145,17 @@ def test_labels_as_drawn_in_presentation_keep_apart_and_inside_the_scene(scene, 
     assert boxes["world_2"][3] - boxes["world_2"][1] > 30, "the letters are a projector's"
 
 
+def test_labels_keep_off_the_grips_the_user_grabs(scene):
+    scene.show(Lesson(point=(0.2, 0.0, 0.0), direction=(1, 1, 1), angle=60.0))
+    scene.plotter.screenshot(return_img=True)
+    centre = scene.labels.anchor("angle_0")
+    scene.labels.grips = lambda: [(centre, 0.2 * scene.placement.radius)]
+    (grip,) = scene.labels.grip_boxes()
+    assert scene.labels.boxes()["angle_0"].overlaps(grip), "the label sat where the grip is"
+    scene.plotter.render_window.Render()
+    assert not [key for key, box in scene.labels.boxes().items() if box.overlaps(grip)]
+
+
 def test_a_label_box_is_the_size_of_its_text_and_near_its_point(scene):
     scene.show(Lesson())
     scene.plotter.screenshot(return_img=True)
