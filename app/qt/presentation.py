@@ -10,25 +10,19 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from PySide6.QtCore import QByteArray, Qt, QTimer
+from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication, QDockWidget, QMainWindow, QScrollArea, QWidget
 
 from app.core.lesson import Lesson
+from app.qt.settle import LayoutHold
 from app.qt.theme import is_dark
 from app.scene.scene import Scene
 
-#: Large type and high contrast: black on white, read from the back of a classroom.
-STYLE = """
-QWidget { font-size: 18pt; color: black; }
-QMainWindow, QDockWidget, QScrollArea, QScrollArea > QWidget > QWidget { background: white; }
-QDockWidget::title { background: #e8e8e8; padding: 4px; }
-"""
-
-#: The same on a dark theme: light on black.
-DARK_STYLE = """
-QWidget { font-size: 18pt; color: #f2f2f2; }
-QMainWindow, QDockWidget, QScrollArea, QScrollArea > QWidget > QWidget { background: #111111; }
-QDockWidget::title { background: #2a2a2a; padding: 4px; }
-"""
+#: Ink and paper in presentation, read from the back of a classroom: black on white, or
+#: light on black on a dark theme.
+INK_AND_PAPER = {False: ("#000000", "#ffffff"), True: ("#f2f2f2", "#111111")}
+#: The panels' type until they are fitted to the screen, in points.
+DOCK_TYPE = 18
 
 #: The docks a presentation keeps: the current step and the matrix.
 SHOWN_DOCKS = ("steps", "matrix")
@@ -53,6 +47,19 @@ def fits_without_scrolling(scroll: QScrollArea) -> bool:
     return scroll.verticalScrollBar().maximum() == 0 and scroll.horizontalScrollBar().maximum() == 0
 
 
+def panel_style(points: int) -> str:
+    """A presented panel's style sheet: its type size, in the presentation's ink and paper.
+
+    The colours are in the panel's sheet because a widget with a style sheet takes its
+    palette from the sheet and the application, not from its dock.
+    """
+    ink, paper = INK_AND_PAPER[is_dark()]
+    return (
+        f"QWidget {{ font-size: {points}pt; color: {ink}; }}"
+        f" QScrollArea > QWidget > QWidget {{ background: {paper}; }}"
+    )
+
+
 def fit_type(dock: QDockWidget) -> int:
     """The largest type size at which a dock's panel needs no scroll bar; it is left set.
 
@@ -68,12 +75,12 @@ def fit_type(dock: QDockWidget) -> int:
     low, high = SMALLEST_TYPE, LARGEST_TYPE
     while low < high:
         middle = (low + high + 1) // 2
-        panel.setStyleSheet(f"QWidget {{ font-size: {middle}pt; }}")
+        panel.setStyleSheet(panel_style(middle))
         if fits_without_scrolling(scroll):
             low = middle
         else:
             high = middle - 1
-    panel.setStyleSheet(f"QWidget {{ font-size: {low}pt; }}")
+    panel.setStyleSheet(panel_style(low))
     fits_without_scrolling(scroll)
     return low
 
@@ -157,6 +164,9 @@ class Presentation:
         self._was_maximized = False
         #: The type size each shown dock was fitted to, in points.
         self.type_sizes: dict[str, int] = {}
+        #: The scene is drawn once the window has settled, not at each size on the way.
+        self.hold = LayoutHold(stage.view, stage.scene.plotter.render)
+        self._titles: dict[str, QWidget] = {}
 
     def toggle(self) -> None:
         """Enter or leave presentation mode."""
@@ -171,6 +181,7 @@ class Presentation:
             return
         stage, window = self.stage, self.stage.window
         self.active = True
+        self.hold.hold()
         self.type_sizes = {}
         self._layout = window.saveState()
         self._was_maximized = window.isMaximized()
@@ -192,17 +203,39 @@ class Presentation:
             stage.docks[name].show()
             stage.docks[name].raise_()
             # The panels say what they are; their title bars would only take the scene's room.
-            stage.docks[name].setTitleBarWidget(QWidget())
+            stage.docks[name].setTitleBarWidget(self._bare_title(name))
         window.showFullScreen()
         self._size_docks()
         stage.view.setFocus()
         # The caption and the type follow the screen, whose size is known once full screen.
         QTimer.singleShot(150, self._refresh)
 
+    def _bare_title(self, name: str) -> QWidget:
+        # One empty title bar per dock, kept: a dock does not delete the title bar it is
+        # given when it takes another, so a new one per entry stayed as a hidden child that
+        # each restyle polished again (8 MiB over 40 toggles).
+        title = self._titles.get(name)
+        if title is None:
+            title = self._titles[name] = QWidget(self.stage.docks[name])
+        return title
+
     def _style_docks(self) -> None:
-        style = DARK_STYLE if is_dark() else STYLE
+        # The docks take a palette and the panels a style sheet: a dock given a style sheet
+        # and then none again kept 3-8 MiB of Qt's memory per 40 toggles, where a panel's
+        # did not.
+        ink, paper = (QColor(colour) for colour in INK_AND_PAPER[is_dark()])
         for name in SHOWN_DOCKS:
-            self.stage.docks[name].setStyleSheet(style)
+            dock = self.stage.docks[name]
+            palette = QPalette(dock.palette())
+            for role in (QPalette.ColorRole.WindowText, QPalette.ColorRole.Text):
+                palette.setColor(role, ink)
+            for role in (QPalette.ColorRole.Window, QPalette.ColorRole.Base):
+                palette.setColor(role, paper)
+            dock.setPalette(palette)
+            dock.setAutoFillBackground(True)
+            panel = panel_of(dock)
+            if panel is not None:
+                panel.setStyleSheet(panel_style(self.type_sizes.get(name, DOCK_TYPE)))
 
     def _size_docks(self) -> None:
         stage, window = self.stage, self.stage.window
@@ -238,20 +271,22 @@ class Presentation:
         matrix_dock = stage.docks["matrix"]
         panel = panel_of(matrix_dock)
         if panel is not None:
-            panel.setStyleSheet(f"QWidget {{ font-size: {steps}pt; }}")
+            panel.setStyleSheet(panel_style(steps))
             QApplication.processEvents()
             needed = panel.sizeHint().height() + 8
             limit = round(MATRIX_HEIGHT * window.screen().geometry().height())
             window.resizeDocks([matrix_dock], [min(needed, limit)], Qt.Orientation.Vertical)
         matrix = fit_type(matrix_dock)
         stage.scene.refresh_caption(stage.lesson())
-        stage.scene.plotter.render()
+        if not self.hold.holding:  # else the hold's end draws it
+            stage.scene.plotter.render()
         self.type_sizes = {"steps": steps, "matrix": matrix}
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
-        if self.active:
-            self._style_docks()
+        if not self.active:
+            return
+        self._style_docks()
 
     def leave(self) -> None:
         """Back to the window as it was."""
@@ -259,9 +294,12 @@ class Presentation:
             return
         stage, window = self.stage, self.stage.window
         self.active = False
+        self.hold.hold()
         for name in SHOWN_DOCKS:
             dock = stage.docks[name]
-            dock.setStyleSheet("")
+            # A palette with nothing set inherits the window's again.
+            dock.setPalette(QPalette())
+            dock.setAutoFillBackground(False)
             dock.setTitleBarWidget(None)  # type: ignore[arg-type]
             panel = panel_of(dock)
             if panel is not None:
@@ -278,6 +316,5 @@ class Presentation:
         else:
             window.showNormal()
         window.restoreState(self._layout)
-        stage.scene.plotter.render()
         # After the layout has settled, whose churn is most of what would stay.
         QTimer.singleShot(RELEASE_DELAY_MS, _release_memory)

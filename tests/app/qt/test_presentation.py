@@ -4,10 +4,11 @@ import gc
 import resource
 import sys
 
-import pytest
+from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication
 
-from app.qt.presentation import RELEASE_DELAY_MS
+from app.qt.presentation import DOCK_TYPE, INK_AND_PAPER, RELEASE_DELAY_MS
+from app.qt.theme import is_dark
 
 
 def _rss_mib():
@@ -17,20 +18,19 @@ def _rss_mib():
 
 
 def _toggle(window, qtbot, times):
+    presentation = window.presentation
     for _ in range(times):
-        window.presentation.toggle()
-        QApplication.processEvents()
+        presentation.toggle()
+        # As a teacher's toggles come: each once the window has settled, been drawn and,
+        # on entering, had its type fitted to the screen.
+        qtbot.waitUntil(
+            lambda: (
+                not presentation.hold.holding
+                and (bool(presentation.type_sizes) or not presentation.active)
+            ),
+            timeout=5000,
+        )
     qtbot.wait(2 * RELEASE_DELAY_MS)
-
-
-#: What stays in the resident size, and why it is not the app's (see the test below).
-DRIVER_RETENTION = (
-    "Mesa's software OpenGL keeps some of the textures VTK re-allocates at each new size of the "
-    "scene (heaptrack: vtkTextureObject::Resize under vtkOrderIndependentTranslucentPass and "
-    "vtkOpenGLRenderWindow::CreateFramebuffers, inside swrast_dri.so); a toggle gives the scene "
-    "three sizes, and what the driver holds rises and falls (16, 24, 51, 34, 32 MiB after 40 to "
-    "200 toggles) while Python's own memory stays flat"
-)
 
 
 def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot):
@@ -43,8 +43,44 @@ def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot)
     assert not window.presentation.active and window.menuBar().isVisible()
     # What the app's own code keeps (its widgets' wrappers, caches, closures) counts here.
     assert kept < 5000, f"Python kept {kept} more memory blocks over 40 toggles"
-    if growth > 10.0:
-        pytest.xfail(f"the resident size grew {growth:.1f} MiB in 40 toggles: {DRIVER_RETENTION}")
+    assert growth <= 10.0, f"the resident size grew {growth:.1f} MiB in 40 toggles"
+
+
+def test_a_toggle_draws_the_scene_at_its_settled_size_only(window, qtbot):
+    render_window = window.plotter.render_window
+    drawn = []
+    tag = render_window.AddObserver(
+        "StartEvent", lambda *_: drawn.append(tuple(render_window.GetSize()))
+    )
+    try:
+        for _ in range(2):
+            drawn.clear()
+            window.presentation.toggle()
+            assert window.presentation.hold.holding
+            qtbot.waitUntil(lambda: not window.presentation.hold.holding, timeout=5000)
+            settled = tuple(render_window.GetSize())
+            # Without the hold the scene was drawn at three or four sizes on the way.
+            assert drawn and set(drawn) == {settled}, drawn
+            qtbot.waitUntil(
+                lambda: bool(window.presentation.type_sizes) or not window.presentation.active
+            )
+    finally:
+        render_window.RemoveObserver(tag)
+    assert not window.presentation.active
+
+
+def test_presentation_panels_are_ink_on_paper_and_the_theme_s_again_after(window):
+    dock = window.presentation.stage.docks["steps"]
+    window.presentation.enter()
+    palette = dock.palette()
+    assert palette.color(QPalette.ColorRole.WindowText) == QColor(INK_AND_PAPER[is_dark()][0])
+    assert palette.color(QPalette.ColorRole.Window) == QColor(INK_AND_PAPER[is_dark()][1])
+    assert f"font-size: {window.presentation.type_sizes.get('steps', DOCK_TYPE)}pt" in (
+        window.steps_panel.styleSheet()
+    )
+    window.presentation.leave()
+    assert dock.palette() == window.palette()
+    assert window.steps_panel.styleSheet() == ""
 
 
 def test_the_presentation_changes_only_the_parts_it_is_given(window):

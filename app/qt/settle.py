@@ -1,0 +1,71 @@
+"""Hold a widget's painting while the window around it changes its layout.
+
+Entering or leaving presentation hides and shows docks, the menu bar and the
+status bar, and the window goes full screen or back: the scene passes through
+three or four sizes in one toggle. Drawing each of them costs a frame apiece
+and shows the user layouts that last a few milliseconds; with Mesa's software
+OpenGL, each new size also makes the driver's rasterizer threads keep buffers
+of that size (40 toggles grew the resident size by 36-53 MiB, against 4-13 MiB
+when only the settled size is drawn).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+from PySide6.QtCore import QEvent, QObject, QTimer
+from PySide6.QtWidgets import QWidget
+
+#: How long the widget's size must stay the same before it is drawn again.
+QUIET_MS = 60
+#: The longest the widget is held, however the window manager keeps resizing it.
+LONGEST_MS = 600
+
+
+class LayoutHold(QObject):
+    """Keeps ``widget`` from painting until its size has settled, then calls ``draw``.
+
+    Parameters
+    ----------
+    widget : QWidget
+        The widget whose painting waits (the scene's view).
+    draw : callable
+        Called once when the hold ends, to draw the settled size.
+    """
+
+    def __init__(self, widget: QWidget, draw: Callable[[], None]) -> None:
+        super().__init__(widget)
+        self.widget = widget
+        self.draw = draw
+        self._quiet = QTimer(self, singleShot=True, interval=QUIET_MS)
+        self._quiet.timeout.connect(self.release)
+        self._longest = QTimer(self, singleShot=True, interval=LONGEST_MS)
+        self._longest.timeout.connect(self.release)
+
+    @property
+    def holding(self) -> bool:
+        """Whether the widget is held now."""
+        return self._longest.isActive()
+
+    def hold(self) -> None:
+        """Stop painting until the size has been quiet for :data:`QUIET_MS`."""
+        if not self.holding:
+            self.widget.setUpdatesEnabled(False)
+            self.widget.installEventFilter(self)
+            self._longest.start()
+        self._quiet.start()
+
+    def release(self) -> None:
+        """Paint again, and draw once."""
+        if not self.holding:
+            return
+        self._quiet.stop()
+        self._longest.stop()
+        self.widget.removeEventFilter(self)
+        self.widget.setUpdatesEnabled(True)
+        self.draw()
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        if watched is self.widget and event.type() == QEvent.Type.Resize:
+            self._quiet.start()
+        return False
