@@ -141,7 +141,11 @@ BUILTIN_TITLES = {
 }
 
 #: Above this many triangles the window draws a lighter copy while the scene moves.
-LIGHT_TRIANGLES = 100_000
+#: llvmpipe draws about 40 000 triangles in 13 ms of a 33 ms frame on two cores.
+LIGHT_TRIANGLES = 40_000
+#: The ghosts of a model with a lighter copy, while the scene moves: faint and
+#: translucent, a quarter of the lighter copy looks the same.
+FAINT_TRIANGLES = 10_000
 
 
 def display_copy(mesh: pv.PolyData, limit: int | None = None) -> pv.PolyData:

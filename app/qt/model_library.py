@@ -59,6 +59,7 @@ class ModelLibrary(ModelLoader):
         # One file at a time: a million-triangle model is held once, with its display copy.
         self._file: tuple[str, pv.PolyData, pv.PolyData] | None = None
         self._points: tuple[pv.PolyData, NDArray[np.float64]] | None = None
+        self._faint: tuple[pv.PolyData, pv.PolyData | None] | None = None
         self._on_read: Callable[[pv.PolyData], None] | None = None
         self._on_fail: Callable[[str], None] | None = None
         self.progress: QProgressDialog | None = None
@@ -119,6 +120,16 @@ class ModelLibrary(ModelLoader):
             return None
         _, original, light = self._file
         return None if light is original else light
+
+    def faint_for(self, light: pv.PolyData) -> pv.PolyData | None:
+        """The ghosts' copy while the scene moves, from a model's lighter ``light``, or None.
+
+        Made once per file, from the lighter copy: a tenth of its time.
+        """
+        if self._faint is None or self._faint[0] is not light:
+            faint = models.display_copy(light, models.FAINT_TRIANGLES)
+            self._faint = (light, None if faint is light else faint)
+        return self._faint[1]
 
     def description(self, name: str) -> str:
         """The model for the status bar, saying when a lighter copy is drawn while moving."""

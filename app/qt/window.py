@@ -197,6 +197,7 @@ class MainWindow(QMainWindow):
 
         self.library.loaded.connect(self._on_file_read)
         self.scene.light_source = self.library.light_for
+        self.scene.faint_source = self.library.faint_for
         self.probe_point = ProbePoint(self.library.mesh_for)
         self.frame_panel.point_of = self.plane_panel.point_of = self.probe_point
         for row in (self.frame_panel.probe_row, self.plane_panel.probe_row):

@@ -19,7 +19,7 @@ import pyvista as pv
 import vtkmodules.vtkRenderingFreeType  # noqa: F401 - the text renderer's implementation
 from numpy.typing import NDArray
 from vtkmodules.vtkCommonCore import VTK_FONT_FILE
-from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+from vtkmodules.vtkRenderingCore import vtkPolyDataMapper, vtkTextProperty, vtkTextRenderer
 
 import freerot as fr
 from app.core.angles import ARC_POINTS, angle_marks
@@ -113,6 +113,10 @@ class Scene:
         self.presentation = False
         #: The lighter copy of a mesh to draw while the scene moves, or None for none.
         self.light_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
+        #: A still lighter copy of that copy for the ghosts while the scene moves, or None.
+        self.faint_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
+        #: Each ghost's mapper at rest and while moving, by role.
+        self._ghost_mappers: dict[str, tuple[Any, Any]] = {}
         self._moving = False
         self.captions = False
         self._caption_shown: tuple[object, ...] | None = None
@@ -266,6 +270,9 @@ class Scene:
         if "model_light" in self.actors:
             self.actors["model"].SetVisibility(not moving)
             self.actors["model_light"].SetVisibility(moving)
+        # A mapper each keeps its own buffers: a switch uploads nothing.
+        for role, (rest, faint) in self._ghost_mappers.items():
+            self.actors[role].SetMapper(faint if moving else rest)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -639,6 +646,7 @@ class Scene:
 
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh
+        self._ghost_mappers = {}
         for role in ("model", "model_light", "ghost"):
             if role in self.actors:
                 self.plotter.remove_actor(self.actors.pop(role), render=False)
@@ -695,6 +703,18 @@ class Scene:
             reset_camera=False,
             render=False,
         )
+        faint = (
+            self.faint_source(light)
+            if light is not None and self.faint_source is not None
+            else None
+        )
+        if faint is not None:
+            for role in ("ghost", "wrong_ghost"):
+                mapper = vtkPolyDataMapper()
+                mapper.SetInputData(faint)
+                mapper.ScalarVisibilityOff()
+                self._ghost_mappers[role] = (self.actors[role].GetMapper(), mapper)
+        self.set_moving(self._moving)
         self._set_world_axes()
 
     def _replace(self, role: str, mesh: pv.PolyData, **style: Any) -> None:

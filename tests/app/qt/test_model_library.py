@@ -126,6 +126,30 @@ def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(
     assert scene.actors["model"].GetVisibility() and not scene.actors["model_light"].GetVisibility()
 
 
+def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(
+    window, qtbot, tmp_path, monkeypatch, messages
+):
+    window.library.display_limit = 400
+    monkeypatch.setattr(models, "FAINT_TRIANGLES", 150)
+    path = tmp_path / "ball.ply"
+    pv.Sphere(theta_resolution=40, phi_resolution=40).save(path)
+    load(window, qtbot, path)
+    assert not messages
+    scene = window.scene
+    qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
+
+    def cells(role):
+        return scene.actors[role].GetMapper().GetInput().GetNumberOfCells()
+
+    light = scene.actors["model_light"].GetMapper().GetInput().GetNumberOfCells()
+    assert cells("ghost") == cells("wrong_ghost") == light > 150
+    window.state.set_angle(25.0)
+    assert scene.moving
+    assert 0.5 * 150 <= cells("ghost") <= 150 and cells("wrong_ghost") == cells("ghost")
+    qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
+    assert cells("ghost") == cells("wrong_ghost") == light, "at rest the ghosts are whole again"
+
+
 def test_a_builtin_model_has_no_lighter_copy_and_stays_whole(window, qtbot):
     window.state.set_angle(10.0)
     assert not window.scene.has_light_copy and window.scene.actors["model"].GetVisibility()
