@@ -212,6 +212,8 @@ class TwoTurnsDialog(QDialog):
         for box in (*self.point, *self.direction):
             box.valueChanged.connect(self.refresh)
         self.angle.valueChanged.connect(self.refresh)
+        #: Whether the lesson changed while the dialog was closed.
+        self._stale = False
         state.changed.connect(self._on_lesson_change)
         self.refresh()
 
@@ -259,9 +261,13 @@ class TwoTurnsDialog(QDialog):
         self.display.show(reading.screw, reading.matrix, self.second_axis(), label=label)
 
     def showEvent(self, event: object) -> None:  # noqa: N802 - Qt's name
-        """Draw the screw in the scene while open."""
+        """Catch up with the lesson, and draw the screw in the scene while open."""
         super().showEvent(event)  # type: ignore[arg-type]
-        self._draw()
+        if self._stale:
+            self._stale = False
+            self.refresh()  # which draws, the dialog being visible
+        else:
+            self._draw()
 
     def hideEvent(self, event: QHideEvent) -> None:  # noqa: N802 - Qt's name
         """Leave the scene as it was, however the dialog is closed (Esc too)."""
@@ -269,7 +275,12 @@ class TwoTurnsDialog(QDialog):
         super().hideEvent(event)
 
     def _on_lesson_change(self, _lesson: Lesson) -> None:
-        self.refresh()
+        # A closed dialog computes nothing (a play changes the lesson every frame): it
+        # catches up when opened.
+        if self.isVisible():
+            self.refresh()
+        else:
+            self._stale = True
 
 
 class MatrixToAxisDialog(QDialog):

@@ -8,7 +8,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import QPointF, QRectF, QSize, Qt
-from PySide6.QtGui import QColor, QPainter, QPaintEvent, QPen, QShowEvent
+from PySide6.QtGui import QColor, QPainter, QPaintEvent, QPen
 from PySide6.QtWidgets import QLabel, QSizePolicy, QVBoxLayout, QWidget
 
 from app.core.lesson import Lesson
@@ -17,6 +17,7 @@ from app.qt import colours
 from app.qt.controls.common import heading, in_eps, monospace, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.probe_row import ProbePointRow, default_point
+from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
 
@@ -161,21 +162,14 @@ class PlanePanel(QWidget):
         layout.addWidget(self.check)
         layout.addStretch(1)
         self.turn: PlaneTurn | None = None
-        state.changed.connect(self._on_lesson_change)
-        self._on_lesson_change(state.lesson)
+        # A tab behind another still reports isVisible(): it computed on every frame.
+        self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     def refresh(self) -> None:
         """Show the current lesson again, as when the point p has moved."""
         self._on_lesson_change(self.state.lesson)
 
-    def showEvent(self, event: QShowEvent) -> None:  # noqa: N802 - Qt's name
-        """Catch up with the lesson, which changed unseen while the panel was hidden."""
-        super().showEvent(event)
-        self.refresh()
-
     def _on_lesson_change(self, lesson: Lesson) -> None:
-        if not self.isVisible() and self.turn is not None:
-            return  # drawn when shown
         turn = plane_turn(lesson, self.point_of(lesson))
         self.turn = turn
         self.probe_row.show_point(lesson, turn.coordinates.p)

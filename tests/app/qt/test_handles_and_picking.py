@@ -150,7 +150,7 @@ def test_display_points_use_the_widgets_own_pixel_ratio(window, monkeypatch):
     assert (x, y) == (20.0, (widget.height() - 5.0) * 2.0)
 
 
-def test_p_is_picked_on_the_model_apart_from_the_orbit_point_and_undone_in_one_step(window):
+def test_p_is_picked_on_the_model_apart_from_the_orbit_point_and_undone_in_one_step(window, qtbot):
     window.state.set_model("die")
     window.state.set_angle(0.0)
     window.plotter.render()
@@ -163,7 +163,12 @@ def test_p_is_picked_on_the_model_apart_from_the_orbit_point_and_undone_in_one_s
     _, closest = mesh.find_closest_cell(p, return_closest_point=True)
     assert np.linalg.norm(np.asarray(closest) - p) < 1e-6, "p lies on the surface"
     np.testing.assert_allclose(window.scene.placement.orbit_point, orbit)
-    np.testing.assert_allclose(window.plane_panel.turn.coordinates.p, p)
+    # The §1 panel, behind another tab, catches up when its tab is chosen.
+    window.docks["plane"].raise_()
+    qtbot.waitUntil(
+        lambda: np.allclose(window.plane_panel.turn.coordinates.p, p, rtol=0, atol=1e-12),
+        timeout=2000,
+    )
     assert window.scene.actors["probe"].GetVisibility()
     window.history.stack.undo()
     assert window.state.lesson.probe_point is None

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from PySide6.QtWidgets import QApplication
 
 import freerot as fr
 
@@ -134,3 +135,21 @@ def test_a_screw_read_from_a_matrix_cannot_become_the_lesson(window, qtbot):
     assert dialog.read()
     assert "a screw motion" in dialog.summary.text() and not dialog.use.isEnabled()
     dialog.close()
+
+
+def test_a_closed_dialog_and_a_tab_behind_another_compute_nothing_until_shown(window, qtbot):
+    dialog, plane = window.two_turns, window.plane_panel
+    assert not dialog.isVisible()
+    before, counted = dialog.turns, plane.updates.count
+    for angle in (10.0, 20.0, 30.0):
+        window.state.set_angle(angle)
+        QApplication.processEvents()
+    assert dialog.turns is before, "a play changes the lesson every frame"
+    assert plane.updates.count == counted, "the §1 tab is behind another"
+    dialog.show()
+    first = fr.transform_about_axis(window.state.lesson.axis, 30.0, degrees=True)
+    np.testing.assert_allclose(dialog.turns.first, first, atol=1e-15)
+    dialog.close()
+    window.docks["plane"].raise_()
+    qtbot.waitUntil(lambda: plane.updates.count > counted, timeout=2000)
+    assert plane.turn.coordinates is not None

@@ -402,7 +402,8 @@ def test_the_plane_panel_shows_section_1_numbers_from_the_library(qtbot, state):
     assert panel.turn.difference < 1e-14
     state.set_angle(-120.0)
     x_turned, _ = fr.rotate_2d(x[0], x[1], -120.0, degrees=True)
-    assert f"= <b>{number(x_turned)}</b>" in panel.numbers.text()
+    # Shown, it redraws at the next turn of the event loop, once for a burst of changes.
+    qtbot.waitUntil(lambda: f"= <b>{number(x_turned)}</b>" in panel.numbers.text(), timeout=2000)
 
 
 def test_the_frame_panel_shows_section_4_both_ways_for_the_orbit_point(qtbot, state):
