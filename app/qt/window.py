@@ -599,8 +599,13 @@ class MainWindow(QMainWindow):
         )
 
     def _update_title(self) -> None:
-        self.setWindowTitle(tr_args(self.tr("%1[*] — freerot"), self.document.name))
-        self.setWindowModified(self.document.modified)
+        # Called on every lesson change, so on every frame of a play: a window manager is
+        # told only of a title that changed.
+        title = tr_args(self.tr("%1[*] — freerot"), self.document.name)
+        if title != self.windowTitle():
+            self.setWindowTitle(title)
+        if self.isWindowModified() != self.document.modified:
+            self.setWindowModified(self.document.modified)
 
     def _after_first_frame(self) -> None:
         if getattr(self.plotter, "_closed", True):
