@@ -7,6 +7,8 @@ screen's size and ``QT_SCALE_FACTOR`` are fixed when a QApplication starts::
 """
 
 import json
+import shutil
+import subprocess
 import sys
 
 from PySide6.QtCore import QRect, QSettings, QTimer
@@ -77,11 +79,36 @@ def scrolling_docks(window: MainWindow) -> list[str]:
     return names
 
 
+def full_screen_by_manager(window: QWidget) -> bool:
+    """Whether the window manager holds the window full screen, as the X server says.
+
+    Qt can keep the frame of the maximised window it was after the manager has made it
+    full screen and undecorated (seen with openbox when presentation is entered at
+    once): the manager's own state is the judge.
+    """
+    if shutil.which("xprop") is None:
+        return False
+    state = subprocess.run(
+        ["xprop", "-id", str(int(window.winId())), "_NET_WM_STATE"],
+        capture_output=True,
+        text=True,
+        check=False,
+    ).stdout
+    return "_NET_WM_STATE_FULLSCREEN" in state
+
+
+def frame_of(window: QWidget) -> QRect:
+    """The window with its frame as the user sees it; a full-screen window has none."""
+    if window.geometry() == window.screen().geometry() and full_screen_by_manager(window):
+        return window.geometry()
+    return window.frameGeometry()
+
+
 def measure(window: MainWindow) -> dict[str, object]:
     """The window's frame, the screen, the scene's share of it, and what is cut."""
     screen = window.screen()
     available = screen.availableGeometry()
-    frame = window.frameGeometry()
+    frame = frame_of(window)
     scene = window.plotter
     whole = screen.geometry()
     share = scene.width() * scene.height() / (whole.width() * whole.height())
@@ -123,7 +150,7 @@ def main() -> None:
 
     def presentation(waited: int = 0) -> None:
         # The panels' type is fitted once the window is full screen.
-        settled = window.frameGeometry() == window.screen().geometry()
+        settled = frame_of(window) == window.screen().geometry()
         if (not window.presentation.type_sizes or not settled) and waited < 30000:
             QTimer.singleShot(100, lambda: presentation(waited + 100))
             return

@@ -39,12 +39,14 @@ def _start(width, height, scale, folder):
     if shutil.which("openbox"):
         # A window manager, as on a real desktop, so that maximising and frames are real.
         # The window must not be mapped before the manager runs, or it stays unmanaged and
-        # a later full-screen request is decorated instead: wait for the manager's mark.
+        # a later full-screen request is decorated instead: wait for the manager's mark and
+        # for the list of what it supports, which Qt reads once, when it connects.
         wait_for_manager = (
             "openbox >/dev/null 2>&1 & "
             "for _ in $(seq 300); do "
-            "xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -q 'window id' && break; "
-            "sleep 0.1; done; "
+            "xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -q 'window id' && "
+            "xprop -root _NET_SUPPORTED 2>/dev/null | grep -q _NET_WM_STATE_FULLSCREEN && "
+            "break; sleep 0.1; done; "
             'exec "$@"'
         )
         command = ["sh", "-c", wait_for_manager, "sh", *command]
