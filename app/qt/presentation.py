@@ -212,8 +212,7 @@ class Presentation:
 
     def _bare_title(self, name: str) -> QWidget:
         # One empty title bar per dock, kept: a dock does not delete the title bar it is
-        # given when it takes another, so a new one per entry stayed as a hidden child that
-        # each restyle polished again (8 MiB over 40 toggles).
+        # given when it takes another, so a new one per entry stayed as a hidden child.
         title = self._titles.get(name)
         if title is None:
             title = self._titles[name] = QWidget(self.stage.docks[name])
@@ -284,9 +283,8 @@ class Presentation:
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
-        if not self.active:
-            return
-        self._style_docks()
+        if self.active:
+            self._style_docks()
 
     def leave(self) -> None:
         """Back to the window as it was."""

@@ -647,7 +647,7 @@ class Scene:
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh
         self._ghost_mappers = {}
-        for role in ("model", "model_light", "ghost"):
+        for role in ("model", "model_light", "ghost", "wrong_ghost"):
             if role in self.actors:
                 self.plotter.remove_actor(self.actors.pop(role), render=False)
         light = self.light_source(mesh) if self.light_source is not None else None
@@ -673,43 +673,28 @@ class Scene:
             self.actors["model_light"] = self.plotter.add_mesh(
                 light, name="model_light", specular=0.3, reset_camera=False, render=False, **style
             )
-        self.set_moving(self._moving)
         # Labels keep off the model: points spread over its surface stand for it on the
         # screen. Over the faces, by area, since a die's large faces have no vertices inside.
-        outline = light if light is not None else mesh
-        triangles = np.zeros((0, 3), dtype=np.int64)
-        if outline.n_cells <= SURFACE_CELLS:
-            faces = np.asarray(outline.triangulate().faces, dtype=np.int64)
-            triangles = faces.reshape(-1, 4)[:, 1:]
-        self._surface = surface_samples(np.asarray(outline.points), triangles, SURFACE_SAMPLES)
-        # The ghosts are faint and translucent: their lighter copy looks the same, and
-        # a translucent million triangles would cost as much as the model again.
         shadow = light if light is not None else mesh
-        self.actors["ghost"] = self.plotter.add_mesh(
-            shadow,
-            name="ghost",
-            color=self.colours.ghost,
-            opacity=0.22,
-            reset_camera=False,
-            render=False,
-        )
-        if "wrong_ghost" in self.actors:
-            self.plotter.remove_actor(self.actors.pop("wrong_ghost"), render=False)
-        self.actors["wrong_ghost"] = self.plotter.add_mesh(
-            shadow,
-            name="wrong_ghost",
-            color=self.colours.wrong_ghost,
-            opacity=0.35,
-            reset_camera=False,
-            render=False,
-        )
-        faint = (
-            self.faint_source(light)
-            if light is not None and self.faint_source is not None
-            else None
-        )
-        if faint is not None:
-            for role in ("ghost", "wrong_ghost"):
+        triangles = np.zeros((0, 3), dtype=np.int64)
+        if shadow.n_cells <= SURFACE_CELLS:
+            faces = np.asarray(shadow.triangulate().faces, dtype=np.int64)
+            triangles = faces.reshape(-1, 4)[:, 1:]
+        self._surface = surface_samples(np.asarray(shadow.points), triangles, SURFACE_SAMPLES)
+        # The ghosts are faint and translucent: their lighter copy looks the same, and
+        # a translucent million triangles would cost as much as the model again. While
+        # the scene moves they draw a fainter copy still, through a mapper of its own.
+        faint = None
+        if light is not None and self.faint_source is not None:
+            faint = self.faint_source(light)
+        for role, colour, opacity in (
+            ("ghost", self.colours.ghost, 0.22),
+            ("wrong_ghost", self.colours.wrong_ghost, 0.35),
+        ):
+            self.actors[role] = self.plotter.add_mesh(
+                shadow, name=role, color=colour, opacity=opacity, reset_camera=False, render=False
+            )
+            if faint is not None:
                 mapper = vtkPolyDataMapper()
                 mapper.SetInputData(faint)
                 mapper.ScalarVisibilityOff()
