@@ -17,6 +17,25 @@ def state():
 
 
 @pytest.fixture
+def activate(qtbot):
+    """Make a window the active one, for shortcuts, which reach only the active window.
+
+    Both test processes share one X screen, and the other one's windows can take the
+    focus back: the request is made again until it is granted.
+    """
+
+    def make_active(window):
+        def granted():
+            if not window.isActiveWindow():
+                window.activateWindow()
+            return window.isActiveWindow()
+
+        qtbot.waitUntil(granted, timeout=5000)
+
+    return make_active
+
+
+@pytest.fixture
 def settings(tmp_path):
     return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
 

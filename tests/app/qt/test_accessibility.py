@@ -39,12 +39,11 @@ INTERACTIVE = (
 
 
 @pytest.fixture(autouse=True)
-def active(request, qtbot):
+def active(request, activate):
     # Keys and shortcuts reach only the active window.
     if "window" in request.fixturenames:
         window = request.getfixturevalue("window")
-        window.activateWindow()
-        qtbot.waitUntil(window.isActiveWindow)
+        activate(window)
         window.plotter.setFocus()
 
 
@@ -200,7 +199,7 @@ def check_menu_keys(window):
     assert sorted(keyless) == [("&Help", "&About freerot"), ("&Model", "Open a model file…")]
 
 
-def check_focus_ring(window, qtbot):
+def check_focus_ring(window, qtbot, activate):
     """The ring follows the focus, and outlives a message box that held it."""
     ring = window.access.ring
     field = window.axis_editor.direction.boxes[1]
@@ -217,16 +216,17 @@ def check_focus_ring(window, qtbot):
     box.done(0)
     box.deleteLater()
     qtbot.waitUntil(lambda: not shiboken6.isValid(box))
-    window.activateWindow()
-    qtbot.waitUntil(window.isActiveWindow)
+    activate(window)
     field.setFocus()
     qtbot.waitUntil(lambda: ring.target is field)
     assert ring.ring.isVisible() and ring.ring.parentWidget() is field.parentWidget()
 
 
-def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_stay(window, qtbot):
+def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_stay(
+    window, qtbot, activate
+):
     check_menu_keys(window)
-    check_focus_ring(window, qtbot)
+    check_focus_ring(window, qtbot, activate)
     window.plotter.setFocus()
     # The VTK widget itself lets Tab go: QWidget.event moves the focus before VTK sees the key.
     cycle = window.access.cycle

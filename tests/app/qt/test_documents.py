@@ -94,9 +94,8 @@ def test_a_cancelled_animation_export_leaves_no_file(window, tmp_path, monkeypat
     assert not errors
 
 
-def test_presentation_mode_reduces_the_window_and_esc_leaves(window, qtbot):
-    window.activateWindow()
-    qtbot.waitUntil(window.isActiveWindow)
+def test_presentation_mode_reduces_the_window_and_esc_leaves(window, qtbot, activate):
+    activate(window)
     visible_before = {name for name, dock in window.docks.items() if dock.isVisible()}
     qtbot.keyClick(window.plotter, Qt.Key.Key_F11)
     assert window.presentation.active

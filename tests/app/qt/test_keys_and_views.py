@@ -11,11 +11,10 @@ from app.core.camera_views import VIEWS, view_direction
 
 
 @pytest.fixture(autouse=True)
-def active(request, qtbot):
+def active(request, activate):
     # Shortcuts reach only the active window.
     window = request.getfixturevalue("window")
-    window.activateWindow()
-    qtbot.waitUntil(window.isActiveWindow)
+    activate(window)
     window.plotter.setFocus()
 
 

@@ -106,9 +106,8 @@ def test_invalid_axis_input_is_refused_in_the_window(window):
     assert window.state.lesson.direction == (0.0, 0.0, 1.0)
 
 
-def test_keyboard_steps_and_resets_the_angle(window, qtbot):
-    window.activateWindow()
-    qtbot.waitUntil(window.isActiveWindow)
+def test_keyboard_steps_and_resets_the_angle(window, qtbot, activate):
+    activate(window)
     scene = window.plotter
     assert scene.hasFocus(), "the scene should have the focus at start, so the keys act at once"
     qtbot.keyClick(scene, Qt.Key.Key_Right)
@@ -226,9 +225,8 @@ def test_vtk_letter_keys_do_not_change_the_scene(window, qtbot):
     assert window.isVisible()
 
 
-def test_page_keys_run_the_steps_in_the_scene(window, qtbot):
-    window.activateWindow()
-    qtbot.waitUntil(window.isActiveWindow)
+def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate):
+    activate(window)
     window.step_player.step_seconds = 0.02
     window.step_player.pause_seconds = 0.0
     qtbot.keyClick(window.plotter, Qt.Key.Key_PageDown)
