@@ -41,6 +41,7 @@ from app.qt.about import add_about_action, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
 from app.qt.controls.probe_row import PICK_KEY
+from app.qt.controls.updates import ShownUpdates
 from app.qt.detail import MotionDetail
 from app.qt.documents import FALLBACK_MODEL, LessonDocument
 from app.qt.i18n import tr_args
@@ -218,6 +219,7 @@ class MainWindow(QMainWindow):
         )
         self.status = ElidedLabel()
         self.statusBar().addPermanentWidget(self.status, 1)
+        self.status_updates = ShownUpdates(self.status, state, self._show_status)
         self._build_menus()
         self.access = keyboard_access.install(self)
         self._restore_settings()
@@ -572,6 +574,7 @@ class MainWindow(QMainWindow):
         if mesh is not self._shown_mesh:
             self.detail.arrive()
             self._on_lesson_change(self.state.lesson)
+            self.status_updates.request(self.state.lesson)
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         if not self._show_model(lesson):
@@ -585,6 +588,8 @@ class MainWindow(QMainWindow):
         if lesson.model in self.model_actions:
             self.model_actions[lesson.model].setChecked(True)
         self._update_title()
+
+    def _show_status(self, lesson: Lesson) -> None:
         axis = lesson.axis
         model = self.library.description(lesson.model)
         self.status.set_full_text(
@@ -615,6 +620,7 @@ class MainWindow(QMainWindow):
         if not is_software_renderer(self.renderer):
             self.plotter.enable_anti_aliasing("fxaa")
         self._on_lesson_change(self.state.lesson)
+        self.status_updates.request(self.state.lesson)
         # From now on a reader waits, started at idle, so that an open need not start one.
         self.library.warm_up()
 

@@ -7,6 +7,13 @@ turn of the event loop, so at most once per rendered frame. While the panel is
 hidden (a closed dock, a dock behind another's tab, presentation mode) nothing
 is computed; the last lesson is drawn when the panel is shown again.
 
+While the lessons keep coming (a play, a drag), a panel is redrawn at most every
+:data:`READABLE_INTERVAL`, with the latest lesson, and the last lesson of the run is
+drawn at most that long after it came. Numbers that change more often cannot be
+read, and a widget that changes costs more than its own painting: Qt then composes
+the whole window again around the scene's OpenGL view. A change after a quiet
+moment (a click, a key) is drawn at the next turn of the event loop, as before.
+
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted
 when its tab is chosen) is the cue to catch up.
@@ -14,6 +21,8 @@ when its tab is chosen) is the cue to catch up.
 
 from __future__ import annotations
 
+import math
+import time
 from collections.abc import Callable
 
 from PySide6.QtCore import QEvent, QObject, QTimer
@@ -21,6 +30,9 @@ from PySide6.QtWidgets import QDockWidget, QWidget
 
 from app.core.lesson import Lesson
 from app.qt.state import RotationState
+
+#: The shortest time, in seconds, between two redraws of a panel while lessons keep coming.
+READABLE_INTERVAL = 0.1
 
 
 def on_screen(widget: QWidget) -> bool:
@@ -44,6 +56,9 @@ class ShownUpdates(QObject):
     ----------
     count : int
         How many times ``update`` has run, for tests and benchmarks.
+    interval : float
+        The shortest time between two redraws while lessons keep coming, in
+        seconds: :data:`READABLE_INTERVAL`.
     """
 
     def __init__(
@@ -55,6 +70,8 @@ class ShownUpdates(QObject):
         self._pending: Lesson | None = None
         self._dock: QDockWidget | None = None
         self.count = 0
+        self.interval = READABLE_INTERVAL
+        self._drawn_at = -math.inf
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
@@ -77,7 +94,7 @@ class ShownUpdates(QObject):
             # to wait for, and its first showing must find it drawn.
             self._draw()
         elif on_screen(self._widget) and not self._timer.isActive():
-            self._timer.start()
+            self._timer.start(self._wait_ms())
 
     def flush(self) -> None:
         """Draw the waiting lesson now, if the widget is shown."""
@@ -85,10 +102,16 @@ class ShownUpdates(QObject):
         if self._pending is not None and on_screen(self._widget):
             self._draw()
 
+    def _wait_ms(self) -> int:
+        """Milliseconds until the next redraw may come: none after a quiet moment."""
+        wait = self._drawn_at + self.interval - time.monotonic()
+        return max(0, math.ceil(wait * 1000))
+
     def _draw(self) -> None:
         assert self._pending is not None
         lesson, self._pending = self._pending, None
         self.count += 1
+        self._drawn_at = time.monotonic()
         self._update(lesson)
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
@@ -101,7 +124,7 @@ class ShownUpdates(QObject):
     def _later(self) -> None:
         # The visible region is known only once the show has been laid out.
         if self._pending is not None and not self._timer.isActive():
-            self._timer.start()
+            self._timer.start(0)
 
     def _on_dock_visibility(self, visible: bool) -> None:
         if visible:

@@ -19,6 +19,7 @@ from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.qt.animation import MODES, SPIN, Animator
 from app.qt.controls import accessible
 from app.qt.controls.common import heading
+from app.qt.controls.updates import ShownUpdates
 from app.qt.state import RotationState
 
 TICKS_PER_DEGREE = 10
@@ -102,8 +103,9 @@ class AngleControl(QWidget):
         self.loop.toggled.connect(self._on_loop_change)
         self.mode.currentIndexChanged.connect(self._on_mode_change)
         animator.playing_changed.connect(self._on_playing_change)
-        state.changed.connect(self._on_lesson_change)
-        self._on_lesson_change(state.lesson)
+        # At the panels' readable rate while a play runs: the slider and the box are
+        # redrawn ten times a second, and the scene is not held back by their painting.
+        self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     def _on_slider_change(self, ticks: int) -> None:
         self.state.set_angle(ticks / TICKS_PER_DEGREE)

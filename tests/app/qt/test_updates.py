@@ -79,3 +79,53 @@ def test_formulas_behind_a_tab_are_drawn_when_it_is_chosen(window, qtbot):
     window.docks["errata"].raise_()
     qtbot.waitUntil(lambda: all(label.drawn for label in labels if on_screen(label)), timeout=5000)
     assert labels[0].drawn and not labels[0].pixmap().isNull()
+
+
+def _play(window, qtbot, seconds, step=0.01):
+    """Change the angle every ``step`` seconds for ``seconds``, as a play does."""
+    import time
+
+    start = time.monotonic()
+    angle = 0.0
+    while time.monotonic() - start < seconds:
+        angle += 1.0
+        window.state.set_angle(angle)
+        QApplication.processEvents()
+        qtbot.wait(int(step * 1000))
+    return time.monotonic() - start, angle
+
+
+def test_while_the_angle_keeps_changing_panels_are_redrawn_at_a_readable_rate(window, qtbot):
+    from app.qt.controls.updates import READABLE_INTERVAL
+
+    matrix, angle_control, status = window.matrix_panel, window.angle_control, window.status
+    _settle(qtbot)
+    qtbot.wait(int(2 * READABLE_INTERVAL * 1000))
+    counts = [view.count for view in (matrix.updates, angle_control.updates, window.status_updates)]
+    elapsed, last = _play(window, qtbot, 0.6)
+    # A coarse timer may fire up to 5 % early; a change after each redraw makes one more.
+    limit = elapsed / (0.95 * READABLE_INTERVAL) + 2
+    for view, before in zip(
+        (matrix.updates, angle_control.updates, window.status_updates), counts, strict=True
+    ):
+        assert 2 <= view.count - before <= limit, (view.count - before, limit)
+    # The last angle of the run is drawn once the interval has passed.
+    qtbot.waitUntil(lambda: not matrix.updates.pending and not window.status_updates.pending)
+    lesson = window.state.lesson
+    expected = fr.transform_about_axis(lesson.axis, last, degrees=True)[0, 0]
+    assert matrix.rotation.text_at(0, 0) == number(expected)
+    assert f"θ = {last:.1f}°" in status.full_text()
+    assert angle_control.spin.value() == last
+
+
+def test_a_change_after_a_quiet_moment_is_drawn_at_the_next_turn(window, qtbot):
+    from app.qt.controls.updates import READABLE_INTERVAL
+
+    matrix = window.matrix_panel
+    _settle(qtbot)
+    qtbot.wait(int(2 * READABLE_INTERVAL * 1000))
+    before = matrix.updates.count
+    window.state.set_angle(33.0)
+    QApplication.processEvents()
+    assert matrix.updates.count == before + 1 and not matrix.updates.pending
+    assert "θ = 33.0°" in window.status.full_text()
