@@ -46,6 +46,9 @@ class Placement:
     orbit_radius : float
     frame : ndarray, shape (3, 3)
         A, with columns a, b, c.
+    farthest : ndarray, shape (3,)
+        The model's vertex farthest from the axis: the orbit point unless the
+        lesson names its own.
     """
 
     centre: FloatArray
@@ -57,21 +60,121 @@ class Placement:
     orbit_foot: FloatArray
     orbit_radius: float
     frame: FloatArray
+    farthest: FloatArray
 
 
-def placement(points: FloatArray, lesson: Lesson) -> Placement:
-    """Lay out the axis arrow, the orbit and the frame for a model's points and a lesson.
+#: From this many vertices on, the farthest one is looked for in float32 first.
+_SINGLE_PRECISION_FROM = 4096
+
+
+def bounds(points: NDArray[np.floating]) -> tuple[FloatArray, FloatArray]:
+    """The smallest and largest coordinate along each axis.
 
     Parameters
     ----------
     points : ndarray, shape (N, 3)
-        The model's vertices.
+        N ≥ 1 vertices, float32 or float64.
+
+    Returns
+    -------
+    low, high : ndarray, shape (3,)
+        In float64; the values are those of ``points`` exactly.
+    """
+    points = np.asarray(points)
+    if points.ndim != 2 or points.shape[1] != 3 or len(points) == 0:
+        raise ValueError(f"expected vertices of shape (N, 3) with N ≥ 1, got shape {points.shape}")
+    # A column at a time: numpy reduces one strided column about ten times faster than
+    # it reduces an (N, 3) array along axis 0 (1.4 ms against 26 ms for 500 000 vertices).
+    low = np.array([points[:, k].min() for k in range(3)], dtype=np.float64)
+    high = np.array([points[:, k].max() for k in range(3)], dtype=np.float64)
+    return low, high
+
+
+def _squared_distances(points: NDArray[np.floating], u: FloatArray, c: FloatArray) -> FloatArray:
+    relative = points - u.astype(points.dtype)
+    heights = relative @ c.astype(points.dtype)
+    squared: FloatArray = np.einsum("ij,ij->i", relative, relative)
+    squared -= heights * heights
+    return squared
+
+
+class Vertices:
+    """A model's vertices, with what placing the axis items needs of them kept between lessons.
+
+    The bounds do not change with the axis; the vertex farthest from the axis is
+    searched for first in a float32 copy made once, without a float64 temporary of
+    the whole mesh, and every vertex within the float32 rounding of the largest
+    distance is then measured again in float64. The answer is the one of a float64
+    search: for 500 000 vertices in 7 ms instead of 25, on every change of the axis.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+        N ≥ 1 vertices, float32 or float64; kept, not copied.
+
+    Attributes
+    ----------
+    points : ndarray, shape (N, 3)
+    low, high : ndarray, shape (3,)
+        :func:`bounds` of the points.
+    """
+
+    def __init__(self, points: NDArray[np.floating]) -> None:
+        self.points = np.asarray(points)
+        self.low, self.high = bounds(self.points)
+        self._single: NDArray[np.float32] | None = None
+
+    def farthest(self, u: FloatArray, c: FloatArray) -> int:
+        """The index of the vertex farthest from the line through ``u`` along the unit ``c``.
+
+        The squared distance is ``|p − u|² − ((p − u)·c)²`` in float64, and of
+        equal distances the first vertex is taken.
+        """
+        u = np.asarray(u, dtype=np.float64)
+        c = np.asarray(c, dtype=np.float64)
+        points = self.points
+        if len(points) < _SINGLE_PRECISION_FROM:
+            return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))
+        if self._single is None:
+            self._single = points.astype(np.float32, copy=False)
+        rough = _squared_distances(self._single, u, c)
+        corner = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
+        scale = corner * np.sqrt(3) + float(np.linalg.norm(u))
+        # A float32 distance, from float32 coordinates, lies within a few units of
+        # float32 rounding of scale² of the float64 one; 64 units leave room to spare.
+        slack = 64 * float(np.finfo(np.float32).eps) * scale**2
+        near = np.flatnonzero(rough >= float(np.max(rough)) - slack)
+        exact = _squared_distances(points[near].astype(np.float64), u, c)
+        return int(near[int(np.argmax(exact))])
+
+
+def farthest_from_axis(points: NDArray[np.floating], u: FloatArray, c: FloatArray) -> int:
+    """The index of the vertex farthest from the axis: :meth:`Vertices.farthest` once.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+        N ≥ 1 vertices, float32 or float64.
+    u, c : ndarray, shape (3,)
+        The axis: a point on it and its unit direction.
+    """
+    return Vertices(points).farthest(u, c)
+
+
+def placement(points: NDArray[np.floating] | Vertices, lesson: Lesson) -> Placement:
+    """Lay out the axis arrow, the orbit and the frame for a model's points and a lesson.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3), or Vertices
+        The model's N ≥ 1 vertices, float32 or float64; :class:`Vertices` of
+        them keep what does not change with the lesson.
     lesson : Lesson
     """
     axis = lesson.axis
     u, c = axis.point, axis.direction
-    points = np.asarray(points, dtype=np.float64)
-    low, high = points.min(axis=0), points.max(axis=0)
+    vertices = points if isinstance(points, Vertices) else Vertices(points)
+    low, high = vertices.low, vertices.high
     centre = (low + high) / 2
     radius = max(float(np.linalg.norm(high - low)) / 2, 1e-9)
     foot = u + float((centre - u) @ c) * c
@@ -79,13 +182,11 @@ def placement(points: FloatArray, lesson: Lesson) -> Placement:
     along_u = float((u - foot) @ c)
     start = min(-1.35 * radius, along_u - 0.15 * radius)
     end = max(1.35 * radius, along_u + 0.15 * radius)
+    farthest = np.array(vertices.points[vertices.farthest(u, c)], dtype=np.float64)
     if lesson.orbit_point is not None:
         orbit_point = np.array(lesson.orbit_point, dtype=np.float64)
     else:
-        relative = points - u
-        heights = relative @ c
-        distances = np.einsum("ij,ij->i", relative, relative) - heights**2
-        orbit_point = points[int(np.argmax(distances))]
+        orbit_point = farthest
     orbit_foot = u + float((orbit_point - u) @ c) * c
     return Placement(
         centre=centre,
@@ -97,6 +198,7 @@ def placement(points: FloatArray, lesson: Lesson) -> Placement:
         orbit_foot=orbit_foot,
         orbit_radius=float(np.linalg.norm(orbit_point - orbit_foot)),
         frame=fr.frame_from_axis(c),
+        farthest=farthest,
     )
 
 

@@ -13,7 +13,7 @@ import pyvista as pv
 from numpy.typing import NDArray
 
 from app.core.lesson import Lesson
-from app.core.placement import placement
+from app.core.placement import Vertices, placement
 
 FloatArray = NDArray[np.float64]
 
@@ -31,6 +31,7 @@ class ProbePoint:
         self._mesh_for = mesh_for
         self._key: tuple[object, ...] | None = None
         self._point = np.zeros(3)
+        self._vertices: tuple[pv.PolyData, Vertices] | None = None
 
     def __call__(self, lesson: Lesson) -> FloatArray:
         """The point p for ``lesson``, shape (3,): its own, or else its orbit point."""
@@ -44,7 +45,9 @@ class ProbePoint:
             return np.array(lesson.orbit_point, dtype=np.float64)
         key = (lesson.model, lesson.point, lesson.direction)
         if key != self._key:
-            points = np.asarray(self._mesh_for(lesson.model).points, dtype=np.float64)
-            self._point = placement(points, lesson).orbit_point
+            mesh = self._mesh_for(lesson.model)
+            if self._vertices is None or self._vertices[0] is not mesh:
+                self._vertices = (mesh, Vertices(mesh.points))
+            self._point = placement(self._vertices[1], lesson).orbit_point
             self._key = key
         return self._point.copy()

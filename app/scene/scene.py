@@ -9,6 +9,7 @@ animation never re-adds a mesh and the camera stays where the user put it.
 from __future__ import annotations
 
 import contextlib
+import functools
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -30,6 +31,7 @@ from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette, readable
 from app.core.placement import (
     GUIDES,
     Placement,
+    Vertices,
     caption,
     frame_matrix,
     model_matrix,
@@ -65,6 +67,31 @@ def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.P
         shaft_resolution=24,
         scale=length,
     )
+
+
+@functools.cache
+def _unit_sphere() -> pv.PolyData:
+    return pv.Sphere(radius=1.0)
+
+
+def _spheres(centres: FloatArray, radius: float) -> pv.PolyData:
+    """Balls of ``radius`` about each of ``centres``, shape (K, 3) or (3,), as one mesh.
+
+    ``pv.Sphere``'s balls, scaled and moved by numpy: ``pv.Sphere`` makes each one
+    through VTK's transform filters, 3.5 ms a ball, and a change of the axis makes
+    a dozen.
+    """
+    unit = _unit_sphere()
+    centres = np.atleast_2d(np.asarray(centres, dtype=np.float64))
+    count = len(centres)
+    points = (np.asarray(unit.points)[None] * radius + centres[:, None]).reshape(-1, 3)
+    triangles = np.asarray(unit.faces).reshape(-1, 4)
+    faces = np.tile(triangles, (count, 1, 1))
+    faces[:, :, 1:] += (np.arange(count) * unit.n_points)[:, None, None]
+    mesh = pv.PolyData(points, faces.reshape(-1))
+    mesh.point_data["Normals"] = np.tile(np.asarray(unit.point_data["Normals"]), (count, 1))
+    mesh.GetPointData().SetActiveNormals("Normals")
+    return mesh
 
 
 def _circle(centre: FloatArray, frame: FloatArray, radius: float, tube: float) -> pv.PolyData:
@@ -109,6 +136,7 @@ class Scene:
         self._caption_rect: Box | None = None
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
+        self._vertices: Vertices | None = None
         self._placement: Placement | None = None
         self.presentation = False
         #: The lighter copy of a mesh to draw while the scene moves, or None for none.
@@ -277,7 +305,7 @@ class Scene:
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
         size = 0.03 * (self._placement.radius if self._placement is not None else 1.0)
-        self._replace("picked", pv.Sphere(radius=size, center=point), color=self.colours.mark)
+        self._replace("picked", _spheres(point, size), color=self.colours.mark)
 
     def _model_surface(self) -> FloatArray | None:
         """Sample points of the model's surface where it is drawn now, for the labels."""
@@ -646,6 +674,7 @@ class Scene:
 
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh
+        self._vertices = Vertices(mesh.points) if mesh.n_points else None
         self._ghost_mappers = {}
         for role in ("model", "model_light", "ghost", "wrong_ghost"):
             if role in self.actors:
@@ -714,7 +743,9 @@ class Scene:
 
     def _set_axis(self, lesson: Lesson) -> None:
         assert self._mesh is not None
-        place = placement(np.asarray(self._mesh.points), lesson)
+        place = placement(
+            self._vertices if self._vertices is not None else self._mesh.points, lesson
+        )
         self._placement = place
         size = place.radius
         u = lesson.axis.point
@@ -724,9 +755,7 @@ class Scene:
             color=self.colours.axis,
             specular=0.4,
         )
-        self._replace(
-            "axis_point", pv.Sphere(radius=0.035 * size, center=u), color=self.colours.point
-        )
+        self._replace("axis_point", _spheres(u, 0.035 * size), color=self.colours.point)
         tube = 0.006 * size
         radius = max(place.orbit_radius, 1e-9 * size)
         self._replace(
@@ -734,7 +763,7 @@ class Scene:
         )
         self._replace(
             "orbit_foot",
-            pv.Sphere(radius=0.022 * size, center=place.orbit_foot),
+            _spheres(place.orbit_foot, 0.022 * size),
             color=self.colours.orbit,
         )
         self._replace(
@@ -744,7 +773,7 @@ class Scene:
         )
         self._replace(
             "orbit_marker",
-            pv.Sphere(radius=0.03 * size, center=place.orbit_point),
+            _spheres(place.orbit_point, 0.03 * size),
             color=self.colours.orbit,
         )
         length = 0.55 * size
@@ -764,17 +793,16 @@ class Scene:
         self._set_labels("frame", np.array(tips), ["a", "b", "c"], self.colours.frame)
         probe = place.orbit_point if lesson.probe_point is None else np.array(lesson.probe_point)
         self._set_coordinates(place, u, probe, tube)
-        self._replace("probe", pv.Sphere(radius=0.03 * size, center=probe), color=self.colours.mark)
+        self._replace("probe", _spheres(probe, 0.03 * size), color=self.colours.mark)
         self._set_labels("probe", probe[None, :], ["p"], (self.colours.mark,))
         # Points on the axis stay where they are while everything else turns.
         marks = np.linspace(place.arrow_start, place.arrow_end, 7)[1:-1]
-        fixed = pv.merge([pv.Sphere(radius=0.018 * size, center=m) for m in marks])
-        self._replace("fixed_points", fixed, color=self.colours.point)
+        self._replace("fixed_points", _spheres(marks, 0.018 * size), color=self.colours.point)
         # The word, unlike the dots, is text: it takes the theme's text colour to stay readable.
         self._set_labels("fixed", marks[-1:], [self.fixed_text], (self.text_colour,))
         # A ghost is told from the model by a word as well as by being faint: at the
         # model's point farthest from the axis, where the poses lie farthest apart.
-        far = self._farthest_from_axis(lesson)[None, :]
+        far = place.farthest[None, :]
         self._set_labels("ghost", far, [self.ghost_text], (self.text_colour,))
         self._set_labels("wrong", far, [self.printed_ghost_text], (self.text_colour,))
         self._veil_ghost_labels()
@@ -787,18 +815,6 @@ class Scene:
                 prop = self.labels.actor(key).GetTextProperty()
                 prop.SetBackgroundColor(pv.Color(self.background_colour).float_rgb)
                 prop.SetBackgroundOpacity(0.6)
-
-    def _farthest_from_axis(self, lesson: Lesson) -> FloatArray:
-        """The model's point at rest farthest from the axis, shape (3,)."""
-        assert self._mesh is not None
-        points = np.asarray(self._mesh.points, dtype=np.float64)
-        if len(points) == 0:
-            return np.asarray(lesson.axis.point, dtype=np.float64)
-        axis = lesson.axis
-        relative = points - axis.point
-        off_axis = relative - np.outer(relative @ axis.direction, axis.direction)
-        farthest: FloatArray = points[int(np.argmax(np.einsum("ij,ij->i", off_axis, off_axis)))]
-        return farthest
 
     def _set_guides(self, place: Placement, u: FloatArray) -> None:
         """The XZ plane and the Z axis through O, as large as the scene after step 1."""
@@ -825,8 +841,11 @@ class Scene:
 
     def _set_world_axes(self) -> None:
         assert self._mesh is not None
-        points = np.asarray(self._mesh.points)
-        reach = 1.25 * float(np.max(np.abs(points))) if len(points) else 1.0
+        if self._vertices is not None:
+            low, high = self._vertices.low, self._vertices.high
+            reach = 1.25 * float(np.max(np.maximum(np.abs(low), np.abs(high))))
+        else:
+            reach = 1.0
         tips = []
         for index, name in enumerate("xyz"):
             direction = np.zeros(3)

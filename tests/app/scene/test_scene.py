@@ -160,3 +160,25 @@ def test_a_new_model_without_its_mesh_is_refused_and_the_scene_stays(scene):
         scene.show(Lesson(model="die"), render=False)
     assert scene.actors["model"].GetMapper().GetInput() is shown
     assert scene.lesson.model == "airplane"
+
+
+def test_the_scenes_balls_are_pv_spheres_scaled_and_moved():
+    from app.scene.scene import _spheres
+
+    centres = np.array([[1.0, 2.0, 3.0], [-4.0, 0.5, 0.0]])
+    balls = _spheres(centres, 0.25)
+    for index, centre in enumerate(centres):
+        reference = pv.Sphere(radius=0.25, center=centre)
+        count = reference.n_points
+        part = np.asarray(balls.points)[index * count : (index + 1) * count]
+        np.testing.assert_allclose(part, reference.points, atol=1e-6)
+        np.testing.assert_array_equal(
+            np.asarray(balls.point_data["Normals"])[index * count : (index + 1) * count],
+            reference.point_data["Normals"],
+        )
+    assert balls.n_cells == 2 * pv.Sphere().n_cells and balls.is_all_triangles
+    assert balls.GetPointData().GetNormals() is not None, "shaded smooth, as pv.Sphere's"
+    np.testing.assert_array_equal(
+        np.asarray(balls.faces).reshape(-1, 4)[pv.Sphere().n_cells :, 1:].min(),
+        pv.Sphere().n_points,
+    )

@@ -1,0 +1,85 @@
+"""Where a lesson puts the axis items: bounds and the vertex farthest from the axis."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from app.core.lesson import Lesson
+from app.core.placement import bounds, farthest_from_axis, placement
+
+
+def _float64_search(points, u, c):
+    relative = points.astype(np.float64) - u
+    heights = relative @ c
+    return int(np.argmax(np.einsum("ij,ij->i", relative, relative) - heights**2))
+
+
+def _axis(rng, scale):
+    c = rng.normal(size=3)
+    return rng.normal(size=3) * scale, c / np.linalg.norm(c)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    seed=st.integers(0, 2**32 - 1),
+    exponent=st.floats(-3, 4),
+    shape=st.sampled_from(["cloud", "needle", "lattice", "far axis"]),
+)
+def test_the_float32_search_finds_the_vertex_a_float64_search_finds(seed, exponent, shape):
+    rng = np.random.default_rng(seed)
+    scale = 10.0**exponent
+    count = int(rng.integers(4096, 20000))
+    u, c = _axis(rng, scale)
+    if shape == "needle":
+        # Nearly on the axis: the distances are tiny beside |p − u|, where float32 loses most.
+        along = np.outer(rng.normal(size=count) * scale, c)
+        points = along + u + rng.normal(size=(count, 3)) * scale * 1e-5
+    elif shape == "lattice":
+        # Many vertices at exactly the same distance: the first of them is the answer.
+        points = rng.integers(-3, 4, size=(count, 3)) * scale
+    else:
+        points = rng.normal(size=(count, 3)) * scale
+    if shape == "far axis":
+        u = u * 1000.0
+    points = points.astype(np.float32)
+    assert farthest_from_axis(points, u, c) == _float64_search(points, u, c)
+
+
+def test_a_sphere_about_a_diameter_gives_a_point_on_its_equator():
+    import pyvista as pv
+
+    points = np.asarray(pv.Sphere(radius=50.0, theta_resolution=200, phi_resolution=101).points)
+    assert points.dtype == np.float32 and len(points) > 4096
+    u, c = np.zeros(3), np.array([0.0, 0.0, 1.0])
+    index = farthest_from_axis(points, u, c)
+    assert index == _float64_search(points, u, c)
+    assert abs(points[index, 2]) < 1e-6 * 50
+
+
+def test_bounds_are_the_coordinates_themselves():
+    rng = np.random.default_rng(3)
+    points = rng.normal(size=(1000, 3)).astype(np.float32)
+    low, high = bounds(points)
+    assert low.dtype == high.dtype == np.float64
+    np.testing.assert_array_equal(low, points.min(axis=0))
+    np.testing.assert_array_equal(high, points.max(axis=0))
+
+
+@pytest.mark.parametrize("shape", [(0, 3), (5, 2), (3,)])
+def test_vertices_of_the_wrong_shape_are_refused(shape):
+    with pytest.raises(ValueError, match=r"expected vertices of shape \(N, 3\) with N ≥ 1"):
+        bounds(np.zeros(shape))
+    with pytest.raises(ValueError, match=r"got shape"):
+        farthest_from_axis(np.zeros(shape), np.zeros(3), np.array([0.0, 0.0, 1.0]))
+
+
+def test_the_orbit_point_is_the_farthest_vertex_unless_the_lesson_names_one():
+    points = np.array([[0.0, 0.0, 0.0], [3.0, 0.0, 1.0], [0.0, 2.0, 5.0]])
+    lesson = Lesson(point=(0.0, 0.0, 0.0), direction=(0.0, 0.0, 1.0))
+    place = placement(points, lesson)
+    np.testing.assert_array_equal(place.farthest, [3.0, 0.0, 1.0])
+    np.testing.assert_array_equal(place.orbit_point, place.farthest)
+    named = placement(points, Lesson(point=(0, 0, 0), direction=(0, 0, 1), orbit_point=(0, 2, 5)))
+    np.testing.assert_array_equal(named.orbit_point, [0.0, 2.0, 5.0])
+    np.testing.assert_array_equal(named.farthest, [3.0, 0.0, 1.0])
