@@ -417,8 +417,11 @@ def mesh_from_result(result: Path, name: str) -> pv.PolyData:
     return _checked_mesh(points, triangles, name)
 
 
-def display_from_result(result: Path, name: str) -> pv.PolyData | None:
-    """The lighter copy the child wrote with ``--display-limit``, checked; None if it wrote none.
+def display_from_result(result: Path, name: str, copy: str = "display") -> pv.PolyData | None:
+    """A lighter copy the child wrote with ``--display-limit``, checked; None if it wrote none.
+
+    ``copy`` is ``"display"`` for the model's copy while the scene moves, or
+    ``"faint"`` for the ghosts' copy of that.
 
     Raises
     ------
@@ -427,10 +430,10 @@ def display_from_result(result: Path, name: str) -> pv.PolyData | None:
     """
     try:
         with np.load(result, allow_pickle=False) as arrays:
-            if "display_points" not in arrays.files:
+            if f"{copy}_points" not in arrays.files:
                 return None
-            points = arrays["display_points"]
-            triangles = arrays["display_triangles"]
+            points = arrays[f"{copy}_points"]
+            triangles = arrays[f"{copy}_triangles"]
     except (OSError, KeyError, ValueError, zipfile.BadZipFile) as error:
         raise ModelLoadError(f"{name}: unreadable ({display_name(str(error))})") from None
     return _checked_mesh(points, triangles, name)

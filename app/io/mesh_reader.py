@@ -2,8 +2,9 @@
 
 With ``--display-limit N`` it also writes, for a mesh of more than N triangles,
 a lighter copy of about N triangles (``display_points``, ``display_triangles``)
-for the scene to draw while it moves, so that the window does not spend its own
-time reducing a big mesh.
+for the scene to draw while it moves, and a copy of that of about N / FAINT_SHARE
+(``faint_points``, ``faint_triangles``) for the ghosts, so that the window does
+not spend its own time reducing a big mesh.
 
 VTK's readers crash the whole process on some malformed files (truncated
 binary PLY, a PLY header claiming 2³¹ vertices, broken binary legacy VTK), so
@@ -40,6 +41,10 @@ MEMORY_MESSAGE = "too large to read within the memory limit"
 if TYPE_CHECKING:
     import numpy as np
     from numpy.typing import NDArray
+
+
+#: The ghosts' copy while the scene moves has this share of the lighter copy's triangles.
+FAINT_SHARE = 4
 
 
 def lighter(
@@ -276,12 +281,20 @@ def main(arguments: list[str]) -> int:
         indices = faces.reshape(-1, 4)[:, 1:]
         if display_limit is not None and len(indices) > display_limit:
             display_points, display_triangles = lighter(points, indices, max(1, display_limit))
+            faint: dict[str, object] = {}
+            faint_limit = max(1, display_limit // FAINT_SHARE)
+            if len(display_triangles) > faint_limit:
+                faint_points, faint_triangles = lighter(
+                    display_points, display_triangles, faint_limit
+                )
+                faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
             np.savez(
                 target,
                 points=points,
                 triangles=indices,
                 display_points=display_points,
                 display_triangles=display_triangles,
+                **faint,  # type: ignore[arg-type]
             )
         else:
             np.savez(target, points=points, triangles=indices)

@@ -19,7 +19,7 @@ import freerot as fr
 from app.io.mesh_files import SUPPORTED_SUFFIXES as SUPPORTED_SUFFIXES
 from app.io.mesh_files import ModelLoadError as ModelLoadError
 from app.io.mesh_files import read_mesh
-from app.io.mesh_reader import lighter
+from app.io.mesh_reader import FAINT_SHARE, lighter
 
 
 def _centred(mesh: pv.PolyData, radius: float = 1.0) -> pv.PolyData:
@@ -145,7 +145,7 @@ BUILTIN_TITLES = {
 LIGHT_TRIANGLES = 40_000
 #: The ghosts of a model with a lighter copy, while the scene moves: faint and
 #: translucent, a quarter of the lighter copy looks the same.
-FAINT_TRIANGLES = 10_000
+FAINT_TRIANGLES = LIGHT_TRIANGLES // FAINT_SHARE
 
 
 def display_copy(mesh: pv.PolyData, limit: int | None = None) -> pv.PolyData:

@@ -55,9 +55,15 @@ def _checker() -> ThreadPoolExecutor:
     return _CHECKER
 
 
-def _checked_result(target: Path, name: str) -> tuple[pv.PolyData, pv.PolyData | None]:
-    """The child's mesh and its lighter copy, checked; run in the worker thread."""
-    return mesh_files.mesh_from_result(target, name), mesh_files.display_from_result(target, name)
+def _checked_result(
+    target: Path, name: str
+) -> tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]:
+    """The child's mesh, its lighter copy and the ghosts' copy, checked, in the worker thread."""
+    return (
+        mesh_files.mesh_from_result(target, name),
+        mesh_files.display_from_result(target, name),
+        mesh_files.display_from_result(target, name, "faint"),
+    )
 
 
 #: Starts the reading child: (source, target .npz, log) to the running process.
@@ -87,6 +93,8 @@ class ModelLoader(QObject):
     display : pyvista.PolyData or None
         That copy for the mesh of the last ``loaded``, set before it is emitted;
         None when the mesh is light enough or no limit was given.
+    faint : pyvista.PolyData or None
+        The ghosts' copy of ``display`` while the scene moves, or None.
 
     Notes
     -----
@@ -111,7 +119,10 @@ class ModelLoader(QObject):
         self.start_reader: StartReader = mesh_files.start_reader
         self.display_limit: int | None = models.LIGHT_TRIANGLES
         self.display: pv.PolyData | None = None
-        self._checking: Future[tuple[pv.PolyData, pv.PolyData | None]] | None = None
+        self.faint: pv.PolyData | None = None
+        self._checking: (
+            Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]] | None
+        ) = None
         self._timer = QTimer(self)
         self._timer.setInterval(POLL_MS)
         self._timer.timeout.connect(self._poll)
@@ -199,7 +210,7 @@ class ModelLoader(QObject):
         """Start reading ``path``; the result comes as ``loaded`` or ``failed``."""
         self.cancel()
         self._path = path
-        self.display = None
+        self.display = self.faint = None
         try:
             file = mesh_files.check_file(path)
         except ModelLoadError as error:
@@ -276,13 +287,13 @@ class ModelLoader(QObject):
             if child.returncode != 0:
                 raise ModelLoadError(mesh_files.failure_reason(name, child.returncode, stderr))
             assert self._checking is not None
-            mesh, display = self._checking.result()
+            mesh, display, faint = self._checking.result()
         except ModelLoadError as error:
             self._cleanup()
             self.failed.emit(self._path, str(error))
         else:
             self._cleanup()
-            self.display = display
+            self.display, self.faint = display, faint
             self.loaded.emit(self._path, mesh)
         self.finished.emit()
 

@@ -124,7 +124,7 @@ class ModelLibrary(ModelLoader):
     def faint_for(self, light: pv.PolyData) -> pv.PolyData | None:
         """The ghosts' copy while the scene moves, from a model's lighter ``light``, or None.
 
-        Made once per file, from the lighter copy: a tenth of its time.
+        The reader's, or else made once per file from the lighter copy: a tenth of its time.
         """
         if self._faint is None or self._faint[0] is not light:
             faint = models.display_copy(light, models.FAINT_TRIANGLES)
@@ -147,12 +147,22 @@ class ModelLibrary(ModelLoader):
             f"{light.n_cells:,}",
         )
 
-    def adopt(self, path: str, mesh: pv.PolyData, light: pv.PolyData | None = None) -> None:
+    def adopt(
+        self,
+        path: str,
+        mesh: pv.PolyData,
+        light: pv.PolyData | None = None,
+        faint: pv.PolyData | None = None,
+    ) -> None:
         """Hold ``mesh`` as the model file ``path``, in place of the file held before.
 
-        ``light`` is its lighter copy when the reader made one; otherwise one is made here.
+        ``light`` is its lighter copy and ``faint`` the ghosts' copy of that when the
+        reader made them; otherwise they are made here, the ghosts' when first asked for.
         """
-        self._file = (path, mesh, light if light is not None else models.display_copy(mesh))
+        light = light if light is not None else models.display_copy(mesh)
+        self._file = (path, mesh, light)
+        if faint is not None:
+            self._faint = (light, faint)
 
     # Reading
 
@@ -203,7 +213,7 @@ class ModelLibrary(ModelLoader):
         self.state.set_model(path)
 
     def _on_loaded(self, path: str, mesh: pv.PolyData) -> None:
-        self.adopt(path, mesh, self.display)
+        self.adopt(path, mesh, self.display, self.faint)
         if self._on_read is not None:
             self._on_read(mesh)
 

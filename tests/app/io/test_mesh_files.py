@@ -137,9 +137,14 @@ def test_the_child_writes_a_lighter_copy_above_the_display_limit(tmp_path):
     # The clustered points are means of the sphere's points: inside it, near its surface.
     radii = np.linalg.norm(light.points, axis=1)
     assert radii.max() <= 0.5 + 1e-9 and radii.min() > 0.4
+    # The ghosts' copy of the lighter copy, a quarter of its size, made by the child too.
+    faint = mesh_files.display_from_result(target, "ball.ply", "faint")
+    assert faint is not None and 60 <= faint.n_cells <= 500 // 4
+    assert np.linalg.norm(faint.points, axis=1).max() <= 0.5 + 1e-9
     child = mesh_files.start_reader(source, target, log, display_limit=10**6)
     assert child.wait(timeout=mesh_files.TIME_LIMIT_SECONDS) == 0
     assert mesh_files.display_from_result(target, "ball.ply") is None, "light enough already"
+    assert mesh_files.display_from_result(target, "ball.ply", "faint") is None
 
 
 def test_a_bad_display_limit_is_a_usage_error(tmp_path):

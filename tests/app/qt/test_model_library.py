@@ -7,6 +7,7 @@ from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
 from PySide6.QtGui import QDropEvent
 
 from app.io import models
+from app.io.mesh_reader import FAINT_SHARE
 from tests.app.io.fuzz_cases import write_valid
 from tests.app.io.test_mesh_files import reader_children
 
@@ -126,15 +127,14 @@ def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(
     assert scene.actors["model"].GetVisibility() and not scene.actors["model_light"].GetVisibility()
 
 
-def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(
-    window, qtbot, tmp_path, monkeypatch, messages
-):
-    window.library.display_limit = 400
-    monkeypatch.setattr(models, "FAINT_TRIANGLES", 150)
+def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(window, qtbot, tmp_path, messages):
+    window.library.display_limit = 2000
+    faint = 2000 // FAINT_SHARE
     path = tmp_path / "ball.ply"
-    pv.Sphere(theta_resolution=40, phi_resolution=40).save(path)
+    pv.Sphere(theta_resolution=80, phi_resolution=80).save(path)
     load(window, qtbot, path)
     assert not messages
+    assert window.library.faint is not None, "the reading child made the ghosts' copy"
     scene = window.scene
     qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
 
@@ -142,10 +142,10 @@ def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(
         return scene.actors[role].GetMapper().GetInput().GetNumberOfCells()
 
     light = scene.actors["model_light"].GetMapper().GetInput().GetNumberOfCells()
-    assert cells("ghost") == cells("wrong_ghost") == light > 150
+    assert cells("ghost") == cells("wrong_ghost") == light > faint
     window.state.set_angle(25.0)
     assert scene.moving
-    assert 0.5 * 150 <= cells("ghost") <= 150 and cells("wrong_ghost") == cells("ghost")
+    assert 0.5 * faint <= cells("ghost") <= faint and cells("wrong_ghost") == cells("ghost")
     qtbot.waitUntil(lambda: not scene.moving, timeout=2000)
     assert cells("ghost") == cells("wrong_ghost") == light, "at rest the ghosts are whole again"
 
