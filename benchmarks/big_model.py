@@ -24,7 +24,14 @@ from pyvistaqt import QtInteractor
 from app.qt.animation import SPIN
 from app.qt.window import MainWindow
 from benchmarks import summary
-from benchmarks.window_harness import close_window, open_window, per_frame, settle, spread
+from benchmarks.window_harness import (
+    close_window,
+    open_window,
+    per_frame,
+    settle,
+    spread,
+    wait_for_reader,
+)
 
 SIZE = (1280, 800)
 ROUNDS = 3
@@ -92,31 +99,6 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float,
         frame = float(gaps[index - 1])
         gaps = np.delete(gaps, index - 1)
     return shown - start, end - start, float(np.max(gaps)), frame
-
-
-def wait_for_reader(window: MainWindow, timeout: float = 30.0) -> None:
-    """Wait until the window's waiting reader has started and imported all it needs.
-
-    It is idle then: its CPU time stops growing. A user's next open comes
-    seconds after the last; a benchmark's comes at once, so it waits here.
-    """
-    import psutil
-
-    deadline = time.monotonic() + timeout
-    last = -1.0
-    while time.monotonic() < deadline:
-        settle(2)
-        pid = window.library.waiting_pid
-        if pid is not None:
-            try:
-                times = psutil.Process(pid).cpu_times()
-            except psutil.NoSuchProcess:
-                continue
-            used = times.user + times.system
-            if used == last:
-                return
-            last = used
-        time.sleep(0.1)
 
 
 def _reset(window: MainWindow) -> None:

@@ -37,7 +37,35 @@ def open_window(size: tuple[int, int], lesson: Lesson | None = None) -> MainWind
     settle()
     window.plotter.render()
     settle()
+    # The reader that waits for the next file starts at idle after the first frame and
+    # imports pyvista: a second of CPU that would otherwise fall into the first rounds.
+    wait_for_reader(window)
     return window
+
+
+def wait_for_reader(window: MainWindow, timeout: float = 30.0) -> None:
+    """Wait until the window's waiting reader has started and imported all it needs.
+
+    It is idle then: its CPU time stops growing. A user's next open comes
+    seconds after the last; a benchmark's comes at once, so it waits here.
+    """
+    import psutil
+
+    deadline = time.monotonic() + timeout
+    last = -1.0
+    while time.monotonic() < deadline:
+        settle(2)
+        pid = window.library.waiting_pid
+        if pid is not None:
+            try:
+                times = psutil.Process(pid).cpu_times()
+            except psutil.NoSuchProcess:
+                continue
+            used = times.user + times.system
+            if used == last:
+                return
+            last = used
+        time.sleep(0.1)
 
 
 def close_window(window: MainWindow) -> None:

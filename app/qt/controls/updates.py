@@ -11,8 +11,9 @@ While the lessons keep coming (a play, a drag), a panel is redrawn at most every
 :data:`READABLE_INTERVAL`, with the latest lesson, and the last lesson of the run is
 drawn at most that long after it came. Numbers that change more often cannot be
 read, and a widget that changes costs more than its own painting: Qt then composes
-the whole window again around the scene's OpenGL view. A change after a quiet
-moment (a click, a key) is drawn at the next turn of the event loop, as before.
+the whole window again around the scene's OpenGL view. A panel whose redraw takes
+longer than a fiftieth of a second waits five times its redraw instead. A change
+after a quiet moment (a click, a key) is drawn at the next turn of the event loop.
 
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted
@@ -33,6 +34,10 @@ from app.qt.state import RotationState
 
 #: The shortest time, in seconds, between two redraws of a panel while lessons keep coming.
 READABLE_INTERVAL = 0.1
+#: While lessons keep coming, a panel whose redraw is slow is redrawn less often still,
+#: so that it takes at most this share of the time: the Compare tab measures every
+#: vertex of a model, 50 ms for a million triangles.
+BUSY_SHARE = 0.2
 
 
 def on_screen(widget: QWidget) -> bool:
@@ -72,6 +77,7 @@ class ShownUpdates(QObject):
         self.count = 0
         self.interval = READABLE_INTERVAL
         self._drawn_at = -math.inf
+        self._cost = 0.0
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
         self._timer.setInterval(0)
@@ -89,10 +95,14 @@ class ShownUpdates(QObject):
         """Draw ``lesson`` soon if the widget is shown, or when it is shown next."""
         self._pending = lesson
         self._watch_dock()
-        if not self._widget.window().isVisible():
-            # A window being built, or a panel used on its own: there is no frame
-            # to wait for, and its first showing must find it drawn.
+        if self._widget.isWindow() and not self._widget.isVisible():
+            # A panel used on its own: its first showing must find it drawn.
             self._draw()
+        elif not self._widget.window().isVisible():
+            # A window being built: each panel is drawn at the turn after the window is
+            # shown, and only if it can be seen. A tab behind another costs nothing at
+            # start (the Compare tab's timings alone are a tenth of a second).
+            return
         elif on_screen(self._widget) and not self._timer.isActive():
             self._timer.start(self._wait_ms())
 
@@ -104,8 +114,9 @@ class ShownUpdates(QObject):
 
     def _wait_ms(self) -> int:
         """Milliseconds until the next redraw may come: none after a quiet moment."""
-        wait = self._drawn_at + self.interval - time.monotonic()
-        return max(0, math.ceil(wait * 1000))
+        gap = max(self.interval, self._cost / BUSY_SHARE)
+        wait = self._drawn_at + gap - time.monotonic()
+        return math.ceil(wait * 1000) if wait > 0 else 0
 
     def _draw(self) -> None:
         assert self._pending is not None
@@ -113,6 +124,7 @@ class ShownUpdates(QObject):
         self.count += 1
         self._drawn_at = time.monotonic()
         self._update(lesson)
+        self._cost = time.monotonic() - self._drawn_at
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
         """Catch up when the widget is shown."""

@@ -39,7 +39,8 @@ def test_an_opened_model_becomes_the_lesson_model_in_its_own_coordinates(
     assert abs(focal[0] - 10.0) < 3.0, "the camera looks at the model"
     assert str(path.resolve()) in window.library.recent()
     assert window.recent_menu.isEnabled()
-    assert "part.stl (12 triangles)" in window.status.full_text()
+    # The status line, as the panels, is drawn at most ten times a second.
+    qtbot.waitUntil(lambda: "part.stl (12 triangles)" in window.status.full_text(), timeout=1000)
 
 
 def test_a_broken_model_is_a_message_and_nothing_changes(window, qtbot, tmp_path, messages):

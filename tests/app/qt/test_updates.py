@@ -129,3 +129,37 @@ def test_a_change_after_a_quiet_moment_is_drawn_at_the_next_turn(window, qtbot):
     QApplication.processEvents()
     assert matrix.updates.count == before + 1 and not matrix.updates.pending
     assert "θ = 33.0°" in window.status.full_text()
+
+
+def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_coming(qtbot):
+    import time
+
+    from PySide6.QtWidgets import QWidget
+
+    from app.core.lesson import Lesson
+    from app.qt.controls.updates import BUSY_SHARE, ShownUpdates
+    from app.qt.state import RotationState
+
+    state = RotationState(Lesson())
+    panel = QWidget()
+    qtbot.addWidget(panel)
+    panel.show()
+    qtbot.waitExposed(panel)
+    drawn = []
+
+    def slow_redraw(lesson):
+        time.sleep(0.05)
+        drawn.append(lesson.angle)
+
+    updates = ShownUpdates(panel, state, slow_redraw)
+    start = time.monotonic()
+    angle = 0.0
+    while time.monotonic() - start < 1.0:
+        angle += 1.0
+        state.set_angle(angle)
+        qtbot.wait(10)
+    elapsed = time.monotonic() - start
+    # Each redraw of 50 ms is followed by 200 ms without one: a redraw every 0.25 s.
+    assert 2 <= updates.count <= elapsed * BUSY_SHARE / 0.05 / 0.95 + 2
+    qtbot.waitUntil(lambda: not updates.pending, timeout=2000)
+    assert drawn[-1] == angle, "the last lesson is drawn"
