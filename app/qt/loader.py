@@ -22,6 +22,9 @@ from app.io.mesh_files import ModelLoadError
 
 POLL_MS = 50
 CHECK_POLL_MS = 10
+#: A result this small (a part of a few thousand triangles) is checked at once, on the
+#: window's thread: in under a millisecond, where the worker thread costs a poll.
+INLINE_CHECK_BYTES = 1 << 20
 #: How long after an open (or the window's first frame) the next reader is started, at idle:
 #: its start competes for the cores with the first frames of the model just opened.
 WARM_DELAY_MS = 3000
@@ -274,12 +277,15 @@ class ModelLoader(QObject):
                 self.finished.emit()
             return
         if child.returncode == 0 and self._checking is None:
-            # Reading and checking a million triangles' arrays takes a few hundred
-            # milliseconds: a worker thread does it (numpy lets go of the GIL), and the
-            # timer picks up the result.
-            self._checking = _checker().submit(_checked_result, self._target, name)
-            self._timer.setInterval(CHECK_POLL_MS)
-            return
+            if _size(self._target) <= INLINE_CHECK_BYTES:
+                self._checking = _checked_now(self._target, name)
+            else:
+                # Reading and checking a million triangles' arrays takes a few hundred
+                # milliseconds: a worker thread does it (numpy lets go of the GIL), and
+                # the timer picks up the result.
+                self._checking = _checker().submit(_checked_result, self._target, name)
+                self._timer.setInterval(CHECK_POLL_MS)
+                return
         if self._checking is not None and not self._checking.done():
             return
         stderr = self._log.read_bytes()
@@ -296,6 +302,25 @@ class ModelLoader(QObject):
             self.display, self.faint = display, faint
             self.loaded.emit(self._path, mesh)
         self.finished.emit()
+
+
+def _size(path: Path) -> int:
+    try:
+        return path.stat().st_size
+    except OSError:
+        return 0
+
+
+def _checked_now(
+    target: Path, name: str
+) -> Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]]:
+    """:func:`_checked_result` on this thread, as a finished future."""
+    done: Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]] = Future()
+    try:
+        done.set_result(_checked_result(target, name))
+    except ModelLoadError as error:
+        done.set_exception(error)
+    return done
 
 
 def _discard(warm: tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]]) -> None:
