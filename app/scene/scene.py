@@ -54,19 +54,60 @@ _OBLIQUE = np.array([2.6, -3.4, 2.2])
 CAPTION_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
 
 
-def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.PolyData:
-    vector = end - start
-    length = float(np.linalg.norm(vector))
-    return pv.Arrow(
-        start=start,
-        direction=vector,
-        tip_length=min(0.25, 3.5 * tip / length),
-        tip_radius=tip / length,
-        shaft_radius=shaft / length,
+#: Where the shaft of :func:`_unit_arrow` ends and its tip begins.
+_TIP_START = 0.5
+
+
+@functools.cache
+def _unit_arrow(shaft_share: float) -> tuple[FloatArray, NDArray[np.int64]]:
+    """``pv.Arrow``'s arrow along x from 0 to 1, tip radius 1, shaft radius ``shaft_share``.
+
+    Its points lie at x = 0, :data:`_TIP_START` and 1 only, so one template of each
+    shape stretches to every length exactly.
+    """
+    source = pv.ArrowSource(
+        tip_length=1.0 - _TIP_START,
+        tip_radius=1.0,
+        shaft_radius=shaft_share,
         tip_resolution=24,
         shaft_resolution=24,
-        scale=length,
+    ).output
+    return np.asarray(source.points, dtype=np.float64), np.asarray(source.faces, dtype=np.int64)
+
+
+def _arrow(start: FloatArray, end: FloatArray, shaft: float, tip: float) -> pv.PolyData:
+    """An arrow from ``start`` to ``end``: a shaft of radius ``shaft``, a tip of radius ``tip``.
+
+    ``pv.Arrow``'s shape (its tip at most a quarter of the length, and 3.5 tip radii
+    long), made from a cached template by numpy: ``pv.Arrow`` builds and turns each one
+    through VTK's filters, 3 ms an arrow, and a change of the axis makes four.
+    """
+    vector = np.asarray(end, dtype=np.float64) - start
+    length = float(np.linalg.norm(vector))
+    tip_length = min(0.25 * length, 3.5 * tip)
+    points, faces = _unit_arrow(round(shaft / tip, 9))
+    x = points[:, 0]
+    shaft_length = length - tip_length
+    along = np.where(
+        x <= _TIP_START,
+        x / _TIP_START * shaft_length,
+        shaft_length + (x - _TIP_START) / (1.0 - _TIP_START) * tip_length,
     )
+    local = np.column_stack((along, tip * points[:, 1], tip * points[:, 2]))
+    # pv.Arrow's turn of x onto the arrow, so that its facets stand where they did.
+    normx = vector / length
+    up = np.array([0.0, 1.0, 0.0])
+    if np.allclose(normx, [0.0, 1.0, 0.0]):
+        up = np.array([-1.0, 0.0, 0.0])
+    elif np.allclose(normx, [0.0, -1.0, 0.0]):
+        up = np.array([1.0, 0.0, 0.0])
+    normz = np.cross(normx, up)
+    normz /= np.linalg.norm(normz)
+    normy = np.cross(normz, normx)
+    turn = np.column_stack((normx, normy, normz))
+    # In float32, as pv.Arrow's, so that the scene's bounds and depth range are the same.
+    world = (local @ turn.T + start).astype(np.float32)
+    return pv.PolyData(world, faces.copy())
 
 
 @functools.cache

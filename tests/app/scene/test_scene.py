@@ -182,3 +182,32 @@ def test_the_scenes_balls_are_pv_spheres_scaled_and_moved():
         np.asarray(balls.faces).reshape(-1, 4)[pv.Sphere().n_cells :, 1:].min(),
         pv.Sphere().n_points,
     )
+
+
+@pytest.mark.parametrize(
+    ("start", "end", "shaft", "tip"),
+    [
+        ((0.0, 0.0, 0.0), (1.0, 2.0, 3.0), 0.012, 0.04),
+        ((1.0, -2.0, 0.5), (1.0, 5.0, 0.5), 0.01, 0.03),  # along +y, pv.Arrow's special case
+        ((0.0, 0.0, 0.0), (0.0, 0.0, -0.2), 0.012, 0.04),  # short: the tip is a quarter
+    ],
+)
+def test_the_scenes_arrows_are_pv_arrows(start, end, shaft, tip):
+    from app.scene.scene import _arrow
+
+    start, end = np.array(start), np.array(end)
+    vector = end - start
+    length = float(np.linalg.norm(vector))
+    reference = pv.Arrow(
+        start=start,
+        direction=vector,
+        tip_length=min(0.25, 3.5 * tip / length),
+        tip_radius=tip / length,
+        shaft_radius=shaft / length,
+        tip_resolution=24,
+        shaft_resolution=24,
+        scale=length,
+    )
+    arrow = _arrow(start, end, shaft, tip)
+    np.testing.assert_array_equal(np.asarray(arrow.faces), np.asarray(reference.faces))
+    np.testing.assert_allclose(arrow.points, reference.points, atol=1e-5 * max(length, 1.0))
