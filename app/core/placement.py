@@ -117,11 +117,14 @@ class Vertices:
     points : ndarray, shape (N, 3)
     low, high : ndarray, shape (3,)
         :func:`bounds` of the points.
+    reach : float
+        The largest absolute coordinate.
     """
 
     def __init__(self, points: NDArray[np.floating]) -> None:
         self.points = np.asarray(points)
         self.low, self.high = bounds(self.points)
+        self.reach = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
         self._single: NDArray[np.float32] | None = None
 
     def farthest(self, u: FloatArray, c: FloatArray) -> int:
@@ -138,27 +141,13 @@ class Vertices:
         if self._single is None:
             self._single = points.astype(np.float32, copy=False)
         rough = _squared_distances(self._single, u, c)
-        corner = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
-        scale = corner * np.sqrt(3) + float(np.linalg.norm(u))
+        scale = self.reach * np.sqrt(3) + float(np.linalg.norm(u))
         # A float32 distance, from float32 coordinates, lies within a few units of
         # float32 rounding of scale² of the float64 one; 64 units leave room to spare.
         slack = 64 * float(np.finfo(np.float32).eps) * scale**2
         near = np.flatnonzero(rough >= float(np.max(rough)) - slack)
         exact = _squared_distances(points[near].astype(np.float64), u, c)
         return int(near[int(np.argmax(exact))])
-
-
-def farthest_from_axis(points: NDArray[np.floating], u: FloatArray, c: FloatArray) -> int:
-    """The index of the vertex farthest from the axis: :meth:`Vertices.farthest` once.
-
-    Parameters
-    ----------
-    points : ndarray, shape (N, 3)
-        N ≥ 1 vertices, float32 or float64.
-    u, c : ndarray, shape (3,)
-        The axis: a point on it and its unit direction.
-    """
-    return Vertices(points).farthest(u, c)
 
 
 def placement(points: NDArray[np.floating] | Vertices, lesson: Lesson) -> Placement:

@@ -882,11 +882,7 @@ class Scene:
 
     def _set_world_axes(self) -> None:
         assert self._mesh is not None
-        if self._vertices is not None:
-            low, high = self._vertices.low, self._vertices.high
-            reach = 1.25 * float(np.max(np.maximum(np.abs(low), np.abs(high))))
-        else:
-            reach = 1.0
+        reach = 1.25 * self._vertices.reach if self._vertices is not None else 1.0
         tips = []
         for index, name in enumerate("xyz"):
             direction = np.zeros(3)

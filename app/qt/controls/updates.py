@@ -61,9 +61,6 @@ class ShownUpdates(QObject):
     ----------
     count : int
         How many times ``update`` has run, for tests and benchmarks.
-    interval : float
-        The shortest time between two redraws while lessons keep coming, in
-        seconds: :data:`READABLE_INTERVAL`.
     """
 
     def __init__(
@@ -75,7 +72,6 @@ class ShownUpdates(QObject):
         self._pending: Lesson | None = None
         self._dock: QDockWidget | None = None
         self.count = 0
-        self.interval = READABLE_INTERVAL
         self._drawn_at = -math.inf
         self._cost = 0.0
         self._timer = QTimer(self)
@@ -114,7 +110,7 @@ class ShownUpdates(QObject):
 
     def _wait_ms(self) -> int:
         """Milliseconds until the next redraw may come: none after a quiet moment."""
-        gap = max(self.interval, self._cost / BUSY_SHARE)
+        gap = max(READABLE_INTERVAL, self._cost / BUSY_SHARE)
         wait = self._drawn_at + gap - time.monotonic()
         return math.ceil(wait * 1000) if wait > 0 else 0
 

@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from app.core.lesson import Lesson
-from app.core.placement import bounds, farthest_from_axis, placement
+from app.core.placement import Vertices, bounds, placement
 
 
 def _float64_search(points, u, c):
@@ -43,7 +43,7 @@ def test_the_float32_search_finds_the_vertex_a_float64_search_finds(seed, expone
     if shape == "far axis":
         u = u * 1000.0
     points = points.astype(np.float32)
-    assert farthest_from_axis(points, u, c) == _float64_search(points, u, c)
+    assert Vertices(points).farthest(u, c) == _float64_search(points, u, c)
 
 
 def test_a_sphere_about_a_diameter_gives_a_point_on_its_equator():
@@ -52,7 +52,7 @@ def test_a_sphere_about_a_diameter_gives_a_point_on_its_equator():
     points = np.asarray(pv.Sphere(radius=50.0, theta_resolution=200, phi_resolution=101).points)
     assert points.dtype == np.float32 and len(points) > 4096
     u, c = np.zeros(3), np.array([0.0, 0.0, 1.0])
-    index = farthest_from_axis(points, u, c)
+    index = Vertices(points).farthest(u, c)
     assert index == _float64_search(points, u, c)
     assert abs(points[index, 2]) < 1e-6 * 50
 
@@ -71,7 +71,7 @@ def test_vertices_of_the_wrong_shape_are_refused(shape):
     with pytest.raises(ValueError, match=r"expected vertices of shape \(N, 3\) with N ≥ 1"):
         bounds(np.zeros(shape))
     with pytest.raises(ValueError, match=r"got shape"):
-        farthest_from_axis(np.zeros(shape), np.zeros(3), np.array([0.0, 0.0, 1.0]))
+        Vertices(np.zeros(shape)).farthest(np.zeros(3), np.array([0.0, 0.0, 1.0]))
 
 
 def test_the_orbit_point_is_the_farthest_vertex_unless_the_lesson_names_one():
