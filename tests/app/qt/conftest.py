@@ -36,6 +36,19 @@ def activate(qtbot):
 
 
 @pytest.fixture
+def drawn(qtbot):
+    """Wait until views have drawn the latest lesson: they redraw at most ten times a second.
+
+    Each argument is a :class:`~app.qt.controls.updates.ShownUpdates`.
+    """
+
+    def wait(*updates):
+        qtbot.waitUntil(lambda: not any(view.pending for view in updates), timeout=2000)
+
+    return wait
+
+
+@pytest.fixture
 def settings(tmp_path):
     return QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
 

@@ -5,7 +5,6 @@ import resource
 import sys
 
 from PySide6.QtGui import QColor, QPalette
-from PySide6.QtWidgets import QApplication
 
 from app.qt.presentation import DOCK_TYPE, INK_AND_PAPER, RELEASE_DELAY_MS
 from app.qt.theme import is_dark
@@ -83,7 +82,7 @@ def test_presentation_panels_are_ink_on_paper_and_the_theme_s_again_after(window
     assert window.steps_panel.styleSheet() == ""
 
 
-def test_the_presentation_changes_only_the_parts_it_is_given(window):
+def test_the_presentation_changes_only_the_parts_it_is_given(window, drawn):
     stage = window.presentation.stage
     assert set(stage.docks) == set(window.docks)
     window.presentation.enter()
@@ -94,16 +93,16 @@ def test_the_presentation_changes_only_the_parts_it_is_given(window):
     # While the scene shows a step, R and M beneath it say they are the whole turn.
     panel = window.matrix_panel
     window.state.set_step(3)
-    QApplication.processEvents()
+    drawn(panel.updates)
     assert "whole turn" in panel.rotation_heading.text()
     assert "whole turn" in panel.matrix_heading.text()
     window.state.set_step(0)
-    QApplication.processEvents()
+    drawn(panel.updates)
     assert panel.rotation_heading.text() == "<b>R = rotation (3×3)</b>"
     window.presentation.leave()
     assert not window.matrix_panel.symbols_column.isHidden()
     window.state.set_step(3)
-    QApplication.processEvents()
+    drawn(panel.updates)
     assert panel.rotation_heading.text() == "<b>R = rotation (3×3)</b>"
     assert panel.step_note.isVisible(), "outside presentation the note says so"
     assert window.statusBar().isVisible() and window.styleSheet() == ""

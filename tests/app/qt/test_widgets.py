@@ -444,6 +444,8 @@ def test_p_is_the_orbit_point_until_typed_and_both_panels_follow_it(qtbot, state
     qtbot.waitUntil(
         lambda: f"<b>{vector(x)}</b>" in frame_panel.point_in_frame.to_frame.text(), timeout=2000
     )
+    # Each panel is redrawn at most ten times a second: the other may come a little later.
+    qtbot.waitUntil(lambda: not plane_panel.updates.pending, timeout=2000)
     np.testing.assert_allclose(plane_panel.turn.coordinates.x, x, atol=1e-15)
     assert plane_panel.probe_row.value() == (0.5, 0.25, 4.0)
     assert plane_panel.probe_row.follow.isEnabled()

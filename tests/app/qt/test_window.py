@@ -26,14 +26,14 @@ def _rss_mib():
     return pages * resource.getpagesize() / 2**20
 
 
-def test_matrix_panel_and_model_actor_agree_with_freerot(window):
+def test_matrix_panel_and_model_actor_agree_with_freerot(window, drawn):
     window.state.set_axis((1, 2, 3), (0, 1, 1))
     window.state.set_angle(30.0)
     expected = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 30, degrees=True)
     np.testing.assert_allclose(window.scene.actors["model"].user_matrix, expected, atol=1e-12)
     np.testing.assert_array_equal(window.scene.actors["ghost"].user_matrix, np.eye(4))
     np.testing.assert_array_equal(window.scene.actors["axis"].user_matrix, np.eye(4))
-    QApplication.processEvents()  # the panels draw once per turn of the event loop
+    drawn(window.matrix_panel.updates, window.status_updates)
     for i in range(4):
         for j in range(4):
             assert window.matrix_panel.matrix.text_at(i, j) == number(expected[i, j])
@@ -225,7 +225,7 @@ def test_vtk_letter_keys_do_not_change_the_scene(window, qtbot):
     assert window.isVisible()
 
 
-def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate):
+def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate, drawn):
     activate(window)
     window.step_player.step_seconds = 0.02
     window.step_player.pause_seconds = 0.0
@@ -237,6 +237,7 @@ def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate):
     expected = fr.decompose(window.state.axis, 60.0, degrees=True).product(2)
     np.testing.assert_allclose(window.scene.actors["model"].user_matrix, expected, atol=1e-12)
     np.testing.assert_allclose(window.scene.actors["axis"].user_matrix, expected, atol=1e-12)
+    drawn(window.steps_panel.updates, window.matrix_panel.updates)
     assert "Step 2 of 7" in window.steps_panel.title.text()
     assert "scene is at step 2 of 7" in window.matrix_panel.step_note.text()
     qtbot.keyClick(window.plotter, Qt.Key.Key_PageUp)
