@@ -14,7 +14,15 @@ from PySide6.QtGui import (
     QPen,
     QResizeEvent,
 )
-from PySide6.QtWidgets import QApplication, QFrame, QGridLayout, QLabel, QSizePolicy, QWidget
+from PySide6.QtWidgets import (
+    QApplication,
+    QFrame,
+    QGridLayout,
+    QLabel,
+    QPushButton,
+    QSizePolicy,
+    QWidget,
+)
 
 from app.core import formatting, palette
 from app.core.compare import EPS as EPS
@@ -45,10 +53,25 @@ def monospace() -> QFont:
     return font
 
 
-def heading(text: str) -> QLabel:
-    """A bold caption above a group of values."""
+def snug(button: QPushButton) -> QPushButton:
+    """Let a button be as narrow as its text, not the style's 80 pixels.
+
+    A row of one-letter buttons at the style's width takes the room of the
+    controls beside it on a 1024-pixel projector; the button still widens to
+    its usual size where there is room.
+    """
+    metrics = button.fontMetrics()
+    text_width = metrics.horizontalAdvance(button.text()) + 2 * metrics.height()
+    button.setMinimumWidth(min(button.sizeHint().width(), text_width))
+    button.setSizePolicy(QSizePolicy.Policy.Preferred, button.sizePolicy().verticalPolicy())
+    return button
+
+
+def heading(text: str, wrap: bool = False) -> QLabel:
+    """A bold caption above a group of values; a long one may ``wrap`` in a narrow dock."""
     label = QLabel(f"<b>{text}</b>")
     label.setTextFormat(Qt.TextFormat.RichText)
+    label.setWordWrap(wrap)
     return label
 
 

@@ -43,7 +43,7 @@ class PointInFrame(QWidget):
         super().__init__(parent)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(heading(self.tr("§4: a point p in the frame A, and back")))
+        layout.addWidget(heading(self.tr("§4: a point p in the frame A, and back"), wrap=True))
         self.probe_row = ProbePointRow(state)
         layout.addWidget(self.probe_row)
         layout.addWidget(FormulaLabel(r"$(1)\quad x = A^{T}\,(p - u)$", scale=1.2))
@@ -61,9 +61,9 @@ class PointInFrame(QWidget):
         self.round_trip = QLabel()
         self.round_trip.setWordWrap(True)
         layout.addWidget(self.round_trip)
-        self.show_in_scene = QCheckBox(
-            self.tr("Draw p's coordinates along a, b and c in the scene")
-        )
+        # The short title fits a narrow side dock; a check box's text cannot wrap.
+        self.show_in_scene = QCheckBox(self.tr("Draw p's coordinates in the scene"))
+        self.show_in_scene.setToolTip(self.tr("Draw p's coordinates along a, b and c in the scene"))
         accessible.name(self.show_in_scene, self.tr("Draw p's coordinates in the scene"))
         layout.addWidget(self.show_in_scene)
         layout.addWidget(heading(self.tr("§3's names and §5's")))

@@ -40,6 +40,7 @@ class AngleControl(QWidget):
         self.state = state
         self.animator = animator
         layout = QGridLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(heading(self.tr("Angle θ")), 0, 0)
         self.spin = QDoubleSpinBox()
         self.spin.setRange(-ANGLE_LIMIT, ANGLE_LIMIT)

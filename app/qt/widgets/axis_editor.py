@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson
 from app.io.models import ModelLoadError
 from app.qt.controls import accessible
-from app.qt.controls.common import heading, vector
+from app.qt.controls.common import heading, snug, vector
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
@@ -155,7 +155,11 @@ class AxisEditor(QWidget):
         super().__init__(parent)
         self.state = state
         layout = QVBoxLayout(self)
+        # The bar around it keeps the margin; every pixel of height here is taken from the scene.
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.setSpacing(4)
         grid = QGridLayout()
+        grid.setVerticalSpacing(4)
         self.point = VectorEdit()
         self.direction = VectorEdit()
         grid.addWidget(heading(self.tr("Point u")), 0, 0)
@@ -187,7 +191,7 @@ class AxisEditor(QWidget):
         presets.addWidget(QLabel(self.tr("Along:")))
         self.preset_buttons: dict[str, QPushButton] = {}
         for name, direction in PRESETS:
-            button = QPushButton(name)
+            button = snug(QPushButton(name))
             accessible.name(button, tr_args(self.tr("Direction along %1"), name))
             button.setToolTip(
                 tr_args(self.tr("Direction c = %1, through the current u"), vector(direction, 0))

@@ -51,21 +51,27 @@ class ComparePanel(QWidget):
         grid = QGridLayout()
         grid.setHorizontalSpacing(24)
         outer.addLayout(grid)
+        self.grid = grid
+        #: Each method's heading, matrix, measure and cost, as a column of the grid.
+        self._columns: list[list[QWidget]] = []
         self.matrices: dict[str, MatrixView] = {}
         self.measures: dict[str, QLabel] = {}
         self.costs: dict[str, QLabel] = {}
         for column, (method, title) in enumerate(TITLES.items()):
-            grid.addWidget(heading(library_text(title)), 0, column)
+            title_label = heading(library_text(title))
+            grid.addWidget(title_label, 0, column)
             if method == "cylindrical":
                 holder = QLabel()
                 holder.setWordWrap(True)
                 holder.setAlignment(Qt.AlignmentFlag.AlignTop)
                 grid.addWidget(holder, 1, column)
                 self.points_note = holder
+                shown: QWidget = holder
             else:
                 view = MatrixView(4, 4, name=library_text(title))
                 grid.addWidget(view, 1, column)
                 self.matrices[method] = view
+                shown = view
             measure = QLabel()
             measure.setTextFormat(Qt.TextFormat.RichText)
             grid.addWidget(measure, 2, column)
@@ -77,10 +83,22 @@ class ComparePanel(QWidget):
             grid.addWidget(cost, 3, column)
             self.costs[method] = cost
             grid.setColumnStretch(column, 1)
+            self._columns.append([title_label, shown, measure, cost])
         outer.addStretch(1)
         self.comparisons: tuple[Comparison, ...] = ()
         self._shown: tuple[object, ...] = ()
         self.updates = ShownUpdates(self, state, lambda _: self.refresh())
+
+    def set_stacked(self, stacked: bool) -> None:
+        """The methods one under another, for a narrow side dock, or side by side."""
+        for column, widgets in enumerate(self._columns):
+            for row, widget in enumerate(widgets):
+                self.grid.removeWidget(widget)
+                if stacked:
+                    self.grid.addWidget(widget, column * len(widgets) + row, 0)
+                else:
+                    self.grid.addWidget(widget, row, column)
+            self.grid.setColumnStretch(column, 1 if column == 0 or not stacked else 0)
 
     def refresh(self) -> None:
         """Compute every method for the current lesson."""

@@ -107,10 +107,12 @@ class ErrataPanel(QWidget):
         formula_3, composite_order, gram_schmidt = fr.ERRATA
 
         layout.addWidget(ErratumView(formula_3))
-        layout.addWidget(heading(self.tr("Formula (3) as printed, for this axis and angle")))
+        layout.addWidget(
+            heading(self.tr("Formula (3) as printed, for this axis and angle"), wrap=True)
+        )
         self.printed = MatrixView(3, 3, name=self.tr("P, formula (3) as printed"))
         layout.addWidget(self.printed)
-        layout.addWidget(heading(self.tr("Its PᵀP, which a rotation has equal to I")))
+        layout.addWidget(heading(self.tr("Its PᵀP, which a rotation has equal to I"), wrap=True))
         self.gram = MatrixView(3, 3, name=self.tr("P transposed times P"))
         layout.addWidget(self.gram)
         self.printed_checks = QLabel()

@@ -46,11 +46,13 @@ class FramePanel(QWidget):
         layout.addWidget(heading(self.tr("Gram–Schmidt (§3)")))
         self.steps = QLabel()
         self.steps.setTextFormat(Qt.TextFormat.RichText)
+        self.steps.setWordWrap(True)
         self.steps.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         layout.addWidget(self.steps)
         layout.addWidget(heading(self.tr("Checks")))
         self.checks = QLabel()
         self.checks.setTextFormat(Qt.TextFormat.RichText)
+        self.checks.setWordWrap(True)
         layout.addWidget(self.checks)
         self.point_in_frame = PointInFrame(state)
         self.probe_row = self.point_in_frame.probe_row

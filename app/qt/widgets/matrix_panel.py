@@ -65,7 +65,8 @@ class MatrixPanel(QWidget):
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.state = state
-        outer = QHBoxLayout(self)
+        outer = QBoxLayout(QBoxLayout.Direction.LeftToRight, self)
+        self.outer = outer
 
         # R above M, or side by side in presentation mode, where height is short.
         self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
@@ -79,8 +80,9 @@ class MatrixPanel(QWidget):
         rotation_block.addWidget(self.step_note)
         self.rotation = MatrixView(3, 3, name=self.tr("R"))
         rotation_block.addWidget(self.rotation)
+        # A stretch, not AlignTop, keeps the block at the top: an aligned layout is given
+        # its size hint's height, which is too short once the note wraps at another width.
         rotation_block.addStretch(1)
-        rotation_block.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.numbers.addLayout(rotation_block)
         matrix_block = QVBoxLayout()
         self.matrix_heading = heading(self.tr("M = (R  t; 0  1), t = u − R·u"))
@@ -88,7 +90,6 @@ class MatrixPanel(QWidget):
         self.matrix = MatrixView(4, 4, name=self.tr("M"))
         matrix_block.addWidget(self.matrix)
         matrix_block.addStretch(1)
-        matrix_block.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.numbers.addLayout(matrix_block)
         outer.addLayout(self.numbers)
 
@@ -163,6 +164,13 @@ class MatrixPanel(QWidget):
         if event.type() == QEvent.Type.PaletteChange:
             self.step_note.setStyleSheet(f"color: {note_colour()};")
 
+    def set_stacked(self, stacked: bool) -> None:
+        """The numbers, formula (3) and the readouts one under another, for a narrow side dock."""
+        self.outer.setDirection(
+            QBoxLayout.Direction.TopToBottom if stacked else QBoxLayout.Direction.LeftToRight
+        )
+        self.updateGeometry()
+
     def set_compact(self, compact: bool) -> None:
         """Show R and M alone, as in presentation mode, or everything."""
         self.compact = compact
@@ -174,6 +182,11 @@ class MatrixPanel(QWidget):
             QBoxLayout.Direction.LeftToRight if compact else QBoxLayout.Direction.TopToBottom
         )
         self.numbers.setSpacing(40 if compact else 6)
+
+    def essential_height(self) -> int:
+        """The height that shows R whole, with its heading and note; M may be scrolled to."""
+        bottom = self.rotation.mapTo(self, self.rotation.rect().bottomLeft()).y()
+        return bottom + self.outer.contentsMargins().bottom()
 
     def _set_headings(self, step: int) -> None:
         """In presentation, where the note has no room, the headings say R and M are whole."""

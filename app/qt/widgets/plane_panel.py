@@ -156,6 +156,7 @@ class PlanePanel(QWidget):
         self.numbers.setTextFormat(Qt.TextFormat.RichText)
         self.numbers.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.numbers.setFont(monospace())
+        self.numbers.setWordWrap(True)
         layout.addWidget(self.numbers)
         self.check = QLabel()
         self.check.setWordWrap(True)

@@ -85,6 +85,11 @@ class PracticePanel(QWidget):
         self.kind = QComboBox()
         for kind, title in KIND_TITLES.items():
             self.kind.addItem(self.tr(str(title)), kind)
+        # The titles are long; on a narrow side dock the chosen one is cut, not the panel.
+        self.kind.setSizeAdjustPolicy(
+            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
+        )
+        self.kind.setMinimumContentsLength(12)
         choose.addWidget(self.kind, 1)
         accessible.name(self.kind, self.tr("Find"), self.tr("What the exercise asks for"))
         layout.addLayout(choose)
@@ -142,7 +147,8 @@ class PracticePanel(QWidget):
             angles.addWidget(angle_field, index, 1)
         layout.addWidget(self.angles_box)
 
-        actions = QHBoxLayout()
+        # Two rows: three buttons in one are wider than a side dock on a 1024-pixel projector.
+        actions = QGridLayout()
         self.check_button = QPushButton(self.tr("Check"))
         self.check_button.setDefault(True)
         self.check_button.clicked.connect(self.check)
@@ -153,8 +159,9 @@ class PracticePanel(QWidget):
             self.tr("Open this exercise as the lesson: the panels then show R")
         )
         self.show_button.clicked.connect(self.show_in_scene)
-        for button in (self.check_button, self.reveal_button, self.show_button):
-            actions.addWidget(button)
+        actions.addWidget(self.check_button, 0, 0)
+        actions.addWidget(self.reveal_button, 0, 1)
+        actions.addWidget(self.show_button, 1, 0, 1, 2)
         layout.addLayout(actions)
 
         self.tolerance = QLabel()

@@ -98,6 +98,11 @@ class StepsPanel(QWidget):
         self.method.currentIndexChanged.connect(
             lambda index: self.state.set_method(self.method.itemData(index))
         )
+        # The titles are long; on a narrow side dock the chosen one is cut, not the panel.
+        self.method.setSizeAdjustPolicy(
+            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
+        )
+        self.method.setMinimumContentsLength(12)
         method_row.addWidget(self.method, 1)
         accessible.name(self.method, self.tr("Derivation"))
         layout.addWidget(self.method_row)
