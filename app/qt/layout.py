@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QByteArray, QRect, Qt
+from PySide6.QtCore import QByteArray, QRect, Qt, QTimer
 from PySide6.QtWidgets import QBoxLayout, QMainWindow, QScrollArea, QTabWidget, QWidget
 
 if TYPE_CHECKING:
@@ -28,6 +28,22 @@ DOCK_MINIMUM_WIDTH = 240
 #: The docks that share the right side; in the compact layout the bottom ones join them.
 SIDE_DOCKS = ("steps", "frame", "plane", "errata", "practice")
 BOTTOM_DOCKS = ("matrix", "compare")
+#: The largest share of the window's width the side docks take in the compact layout.
+COMPACT_SIDE_MOST = 0.45
+#: The side docks' share of the window's width in the wide layout.
+WIDE_SIDE_SHARE = 0.28
+#: The tallest the bar of axis and angle controls is made, in logical pixels.
+CONTROLS_MOST = 180
+#: How often, and how many times, the docks are sized again while the window settles.
+SETTLE_INTERVAL_MS = 100
+SETTLE_TRIES = 20
+#: The largest share of the window's height the bottom dock is given to show R whole.
+BOTTOM_MOST = 0.25
+
+
+def _panel_of(dock: QDockWidget) -> QWidget | None:
+    scroll = dock.widget()
+    return scroll.widget() if isinstance(scroll, QScrollArea) else scroll
 
 
 def fits(frame: QRect, available: QRect) -> bool:
@@ -76,6 +92,12 @@ class LayoutPolicy:
         self.window = window
         self.compact = False
         self._default_state = QByteArray()
+        self._bare_title: QWidget | None = None
+        self._arranged_unshown = False
+        self._asked: dict[str, int] = {}
+        self._sized_for = (0, 0)
+        self._settling = 0
+        self._most: dict[str, int] = {}
         window.setMinimumWidth(MINIMUM_WIDTH)
         for dock in self._docks().values():
             scroll = dock.widget()
@@ -109,6 +131,7 @@ class LayoutPolicy:
             self.window.setGeometry(available)
             self.window.setWindowState(Qt.WindowState.WindowMaximized)
         self.size_docks(available.width(), available.height())
+        self._arranged_unshown = True
 
     def restore(self, geometry: QByteArray, layout: QByteArray) -> None:
         """Restore saved geometry and docks, then keep the window on its screen."""
@@ -125,16 +148,32 @@ class LayoutPolicy:
         if layout.size() and compact == saved_compact:
             self.window.restoreState(layout)
             self.compact = compact
-            self._set_controls_direction(compact)
+            self._set_panels_compact(compact)
         else:
             self.arrange(compact)
             self.size_docks(self.window.width(), self.window.height())
+            self._arranged_unshown = True
+
+    def settle(self) -> None:
+        """Size the docks again once the window is shown, if they were arranged before.
+
+        Before the window is shown its docks have no final size: the bar above the scene
+        kept a title bar's height of empty rows, and the side docks the share of a window
+        smaller than the screen.
+        """
+        if self._arranged_unshown:
+            self._arranged_unshown = False
+            self.size_docks(self.window.width(), self.window.height())
+            self._settling = 0
+            QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
     def fit(self) -> None:
         """The arrangement that fits the screen the window is on now, as on a first launch."""
         available = self.available()
         self.arrange(is_compact(available))
         self.size_docks(self.window.width(), self.window.height())
+        self._settling = 0
+        QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
     def arrange(self, compact: bool) -> None:
         """Put the docks in the wide or the compact arrangement."""
@@ -160,13 +199,25 @@ class LayoutPolicy:
             window.tabifyDockWidget(docks["matrix"], docks["compare"])
             docks["matrix"].raise_()
         docks["steps"].raise_()
-        self._set_controls_direction(compact)
+        self._set_panels_compact(compact)
         # Six tabs side by side would shorten every title to a letter: stand them on end.
         window.setTabPosition(
             right, QTabWidget.TabPosition.West if compact else QTabWidget.TabPosition.North
         )
 
-    def _set_controls_direction(self, compact: bool) -> None:
+    def _set_panels_compact(self, compact: bool) -> None:
+        docks = self._docks()
+        # In the compact layout the bottom panels stand in the narrow side dock.
+        for name in BOTTOM_DOCKS:
+            panel = _panel_of(docks[name]) if name in docks else None
+            if panel is not None and hasattr(panel, "set_stacked"):
+                panel.set_stacked(compact)
+        if "controls" in docks:
+            # Above the scene on a small screen, the labelled fields need no title bar, and
+            # its row lets the side docks' tabs show their whole titles at 1280×720.
+            if compact and self._bare_title is None:
+                self._bare_title = QWidget(docks["controls"])
+            docks["controls"].setTitleBarWidget(self._bare_title if compact else None)  # type: ignore[arg-type]
         editor = getattr(self.window, "axis_editor", None)
         if editor is not None and hasattr(editor, "set_compact"):
             editor.set_compact(compact)
@@ -180,17 +231,63 @@ class LayoutPolicy:
         docks = self._docks()
         horizontal = Qt.Orientation.Horizontal
         vertical = Qt.Orientation.Vertical
-        scroll = docks["controls"].widget()
-        bar = scroll.widget() if isinstance(scroll, QScrollArea) else scroll
+        bar = _panel_of(docks["controls"])
         # As low as the controls allow: every row of the bar is a row less of the scene.
-        bar_height = bar.minimumSizeHint().height() + 4 if isinstance(bar, QWidget) else 150
-        window.resizeDocks([docks["controls"]], [min(bar_height, 180)], vertical)
+        bar_height = bar.minimumSizeHint().height() + 4 if bar is not None else 150
+        self._asked = {"controls": min(bar_height, CONTROLS_MOST)}
         if self.compact:
             side = max(DOCK_MINIMUM_WIDTH, min(560, round(0.4 * width)))
+            # Wide enough for a step's 4×4 matrix and the panels' rows of fields without a
+            # sideways scroll bar, while the scene keeps the larger part of the window.
+            widest = max(self._panel_width(name) for name in SIDE_DOCKS)
+            side = min(max(side, widest), round(COMPACT_SIDE_MOST * width))
             window.resizeDocks([docks["steps"]], [side], horizontal)
         else:
-            window.resizeDocks([docks["steps"]], [round(0.3 * width)], horizontal)
-            window.resizeDocks([docks["matrix"]], [round(0.16 * height)], vertical)
+            window.resizeDocks([docks["steps"]], [round(WIDE_SIDE_SHARE * width)], horizontal)
+            self._asked["matrix"] = round(0.16 * height)
+        self._most = {"controls": CONTROLS_MOST, "matrix": round(BOTTOM_MOST * height)}
+        self._sized_for = (width, height)
+        for name, asked in self._asked.items():
+            window.resizeDocks([docks[name]], [asked], vertical)
+
+    def _fill_shortfalls(self) -> None:
+        """Give the bar and the bottom dock what their title and tab bars took from them.
+
+        What a dock's height includes (its title bar, the tab bar of its group) is known
+        only once it is laid out, so the first sizes are measured and made up for here.
+        """
+        size = (self.window.width(), self.window.height())
+        if size != self._sized_for and self._settling < SETTLE_TRIES:
+            # A window manager may maximise the window a while after it is shown.
+            self._settling += 1
+            self.size_docks(*size)
+            QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
+            return
+        docks = self._docks()
+        for name, asked in self._asked.items():
+            dock = docks[name]
+            panel = _panel_of(dock)
+            scroll = dock.widget()
+            if panel is None or not isinstance(scroll, QScrollArea) or not dock.isVisible():
+                continue
+            wanted = getattr(panel, "essential_height", panel.minimumSizeHint().height)()
+            short = wanted - scroll.viewport().height()
+            if short > 0:
+                better = min(asked + short, self._most[name])
+                self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
+
+    def _panel_width(self, name: str) -> int:
+        """The side area's width at which this dock's panel needs no sideways scroll bar."""
+        scroll = self._docks()[name].widget()
+        if not isinstance(scroll, QScrollArea):
+            return 0
+        panel = scroll.widget()
+        if panel is None:
+            return 0
+        bar = scroll.verticalScrollBar().sizeHint().width()
+        # The side docks' tabs stand on end beside them, one line of type wide with padding.
+        tabs = 2 * scroll.fontMetrics().height()
+        return panel.minimumSizeHint().width() + bar + 2 * scroll.frameWidth() + tabs
 
     def default_state(self) -> QByteArray:
         """The dock layout that fits the screen, for View > Restore the default layout."""

@@ -165,6 +165,11 @@ class MainWindow(QMainWindow):
         self.plane_panel = PlanePanel(state)
         controls = QWidget()
         controls_layout = QVBoxLayout(controls)
+        controls_layout.setSpacing(2 * controls.fontMetrics().height())
+        # Thin above and below: on a 1280×720 screen these pixels are what lets the side
+        # docks' tabs show their whole titles.
+        margin = controls_layout.contentsMargins()
+        controls_layout.setContentsMargins(margin.left(), 4, margin.right(), 4)
         controls_layout.addWidget(self.axis_editor)
         controls_layout.addWidget(self.angle_control)
         controls_layout.addStretch(1)
@@ -615,6 +620,7 @@ class MainWindow(QMainWindow):
     def _after_first_frame(self) -> None:
         if getattr(self.plotter, "_closed", True):
             return
+        self.layout_policy.settle()
         self.plotter.render()
         self.renderer = renderer_description(self.plotter)
         if not is_software_renderer(self.renderer):

@@ -79,6 +79,62 @@ def scrolling_docks(window: MainWindow) -> list[str]:
     return names
 
 
+def sideways_docks(window: MainWindow) -> list[str]:
+    """The docks in front whose panel is wider than the dock, so that it scrolls sideways."""
+    names = []
+    for name, dock in window.docks.items():
+        scroll = dock.widget()
+        if not isinstance(scroll, QScrollArea) or scroll.visibleRegion().isEmpty():
+            continue
+        if scroll.horizontalScrollBar().maximum() > 0:
+            names.append(name)
+    return names
+
+
+def elided_tabs(window: QWidget) -> list[str]:
+    """The dock tabs drawn shorter than their titles, which Qt then cuts to "Fr…"."""
+    elided = []
+    for bar in window.findChildren(QTabBar):
+        if not bar.isVisible() or bar.parentWidget() is not window:
+            continue
+        vertical = bar.shape() in (QTabBar.Shape.RoundedWest, QTabBar.Shape.RoundedEast)
+        for index in range(bar.count()):
+            drawn, wanted = bar.tabRect(index).size(), bar.tabSizeHint(index)
+            short = drawn.height() < wanted.height() if vertical else drawn.width() < wanted.width()
+            if short:
+                elided.append(bar.tabText(index))
+    return elided
+
+
+def r_shown(window: MainWindow) -> bool:
+    """Whether the matrix panel's R lies whole inside its dock's view, unscrolled."""
+    view = window.matrix_panel.rotation
+    scroll = window.docks["matrix"].widget()
+    if not isinstance(scroll, QScrollArea) or not view.isVisible():
+        return False
+    port = scroll.viewport()
+    rect = QRect(view.mapTo(port, view.rect().topLeft()), view.size())
+    return port.rect().contains(rect)
+
+
+def sideways_when_in_front(window: MainWindow) -> list[str]:
+    """The docks that scroll sideways when their tab is brought to the front, one by one."""
+    names = []
+    for name, dock in window.docks.items():
+        if name == "controls" or not dock.isVisible():
+            continue
+        dock.raise_()
+        for _ in range(3):
+            QApplication.processEvents()
+        if name in sideways_docks(window):
+            names.append(name)
+    # As they were: in the compact layout both are tabs of one group, and Steps is in front.
+    window.docks["matrix"].raise_()
+    window.docks["steps"].raise_()
+    QApplication.processEvents()
+    return names
+
+
 def full_screen_by_manager(window: QWidget) -> bool:
     """Whether the window manager holds the window full screen, as the X server says.
 
@@ -121,6 +177,9 @@ def measure(window: MainWindow) -> dict[str, object]:
         "scene_share": share,
         "cut": cut_widgets(window),
         "scrolling": scrolling_docks(window),
+        "sideways": sideways_docks(window),
+        "elided_tabs": elided_tabs(window),
+        "r_shown": r_shown(window),
         "compact": window.layout_policy.compact,
         "minimum_width": window.minimumSizeHint().width(),
         "labels": drawn_boxes(window.scene),
@@ -145,6 +204,7 @@ def main() -> None:
         result["normal"] = measure(window)
         if shots:
             window.grab().save(f"{shots}-normal.png")
+        result["normal"]["sideways_in_front"] = sideways_when_in_front(window)
         window.presentation.enter()
         QTimer.singleShot(300, presentation)
 

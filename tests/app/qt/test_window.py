@@ -266,3 +266,28 @@ def test_the_wrong_ghost_menu_toggle_and_the_errata_checkbox_agree(window):
     QApplication.processEvents()
     assert window.errata_panel.wrong_ghost.isChecked()
     assert window.scene.actors["wrong_ghost"].GetVisibility()
+
+
+def test_the_bottom_panels_stack_for_a_narrow_dock_and_spread_again(window):
+    panel = window.compare_panel
+    grid = panel.grid
+    spread = [
+        [grid.getItemPosition(grid.indexOf(w))[:2] for w in column] for column in panel._columns
+    ]
+    panel.set_stacked(True)
+    stacked = [
+        grid.getItemPosition(grid.indexOf(w))[:2] for column in panel._columns for w in column
+    ]
+    assert {column for _, column in stacked} == {0}
+    assert sorted(row for row, _ in stacked) == list(range(len(stacked)))
+    panel.set_stacked(False)
+    again = [
+        [grid.getItemPosition(grid.indexOf(w))[:2] for w in column] for column in panel._columns
+    ]
+    assert again == spread
+    window.matrix_panel.set_stacked(True)
+    QApplication.processEvents()
+    numbers = window.matrix_panel.rotation
+    readouts = window.matrix_panel.readouts_column
+    assert readouts.mapTo(window.matrix_panel, readouts.rect().topLeft()).y() > numbers.y()
+    window.matrix_panel.set_stacked(False)
