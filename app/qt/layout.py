@@ -41,9 +41,10 @@ SETTLE_TRIES = 20
 BOTTOM_MOST = 0.25
 
 
-def _panel_of(dock: QDockWidget) -> QWidget | None:
+def panel_of(dock: QDockWidget) -> QWidget | None:
+    """The panel inside a dock's scroll area."""
     scroll = dock.widget()
-    return scroll.widget() if isinstance(scroll, QScrollArea) else scroll
+    return scroll.widget() if isinstance(scroll, QScrollArea) else None
 
 
 def fits(frame: QRect, available: QRect) -> bool:
@@ -97,7 +98,6 @@ class LayoutPolicy:
         self._asked: dict[str, int] = {}
         self._sized_for = (0, 0)
         self._settling = 0
-        self._most: dict[str, int] = {}
         window.setMinimumWidth(MINIMUM_WIDTH)
         for dock in self._docks().values():
             scroll = dock.widget()
@@ -164,16 +164,14 @@ class LayoutPolicy:
         if self._arranged_unshown:
             self._arranged_unshown = False
             self.size_docks(self.window.width(), self.window.height())
-            self._settling = 0
-            QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
+            self._fill_shortfalls_later()
 
     def fit(self) -> None:
         """The arrangement that fits the screen the window is on now, as on a first launch."""
         available = self.available()
         self.arrange(is_compact(available))
         self.size_docks(self.window.width(), self.window.height())
-        self._settling = 0
-        QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
+        self._fill_shortfalls_later()
 
     def arrange(self, compact: bool) -> None:
         """Put the docks in the wide or the compact arrangement."""
@@ -209,7 +207,7 @@ class LayoutPolicy:
         docks = self._docks()
         # In the compact layout the bottom panels stand in the narrow side dock.
         for name in BOTTOM_DOCKS:
-            panel = _panel_of(docks[name]) if name in docks else None
+            panel = panel_of(docks[name]) if name in docks else None
             if panel is not None and hasattr(panel, "set_stacked"):
                 panel.set_stacked(compact)
         if "controls" in docks:
@@ -231,7 +229,7 @@ class LayoutPolicy:
         docks = self._docks()
         horizontal = Qt.Orientation.Horizontal
         vertical = Qt.Orientation.Vertical
-        bar = _panel_of(docks["controls"])
+        bar = panel_of(docks["controls"])
         # As low as the controls allow: every row of the bar is a row less of the scene.
         bar_height = bar.minimumSizeHint().height() + 4 if bar is not None else 150
         self._asked = {"controls": min(bar_height, CONTROLS_MOST)}
@@ -245,10 +243,13 @@ class LayoutPolicy:
         else:
             window.resizeDocks([docks["steps"]], [round(WIDE_SIDE_SHARE * width)], horizontal)
             self._asked["matrix"] = round(0.16 * height)
-        self._most = {"controls": CONTROLS_MOST, "matrix": round(BOTTOM_MOST * height)}
         self._sized_for = (width, height)
         for name, asked in self._asked.items():
             window.resizeDocks([docks[name]], [asked], vertical)
+
+    def _fill_shortfalls_later(self) -> None:
+        self._settling = 0
+        QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
     def _fill_shortfalls(self) -> None:
         """Give the bar and the bottom dock what their title and tab bars took from them.
@@ -266,14 +267,15 @@ class LayoutPolicy:
         docks = self._docks()
         for name, asked in self._asked.items():
             dock = docks[name]
-            panel = _panel_of(dock)
+            panel = panel_of(dock)
             scroll = dock.widget()
             if panel is None or not isinstance(scroll, QScrollArea) or not dock.isVisible():
                 continue
             wanted = getattr(panel, "essential_height", panel.minimumSizeHint().height)()
             short = wanted - scroll.viewport().height()
             if short > 0:
-                better = min(asked + short, self._most[name])
+                most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
+                better = min(asked + short, round(most))
                 self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
 
     def _panel_width(self, name: str) -> int:

@@ -14,6 +14,7 @@ from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication, QDockWidget, QMainWindow, QScrollArea, QWidget
 
 from app.core.lesson import Lesson
+from app.qt.layout import panel_of
 from app.qt.settle import LayoutHold
 from app.qt.theme import is_dark
 from app.scene.scene import Scene
@@ -33,12 +34,6 @@ MATRIX_HEIGHT = 0.21
 #: The range of type sizes, in points, the panels are fitted within.
 LARGEST_TYPE = 20
 SMALLEST_TYPE = 7
-
-
-def panel_of(dock: QDockWidget) -> QWidget | None:
-    """The panel inside a dock's scroll area."""
-    scroll = dock.widget()
-    return scroll.widget() if isinstance(scroll, QScrollArea) else None
 
 
 def fits_without_scrolling(scroll: QScrollArea) -> bool:

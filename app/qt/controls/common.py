@@ -16,6 +16,7 @@ from PySide6.QtGui import (
 )
 from PySide6.QtWidgets import (
     QApplication,
+    QComboBox,
     QFrame,
     QGridLayout,
     QLabel,
@@ -65,6 +66,13 @@ def snug(button: QPushButton) -> QPushButton:
     button.setMinimumWidth(min(button.sizeHint().width(), text_width))
     button.setSizePolicy(QSizePolicy.Policy.Preferred, button.sizePolicy().verticalPolicy())
     return button
+
+
+def cut_titles(combo: QComboBox) -> QComboBox:
+    """Let a combo box be narrower than its longest title, which is then cut, not the panel."""
+    combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
+    combo.setMinimumContentsLength(12)
+    return combo
 
 
 def heading(text: str, wrap: bool = False) -> QLabel:

@@ -30,7 +30,7 @@ from app.core.practice import (
 )
 from app.qt import colours, theme
 from app.qt.controls import accessible
-from app.qt.controls.common import heading, monospace
+from app.qt.controls.common import cut_titles, heading, monospace
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.qt.texts import verdict_text
@@ -85,12 +85,7 @@ class PracticePanel(QWidget):
         self.kind = QComboBox()
         for kind, title in KIND_TITLES.items():
             self.kind.addItem(self.tr(str(title)), kind)
-        # The titles are long; on a narrow side dock the chosen one is cut, not the panel.
-        self.kind.setSizeAdjustPolicy(
-            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
-        )
-        self.kind.setMinimumContentsLength(12)
-        choose.addWidget(self.kind, 1)
+        choose.addWidget(cut_titles(self.kind), 1)
         accessible.name(self.kind, self.tr("Find"), self.tr("What the exercise asks for"))
         layout.addLayout(choose)
         starts = QHBoxLayout()

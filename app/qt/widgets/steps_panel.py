@@ -23,7 +23,7 @@ from app.core import palette
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
-from app.qt.controls.common import EPS, MatrixView, heading, number
+from app.qt.controls.common import EPS, MatrixView, cut_titles, heading, number
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
@@ -98,12 +98,7 @@ class StepsPanel(QWidget):
         self.method.currentIndexChanged.connect(
             lambda index: self.state.set_method(self.method.itemData(index))
         )
-        # The titles are long; on a narrow side dock the chosen one is cut, not the panel.
-        self.method.setSizeAdjustPolicy(
-            QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
-        )
-        self.method.setMinimumContentsLength(12)
-        method_row.addWidget(self.method, 1)
+        method_row.addWidget(cut_titles(self.method), 1)
         accessible.name(self.method, self.tr("Derivation"))
         layout.addWidget(self.method_row)
 
