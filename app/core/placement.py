@@ -98,14 +98,42 @@ def _squared_distances(points: NDArray[np.floating], u: FloatArray, c: FloatArra
     return squared
 
 
+def _squared_distances_by_column(
+    columns: NDArray[np.float32], u: FloatArray, c: FloatArray
+) -> NDArray[np.float32]:
+    """:func:`_squared_distances` of points given as their three coordinate rows, shape (3, N).
+
+    The same operations in the same order, on contiguous rows: numpy works through
+    an (N, 3) array three values at a time, 13 times slower (15 ms against 1.1 ms
+    for 500 000 vertices).
+    """
+    u32, c32 = u.astype(np.float32), c.astype(np.float32)
+    x: NDArray[np.float32] = columns[0] - u32[0]
+    y, z = columns[1] - u32[1], columns[2] - u32[2]
+    heights = x * c32[0]
+    heights += y * c32[1]
+    heights += z * c32[2]
+    x *= x
+    y *= y
+    z *= z
+    x += y
+    x += z
+    heights *= heights
+    x -= heights
+    return x
+
+
 class Vertices:
     """A model's vertices, with what placing the axis items needs of them kept between lessons.
 
     The bounds do not change with the axis; the vertex farthest from the axis is
-    searched for first in a float32 copy made once, without a float64 temporary of
-    the whole mesh, and every vertex within the float32 rounding of the largest
-    distance is then measured again in float64. The answer is the one of a float64
-    search: for 500 000 vertices in 7 ms instead of 25, on every change of the axis.
+    searched for first in a float32 copy made once, a row per coordinate and without
+    a float64 temporary of the whole mesh, and every vertex within the float32
+    rounding of the largest distance is then measured again in float64. The answer
+    is the one of a float64 search: for 500 000 vertices in 1.2 ms instead of 25, on
+    every change of the axis, after a copy of 3 ms at construction.
+
+    Everything is made at construction, so that a worker thread can make it.
 
     Parameters
     ----------
@@ -125,7 +153,9 @@ class Vertices:
         self.points = np.asarray(points)
         self.low, self.high = bounds(self.points)
         self.reach = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
-        self._single: NDArray[np.float32] | None = None
+        self._columns: NDArray[np.float32] | None = None
+        if len(self.points) >= _SINGLE_PRECISION_FROM:
+            self._columns = np.ascontiguousarray(self.points.T, dtype=np.float32)
 
     def farthest(self, u: FloatArray, c: FloatArray) -> int:
         """The index of the vertex farthest from the line through ``u`` along the unit ``c``.
@@ -136,11 +166,9 @@ class Vertices:
         u = np.asarray(u, dtype=np.float64)
         c = np.asarray(c, dtype=np.float64)
         points = self.points
-        if len(points) < _SINGLE_PRECISION_FROM:
+        if self._columns is None:
             return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))
-        if self._single is None:
-            self._single = points.astype(np.float32, copy=False)
-        rough = _squared_distances(self._single, u, c)
+        rough = _squared_distances_by_column(self._columns, u, c)
         scale = self.reach * np.sqrt(3) + float(np.linalg.norm(u))
         # A float32 distance, from float32 coordinates, lies within a few units of
         # float32 rounding of scale² of the float64 one; 64 units leave room to spare.

@@ -12,10 +12,12 @@ import weakref
 from collections.abc import Callable
 from concurrent.futures import Future, ThreadPoolExecutor
 from pathlib import Path
+from typing import NamedTuple
 
 import pyvista as pv
 from PySide6.QtCore import QObject, QTimer, Signal
 
+from app.core.placement import Vertices
 from app.core.safe_read import display_name
 from app.io import mesh_files, models
 from app.io.mesh_files import ModelLoadError
@@ -58,14 +60,27 @@ def _checker() -> ThreadPoolExecutor:
     return _CHECKER
 
 
-def _checked_result(
-    target: Path, name: str
-) -> tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]:
-    """The child's mesh, its lighter copy and the ghosts' copy, checked, in the worker thread."""
-    return (
-        mesh_files.mesh_from_result(target, name),
+class CheckedMesh(NamedTuple):
+    """A reading child's result once checked, and what the scene measures of it once."""
+
+    mesh: pv.PolyData
+    display: pv.PolyData | None
+    faint: pv.PolyData | None
+    vertices: Vertices | None
+
+
+def _checked_result(target: Path, name: str) -> CheckedMesh:
+    """The child's mesh, its lighter copy and the ghosts' copy, checked, in the worker thread.
+
+    The mesh's :class:`~app.core.placement.Vertices` are made here too: for a
+    million triangles they take 10 ms that the window's thread need not spend.
+    """
+    mesh = mesh_files.mesh_from_result(target, name)
+    return CheckedMesh(
+        mesh,
         mesh_files.display_from_result(target, name),
         mesh_files.display_from_result(target, name, "faint"),
+        Vertices(mesh.points) if mesh.n_points else None,
     )
 
 
@@ -98,6 +113,8 @@ class ModelLoader(QObject):
         None when the mesh is light enough or no limit was given.
     faint : pyvista.PolyData or None
         The ghosts' copy of ``display`` while the scene moves, or None.
+    vertices : Vertices or None
+        The vertices of that mesh, for placing the axis items; None for no vertex.
 
     Notes
     -----
@@ -123,9 +140,8 @@ class ModelLoader(QObject):
         self.display_limit: int | None = models.LIGHT_TRIANGLES
         self.display: pv.PolyData | None = None
         self.faint: pv.PolyData | None = None
-        self._checking: (
-            Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]] | None
-        ) = None
+        self.vertices: Vertices | None = None
+        self._checking: Future[CheckedMesh] | None = None
         self._timer = QTimer(self)
         self._timer.setInterval(POLL_MS)
         self._timer.timeout.connect(self._poll)
@@ -213,7 +229,7 @@ class ModelLoader(QObject):
         """Start reading ``path``; the result comes as ``loaded`` or ``failed``."""
         self.cancel()
         self._path = path
-        self.display = self.faint = None
+        self.display = self.faint = self.vertices = None
         try:
             file = mesh_files.check_file(path)
         except ModelLoadError as error:
@@ -262,7 +278,12 @@ class ModelLoader(QObject):
                 # Cancelled while the arrays were being checked: their folder goes after.
                 checking.add_done_callback(lambda _: folder.cleanup())
             else:
-                folder.cleanup()
+                # A million triangles' arrays take a few milliseconds to remove: the
+                # worker thread removes them, after any check it still has to finish.
+                try:
+                    _checker().submit(folder.cleanup)
+                except RuntimeError:  # the interpreter is shutting down
+                    folder.cleanup()
 
     def _poll(self) -> None:
         child = self._child
@@ -293,13 +314,13 @@ class ModelLoader(QObject):
             if child.returncode != 0:
                 raise ModelLoadError(mesh_files.failure_reason(name, child.returncode, stderr))
             assert self._checking is not None
-            mesh, display, faint = self._checking.result()
+            mesh, display, faint, vertices = self._checking.result()
         except ModelLoadError as error:
             self._cleanup()
             self.failed.emit(self._path, str(error))
         else:
             self._cleanup()
-            self.display, self.faint = display, faint
+            self.display, self.faint, self.vertices = display, faint, vertices
             self.loaded.emit(self._path, mesh)
         self.finished.emit()
 
@@ -311,11 +332,9 @@ def _size(path: Path) -> int:
         return 0
 
 
-def _checked_now(
-    target: Path, name: str
-) -> Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]]:
+def _checked_now(target: Path, name: str) -> Future[CheckedMesh]:
     """:func:`_checked_result` on this thread, as a finished future."""
-    done: Future[tuple[pv.PolyData, pv.PolyData | None, pv.PolyData | None]] = Future()
+    done: Future[CheckedMesh] = Future()
     try:
         done.set_result(_checked_result(target, name))
     except ModelLoadError as error:

@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.core.placement import Vertices
 from app.io import models
 from app.io.models import ModelLoadError
 from app.qt import file_dialogs
@@ -60,6 +61,7 @@ class ModelLibrary(ModelLoader):
         self._file: tuple[str, pv.PolyData, pv.PolyData] | None = None
         self._points: tuple[pv.PolyData, NDArray[np.float64]] | None = None
         self._faint: tuple[pv.PolyData, pv.PolyData | None] | None = None
+        self._vertices: tuple[pv.PolyData, Vertices | None] | None = None
         self._on_read: Callable[[pv.PolyData], None] | None = None
         self._on_fail: Callable[[str], None] | None = None
         self.progress: QProgressDialog | None = None
@@ -114,6 +116,15 @@ class ModelLibrary(ModelLoader):
             self._points = (mesh, np.asarray(mesh.points, dtype=np.float64))
         return self._points[1]
 
+    def vertices_for(self, mesh: pv.PolyData) -> Vertices | None:
+        """The :class:`Vertices` of ``mesh``, made once per mesh; None for a mesh without any.
+
+        The reader's thread makes them for a file, so that the window's need not.
+        """
+        if self._vertices is None or self._vertices[0] is not mesh:
+            self._vertices = (mesh, Vertices(mesh.points) if mesh.n_points else None)
+        return self._vertices[1]
+
     def light_for(self, mesh: pv.PolyData) -> pv.PolyData | None:
         """The lighter copy the scene draws while ``mesh`` moves, or None if it is light enough."""
         if self._file is None or self._file[1] is not mesh:
@@ -153,16 +164,20 @@ class ModelLibrary(ModelLoader):
         mesh: pv.PolyData,
         light: pv.PolyData | None = None,
         faint: pv.PolyData | None = None,
+        vertices: Vertices | None = None,
     ) -> None:
         """Hold ``mesh`` as the model file ``path``, in place of the file held before.
 
-        ``light`` is its lighter copy and ``faint`` the ghosts' copy of that when the
-        reader made them; otherwise they are made here, the ghosts' when first asked for.
+        ``light`` is its lighter copy, ``faint`` the ghosts' copy of that and
+        ``vertices`` its vertices when the reader made them; otherwise they are made
+        here, the ghosts' copy and the vertices when first asked for.
         """
         light = light if light is not None else models.display_copy(mesh)
         self._file = (path, mesh, light)
         if faint is not None:
             self._faint = (light, faint)
+        if vertices is not None:
+            self._vertices = (mesh, vertices)
 
     # Reading
 
@@ -213,7 +228,7 @@ class ModelLibrary(ModelLoader):
         self.state.set_model(path)
 
     def _on_loaded(self, path: str, mesh: pv.PolyData) -> None:
-        self.adopt(path, mesh, self.display, self.faint)
+        self.adopt(path, mesh, self.display, self.faint, self.vertices)
         if self._on_read is not None:
             self._on_read(mesh)
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import numpy as np
-import pyvista as pv
 from numpy.typing import NDArray
 
 from app.core.lesson import Lesson
@@ -23,15 +22,15 @@ class ProbePoint:
 
     Parameters
     ----------
-    mesh_for : callable
-        The mesh the scene shows for a model's name.
+    vertices_for : callable
+        The :class:`Vertices` of the mesh the scene shows for a model's name, the
+        scene's own, or None for a mesh without any.
     """
 
-    def __init__(self, mesh_for: Callable[[str], pv.PolyData]) -> None:
-        self._mesh_for = mesh_for
+    def __init__(self, vertices_for: Callable[[str], Vertices | None]) -> None:
+        self._vertices_for = vertices_for
         self._key: tuple[object, ...] | None = None
         self._point = np.zeros(3)
-        self._vertices: tuple[pv.PolyData, Vertices] | None = None
 
     def __call__(self, lesson: Lesson) -> FloatArray:
         """The point p for ``lesson``, shape (3,): its own, or else its orbit point."""
@@ -45,9 +44,9 @@ class ProbePoint:
             return np.array(lesson.orbit_point, dtype=np.float64)
         key = (lesson.model, lesson.point, lesson.direction)
         if key != self._key:
-            mesh = self._mesh_for(lesson.model)
-            if self._vertices is None or self._vertices[0] is not mesh:
-                self._vertices = (mesh, Vertices(mesh.points))
-            self._point = placement(self._vertices[1], lesson).orbit_point
+            vertices = self._vertices_for(lesson.model)
+            if vertices is None:
+                raise ValueError(f"model {lesson.model!r}: expected vertices, got none")
+            self._point = placement(vertices, lesson).orbit_point
             self._key = key
         return self._point.copy()

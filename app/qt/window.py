@@ -93,6 +93,12 @@ ANGLE_STEP = 1.0
 ANGLE_BIG_STEP = 10.0
 
 
+#: How long after a big model is set up its first frame is drawn: time for the turn in
+#: which the panels show the new model (about 20 ms with llvmpipe), which would
+#: otherwise run in the same turn as the frame, since Qt fires every due timer at once.
+FIRST_FRAME_DELAY_MS = 30
+
+
 class MainWindow(QMainWindow):
     """The freerot window: the scene in the centre, the panels as docks.
 
@@ -153,6 +159,7 @@ class MainWindow(QMainWindow):
         self.renderer = "unknown"
         self.library = ModelLibrary(self, state, self.settings)
         self._shown_mesh: object = None
+        self._frame_due = False
 
         self.axis_editor = AxisEditor(state)
         self.angle_control = AngleControl(state, self.animator)
@@ -204,7 +211,10 @@ class MainWindow(QMainWindow):
         self.library.loaded.connect(self._on_file_read)
         self.scene.light_source = self.library.light_for
         self.scene.faint_source = self.library.faint_for
-        self.probe_point = ProbePoint(self.library.mesh_for)
+        self.scene.vertices_source = self.library.vertices_for
+        self.probe_point = ProbePoint(
+            lambda name: self.library.vertices_for(self.library.mesh_for(name))
+        )
         self.frame_panel.point_of = self.plane_panel.point_of = self.probe_point
         for row in (self.frame_panel.probe_row, self.plane_panel.probe_row):
             row.pick_requested.connect(functools.partial(self.picker.start, "probe"))
@@ -582,10 +592,19 @@ class MainWindow(QMainWindow):
             self.status_updates.request(self.state.lesson)
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
+        shown = self._shown_mesh
         if not self._show_model(lesson):
             return
         self.handles.show(lesson, self.scene.placement)
-        self.plotter.render()
+        if self._shown_mesh is not shown and self.scene.has_light_copy:
+            # A big model's set-up and its first frame each hold the window for tens of
+            # milliseconds: the frame comes in a later turn, so that input and timers
+            # are served between the two.
+            self._frame_due = True
+            QTimer.singleShot(FIRST_FRAME_DELAY_MS, self._draw_due_frame)
+        else:
+            self._frame_due = False
+            self.plotter.render()
         for name, action in self.view_actions.items():
             action.blockSignals(True)
             action.setChecked(getattr(lesson.view, name))
@@ -593,6 +612,11 @@ class MainWindow(QMainWindow):
         if lesson.model in self.model_actions:
             self.model_actions[lesson.model].setChecked(True)
         self._update_title()
+
+    def _draw_due_frame(self) -> None:
+        if self._frame_due and not getattr(self.plotter, "_closed", True):
+            self._frame_due = False
+            self.plotter.render()
 
     def _show_status(self, lesson: Lesson) -> None:
         axis = lesson.axis

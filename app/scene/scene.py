@@ -135,19 +135,93 @@ def _spheres(centres: FloatArray, radius: float) -> pv.PolyData:
     return mesh
 
 
-def _circle(centre: FloatArray, frame: FloatArray, radius: float, tube: float) -> pv.PolyData:
-    angles = np.linspace(0.0, 2 * np.pi, 121)
-    local = np.column_stack(
-        (radius * np.cos(angles), radius * np.sin(angles), np.zeros_like(angles))
+#: Sides of every tube: the orbit, its radius, the coordinates and the guide along Z.
+_TUBE_SIDES = 12
+
+
+@functools.cache
+def _tube_faces(rings: int, caps: bool) -> NDArray[np.int64]:
+    """Triangles joining ``rings`` rings of :data:`_TUBE_SIDES` points, and a fan over each end.
+
+    Ring j's points are ``j * sides`` … ``j * sides + sides − 1``; the caps, when
+    asked for, have rings of their own after the sides' (their normals differ).
+    """
+    sides = _TUBE_SIDES
+    k = np.arange(sides)
+    quads = []
+    for ring in range(rings - 1):
+        a, b = ring * sides + k, ring * sides + (k + 1) % sides
+        quads.append(np.column_stack((a, b, a + sides)))
+        quads.append(np.column_stack((a + sides, b, b + sides)))
+    if caps:
+        for first in (rings * sides, (rings + 1) * sides):
+            fan = np.arange(1, sides - 1)
+            quads.append(np.column_stack((np.full(sides - 2, first), first + fan, first + fan + 1)))
+    triangles = np.vstack(quads)
+    return np.column_stack((np.full(len(triangles), 3), triangles)).ravel()
+
+
+def _tube(
+    centres: FloatArray,
+    radial: FloatArray,
+    across: FloatArray,
+    tube: float,
+    ends: FloatArray | None,
+    dtype: type[np.floating[Any]] = np.float64,
+) -> pv.PolyData:
+    """A tube of radius ``tube`` through ``centres``, shape (K, 3), as triangles with normals.
+
+    ``radial`` and ``across``, shape (K, 3), are unit vectors across the tube at
+    each centre; ``ends``, shape (2, 3), the outward directions of the two caps, or
+    None for a tube without caps. The points are of ``dtype``. Built by numpy:
+    VTK's tube filter takes 0.5 ms for a segment and 1.4 ms for the orbit, and a
+    change of the axis makes six.
+    """
+    angles = np.arange(_TUBE_SIDES) * (2 * np.pi / _TUBE_SIDES)
+    # normals[j, k]: ring j's k-th direction out from the centre line.
+    normals = (
+        np.cos(angles)[None, :, None] * radial[:, None, :]
+        + np.sin(angles)[None, :, None] * across[:, None, :]
     )
-    points = fr.from_frame(frame, centre, local)
-    tube_mesh: pv.PolyData = pv.lines_from_points(points).tube(radius=tube, n_sides=12)
-    return tube_mesh
+    points = (centres[:, None, :] + tube * normals).reshape(-1, 3)
+    normals = normals.reshape(-1, 3)
+    if ends is not None:
+        first, last = points[:_TUBE_SIDES], points[-_TUBE_SIDES:]
+        points = np.vstack((points, first, last))
+        normals = np.vstack(
+            (normals, np.tile(ends[0], (_TUBE_SIDES, 1)), np.tile(ends[1], (_TUBE_SIDES, 1)))
+        )
+    mesh = pv.PolyData(points.astype(dtype), _tube_faces(len(centres), ends is not None).copy())
+    mesh.point_data["Normals"] = normals
+    mesh.GetPointData().SetActiveNormals("Normals")
+    return mesh
+
+
+def _circle(centre: FloatArray, frame: FloatArray, radius: float, tube: float) -> pv.PolyData:
+    """The orbit: a ring of ``radius`` about ``centre`` in the plane of frame's a and b."""
+    angles = np.linspace(0.0, 2 * np.pi, 121)
+    outward = np.outer(np.cos(angles), frame[:, 0]) + np.outer(np.sin(angles), frame[:, 1])
+    normal = np.tile(frame[:, 2], (len(angles), 1))
+    return _tube(centre + radius * outward, outward, normal, tube, None)
 
 
 def _segment(start: FloatArray, end: FloatArray, tube: float) -> pv.PolyData:
-    tube_mesh: pv.PolyData = pv.Line(start, end).tube(radius=tube, n_sides=12)
-    return tube_mesh
+    """A capped tube from ``start`` to ``end``, in float32 as ``pv.Line``'s."""
+    axis = np.asarray(end, dtype=np.float64) - np.asarray(start, dtype=np.float64)
+    length = float(np.linalg.norm(axis))
+    direction = axis / length if length > 0 else np.array([0.0, 0.0, 1.0])
+    helper = np.eye(3)[int(np.argmin(np.abs(direction)))]
+    radial = np.cross(direction, helper)
+    radial /= np.linalg.norm(radial)
+    across = np.cross(direction, radial)
+    return _tube(
+        np.vstack((start, end)),
+        np.vstack((radial, radial)),
+        np.vstack((across, across)),
+        tube,
+        np.vstack((-direction, direction)),
+        np.float32,
+    )
 
 
 class Scene:
@@ -184,6 +258,9 @@ class Scene:
         self.light_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
         #: A still lighter copy of that copy for the ghosts while the scene moves, or None.
         self.faint_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
+        #: ``vertices_source(mesh)`` gives its Vertices (None without any), made ahead
+        #: of time; without it the scene makes them.
+        self.vertices_source: Callable[[pv.PolyData], Vertices | None] | None = None
         #: Each ghost's mapper at rest and while moving, by role.
         self._ghost_mappers: dict[str, tuple[Any, Any]] = {}
         self._moving = False
@@ -715,7 +792,10 @@ class Scene:
 
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh
-        self._vertices = Vertices(mesh.points) if mesh.n_points else None
+        if self.vertices_source is not None:
+            self._vertices = self.vertices_source(mesh)
+        else:
+            self._vertices = Vertices(mesh.points) if mesh.n_points else None
         self._ghost_mappers = {}
         for role in ("model", "model_light", "ghost", "wrong_ghost"):
             if role in self.actors:

@@ -25,8 +25,9 @@ def _axis(rng, scale):
     seed=st.integers(0, 2**32 - 1),
     exponent=st.floats(-3, 4),
     shape=st.sampled_from(["cloud", "needle", "lattice", "far axis"]),
+    dtype=st.sampled_from([np.float32, np.float64]),
 )
-def test_the_float32_search_finds_the_vertex_a_float64_search_finds(seed, exponent, shape):
+def test_the_float32_search_finds_the_vertex_a_float64_search_finds(seed, exponent, shape, dtype):
     rng = np.random.default_rng(seed)
     scale = 10.0**exponent
     count = int(rng.integers(4096, 20000))
@@ -42,7 +43,7 @@ def test_the_float32_search_finds_the_vertex_a_float64_search_finds(seed, expone
         points = rng.normal(size=(count, 3)) * scale
     if shape == "far axis":
         u = u * 1000.0
-    points = points.astype(np.float32)
+    points = points.astype(dtype)
     assert Vertices(points).farthest(u, c) == _float64_search(points, u, c)
 
 

@@ -128,6 +128,37 @@ def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(
     assert scene.actors["model"].GetVisibility() and not scene.actors["model_light"].GetVisibility()
 
 
+def test_a_large_model_is_set_up_in_one_turn_and_drawn_in_a_later_one(
+    window, qtbot, tmp_path, messages
+):
+    window.library.display_limit = 400
+    path = tmp_path / "ball.ply"
+    pv.Sphere(theta_resolution=40, phi_resolution=40).save(path)
+    frames = []  # whether each frame drew the lighter copy
+    window.plotter.ren_win.AddObserver("EndEvent", lambda *_: frames.append(window.scene.moving))
+    in_the_turn = []  # the model shown, and the frames drawn so far, at loaded and at finished
+
+    def on_loaded(*_):
+        in_the_turn.append((window.scene.lesson.model, len(frames)))
+
+    def on_finished():
+        in_the_turn.append((window.scene.lesson.model, len(frames)))
+
+    window.library.loaded.connect(on_loaded)
+    window.library.finished.connect(on_finished)
+    load(window, qtbot, path)
+    window.library.loaded.disconnect(on_loaded)
+    window.library.finished.disconnect(on_finished)
+    assert not messages
+    (shown, before), (still, after) = in_the_turn
+    assert shown == still == str(path) and before == after, "set up, and not drawn in that turn"
+    qtbot.waitUntil(lambda: len(frames) > after, timeout=2000)
+    assert frames[after] is True, "its first frame draws the lighter copy"
+    mesh = window.library.original(str(path))
+    assert window.library.vertices is not None, "the reader's thread measured the vertices"
+    assert window.library.vertices_for(mesh) is window.library.vertices
+
+
 def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(window, qtbot, tmp_path, messages):
     window.library.display_limit = 2000
     faint = 2000 // FAINT_SHARE

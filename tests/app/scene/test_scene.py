@@ -211,3 +211,53 @@ def test_the_scenes_arrows_are_pv_arrows(start, end, shaft, tip):
     arrow = _arrow(start, end, shaft, tip)
     np.testing.assert_array_equal(np.asarray(arrow.faces), np.asarray(reference.faces))
     np.testing.assert_allclose(arrow.points, reference.points, atol=1e-5 * max(length, 1.0))
+
+
+@pytest.mark.parametrize(
+    ("start", "end"),
+    [
+        ((0.0, 0.0, 0.0), (1.0, 2.0, 3.0)),
+        ((1.0, -2.0, 0.5), (1.0, 5.0, 0.5)),
+        ((0, 0, 0), (0, 0, -1)),
+    ],
+)
+def test_the_scenes_segments_are_closed_tubes_as_vtks(start, end):
+    from app.scene.scene import _segment
+
+    start, end = np.array(start, dtype=float), np.array(end, dtype=float)
+    tube = _segment(start, end, 0.05)
+    direction = (end - start) / np.linalg.norm(end - start)
+    points = np.asarray(tube.points, dtype=np.float64)
+    relative = points - start
+    along = relative @ direction
+    across = np.linalg.norm(relative - np.outer(along, direction), axis=1)
+    np.testing.assert_allclose(across, 0.05, rtol=1e-5)
+    np.testing.assert_allclose(
+        np.sort(np.unique(np.round(along, 5))), [0.0, np.linalg.norm(end - start)], atol=1e-5
+    )
+    assert tube.points.dtype == np.float32, "as pv.Line's, so that the depth range is the same"
+    # The caps have points of their own, for their own normals: merged, the tube is closed.
+    assert tube.is_all_triangles and tube.clean().n_open_edges == 0, "capped at both ends"
+    normals = np.asarray(tube.point_data["Normals"])
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, rtol=1e-9)
+    reference = pv.Line(start, end).tube(radius=0.05, n_sides=12)
+    # The twelve sides may start at another angle: the bounds agree to within cos 15°.
+    np.testing.assert_allclose(
+        tube.bounds, reference.bounds, atol=0.05 * (1 - np.cos(np.pi / 12)) + 1e-6
+    )
+
+
+def test_the_orbit_is_a_tube_about_a_circle_in_the_frames_plane():
+    import freerot as fr
+    from app.scene.scene import _circle
+
+    frame = fr.frame_from_axis(np.array([1.0, 1.0, 1.0]) / np.sqrt(3))
+    centre = np.array([0.5, -1.0, 2.0])
+    orbit = _circle(centre, frame, 2.0, 0.05)
+    points = np.asarray(orbit.points)
+    normals = np.asarray(orbit.point_data["Normals"])
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, rtol=1e-9)
+    core = points - 0.05 * normals - centre
+    np.testing.assert_allclose(np.linalg.norm(core, axis=1), 2.0, rtol=1e-9)
+    np.testing.assert_allclose(core @ frame[:, 2], 0.0, atol=1e-9)
+    assert orbit.is_all_triangles
