@@ -120,6 +120,9 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
                     reads.append(time.perf_counter() - start)
                 else:
                     _reset(window)
+                    # As when a user opens a file: the reader started after the last open
+                    # waits, its Python and pyvista imported (the cold open is timed apart).
+                    wait_for_reader(window)
                     seconds, whole, stall, frame = open_in_window(window, path)
                     opens.append(seconds)
                     wholes.append(whole)

@@ -80,13 +80,16 @@ def lighter(
         raise ValueError(f"limit: expected at least 1 triangle, got {limit}")
     if len(triangles) <= limit:
         return np.asarray(points, dtype=np.float64), np.asarray(triangles, dtype=np.int64)
-    low = points.min(axis=0)
-    span = float(np.max(points.max(axis=0) - low)) or 1.0
-    normals = _vertex_normals(points, triangles)
+    # numpy works through an (N, 3) array three values at a time: every pass below goes
+    # over the coordinates a row at a time instead, several times faster.
+    rows = np.ascontiguousarray(np.asarray(points, dtype=np.float64).T)
+    low = rows.min(axis=1)
+    span = float(np.max(rows.max(axis=1) - low)) or 1.0
+    normals = _vertex_normals(rows, triangles)
     divisions = 64
     best: tuple[NDArray[np.float64], NDArray[np.int64]] | None = None
     for _ in range(5):
-        result = _clustered(points, triangles, normals, low, span, divisions)
+        result = _clustered(rows, triangles, normals, low, span, divisions)
         count = len(result[1])
         if count <= limit:
             if best is None or count > len(best[1]):
@@ -102,30 +105,33 @@ def lighter(
     if best is None:
         while divisions > 4 and len(result[1]) > limit:
             divisions = max(4, int(divisions * 0.8))
-            result = _clustered(points, triangles, normals, low, span, divisions)
+            result = _clustered(rows, triangles, normals, low, span, divisions)
         return result
     return best
 
 
 def _vertex_normals(
-    points: NDArray[np.float64], triangles: NDArray[np.integer]
+    rows: NDArray[np.float64], triangles: NDArray[np.integer]
 ) -> NDArray[np.float64]:
-    """Each vertex's normal, shape (N, 3): the sum of its triangles', weighted by area.
+    """Each vertex's normal, shape (3, N) for N vertices given as ``rows``, shape (3, N).
 
-    Only its direction against its neighbours' matters, so single precision
-    does: the passes over a million triangles take half the time.
+    The sum of its triangles' normals, weighted by area. Only its direction
+    against its neighbours' matters, so single precision does: the passes over
+    a million triangles take half the time.
     """
     import numpy as np
 
-    x, y, z = (np.ascontiguousarray(points[:, axis], dtype=np.float32) for axis in range(3))
+    x, y, z = (row.astype(np.float32) for row in rows)
     i, j, k = (np.ascontiguousarray(triangles[:, corner]) for corner in range(3))
-    ax, ay, az = x[j] - x[i], y[j] - y[i], z[j] - z[i]
-    bx, by, bz = x[k] - x[i], y[k] - y[i], z[k] - z[i]
+    xi, yi, zi = x[i], y[i], z[i]
+    ax, ay, az = x[j] - xi, y[j] - yi, z[j] - zi
+    bx, by, bz = x[k] - xi, y[k] - yi, z[k] - zi
     faces = (ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx)
-    normals = np.zeros((len(points), 3))
+    count = rows.shape[1]
+    normals = np.zeros((3, count))
     for axis, face in enumerate(faces):
         for corner in (i, j, k):
-            normals[:, axis] += np.bincount(corner, weights=face, minlength=len(points))
+            normals[axis] += np.bincount(corner, weights=face, minlength=count)
     return normals
 
 
@@ -143,32 +149,37 @@ def _compact(key: NDArray[np.int64], size: int) -> tuple[NDArray[np.int64], NDAr
 
 
 def _clustered(
-    points: NDArray[np.float64],
+    rows: NDArray[np.float64],
     triangles: NDArray[np.integer],
     normals: NDArray[np.float64],
     low: NDArray[np.float64],
     span: float,
     divisions: int,
 ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The mesh of vertices ``rows``, shape (3, N), clustered on a grid of ``divisions`` a side."""
     import numpy as np
 
-    cell = ((points - low) * ((divisions - 1e-6) / span)).astype(np.int64)
-    np.clip(cell, 0, divisions - 1, out=cell)
-    key = (cell[:, 0] * divisions + cell[:, 1]) * divisions + cell[:, 2]
+    scale = (divisions - 1e-6) / span
+    key = np.zeros(rows.shape[1], dtype=np.int64)
+    for axis in range(3):
+        cell = ((rows[axis] - low[axis]) * scale).astype(np.int64)
+        np.clip(cell, 0, divisions - 1, out=cell)
+        key *= divisions
+        key += cell
     inverse, counts = _compact(key, divisions**3)
     # A wall thinner than a cell has both its sides in the cell: merged into one
     # point, their vertices would make a jagged surface between the two sides,
     # drawn as dark specks. The vertices facing against the cell's mean normal
     # are a cluster of their own, so each side stays a surface.
-    mean = np.empty((len(counts), 3))
+    facing = np.zeros(rows.shape[1])
     for axis in range(3):
-        mean[:, axis] = np.bincount(inverse, weights=normals[:, axis], minlength=len(counts))
-    against = np.einsum("ij,ij->i", normals, mean[inverse]) < 0
-    inverse, counts = _compact(2 * inverse + against, 2 * len(counts))
+        mean = np.bincount(inverse, weights=normals[axis], minlength=len(counts))
+        facing += normals[axis] * mean[inverse]
+    inverse, counts = _compact(2 * inverse + (facing < 0), 2 * len(counts))
     size = len(counts)
     merged = np.empty((size, 3))
     for axis in range(3):
-        merged[:, axis] = np.bincount(inverse, weights=points[:, axis], minlength=size) / counts
+        merged[:, axis] = np.bincount(inverse, weights=rows[axis], minlength=size) / counts
     corners = inverse[triangles]
     keep = (
         (corners[:, 0] != corners[:, 1])

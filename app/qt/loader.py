@@ -22,7 +22,9 @@ from app.core.safe_read import display_name
 from app.io import mesh_files, models
 from app.io.mesh_files import ModelLoadError
 
-POLL_MS = 50
+#: A poll is a waitpid and a look at the clock: fifty a second cost nothing, and a result
+#: is picked up within 20 ms of the child's end.
+POLL_MS = 20
 CHECK_POLL_MS = 10
 #: A result this small (a part of a few thousand triangles) is checked at once, on the
 #: window's thread: in under a millisecond, where the worker thread costs a poll.
