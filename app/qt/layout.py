@@ -98,6 +98,7 @@ class LayoutPolicy:
         self._asked: dict[str, int] = {}
         self._sized_for = (0, 0)
         self._settling = 0
+        self._filling = False
         window.setMinimumWidth(MINIMUM_WIDTH)
         for dock in self._docks().values():
             scroll = dock.widget()
@@ -247,8 +248,14 @@ class LayoutPolicy:
         for name, asked in self._asked.items():
             window.resizeDocks([docks[name]], [asked], vertical)
 
+    @property
+    def settling(self) -> bool:
+        """Whether the docks are still to be measured and given what they lack."""
+        return self._filling
+
     def _fill_shortfalls_later(self) -> None:
         self._settling = 0
+        self._filling = True
         QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
     def _fill_shortfalls(self) -> None:
@@ -264,6 +271,7 @@ class LayoutPolicy:
             self.size_docks(*size)
             QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
             return
+        self._filling = False
         docks = self._docks()
         for name, asked in self._asked.items():
             dock = docks[name]

@@ -12,7 +12,6 @@ from PySide6.QtGui import (
     QPainter,
     QPaintEvent,
     QPen,
-    QResizeEvent,
 )
 from PySide6.QtWidgets import (
     QApplication,
@@ -142,40 +141,64 @@ class FixedLabel(QLabel):
         self.setFixedSize(max(hint.width(), self.width()), max(hint.height(), self.height()))
 
 
-class ElidedLabel(QLabel):
+class ElidedLabel(QWidget):
     """One line of text that ends in "…" where it does not fit, with the whole text as a tooltip.
 
-    Long status lines must not widen the window past a small screen.
+    Long status lines must not widen the window past a small screen. The text is
+    painted, not a QLabel's: a label's new text asks every layout up to the
+    window's to lay out again, and the window's layout then moves each dock again
+    and repaints its tab bar, several milliseconds for a status line that changes
+    ten times a second while the angle plays.
     """
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self._full = ""
-        self.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Preferred)
+        self.setSizePolicy(QSizePolicy.Policy.Ignored, QSizePolicy.Policy.Fixed)
 
     def set_full_text(self, text: str) -> None:
         """Show ``text``, shortened to the label's width."""
+        if text == self._full:
+            return
         self._full = text
         self.setToolTip(text)
-        self._elide()
+        self.setAccessibleName(text)
+        self.update()
 
     def full_text(self) -> str:
         """The text before shortening."""
         return self._full
 
+    def text(self) -> str:
+        """The text as shown: shortened to the width, with "…" at its end if it was."""
+        width = self.contentsRect().width()
+        return self.fontMetrics().elidedText(self._full, Qt.TextElideMode.ElideRight, width)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The whole text's width, one line high."""
+        margins = self.contentsMargins()
+        metrics = self.fontMetrics()
+        return QSize(
+            metrics.horizontalAdvance(self._full) + margins.left() + margins.right(),
+            metrics.height() + margins.top() + margins.bottom(),
+        )
+
     def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
         """As narrow as one character and the ellipsis."""
-        hint = super().minimumSizeHint()
-        return QSize(self.fontMetrics().horizontalAdvance("M…"), hint.height())
+        return QSize(self.fontMetrics().horizontalAdvance("M…"), self.sizeHint().height())
 
-    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
-        """Shorten the text again for the new width."""
-        super().resizeEvent(event)
-        self._elide()
+    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802 - Qt's name
+        """The shortened text, in the palette's colour for text on the window."""
+        painter = QPainter(self)
+        painter.setPen(self.palette().color(self.foregroundRole()))
+        flags = Qt.AlignmentFlag.AlignLeft | Qt.AlignmentFlag.AlignVCenter
+        painter.drawText(self.contentsRect(), int(flags), self.text())
 
-    def _elide(self) -> None:
-        metrics = self.fontMetrics()
-        self.setText(metrics.elidedText(self._full, Qt.TextElideMode.ElideRight, self.width()))
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """A new font (presentation mode) changes the line's height."""
+        super().changeEvent(event)
+        if event.type() == QEvent.Type.FontChange:
+            self.updateGeometry()
 
 
 #: The keys that move between a matrix's entries, as (rows, columns) to move by.

@@ -200,7 +200,13 @@ def main() -> None:
     window.show()
     result: dict[str, object] = {}
 
-    def normal() -> None:
+    def normal(waited: int = 0) -> None:
+        # Measured once the first frame is drawn and the docks are sized for the screen:
+        # on a loaded machine that takes longer than the usual tenths of a second.
+        started = window.renderer != "unknown"
+        if (not started or window.layout_policy.settling) and waited < 30000:
+            QTimer.singleShot(100, lambda: normal(waited + 100))
+            return
         result["normal"] = measure(window)
         if shots:
             window.grab().save(f"{shots}-normal.png")

@@ -163,3 +163,32 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
     assert 2 <= updates.count <= elapsed * BUSY_SHARE / 0.05 / 0.95 + 2
     qtbot.waitUntil(lambda: not updates.pending, timeout=2000)
     assert drawn[-1] == angle, "the last lesson is drawn"
+
+
+def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
+    from PySide6.QtCore import QEvent, QObject
+
+    _settle(qtbot)
+    requests = []
+
+    class Watch(QObject):
+        def eventFilter(self, watched, event):
+            if event.type() == QEvent.Type.LayoutRequest:
+                requests.append(type(watched).__name__)
+            return False
+
+    watch = Watch()
+    QApplication.instance().installEventFilter(watch)
+    try:
+        for angle in (10.0, 20.5, 33.25):
+            window.status.set_full_text(f"θ = {angle}° and a long line after it " * 20)
+            QApplication.processEvents()
+    finally:
+        QApplication.instance().removeEventFilter(watch)
+    # A QLabel's new text made the status bar, then the window, lay out again, and the
+    # window's layout then moved every dock again and repainted its tab bars.
+    assert requests == []
+    assert window.status.full_text().startswith("θ = 33.25°")
+    shown = window.status.text()
+    assert shown.endswith("…") and len(shown) < len(window.status.full_text())
+    assert window.status.toolTip() == window.status.full_text()
