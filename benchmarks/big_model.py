@@ -140,7 +140,8 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
             f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
         )
         summary.record(
-            f"open the {name} model to its first frame ÷ `pv.read` of it (to the full frame)",
+            f"open the {name} model to its first frame ÷ `pv.read` of it (to the full frame),"
+            " a reader waiting",
             "≤ 2" if name == "1 M" else "",
             f"{spread(ratios)} ({spread(full_ratios)})",
         )
