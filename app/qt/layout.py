@@ -9,10 +9,19 @@ the scene stays the largest thing on the screen.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QByteArray, QRect, Qt, QTimer
-from PySide6.QtWidgets import QBoxLayout, QMainWindow, QScrollArea, QTabWidget, QWidget
+from PySide6.QtCore import QByteArray, QEvent, QObject, QRect, Qt, QTimer
+from PySide6.QtGui import QFont
+from PySide6.QtWidgets import (
+    QBoxLayout,
+    QMainWindow,
+    QScrollArea,
+    QTabBar,
+    QTabWidget,
+    QWidget,
+)
 
 if TYPE_CHECKING:
     from PySide6.QtWidgets import QDockWidget
@@ -39,12 +48,50 @@ SETTLE_INTERVAL_MS = 100
 SETTLE_TRIES = 20
 #: The largest share of the window's height the bottom dock is given to show R whole.
 BOTTOM_MOST = 0.25
+#: The smallest type, in points, that the docks' tab titles are set in so as to read whole.
+TAB_LEAST_POINTS = 9.0
 
 
 def panel_of(dock: QDockWidget) -> QWidget | None:
     """The panel inside a dock's scroll area."""
     scroll = dock.widget()
     return scroll.widget() if isinstance(scroll, QScrollArea) else None
+
+
+def fit_tab_titles(window: QMainWindow, docks: list[QDockWidget]) -> None:
+    """Set a dock group's tab titles in smaller type where the window's would be cut.
+
+    Qt cuts every title of a group whose tabs are longer than the group ("Fram…",
+    "Err…"): seven tabs on end at 11-point type need 558 pixels, and the side of a
+    1920×1080 screen at 150 % has about 540. Their type is made smaller, half a
+    point at a time down to :data:`TAB_LEAST_POINTS`, until they fit; a group with
+    room has the window's type again.
+    """
+    titles = {dock.windowTitle(): dock for dock in docks}
+    for bar in window.findChildren(QTabBar):
+        if bar.parentWidget() is not window or not bar.isVisible() or bar.count() == 0:
+            continue
+        shown = titles.get(bar.tabText(bar.currentIndex()))
+        if shown is None:
+            continue
+        vertical = bar.shape() in (
+            QTabBar.Shape.RoundedWest,
+            QTabBar.Shape.RoundedEast,
+            QTabBar.Shape.TriangularWest,
+            QTabBar.Shape.TriangularEast,
+        )
+        # The tabs run along the group's docks: the dock in front is as long as they may be.
+        room = shown.height() if vertical else shown.width()
+        bar.setFont(QFont())  # the window's type, inherited
+
+        def length(tabs: QTabBar = bar, along_y: bool = vertical) -> int:
+            hints = (tabs.tabSizeHint(index) for index in range(tabs.count()))
+            return sum(hint.height() if along_y else hint.width() for hint in hints)
+
+        font = QFont(bar.font())
+        while length() > room and font.pointSizeF() - 0.5 >= TAB_LEAST_POINTS:
+            font.setPointSizeF(font.pointSizeF() - 0.5)
+            bar.setFont(font)
 
 
 def fits(frame: QRect, available: QRect) -> bool:
@@ -78,6 +125,28 @@ def is_compact(available: QRect) -> bool:
     return available.width() < COMPACT_BELOW
 
 
+class _Resized(QObject):
+    """Calls ``then()`` once after each burst of the window's resizes, or after :meth:`start`."""
+
+    def __init__(self, window: QMainWindow, then: Callable[[], None]) -> None:
+        super().__init__(window)
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.setInterval(SETTLE_INTERVAL_MS)
+        self._timer.timeout.connect(then)
+        window.installEventFilter(self)
+
+    def start(self) -> None:
+        """Call ``then()`` once the window has not been resized for a while."""
+        self._timer.start()
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Start (or restart) the wait on a resize of the window."""
+        if event.type() == QEvent.Type.Resize:
+            self._timer.start()
+        return False
+
+
 class LayoutPolicy:
     """Sizes a window to its screen and arranges its docks to fit.
 
@@ -104,6 +173,7 @@ class LayoutPolicy:
             scroll = dock.widget()
             if isinstance(scroll, QScrollArea):
                 scroll.setMinimumWidth(DOCK_MINIMUM_WIDTH)
+        self._resized = _Resized(window, self._fit_tabs)
         # The side docks own the bottom corners, so that the bottom dock spans the scene only.
         window.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
         window.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
@@ -272,6 +342,7 @@ class LayoutPolicy:
             QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
             return
         self._filling = False
+        self._fit_tabs_later()
         docks = self._docks()
         for name, asked in self._asked.items():
             dock = docks[name]
@@ -285,6 +356,13 @@ class LayoutPolicy:
                 most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
                 better = min(asked + short, round(most))
                 self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
+
+    def _fit_tabs_later(self) -> None:
+        # After the layout that the docks' new sizes ask for, which comes at a later turn.
+        self._resized.start()
+
+    def _fit_tabs(self) -> None:
+        fit_tab_titles(self.window, list(self._docks().values()))
 
     def _panel_width(self, name: str) -> int:
         """The side area's width at which this dock's panel needs no sideways scroll bar."""

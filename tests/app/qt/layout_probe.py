@@ -179,6 +179,12 @@ def measure(window: MainWindow) -> dict[str, object]:
         "scrolling": scrolling_docks(window),
         "sideways": sideways_docks(window),
         "elided_tabs": elided_tabs(window),
+        "tab_points": [
+            bar.font().pointSizeF()
+            for bar in window.findChildren(QTabBar)
+            if bar.isVisible() and bar.parentWidget() is window
+        ]
+        or [window.font().pointSizeF()],
         "r_shown": r_shown(window),
         "compact": window.layout_policy.compact,
         "minimum_width": window.minimumSizeHint().width(),

@@ -93,17 +93,24 @@ def test_the_first_launch_fits_the_screen_with_the_scene_largest(probe):
     assert normal["compact"] == (normal["available"][2] < 1400)
 
 
-def test_on_a_projector_and_a_laptop_nothing_scrolls_sideways_and_every_tab_reads_whole(probe):
-    # The two screens a class meets most; at 1280×720 logical (1920×1080 at 150 %) with
-    # 11-point type, seven tabs on end still need a few pixels more than the side has.
+def test_on_a_projector_and_a_laptop_nothing_scrolls_sideways(probe):
+    # The two screens a class meets most.
     result, _, width = probe
     normal = result["normal"]
     if width not in (1024, 1366):
         pytest.skip("a 1024×768 projector and a 1366×768 laptop")
     assert normal["sideways"] == [], normal
-    assert normal["elided_tabs"] == [], normal
     # Formula (3) in symbols is three columns of long entries; it alone may scroll.
     assert set(normal["sideways_in_front"]) <= {"matrix"}, normal["sideways_in_front"]
+
+
+def test_every_tab_reads_whole_on_every_screen(probe):
+    # At 1280×720 logical (1920×1080 at 150 %) with 11-point type, seven tabs on end
+    # need more than the side has at the window's type: theirs is made a little smaller.
+    result, _, _ = probe
+    normal = result["normal"]
+    assert normal["elided_tabs"] == [], normal
+    assert min(normal["tab_points"]) >= 9.0, normal["tab_points"]
 
 
 def test_the_bottom_dock_shows_r_whole_in_the_wide_layout(probe):

@@ -9,7 +9,7 @@ import sys
 import numpy as np
 import pytest
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QApplication
+from PySide6.QtWidgets import QApplication, QTabWidget
 
 import freerot as fr
 from app.qt.controls.common import number
@@ -291,3 +291,45 @@ def test_the_bottom_panels_stack_for_a_narrow_dock_and_spread_again(window):
     readouts = window.matrix_panel.readouts_column
     assert readouts.mapTo(window.matrix_panel, readouts.rect().topLeft()).y() > numbers.y()
     window.matrix_panel.set_stacked(False)
+
+
+def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there_is_room(qtbot):
+    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QTabBar
+
+    from app.qt.layout import TAB_LEAST_POINTS, fit_tab_titles
+
+    window = QMainWindow()
+    qtbot.addWidget(window)
+    font = window.font()
+    font.setPointSizeF(11.0)
+    window.setFont(font)
+    window.setCentralWidget(QLabel("scene"))
+    window.setTabPosition(Qt.DockWidgetArea.RightDockWidgetArea, QTabWidget.TabPosition.West)
+    docks = []
+    for title in ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Matrix", "Compare"):
+        dock = QDockWidget(title, window)
+        dock.setWidget(QLabel(title))
+        window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
+        if docks:
+            window.tabifyDockWidget(docks[0], dock)
+        docks.append(dock)
+    docks[0].raise_()
+    window.show()
+    qtbot.waitExposed(window)
+    (bar,) = [b for b in window.findChildren(QTabBar) if b.isVisible()]
+
+    def front():
+        return next(d for d in docks if d.windowTitle() == bar.tabText(bar.currentIndex()))
+
+    def spare():  # the tabs' room along the group less their length
+        hints = sum(bar.tabSizeHint(i).height() for i in range(bar.count()))
+        return front().height() - hints
+
+    window.resize(700, 520)
+    qtbot.waitUntil(lambda: front().height() <= 520 and spare() < 0)
+    fit_tab_titles(window, docks)
+    assert spare() >= 0 and TAB_LEAST_POINTS <= bar.font().pointSizeF() < 11.0
+    window.resize(700, 900)
+    qtbot.waitUntil(lambda: front().height() > 800)
+    fit_tab_titles(window, docks)
+    assert bar.font().pointSizeF() == 11.0 and spare() >= 0
