@@ -28,6 +28,9 @@ ANGLE_LIMIT = 360.0
 COORDINATE_LIMIT = 1e6
 #: The largest |coordinate| of the camera, which may stand far from a large model.
 CAMERA_LIMIT = 1e9
+#: The largest |coordinate| of a model file's points: room for a survey in metres (a UTM
+#: northing is about 5e6), and squares of distances that single precision still holds.
+MODEL_COORDINATE_LIMIT = 1e9
 TITLE_LENGTH_LIMIT = 100_000
 MODEL_LENGTH_LIMIT = 4096
 _MAX_BYTES = 1_000_000

@@ -155,7 +155,8 @@ class Vertices:
         self.reach = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
         self._columns: NDArray[np.float32] | None = None
         if len(self.points) >= _SINGLE_PRECISION_FROM:
-            self._columns = np.ascontiguousarray(self.points.T, dtype=np.float32)
+            with np.errstate(over="ignore"):
+                self._columns = np.ascontiguousarray(self.points.T, dtype=np.float32)
 
     def farthest(self, u: FloatArray, c: FloatArray) -> int:
         """The index of the vertex farthest from the line through ``u`` along the unit ``c``.
@@ -168,7 +169,12 @@ class Vertices:
         points = self.points
         if self._columns is None:
             return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))
-        rough = _squared_distances_by_column(self._columns, u, c)
+        with np.errstate(over="ignore", invalid="ignore"):
+            rough = _squared_distances_by_column(self._columns, u, c)
+        if not np.isfinite(rough).all():
+            # Coordinates or distances past float32's range (1e19 and more): measured in
+            # float64 alone, as the search is then not worth its copy.
+            return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))
         scale = self.reach * np.sqrt(3) + float(np.linalg.norm(u))
         # A float32 distance, from float32 coordinates, lies within a few units of
         # float32 rounding of scale² of the float64 one; 64 units leave room to spare.

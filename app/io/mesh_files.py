@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 import pyvista as pv
 
+from app.core.lesson import MODEL_COORDINATE_LIMIT
 from app.core.safe_read import FileRefused, check_regular_file, display_name
 from app.io import mesh_reader
 from app.io.mesh_headers import format_name
@@ -459,6 +460,14 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
         raise ModelLoadError(
             f"{name}: malformed at point {row}: coordinates that are not finite; "
             "export the model again"
+        )
+    far = np.abs(points) > MODEL_COORDINATE_LIMIT
+    if far.any():
+        row = int(np.flatnonzero(far.any(axis=1))[0])
+        raise ModelLoadError(
+            f"{name}: point {row} has a coordinate of {points[row][far[row]][0]:.3g}; "
+            f"expected coordinates within ±{MODEL_COORDINATE_LIMIT:.0e}, which the scene can "
+            "draw: move or scale the model in the program that made it"
         )
     bad = (triangles < 0) | (triangles >= len(points))
     if bad.any():

@@ -84,3 +84,12 @@ def test_the_orbit_point_is_the_farthest_vertex_unless_the_lesson_names_one():
     named = placement(points, Lesson(point=(0, 0, 0), direction=(0, 0, 1), orbit_point=(0, 2, 5)))
     np.testing.assert_array_equal(named.orbit_point, [0.0, 2.0, 5.0])
     np.testing.assert_array_equal(named.farthest, [3.0, 0.0, 1.0])
+
+
+@pytest.mark.parametrize("far", [1e20, 1e300])
+def test_coordinates_past_single_precision_are_searched_in_double(far):
+    rng = np.random.default_rng(5)
+    points = rng.normal(size=(5000, 3))
+    points[17] = (far, 0.0, 0.0)
+    u, c = np.zeros(3), np.array([0.0, 0.0, 1.0])
+    assert Vertices(points).farthest(u, c) == 17

@@ -112,6 +112,16 @@ def test_the_checks_on_the_childs_arrays(tmp_path):
         ModelLoadError, match="malformed at point 1: coordinates that are not finite"
     ):
         mesh_files.mesh_from_result(result, "x.ply")
+    np.savez(
+        result,
+        points=np.array([[0, 0, 0], [1, 0, 0], [0, 3e9, 0]]),
+        triangles=np.array([[0, 1, 2]]),
+    )
+    with pytest.raises(
+        ModelLoadError,
+        match=r"point 2 has a coordinate of 3e\+09; expected coordinates within ±1e\+09",
+    ):
+        mesh_files.mesh_from_result(result, "x.ply")
     np.savez(result, points=points.astype(np.float32), triangles=np.array([[0, 1, 2]]))
     with pytest.raises(ModelLoadError, match=r"expected points of shape \(N, 3\)"):
         mesh_files.mesh_from_result(result, "x.ply")
@@ -199,3 +209,12 @@ def test_the_lighter_copy_keeps_both_sides_of_a_wall_thinner_than_its_cells():
     on_outer = np.linalg.norm(corners.mean(axis=1), axis=1) > 0.95
     # Clustering turns over a few thin triangles anywhere; a merged wall, half of them.
     assert (outward != on_outer).mean() < 0.2, "each side still faces its own way"
+
+
+def test_a_model_with_a_coordinate_of_300_digits_is_refused_with_the_limit(tmp_path):
+    # Finite in double precision, past single precision: the scene could not place or draw it.
+    path = tmp_path / "far.obj"
+    huge = "1" + "0" * 300
+    path.write_text(f"v 0 0 0\nv 1 0 0\nv 0 {huge} 0\nf 1 2 3\n")
+    with pytest.raises(ModelLoadError, match=r"far.obj: point 2 has a coordinate of 1e\+300"):
+        read_mesh(path)
