@@ -172,8 +172,8 @@ class Vertices:
         with np.errstate(over="ignore", invalid="ignore"):
             rough = _squared_distances_by_column(self._columns, u, c)
         if not np.isfinite(rough).all():
-            # Coordinates or distances past float32's range (1e19 and more): measured in
-            # float64 alone, as the search is then not worth its copy.
+            # Coordinates or distances past float32's range (1e19 and more) leave no
+            # float32 answer to refine: the float64 search alone gives it.
             return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))
         scale = self.reach * np.sqrt(3) + float(np.linalg.norm(u))
         # A float32 distance, from float32 coordinates, lies within a few units of
