@@ -437,6 +437,8 @@ def display_from_result(result: Path, name: str, copy: str = "display") -> pv.Po
             triangles = arrays[f"{copy}_triangles"]
     except (OSError, KeyError, ValueError, zipfile.BadZipFile) as error:
         raise ModelLoadError(f"{name}: unreadable ({display_name(str(error))})") from None
+    if triangles.size == 0:
+        return None  # a copy that draws nothing: the model is drawn whole while it moves
     return _checked_mesh(points, triangles, name)
 
 

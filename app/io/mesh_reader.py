@@ -45,6 +45,8 @@ if TYPE_CHECKING:
 
 #: The ghosts' copy while the scene moves has this share of the lighter copy's triangles.
 FAINT_SHARE = 4
+#: The finest clustering grid, cells a side: 2 000 000³ is below 2⁶³.
+MAX_DIVISIONS = 2_000_000
 
 
 def lighter(
@@ -72,14 +74,17 @@ def lighter(
     -------
     points : ndarray, shape (K, 3), float64
     triangles : ndarray, shape (L, 3), int64
-        About 0.6 ``limit`` to ``limit``; more only if a grid of 4 cells a side leaves more.
+        About 0.6 ``limit`` to ``limit``; more only if a grid of 4 cells a side leaves
+        more. The mesh itself where every grid leaves none (a flat strip, a line of
+        triangles): a copy that draws nothing is no copy.
     """
     import numpy as np
 
     if limit < 1:
         raise ValueError(f"limit: expected at least 1 triangle, got {limit}")
+    whole = np.asarray(points, dtype=np.float64), np.asarray(triangles, dtype=np.int64)
     if len(triangles) <= limit:
-        return np.asarray(points, dtype=np.float64), np.asarray(triangles, dtype=np.int64)
+        return whole
     # numpy works through an (N, 3) array three values at a time: every pass below goes
     # over the coordinates a row at a time instead, several times faster.
     rows = np.ascontiguousarray(np.asarray(points, dtype=np.float64).T)
@@ -97,8 +102,10 @@ def lighter(
             if count >= 0.6 * limit:
                 break
         elif divisions == 4:
-            return result
+            return result if len(result[1]) else whole
         estimate = max(4, int(divisions * 0.95 * (limit / max(count, 1)) ** 0.5))
+        # A cell's number is below divisions³, which int64 holds up to 2 million a side.
+        estimate = min(estimate, MAX_DIVISIONS)
         if estimate == divisions:
             estimate = divisions - 1 if count > limit else divisions + 1
         divisions = estimate
@@ -106,8 +113,8 @@ def lighter(
         while divisions > 4 and len(result[1]) > limit:
             divisions = max(4, int(divisions * 0.8))
             result = _clustered(rows, triangles, normals, low, span, divisions)
-        return result
-    return best
+        return result if len(result[1]) else whole
+    return best if len(best[1]) else whole
 
 
 def _vertex_normals(
@@ -276,9 +283,12 @@ def main(arguments: list[str]) -> int:
         import numpy as np
         import pyvista as pv
 
-        companions = check_before_parsing(Path(source), MAX_POINTS, MAX_TRIANGLES)
+        # VTK picks its reader by the suffix of the file a link leads to: the checks must
+        # see that file, or a link named .obj to a glTF would skip the glTF's checks.
+        real = Path(source).resolve(strict=True)
+        companions = check_before_parsing(real, MAX_POINTS, MAX_TRIANGLES)
         with tempfile.TemporaryDirectory(prefix="freerot-name-") as folder:
-            data = pv.read(stage(Path(source), Path(folder), companions))
+            data = pv.read(stage(real, Path(folder), companions))
         if isinstance(data, pv.MultiBlock):
             data = data.combine()
         check_counts(data.n_points, 0, MAX_POINTS, MAX_TRIANGLES)
@@ -290,15 +300,18 @@ def main(arguments: list[str]) -> int:
             raise ValueError("the surface could not be made into triangles")
         points = np.asarray(triangles.points, dtype=np.float64)
         indices = faces.reshape(-1, 4)[:, 1:]
+        display_points, display_triangles = points, indices
         if display_limit is not None and len(indices) > display_limit:
             display_points, display_triangles = lighter(points, indices, max(1, display_limit))
+        if display_limit is not None and len(display_triangles) < len(indices):
             faint: dict[str, object] = {}
             faint_limit = max(1, display_limit // FAINT_SHARE)
             if len(display_triangles) > faint_limit:
                 faint_points, faint_triangles = lighter(
                     display_points, display_triangles, faint_limit
                 )
-                faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
+                if len(faint_triangles) < len(display_triangles):
+                    faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
             np.savez(
                 target,
                 points=points,

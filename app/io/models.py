@@ -173,6 +173,8 @@ def display_copy(mesh: pv.PolyData, limit: int | None = None) -> pv.PolyData:
         return mesh
     faces = np.asarray(mesh.regular_faces, dtype=np.int64)
     points, triangles = lighter(np.asarray(mesh.points, dtype=np.float64), faces, limit)
+    if len(triangles) >= mesh.n_cells:
+        return mesh  # nothing lighter: a flat strip or a line of triangles
     reduced: pv.PolyData = pv.PolyData.from_regular_faces(points, triangles)  # type: ignore[arg-type]
     return reduced
 

@@ -128,8 +128,10 @@ class ModelLoader(QObject):
     ``start_reader`` every open starts its own child.
     """
 
-    loaded = Signal(str, object)
-    failed = Signal(str, str)
+    # The path goes as an object: a Qt string cannot hold a name that is not UTF-8 (its
+    # undecodable bytes are lone surrogates in Python), and would drop those characters.
+    loaded = Signal(object, object)
+    failed = Signal(object, str)
     finished = Signal()
 
     def __init__(self, parent: QObject | None = None) -> None:

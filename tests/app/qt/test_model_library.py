@@ -1,5 +1,7 @@
 """Bringing a model into the window: open, drop, recent files, large models, the gallery."""
 
+import os
+
 import numpy as np
 import pytest
 import pyvista as pv
@@ -196,3 +198,18 @@ def test_the_gallery_sets_a_builtin_model(window, qtbot):
     gallery.list.setCurrentRow(4)
     gallery.accept()
     assert window.state.lesson.model == "chair"
+
+
+def test_a_file_whose_name_is_not_utf8_opens_once(window, qtbot, tmp_path, messages):
+    # Its undecodable byte is a lone surrogate in Python, which a Qt string drops: the
+    # mesh was held under another name, and the window read the file again and again.
+    path = os.fsdecode(os.fsencode(tmp_path) + b"/caf\xe9.obj")
+    with open(os.fsencode(path), "w") as handle:
+        handle.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+    reads = []
+    window.library.loaded.connect(lambda name, _: reads.append(name))
+    load(window, qtbot, path)
+    qtbot.wait(300)
+    assert not messages and not window.library.busy
+    assert reads == [path] and window.state.lesson.model == path
+    assert window.library.holds(path)
