@@ -48,6 +48,8 @@ CAPTION_CHARACTERS = 48
 SURFACE_SAMPLES = 1500
 #: Up to this many cells (the light copy's are fewer) they are drawn over the faces.
 SURFACE_CELLS = 300_000
+#: The least ratio of the near clipping plane to the far one.
+NEAR_PLANE_TOLERANCE = 1e-5
 #: The usual view's direction from the model towards the camera.
 _OBLIQUE = np.array([2.6, -3.4, 2.2])
 #: VTK's own fonts lack Greek letters; matplotlib's DejaVu Sans has them.
@@ -244,6 +246,12 @@ class Scene:
         self.plotter = plotter
         self.actors: dict[str, pv.Actor] = {}
         #: Every label, placed on the screen after projection at each render.
+        # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
+        # keeps the near plane at least a thousandth of the far one, which then lies
+        # between the camera and the model, and the model is not drawn. A hundred
+        # thousandth keeps such a model in view; the usual scene's near plane comes from
+        # its bounds, not from this.
+        plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
         self.labels.avoid = self._model_surface

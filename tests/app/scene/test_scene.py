@@ -261,3 +261,19 @@ def test_the_orbit_is_a_tube_about_a_circle_in_the_frames_plane():
     np.testing.assert_allclose(np.linalg.norm(core, axis=1), 2.0, rtol=1e-9)
     np.testing.assert_allclose(core @ frame[:, 2], 0.0, atol=1e-9)
     assert orbit.is_all_triangles
+
+
+@pytest.mark.parametrize("centre", [(0.0, 0.0, 0.0), (3000.0, 3000.0, 3000.0)])
+def test_a_small_model_far_from_the_axis_point_is_drawn(centre):
+    # u at the origin, a unit ball at 3000: the scene spans five thousand units, the camera
+    # stands seven from the ball, and a near plane of a thousandth of the far one hid it.
+    plotter = pv.Plotter(off_screen=True, window_size=(400, 300))
+    scene = Scene(plotter)
+    scene.show(Lesson(model="ball.stl", direction=(1, 1, 1)), pv.Sphere(radius=1, center=centre))
+    near, _ = plotter.camera.clipping_range
+    distance = np.linalg.norm(np.array(plotter.camera.position) - np.array(centre))
+    assert near < distance - 1.0, "the ball lies beyond the near plane"
+    image = plotter.screenshot(return_img=True).astype(int)
+    model = np.array(pv.Color(scene.colours.model).int_rgb)
+    assert np.sum(np.all(np.abs(image - model) < 60, axis=2)) > 1000
+    plotter.close()
