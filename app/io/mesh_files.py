@@ -347,7 +347,12 @@ def failure_reason(name: str, returncode: int, stderr: bytes) -> str:
     last = " ".join(message[-1].split())[:300] if message else ""
     if returncode == EXIT_REFUSED and last:
         return f"{name}: {last}"
-    if last and ("MemoryError" in last or last == MEMORY_MESSAGE or "memory limit" in last):
+    # VTK's C++ ends on a failed allocation with "what():  std::bad_alloc" after
+    # "terminate called…", and the process aborts: the memory limit, not a crash.
+    out_of_memory = "std::bad_alloc" in last or "std::bad_array_new_length" in last
+    if last and (
+        "MemoryError" in last or last == MEMORY_MESSAGE or "memory limit" in last or out_of_memory
+    ):
         return too_large(name)
     if returncode == EXIT_UNREADABLE and last:
         return (

@@ -281,3 +281,21 @@ def test_a_file_or_folder_the_user_may_not_open_is_a_clear_refusal(tmp_path):
         f"{inside.name}: you may not read this file (permission denied); ask its owner or copy it",
         f"{private.name}: you may not read this file (permission denied); ask its owner or copy it",
     ]
+
+
+def test_vtk_running_out_of_memory_is_too_large_not_a_crash(tmp_path):
+    # VTK's C++ aborts on a failed allocation; the reason is the size, not the reader.
+    stderr = (
+        b"terminate called after throwing an instance of 'std::bad_alloc'\n"
+        b"  what():  std::bad_alloc\n"
+    )
+    assert mesh_files.failure_reason("grid.vtk", -signal.SIGABRT, stderr) == mesh_files.too_large(
+        "grid.vtk"
+    )
+    path = tmp_path / "grid.vtk"
+    path.write_text(
+        "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
+        "DIMENSIONS -4000 4000 1\nORIGIN 0 0 0\nSPACING 1 1 1\n"
+    )
+    with pytest.raises(ModelLoadError, match="grid.vtk: too large to read within 2 GiB"):
+        read_mesh(path)
