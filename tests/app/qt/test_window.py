@@ -314,6 +314,8 @@ def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there
             window.tabifyDockWidget(docks[0], dock)
         docks.append(dock)
     docks[0].raise_()
+    # Not made active: the other tests' windows on the same display keep their keys.
+    window.setAttribute(Qt.WidgetAttribute.WA_ShowWithoutActivating)
     window.show()
     qtbot.waitExposed(window)
     (bar,) = [b for b in window.findChildren(QTabBar) if b.isVisible()]
