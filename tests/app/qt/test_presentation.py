@@ -42,7 +42,14 @@ def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot)
     assert not window.presentation.active and window.menuBar().isVisible()
     # What the app's own code keeps (its widgets' wrappers, caches, closures) counts here.
     assert kept < 5000, f"Python kept {kept} more memory blocks over 40 toggles"
-    assert growth <= 10.0, f"the resident size grew {growth:.1f} MiB in 40 toggles"
+    if growth > 10.0:
+        # Memory kept per toggle grows in every round; a one-off block the allocator takes
+        # in passing (11 MiB, seen once) does not: a second round must grow as much.
+        start = _rss_mib()
+        _toggle(window, qtbot, 40)
+        gc.collect()
+        growth = min(growth, _rss_mib() - start)
+    assert growth <= 10.0, f"the resident size grew {growth:.1f} MiB in 40 toggles, twice"
 
 
 def test_a_toggle_draws_the_scene_at_its_settled_size_only(window, qtbot):

@@ -168,15 +168,20 @@ def test_memory_stays_flat_over_slider_changes_and_ticks(window):
     for k in range(100):
         animator.show_time(k / 60.0)
     animator.stop()
-    start = _rss_mib()
-    for k in range(1000):
-        slider.setValue((k * 37) % 7200 - 3600)
-    animator.start()
-    for k in range(1000):
-        animator.show_time(k / 60.0)
-    animator.stop()
-    growth = _rss_mib() - start
-    assert growth <= 5.0, f"resident memory grew by {growth:.1f} MiB"
+    growths: list[float] = []
+    # Memory kept per change grows in every round; a one-off block that the allocator or
+    # llvmpipe's threads take in passing (seen once in several runs, 6 MiB) does not: a
+    # second round is run only after a first that grew.
+    while len(growths) < 2 and (not growths or growths[-1] > 5.0):
+        start = _rss_mib()
+        for k in range(1000):
+            slider.setValue((k * 37) % 7200 - 3600)
+        animator.start()
+        for k in range(1000):
+            animator.show_time(k / 60.0)
+        animator.stop()
+        growths.append(_rss_mib() - start)
+    assert min(growths) <= 5.0, f"resident memory grew by {growths} MiB in each round"
 
 
 def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
