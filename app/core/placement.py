@@ -184,6 +184,11 @@ class Vertices:
         return int(near[int(np.argmax(exact))])
 
 
+def vertices_of(points: NDArray[np.floating]) -> Vertices | None:
+    """:class:`Vertices` of ``points``, shape (N, 3), or None when N is 0."""
+    return Vertices(points) if len(points) else None
+
+
 def placement(points: NDArray[np.floating] | Vertices, lesson: Lesson) -> Placement:
     """Lay out the axis arrow, the orbit and the frame for a model's points and a lesson.
 

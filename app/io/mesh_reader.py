@@ -85,9 +85,19 @@ def lighter(
     whole = np.asarray(points, dtype=np.float64), np.asarray(triangles, dtype=np.int64)
     if len(triangles) <= limit:
         return whole
+    light = _clustered_within(whole[0], triangles, limit)
+    return light if len(light[1]) else whole
+
+
+def _clustered_within(
+    points: NDArray[np.float64], triangles: NDArray[np.integer], limit: int
+) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """:func:`lighter`'s search for the grid, whose result may have no triangle."""
+    import numpy as np
+
     # numpy works through an (N, 3) array three values at a time: every pass below goes
     # over the coordinates a row at a time instead, several times faster.
-    rows = np.ascontiguousarray(np.asarray(points, dtype=np.float64).T)
+    rows = np.ascontiguousarray(points.T)
     low = rows.min(axis=1)
     span = float(np.max(rows.max(axis=1) - low)) or 1.0
     normals = _vertex_normals(rows, triangles)
@@ -102,19 +112,18 @@ def lighter(
             if count >= 0.6 * limit:
                 break
         elif divisions == 4:
-            return result if len(result[1]) else whole
+            return result
         estimate = max(4, int(divisions * 0.95 * (limit / max(count, 1)) ** 0.5))
-        # A cell's number is below divisions³, which int64 holds up to 2 million a side.
-        estimate = min(estimate, MAX_DIVISIONS)
         if estimate == divisions:
             estimate = divisions - 1 if count > limit else divisions + 1
-        divisions = estimate
+        # A cell's number is below divisions³, which int64 holds up to 2 million a side.
+        divisions = min(estimate, MAX_DIVISIONS)
     if best is None:
         while divisions > 4 and len(result[1]) > limit:
             divisions = max(4, int(divisions * 0.8))
             result = _clustered(rows, triangles, normals, low, span, divisions)
-        return result if len(result[1]) else whole
-    return best if len(best[1]) else whole
+        return result
+    return best
 
 
 def _vertex_normals(
@@ -301,17 +310,16 @@ def main(arguments: list[str]) -> int:
         points = np.asarray(triangles.points, dtype=np.float64)
         indices = faces.reshape(-1, 4)[:, 1:]
         display_points, display_triangles = points, indices
-        if display_limit is not None and len(indices) > display_limit:
+        if display_limit is not None:
             display_points, display_triangles = lighter(points, indices, max(1, display_limit))
+        # lighter() gives the mesh itself when it is light enough or no grid keeps any of it.
         if display_limit is not None and len(display_triangles) < len(indices):
+            faint_points, faint_triangles = lighter(
+                display_points, display_triangles, max(1, display_limit // FAINT_SHARE)
+            )
             faint: dict[str, object] = {}
-            faint_limit = max(1, display_limit // FAINT_SHARE)
-            if len(display_triangles) > faint_limit:
-                faint_points, faint_triangles = lighter(
-                    display_points, display_triangles, faint_limit
-                )
-                if len(faint_triangles) < len(display_triangles):
-                    faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
+            if len(faint_triangles) < len(display_triangles):
+                faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
             np.savez(
                 target,
                 points=points,

@@ -166,7 +166,7 @@ class LayoutPolicy:
         self._arranged_unshown = False
         self._asked: dict[str, int] = {}
         self._sized_for = (0, 0)
-        self._settling = 0
+        self._tries = 0
         self._filling = False
         window.setMinimumWidth(MINIMUM_WIDTH)
         for dock in self._docks().values():
@@ -324,7 +324,7 @@ class LayoutPolicy:
         return self._filling
 
     def _fill_shortfalls_later(self) -> None:
-        self._settling = 0
+        self._tries = 0
         self._filling = True
         QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
@@ -335,14 +335,15 @@ class LayoutPolicy:
         only once it is laid out, so the first sizes are measured and made up for here.
         """
         size = (self.window.width(), self.window.height())
-        if size != self._sized_for and self._settling < SETTLE_TRIES:
+        if size != self._sized_for and self._tries < SETTLE_TRIES:
             # A window manager may maximise the window a while after it is shown.
-            self._settling += 1
+            self._tries += 1
             self.size_docks(*size)
             QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
             return
         self._filling = False
-        self._fit_tabs_later()
+        # After the layout that the docks' new sizes ask for, which comes at a later turn.
+        self._resized.start()
         docks = self._docks()
         for name, asked in self._asked.items():
             dock = docks[name]
@@ -356,10 +357,6 @@ class LayoutPolicy:
                 most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
                 better = min(asked + short, round(most))
                 self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
-
-    def _fit_tabs_later(self) -> None:
-        # After the layout that the docks' new sizes ask for, which comes at a later turn.
-        self._resized.start()
 
     def _fit_tabs(self) -> None:
         fit_tab_titles(self.window, list(self._docks().values()))

@@ -17,7 +17,7 @@ from typing import NamedTuple
 import pyvista as pv
 from PySide6.QtCore import QObject, QTimer, Signal
 
-from app.core.placement import Vertices
+from app.core.placement import Vertices, vertices_of
 from app.core.safe_read import display_name
 from app.io import mesh_files, models
 from app.io.mesh_files import ModelLoadError
@@ -82,7 +82,7 @@ def _checked_result(target: Path, name: str) -> CheckedMesh:
         mesh,
         mesh_files.display_from_result(target, name),
         mesh_files.display_from_result(target, name, "faint"),
-        Vertices(mesh.points) if mesh.n_points else None,
+        vertices_of(mesh.points),
     )
 
 

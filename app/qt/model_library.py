@@ -21,7 +21,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.core.placement import Vertices
+from app.core.placement import Vertices, vertices_of
 from app.io import models
 from app.io.models import ModelLoadError
 from app.qt import file_dialogs
@@ -122,7 +122,7 @@ class ModelLibrary(ModelLoader):
         The reader's thread makes them for a file, so that the window's need not.
         """
         if self._vertices is None or self._vertices[0] is not mesh:
-            self._vertices = (mesh, Vertices(mesh.points) if mesh.n_points else None)
+            self._vertices = (mesh, vertices_of(mesh.points))
         return self._vertices[1]
 
     def light_for(self, mesh: pv.PolyData) -> pv.PolyData | None:

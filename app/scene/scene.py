@@ -37,6 +37,7 @@ from app.core.placement import (
     model_matrix,
     placement,
     printed_matrix,
+    vertices_of,
 )
 from app.scene.labels import ScreenLabels
 
@@ -803,7 +804,7 @@ class Scene:
         if self.vertices_source is not None:
             self._vertices = self.vertices_source(mesh)
         else:
-            self._vertices = Vertices(mesh.points) if mesh.n_points else None
+            self._vertices = vertices_of(mesh.points)
         self._ghost_mappers = {}
         for role in ("model", "model_light", "ghost", "wrong_ghost"):
             if role in self.actors:

@@ -53,6 +53,18 @@ def gltf(folder: Path, uri: str = "mesh.bin", stride: int | None = None, name="m
     return path
 
 
+def test_a_link_named_as_another_format_is_checked_as_the_file_it_leads_to(tmp_path):
+    # VTK reads a link by its target's suffix: a link named .obj to a glTF whose buffer
+    # lies outside its folder must meet the glTF's checks, not be read as an OBJ.
+    inner = tmp_path / "inner"
+    inner.mkdir()
+    gltf(tmp_path, name="beside.gltf")  # ../mesh.bin from inner: a triangle to be read
+    gltf(inner, uri="../mesh.bin", name="evil.gltf")
+    (inner / "model.obj").symlink_to("evil.gltf")
+    with pytest.raises(ModelLoadError, match=r"model\.obj: .*got one that leaves it \('\.\.'\)"):
+        read_mesh(inner / "model.obj")
+
+
 def test_a_gltf_with_its_buffer_beside_it_loads(tmp_path):
     mesh = read_mesh(gltf(tmp_path))
     assert mesh.n_points == 3 and mesh.n_cells == 1

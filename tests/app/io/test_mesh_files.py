@@ -244,34 +244,3 @@ def test_a_strip_that_no_grid_keeps_is_read_whole_and_drawn_whole_while_it_moves
     assert mesh_files.mesh_from_result(target, "strip.ply").n_cells == count
     assert mesh_files.display_from_result(target, "strip.ply") is None
     assert mesh_files.display_from_result(target, "strip.ply", "faint") is None
-
-
-def test_a_link_named_as_another_format_is_checked_as_the_file_it_leads_to(tmp_path):
-    # VTK reads a link by its target's suffix: a link named .obj to a glTF whose buffer
-    # lies outside its folder must meet the glTF's checks, not be read as an OBJ.
-    import json
-
-    inner = tmp_path / "inner"
-    inner.mkdir()
-    secret = np.array([[7, 7, 7], [8, 7, 7], [7, 8, 7]], np.float32).tobytes()
-    (tmp_path / "secret.bin").write_bytes(secret + np.array([0, 1, 2], np.uint32).tobytes())
-    document = {
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
-        "buffers": [{"byteLength": 48, "uri": "../secret.bin"}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
-            {"buffer": 0, "byteOffset": 36, "byteLength": 12},
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
-            {"bufferView": 1, "componentType": 5125, "count": 3, "type": "SCALAR"},
-        ],
-    }
-    (inner / "evil.gltf").write_text(json.dumps(document))
-    (inner / "model.obj").symlink_to("evil.gltf")
-    with pytest.raises(ModelLoadError, match=r"model\.obj: .*\.\."):
-        read_mesh(inner / "model.obj")

@@ -157,29 +157,27 @@ def test_geometry_and_layout_are_remembered(qtbot, settings):
     second.close()
 
 
+def _slide_and_play(window, count):
+    """``count`` slider changes, then ``count`` ticks of a play."""
+    for k in range(count):
+        window.angle_control.slider.setValue((k * 37) % 7200 - 3600)
+    window.animator.start()
+    for k in range(count):
+        window.animator.show_time(k / 60.0)
+    window.animator.stop()
+
+
 def test_memory_stays_flat_over_slider_changes_and_ticks(window):
-    slider = window.angle_control.slider
-    animator = window.animator
     # Warm-up of both kinds of change: a play's first frames make what every later one
     # reuses (its lighter drawing, its timers), which is not memory kept per change.
-    for k in range(200):
-        slider.setValue((k * 37) % 7200 - 3600)
-    animator.start()
-    for k in range(100):
-        animator.show_time(k / 60.0)
-    animator.stop()
+    _slide_and_play(window, 200)
     growths: list[float] = []
     # Memory kept per change grows in every round; a one-off block that the allocator or
     # llvmpipe's threads take in passing (seen once in several runs, 6 MiB) does not: a
     # second round is run only after a first that grew.
     while len(growths) < 2 and (not growths or growths[-1] > 5.0):
         start = _rss_mib()
-        for k in range(1000):
-            slider.setValue((k * 37) % 7200 - 3600)
-        animator.start()
-        for k in range(1000):
-            animator.show_time(k / 60.0)
-        animator.stop()
+        _slide_and_play(window, 1000)
         growths.append(_rss_mib() - start)
     assert min(growths) <= 5.0, f"resident memory grew by {growths} MiB in each round"
 
