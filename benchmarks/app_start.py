@@ -1,9 +1,12 @@
 """The window against a bare QtInteractor window, each in a new process, taking turns.
 
 Start to first frame: from starting the process until the window has drawn its
-first frame of the scene (the airplane), both at 1600x1000. Memory: the
-resident set after each has loaded the same 1 M-triangle STL and drawn it. Run
-under scripts/headless (Xvfb, Mesa's llvmpipe here).
+first frame of the scene (the airplane), both at 1600x1000. The window starts as
+``run_app`` starts it, with its formula images kept in a folder of the run's own:
+the rounds find the images of the run before, as every start but a user's first
+does, and the first start is timed apart with an empty folder each round. Memory:
+the resident set after each has loaded the same 1 M-triangle STL and drawn it.
+Run under scripts/headless (Xvfb, Mesa's llvmpipe here).
 """
 
 from __future__ import annotations
@@ -33,12 +36,17 @@ def rss_mib():
 APP = (
     """
 import sys, tempfile
+from pathlib import Path
 from PySide6.QtCore import QSettings, QTimer
 from PySide6.QtWidgets import QApplication
 from app.core.lesson import Lesson
+from app.io import formula_cache
+from app.qt.about import set_up_application
 from app.qt.state import RotationState
 from app.qt.window import MainWindow
 application = QApplication([])
+set_up_application(application)
+formula_cache.keep_in(Path(sys.argv[1]))
 settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)
 window = MainWindow(RotationState(Lesson()), settings)
 window.resize(1600, 1000)
@@ -50,9 +58,9 @@ def done(*_):
     application.processEvents()
     print(rss_mib(), flush=True)
     import os; os._exit(0)
-if len(sys.argv) > 1:
+if len(sys.argv) > 2:
     window.library.loaded.connect(lambda *_: QTimer.singleShot(0, done))
-    QTimer.singleShot(0, lambda: window.library.open_model(sys.argv[1]))
+    QTimer.singleShot(0, lambda: window.library.open_model(sys.argv[2]))
 else:
     QTimer.singleShot(0, done)
 application.exec()
@@ -71,8 +79,8 @@ window = QMainWindow()
 plotter = QtInteractor(window, multi_samples=0, auto_update=False)
 window.setCentralWidget(plotter)
 window.resize(1600, 1000)
-if len(sys.argv) > 1:
-    plotter.add_mesh(pv.read(sys.argv[1]), color="#3b78c2")
+if len(sys.argv) > 2:
+    plotter.add_mesh(pv.read(sys.argv[2]), color="#3b78c2")
 else:
     from pyvista import examples
     plotter.add_mesh(examples.load_airplane(), color="#3b78c2", smooth_shading=True)
@@ -103,13 +111,24 @@ def _run(script: str, *arguments: str) -> tuple[float, float]:
     return time.perf_counter() - start, float(done.stdout.split()[-1])
 
 
-def _compare(label: str, arguments: tuple[str, ...], use: int, unit: str) -> list[float]:
+def _compare(
+    label: str, arguments: tuple[str, ...], use: int, unit: str, first: bool = False
+) -> list[float]:
+    """App ÷ bare over the rounds; ``first``: each app round with an empty formula folder."""
     app: list[float] = []
     bare: list[float] = []
-    for index in range(ROUNDS):
-        order = ((APP, app), (BARE, bare))
-        for script, values in order if index % 2 == 0 else reversed(order):
-            values.append(_run(script, *arguments)[use])
+    with tempfile.TemporaryDirectory() as kept:
+        # A start before the rounds fills the folder, as the user's first start did.
+        if not first:
+            _run(APP, kept, *arguments)
+        for index in range(ROUNDS):
+            order = ((APP, app), (BARE, bare))
+            for script, values in order if index % 2 == 0 else reversed(order):
+                if first and script is APP:
+                    with tempfile.TemporaryDirectory() as empty:
+                        values.append(_run(script, empty, *arguments)[use])
+                else:
+                    values.append(_run(script, kept, *arguments)[use])
     ratios = [a / b for a, b in zip(app, bare, strict=True)]
     print(
         f"  {label}: app {statistics.median(app):.2f} {unit}, bare "
@@ -124,6 +143,10 @@ def main() -> None:
     ratios = _compare("start to first frame (goal ≤ 1.15)", (), 0, "s")
     summary.record(
         "start to first frame ÷ bare `QtInteractor` window", "≤ 1.15", summary.ratio(ratios)
+    )
+    ratios = _compare("the first start, no formula images kept", (), 0, "s", first=True)
+    summary.record(
+        "the first start to first frame, no formula images kept, ÷ bare", "", summary.ratio(ratios)
     )
     with tempfile.TemporaryDirectory() as folder:
         path = sphere_stl(Path(folder), 1_000_000)

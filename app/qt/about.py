@@ -10,7 +10,7 @@ from pathlib import Path
 
 import vtkmodules
 from PySide6 import __version__ as pyside_version
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QStandardPaths, Qt
 from PySide6.QtGui import QGuiApplication, QIcon
 from PySide6.QtWidgets import (
     QDialog,
@@ -61,6 +61,16 @@ def set_up_application(application: QGuiApplication) -> None:
     application.setOrganizationName(APPLICATION_NAME)
     application.setDesktopFileName(APPLICATION_ID)
     application.setWindowIcon(application_icon())
+
+
+def formula_folder() -> Path | None:
+    """Where formula images are kept between runs: the user's cache folder, or None if none.
+
+    It follows the application's name, so :func:`set_up_application` comes first.
+    """
+    location = QStandardPaths.writableLocation(QStandardPaths.StandardLocation.CacheLocation)
+    # An empty location would make a relative path, inside whatever folder the app started in.
+    return Path(location) / "formulas" if location else None
 
 
 INTRO = QT_TRANSLATE_NOOP(

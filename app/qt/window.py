@@ -35,9 +35,9 @@ from pyvistaqt import QtInteractor
 
 from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
-from app.io import models
+from app.io import formula_cache, models
 from app.qt import colours, i18n, keyboard_access, theme
-from app.qt.about import add_about_action, set_up_application
+from app.qt.about import add_about_action, formula_folder, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
 from app.qt.controls.probe_row import PICK_KEY
@@ -645,11 +645,14 @@ class MainWindow(QMainWindow):
         if getattr(self.plotter, "_closed", True):
             return
         self.layout_policy.settle()
-        self.plotter.render()
+        window = self.plotter.render_window
+        # The show has drawn the first frame already; each frame more is a start's 25 ms.
+        if window is not None and window.GetNeverRendered():
+            self.plotter.render()
         self.renderer = renderer_description(self.plotter)
         if not is_software_renderer(self.renderer):
             self.plotter.enable_anti_aliasing("fxaa")
-        self._on_lesson_change(self.state.lesson)
+            self.plotter.render()
         self.status_updates.request(self.state.lesson)
         # From now on a reader waits, started at idle, so that an open need not start one.
         self.library.warm_up()
@@ -690,6 +693,7 @@ def run_app(lesson_path: str | None = None) -> int:
     application = QApplication.instance() or QApplication(sys.argv[:1])
     assert isinstance(application, QApplication)
     set_up_application(application)
+    formula_cache.keep_in(formula_folder())
     font = application.font()
     font.setPointSizeF(max(font.pointSizeF(), 11.0))
     application.setFont(font)

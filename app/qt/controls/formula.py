@@ -3,7 +3,7 @@
 Setting a formula costs milliseconds in mathtext, and a window holds dozens of
 them in panels that may never be opened; so a label draws its formula only when
 it is first painted, and the images are cached by text, size, colour and resolution
-(:func:`app.scene.formulas.render_formula`).
+(:func:`app.io.formula_cache.formula_png`), in memory and on disk.
 """
 
 from __future__ import annotations
@@ -12,8 +12,9 @@ from PySide6.QtCore import QEvent, QSize, Qt
 from PySide6.QtGui import QPaintEvent, QPixmap, QResizeEvent
 from PySide6.QtWidgets import QLabel, QWidget
 
+from app.io.formula_cache import formula_png
 from app.qt.controls.updates import on_screen
-from app.scene.formulas import FormulaError, render_formula
+from app.scene.formulas import FormulaError
 
 
 class FormulaLabel(QLabel):
@@ -156,7 +157,7 @@ class FormulaLabel(QLabel):
         points = self.font().pointSizeF() * self.scale
         colour = self.colour or self.palette().windowText().color().name()
         try:
-            png = render_formula(latex, points, colour, round(self.logicalDpiY() * ratio))
+            png = formula_png(latex, points, colour, round(self.logicalDpiY() * ratio))
         except FormulaError:
             self.setText(fallback or latex)
             return

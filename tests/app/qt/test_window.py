@@ -188,8 +188,8 @@ def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
         "from PySide6.QtCore import QTimer\n"
         "from PySide6.QtWidgets import QApplication\n"
         "app = QApplication(sys.argv[:1])\n"
-        "QTimer.singleShot(1500, lambda: [w.close() for w in app.topLevelWidgets()])\n"
         "from app.qt.window import run_app\n"
+        "QTimer.singleShot(1500, lambda: [w.close() for w in app.topLevelWidgets()])\n"
         "sys.exit(run_app())\n"
     )
     result = subprocess.run(
@@ -197,10 +197,16 @@ def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
         capture_output=True,
         text=True,
         timeout=60,
-        env={**__import__("os").environ, "HOME": str(tmp_path)},
+        env={
+            **__import__("os").environ,
+            "HOME": str(tmp_path),
+            "XDG_CACHE_HOME": str(tmp_path / "cache"),
+        },
     )
     assert result.returncode == 0, result.stderr
     assert "Traceback" not in result.stderr and "Warning" not in result.stderr
+    # The formula it showed is kept for the next start, in the user's cache folder.
+    assert list((tmp_path / "cache").rglob("formulas/*.png"))
 
 
 def test_a_bad_lesson_file_is_one_line_and_status_2(tmp_path):

@@ -1,0 +1,146 @@
+"""Formula images kept on disk between runs, so that a start sets no formula set before. No Qt.
+
+The first formula a process sets costs a tenth of a second or more (mathtext
+builds its parser and loads its fonts), and the window shows one as soon as it
+opens. The images are the same from one run to the next, so they are kept as
+PNG files named by a hash of everything that shapes them: the LaTeX, the type
+size, the ink, the resolution and matplotlib's version and font set.
+
+The cache is only ever a shortcut. A file that is missing, unreadable, not a
+whole PNG or not a regular file is set again and written anew; a folder that
+cannot be written leaves the images in memory only.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import stat
+import tempfile
+from pathlib import Path
+
+from app.scene.formulas import render_formula
+
+#: Part of every key: raise it when the way images are drawn changes.
+FORMAT = 1
+#: The folder is pruned to three quarters of this when a write finds it holds more.
+MAX_FILES = 2000
+#: No formula image comes near this; a bigger file is not one this module wrote.
+MAX_BYTES = 4 * 1024 * 1024
+_PNG_START = b"\x89PNG\r\n\x1a\n"
+_PNG_END = b"IEND\xaeB`\x82"
+
+_folder: Path | None = None
+_pruned = False
+
+
+def keep_in(folder: Path | None) -> None:
+    """Keep formula images in ``folder`` from now on; None keeps them in memory only."""
+    global _folder, _pruned
+    _folder = folder
+    _pruned = False
+
+
+def folder() -> Path | None:
+    """Where the images are kept, or None."""
+    return _folder
+
+
+def formula_png(latex: str, points: float = 14.0, colour: str = "#000000", dpi: int = 96) -> bytes:
+    """The PNG of ``latex``, from the folder if it was set before, else set now and kept.
+
+    The parameters and the errors are those of :func:`app.scene.formulas.render_formula`.
+    """
+    if _folder is None:
+        return render_formula(latex, points, colour, dpi)
+    path = _folder / f"{_key(latex, points, colour, dpi)}.png"
+    kept = _read(path)
+    if kept is not None:
+        return kept
+    png = render_formula(latex, points, colour, dpi)
+    _write(path, png)
+    return png
+
+
+def _key(latex: str, points: float, colour: str, dpi: int) -> str:
+    import matplotlib
+
+    shape = [
+        FORMAT,
+        matplotlib.__version__,
+        matplotlib.rcParams["mathtext.fontset"],
+        latex,
+        round(float(points), 4),
+        colour,
+        int(dpi),
+    ]
+    return hashlib.sha256(json.dumps(shape).encode("utf-8")).hexdigest()[:40]
+
+
+def _read(path: Path) -> bytes | None:
+    try:
+        status = path.stat()
+        if not stat.S_ISREG(status.st_mode) or status.st_size > MAX_BYTES:
+            return None
+        data = path.read_bytes()
+    except OSError:
+        return None
+    # A whole PNG, as this module writes it: anything else is set again.
+    if data.startswith(_PNG_START) and data.endswith(_PNG_END):
+        return data
+    return None
+
+
+def _write(path: Path, png: bytes) -> None:
+    global _pruned
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        descriptor, name = tempfile.mkstemp(prefix=".", suffix=".part", dir=path.parent)
+        try:
+            with os.fdopen(descriptor, "wb") as handle:
+                handle.write(png)
+            # In one step: a reader in another window sees the old file or the whole new one.
+            os.replace(name, path)
+        finally:
+            Path(name).unlink(missing_ok=True)
+    except OSError:
+        return
+    if not _pruned:
+        _pruned = True
+        prune(path.parent)
+
+
+def prune(folder: Path, limit: int = MAX_FILES) -> int:
+    """Remove the least recently written images when ``folder`` holds more than ``limit``.
+
+    Returns
+    -------
+    removed : int
+        How many files were removed.
+    """
+    try:
+        entries = [
+            entry
+            for entry in os.scandir(folder)
+            if entry.name.endswith(".png") and entry.is_file(follow_symlinks=False)
+        ]
+    except OSError:
+        return 0
+    if len(entries) <= limit:
+        return 0
+    times: list[tuple[float, str]] = []
+    for entry in entries:
+        try:
+            times.append((entry.stat(follow_symlinks=False).st_mtime, entry.path))
+        except OSError:
+            continue
+    times.sort()
+    removed = 0
+    for _, name in times[: len(times) - limit * 3 // 4]:
+        try:
+            os.unlink(name)
+            removed += 1
+        except OSError:
+            continue
+    return removed
