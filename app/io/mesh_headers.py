@@ -102,14 +102,24 @@ def _short(declared: str, needed: int, size: int) -> MeshRefused:
     )
 
 
+def _ply_type(word: str, number: int, line: str) -> str:
+    if word not in _PLY_BYTES:
+        raise MeshRefused(
+            f"malformed: header line {number} {printable(line)!r}: expected a type among "
+            f"{', '.join(_PLY_BYTES)}, got {printable(word, 20)!r}"
+        )
+    return word
+
+
 def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> None:
-    end = head.find(b"end_header")
-    if not head.startswith(b"ply") or end < 0:
+    # The line that is end_header, not the words inside a comment before it.
+    end = re.search(rb"^end_header[ \t]*\r?(?:\n|$)", head, re.MULTILINE)
+    if not head.startswith(b"ply") or end is None:
         raise MeshRefused(
             "malformed: expected a PLY header from 'ply' to 'end_header' in its first "
             f"{HEADER_BYTES >> 10} KiB; export it again"
         )
-    lines = head[:end].decode("ascii", "replace").splitlines()
+    lines = head[: end.start()].decode("ascii", "replace").splitlines()
     binary = any(line.startswith("format binary") for line in lines)
     elements: list[tuple[str, int, int]] = []  # name, count, fewest bytes each
     for number, line in enumerate(lines, start=1):
@@ -126,12 +136,25 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
         elif words[0] == "property" and elements:
             name, count, least = elements[-1]
             if len(words) >= 2 and words[1] == "list":
+                if len(words) != 5:
+                    raise MeshRefused(
+                        f"malformed: header line {number} {printable(line)!r}: expected "
+                        "'property list COUNT_TYPE ITEM_TYPE NAME'"
+                    )
+                _ply_type(words[3], number, line)
                 # An empty list still has its count.
-                least += _PLY_BYTES.get(words[2], 1) if binary and len(words) > 2 else 2
+                each = _PLY_BYTES[_ply_type(words[2], number, line)]
+                least += each if binary else 2
+            elif len(words) == 3:
+                each = _PLY_BYTES[_ply_type(words[1], number, line)]
+                least += each if binary else 2
             else:
-                least += _PLY_BYTES.get(words[1], 1) if binary and len(words) > 1 else 2
+                raise MeshRefused(
+                    f"malformed: header line {number} {printable(line)!r}: expected "
+                    "'property TYPE NAME'"
+                )
             elements[-1] = (name, count, least)
-    body = size - end - len(b"end_header\n")
+    body = size - end.end()
     needed = sum(count * least for _, count, least in elements)
     for name, count, _ in elements:
         if name == "vertex" and count > max_points:
@@ -150,7 +173,8 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
 
 
 def _check_stl(head: bytes, size: int, max_triangles: int) -> None:
-    if head.lstrip()[:5].lower() == b"solid" and b"facet" in head[:HEADER_BYTES]:
+    # VTK reads an ASCII STL's keywords in any case ("Facet", "FACET").
+    if head.lstrip()[:5].lower() == b"solid" and b"facet" in head[:HEADER_BYTES].lower():
         return  # ASCII: there is no count to believe
     if size < 84:
         raise MeshRefused(f"malformed: a binary STL has at least 84 bytes, got {size}")
@@ -213,13 +237,19 @@ def _check_vtp_references(text: str) -> None:
         )
 
 
+def _declared(text: str, attribute: str) -> int:
+    """The sum of every ``attribute="N"`` in ``text``, in either quotes, as XML allows."""
+    values = re.findall(rf"\b{attribute}\s*=\s*([\"'])\s*(\d+)\s*\1", text)
+    return sum(int(number) for _, number in values)
+
+
 def _check_vtp(head: bytes, max_points: int, max_triangles: int) -> None:
     text = head.decode("latin-1")
     _check_vtp_references(text)
     # A compressed VTP may inflate a thousandfold, so its size says nothing: the counts do.
-    points = sum(int(n) for n in re.findall(r'NumberOfPoints\s*=\s*"(\d+)"', text))
-    polys = sum(int(n) for n in re.findall(r'NumberOfPolys\s*=\s*"(\d+)"', text))
-    strips = sum(int(n) for n in re.findall(r'NumberOfStrips\s*=\s*"(\d+)"', text))
+    points, polys, strips = (
+        _declared(text, name) for name in ("NumberOfPoints", "NumberOfPolys", "NumberOfStrips")
+    )
     if points > max_points:
         raise MeshRefused(
             f"too large: the file declares {points} points, expected at most {max_points}; "

@@ -18,9 +18,11 @@ exit status 3; a crash is the parent's to report.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import sys
 import tempfile
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -238,12 +240,35 @@ _READ_MODULES = (
 )
 
 
+@contextlib.contextmanager
+def _vtk_errors() -> Iterator[list[str]]:
+    """The errors VTK reports while the block runs, each on one line.
+
+    pyvista hands VTK's errors to the root logger; a reader that gives up
+    returns an empty mesh, and its error is the only account of why.
+    """
+    import logging
+
+    noted: list[str] = []
+
+    class Noted(logging.Handler):
+        def emit(self, record: logging.LogRecord) -> None:
+            noted.append(" ".join(record.getMessage().split()))
+
+    handler = Noted(logging.ERROR)
+    root = logging.getLogger()
+    root.addHandler(handler)
+    try:
+        yield noted
+    finally:
+        root.removeHandler(handler)
+
+
 def wait_for_request() -> int:
     """Import what a read needs, then read the file named on one line of stdin.
 
     An empty stdin (the parent ended or let this reader go) ends it quietly.
     """
-    import contextlib
     import importlib
     import json
 
@@ -296,13 +321,16 @@ def main(arguments: list[str]) -> int:
         # see that file, or a link named .obj to a glTF would skip the glTF's checks.
         real = Path(source).resolve(strict=True)
         companions = check_before_parsing(real, MAX_POINTS, MAX_TRIANGLES)
-        with tempfile.TemporaryDirectory(prefix="freerot-name-") as folder:
+        with tempfile.TemporaryDirectory(prefix="freerot-name-") as folder, _vtk_errors() as errors:
             data = pv.read(stage(real, Path(folder), companions))
         if isinstance(data, pv.MultiBlock):
             data = data.combine()
         check_counts(data.n_points, 0, MAX_POINTS, MAX_TRIANGLES)
         surface = data if isinstance(data, pv.PolyData) else data.extract_surface(algorithm=None)
         triangles = surface.triangulate()
+        if errors and (triangles.n_points == 0 or triangles.n_cells == 0):
+            # What the reader stumbled on, rather than "no points" for a file that has them.
+            raise ValueError(f"VTK's reader: {errors[0]}")
         check_counts(triangles.n_points, triangles.n_cells, MAX_POINTS, MAX_TRIANGLES)
         faces = np.asarray(triangles.faces, dtype=np.int64)
         if faces.size and not triangles.is_all_triangles:

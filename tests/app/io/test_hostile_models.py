@@ -212,11 +212,15 @@ def test_a_short_ply_declaring_10_million_vertices_is_refused_from_its_header(tm
         read_mesh(path)
 
 
-def test_a_compressed_vtp_declaring_more_than_the_cap_is_refused_before_it_inflates(tmp_path):
+# XML allows either quote, and spaces inside them.
+@pytest.mark.parametrize("count", [b'"25000000"', b"' 25000000 '"])
+def test_a_compressed_vtp_declaring_more_than_the_cap_is_refused_before_it_inflates(
+    tmp_path, count
+):
     path = tmp_path / "bomb.vtp"
     pv.Sphere().save(path)
     text = path.read_bytes()
-    path.write_bytes(text.replace(b'NumberOfPoints="842"', b'NumberOfPoints="25000000"'))
+    path.write_bytes(text.replace(b'NumberOfPoints="842"', b"NumberOfPoints=" + count))
     with pytest.raises(ModelLoadError, match="declares 25000000 points, expected at most 2000"):
         read_mesh(path)
 
@@ -311,3 +315,67 @@ def test_vtk_running_out_of_memory_is_too_large_not_a_crash(tmp_path):
     )
     with pytest.raises(ModelLoadError, match="grid.vtk: too large to read within 2 GiB"):
         read_mesh(path)
+
+
+def test_a_comment_saying_end_header_does_not_end_a_ply_header(tmp_path):
+    # VTK skips comments: the header goes on to the real end_header, and so does the check.
+    path = tmp_path / "commented.ply"
+    path.write_bytes(
+        b"ply\nformat binary_little_endian 1.0\ncomment end_header\nelement vertex 10000000\n"
+        b"property float x\nproperty float y\nproperty float z\nend_header\n" + bytes(40)
+    )
+    with pytest.raises(ModelLoadError, match="header declares '10000000 vertex', which needs"):
+        read_mesh(path)
+
+
+@pytest.mark.parametrize(
+    ("line", "expected"),
+    [
+        (b"property flaot z", "expected a type among char, uchar"),
+        (b"property float", "expected 'property TYPE NAME'"),
+        (b"property list uchar vertex_indices", "expected 'property list COUNT_TYPE ITEM"),
+    ],
+)
+def test_a_ply_property_of_no_known_type_is_named(tmp_path, line, expected):
+    path = tmp_path / "typo.ply"
+    path.write_bytes(
+        b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        + line
+        + b"\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+    )
+    with pytest.raises(ModelLoadError, match=f"header line 6 '{line.decode()}': {expected}"):
+        read_mesh(path)
+
+
+def test_an_ascii_stl_with_capital_keywords_is_read_as_ascii(tmp_path):
+    path = tmp_path / "capitals.stl"
+    path.write_bytes(
+        b"solid part\n Facet normal 0 0 1\n  Outer loop\n   Vertex 0 0 0\n   Vertex 1 0 0\n"
+        b"   Vertex 0 1 0\n  EndLoop\n EndFacet\nendsolid part\n"
+    )
+    mesh = read_mesh(path)
+    assert (mesh.n_points, mesh.n_cells) == (3, 1)
+
+
+@pytest.mark.parametrize(
+    ("name", "content", "reason"),
+    [
+        (
+            "keyword.vtk",
+            "# vtk DataFile Version 3.0\nx\nASCII\nDATASET POLYDATA\nPOINTZ 3 float\n"
+            "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 2\n",
+            "Unrecognized keyword: pointz",
+        ),
+        ("junk.obj", "this is not an obj\nv 1 2\nf a b c\n", "Failed to parse 2th vertex"),
+    ],
+)
+def test_a_file_vtk_gives_up_on_is_told_by_vtk_s_reason_not_as_empty(
+    tmp_path, name, content, reason
+):
+    path = tmp_path / name
+    path.write_text(content)
+    with pytest.raises(ModelLoadError) as caught:
+        read_mesh(path)
+    message = str(caught.value)
+    assert f"unreadable as {mesh_files.format_name(name)} (VTK's reader: {reason}" in message
+    assert "no points" not in message and "\n" not in message
