@@ -459,7 +459,8 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
         )
     if len(triangles) == 0:
         raise ModelLoadError(
-            f"{name}: the file holds {len(points)} points but no faces (a point cloud or "
+            f"{name}: the file holds {len(points)} point{'' if len(points) == 1 else 's'} "
+            "but no faces (a point cloud or "
             "lines); export the model as a surface of triangles"
         )
     if not np.isfinite(points).all():
@@ -483,8 +484,33 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
             f"{name}: malformed at triangle {row}: vertex {int(triangles[row][bad[row]][0])} "
             f"is not among the {len(points)} points; export the model again"
         )
+    if _without_area(points, triangles):
+        raise ModelLoadError(
+            f"{name}: none of its {len(triangles)} faces has an area (their corners are at "
+            "one point or on one line), so there is nothing to draw; export the model as "
+            "a surface"
+        )
     mesh: pv.PolyData = pv.PolyData.from_regular_faces(points, triangles)
     return mesh
+
+
+#: A face whose doubled area is below this share of the model's size squared draws nothing.
+FLAT_SHARE = 1e-12
+#: So many faces are looked at first: in any real model one of them has an area.
+_FIRST_FACES = 64
+
+
+def _without_area(points: np.ndarray, triangles: np.ndarray) -> bool:
+    """Whether every triangle is flat: its corners at one point or on one line."""
+    # The first faces decide for any real model; only a flat start costs a look at all.
+    for faces in (triangles[:_FIRST_FACES], triangles):
+        corners = points[faces]
+        every = corners.reshape(-1, 3)
+        size = float(np.max(every.max(axis=0) - every.min(axis=0)))
+        doubled = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        if float(np.abs(doubled).max()) > FLAT_SHARE * size**2:
+            return False
+    return True
 
 
 def read_mesh(path: str | os.PathLike[str]) -> pv.PolyData:

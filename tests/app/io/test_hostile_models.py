@@ -379,3 +379,33 @@ def test_a_file_vtk_gives_up_on_is_told_by_vtk_s_reason_not_as_empty(
     message = str(caught.value)
     assert f"unreadable as {mesh_files.format_name(name)} (VTK's reader: {reason}" in message
     assert "no points" not in message and "\n" not in message
+
+
+@pytest.mark.parametrize(
+    "corners",
+    [
+        [(1e9, 1e9, 1e9)] * 3,
+        [(0, 0, 0), (1, 1, 1), (2, 2, 2)],
+        [(-3e8, 5, 7), (1e8, 5, 7), (2e8, 5, 7)],
+    ],
+    ids=["one point at 1e9", "a diagonal line", "a long line"],
+)
+def test_a_model_whose_faces_have_no_area_is_refused_as_such(tmp_path, corners):
+    # PLY keeps every vertex as written, where an STL reader merges equal ones.
+    path = tmp_path / "flat.ply"
+    vertices = "".join(f"{x} {y} {z}\n" for x, y, z in corners)
+    path.write_text(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+        "property double z\nelement face 1\nproperty list uchar int vertex_indices\n"
+        f"end_header\n{vertices}3 0 1 2\n"
+    )
+    with pytest.raises(ModelLoadError, match="none of its 1 faces has an area"):
+        read_mesh(path)
+
+
+def test_a_model_with_flat_faces_first_and_one_real_face_after_loads(tmp_path):
+    points = np.array([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0)], dtype=np.float64)
+    triangles = np.array([(0, 1, 2)] * 100 + [(0, 1, 3)], dtype=np.int64)
+    result = tmp_path / "mesh.npz"
+    np.savez(result, points=points, triangles=triangles)
+    assert mesh_files.mesh_from_result(result, "slivers.ply").n_cells == 101

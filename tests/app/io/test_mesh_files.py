@@ -220,13 +220,14 @@ def test_a_model_with_a_coordinate_of_300_digits_is_refused_with_the_limit(tmp_p
         read_mesh(path)
 
 
-def test_a_strip_that_no_grid_keeps_is_read_whole_and_drawn_whole_while_it_moves(tmp_path):
+def test_a_strip_that_no_grid_keeps_gets_no_lighter_copy_and_is_refused_as_flat(tmp_path):
     import pyvista as pv
 
     from app.io.mesh_reader import lighter
 
     # 50 000 triangles with their corners on one line: every clustering grid merges each
-    # one's corners, so a lighter copy would draw nothing. The file is the model, alone.
+    # one's corners, so a lighter copy would draw nothing: the child writes the model alone,
+    # which the window refuses, since a face on a line draws nothing either.
     count = 50_000
     points = np.column_stack(
         (np.arange(count + 2) * 1e-3, np.zeros(count + 2), np.zeros(count + 2))
@@ -241,6 +242,7 @@ def test_a_strip_that_no_grid_keeps_is_read_whole_and_drawn_whole_while_it_moves
     target, log = tmp_path / "mesh.npz", tmp_path / "reader.log"
     child = mesh_files.start_reader(path, target, log, 40_000)
     assert child.wait(timeout=60) == 0, log.read_text()
-    assert mesh_files.mesh_from_result(target, "strip.ply").n_cells == count
-    assert mesh_files.display_from_result(target, "strip.ply") is None
-    assert mesh_files.display_from_result(target, "strip.ply", "faint") is None
+    with np.load(target) as arrays:
+        assert sorted(arrays.files) == ["points", "triangles"]
+    with pytest.raises(ModelLoadError, match=f"none of its {count} faces has an area"):
+        mesh_files.mesh_from_result(target, "strip.ply")
