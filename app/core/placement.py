@@ -62,6 +62,20 @@ class Placement:
     frame: FloatArray
     farthest: FloatArray
 
+    @property
+    def distance(self) -> float:
+        """How far the model's centre is from the axis."""
+        return float(np.linalg.norm(self.centre - self.foot))
+
+    @property
+    def far_from_axis(self) -> bool:
+        """Whether the model is so far from the axis that beside its orbit it cannot be seen."""
+        return self.distance > FAR_FROM_AXIS * self.radius
+
+
+#: A model this many times its radius from the axis is drawn too small to see: the camera
+#: frames its orbit, and beside the orbit the model is a fiftieth across or less.
+FAR_FROM_AXIS = 50.0
 
 #: From this many vertices on, the farthest one is looked for in float32 first.
 _SINGLE_PRECISION_FROM = 4096

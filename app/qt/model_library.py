@@ -48,9 +48,12 @@ class ModelLibrary(ModelLoader):
     Signals
     -------
     recent_changed()
+    opened(path)
+        A file the user chose is read and is the lesson's model now.
     """
 
     recent_changed = Signal()
+    opened = Signal(object)
 
     def __init__(self, window: QWidget, state: RotationState, settings: QSettings) -> None:
         super().__init__(window)
@@ -226,6 +229,7 @@ class ModelLibrary(ModelLoader):
         self.remember(path)
         # A new model: its own orbit point, and the camera fits it (the scene does that).
         self.state.set_model(path)
+        self.opened.emit(path)
 
     def _on_loaded(self, path: str, mesh: pv.PolyData) -> None:
         self.adopt(path, mesh, self.display, self.faint, self.vertices)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import sys
+from pathlib import Path
 
 from PySide6.QtCore import (
     QT_TRANSLATE_NOOP,
@@ -160,6 +161,8 @@ class MainWindow(QMainWindow):
         self.library = ModelLibrary(self, state, self.settings)
         self._shown_mesh: object = None
         self._frame_due = False
+        #: The question asked when an opened model lies far from the axis, while it waits.
+        self.far_model_question: QMessageBox | None = None
 
         self.axis_editor = AxisEditor(state)
         self.angle_control = AngleControl(state, self.animator)
@@ -209,6 +212,7 @@ class MainWindow(QMainWindow):
         self.layout_policy = LayoutPolicy(self)
 
         self.library.loaded.connect(self._on_file_read)
+        self.library.opened.connect(self._offer_axis_through_model)
         self.scene.light_source = self.library.light_for
         self.scene.faint_source = self.library.faint_for
         self.scene.vertices_source = self.library.vertices_for
@@ -388,6 +392,7 @@ class MainWindow(QMainWindow):
             ("probe", self.tr("Pick the point p of §1 and §4 on the model"), PICK_KEY),
         ):
             self._action("Model", text, functools.partial(self.picker.start, mode), key)
+        self._action("Model", self.tr("Put u at the model's centre"), self.put_u_at_model)
         self.menus["Model"].addSeparator()
         self.menus["Model"].addAction(
             self.tr("Open a model file…"), lambda: self.library.open_model()
@@ -559,6 +564,46 @@ class MainWindow(QMainWindow):
         """Step the angle, staying within ±360°."""
         angle = self.state.lesson.angle + degrees
         self.state.set_angle(max(-ANGLE_LIMIT, min(ANGLE_LIMIT, angle)))
+
+    def put_u_at_model(self) -> None:
+        """Move the axis point u to the model's centre, keeping the direction c."""
+        place = self.scene.placement
+        if place is not None:
+            self.state.set_axis(tuple(place.centre), self.state.lesson.direction)
+            # The camera framed the orbit: now it frames the model, turning about itself.
+            self.scene.fit_camera()
+
+    def _offer_axis_through_model(self, path: object) -> None:
+        # A part from a CAD file often sits far from the origin, and so from the axis: the
+        # camera frames its orbit, and the part itself is a dot. Ask rather than move u.
+        place = self.scene.placement
+        if place is None or not place.far_from_axis:
+            return
+        box = QMessageBox(
+            QMessageBox.Icon.Question,
+            self.tr("The model is far from the axis"),
+            tr_args(
+                self.tr(
+                    "%1 lies %2 from the axis and is %3 across: beside its orbit it is too "
+                    "small to see. Put the axis point u at the model's centre, %4? "
+                    "Model > Put u at the model's centre does it later too."
+                ),
+                Path(str(path)).name,
+                f"{place.distance:.4g}",
+                f"{2 * place.radius:.3g}",
+                vector(place.centre, 3),
+            ),
+            parent=self,
+        )
+        move = box.addButton(self.tr("Put u at its centre"), QMessageBox.ButtonRole.AcceptRole)
+        box.addButton(self.tr("Keep u"), QMessageBox.ButtonRole.RejectRole)
+        box.setDefaultButton(move)
+        box.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+        move.clicked.connect(self.put_u_at_model)
+        box.finished.connect(lambda _: setattr(self, "far_model_question", None))
+        self.far_model_question = box
+        # Not exec(): the window keeps answering while the question waits.
+        box.open()
 
     def show_conventions(self) -> None:
         """Explain right-handedness, active rotation and the positive sense."""

@@ -10,42 +10,42 @@
         <translation>MIT 许可证。版权所有 © 2026 freerot 作者。</translation>
     </message>
     <message>
-        <location filename="../about.py" line="66"/>
+        <location filename="../about.py" line="76"/>
         <source>Rotation about any axis in 3D, derived step by step: through a point u, along a direction c, by an angle θ.</source>
         <translation>三维空间中绕任意轴的旋转，逐步推导：旋转轴经过点 u，方向为 c，旋转角为 θ。</translation>
     </message>
     <message>
-        <location filename="../about.py" line="81"/>
+        <location filename="../about.py" line="91"/>
         <source>Version</source>
         <translation>版本</translation>
     </message>
     <message>
-        <location filename="../about.py" line="82"/>
+        <location filename="../about.py" line="92"/>
         <source>Licence</source>
         <translation>许可证</translation>
     </message>
     <message>
-        <location filename="../about.py" line="83"/>
+        <location filename="../about.py" line="93"/>
         <source>Following</source>
         <translation>依据</translation>
     </message>
     <message>
-        <location filename="../about.py" line="84"/>
+        <location filename="../about.py" line="94"/>
         <source>OpenGL renderer</source>
         <translation>OpenGL 渲染器</translation>
     </message>
     <message>
-        <location filename="../about.py" line="89"/>
+        <location filename="../about.py" line="99"/>
         <source>System</source>
         <translation>系统</translation>
     </message>
     <message>
-        <location filename="../about.py" line="118"/>
+        <location filename="../about.py" line="128"/>
         <source>About %1</source>
         <translation>关于 %1</translation>
     </message>
     <message>
-        <location filename="../about.py" line="153"/>
+        <location filename="../about.py" line="163"/>
         <source>&amp;About %1</source>
         <translation>关于 %1(&amp;A)</translation>
     </message>
@@ -62,98 +62,98 @@
 <context>
     <name>AngleControl</name>
     <message>
-        <location filename="../widgets/angle_control.py" line="27"/>
+        <location filename="../widgets/angle_control.py" line="28"/>
         <source>Turn from 0 to θ</source>
         <extracomment>The names of the Play modes (the texts of :data:`app.qt.animation.MODES`), for the translation.</extracomment>
         <translation>从 0 转到 θ</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="28"/>
+        <location filename="../widgets/angle_control.py" line="29"/>
         <source>Spin</source>
         <translation>持续旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="42"/>
+        <location filename="../widgets/angle_control.py" line="44"/>
         <source>Angle θ</source>
         <translation>角度 θ</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="58"/>
-        <location filename="../widgets/angle_control.py" line="130"/>
+        <location filename="../widgets/angle_control.py" line="60"/>
+        <location filename="../widgets/angle_control.py" line="133"/>
         <source>▶ Play</source>
         <translation>▶ 播放</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="59"/>
-        <location filename="../widgets/angle_control.py" line="93"/>
+        <location filename="../widgets/angle_control.py" line="61"/>
+        <location filename="../widgets/angle_control.py" line="95"/>
         <source>Play or pause (Space)</source>
         <translation>播放或暂停（空格键）</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="66"/>
+        <location filename="../widgets/angle_control.py" line="68"/>
         <source>Turn from 0 to θ: show the turn and stop at θ, the lesson unchanged.
 Spin: turn on from the current angle.</source>
         <translation>从 0 转到 θ：演示旋转过程并停在 θ，课件不变。
 持续旋转：从当前角度继续旋转。</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="72"/>
+        <location filename="../widgets/angle_control.py" line="74"/>
         <source>Speed</source>
         <translation>速度</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="79"/>
+        <location filename="../widgets/angle_control.py" line="81"/>
         <source>Loop</source>
         <translation>循环</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="86"/>
+        <location filename="../widgets/angle_control.py" line="88"/>
         <source>Angle θ, in degrees</source>
         <translation>角度 θ，单位为度</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="86"/>
+        <location filename="../widgets/angle_control.py" line="88"/>
         <source>From −360 to 360; Enter applies</source>
         <translation>从 −360 到 360；按回车键应用</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="90"/>
+        <location filename="../widgets/angle_control.py" line="92"/>
         <source>Angle θ slider, in tenths of a degree</source>
         <translation>角度 θ 滑块，以 0.1° 为单位</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="91"/>
+        <location filename="../widgets/angle_control.py" line="93"/>
         <source>Left and Right turn by 1°, Up and Down by 0.1°</source>
         <translation>左右方向键每次转 1°，上下方向键每次转 0.1°</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="93"/>
-        <location filename="../widgets/angle_control.py" line="131"/>
+        <location filename="../widgets/angle_control.py" line="95"/>
+        <location filename="../widgets/angle_control.py" line="134"/>
         <source>Play</source>
         <translation>播放</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="94"/>
+        <location filename="../widgets/angle_control.py" line="96"/>
         <source>Play mode</source>
         <translation>播放方式</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="95"/>
+        <location filename="../widgets/angle_control.py" line="97"/>
         <source>Speed, in degrees per second</source>
         <translation>速度，单位为度每秒</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="96"/>
+        <location filename="../widgets/angle_control.py" line="98"/>
         <source>Loop the spin</source>
         <translation>循环旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="130"/>
+        <location filename="../widgets/angle_control.py" line="133"/>
         <source>⏸ Pause</source>
         <translation>⏸ 暂停</translation>
     </message>
     <message>
-        <location filename="../widgets/angle_control.py" line="131"/>
+        <location filename="../widgets/angle_control.py" line="134"/>
         <source>Pause</source>
         <translation>暂停</translation>
     </message>
@@ -175,67 +175,67 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="161"/>
-        <location filename="../widgets/axis_editor.py" line="167"/>
-        <location filename="../widgets/axis_editor.py" line="231"/>
+        <location filename="../widgets/axis_editor.py" line="165"/>
+        <location filename="../widgets/axis_editor.py" line="171"/>
+        <location filename="../widgets/axis_editor.py" line="235"/>
         <source>Point u</source>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="163"/>
-        <location filename="../widgets/axis_editor.py" line="172"/>
-        <location filename="../widgets/axis_editor.py" line="230"/>
+        <location filename="../widgets/axis_editor.py" line="167"/>
+        <location filename="../widgets/axis_editor.py" line="176"/>
+        <location filename="../widgets/axis_editor.py" line="234"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="168"/>
+        <location filename="../widgets/axis_editor.py" line="172"/>
         <source>A point on the axis; the arrow keys move it by 0.1</source>
         <translation>轴上的一点；方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="173"/>
+        <location filename="../widgets/axis_editor.py" line="177"/>
         <source>The axis direction; any length but zero</source>
         <translation>轴的方向；长度任意但不能为零</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="187"/>
+        <location filename="../widgets/axis_editor.py" line="191"/>
         <source>Along:</source>
         <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="191"/>
+        <location filename="../widgets/axis_editor.py" line="195"/>
         <source>Direction along %1</source>
         <translation>方向沿 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="193"/>
+        <location filename="../widgets/axis_editor.py" line="197"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="198"/>
+        <location filename="../widgets/axis_editor.py" line="202"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="232"/>
+        <location filename="../widgets/axis_editor.py" line="236"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="233"/>
+        <location filename="../widgets/axis_editor.py" line="237"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="236"/>
+        <location filename="../widgets/axis_editor.py" line="240"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="275"/>
+        <location filename="../widgets/axis_editor.py" line="279"/>
         <source>unit c = %1</source>
         <translation>单位向量 c = %1</translation>
     </message>
@@ -269,23 +269,23 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>ComparePanel</name>
     <message>
-        <location filename="../widgets/compare_panel.py" line="101"/>
+        <location filename="../widgets/compare_panel.py" line="119"/>
         <source>All four derivations give the same rotation: they differ from formula (3) by at most %1 ε (ε = 2.2·10⁻¹⁶, relative to the scene&apos;s size). The costs are counted by hand from each method&apos;s formulas: × multiplications, + additions.</source>
-        <extracomment>The vertices of a model by its name, or None while its file is not read.</extracomment>
+        <extracomment>The vertices of a model by its name, or None while its file is not read. Each method&apos;s heading, matrix, measure and cost, as a column of the grid.</extracomment>
         <translation>四种推导给出同一个旋转：它们与公式 (3) 之差至多为 %1 ε（ε = 2.2·10⁻¹⁶，相对于场景的尺寸）。运算量按各方法的公式手工统计：× 为乘法次数，+ 为加法次数。</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="116"/>
+        <location filename="../widgets/compare_panel.py" line="134"/>
         <source>No matrix: §3 moves each point through its cylindrical coordinates. Here it moves %1 points (the model&apos;s vertices), compared with M·p.</source>
         <translation>不用矩阵：§3 通过柱面坐标逐点变换。这里变换了 %1 个点（模型的顶点），并与 M·p 比较。</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="124"/>
+        <location filename="../widgets/compare_panel.py" line="142"/>
         <source>vs formula (3): &lt;b&gt;%1&lt;/b&gt;</source>
         <translation>与公式 (3) 之差：&lt;b&gt;%1&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="130"/>
+        <location filename="../widgets/compare_panel.py" line="148"/>
         <source>&lt;b&gt;Build:&lt;/b&gt; %1&lt;br&gt;&lt;b&gt;Per point:&lt;/b&gt; %2&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;</source>
         <translation>&lt;b&gt;构造：&lt;/b&gt;%1&lt;br&gt;&lt;b&gt;每个点：&lt;/b&gt;%2&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;</translation>
     </message>
@@ -293,7 +293,7 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>Conventions</name>
     <message>
-        <location filename="../window.py" line="72"/>
+        <location filename="../window.py" line="74"/>
         <source>
 &lt;h3&gt;Conventions&lt;/h3&gt;
 &lt;ul&gt;
@@ -327,67 +327,67 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ErrataPanel</name>
     <message>
-        <location filename="../widgets/errata_panel.py" line="110"/>
+        <location filename="../widgets/errata_panel.py" line="111"/>
         <source>Formula (3) as printed, for this axis and angle</source>
         <translation>论文印刷的公式 (3)，用于当前的轴和角度</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="111"/>
+        <location filename="../widgets/errata_panel.py" line="113"/>
         <source>P, formula (3) as printed</source>
         <translation>P，原文印刷的公式 (3)</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="113"/>
+        <location filename="../widgets/errata_panel.py" line="115"/>
         <source>Its PᵀP, which a rotation has equal to I</source>
         <translation>它的 PᵀP（旋转矩阵的 PᵀP 应等于 I）</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="114"/>
+        <location filename="../widgets/errata_panel.py" line="116"/>
         <source>P transposed times P</source>
         <translation>P 的转置乘以 P</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="120"/>
+        <location filename="../widgets/errata_panel.py" line="122"/>
         <source>Show the ghost of P: the model as P moves it</source>
         <translation>显示 P 的虚影：按 P 变换后的模型</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="122"/>
+        <location filename="../widgets/errata_panel.py" line="124"/>
         <source>Show the ghost moved by the printed P</source>
         <translation>显示按印刷的 P 移动的虚影</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="128"/>
+        <location filename="../widgets/errata_panel.py" line="130"/>
         <source>X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis</source>
         <translation>当前轴的 X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="129"/>
+        <location filename="../widgets/errata_panel.py" line="131"/>
         <source>The printed composite</source>
         <translation>原文印刷的复合变换</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="183"/>
+        <location filename="../widgets/errata_panel.py" line="185"/>
         <source>max |product − I| = %1 ε: every point stays where it is, so the printed order rotates nothing, whatever θ.</source>
         <translation>max |乘积 − I| = %1 ε：每个点都留在原处，所以无论 θ 为何值，按印刷的顺序什么也不旋转。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="195"/>
+        <location filename="../widgets/errata_panel.py" line="197"/>
         <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
         <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ 印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ 正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="217"/>
+        <location filename="../widgets/errata_panel.py" line="219"/>
         <source>P is not a rotation: it stretches and shears the model.</source>
         <translation>P 不是旋转：它使模型伸缩并错切。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="219"/>
+        <location filename="../widgets/errata_panel.py" line="221"/>
         <source>for this axis the misprint happens to vanish (c2·c3 = c2 + c3).</source>
         <translation>对这条轴，印刷错误恰好不起作用（c2·c3 = c2 + c3）。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="229"/>
+        <location filename="../widgets/errata_panel.py" line="231"/>
         <source>max |PᵀP − I| = %1 and det P = %2: %3&lt;br&gt;The point p = u + a = %4 is 1 from the axis, and a rotation keeps it 1 away; the printed formula moves it to %5, &lt;b&gt;%6&lt;/b&gt; from the axis.</source>
         <translation>max |PᵀP − I| = %1，det P = %2：%3&lt;br&gt;点 p = u + a = %4 到旋转轴的距离为 1，旋转后应仍为 1；印刷的公式却把它移到 %5，到轴的距离为 &lt;b&gt;%6&lt;/b&gt;。</translation>
     </message>
@@ -448,17 +448,17 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>格拉姆–施密特正交化（§3）</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="51"/>
+        <location filename="../widgets/frame_panel.py" line="52"/>
         <source>Checks</source>
         <translation>检验</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="89"/>
+        <location filename="../widgets/frame_panel.py" line="91"/>
         <source>v2 = %1: %2. Any v2 not parallel to c gives a frame, and the same R. When c moves so that another world axis becomes the most nearly perpendicular, v2 switches to it and a, b turn to another pair about c; the rotation does not change.</source>
         <translation>v2 = %1：%2。任何不与 c 平行的 v2 都能给出一个坐标系，且得到同一个 R。当 c 移动、使另一条世界坐标轴变为与它最接近垂直时，v2 就换成那条轴，a、b 绕 c 转到另一对方向；旋转本身不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="120"/>
+        <location filename="../widgets/frame_panel.py" line="122"/>
         <source>A·Rz(θ)·Aᵀ = formula (3): max difference %1</source>
         <translation>A·Rz(θ)·Aᵀ = 公式 (3)：最大差 %1</translation>
     </message>
@@ -466,7 +466,7 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Gallery</name>
     <message>
-        <location filename="../model_library.py" line="266"/>
+        <location filename="../model_library.py" line="306"/>
         <source>Model gallery</source>
         <translation>模型库</translation>
     </message>
@@ -666,342 +666,369 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="134"/>
+        <location filename="../window.py" line="142"/>
         <source>fixed</source>
+        <extracomment>How long after a big model is set up its first frame is drawn: time for the turn in which the panels show the new model (about 20 ms with llvmpipe), which would otherwise run in the same turn as the frame, since Qt fires every due timer at once.</extracomment>
         <translation>不动点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="135"/>
+        <location filename="../window.py" line="143"/>
         <source>start</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../window.py" line="136"/>
+        <location filename="../window.py" line="144"/>
         <source>as printed</source>
         <translation>按印刷公式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="174"/>
+        <location filename="../window.py" line="191"/>
         <source>Axis and angle</source>
+        <extracomment>The question asked when an opened model lies far from the axis, while it waits.</extracomment>
         <translation>旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../window.py" line="175"/>
+        <location filename="../window.py" line="192"/>
         <source>Steps</source>
         <translation>步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="176"/>
+        <location filename="../window.py" line="193"/>
         <source>Frame A</source>
         <translation>坐标系 A</translation>
     </message>
     <message>
-        <location filename="../window.py" line="177"/>
+        <location filename="../window.py" line="194"/>
         <source>§1 Plane</source>
         <translation>§1 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="178"/>
+        <location filename="../window.py" line="195"/>
         <source>Errata</source>
         <translation>勘误</translation>
     </message>
     <message>
-        <location filename="../window.py" line="179"/>
+        <location filename="../window.py" line="196"/>
         <source>Practice</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location filename="../window.py" line="180"/>
+        <location filename="../window.py" line="197"/>
         <source>Matrix</source>
         <translation>矩阵</translation>
     </message>
     <message>
-        <location filename="../window.py" line="181"/>
+        <location filename="../window.py" line="198"/>
         <source>Compare</source>
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="262"/>
+        <location filename="../window.py" line="285"/>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="263"/>
+        <location filename="../window.py" line="286"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="264"/>
+        <location filename="../window.py" line="287"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="265"/>
+        <location filename="../window.py" line="288"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="266"/>
+        <location filename="../window.py" line="289"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="267"/>
+        <location filename="../window.py" line="290"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="268"/>
+        <location filename="../window.py" line="291"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="271"/>
+        <location filename="../window.py" line="294"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="272"/>
+        <location filename="../window.py" line="295"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="274"/>
+        <location filename="../window.py" line="297"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="278"/>
+        <location filename="../window.py" line="301"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="283"/>
+        <location filename="../window.py" line="306"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="286"/>
+        <location filename="../window.py" line="309"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="290"/>
+        <location filename="../window.py" line="313"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="295"/>
+        <location filename="../window.py" line="318"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="297"/>
+        <location filename="../window.py" line="320"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="299"/>
+        <location filename="../window.py" line="322"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="309"/>
+        <location filename="../window.py" line="332"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="323"/>
+        <location filename="../window.py" line="346"/>
         <source>Ghost of the start pose</source>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="324"/>
+        <location filename="../window.py" line="347"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="325"/>
+        <location filename="../window.py" line="348"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="326"/>
+        <location filename="../window.py" line="349"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="327"/>
+        <location filename="../window.py" line="350"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="335"/>
+        <location filename="../window.py" line="358"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="341"/>
+        <location filename="../window.py" line="364"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="343"/>
+        <location filename="../window.py" line="366"/>
         <source>Look along the axis (down c, from its tip)</source>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="344"/>
+        <location filename="../window.py" line="367"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="345"/>
+        <location filename="../window.py" line="368"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../window.py" line="369"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="347"/>
+        <location filename="../window.py" line="370"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="353"/>
+        <location filename="../window.py" line="376"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="357"/>
+        <location filename="../window.py" line="380"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="358"/>
+        <location filename="../window.py" line="381"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="360"/>
+        <location filename="../window.py" line="383"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="363"/>
+        <location filename="../window.py" line="386"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="366"/>
+        <location filename="../window.py" line="389"/>
         <source>Pick the axis point u on the model</source>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="367"/>
+        <location filename="../window.py" line="390"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="368"/>
+        <location filename="../window.py" line="391"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="369"/>
+        <location filename="../window.py" line="392"/>
         <source>Pick the point p of §1 and §4 on the model</source>
         <translation>在模型上选取 §1 和 §4 所用的点 p</translation>
     </message>
     <message>
-        <location filename="../window.py" line="374"/>
+        <location filename="../window.py" line="395"/>
+        <source>Put u at the model&apos;s centre</source>
+        <translation>把 u 移到模型中心</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="398"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="376"/>
+        <location filename="../window.py" line="400"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="390"/>
+        <location filename="../window.py" line="414"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="393"/>
+        <location filename="../window.py" line="417"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="396"/>
+        <location filename="../window.py" line="420"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="400"/>
+        <location filename="../window.py" line="424"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="406"/>
+        <location filename="../window.py" line="430"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="411"/>
+        <location filename="../window.py" line="435"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="414"/>
+        <location filename="../window.py" line="438"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="415"/>
+        <location filename="../window.py" line="439"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="417"/>
+        <location filename="../window.py" line="441"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="423"/>
+        <location filename="../window.py" line="447"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="425"/>
+        <location filename="../window.py" line="449"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="428"/>
+        <location filename="../window.py" line="452"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="488"/>
+        <location filename="../window.py" line="512"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="548"/>
+        <location filename="../window.py" line="582"/>
+        <source>The model is far from the axis</source>
+        <translation>模型离轴太远</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="585"/>
+        <source>%1 lies %2 from the axis and is %3 across: beside its orbit it is too small to see. Put the axis point u at the model&apos;s centre, %4? Model &gt; Put u at the model&apos;s centre does it later too.</source>
+        <translation>%1 离轴 %2，大小只有 %3：与它的轨道相比，它小得看不见。把轴上的点 u 移到模型中心 %4 吗？以后也可以用“模型 &gt; 把 u 移到模型中心”。</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="596"/>
+        <source>Put u at its centre</source>
+        <translation>把 u 移到它的中心</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="597"/>
+        <source>Keep u</source>
+        <translation>保留 u</translation>
+    </message>
+    <message>
+        <location filename="../window.py" line="610"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="590"/>
+        <location filename="../window.py" line="669"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="600"/>
+        <location filename="../window.py" line="681"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
@@ -1014,95 +1041,95 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>万向节锁：Y = ±90°，只有 Z ∓ X 有定义；X 取 0。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="73"/>
-        <location filename="../widgets/matrix_panel.py" line="181"/>
+        <location filename="../widgets/matrix_panel.py" line="74"/>
+        <location filename="../widgets/matrix_panel.py" line="194"/>
         <source>R = rotation (3×3)</source>
         <translation>R = 旋转矩阵（3×3）</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="80"/>
+        <location filename="../widgets/matrix_panel.py" line="81"/>
         <source>R</source>
         <translation>R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="86"/>
-        <location filename="../widgets/matrix_panel.py" line="182"/>
+        <location filename="../widgets/matrix_panel.py" line="88"/>
+        <location filename="../widgets/matrix_panel.py" line="195"/>
         <source>M = (R  t; 0  1), t = u − R·u</source>
         <translation>M = (R  t; 0  1)，t = u − R·u</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="88"/>
+        <location filename="../widgets/matrix_panel.py" line="90"/>
         <source>M</source>
         <translation>M</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="98"/>
+        <location filename="../widgets/matrix_panel.py" line="99"/>
         <source>Formula (3), corrected: R in c and θ</source>
         <translation>公式 (3)（已更正）：用 c 和 θ 表示的 R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="122"/>
+        <location filename="../widgets/matrix_panel.py" line="123"/>
         <source>The same rotation, read other ways</source>
         <translation>同一旋转的其他表示</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="135"/>
+        <location filename="../widgets/matrix_panel.py" line="136"/>
         <source>Quaternion (w, x, y, z):</source>
         <translation>四元数 (w, x, y, z)：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="136"/>
+        <location filename="../widgets/matrix_panel.py" line="137"/>
         <source>Rotation vector θ·c (rad):</source>
         <translation>旋转向量 θ·c（弧度）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="137"/>
+        <location filename="../widgets/matrix_panel.py" line="138"/>
         <source>Axis and angle of R:</source>
         <translation>R 的旋转轴与角度：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="138"/>
+        <location filename="../widgets/matrix_panel.py" line="139"/>
         <source>Euler XYZ (extrinsic):</source>
         <translation>欧拉角 XYZ（外旋）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="142"/>
+        <location filename="../widgets/matrix_panel.py" line="143"/>
         <source>Copy as:</source>
         <translation>复制为：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="144"/>
+        <location filename="../widgets/matrix_panel.py" line="145"/>
         <source>Plain text</source>
         <translation>纯文本</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="147"/>
+        <location filename="../widgets/matrix_panel.py" line="148"/>
         <source>Copy R, M and t to the clipboard as %1, with every digit</source>
         <translation>将 R、M 和 t 以 %1 格式完整复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="149"/>
+        <location filename="../widgets/matrix_panel.py" line="150"/>
         <source>Copy as %1</source>
         <translation>复制为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="181"/>
+        <location filename="../widgets/matrix_panel.py" line="194"/>
         <source>R, the whole turn</source>
         <translation>R，整体旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="182"/>
+        <location filename="../widgets/matrix_panel.py" line="195"/>
         <source>M, the whole turn</source>
         <translation>M，整体旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="201"/>
+        <location filename="../widgets/matrix_panel.py" line="214"/>
         <source>The whole rotation; the scene is at step %1 of %2 (see Steps).</source>
         <translation>整体旋转；场景处于第 %1 步（共 %2 步，见“步骤”）。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="127"/>
-        <location filename="../widgets/matrix_panel.py" line="224"/>
+        <location filename="../widgets/matrix_panel.py" line="128"/>
+        <location filename="../widgets/matrix_panel.py" line="237"/>
         <source>%1° about %2</source>
         <translation>绕 %2 旋转 %1°</translation>
     </message>
@@ -1110,53 +1137,53 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="289"/>
+        <location filename="../two_turns.py" line="300"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="296"/>
+        <location filename="../two_turns.py" line="307"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="304"/>
-        <location filename="../two_turns.py" line="310"/>
+        <location filename="../two_turns.py" line="315"/>
+        <location filename="../two_turns.py" line="321"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="311"/>
+        <location filename="../two_turns.py" line="322"/>
         <source>Rows on lines, numbers apart by spaces or commas</source>
         <translation>每行一行矩阵，数字之间用空格或逗号分隔</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="314"/>
+        <location filename="../two_turns.py" line="325"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="317"/>
+        <location filename="../two_turns.py" line="328"/>
         <source>t, with a 3×3 R</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="320"/>
+        <location filename="../two_turns.py" line="331"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="324"/>
+        <location filename="../two_turns.py" line="335"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="355"/>
+        <location filename="../two_turns.py" line="366"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="358"/>
+        <location filename="../two_turns.py" line="369"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
@@ -1164,13 +1191,13 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixView</name>
     <message>
-        <location filename="../controls/common.py" line="226"/>
+        <location filename="../controls/common.py" line="280"/>
         <source>%1, %2 by %3 matrix</source>
         <extracomment>The keys that move between a matrix&apos;s entries, as (rows, columns) to move by.</extracomment>
         <translation>%1，%2 行 %3 列矩阵</translation>
     </message>
     <message>
-        <location filename="../controls/common.py" line="228"/>
+        <location filename="../controls/common.py" line="282"/>
         <source>%1, row %2, column %3, %4</source>
         <translation>%1，第 %2 行，第 %3 列，%4</translation>
     </message>
@@ -1178,42 +1205,42 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ModelLibrary</name>
     <message>
-        <location filename="../model_library.py" line="131"/>
+        <location filename="../model_library.py" line="156"/>
         <source>%1 (%2 triangles)</source>
         <translation>%1（%2 个三角形）</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="133"/>
+        <location filename="../model_library.py" line="158"/>
         <source>%1 (%2 triangles; %3 while it moves)</source>
         <translation>%1（%2 个三角形；运动时 %3 个）</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="175"/>
+        <location filename="../model_library.py" line="214"/>
         <source>Reading %1…</source>
         <translation>正在读取 %1…</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="175"/>
+        <location filename="../model_library.py" line="214"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="177"/>
+        <location filename="../model_library.py" line="216"/>
         <source>Open model</source>
         <translation>打开模型</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="232"/>
+        <location filename="../model_library.py" line="272"/>
         <source>Open a model</source>
         <translation>打开模型</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="234"/>
+        <location filename="../model_library.py" line="274"/>
         <source>Meshes (%1)</source>
         <translation>网格 (%1)</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="238"/>
+        <location filename="../model_library.py" line="278"/>
         <source>The model cannot be opened</source>
         <translation>无法打开模型</translation>
     </message>
@@ -1279,22 +1306,22 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PlanePanel</name>
     <message>
-        <location filename="../widgets/plane_panel.py" line="127"/>
+        <location filename="../widgets/plane_panel.py" line="128"/>
         <source>§1: the turn in the plane perpendicular to c</source>
         <translation>§1：在垂直于 c 的平面内的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="130"/>
+        <location filename="../widgets/plane_panel.py" line="131"/>
         <source>Looking down the axis (View ▸ Look along the axis, key A), every point turns in its own plane, through its foot on the axis and perpendicular to c. In the frame (a, b) of that plane the turn is §1&apos;s rotation of a point in a plane; the third coordinate Z, along c, does not change.</source>
         <translation>沿旋转轴向下看（视图 ▸ 沿旋转轴观察，按键 A），每个点都在自己的平面内旋转，该平面经过此点在轴上的垂足并垂直于 c。在该平面的坐标系 (a, b) 中，这一旋转就是 §1 中平面内一点的旋转；沿 c 的第三个坐标 Z 不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="188"/>
+        <location filename="../widgets/plane_panel.py" line="183"/>
         <source>p = %1, in the frame (a, b, c) at u: (X, Y, Z) = %2; its distance from the axis r = %3.</source>
         <translation>p = %1，在以 u 为原点的坐标系 (a, b, c) 中：(X, Y, Z) = %2；它到旋转轴的距离 r = %3。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="206"/>
+        <location filename="../widgets/plane_panel.py" line="201"/>
         <source>θ = %1°, Z = %2 kept. Back in the world, A·(X′, Y′, Z) + u = %3, and the 4×4 matrix M moves p to %4: they differ by %5.</source>
         <translation>θ = %1°，Z = %2 保持不变。回到世界坐标系，A·(X′, Y′, Z) + u = %3，而 4×4 矩阵 M 把 p 移到 %4：两者相差 %5。</translation>
     </message>
@@ -1312,11 +1339,12 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>§4：点 p 在坐标系 A 中的坐标，以及变换回来</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="65"/>
+        <location filename="../controls/point_in_frame.py" line="66"/>
         <source>Draw p&apos;s coordinates along a, b and c in the scene</source>
         <translation>在场景中画出 p 沿 a、b、c 的坐标</translation>
     </message>
     <message>
+        <location filename="../controls/point_in_frame.py" line="65"/>
         <location filename="../controls/point_in_frame.py" line="67"/>
         <source>Draw p&apos;s coordinates in the scene</source>
         <translation>在场景中画出 p 的坐标</translation>
@@ -1410,52 +1438,52 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>按回车键检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="146"/>
+        <location filename="../widgets/practice_panel.py" line="147"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="149"/>
+        <location filename="../widgets/practice_panel.py" line="150"/>
         <source>Reveal the answer</source>
         <translation>显示答案</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="151"/>
+        <location filename="../widgets/practice_panel.py" line="152"/>
         <source>Show in the scene</source>
         <translation>在场景中显示</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="153"/>
+        <location filename="../widgets/practice_panel.py" line="154"/>
         <source>Open this exercise as the lesson: the panels then show R</source>
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="171"/>
+        <location filename="../widgets/practice_panel.py" line="173"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="211"/>
+        <location filename="../widgets/practice_panel.py" line="213"/>
         <source>Each entry is right within ±%1. Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>每个元素误差在 ±%1 以内即为正确。可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="217"/>
+        <location filename="../widgets/practice_panel.py" line="219"/>
         <source>Each angle is right within ±%1°.</source>
         <translation>每个角度误差在 ±%1° 以内即为正确。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="261"/>
+        <location filename="../widgets/practice_panel.py" line="263"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="267"/>
+        <location filename="../widgets/practice_panel.py" line="269"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="298"/>
+        <location filename="../widgets/practice_panel.py" line="300"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1816,8 +1844,9 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>合为一个运动</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="236"/>
+        <location filename="../two_turns.py" line="238"/>
         <source>Second turn: %1. The last product is kept.</source>
+        <extracomment>Whether the lesson changed while the dialog was closed.</extracomment>
         <translation>第二次旋转：%1。保留上一次的乘积。</translation>
     </message>
 </context>

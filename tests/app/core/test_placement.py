@@ -93,3 +93,16 @@ def test_coordinates_past_single_precision_are_searched_in_double(far):
     points[17] = (far, 0.0, 0.0)
     u, c = np.zeros(3), np.array([0.0, 0.0, 1.0])
     assert Vertices(points).farthest(u, c) == 17
+
+
+@pytest.mark.parametrize(
+    ("offset", "far"),
+    [(0.0, False), (10.0, False), (49.0, False), (51.0, True), (3000.0, True)],
+)
+def test_a_model_is_far_from_the_axis_beyond_fifty_of_its_radii(offset, far):
+    # A cube of radius √3 about (offset, 0, 0), and the Z axis through the origin.
+    corners = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+    points = corners + (offset * np.sqrt(3), 0.0, 0.0)
+    place = placement(points, Lesson(point=(0, 0, 0), direction=(0, 0, 1), angle=30))
+    assert place.distance == pytest.approx(offset * np.sqrt(3))
+    assert place.far_from_axis is far

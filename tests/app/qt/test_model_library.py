@@ -213,3 +213,56 @@ def test_a_file_whose_name_is_not_utf8_opens_once(window, qtbot, tmp_path, messa
     assert not messages and not window.library.busy
     assert reads == [path] and window.state.lesson.model == path
     assert window.library.holds(path)
+
+
+def far_part(tmp_path):
+    # A unit cube 3000 from the origin, as CAD parts often are: 2449 from the fixture's axis.
+    path = tmp_path / "far part.stl"
+    pv.Cube(center=(3000.0, 0.0, 0.0)).triangulate().save(path)
+    return path
+
+
+def test_a_model_far_from_the_axis_offers_to_put_u_at_its_centre(window, qtbot, tmp_path, messages):
+    direction = window.state.lesson.direction
+    load(window, qtbot, far_part(tmp_path))
+    qtbot.waitUntil(lambda: window.far_model_question is not None, timeout=2000)
+    question = window.far_model_question
+    assert question.isVisible()
+    text = question.text()
+    assert "far part.stl lies 2449 from the axis and is 1.73 across" in text
+    assert "(3000.000, 0.000, 0.000)" in text
+    assert window.state.lesson.point == pytest.approx((0.2, 0.0, 0.0))
+    (move,) = [b for b in question.buttons() if b.text() == "Put u at its centre"]
+    move.click()
+    qtbot.waitUntil(lambda: window.far_model_question is None, timeout=2000)
+    assert window.state.lesson.point == pytest.approx((3000.0, 0.0, 0.0))
+    assert window.state.lesson.direction == direction
+    assert not window.scene.placement.far_from_axis
+    # One step back in the history: the model far away again, as the file put it.
+    window.history.stack.undo()
+    assert window.state.lesson.point == pytest.approx((0.2, 0.0, 0.0))
+
+
+def test_keeping_u_leaves_the_lesson_as_it_was(window, qtbot, tmp_path, messages):
+    load(window, qtbot, far_part(tmp_path))
+    qtbot.waitUntil(lambda: window.far_model_question is not None, timeout=2000)
+    before = window.state.lesson
+    (keep,) = [b for b in window.far_model_question.buttons() if b.text() == "Keep u"]
+    keep.click()
+    qtbot.waitUntil(lambda: window.far_model_question is None, timeout=2000)
+    assert window.state.lesson == before
+    # The menu does it later.
+    (action,) = [
+        a for a in window.menus["Model"].actions() if a.text() == "Put u at the model's centre"
+    ]
+    action.trigger()
+    assert window.state.lesson.point == pytest.approx((3000.0, 0.0, 0.0))
+
+
+def test_a_model_near_the_axis_asks_nothing(window, qtbot, tmp_path, messages):
+    path = tmp_path / "near.stl"
+    pv.Cube(center=(1.0, 0.0, 0.0)).triangulate().save(path)
+    load(window, qtbot, path)
+    qtbot.wait(200)
+    assert window.far_model_question is None
+    assert window.state.lesson.point == pytest.approx((0.2, 0.0, 0.0))
