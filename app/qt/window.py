@@ -392,7 +392,9 @@ class MainWindow(QMainWindow):
             ("probe", self.tr("Pick the point p of §1 and §4 on the model"), PICK_KEY),
         ):
             self._action("Model", text, functools.partial(self.picker.start, mode), key)
-        self._action("Model", self.tr("Put u at the model's centre"), self.put_u_at_model)
+        self._action(
+            "Model", self.tr("Put u at the model's centre"), self.put_u_at_model, "Shift+U"
+        )
         self.menus["Model"].addSeparator()
         self.menus["Model"].addAction(
             self.tr("Open a model file…"), lambda: self.library.open_model()

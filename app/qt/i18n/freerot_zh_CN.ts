@@ -918,117 +918,117 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>在模型上选取 §1 和 §4 所用的点 p</translation>
     </message>
     <message>
-        <location filename="../window.py" line="395"/>
+        <location filename="../window.py" line="396"/>
         <source>Put u at the model&apos;s centre</source>
         <translation>把 u 移到模型中心</translation>
     </message>
     <message>
-        <location filename="../window.py" line="398"/>
+        <location filename="../window.py" line="400"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="400"/>
+        <location filename="../window.py" line="402"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="414"/>
+        <location filename="../window.py" line="416"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="417"/>
+        <location filename="../window.py" line="419"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="420"/>
+        <location filename="../window.py" line="422"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="424"/>
+        <location filename="../window.py" line="426"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="430"/>
+        <location filename="../window.py" line="432"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="435"/>
+        <location filename="../window.py" line="437"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="438"/>
+        <location filename="../window.py" line="440"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="439"/>
+        <location filename="../window.py" line="441"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="441"/>
+        <location filename="../window.py" line="443"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="447"/>
+        <location filename="../window.py" line="449"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="449"/>
+        <location filename="../window.py" line="451"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="452"/>
+        <location filename="../window.py" line="454"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="512"/>
+        <location filename="../window.py" line="514"/>
         <source>Not changed: %1</source>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="582"/>
+        <location filename="../window.py" line="586"/>
         <source>The model is far from the axis</source>
         <translation>模型离轴太远</translation>
     </message>
     <message>
-        <location filename="../window.py" line="585"/>
+        <location filename="../window.py" line="589"/>
         <source>%1 lies %2 from the axis and is %3 across: beside its orbit it is too small to see. Put the axis point u at the model&apos;s centre, %4? Model &gt; Put u at the model&apos;s centre does it later too.</source>
         <translation>%1 离轴 %2，大小只有 %3：与它的轨道相比，它小得看不见。把轴上的点 u 移到模型中心 %4 吗？以后也可以用“模型 &gt; 把 u 移到模型中心”。</translation>
     </message>
     <message>
-        <location filename="../window.py" line="596"/>
+        <location filename="../window.py" line="600"/>
         <source>Put u at its centre</source>
         <translation>把 u 移到它的中心</translation>
     </message>
     <message>
-        <location filename="../window.py" line="597"/>
+        <location filename="../window.py" line="601"/>
         <source>Keep u</source>
         <translation>保留 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="610"/>
+        <location filename="../window.py" line="614"/>
         <source>freerot conventions</source>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="669"/>
+        <location filename="../window.py" line="673"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="681"/>
+        <location filename="../window.py" line="685"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
