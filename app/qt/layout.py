@@ -345,6 +345,7 @@ class LayoutPolicy:
         # After the layout that the docks' new sizes ask for, which comes at a later turn.
         self._resized.start()
         docks = self._docks()
+        given = False
         for name, asked in self._asked.items():
             dock = docks[name]
             panel = panel_of(dock)
@@ -357,6 +358,11 @@ class LayoutPolicy:
                 most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
                 better = min(asked + short, round(most))
                 self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
+                given = True
+        layout = self.window.layout()
+        if given and layout is not None:
+            # Laid out now, not at a later turn: once settled, what is measured is what shows.
+            layout.activate()
 
     def _fit_tabs(self) -> None:
         fit_tab_titles(self.window, list(self._docks().values()))
