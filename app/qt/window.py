@@ -164,15 +164,18 @@ class MainWindow(QMainWindow):
         #: The question asked when an opened model lies far from the axis, while it waits.
         self.far_model_question: QMessageBox | None = None
 
-        self.axis_editor = AxisEditor(state)
-        self.angle_control = AngleControl(state, self.animator)
-        self.matrix_panel = MatrixPanel(state)
-        self.frame_panel = FramePanel(state)
-        self.steps_panel = StepsPanel(state, self.step_player)
-        self.errata_panel = ErrataPanel(state)
-        self.compare_panel = ComparePanel(state, self.library.points)
-        self.practice_panel = PracticePanel(state)
-        self.plane_panel = PlanePanel(state)
+        # Built inside the window, not as windows of their own: a panel on its own is drawn
+        # at once, and one in a window being built only once it can be seen, so that the
+        # tabs behind others (Compare's timings, the errata's formulas) cost nothing at start.
+        self.axis_editor = AxisEditor(state, self)
+        self.angle_control = AngleControl(state, self.animator, self)
+        self.matrix_panel = MatrixPanel(state, self)
+        self.frame_panel = FramePanel(state, parent=self)
+        self.steps_panel = StepsPanel(state, self.step_player, self)
+        self.errata_panel = ErrataPanel(state, self)
+        self.compare_panel = ComparePanel(state, self.library.points, self)
+        self.practice_panel = PracticePanel(state, parent=self)
+        self.plane_panel = PlanePanel(state, parent=self)
         controls = QWidget()
         controls_layout = QVBoxLayout(controls)
         controls_layout.setSpacing(2 * controls.fontMetrics().height())

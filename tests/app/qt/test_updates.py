@@ -168,6 +168,10 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
 def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
     from PySide6.QtCore import QEvent, QObject
 
+    # The docks are sized for the screen a few tenths of a second after the show, and the
+    # tab titles fitted 0.1 s after that: only then is the window quiet.
+    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
+    qtbot.wait(300)
     _settle(qtbot)
     requests = []
 
