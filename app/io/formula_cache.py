@@ -18,6 +18,7 @@ import json
 import os
 import stat
 import tempfile
+import time
 from pathlib import Path
 
 from app.scene.formulas import render_formula
@@ -26,6 +27,8 @@ from app.scene.formulas import render_formula
 FORMAT = 1
 #: The folder is pruned to three quarters of this when a write finds it holds more.
 MAX_FILES = 2000
+#: A part older than this was left by a write that was killed.
+STALE_SECONDS = 60.0
 #: No formula image comes near this; a bigger file is not one this module wrote.
 MAX_BYTES = 4 * 1024 * 1024
 _PNG_START = b"\x89PNG\r\n\x1a\n"
@@ -40,11 +43,6 @@ def keep_in(folder: Path | None) -> None:
     global _folder, _pruned
     _folder = folder
     _pruned = False
-
-
-def folder() -> Path | None:
-    """Where the images are kept, or None."""
-    return _folder
 
 
 def formula_png(latex: str, points: float = 14.0, colour: str = "#000000", dpi: int = 96) -> bytes:
@@ -111,24 +109,33 @@ def _write(path: Path, png: bytes) -> None:
         prune(path.parent)
 
 
-def prune(folder: Path, limit: int = MAX_FILES) -> int:
+def prune(folder: Path, limit: int = MAX_FILES, now: float | None = None) -> int:
     """Remove the least recently written images when ``folder`` holds more than ``limit``.
+
+    Parts that a killed write left (``.*.part``, older than a minute) go too.
 
     Returns
     -------
     removed : int
         How many files were removed.
     """
+    now = time.time() if now is None else now
+    removed = 0
     try:
-        entries = [
-            entry
-            for entry in os.scandir(folder)
-            if entry.name.endswith(".png") and entry.is_file(follow_symlinks=False)
-        ]
+        entries = [entry for entry in os.scandir(folder) if entry.is_file(follow_symlinks=False)]
     except OSError:
         return 0
+    for entry in entries:
+        if entry.name.startswith(".") and entry.name.endswith(".part"):
+            try:
+                if now - entry.stat(follow_symlinks=False).st_mtime > STALE_SECONDS:
+                    os.unlink(entry.path)
+                    removed += 1
+            except OSError:
+                continue
+    entries = [entry for entry in entries if entry.name.endswith(".png")]
     if len(entries) <= limit:
-        return 0
+        return removed
     times: list[tuple[float, str]] = []
     for entry in entries:
         try:
@@ -136,7 +143,6 @@ def prune(folder: Path, limit: int = MAX_FILES) -> int:
         except OSError:
             continue
     times.sort()
-    removed = 0
     for _, name in times[: len(times) - limit * 3 // 4]:
         try:
             os.unlink(name)

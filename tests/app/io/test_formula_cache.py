@@ -102,3 +102,12 @@ def test_without_a_folder_nothing_is_written(tmp_path, monkeypatch):
     formula_cache.keep_in(None)
     assert formula_cache.formula_png(LATEX).startswith(b"\x89PNG")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_part_a_killed_write_left_is_removed_once_stale(tmp_path):
+    stale, fresh = tmp_path / ".abc.part", tmp_path / ".def.part"
+    for path in (stale, fresh):
+        path.write_bytes(b"\x89PNG half")
+    os.utime(stale, (1000, 1000))
+    assert formula_cache.prune(tmp_path, now=1000 + formula_cache.STALE_SECONDS + 1) == 1
+    assert not stale.exists() and fresh.exists()
