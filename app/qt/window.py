@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import functools
 import sys
-from pathlib import Path
 
 from PySide6.QtCore import (
     QT_TRANSLATE_NOOP,
@@ -36,6 +35,7 @@ from pyvistaqt import QtInteractor
 
 from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
+from app.core.safe_read import display_name
 from app.io import formula_cache, models
 from app.qt import colours, i18n, keyboard_access, theme
 from app.qt.about import add_about_action, formula_folder, set_up_application
@@ -593,13 +593,15 @@ class MainWindow(QMainWindow):
                     "small to see. Put the axis point u at the model's centre, %4? "
                     "Model > Put u at the model's centre does it later too."
                 ),
-                Path(str(path)).name,
+                display_name(str(path)),
                 f"{place.distance:.4g}",
                 f"{2 * place.radius:.3g}",
                 vector(place.centre, 3),
             ),
             parent=self,
         )
+        # A file's name is text, never markup to render.
+        box.setTextFormat(Qt.TextFormat.PlainText)
         move = box.addButton(self.tr("Put u at its centre"), QMessageBox.ButtonRole.AcceptRole)
         box.addButton(self.tr("Keep u"), QMessageBox.ButtonRole.RejectRole)
         box.setDefaultButton(move)

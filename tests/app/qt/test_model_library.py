@@ -215,9 +215,9 @@ def test_a_file_whose_name_is_not_utf8_opens_once(window, qtbot, tmp_path, messa
     assert window.library.holds(path)
 
 
-def far_part(tmp_path):
+def far_part(tmp_path, name="far part.stl"):
     # A unit cube 3000 from the origin, as CAD parts often are: 2449 from the fixture's axis.
-    path = tmp_path / "far part.stl"
+    path = tmp_path / name
     pv.Cube(center=(3000.0, 0.0, 0.0)).triangulate().save(path)
     return path
 
@@ -266,3 +266,16 @@ def test_a_model_near_the_axis_asks_nothing(window, qtbot, tmp_path, messages):
     qtbot.wait(200)
     assert window.far_model_question is None
     assert window.state.lesson.point == pytest.approx((0.2, 0.0, 0.0))
+
+
+def test_the_far_model_question_shows_a_name_as_text_never_as_markup(
+    window, qtbot, tmp_path, messages
+):
+    name = "<b>bold<i><img src='passwd'>.stl"
+    load(window, qtbot, far_part(tmp_path, name))
+    qtbot.waitUntil(lambda: window.far_model_question is not None, timeout=2000)
+    question = window.far_model_question
+    assert question.textFormat() == Qt.TextFormat.PlainText
+    assert question.text().startswith(name + " lies 2449 from the axis")
+    question.reject()
+    qtbot.waitUntil(lambda: window.far_model_question is None, timeout=2000)
