@@ -22,6 +22,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
 from app.qt import colours, file_dialogs
+from app.qt.controls.common import plain_message
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
 from app.qt.state import RotationState
@@ -309,8 +310,9 @@ class LessonDocument(QObject):
             | QMessageBox.StandardButton.Discard
             | QMessageBox.StandardButton.Cancel
         )
-        return QMessageBox.question(
+        return plain_message(
             self.window,
+            QMessageBox.Icon.Question,
             self.tr("Unsaved changes"),
             tr_args(self.tr("Save the changes to %1?"), self.name),
             buttons,
@@ -318,4 +320,4 @@ class LessonDocument(QObject):
         )
 
     def _show_error(self, title: str, message: str) -> None:
-        QMessageBox.warning(self.window, title, message)
+        plain_message(self.window, QMessageBox.Icon.Warning, title, message)

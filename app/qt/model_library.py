@@ -25,6 +25,7 @@ from app.core.placement import Vertices, vertices_of
 from app.io import models
 from app.io.models import ModelLoadError
 from app.qt import file_dialogs
+from app.qt.controls.common import plain_message
 from app.qt.i18n import tr_args
 from app.qt.loader import ModelLoader
 from app.qt.state import RotationState
@@ -275,7 +276,9 @@ class ModelLibrary(ModelLoader):
         )
 
     def _show_error(self, message: str) -> None:
-        QMessageBox.warning(self.window, self.tr("The model cannot be opened"), message)
+        plain_message(
+            self.window, QMessageBox.Icon.Warning, self.tr("The model cannot be opened"), message
+        )
 
 
 def thumbnail(name: str, size: tuple[int, int] = (220, 165)) -> QPixmap:

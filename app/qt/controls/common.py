@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (
     QFrame,
     QGridLayout,
     QLabel,
+    QMessageBox,
     QPushButton,
     QSizePolicy,
     QWidget,
@@ -395,3 +396,22 @@ class MatrixView(QFrame):
         super().changeEvent(event)
         if event.type() == QEvent.Type.PaletteChange and self._shaded[0]:
             self.highlight(*self._shaded)
+
+
+def plain_message(
+    parent: QWidget | None,
+    icon: QMessageBox.Icon,
+    title: str,
+    text: str,
+    buttons: QMessageBox.StandardButton = QMessageBox.StandardButton.Ok,
+    default: QMessageBox.StandardButton = QMessageBox.StandardButton.NoButton,
+) -> QMessageBox.StandardButton:
+    """Ask or tell in a modal message box whose text is shown as written; the button chosen.
+
+    QMessageBox's static functions take text that looks like markup as rich text: a
+    file named ``<img src=…>.stl`` in a message would be rendered, and its image read.
+    """
+    box = QMessageBox(icon, title, text, buttons, parent)
+    box.setTextFormat(Qt.TextFormat.PlainText)
+    box.setDefaultButton(default)
+    return QMessageBox.StandardButton(box.exec())

@@ -116,3 +116,33 @@ def test_presentation_mode_reduces_the_window_and_esc_leaves(window, qtbot, acti
     assert "caption" not in window.scene.actors
     assert window.steps_panel.list.isVisibleTo(window.steps_panel)
     assert {name for name, dock in window.docks.items() if dock.isVisible()} == visible_before
+
+
+@pytest.mark.parametrize("kind", ["lesson", "model"])
+def test_a_name_that_looks_like_markup_is_shown_as_text_in_the_error(window, qtbot, tmp_path, kind):
+    from PySide6.QtCore import QTimer
+    from PySide6.QtWidgets import QApplication
+
+    # Rich text would render the name and read the image it names.
+    name = "<b>bold<i><img src='picture.png'>" + (".json" if kind == "lesson" else ".stl")
+    path = tmp_path / name
+    path.write_text("not a lesson" if kind == "lesson" else "not an stl at all" * 10)
+    seen = []
+
+    def read_the_box():
+        box = QApplication.activeModalWidget()
+        if not isinstance(box, QMessageBox):
+            QTimer.singleShot(50, read_the_box)
+            return
+        seen.append((box.textFormat(), box.text()))
+        box.accept()
+
+    QTimer.singleShot(50, read_the_box)
+    if kind == "lesson":
+        window.document.open(str(path))
+    else:
+        window.library.open_model(str(path))
+    qtbot.waitUntil(lambda: bool(seen), timeout=20000)
+    ((text_format, text),) = seen
+    assert text_format == Qt.TextFormat.PlainText
+    assert name in text

@@ -254,15 +254,16 @@ def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate, drawn):
     assert window.state.lesson.step == 1
 
 
-def test_the_teaching_panels_are_docked_as_tabs(window):
+def test_the_teaching_panels_are_docked_as_tabs(window, drawn):
     tabs = window.tabifiedDockWidgets(window.docks["steps"])
     assert {window.docks[name] for name in ("frame", "errata", "practice")} <= set(tabs)
     assert window.docks["compare"] in window.tabifiedDockWidgets(window.docks["matrix"])
+    assert not window.compare_panel.comparisons, "a tab behind another is not computed"
     window.docks["compare"].raise_()
     QApplication.processEvents()
     assert window.compare_panel.comparisons, "the comparison is computed once shown"
     window.state.set_angle(12.0)
-    QApplication.processEvents()
+    drawn(window.compare_panel.updates)
     closed_form = next(r for r in window.compare_panel.comparisons if r.method == "closed_form")
     expected = fr.transform_about_axis(window.state.axis, 12.0, degrees=True)
     np.testing.assert_allclose(closed_form.matrix, expected, atol=1e-15)
