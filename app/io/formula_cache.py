@@ -16,11 +16,11 @@ from __future__ import annotations
 import hashlib
 import json
 import os
-import stat
 import tempfile
 import time
 from pathlib import Path
 
+from app.core.safe_read import FileRefused, read_capped
 from app.scene.formulas import render_formula
 
 #: Part of every key: raise it when the way images are drawn changes.
@@ -78,11 +78,9 @@ def _key(latex: str, points: float, colour: str, dpi: int) -> str:
 
 def _read(path: Path) -> bytes | None:
     try:
-        status = path.stat()
-        if not stat.S_ISREG(status.st_mode) or status.st_size > MAX_BYTES:
-            return None
-        data = path.read_bytes()
-    except OSError:
+        # Not a FIFO, a folder or a file too large for an image, even one swapped in.
+        data = read_capped(path, MAX_BYTES)
+    except FileRefused:
         return None
     # A whole PNG, as this module writes it: anything else is set again.
     if data.startswith(_PNG_START) and data.endswith(_PNG_END):

@@ -498,19 +498,32 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
 FLAT_SHARE = 1e-12
 #: So many faces are looked at first: in any real model one of them has an area.
 _FIRST_FACES = 64
+#: The rest are looked at so many at a time, so that 40 million faces take no 3 GiB of corners.
+_FACES_AT_A_TIME = 1 << 16
 
 
 def _without_area(points: np.ndarray, triangles: np.ndarray) -> bool:
     """Whether every triangle is flat: its corners at one point or on one line."""
     # The first faces decide for any real model; only a flat start costs a look at all.
-    for faces in (triangles[:_FIRST_FACES], triangles):
-        corners = points[faces]
-        every = corners.reshape(-1, 3)
-        size = float(np.max(every.max(axis=0) - every.min(axis=0)))
-        doubled = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-        if float(np.abs(doubled).max()) > FLAT_SHARE * size**2:
+    if _has_area(points[triangles[:_FIRST_FACES]]):
+        return False
+    least = FLAT_SHARE * float(np.max(points.max(axis=0) - points.min(axis=0))) ** 2
+    for start in range(_FIRST_FACES, len(triangles), _FACES_AT_A_TIME):
+        if _has_area(points[triangles[start : start + _FACES_AT_A_TIME]], least):
             return False
     return True
+
+
+def _has_area(corners: np.ndarray, least: float | None = None) -> bool:
+    """Whether a face of ``corners``, shape (M, 3, 3), has a doubled area above ``least``.
+
+    By default ``least`` is :data:`FLAT_SHARE` of the corners' own size squared.
+    """
+    if least is None:
+        every = corners.reshape(-1, 3)
+        least = FLAT_SHARE * float(np.max(every.max(axis=0) - every.min(axis=0))) ** 2
+    doubled = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    return bool(len(corners)) and float(np.abs(doubled).max()) > least
 
 
 def read_mesh(path: str | os.PathLike[str]) -> pv.PolyData:

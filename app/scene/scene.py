@@ -246,13 +246,13 @@ class Scene:
     def __init__(self, plotter: pv.BasePlotter) -> None:
         self.plotter = plotter
         self.actors: dict[str, pv.Actor] = {}
-        #: Every label, placed on the screen after projection at each render.
         # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
         # keeps the near plane at least a thousandth of the far one, which then lies
         # between the camera and the model, and the model is not drawn. A hundred
         # thousandth keeps such a model in view; the usual scene's near plane comes from
         # its bounds, not from this.
         plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
+        #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
         self.labels.avoid = self._model_surface
