@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QAction, QKeyEvent, QKeySequence
 from PySide6.QtWidgets import (
     QApplication,
@@ -30,6 +30,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.qt.controls.updates import on_screen
+from app.qt.focus_keys import FocusKeyFilter
 
 NEXT_PANE = "F6"
 PREVIOUS_PANE = "Shift+F6"
@@ -59,7 +60,7 @@ def is_tab_stop(widget: QWidget, window: QWidget) -> bool:
     return dock is None or on_screen(dock)
 
 
-class FocusCycle(QObject):
+class FocusCycle(FocusKeyFilter):
     """F6 and Shift+F6 between the panes, and a Tab that skips what cannot be seen.
 
     Parameters
@@ -93,15 +94,6 @@ class FocusCycle(QObject):
         self.previous_action.triggered.connect(lambda: self.move(-1))
         for action in (self.next_action, self.previous_action):
             window.addAction(action)
-        application = QApplication.instance()
-        if application is not None:
-            application.installEventFilter(self)
-
-    def detach(self) -> None:
-        """Stop watching the keys, as the window closes."""
-        application = QApplication.instance()
-        if application is not None:
-            application.removeEventFilter(self)
 
     def panes(self) -> list[QWidget]:
         """The scene, then the content of each open dock, in F6's order."""
@@ -131,25 +123,20 @@ class FocusCycle(QObject):
         pane.setFocus(Qt.FocusReason.OtherFocusReason)
         return pane
 
-    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+    def key_press(self, watched: QWidget, event: QKeyEvent) -> bool:
         """Take Tab and Shift+Tab in the window, to skip the controls of hidden tabs."""
-        if event.type() != QEvent.Type.KeyPress or not isinstance(event, QKeyEvent):
-            return False
         if event.key() not in _TABS:
             return False
         if event.modifiers() & (
             Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.AltModifier
         ):
             return False
-        focus = QApplication.focusWidget()
-        if focus is None or watched is not focus or focus.window() is not self._window:
-            return False
-        if _takes_tab(focus):
+        if watched.window() is not self._window or _takes_tab(watched):
             return False
         forward = event.key() == Qt.Key.Key_Tab and not (
             event.modifiers() & Qt.KeyboardModifier.ShiftModifier
         )
-        target = self.next_stop(focus, forward)
+        target = self.next_stop(watched, forward)
         if target is None:
             return False
         reason = Qt.FocusReason.TabFocusReason if forward else Qt.FocusReason.BacktabFocusReason

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from PySide6.QtCore import QEvent, QObject, Qt, QTimer
+from PySide6.QtCore import Qt, QTimer
 from PySide6.QtGui import QKeyEvent
-from PySide6.QtWidgets import QAbstractSpinBox, QApplication, QLineEdit, QWidget
+from PySide6.QtWidgets import QAbstractSpinBox, QLineEdit, QWidget
+
+from app.qt.focus_keys import FocusKeyFilter
 
 #: The blank keys and the colour each blanks the scene to.
 BLANK_KEYS = {
@@ -30,7 +32,7 @@ def in_text_field(widget: QWidget | None) -> bool:
     return isinstance(widget, (QLineEdit, QAbstractSpinBox))
 
 
-class KeyboardFocus(QObject):
+class KeyboardFocus(FocusKeyFilter):
     """Watches the keys pressed in one window.
 
     Parameters
@@ -49,28 +51,16 @@ class KeyboardFocus(QObject):
         self._window = window
         self._scene = scene
         self._blank = blank
-        application = QApplication.instance()
-        if application is not None:
-            application.installEventFilter(self)
 
-    def detach(self) -> None:
-        """Stop watching, as the window closes."""
-        application = QApplication.instance()
-        if application is not None:
-            application.removeEventFilter(self)
-
-    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+    def key_press(self, watched: QWidget, event: QKeyEvent) -> bool:
         """Hand the keys back after Enter in a field; blank on B, ".", W and ","."""
-        if event.type() != QEvent.Type.KeyPress or not isinstance(event, QKeyEvent):
+        if watched.window() is not self._window:
             return False
-        if not isinstance(watched, QWidget) or watched.window() is not self._window:
-            return False
-        focus = QApplication.focusWidget()
-        if event.key() in _ENTER and in_text_field(focus):
+        if event.key() in _ENTER and in_text_field(watched):
             # After the field has taken the Enter and applied its value.
             QTimer.singleShot(0, self._give_keys_to_scene)
             return False
-        if watched is not focus or in_text_field(focus):
+        if in_text_field(watched):
             return False
         if event.modifiers() & ~Qt.KeyboardModifier.KeypadModifier:
             return False
