@@ -32,18 +32,29 @@ def _centred(mesh: pv.PolyData, radius: float = 1.0) -> pv.PolyData:
     return mesh
 
 
+def _bundled(name: str) -> pv.PolyData:
+    """One of the PLY files that ship inside pyvista, read with VTK's own reader.
+
+    ``pyvista.examples`` would read the same file, but importing it and
+    ``pv.read``'s reader classes costs about 30 ms of every start for a file of
+    2,452 triangles.
+    """
+    from vtkmodules.vtkIOPLY import vtkPLYReader
+
+    reader = vtkPLYReader()
+    reader.SetFileName(str(Path(pv.__file__).parent / "examples" / name))
+    reader.Update()
+    return pv.wrap(reader.GetOutput())
+
+
 def airplane() -> pv.PolyData:
     """Pyvista's bundled airplane."""
-    from pyvista import examples
-
-    return _centred(examples.load_airplane())
+    return _centred(_bundled("airplane.ply"))
 
 
 def ant() -> pv.PolyData:
     """Pyvista's bundled ant."""
-    from pyvista import examples
-
-    return _centred(examples.load_ant())
+    return _centred(_bundled("ant.ply"))
 
 
 # Opposite faces of a die add up to 7.

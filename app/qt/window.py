@@ -697,6 +697,7 @@ class MainWindow(QMainWindow):
         if getattr(self.plotter, "_closed", True):
             return
         self.layout_policy.settle()
+        self.handles.realize()
         window = self.plotter.render_window
         # The show has drawn the first frame already; each frame more is a start's 25 ms.
         if window is not None and window.GetNeverRendered():

@@ -68,8 +68,41 @@ class AxisHandles:
         self._point: Vector = (0.0, 0.0, 0.0)
         self._direction: Vector = (0.0, 0.0, 1.0)
         self._shown: tuple[object, ...] = ()
-        self.point_widget = self._handle(self._moved_point)
-        self.tip_widget = self._handle(self._moved_tip)
+        self._lesson: Lesson | None = None
+        self._size = 0.07
+        self._widgets: tuple[Any, Any] | None = None
+
+    def realize(self) -> None:
+        """Make the two VTK sphere widgets, where the last lesson shown puts them.
+
+        A VTK widget switched on before its window has a GL context makes pyvistaqt
+        build one off screen for it, 28 ms of every start, and the widgets' module
+        costs as much again; so the window makes them after its first frame. Asking
+        for a widget makes them at once.
+        """
+        if self._widgets is not None:
+            return
+        interactor = getattr(self.plotter.iren, "interactor", None)
+        # Each widget switched on draws a frame of its own: draw once, with both.
+        if interactor is not None:
+            interactor.EnableRenderOff()
+        try:
+            self._widgets = (self._handle(self._moved_point), self._handle(self._moved_tip))
+            self._place()
+        finally:
+            if interactor is not None:
+                interactor.EnableRenderOn()
+        self.plotter.render()
+
+    @property
+    def point_widget(self) -> Any:
+        """The VTK sphere widget at u."""
+        return self.widgets[0]
+
+    @property
+    def tip_widget(self) -> Any:
+        """The VTK sphere widget at the tip u + L·c."""
+        return self.widgets[1]
 
     def _handle(self, on_drag: Callable[[Vector], None]) -> Any:
         """One sphere widget that calls ``on_drag`` with its centre at every move."""
@@ -84,9 +117,11 @@ class AxisHandles:
         )
 
     @property
-    def widgets(self) -> tuple[object, object]:
+    def widgets(self) -> tuple[Any, Any]:
         """The VTK sphere widgets at u and at the tip."""
-        return self.point_widget, self.tip_widget
+        self.realize()
+        assert self._widgets is not None
+        return self._widgets
 
     def footprint(self) -> list[tuple[np.ndarray, float]]:
         """The shown handles as spheres, (centre in the world, shape (3,), radius) each.
@@ -95,7 +130,7 @@ class AxisHandles:
         """
         return [
             (np.array(widget.GetCenter(), dtype=np.float64), float(widget.GetRadius()))
-            for widget in (self.point_widget, self.tip_widget)
+            for widget in self._widgets or ()
             if widget.GetEnabled()
         ]
 
@@ -105,26 +140,35 @@ class AxisHandles:
         if key == self._shown:
             return  # an angle change moves nothing here
         self._shown = key
+        self._lesson = lesson
         axis = lesson.axis
         self._point = (float(axis.point[0]), float(axis.point[1]), float(axis.point[2]))
         c = axis.direction
         self._direction = (float(c[0]), float(c[1]), float(c[2]))
         if place is not None:
             self.length = 0.9 * place.radius
-        size = 0.07 * (place.radius if place is not None else 1.0)
-        tip = axis.point + self.length * c
-        for widget, centre in ((self.point_widget, axis.point), (self.tip_widget, tip)):
-            widget.SetRadius(size)
-            widget.SetCenter(*centre)
-            # The handles belong to the axis at rest: during the steps it is carried away.
-            widget.SetEnabled(int(self.enabled and lesson.step == 0))
+        self._size = 0.07 * (place.radius if place is not None else 1.0)
+        self._place()
 
     def set_enabled(self, enabled: bool, lesson: Lesson) -> None:
         """Show or hide the handles."""
         self.enabled = enabled
         self._shown = ()
-        for widget in self.widgets:
-            widget.SetEnabled(int(enabled and lesson.step == 0))  # type: ignore[attr-defined]
+        self._lesson = lesson
+        for widget in self._widgets or ():
+            widget.SetEnabled(int(enabled and lesson.step == 0))
+
+    def _place(self) -> None:
+        if self._widgets is None:
+            return
+        point = np.array(self._point)
+        tip = point + self.length * np.array(self._direction)
+        # The handles belong to the axis at rest: during the steps it is carried away.
+        at_rest = self._lesson is None or self._lesson.step == 0
+        for widget, centre in zip(self._widgets, (point, tip), strict=True):
+            widget.SetRadius(self._size)
+            widget.SetCenter(*centre)
+            widget.SetEnabled(int(self.enabled and at_rest))
 
     def _moved_point(self, centre: Vector) -> None:
         """U was dragged: the axis moves with it and keeps its direction."""

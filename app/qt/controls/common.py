@@ -6,6 +6,7 @@ import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import QEvent, QObject, QSize, Qt
 from PySide6.QtGui import (
+    QEnterEvent,
     QFont,
     QFontDatabase,
     QKeyEvent,
@@ -95,10 +96,17 @@ class FixedLabel(QLabel):
     ----------
     sample : str
         A text at least as large as the usual ones, such as ``"−0.0000"``.
+    font : QFont, optional
+        The label's type, set before its size is taken (setting it after would
+        size the label twice more).
     """
 
-    def __init__(self, sample: str, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, sample: str, parent: QWidget | None = None, font: QFont | None = None
+    ) -> None:
         super().__init__(sample, parent)
+        if font is not None:
+            self.setFont(font)
         self.sample = sample
         self.setFixedSize(self.sizeHint())
 
@@ -123,6 +131,8 @@ class FixedLabel(QLabel):
     def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
         """Fit again when the font changes, as in presentation mode."""
         super().changeEvent(event)
+        if not hasattr(self, "sample"):
+            return  # the type given to the constructor: the size is taken next
         if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
             # Free the size first: a fixed size holds the old type's hint, and smaller
             # type (presentation on a small projector) must be able to shrink it.
@@ -259,10 +269,8 @@ class MatrixView(QFrame):
         for i in range(rows):
             row = []
             for j in range(columns):
-                cell = FixedLabel(number(-1.0, decimals))
-                cell.setFont(font)
+                cell = FixedLabel(number(-1.0, decimals), font=font)
                 cell.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                cell.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
                 # Only the current entry is a Tab stop; the arrows reach the others.
                 cell.setFocusPolicy(
                     Qt.FocusPolicy.StrongFocus if (i, j) == (0, 0) else Qt.FocusPolicy.ClickFocus
@@ -273,6 +281,29 @@ class MatrixView(QFrame):
                 row.append(cell)
             self.cells.append(row)
         self.set_name(name)
+
+    def enterEvent(self, event: QEnterEvent) -> None:  # noqa: N802 - Qt's name
+        """Let the mouse select the entries' text, from the moment it comes over the matrix.
+
+        A label that can be selected costs a text control of its own: 9 ms of every
+        start for the window's 194 entries, most of which no one ever selects. The
+        pointer crosses the matrix's margin before any entry, and Qt tells the matrix
+        of each entry the pointer enters, so the flag is set before the first press.
+        """
+        super().enterEvent(event)
+        self.make_selectable()
+
+    def make_selectable(self) -> None:
+        """Let the mouse select the text of every entry."""
+        selectable = Qt.TextInteractionFlag.TextSelectableByMouse
+        if self.cells[0][0].textInteractionFlags() == selectable:
+            return
+        for row in self.cells:
+            for cell in row:
+                # Qt sets a selectable label's focus policy; the matrix keeps its own.
+                policy = cell.focusPolicy()
+                cell.setTextInteractionFlags(selectable)
+                cell.setFocusPolicy(policy)
 
     def set_name(self, name: str) -> None:
         """Call the matrix ``name`` for a screen reader, and each entry by its row and column."""

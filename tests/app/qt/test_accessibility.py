@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import shiboken6
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPoint, Qt
 from PySide6.QtGui import QAccessible, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractButton,
@@ -356,3 +356,22 @@ def test_the_axis_point_and_the_orbit_point_are_set_by_keys_alone(state, qtbot):
     QTimer.singleShot(0, lambda: type_into_dialog(lambda d: d.reject()))
     assert not editor.ask_orbit_point()
     assert state.lesson.orbit_point is None
+
+
+def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(qtbot):
+    view = MatrixView(2, 2, name="S")
+    qtbot.addWidget(view)
+    view.set_matrix(np.array([[0.25, -1.0], [0.5, 2.0]]))
+    view.show()
+    qtbot.waitExposed(view)
+    cell = view.cells[1][0]
+    qtbot.mouseMove(view, QPoint(2, 2))
+    qtbot.mouseMove(cell, cell.rect().center())
+    qtbot.waitUntil(
+        lambda: cell.textInteractionFlags() == Qt.TextInteractionFlag.TextSelectableByMouse
+    )
+    qtbot.mouseDClick(cell, Qt.MouseButton.LeftButton, pos=cell.rect().center())
+    assert cell.selectedText() == "5000", "a double click selects the word under it"
+    # Selecting takes no Tab stop: the matrix is still one, at its current entry.
+    stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
+    assert stops == [view.current_cell()]
