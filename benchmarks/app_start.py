@@ -4,7 +4,11 @@ Start to first frame: from starting the process until the window has drawn its
 first frame of the scene (the airplane), both at 1600x1000. The window starts as
 ``run_app`` starts it, with its formula images kept in a folder of the run's own:
 the rounds find the images of the run before, as every start but a user's first
-does, and the first start is timed apart with an empty folder each round. Memory:
+does, and the first start is timed apart with an empty folder each round. The
+app's modules load from their compiled bytecode, as an installed app's do (pip
+compiles them at install, and a source checkout writes them at its first run):
+the rounds run without PYTHONDONTWRITEBYTECODE, which some shells set, and
+which would have every start compile freerot's sources again (0.1 s). Memory:
 the resident set after each has loaded the same 1 M-triangle STL and drawn it.
 Run under scripts/headless (Xvfb, Mesa's llvmpipe here).
 """
@@ -99,6 +103,13 @@ application.exec()
 )
 
 
+def _environment() -> dict[str, str]:
+    """The rounds' environment: the checkout on the path, and bytecode kept as a user's is."""
+    environment = dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+    environment.pop("PYTHONDONTWRITEBYTECODE", None)
+    return environment
+
+
 def _run(script: str, *arguments: str) -> tuple[float, float]:
     start = time.perf_counter()
     done = subprocess.run(
@@ -106,7 +117,7 @@ def _run(script: str, *arguments: str) -> tuple[float, float]:
         check=True,
         capture_output=True,
         text=True,
-        env=dict(os.environ, PYTHONPATH=str(Path(__file__).resolve().parents[1])),
+        env=_environment(),
     )
     return time.perf_counter() - start, float(done.stdout.split()[-1])
 
@@ -118,9 +129,10 @@ def _compare(
     app: list[float] = []
     bare: list[float] = []
     with tempfile.TemporaryDirectory() as kept:
-        # A start before the rounds fills the folder, as the user's first start did.
-        if not first:
-            _run(APP, kept, *arguments)
+        # A start before the rounds fills the folder, as the user's first start did (the
+        # first-start rounds use empty folders of their own), and writes the bytecode that
+        # pip would have written at install.
+        _run(APP, kept, *arguments)
         for index in range(ROUNDS):
             order = ((APP, app), (BARE, bare))
             for script, values in order if index % 2 == 0 else reversed(order):
