@@ -30,9 +30,11 @@ class FocusKeyFilter(QObject):
     def __init__(self, parent: QObject) -> None:
         super().__init__(parent)
         self._watched: QWidget | None = None
+        self._following = False
         application = QApplication.instance()
         if isinstance(application, QApplication):
             application.focusChanged.connect(self._follow)
+            self._following = True
             self._follow(None, application.focusWidget())
 
     @property
@@ -41,10 +43,11 @@ class FocusKeyFilter(QObject):
         return self._watched
 
     def detach(self) -> None:
-        """Stop following the focus."""
+        """Stop following the focus; a second call does nothing."""
         application = QApplication.instance()
-        if isinstance(application, QApplication):
+        if self._following and isinstance(application, QApplication):
             application.focusChanged.disconnect(self._follow)
+        self._following = False
         self._follow(None, None)
 
     def key_press(self, watched: QWidget, event: QKeyEvent) -> bool:

@@ -49,6 +49,7 @@ def test_the_filter_follows_the_focus_and_sees_no_other_widget(qtbot, activate):
     # The field with the focus has events of its own, such as its cursor's blinking.
     assert set(keys.seen) <= {second}, "it saw events of widgets without the focus"
     keys.detach()
+    keys.detach()
     assert keys.watched is None
     qtbot.keyClick(second, Qt.Key.Key_A)
     assert keys.keys[-1] == (first, Qt.Key.Key_B)
