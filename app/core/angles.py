@@ -99,7 +99,9 @@ def _mark(
     visible: bool,
 ) -> AngleMark:
     points = arc(centre, axis, start, sweep, radius)
-    middle = arc(centre, axis, start, sweep / 2, 1.18 * radius)[-1]
+    half = sweep / 2
+    # The end of an arc of half the sweep, without the arc's other points.
+    middle = centre + 1.18 * radius * (np.cos(half) * start + np.sin(half) * np.cross(axis, start))
     return AngleMark(
         name,
         np.asarray(centre, dtype=np.float64),

@@ -138,6 +138,22 @@ def _spheres(centres: FloatArray, radius: float) -> pv.PolyData:
     return mesh
 
 
+@functools.cache
+def _unit_xz_square() -> pv.PolyData:
+    return pv.Plane(center=(0.0, 0.0, 0.0), direction=(0.0, 1.0, 0.0), i_size=1.0, j_size=1.0)
+
+
+def _xz_square(size: float) -> pv.PolyData:
+    """``pv.Plane``'s square of side ``size`` in the XZ plane about O, scaled by numpy.
+
+    ``pv.Plane`` builds and turns it through VTK's filters, 2.3 ms at each change
+    of the axis.
+    """
+    square = _unit_xz_square().copy()
+    square.points = np.asarray(square.points) * np.float32(size)
+    return square
+
+
 #: Sides of every tube: the orbit, its radius, the coordinates and the guide along Z.
 _TUBE_SIDES = 12
 
@@ -953,10 +969,13 @@ class Scene:
             float(np.linalg.norm(place.arrow_end - u)),
             float(np.linalg.norm(place.centre - u)) + place.radius,
         )
-        plane = pv.Plane(
-            center=(0.0, 0.0, 0.0), direction=(0.0, 1.0, 0.0), i_size=2 * reach, j_size=2 * reach
+        self._replace(
+            "guide_xz",
+            _xz_square(2 * reach),
+            color=self.colours.guide,
+            opacity=0.12,
+            show_edges=False,
         )
-        self._replace("guide_xz", plane, color=self.colours.guide, opacity=0.12, show_edges=False)
         # Wider than the axis arrow and faint, so that the arrow shows inside it once aligned.
         self._replace(
             "guide_z",
@@ -1034,6 +1053,12 @@ class Scene:
         marks = angle_marks(lesson, self._placement)
         for index, (name, mark) in enumerate(marks.items()):
             role = f"arc_{name}"
+            key = f"angle_{index}"
+            if not mark.visible and role in self.actors:
+                # α and β are hidden but in their own steps: a play moves nothing of theirs.
+                for part in (role, f"sector_{name}", f"label_{key}"):
+                    self.actors[part].SetVisibility(False)
+                continue
             # The arc's line, and a faint sector from the centre so that the angle reads
             # at a glance; both keep their meshes and only move their points.
             sector_points = np.vstack((mark.centre[None, :], mark.points))
@@ -1067,7 +1092,6 @@ class Scene:
             for part in (role, f"sector_{name}"):
                 self.actors[part].user_matrix = carried
                 self.actors[part].SetVisibility(mark.visible)
-            key = f"angle_{index}"
             label = self.labels.set(key, mark.label_point, mark.text, self.colours.angles[name], 0)
             self.actors[f"label_{key}"] = label
             self.labels.move(key, carried)

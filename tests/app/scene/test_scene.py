@@ -184,6 +184,18 @@ def test_the_scenes_balls_are_pv_spheres_scaled_and_moved():
     )
 
 
+@pytest.mark.parametrize("size", [0.7, 6.2, 2469.0])
+def test_the_scenes_guide_plane_is_pv_plane_scaled(size):
+    from app.scene.scene import _xz_square
+
+    square = _xz_square(size)
+    reference = pv.Plane(center=(0, 0, 0), direction=(0, 1, 0), i_size=size, j_size=size)
+    np.testing.assert_array_equal(np.asarray(square.faces), np.asarray(reference.faces))
+    np.testing.assert_allclose(square.points, reference.points, rtol=0, atol=1e-6 * size)
+    np.testing.assert_array_equal(square.point_data["Normals"], reference.point_data["Normals"])
+    assert _xz_square(1.0).points.max() == 0.5, "the template is not scaled in place"
+
+
 @pytest.mark.parametrize(
     ("start", "end", "shaft", "tip"),
     [
