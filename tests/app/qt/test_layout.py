@@ -100,8 +100,8 @@ def test_on_a_projector_and_a_laptop_nothing_scrolls_sideways(probe):
     if width not in (1024, 1366):
         pytest.skip("a 1024×768 projector and a 1366×768 laptop")
     assert normal["sideways"] == [], normal
-    # Formula (3) in symbols is three columns of long entries; it alone may scroll.
-    assert set(normal["sideways_in_front"]) <= {"matrix"}, normal["sideways_in_front"]
+    # Formula (3)'s three columns of long entries fold onto two lines each to fit.
+    assert normal["sideways_in_front"] == [], normal["sideways_in_front"]
 
 
 def test_every_tab_reads_whole_on_every_screen(probe):

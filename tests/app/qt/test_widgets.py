@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from PySide6.QtWidgets import QLabel
+from PySide6.QtWidgets import QApplication, QLabel
 
 import freerot as fr
 from app.qt.animation import SPIN, Animator
@@ -156,6 +156,37 @@ def test_matrix_panel_symbols_and_tooltips(qtbot, state):
     terms = fr.closed_form_terms(state.axis.direction, state.lesson.angle, degrees=True)
     rank_one, rest = terms[1, 2]
     assert tip == f"r23 = {number(rank_one)} + {number(rest)} = {number(rank_one + rest)}"
+
+
+@pytest.mark.parametrize("stacked", [True, False])
+def test_matrix_panel_folds_to_its_docks_width_and_unfolds(qtbot, state, stacked):
+    from PySide6.QtWidgets import QScrollArea
+
+    assert symbolic_entry(1, 2, two_lines=True) == (
+        "(1−cos θ)c<sub>2</sub>c<sub>3</sub><br>− sin θ·c<sub>1</sub>"
+    )
+    assert symbolic_entry(0, 0, two_lines=True) == "(1−cos θ)c<sub>1</sub><sup>2</sup><br>+ cos θ"
+    panel = MatrixPanel(state)
+    scroll = QScrollArea()
+    qtbot.addWidget(scroll)
+    scroll.setWidget(panel)
+    scroll.setWidgetResizable(True)
+    panel.set_stacked(stacked)
+    scroll.resize(2400, 900)
+    scroll.show()
+    qtbot.waitExposed(scroll)
+    qtbot.waitUntil(lambda: panel.folds == 0)
+    unfolded = panel.minimumSizeHint().width()
+    bar = scroll.horizontalScrollBar()
+    # Narrower than the panel unfolded, but wide enough for the folded one: no sideways scroll.
+    scroll.resize(round(0.8 * unfolded), 900)
+    qtbot.waitUntil(lambda: panel.folds > 0 and panel.two_line_symbols)
+    QApplication.processEvents()
+    assert bar.maximum() == 0, (panel.folds, panel.minimumSizeHint().width(), scroll.width())
+    assert "<br>" in panel.symbolic_cells[1][2].text()
+    scroll.resize(unfolded + 40, 900)
+    qtbot.waitUntil(lambda: panel.folds == 0)
+    assert not panel.two_line_symbols and "<br>" not in panel.symbolic_cells[1][2].text()
 
 
 def test_matrix_panel_readouts_and_gimbal_lock(qtbot, state):
