@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
 
 from app.core.compare import TITLES, Comparison, compare_methods
 from app.qt.controls.common import MatrixView, heading
+from app.qt.controls.folding import WidthFolds
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -87,18 +88,30 @@ class ComparePanel(QWidget):
         outer.addStretch(1)
         self.comparisons: tuple[Comparison, ...] = ()
         self._shown: tuple[object, ...] = ()
+        self.stacked = False
+        #: Methods a row: four side by side, folded to two, then to one, to fit the dock.
+        self.folds = WidthFolds(self, 2, lambda level: self._arrange())
         self.updates = ShownUpdates(self, state, lambda _: self.refresh())
+
+    @property
+    def methods_per_row(self) -> int:
+        """How many methods stand side by side now."""
+        return 1 if self.stacked else (4, 2, 1)[self.folds.level]
 
     def set_stacked(self, stacked: bool) -> None:
         """The methods one under another, for a narrow side dock, or side by side."""
-        for column, widgets in enumerate(self._columns):
-            for row, widget in enumerate(widgets):
+        self.stacked = stacked
+        self.folds.refit()
+
+    def _arrange(self) -> None:
+        across = self.methods_per_row
+        for index, widgets in enumerate(self._columns):
+            row, column = divmod(index, across)
+            for offset, widget in enumerate(widgets):
                 self.grid.removeWidget(widget)
-                if stacked:
-                    self.grid.addWidget(widget, column * len(widgets) + row, 0)
-                else:
-                    self.grid.addWidget(widget, row, column)
-            self.grid.setColumnStretch(column, 1 if column == 0 or not stacked else 0)
+                self.grid.addWidget(widget, row * len(widgets) + offset, column)
+        for column in range(len(self._columns)):
+            self.grid.setColumnStretch(column, 1 if column < across else 0)
 
     def refresh(self) -> None:
         """Compute every method for the current lesson."""

@@ -5,11 +5,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import shiboken6
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QObject, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, Qt
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import (
-    QAbstractScrollArea,
     QBoxLayout,
     QFormLayout,
     QGridLayout,
@@ -26,6 +24,7 @@ from app.core.lesson import Lesson
 from app.qt import theme
 from app.qt.controls import accessible
 from app.qt.controls.common import FixedLabel, MatrixView, heading, number, vector
+from app.qt.controls.folding import WidthFolds
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
@@ -48,9 +47,6 @@ def substituted_entry(terms: np.ndarray, row: int, column: int) -> str:
     rank_one, rest = terms[row, column]
     return f"{number(rank_one)} + {number(rest)} = {number(rank_one + rest)}"
 
-
-#: What the panel folds, in turn, to fit a narrow dock.
-_FOLDS = ("formula", "readouts")
 
 GIMBAL_LOCK = str(
     QT_TRANSLATE_NOOP(
@@ -77,13 +73,8 @@ class MatrixPanel(QWidget):
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.state = state
-        self.stacked = False
         #: Whether formula (3)'s entries are broken onto two lines, to fit a narrow dock.
         self.two_line_symbols = False
-        #: How far the panel is folded to fit its dock: 0, 1 (formula (3)), 2 (the readouts).
-        self.folds = 0
-        self._unfolded_widths = [0] * len(_FOLDS)
-        self._viewport: QWidget | None = None
         outer = QBoxLayout(QBoxLayout.Direction.LeftToRight, self)
         self.outer = outer
 
@@ -176,79 +167,33 @@ class MatrixPanel(QWidget):
         readouts.addStretch(1)
         outer.addWidget(self.readouts_column)
 
+        #: Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too.
+        self.folds = WidthFolds(self, 2, self._fold)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
-        """Keep the note readable when the theme changes, formula (3) fitted when the type does."""
+        """Keep the note readable when the theme changes."""
         super().changeEvent(event)
-        kind = event.type()
-        if kind == QEvent.Type.PaletteChange:
+        if event.type() == QEvent.Type.PaletteChange:
             self.step_note.setStyleSheet(f"color: {note_colour()};")
-        elif kind in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
-            self._refit_symbols()
-        elif kind == QEvent.Type.ParentChange:
-            self._watch_viewport()
-
-    def _watch_viewport(self) -> None:
-        """Follow the width of the scroll area that holds the panel, which it may outgrow."""
-        if self._viewport is not None and shiboken6.isValid(self._viewport):
-            self._viewport.removeEventFilter(self)
-        parent = self.parentWidget()
-        scroll = parent.parentWidget() if parent is not None else None
-        self._viewport = parent if isinstance(scroll, QAbstractScrollArea) else None
-        if self._viewport is not None:
-            self._viewport.installEventFilter(self)
-        self.fit_symbols()
-
-    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
-        """Fit formula (3) again when the dock's width changes."""
-        if watched is self._viewport and event.type() == QEvent.Type.Resize:
-            self.fit_symbols()
-        return False
 
     def set_stacked(self, stacked: bool) -> None:
         """The numbers, formula (3) and the readouts one under another, for a narrow side dock."""
-        self.stacked = stacked
         self.outer.setDirection(
             QBoxLayout.Direction.TopToBottom if stacked else QBoxLayout.Direction.LeftToRight
         )
-        self._refit_symbols()
+        self.folds.refit()
         self.updateGeometry()
 
-    def fit_symbols(self) -> None:
-        """Fold the panel until it fits its dock's width: formula (3), then the readouts.
+    def _fold(self, level: int) -> None:
+        """Formula (3)'s entries on two lines from level 1, the readouts under their names at 2.
 
-        Three entries of formula (3) of about 25 characters side by side are wider than
-        a 1024×768 projector's side dock, and with R and the readouts beside them, wider
-        than the bottom dock of a 1600-pixel window: either would scroll sideways. The
-        first fold puts each entry on two lines, the second each readout under its
-        name. The width compared is the dock's, not the panel's, since the panel is
-        never narrower than its minimum; the width each fold saved is remembered, so
-        that the panel unfolds once the dock is that wide again.
+        Three entries of about 25 characters side by side are wider than a 1024×768
+        projector's side dock, and R, the formula and the readouts side by side wider
+        than the bottom dock of a 1600-pixel window.
         """
-        if not hasattr(self, "readouts_form"):
-            return  # a change of type or parent while the panel is being built
-        if self._viewport is not None and shiboken6.isValid(self._viewport):
-            available = self._viewport.width()
-        else:
-            available = self.width()
-        while self.folds < len(_FOLDS) and available < self.minimumSizeHint().width():
-            self._unfolded_widths[self.folds] = self.minimumSizeHint().width()
-            self._set_folds(self.folds + 1)
-        while self.folds > 0 and available >= self._unfolded_widths[self.folds - 1]:
-            self._set_folds(self.folds - 1)
-
-    def _refit_symbols(self) -> None:
-        """Fit the panel anew after a change of type or of arrangement, from unfolded."""
-        self._set_folds(0)
-        self.fit_symbols()
-
-    def _set_folds(self, folds: int) -> None:
-        if not hasattr(self, "readouts_form"):
-            return
-        two_lines = folds >= _FOLDS.index("formula") + 1
-        under_names = folds >= _FOLDS.index("readouts") + 1
-        self.folds = folds
+        two_lines = level >= 1
+        under_names = level >= 2
         self.readouts_form.setRowWrapPolicy(
             QFormLayout.RowWrapPolicy.WrapAllRows
             if under_names
@@ -276,7 +221,7 @@ class MatrixPanel(QWidget):
             QBoxLayout.Direction.LeftToRight if compact else QBoxLayout.Direction.TopToBottom
         )
         self.numbers.setSpacing(40 if compact else 6)
-        self._refit_symbols()
+        self.folds.refit()
 
     def essential_height(self) -> int:
         """The height that shows R whole, with its heading and note; M may be scrolled to."""

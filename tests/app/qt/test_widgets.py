@@ -175,17 +175,17 @@ def test_matrix_panel_folds_to_its_docks_width_and_unfolds(qtbot, state, stacked
     scroll.resize(2400, 900)
     scroll.show()
     qtbot.waitExposed(scroll)
-    qtbot.waitUntil(lambda: panel.folds == 0)
+    qtbot.waitUntil(lambda: panel.folds.level == 0)
     unfolded = panel.minimumSizeHint().width()
     bar = scroll.horizontalScrollBar()
     # Narrower than the panel unfolded, but wide enough for the folded one: no sideways scroll.
     scroll.resize(round(0.8 * unfolded), 900)
-    qtbot.waitUntil(lambda: panel.folds > 0 and panel.two_line_symbols)
+    qtbot.waitUntil(lambda: panel.folds.level > 0 and panel.two_line_symbols)
     QApplication.processEvents()
-    assert bar.maximum() == 0, (panel.folds, panel.minimumSizeHint().width(), scroll.width())
+    assert bar.maximum() == 0, (panel.folds.level, panel.minimumSizeHint().width(), scroll.width())
     assert "<br>" in panel.symbolic_cells[1][2].text()
     scroll.resize(unfolded + 40, 900)
-    qtbot.waitUntil(lambda: panel.folds == 0)
+    qtbot.waitUntil(lambda: panel.folds.level == 0)
     assert not panel.two_line_symbols and "<br>" not in panel.symbolic_cells[1][2].text()
 
 
@@ -516,3 +516,32 @@ def test_the_errata_fit_a_narrow_dock_with_their_formulas_drawn_smaller(qtbot, s
     for label in shrunk:
         assert label.pixmap().deviceIndependentSize().width() <= label.contentsRect().width() + 1
     assert scroll.horizontalScrollBarPolicy() == Qt.ScrollBarPolicy.ScrollBarAsNeeded
+
+
+def test_compare_panel_folds_four_methods_a_row_to_two_then_one(qtbot, state):
+    from PySide6.QtWidgets import QScrollArea
+
+    from app.qt.widgets.compare_panel import ComparePanel
+
+    panel = ComparePanel(state, lambda _: np.zeros((4, 3)))
+    scroll = QScrollArea()
+    qtbot.addWidget(scroll)
+    scroll.setWidget(panel)
+    scroll.setWidgetResizable(True)
+    scroll.resize(2400, 600)
+    scroll.show()
+    qtbot.waitExposed(scroll)
+    qtbot.waitUntil(lambda: panel.methods_per_row == 4)
+    four = panel.minimumSizeHint().width()
+    bar = scroll.horizontalScrollBar()
+    for width, across in ((round(0.7 * four), 2), (round(0.3 * four), 1), (four + 40, 4)):
+        scroll.resize(width, 600)
+        qtbot.waitUntil(lambda across=across: panel.methods_per_row == across)
+        QApplication.processEvents()
+        # One method a row is the last fold: a view narrower than one matrix still scrolls.
+        assert bar.maximum() == 0 or across == 1, (width, panel.minimumSizeHint().width())
+        columns = {
+            panel.grid.getItemPosition(panel.grid.indexOf(view))[1]
+            for view in panel.matrices.values()
+        }
+        assert len(columns) == min(across, len(panel.matrices))
