@@ -22,16 +22,25 @@ class _Counting(FocusKeyFilter):
         return event.key() == Qt.Key.Key_B
 
 
-def test_the_filter_follows_the_focus_and_sees_no_other_widget(qtbot, activate):
+def _shown_with_keys(qtbot, activate, *widgets: QWidget) -> tuple[QWidget, _Counting]:
+    """A shown, active window of ``widgets`` and a counting filter for it.
+
+    The caller holds the window: pytest-qt keeps only a weak reference to it.
+    """
     top = QWidget()
     qtbot.addWidget(top)
-    first, second, label = QLineEdit(), QLineEdit(), QLabel("0")
     layout = QVBoxLayout(top)
-    for widget in (first, second, label):
+    for widget in widgets:
         layout.addWidget(widget)
     keys = _Counting(top)
     top.show()
     activate(top)
+    return top, keys
+
+
+def test_the_filter_follows_the_focus_and_sees_no_other_widget(qtbot, activate):
+    first, second, label = QLineEdit(), QLineEdit(), QLabel("0")
+    _top, keys = _shown_with_keys(qtbot, activate, first, second, label)
     first.setFocus()
     qtbot.waitUntil(lambda: keys.watched is first)
     qtbot.keyClick(first, Qt.Key.Key_A)
@@ -56,15 +65,8 @@ def test_the_filter_follows_the_focus_and_sees_no_other_widget(qtbot, activate):
 
 
 def test_a_widget_deleted_with_the_focus_leaves_the_filter_working(qtbot, activate):
-    top = QWidget()
-    qtbot.addWidget(top)
-    layout = QVBoxLayout(top)
     doomed, other = QLineEdit(), QLineEdit()
-    layout.addWidget(doomed)
-    layout.addWidget(other)
-    keys = _Counting(top)
-    top.show()
-    activate(top)
+    _top, keys = _shown_with_keys(qtbot, activate, doomed, other)
     doomed.setFocus()
     qtbot.waitUntil(lambda: keys.watched is doomed)
     doomed.deleteLater()
