@@ -261,16 +261,12 @@ class Presentation:
             return
         self._size_docks()
         steps = fit_type(stage.docks["steps"])
-        # R and M take no more height than they need at the steps' size, up to their share.
-        matrix_dock = stage.docks["matrix"]
-        panel = panel_of(matrix_dock)
-        if panel is not None:
-            panel.setStyleSheet(panel_style(steps))
-            QApplication.processEvents()
-            needed = panel.sizeHint().height() + 8
-            limit = round(MATRIX_HEIGHT * window.screen().geometry().height())
-            window.resizeDocks([matrix_dock], [min(needed, limit)], Qt.Orientation.Vertical)
-        matrix = fit_type(matrix_dock)
+        # R and M take the largest type that fits their share of the height, to be read
+        # from the back of the room. The strip keeps its share: shrunk to what the type
+        # needs, it would resize the scene once more at every toggle, and each size of the
+        # OpenGL view's buffers is memory held for a while (an extra resize doubled the
+        # resident size's growth over 40 toggles).
+        matrix = fit_type(stage.docks["matrix"])
         stage.scene.refresh_caption(stage.lesson())
         if not self.hold.holding:  # else the hold's end draws it
             stage.scene.plotter.render()

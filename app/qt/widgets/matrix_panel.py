@@ -81,6 +81,9 @@ class MatrixPanel(QWidget):
         # R above M, or side by side in presentation mode, where height is short.
         self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
         rotation_block = QVBoxLayout()
+        # Its own spacing: a box inherits its parent's, and in presentation the parent's
+        # 40 pixels between R and M would stand between each heading and its matrix.
+        rotation_block.setSpacing(6)
         self.rotation_heading = heading(self.tr("R = rotation (3×3)"))
         rotation_block.addWidget(self.rotation_heading)
         self.step_note = QLabel()
@@ -95,6 +98,7 @@ class MatrixPanel(QWidget):
         rotation_block.addStretch(1)
         self.numbers.addLayout(rotation_block)
         matrix_block = QVBoxLayout()
+        matrix_block.setSpacing(6)
         self.matrix_heading = heading(self.tr("M = (R  t; 0  1), t = u − R·u"))
         matrix_block.addWidget(self.matrix_heading)
         self.matrix = MatrixView(4, 4, name=self.tr("M"))
