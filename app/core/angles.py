@@ -52,7 +52,12 @@ class AngleMark:
 
 
 def arc(
-    centre: FloatArray, axis: FloatArray, start: FloatArray, sweep: float, radius: float
+    centre: FloatArray,
+    axis: FloatArray,
+    start: FloatArray,
+    sweep: float,
+    radius: float,
+    count: int = ARC_POINTS,
 ) -> FloatArray:
     """Points on a circular arc about ``axis`` through ``centre``, right-hand sense.
 
@@ -66,12 +71,14 @@ def arc(
     sweep : float
         Radians, signed.
     radius : float
+    count : int
+        How many points, the first at ``start`` and the last at the whole sweep.
 
     Returns
     -------
-    points : ndarray, shape (ARC_POINTS, 3)
+    points : ndarray, shape (count, 3)
     """
-    angles = np.linspace(0.0, sweep, ARC_POINTS)
+    angles = np.linspace(0.0, sweep, count)
     side = np.cross(axis, start)
     return centre + radius * (np.cos(angles)[:, None] * start + np.sin(angles)[:, None] * side)
 
@@ -99,9 +106,8 @@ def _mark(
     visible: bool,
 ) -> AngleMark:
     points = arc(centre, axis, start, sweep, radius)
-    half = sweep / 2
-    # The end of an arc of half the sweep, without the arc's other points.
-    middle = centre + 1.18 * radius * (np.cos(half) * start + np.sin(half) * np.cross(axis, start))
+    # The end of an arc of half the sweep: only its two ends are needed.
+    middle = arc(centre, axis, start, sweep / 2, 1.18 * radius, count=2)[-1]
     return AngleMark(
         name,
         np.asarray(centre, dtype=np.float64),

@@ -89,6 +89,9 @@ def _read(path: Path) -> bytes | None:
 
 
 def _write(path: Path, png: bytes) -> None:
+    # Not app.core.atomic.write_atomically, which a saved lesson needs: a cache can lose
+    # an image to a crash, and need not sync each one to disk nor scan a folder of
+    # 2000 files for stale parts at every write; prune() clears its parts once a run.
     global _pruned
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

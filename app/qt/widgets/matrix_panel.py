@@ -73,8 +73,6 @@ class MatrixPanel(QWidget):
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.state = state
-        #: Whether formula (3)'s entries are broken onto two lines, to fit a narrow dock.
-        self.two_line_symbols = False
         outer = QBoxLayout(QBoxLayout.Direction.LeftToRight, self)
         self.outer = outer
 
@@ -175,6 +173,11 @@ class MatrixPanel(QWidget):
         self.folds = WidthFolds(self, 2, self._fold)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
+    @property
+    def two_line_symbols(self) -> bool:
+        """Whether formula (3)'s entries are broken onto two lines, to fit a narrow dock."""
+        return self.folds.level >= 1
+
     def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
         """Keep the note readable when the theme changes."""
         super().changeEvent(event)
@@ -197,19 +200,16 @@ class MatrixPanel(QWidget):
         than the bottom dock of a 1600-pixel window.
         """
         two_lines = level >= 1
-        under_names = level >= 2
         self.readouts_form.setRowWrapPolicy(
             QFormLayout.RowWrapPolicy.WrapAllRows
-            if under_names
+            if level >= 2
             else QFormLayout.RowWrapPolicy.DontWrapRows
         )
-        if two_lines == self.two_line_symbols:
-            return
-        self.two_line_symbols = two_lines
         grid = self.symbolic.layout()
         assert isinstance(grid, QGridLayout)
         # Rows of two lines each are told apart by a wider gap between them.
         grid.setVerticalSpacing(self.fontMetrics().height() // 2 if two_lines else -1)
+        # A label given its own text again does nothing: only a change of fold lays out.
         for i, row in enumerate(self.symbolic_cells):
             for j, cell in enumerate(row):
                 cell.setText(symbolic_entry(i, j, two_lines))
