@@ -313,6 +313,11 @@ class Scene:
         self.view_name: str | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
+        # VTK's order-independent translucency adds passes over the whole view to every
+        # frame (8 ms of a 1 M-triangle model's 90 ms on llvmpipe, for any model). The
+        # translucent parts here are one-colour ghosts, planes and sectors, which plain
+        # blending draws alike within a few levels of grey.
+        plotter.renderer.SetUseOIT(False)
         # pyvista's decorator hides add_axes's signature from mypy.
         self._orientation = plotter.add_axes(  # type: ignore[call-arg]
             color="black", line_width=3, labels_off=False, interactive=False

@@ -154,6 +154,11 @@ def test_an_unrendered_step_change_keeps_the_meshes(scene):
         assert scene.actors[role].GetMapper().GetInput() is dataset, role
 
 
+def test_translucent_parts_blend_without_the_order_independent_passes(scene):
+    """Those passes cost every frame the same; the image tests show the ghosts as before."""
+    assert not scene.plotter.renderer.GetUseOIT()
+
+
 def test_a_new_model_without_its_mesh_is_refused_and_the_scene_stays(scene):
     shown = scene.actors["model"].GetMapper().GetInput()
     with pytest.raises(ValueError, match="expected the mesh of model 'die', got none"):
