@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import statistics
 import tempfile
 import time
@@ -37,6 +38,9 @@ def open_window(size: tuple[int, int], lesson: Lesson | None = None) -> MainWind
     settle()
     window.plotter.render()
     settle()
+    # As run_app does after the first frame: what the start made is left out of the
+    # collector's walks.
+    gc.freeze()
     # The reader that waits for the next file starts at idle after the first frame and
     # imports pyvista: a second of CPU that would otherwise fall into the first rounds.
     wait_for_reader(window)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+import gc
 import sys
 
 from PySide6.QtCore import (
@@ -752,6 +753,11 @@ def run_app(lesson_path: str | None = None) -> int:
     application.setFont(font)
     window = MainWindow(RotationState())
     window.show()
+    # A start leaves 240,000 objects that live as long as the app, most of them VTK's
+    # and Qt's wrappers. Python's collector would walk them all in each full collection,
+    # a 60 ms freeze of the window at a moment of its choosing (while a model opens, or in
+    # a play); frozen after the first frame, they are left out of its walks.
+    QTimer.singleShot(0, gc.freeze)
     if lesson is not None and lesson_path is not None:
         # Its model file is read as any other, while the window already answers.
         window.document.show_lesson(lesson, lesson_path)

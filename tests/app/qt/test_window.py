@@ -189,7 +189,11 @@ def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
         "from PySide6.QtWidgets import QApplication\n"
         "app = QApplication(sys.argv[:1])\n"
         "from app.qt.window import run_app\n"
-        "QTimer.singleShot(1500, lambda: [w.close() for w in app.topLevelWidgets()])\n"
+        "import gc\n"
+        "def close():\n"
+        "    print(gc.get_freeze_count(), len(gc.get_objects()))\n"
+        "    [w.close() for w in app.topLevelWidgets()]\n"
+        "QTimer.singleShot(1500, close)\n"
         "sys.exit(run_app())\n"
     )
     result = subprocess.run(
@@ -207,6 +211,10 @@ def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
     assert "Traceback" not in result.stderr and "Warning" not in result.stderr
     # The formula it showed is kept for the next start, in the user's cache folder.
     assert list((tmp_path / "cache").rglob("formulas/*.png"))
+    # What the start made is out of the garbage collector's walks, and what came since is
+    # a small part of it.
+    frozen, walked = map(int, result.stdout.split())
+    assert frozen > 100_000 and walked < frozen / 5, (frozen, walked)
 
 
 def test_a_bad_lesson_file_is_one_line_and_status_2(tmp_path):
