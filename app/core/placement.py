@@ -168,6 +168,7 @@ class Vertices:
         self.low, self.high = bounds(self.points)
         self.reach = float(np.max(np.maximum(np.abs(self.low), np.abs(self.high))))
         self._columns: NDArray[np.float32] | None = None
+        self._last_farthest: tuple[tuple[float, ...], int] | None = None
         if len(self.points) >= _SINGLE_PRECISION_FROM:
             with np.errstate(over="ignore"):
                 self._columns = np.ascontiguousarray(self.points.T, dtype=np.float32)
@@ -176,10 +177,20 @@ class Vertices:
         """The index of the vertex farthest from the line through ``u`` along the unit ``c``.
 
         The squared distance is ``|p − u|² − ((p − u)·c)²`` in float64, and of
-        equal distances the first vertex is taken.
+        equal distances the first vertex is taken. The last answer is kept: a
+        worker thread that makes the vertices can find it for the axis shown, so
+        that the window's thread need not search a million vertices again.
         """
         u = np.asarray(u, dtype=np.float64)
         c = np.asarray(c, dtype=np.float64)
+        key = (*u.tolist(), *c.tolist())
+        if self._last_farthest is not None and self._last_farthest[0] == key:
+            return self._last_farthest[1]
+        index = self._search(u, c)
+        self._last_farthest = (key, index)
+        return index
+
+    def _search(self, u: FloatArray, c: FloatArray) -> int:
         points = self.points
         if self._columns is None:
             return int(np.argmax(_squared_distances(points.astype(np.float64), u, c)))

@@ -17,6 +17,7 @@ from typing import NamedTuple
 import pyvista as pv
 from PySide6.QtCore import QObject, QTimer, Signal
 
+import freerot as fr
 from app.core.placement import Vertices, vertices_of
 from app.core.safe_read import display_name
 from app.io import mesh_files, models
@@ -71,18 +72,23 @@ class CheckedMesh(NamedTuple):
     vertices: Vertices | None
 
 
-def _checked_result(target: Path, name: str) -> CheckedMesh:
+def _checked_result(target: Path, name: str, axis: fr.Axis | None = None) -> CheckedMesh:
     """The child's mesh, its lighter copy and the ghosts' copy, checked, in the worker thread.
 
-    The mesh's :class:`~app.core.placement.Vertices` are made here too: for a
-    million triangles they take 10 ms that the window's thread need not spend.
+    The mesh's :class:`~app.core.placement.Vertices` are made here too, with
+    their vertex farthest from ``axis`` when one is given: for a million
+    triangles they take 10 ms and the search 10 ms more that the window's
+    thread need not spend.
     """
     mesh = mesh_files.mesh_from_result(target, name)
+    vertices = vertices_of(mesh.points)
+    if vertices is not None and axis is not None:
+        vertices.farthest(axis.point, axis.direction)
     return CheckedMesh(
         mesh,
         mesh_files.display_from_result(target, name),
         mesh_files.display_from_result(target, name, "faint"),
-        vertices_of(mesh.points),
+        vertices,
     )
 
 
@@ -117,6 +123,9 @@ class ModelLoader(QObject):
         The ghosts' copy of ``display`` while the scene moves, or None.
     vertices : Vertices or None
         The vertices of that mesh, for placing the axis items; None for no vertex.
+    axis_source : callable or None
+        ``axis_source()`` is the axis about which the scene will place its items
+        once the mesh is read: the worker finds the vertices' farthest from it.
 
     Notes
     -----
@@ -145,6 +154,7 @@ class ModelLoader(QObject):
         self.display: pv.PolyData | None = None
         self.faint: pv.PolyData | None = None
         self.vertices: Vertices | None = None
+        self.axis_source: Callable[[], fr.Axis] | None = None
         self._checking: Future[CheckedMesh] | None = None
         self._timer = QTimer(self)
         self._timer.setInterval(POLL_MS)
@@ -302,13 +312,14 @@ class ModelLoader(QObject):
                 self.finished.emit()
             return
         if child.returncode == 0 and self._checking is None:
+            axis = self.axis_source() if self.axis_source is not None else None
             if _size(self._target) <= INLINE_CHECK_BYTES:
-                self._checking = _checked_now(self._target, name)
+                self._checking = _checked_now(self._target, name, axis)
             else:
                 # Reading and checking a million triangles' arrays takes a few hundred
                 # milliseconds: a worker thread does it (numpy lets go of the GIL), and
                 # the timer picks up the result.
-                self._checking = _checker().submit(_checked_result, self._target, name)
+                self._checking = _checker().submit(_checked_result, self._target, name, axis)
                 self._timer.setInterval(CHECK_POLL_MS)
                 return
         if self._checking is not None and not self._checking.done():
@@ -336,11 +347,11 @@ def _size(path: Path) -> int:
         return 0
 
 
-def _checked_now(target: Path, name: str) -> Future[CheckedMesh]:
+def _checked_now(target: Path, name: str, axis: fr.Axis | None = None) -> Future[CheckedMesh]:
     """:func:`_checked_result` on this thread, as a finished future."""
     done: Future[CheckedMesh] = Future()
     try:
-        done.set_result(_checked_result(target, name))
+        done.set_result(_checked_result(target, name, axis))
     except ModelLoadError as error:
         done.set_exception(error)
     return done

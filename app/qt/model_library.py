@@ -61,6 +61,7 @@ class ModelLibrary(ModelLoader):
         self.window = window
         self.state = state
         self.settings = settings
+        self.axis_source = lambda: self.state.lesson.axis
         # One file at a time: a million-triangle model is held once, with its display copy.
         self._file: tuple[str, pv.PolyData, pv.PolyData] | None = None
         self._points: tuple[pv.PolyData, NDArray[np.float64]] | None = None

@@ -106,3 +106,12 @@ def test_a_model_is_far_from_the_axis_beyond_fifty_of_its_radii(offset, far):
     place = placement(points, Lesson(point=(0, 0, 0), direction=(0, 0, 1), angle=30))
     assert place.distance == pytest.approx(offset * np.sqrt(3))
     assert place.far_from_axis is far
+
+
+def test_the_kept_farthest_answer_serves_its_own_axis_alone():
+    points = np.random.default_rng(7).normal(size=(5000, 3))
+    kept = Vertices(points)
+    axes = [(np.zeros(3), np.array([0.0, 0.0, 1.0])), (np.ones(3), np.array([1.0, 0.0, 0.0]))]
+    for u, c in axes + axes[::-1]:
+        assert kept.farthest(u, c) == Vertices(points).farthest(u, c)
+    assert Vertices(points).farthest(*axes[0]) != Vertices(points).farthest(*axes[1])

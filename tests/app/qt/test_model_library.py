@@ -1,6 +1,7 @@
 """Bringing a model into the window: open, drop, recent files, large models, the gallery."""
 
 import os
+import threading
 
 import numpy as np
 import pytest
@@ -8,8 +9,10 @@ import pyvista as pv
 from PySide6.QtCore import QMimeData, QPointF, Qt, QUrl
 from PySide6.QtGui import QDropEvent
 
+from app.core.placement import Vertices
 from app.io import models
 from app.io.mesh_reader import FAINT_SHARE
+from app.qt.loader import INLINE_CHECK_BYTES
 from tests.app.io.fuzz_cases import write_valid
 from tests.app.io.test_mesh_files import reader_children
 
@@ -159,6 +162,36 @@ def test_a_large_model_is_set_up_in_one_turn_and_drawn_in_a_later_one(
     mesh = window.library.original(str(path))
     assert window.library.vertices is not None, "the reader's thread measured the vertices"
     assert window.library.vertices_for(mesh) is window.library.vertices
+
+
+def test_a_large_models_farthest_vertex_is_found_off_the_windows_thread(
+    window, qtbot, tmp_path, messages, monkeypatch
+):
+    searches = []  # whether each search of the vertices ran on the window's thread
+    search = Vertices._search
+
+    def recorded(vertices, u, c):
+        searches.append(threading.current_thread() is threading.main_thread())
+        return search(vertices, u, c)
+
+    monkeypatch.setattr(Vertices, "_search", recorded)
+    path = tmp_path / "ball.ply"
+    # Its arrays are past what the window checks on its own thread.
+    pv.Sphere(radius=2.0, theta_resolution=300, phi_resolution=300).save(path)
+    assert path.stat().st_size > INLINE_CHECK_BYTES
+    load(window, qtbot, path)
+    assert not messages
+    assert searches == [False], "searched once, in the worker that checked the mesh"
+    axis = window.state.lesson.axis
+
+    def distance(points):
+        points = np.atleast_2d(points).astype(np.float64) - axis.point
+        return np.linalg.norm(points - np.outer(points @ axis.direction, axis.direction), axis=1)
+
+    farthest = distance(window.library.original(str(path)).points).max()
+    assert distance(window.scene.placement.farthest)[0] == pytest.approx(farthest, rel=1e-12)
+    window.state.set_axis((0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    assert searches == [False, True], "a new axis is searched anew"
 
 
 def test_the_ghosts_draw_a_fainter_copy_while_the_scene_moves(window, qtbot, tmp_path, messages):
