@@ -10,6 +10,7 @@ from PySide6.QtCore import (
     QT_TRANSLATE_NOOP,
     QByteArray,
     QCoreApplication,
+    QEvent,
     QMimeData,
     QSettings,
     Qt,
@@ -53,6 +54,7 @@ from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import Presentation, Stage
 from app.qt.probe import ProbePoint
+from app.qt.settle import QUIET_MS
 from app.qt.state import RotationState
 from app.qt.texts import caption_text, model_title
 from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsDialog
@@ -99,6 +101,10 @@ ANGLE_BIG_STEP = 10.0
 #: which the panels show the new model (about 20 ms with llvmpipe), which would
 #: otherwise run in the same turn as the frame, since Qt fires every due timer at once.
 FIRST_FRAME_DELAY_MS = 30
+
+#: How long after it is built a window that has not yet put a frame on the screen (one
+#: never shown, or shown on a platform that does not say) does what waits for that frame.
+FIRST_FRAME_WAIT_MS = 2000
 
 
 class MainWindow(QMainWindow):
@@ -252,7 +258,13 @@ class MainWindow(QMainWindow):
         # The scene takes the keys at start, so Space and the arrows act at once
         # instead of editing the first spin box.
         self.plotter.setFocus()
-        QTimer.singleShot(0, self._after_first_frame)
+        # What can wait comes once the window has put its first frame on the screen (its
+        # first update request), not before it; a window that never shows one gets it later.
+        self._first_frame_done = False
+        self._first_frame_timer = QTimer(self)
+        self._first_frame_timer.setSingleShot(True)
+        self._first_frame_timer.timeout.connect(self._after_first_frame)
+        self._first_frame_timer.start(FIRST_FRAME_WAIT_MS)
 
     def _dock(self, title: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
         dock = QDockWidget(title, self)
@@ -694,9 +706,25 @@ class MainWindow(QMainWindow):
         if self.isWindowModified() != self.document.modified:
             self.setWindowModified(self.document.modified)
 
+    def event(self, event: QEvent) -> bool:
+        """Qt's handling; the first update request on screen, the first frame, starts the rest."""
+        handled = super().event(event)
+        if event.type() == QEvent.Type.UpdateRequest and not self._first_frame_done:
+            # Requests before the window is exposed paint nothing on the screen.
+            handle = self.windowHandle()
+            if handle is not None and handle.isExposed():
+                self._first_frame_timer.start(0)
+        return handled
+
     def _after_first_frame(self) -> None:
-        if getattr(self.plotter, "_closed", True):
+        if self._first_frame_done or getattr(self.plotter, "_closed", True):
             return
+        if self.presentation.hold.holding:
+            # A presentation toggle under way would be held up, and its scene drawn at a
+            # size on the way: this waits for the toggle to settle.
+            self._first_frame_timer.start(QUIET_MS)
+            return
+        self._first_frame_done = True
         self.layout_policy.settle()
         self.handles.realize()
         window = self.plotter.render_window

@@ -353,3 +353,36 @@ def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there
     qtbot.waitUntil(lambda: front().height() > 800)
     fit_tab_titles(window, docks)
     assert bar.font().pointSizeF() == 11.0 and spare() >= 0
+
+
+def test_what_can_wait_comes_after_the_first_frame_is_on_the_screen(qtbot, settings):
+    from PySide6.QtCore import QEvent, QObject
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+
+    window = MainWindow(RotationState(Lesson()), settings)
+    order = []
+
+    class FirstFrames(QObject):
+        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+            handle = window.windowHandle()
+            if event.type() == QEvent.Type.UpdateRequest and handle and handle.isExposed():
+                order.append("frame on screen")
+            return False
+
+    frames = FirstFrames()
+    window.installEventFilter(frames)
+    realize = window.handles.realize
+    window.handles.realize = lambda: (order.append("handles made"), realize())
+    window.resize(1280, 800)
+    window.show()
+    try:
+        qtbot.waitUntil(lambda: "handles made" in order, timeout=5000)
+        assert order[0] == "frame on screen" and order.count("handles made") == 1, order
+    finally:
+        window.removeEventFilter(frames)
+        window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+        window.close()
