@@ -79,7 +79,10 @@ def arc(
     points : ndarray, shape (count, 3)
     """
     angles = np.linspace(0.0, sweep, count)
-    side = np.cross(axis, start)
+    # axis × start, written out: np.cross takes 40 µs for one pair, and a play makes
+    # six arcs a frame.
+    (a1, a2, a3), (s1, s2, s3) = np.asarray(axis).tolist(), np.asarray(start).tolist()
+    side = np.array((a2 * s3 - a3 * s2, a3 * s1 - a1 * s3, a1 * s2 - a2 * s1))
     return centre + radius * (np.cos(angles)[:, None] * start + np.sin(angles)[:, None] * side)
 
 
