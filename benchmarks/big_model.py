@@ -101,6 +101,29 @@ def open_in_window(window: MainWindow, path: Path) -> tuple[float, float, float,
     return shown - start, end - start, float(np.max(gaps)), frame
 
 
+def bare_first_frame(mesh: pv.PolyData, size: tuple[int, int]) -> float:
+    """Seconds a bare QtInteractor of ``size`` takes to put ``mesh`` on the screen the first time.
+
+    Its buffers are uploaded and the frame drawn and composed, as in the window's
+    first full frame; the interactor is shown and drawn empty before.
+    """
+    bare = QtInteractor(multi_samples=0, auto_update=False)
+    bare.resize(*size)
+    bare.show()
+    settle()
+    bare.render()
+    settle()
+    # add_mesh would otherwise draw at once, before the clock starts.
+    bare.add_mesh(mesh, color="#3b78c2", render=False)
+    start = time.perf_counter()
+    bare.render()
+    settle()
+    seconds = time.perf_counter() - start
+    bare.close()
+    settle()
+    return seconds
+
+
 def _reset(window: MainWindow) -> None:
     window.state.set_model("airplane")
     window.state.set_angle(0.0)
@@ -110,7 +133,7 @@ def _reset(window: MainWindow) -> None:
 def opening(window: MainWindow, paths: dict[str, Path]) -> None:
     """Open each file in turns with ``pv.read``, and print the ratios and stalls."""
     for name, path in paths.items():
-        opens, wholes, reads, stalls, frames = [], [], [], [], []
+        opens, wholes, reads, stalls, frames, bare_frames = [], [], [], [], [], []
         for index in range(ROUNDS):
             order = ("app", "read") if index % 2 == 0 else ("read", "app")
             for what in order:
@@ -128,6 +151,10 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
                     wholes.append(whole)
                     stalls.append(stall)
                     frames.append(frame)
+                    mesh = window.library.original(str(path))
+                    assert mesh is not None
+                    size = (window.plotter.width(), window.plotter.height())
+                    bare_frames.append(bare_first_frame(mesh, size))
         ratios = [a / b for a, b in zip(opens, reads, strict=True)]
         full_ratios = [a / b for a, b in zip(wholes, reads, strict=True)]
         print(
@@ -137,7 +164,9 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
             f" {spread(full_ratios)}); longest stall {statistics.median(stalls) * 1e3:.0f} ms"
             f" [{min(stalls) * 1e3:.0f}–{max(stalls) * 1e3:.0f}] besides the full frame,"
             f" full frame {statistics.median(frames) * 1e3:.0f} ms"
-            f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}]"
+            f" [{min(frames) * 1e3:.0f}–{max(frames) * 1e3:.0f}], a bare QtInteractor's"
+            f" first frame of it {statistics.median(bare_frames) * 1e3:.0f} ms"
+            f" [{min(bare_frames) * 1e3:.0f}–{max(bare_frames) * 1e3:.0f}]"
         )
         summary.record(
             f"open the {name} model to its first frame ÷ `pv.read` of it (to the full frame),"
@@ -154,6 +183,11 @@ def opening(window: MainWindow, paths: dict[str, Path]) -> None:
             f"the {name} model's first full frame (one stall, drawn after the light one)",
             "≤ 50 ms",
             f"{summary.ratio([f * 1e3 for f in frames], 0)} ms",
+        )
+        summary.record(
+            f"a bare `QtInteractor`'s first frame of the {name} model, at the scene's size",
+            "",
+            f"{summary.ratio([f * 1e3 for f in bare_frames], 0)} ms",
         )
 
 
