@@ -140,14 +140,22 @@ class Occupancy:
         return float(under.mean()) if under.size else 0.0
 
 
+#: The R2 sequence's steps, 1/g and 1/g² for the plastic number g, the real root of
+#: x³ = x + 1: the fractional parts of k·(1/g, 1/g²) fill the unit square evenly.
+_R2 = (0.7548776662466927, 0.5698402909980532)
+
+
 def surface_samples(
     points: NDArray[np.float64], triangles: NDArray[np.int64], count: int = 1500
 ) -> NDArray[np.float64]:
     """About ``count`` points spread over a triangulated surface, the same on every call.
 
-    Points are drawn over the triangles by area, so that large faces (a die's)
+    Points are spread over the triangles by area, so that large faces (a die's)
     are covered as well as finely meshed parts; without triangles every k-th
-    vertex stands for the surface.
+    vertex stands for the surface. Each sample owns an equal share of the
+    surface's area, and its place inside its triangle follows the R2
+    low-discrepancy sequence: no part is missed, as random draws can, and a
+    start need not import ``numpy.random`` (10 ms).
 
     Parameters
     ----------
@@ -169,9 +177,10 @@ def surface_samples(
     total = float(areas.sum())
     if not total > 0:
         return points[:: max(1, len(points) // count)].copy()
-    rng = np.random.default_rng(0)
-    chosen = rng.choice(len(triangles), size=count, p=areas / total)
-    r1, r2 = rng.random(count), rng.random(count)
+    levels = (np.arange(count) + 0.5) * (total / count)
+    chosen = np.minimum(np.searchsorted(np.cumsum(areas), levels), len(triangles) - 1)
+    steps = np.arange(1, count + 1, dtype=np.float64)
+    r1, r2 = (steps * _R2[0]) % 1.0, (steps * _R2[1]) % 1.0
     # Uniform over each triangle: fold the unit square's far half back onto it.
     fold = r1 + r2 > 1
     r1[fold], r2[fold] = 1 - r1[fold], 1 - r2[fold]
