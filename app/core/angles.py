@@ -83,7 +83,10 @@ def arc(
     # six arcs a frame.
     (a1, a2, a3), (s1, s2, s3) = np.asarray(axis).tolist(), np.asarray(start).tolist()
     side = np.array((a2 * s3 - a3 * s2, a3 * s1 - a1 * s3, a1 * s2 - a2 * s1))
-    return centre + radius * (np.cos(angles)[:, None] * start + np.sin(angles)[:, None] * side)
+    points: FloatArray = centre + radius * (
+        np.cos(angles)[:, None] * start + np.sin(angles)[:, None] * side
+    )
+    return points
 
 
 def _degrees(radians: float) -> str:
