@@ -25,9 +25,9 @@ import subprocess
 import sys
 import tempfile
 import time
-import zipfile
 from collections.abc import Callable
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 import pyvista as pv
@@ -45,6 +45,8 @@ TIME_LIMIT_SECONDS = 20.0
 _SIMPLIFY = "simplify the model (in MeshLab or Blender, for example) and export it again"
 WATCH_SECONDS = 0.05
 MEMORY_MESSAGE = mesh_reader.MEMORY_MESSAGE
+#: The child's result in its folder: plain records, not a zip (see mesh_reader.write_result).
+RESULT_FILE = "mesh.arrays"
 #: The signals that end a child at its time limit (Windows has neither).
 _SLOW_SIGNALS = tuple(
     -getattr(signal, name) for name in ("SIGXCPU", "SIGKILL") if hasattr(signal, name)
@@ -376,51 +378,89 @@ def failure_reason(name: str, returncode: int, stderr: bytes) -> str:
     )
 
 
-def _declared_shapes(result: Path) -> dict[str, tuple[int, ...]]:
-    """The shapes of the arrays in the child's .npz, read from their headers, not their data."""
-    shapes = {}
-    with zipfile.ZipFile(result) as archive:
-        for key in ("points", "triangles"):
-            with archive.open(f"{key}.npy") as member:
-                version = np.lib.format.read_magic(member)
-                header = (
-                    np.lib.format.read_array_header_1_0
-                    if version == (1, 0)
-                    else np.lib.format.read_array_header_2_0
+def _record_headers(stream: BinaryIO) -> dict[str, tuple[int, tuple[int, ...], int]]:
+    """Where each of the child's records starts, its shape, and where its data would end.
+
+    Read from the headers alone; the last record may end past the file's end.
+    Raises ValueError for a record that is not a plain array.
+    """
+    size = os.fstat(stream.fileno()).st_size
+    headers: dict[str, tuple[int, tuple[int, ...], int]] = {}
+    for key in mesh_reader.RESULT_ARRAYS:
+        start = stream.tell()
+        if start >= size:
+            break
+        version = np.lib.format.read_magic(stream)
+        header = (
+            np.lib.format.read_array_header_1_0
+            if version == (1, 0)
+            else np.lib.format.read_array_header_2_0
+        )
+        shape, _, dtype = header(stream)
+        if dtype.hasobject:
+            raise ValueError(f"record {key} holds Python objects")
+        end = stream.tell() + int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+        headers[key] = (start, tuple(int(n) for n in shape), end)
+        if end > size:
+            break
+        stream.seek(end)
+    return headers
+
+
+def _result_arrays(result: Path, name: str, copy: str) -> tuple[np.ndarray, np.ndarray] | None:
+    """The points and triangles of ``copy`` ("" for the mesh) the child wrote, or None.
+
+    Every record's declared shape is checked against :data:`MAX_POINTS` and
+    :data:`MAX_TRIANGLES` before anything is loaded, so the window's memory
+    during a load is bounded by the mesh it may receive.
+    """
+    prefix = f"{copy}_" if copy else ""
+    try:
+        with open(result, "rb") as stream:
+            headers = _record_headers(stream)
+            counts = {
+                kind: max(
+                    (h[1][0] for k, h in headers.items() if k.endswith(kind) and h[1]), default=0
                 )
-                shape, _, _ = header(member)
-                shapes[key] = tuple(int(n) for n in shape)
-    return shapes
+                for kind in ("points", "triangles")
+            }
+            if counts["points"] > MAX_POINTS or counts["triangles"] > MAX_TRIANGLES:
+                raise ModelLoadError(
+                    f"{name}: too large, expected at most {MAX_POINTS} points and "
+                    f"{MAX_TRIANGLES} triangles, got {counts['points']} and "
+                    f"{counts['triangles']}; {_SIMPLIFY}"
+                )
+            size = os.fstat(stream.fileno()).st_size
+            if any(end > size for _, _, end in headers.values()):
+                raise ValueError("its arrays are cut short")
+            arrays = []
+            for kind in ("points", "triangles"):
+                if f"{prefix}{kind}" not in headers:
+                    if copy:
+                        return None
+                    raise ValueError(f"no {kind} record")
+                stream.seek(headers[f"{prefix}{kind}"][0])
+                arrays.append(np.load(stream, allow_pickle=False))
+    except (OSError, ValueError, EOFError) as error:
+        if isinstance(error, ModelLoadError):
+            raise
+        raise ModelLoadError(f"{name}: unreadable ({display_name(str(error))})") from None
+    return arrays[0], arrays[1]
 
 
 def mesh_from_result(result: Path, name: str) -> pv.PolyData:
     """Check the child's arrays and build the mesh from them.
 
-    The arrays' declared shapes are checked against :data:`MAX_POINTS` and
-    :data:`MAX_TRIANGLES` before anything is loaded, so the window's memory
-    during a load is bounded by the mesh it may receive.
-
     Raises
     ------
     ModelLoadError
-        For too many points or triangles, coordinates that are not finite,
-        triangle indices out of range or negative, or no triangles at all.
+        For too many points or triangles (declared, before any is loaded),
+        coordinates that are not finite, triangle indices out of range or
+        negative, or no triangles at all.
     """
-    try:
-        shapes = _declared_shapes(result)
-        if shapes["points"][:1] > (MAX_POINTS,) or shapes["triangles"][:1] > (MAX_TRIANGLES,):
-            raise ModelLoadError(
-                f"{name}: too large, expected at most {MAX_POINTS} points and {MAX_TRIANGLES} "
-                f"triangles, got {shapes['points'][0]} and {shapes['triangles'][0]}; {_SIMPLIFY}"
-            )
-        with np.load(result, allow_pickle=False) as arrays:
-            points = arrays["points"]
-            triangles = arrays["triangles"]
-    except (OSError, KeyError, ValueError, zipfile.BadZipFile, IndexError) as error:
-        if isinstance(error, ModelLoadError):
-            raise
-        raise ModelLoadError(f"{name}: unreadable ({display_name(str(error))})") from None
-    return _checked_mesh(points, triangles, name)
+    arrays = _result_arrays(result, name, "")
+    assert arrays is not None
+    return _checked_mesh(*arrays, name)
 
 
 def display_from_result(result: Path, name: str, copy: str = "display") -> pv.PolyData | None:
@@ -434,14 +474,10 @@ def display_from_result(result: Path, name: str, copy: str = "display") -> pv.Po
     ModelLoadError
         As :func:`mesh_from_result`, for arrays that do not make a mesh.
     """
-    try:
-        with np.load(result, allow_pickle=False) as arrays:
-            if f"{copy}_points" not in arrays.files:
-                return None
-            points = arrays[f"{copy}_points"]
-            triangles = arrays[f"{copy}_triangles"]
-    except (OSError, KeyError, ValueError, zipfile.BadZipFile) as error:
-        raise ModelLoadError(f"{name}: unreadable ({display_name(str(error))})") from None
+    arrays = _result_arrays(result, name, copy)
+    if arrays is None:
+        return None
+    points, triangles = arrays
     if triangles.size == 0:
         return None  # a copy that draws nothing: the model is drawn whole while it moves
     return _checked_mesh(points, triangles, name)
@@ -537,7 +573,7 @@ def read_mesh(path: str | os.PathLike[str]) -> pv.PolyData:
     """
     file = check_file(path)
     with tempfile.TemporaryDirectory(prefix="freerot-mesh-") as folder:
-        target = Path(folder) / "mesh.npz"
+        target = Path(folder) / RESULT_FILE
         log = Path(folder) / "reader.log"
         started = time.monotonic()
         child = start_reader(file, target, log)

@@ -1,10 +1,12 @@
-"""The child process that parses a mesh file: ``python -m app.io.mesh_reader IN OUT.npz``.
+"""The child process that parses a mesh file: ``python -m app.io.mesh_reader IN OUT``.
 
-With ``--display-limit N`` it also writes, for a mesh of more than N triangles,
-a lighter copy of about N triangles (``display_points``, ``display_triangles``)
-for the scene to draw while it moves, and a copy of that of about N / FAINT_SHARE
-(``faint_points``, ``faint_triangles``) for the ghosts, so that the window does
-not spend its own time reducing a big mesh.
+OUT holds ``.npy`` records one after another, in the order of
+:data:`RESULT_ARRAYS` (:func:`write_result`). With ``--display-limit N`` it also
+writes, for a mesh of more than N triangles, a lighter copy of about N triangles
+(``display_points``, ``display_triangles``) for the scene to draw while it
+moves, and a copy of that of about N / FAINT_SHARE (``faint_points``,
+``faint_triangles``) for the ghosts, so that the window does not spend its own
+time reducing a big mesh.
 
 VTK's readers crash the whole process on some malformed files (truncated
 binary PLY, a PLY header claiming 2³¹ vertices, broken binary legacy VTK), so
@@ -31,7 +33,7 @@ EXIT_USAGE = 2
 EXIT_REFUSED = 4
 MAX_POINTS = 20_000_000
 MAX_TRIANGLES = 40_000_000
-#: ``freerot _read-mesh IN OUT.npz`` runs :func:`main` in a frozen bundle.
+#: ``freerot _read-mesh IN OUT`` runs :func:`main` in a frozen bundle.
 READER_SUBCOMMAND = "_read-mesh"
 #: ``mesh_reader --wait`` imports what a read needs, then reads its arguments
 #: from one line of stdin (a JSON list of strings), so the start is paid ahead.
@@ -43,6 +45,35 @@ MEMORY_MESSAGE = "too large to read within the memory limit"
 if TYPE_CHECKING:
     import numpy as np
     from numpy.typing import NDArray
+
+
+#: What the child writes, in this order: the mesh, then its lighter copy and the ghosts'
+#: copy of that when it makes them. Plain records rather than an .npz: a zip's CRC and
+#: copies made writing and reading the 1 M model's 36 MB 55 ms of every open.
+RESULT_ARRAYS = (
+    "points",
+    "triangles",
+    "display_points",
+    "display_triangles",
+    "faint_points",
+    "faint_triangles",
+)
+
+
+def write_result(target: str | Path, **arrays: NDArray[np.generic]) -> None:
+    """Write ``arrays`` to ``target`` as ``.npy`` records in the order of :data:`RESULT_ARRAYS`.
+
+    The names given are the first of :data:`RESULT_ARRAYS`: a reader tells the
+    records apart by their place.
+    """
+    import numpy as np
+
+    names = RESULT_ARRAYS[: len(arrays)]
+    if set(arrays) != set(names):
+        raise ValueError(f"arrays: expected the first of {RESULT_ARRAYS}, got {sorted(arrays)}")
+    with open(target, "wb") as stream:
+        for name in names:
+            np.save(stream, arrays[name], allow_pickle=False)
 
 
 #: The ghosts' copy while the scene moves has this share of the lighter copy's triangles.
@@ -220,7 +251,7 @@ def _arguments(arguments: list[str]) -> tuple[str, str, int | None]:
         return arguments[0], arguments[1], None
     if len(arguments) == 4 and arguments[2] == "--display-limit" and arguments[3].isdigit():
         return arguments[0], arguments[1], int(arguments[3])
-    raise ValueError(f"expected IN OUT.npz [--display-limit N], got {' '.join(arguments)!r}")
+    raise ValueError(f"expected IN OUT [--display-limit N], got {' '.join(arguments)!r}")
 
 
 #: What a read imports, so that a waiting reader has imported it before the request.
@@ -336,7 +367,9 @@ def main(arguments: list[str]) -> int:
         if faces.size and not triangles.is_all_triangles:
             raise ValueError("the surface could not be made into triangles")
         points = np.asarray(triangles.points, dtype=np.float64)
-        indices = faces.reshape(-1, 4)[:, 1:]
+        # Contiguous: np.save writes a strided view in small pieces, and lighter() reads
+        # its columns faster.
+        indices = np.ascontiguousarray(faces.reshape(-1, 4)[:, 1:])
         display_points, display_triangles = points, indices
         if display_limit is not None:
             display_points, display_triangles = lighter(points, indices, max(1, display_limit))
@@ -348,7 +381,7 @@ def main(arguments: list[str]) -> int:
             faint: dict[str, object] = {}
             if len(faint_triangles) < len(display_triangles):
                 faint = {"faint_points": faint_points, "faint_triangles": faint_triangles}
-            np.savez(
+            write_result(
                 target,
                 points=points,
                 triangles=indices,
@@ -357,7 +390,7 @@ def main(arguments: list[str]) -> int:
                 **faint,  # type: ignore[arg-type]
             )
         else:
-            np.savez(target, points=points, triangles=indices)
+            write_result(target, points=points, triangles=indices)
     except MeshRefused as error:
         print(" ".join(str(error).split())[:400], file=sys.stderr)
         return EXIT_REFUSED

@@ -92,7 +92,7 @@ def _checked_result(target: Path, name: str, axis: fr.Axis | None = None) -> Che
     )
 
 
-#: Starts the reading child: (source, target .npz, log) to the running process.
+#: Starts the reading child: (source, target, log) to the running process.
 StartReader = Callable[[Path, Path, Path, "int | None"], "subprocess.Popen[bytes]"]
 
 
@@ -229,7 +229,7 @@ class ModelLoader(QObject):
                 _discard(warm)
             return None
         child, folder = warm
-        target = Path(folder.name) / "mesh.npz"
+        target = Path(folder.name) / mesh_files.RESULT_FILE
         try:
             if child.poll() is not None:
                 raise BrokenPipeError
@@ -254,13 +254,13 @@ class ModelLoader(QObject):
         warm = self._take_waiting(file)
         if warm is not None:
             self._child, self._folder = warm
-            self._target = Path(self._folder.name) / "mesh.npz"
+            self._target = Path(self._folder.name) / mesh_files.RESULT_FILE
             self._log = Path(self._folder.name) / "reader.log"
             # A warm reader answers a small file in a few tens of milliseconds.
             self._timer.start(CHECK_POLL_MS)
             return
         self._folder = tempfile.TemporaryDirectory(prefix="freerot-mesh-")
-        self._target = Path(self._folder.name) / "mesh.npz"
+        self._target = Path(self._folder.name) / mesh_files.RESULT_FILE
         self._log = Path(self._folder.name) / "reader.log"
         self._child = self.start_reader(file, self._target, self._log, self.display_limit)
         self._timer.start()

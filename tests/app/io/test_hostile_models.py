@@ -7,7 +7,6 @@ import signal
 import struct
 import subprocess
 import sys
-import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ import pyvista as pv
 from app.io import mesh_files
 from app.io.gltf_check import GltfRefused, check_gltf
 from app.io.mesh_files import ModelLoadError, read_mesh
+from app.io.mesh_reader import write_result
 from tests.app.io.fuzz_cases import write_valid
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -226,13 +226,11 @@ def test_a_compressed_vtp_declaring_more_than_the_cap_is_refused_before_it_infla
 
 
 def test_the_window_checks_the_mesh_it_receives_before_loading_it(tmp_path):
-    result = tmp_path / "mesh.npz"
+    result = tmp_path / mesh_files.RESULT_FILE
     header = {"descr": "<f8", "fortran_order": False, "shape": (30_000_000, 3)}
-    with zipfile.ZipFile(result, "w") as archive:
-        for key in ("points", "triangles"):
-            with archive.open(f"{key}.npy", "w") as member:
-                np.lib.format.write_array_header_1_0(member, header)
-                member.write(bytes(64))  # far less than declared: nothing may be read
+    with open(result, "wb") as stream:
+        np.lib.format.write_array_header_1_0(stream, header)
+        stream.write(bytes(64))  # far less than declared: nothing may be read
     with pytest.raises(ModelLoadError, match="too large, expected at most 20000000 points"):
         mesh_files.mesh_from_result(result, "big.vtp")
 
@@ -248,8 +246,8 @@ def test_each_failure_says_what_to_do():
 
 
 def test_no_surface_is_told_apart_from_no_points(tmp_path):
-    result = tmp_path / "mesh.npz"
-    np.savez(result, points=np.zeros((5, 3)), triangles=np.zeros((0, 3), dtype=np.int64))
+    result = tmp_path / mesh_files.RESULT_FILE
+    write_result(result, points=np.zeros((5, 3)), triangles=np.zeros((0, 3), dtype=np.int64))
     with pytest.raises(ModelLoadError, match="holds 5 points but no faces"):
         mesh_files.mesh_from_result(result, "cloud.ply")
 
@@ -406,6 +404,6 @@ def test_a_model_whose_faces_have_no_area_is_refused_as_such(tmp_path, corners):
 def test_a_model_with_flat_faces_first_and_one_real_face_after_loads(tmp_path):
     points = np.array([(0, 0, 0), (1, 0, 0), (2, 0, 0), (0, 1, 0)], dtype=np.float64)
     triangles = np.array([(0, 1, 2)] * 100 + [(0, 1, 3)], dtype=np.int64)
-    result = tmp_path / "mesh.npz"
-    np.savez(result, points=points, triangles=triangles)
+    result = tmp_path / mesh_files.RESULT_FILE
+    write_result(result, points=points, triangles=triangles)
     assert mesh_files.mesh_from_result(result, "slivers.ply").n_cells == 101

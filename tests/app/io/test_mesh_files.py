@@ -9,6 +9,7 @@ import pytest
 
 from app.io import mesh_files
 from app.io.mesh_files import ModelLoadError, read_mesh
+from app.io.mesh_reader import write_result
 from tests.app.io.fuzz_cases import FORMATS, cases, write_valid
 
 
@@ -96,14 +97,14 @@ def test_size_and_time_limits(tmp_path, monkeypatch):
 
 
 def test_the_checks_on_the_childs_arrays(tmp_path):
-    result = tmp_path / "mesh.npz"
+    result = tmp_path / mesh_files.RESULT_FILE
     points = np.zeros((3, 3))
-    np.savez(result, points=points, triangles=np.array([[0, 1, 3]]))
+    write_result(result, points=points, triangles=np.array([[0, 1, 3]]))
     with pytest.raises(
         ModelLoadError, match="malformed at triangle 0: vertex 3 is not among the 3"
     ):
         mesh_files.mesh_from_result(result, "x.ply")
-    np.savez(
+    write_result(
         result,
         points=np.array([[0, 0, 0], [1, np.nan, 0], [0, 1, 0]]),
         triangles=np.array([[0, 1, 2]]),
@@ -112,7 +113,7 @@ def test_the_checks_on_the_childs_arrays(tmp_path):
         ModelLoadError, match="malformed at point 1: coordinates that are not finite"
     ):
         mesh_files.mesh_from_result(result, "x.ply")
-    np.savez(
+    write_result(
         result,
         points=np.array([[0, 0, 0], [1, 0, 0], [0, 3e9, 0]]),
         triangles=np.array([[0, 1, 2]]),
@@ -122,13 +123,46 @@ def test_the_checks_on_the_childs_arrays(tmp_path):
         match=r"point 2 has a coordinate of 3e\+09; expected coordinates within ±1e\+09",
     ):
         mesh_files.mesh_from_result(result, "x.ply")
-    np.savez(result, points=points.astype(np.float32), triangles=np.array([[0, 1, 2]]))
+    write_result(result, points=points.astype(np.float32), triangles=np.array([[0, 1, 2]]))
     with pytest.raises(ModelLoadError, match=r"expected points of shape \(N, 3\)"):
         mesh_files.mesh_from_result(result, "x.ply")
-    result.write_bytes(b"not an npz")
+    result.write_bytes(b"not the child's arrays")
     with pytest.raises(ModelLoadError, match="x.ply: unreadable"):
         mesh_files.mesh_from_result(result, "x.ply")
+    write_result(result, points=points, triangles=np.array([[0, 1, 2]]))
+    result.write_bytes(result.read_bytes()[:-4])
+    with pytest.raises(ModelLoadError, match=r"x.ply: unreadable \(its arrays are cut short\)"):
+        mesh_files.mesh_from_result(result, "x.ply")
+    with open(result, "wb") as stream:
+        np.save(stream, np.array([None, "text"], dtype=object), allow_pickle=True)
+    with pytest.raises(ModelLoadError, match="unreadable .record points holds Python objects"):
+        mesh_files.mesh_from_result(result, "x.ply")
     assert os.path.exists(result)
+
+
+def test_the_childs_records_are_read_back_by_their_place(tmp_path):
+    result = tmp_path / mesh_files.RESULT_FILE
+    corners = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
+    faces = np.array([[0, 1, 2], [0, 1, 3], [0, 2, 3], [1, 2, 3]])
+    write_result(
+        result,
+        points=corners,
+        triangles=faces,
+        display_points=corners[:3] * 2,
+        display_triangles=faces[:1],
+        faint_points=corners[:3] * 3,
+        faint_triangles=faces[:1],
+    )
+    mesh = mesh_files.mesh_from_result(result, "x.ply")
+    np.testing.assert_array_equal(mesh.points, corners)
+    for copy, scale in (("display", 2), ("faint", 3)):
+        light = mesh_files.display_from_result(result, "x.ply", copy)
+        np.testing.assert_array_equal(light.points, corners[:3] * scale)
+        assert light.n_cells == 1
+    write_result(result, points=corners, triangles=faces)
+    assert mesh_files.display_from_result(result, "x.ply") is None
+    with pytest.raises(ValueError, match="expected the first of"):
+        write_result(result, points=corners, display_points=corners)
 
 
 def test_the_child_writes_a_lighter_copy_above_the_display_limit(tmp_path):
@@ -137,7 +171,7 @@ def test_the_child_writes_a_lighter_copy_above_the_display_limit(tmp_path):
     source = tmp_path / "ball.ply"
     ball = pv.Sphere(theta_resolution=60, phi_resolution=60)
     ball.save(source)
-    target, log = tmp_path / "out.npz", tmp_path / "log"
+    target, log = tmp_path / "out.arrays", tmp_path / "log"
     child = mesh_files.start_reader(source, target, log, display_limit=500)
     assert child.wait(timeout=mesh_files.TIME_LIMIT_SECONDS) == 0, log.read_text()
     full = mesh_files.mesh_from_result(target, "ball.ply")
@@ -161,8 +195,8 @@ def test_a_bad_display_limit_is_a_usage_error(tmp_path):
     from app.io import mesh_reader
 
     source = write_valid("stl", tmp_path)
-    assert mesh_reader.main([str(source), str(tmp_path / "o.npz"), "--display-limit", "x"]) == 2
-    assert not (tmp_path / "o.npz").exists()
+    assert mesh_reader.main([str(source), str(tmp_path / "o.arrays"), "--display-limit", "x"]) == 2
+    assert not (tmp_path / "o.arrays").exists()
 
 
 def test_lighter_keeps_within_the_limit_and_the_bounds():
@@ -239,10 +273,9 @@ def test_a_strip_that_no_grid_keeps_gets_no_lighter_copy_and_is_refused_as_flat(
     assert len(same) == count and len(same_points) == len(points)
     path = tmp_path / "strip.ply"
     pv.PolyData.from_regular_faces(points, triangles).save(path)
-    target, log = tmp_path / "mesh.npz", tmp_path / "reader.log"
+    target, log = tmp_path / mesh_files.RESULT_FILE, tmp_path / "reader.log"
     child = mesh_files.start_reader(path, target, log, 40_000)
     assert child.wait(timeout=60) == 0, log.read_text()
-    with np.load(target) as arrays:
-        assert sorted(arrays.files) == ["points", "triangles"]
+    assert mesh_files.display_from_result(target, "strip.ply") is None, "the model alone"
     with pytest.raises(ModelLoadError, match=f"none of its {count} faces has an area"):
         mesh_files.mesh_from_result(target, "strip.ply")

@@ -143,7 +143,7 @@ def test_the_child_works_in_an_empty_folder_with_a_reduced_environment(tmp_path,
     assert environment["PATH"] == os.environ["PATH"]
     folder = tmp_path / "reading"
     folder.mkdir()
-    child = mesh_files.start_reader(model, folder / "mesh.npz", folder / "reader.log")
+    child = mesh_files.start_reader(model, folder / mesh_files.RESULT_FILE, folder / "reader.log")
     try:
         process = psutil.Process(child.pid)
         cwd = Path(process.cwd())
@@ -153,16 +153,21 @@ def test_the_child_works_in_an_empty_folder_with_a_reduced_environment(tmp_path,
         assert "-I" in process.cmdline()
     finally:
         assert mesh_files.wait_reader(child, model.name, time.monotonic()) == 0
-    assert (folder / "mesh.npz").is_file()
+    assert (folder / mesh_files.RESULT_FILE).is_file()
 
 
 def test_a_frozen_bundle_runs_the_reader_as_a_hidden_subcommand(tmp_path, monkeypatch):
     model = write_valid("vtp", tmp_path)
     monkeypatch.setattr(sys, "frozen", True, raising=False)
-    command = mesh_files.reader_command(model, tmp_path / "mesh.npz")
-    assert command == [sys.executable, "_read-mesh", str(model), str(tmp_path / "mesh.npz")]
+    command = mesh_files.reader_command(model, tmp_path / mesh_files.RESULT_FILE)
+    assert command == [
+        sys.executable,
+        "_read-mesh",
+        str(model),
+        str(tmp_path / mesh_files.RESULT_FILE),
+    ]
     assert main(command[1:]) == 0
-    mesh = mesh_files.mesh_from_result(tmp_path / "mesh.npz", model.name)
+    mesh = mesh_files.mesh_from_result(tmp_path / mesh_files.RESULT_FILE, model.name)
     assert mesh.n_points == 74
 
 
