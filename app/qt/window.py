@@ -258,8 +258,11 @@ class MainWindow(QMainWindow):
         # The scene takes the keys at start, so Space and the arrows act at once
         # instead of editing the first spin box.
         self.plotter.setFocus()
-        # What can wait comes once the window has put its first frame on the screen (its
-        # first update request), not before it; a window that never shows one gets it later.
+        # The docks take their sizes at the first turn after the show, before anything is
+        # drawn at the size they would leave. What can wait comes once the window has put
+        # its first frame on the screen (its first update request), not before it; a window
+        # that never shows one gets it later.
+        QTimer.singleShot(0, self.layout_policy.settle)
         self._first_frame_done = False
         self._first_frame_timer = QTimer(self)
         self._first_frame_timer.setSingleShot(True)
@@ -706,6 +709,11 @@ class MainWindow(QMainWindow):
         if self.isWindowModified() != self.document.modified:
             self.setWindowModified(self.document.modified)
 
+    @property
+    def started(self) -> bool:
+        """Whether the window has put its first frame on the screen and done what waited for it."""
+        return self._first_frame_done
+
     def event(self, event: QEvent) -> bool:
         """Qt's handling; the first update request on screen, the first frame, starts the rest."""
         handled = super().event(event)
@@ -725,7 +733,6 @@ class MainWindow(QMainWindow):
             self._first_frame_timer.start(QUIET_MS)
             return
         self._first_frame_done = True
-        self.layout_policy.settle()
         self.handles.realize()
         window = self.plotter.render_window
         # The show has drawn the first frame already; each frame more is a start's 25 ms.

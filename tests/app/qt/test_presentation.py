@@ -113,3 +113,35 @@ def test_the_presentation_changes_only_the_parts_it_is_given(window, drawn):
     assert panel.rotation_heading.text() == "<b>R = rotation (3×3)</b>"
     assert panel.step_note.isVisible(), "outside presentation the note says so"
     assert window.statusBar().isVisible() and window.styleSheet() == ""
+
+
+def test_presentation_entered_as_the_window_first_shows_is_laid_out_as_one_entered_later(
+    qtbot, settings
+):
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+
+    laid_out = []
+    for at_once in (True, False):
+        window = MainWindow(RotationState(Lesson(step=3)), settings)
+        window.resize(1600, 1000)
+        window.show()
+        try:
+            if not at_once:
+                qtbot.waitUntil(lambda w=window: w.started, timeout=5000)
+            window.presentation.enter()
+            qtbot.waitUntil(lambda w=window: bool(w.presentation.type_sizes), timeout=5000)
+            qtbot.waitUntil(lambda w=window: w.started, timeout=5000)
+            qtbot.wait(200)
+            docks = window.presentation.stage.docks
+            laid_out.append(
+                (window.presentation.type_sizes, docks["matrix"].height(), docks["steps"].width())
+            )
+            window.presentation.leave()
+        finally:
+            window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+            window.close()
+    assert laid_out[0] == laid_out[1]
