@@ -378,13 +378,12 @@ def failure_reason(name: str, returncode: int, stderr: bytes) -> str:
     )
 
 
-def _record_headers(stream: BinaryIO) -> dict[str, tuple[int, tuple[int, ...], int]]:
+def _record_headers(stream: BinaryIO, size: int) -> dict[str, tuple[int, tuple[int, ...], int]]:
     """Where each of the child's records starts, its shape, and where its data would end.
 
-    Read from the headers alone; the last record may end past the file's end.
-    Raises ValueError for a record that is not a plain array.
+    Read from the headers alone, in a file of ``size`` bytes; the last record may
+    end past the file's end. Raises ValueError for a record that is not a plain array.
     """
-    size = os.fstat(stream.fileno()).st_size
     headers: dict[str, tuple[int, tuple[int, ...], int]] = {}
     for key in mesh_reader.RESULT_ARRAYS:
         start = stream.tell()
@@ -417,7 +416,8 @@ def _result_arrays(result: Path, name: str, copy: str) -> tuple[np.ndarray, np.n
     prefix = f"{copy}_" if copy else ""
     try:
         with open(result, "rb") as stream:
-            headers = _record_headers(stream)
+            size = os.fstat(stream.fileno()).st_size
+            headers = _record_headers(stream, size)
             counts = {
                 kind: max(
                     (h[1][0] for k, h in headers.items() if k.endswith(kind) and h[1]), default=0
@@ -430,7 +430,6 @@ def _result_arrays(result: Path, name: str, copy: str) -> tuple[np.ndarray, np.n
                     f"{MAX_TRIANGLES} triangles, got {counts['points']} and "
                     f"{counts['triangles']}; {_SIMPLIFY}"
                 )
-            size = os.fstat(stream.fileno()).st_size
             if any(end > size for _, _, end in headers.values()):
                 raise ValueError("its arrays are cut short")
             arrays = []

@@ -725,7 +725,7 @@ class MainWindow(QMainWindow):
         return handled
 
     def _after_first_frame(self) -> None:
-        if self._first_frame_done or getattr(self.plotter, "_closed", True):
+        if getattr(self.plotter, "_closed", True):
             return
         if self.presentation.hold.holding:
             # A presentation toggle under way would be held up, and its scene drawn at a
