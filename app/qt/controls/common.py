@@ -264,6 +264,7 @@ class MatrixView(QFrame):
             header.setAlignment(Qt.AlignmentFlag.AlignRight)
             layout.addWidget(header, 0, j)
         self.cells: list[list[FixedLabel]] = []
+        self._pointer_over = False
         font = monospace()
         self.setSizePolicy(QSizePolicy.Policy.Maximum, QSizePolicy.Policy.Maximum)
         for i in range(rows):
@@ -271,10 +272,7 @@ class MatrixView(QFrame):
             for j in range(columns):
                 cell = FixedLabel(number(-1.0, decimals), font=font)
                 cell.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                # Only the current entry is a Tab stop; the arrows reach the others.
-                cell.setFocusPolicy(
-                    Qt.FocusPolicy.StrongFocus if (i, j) == (0, 0) else Qt.FocusPolicy.ClickFocus
-                )
+                cell.setFocusPolicy(self._policy(i, j))
                 cell.setProperty("matrixEntry", True)
                 cell.installEventFilter(self)
                 layout.addWidget(cell, i + self._first_row, j)
@@ -291,7 +289,34 @@ class MatrixView(QFrame):
         of each entry the pointer enters, so the flag is set before the first press.
         """
         super().enterEvent(event)
+        self._pointer_over = True
         self.make_selectable()
+        self._set_policies()
+
+    def leaveEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Let only the current entry take the focus again once the pointer has left."""
+        super().leaveEvent(event)
+        self._pointer_over = False
+        self._set_policies()
+
+    def _policy(self, row: int, column: int) -> Qt.FocusPolicy:
+        """The current entry is the Tab stop; the others take a click while the pointer is over.
+
+        The arrows reach every entry whatever its policy. A label that can take the
+        focus is painted twice for each new text (Qt posts it a second update a turn
+        later): with 25 entries changing ten times a second while the angle plays,
+        that was a twentieth of every frame.
+        """
+        if (row, column) == self._current:
+            return Qt.FocusPolicy.StrongFocus
+        return Qt.FocusPolicy.ClickFocus if self._pointer_over else Qt.FocusPolicy.NoFocus
+
+    def _set_policies(self) -> None:
+        for i, row in enumerate(self.cells):
+            for j, cell in enumerate(row):
+                policy = self._policy(i, j)
+                if cell.focusPolicy() != policy:
+                    cell.setFocusPolicy(policy)
 
     def make_selectable(self) -> None:
         """Let the mouse select the text of every entry."""
@@ -358,10 +383,8 @@ class MatrixView(QFrame):
         for i, row in enumerate(self.cells):
             for j, candidate in enumerate(row):
                 if candidate is cell and (i, j) != self._current:
-                    old = self.cells[self._current[0]][self._current[1]]
-                    old.setFocusPolicy(Qt.FocusPolicy.ClickFocus)
-                    candidate.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
                     self._current = (i, j)
+                    self._set_policies()
                     return
 
     def current_cell(self) -> FixedLabel:

@@ -15,6 +15,12 @@ the whole window again around the scene's OpenGL view. A panel whose redraw take
 longer than a fiftieth of a second waits five times its redraw instead. A change
 after a quiet moment (a click, a key) is drawn at the next turn of the event loop.
 
+The panels keep one clock (:class:`_Pacer`): the redraws that are due within
+:data:`ALIGNMENT` of one another come in the same turn. Any widget that changes
+beside the scene costs the frame it changes in about 3 ms of composing on
+llvmpipe, however small the change: four panels on clocks of their own changed
+four frames in each tenth of a second, and on one clock they change one.
+
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted
 when its tab is chosen) is the cue to catch up.
@@ -26,6 +32,7 @@ import math
 import time
 from collections.abc import Callable
 
+import shiboken6
 from PySide6.QtCore import QEvent, QObject, QTimer
 from PySide6.QtWidgets import QDockWidget, QWidget
 
@@ -38,6 +45,9 @@ READABLE_INTERVAL = 0.1
 #: so that it takes at most this share of the time: the Compare tab measures every
 #: vertex of a model, 50 ms for a million triangles.
 BUSY_SHARE = 0.2
+#: How early, in seconds, a panel at the readable rate may be redrawn to come in the
+#: same turn as the others.
+ALIGNMENT = 0.05
 
 
 def on_screen(widget: QWidget) -> bool:
@@ -74,10 +84,6 @@ class ShownUpdates(QObject):
         self.count = 0
         self._drawn_at = -math.inf
         self._cost = 0.0
-        self._timer = QTimer(self)
-        self._timer.setSingleShot(True)
-        self._timer.setInterval(0)
-        self._timer.timeout.connect(self.flush)
         widget.installEventFilter(self)
         state.changed.connect(self.request)
         self.request(state.lesson)
@@ -99,28 +105,30 @@ class ShownUpdates(QObject):
             # shown, and only if it can be seen. A tab behind another costs nothing at
             # start (the Compare tab's timings alone are a tenth of a second).
             return
-        elif on_screen(self._widget) and not self._timer.isActive():
-            self._timer.start(self._wait_ms())
+        elif on_screen(self._widget):
+            _pacer().wait_for(self, self._drawn_at + self.gap)
 
-    def flush(self) -> None:
-        """Draw the waiting lesson now, if the widget is shown."""
-        self._timer.stop()
+    @property
+    def gap(self) -> float:
+        """The shortest time, in seconds, from one redraw to the next while lessons keep coming."""
+        return max(READABLE_INTERVAL, self._cost / BUSY_SHARE)
+
+    def flush(self, now: float | None = None) -> None:
+        """Draw the waiting lesson now, if the widget is shown; ``now`` is the clock's tick."""
+        _pacer().forget(self)
         if self._pending is not None and on_screen(self._widget):
-            self._draw()
+            self._draw(time.monotonic() if now is None else now)
 
-    def _wait_ms(self) -> int:
-        """Milliseconds until the next redraw may come: none after a quiet moment."""
-        gap = max(READABLE_INTERVAL, self._cost / BUSY_SHARE)
-        wait = self._drawn_at + gap - time.monotonic()
-        return math.ceil(wait * 1000) if wait > 0 else 0
-
-    def _draw(self) -> None:
+    def _draw(self, now: float | None = None) -> None:
         assert self._pending is not None
         lesson, self._pending = self._pending, None
         self.count += 1
-        self._drawn_at = time.monotonic()
+        started = time.monotonic()
+        # The tick's time, not this panel's own start: the panels drawn in one turn
+        # stay due together.
+        self._drawn_at = started if now is None else now
         self._update(lesson)
-        self._cost = time.monotonic() - self._drawn_at
+        self._cost = time.monotonic() - started
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
         """Catch up when the widget is shown."""
@@ -131,8 +139,8 @@ class ShownUpdates(QObject):
 
     def _later(self) -> None:
         # The visible region is known only once the show has been laid out.
-        if self._pending is not None and not self._timer.isActive():
-            self._timer.start(0)
+        if self._pending is not None:
+            _pacer().wait_for(self, time.monotonic())
 
     def _on_dock_visibility(self, visible: bool) -> None:
         if visible:
@@ -147,3 +155,59 @@ class ShownUpdates(QObject):
         if parent is not None:
             self._dock = parent
             parent.visibilityChanged.connect(self._on_dock_visibility)
+
+
+class _Pacer(QObject):
+    """The clock of every panel's redraws: one timer, and the redraws due together in one turn."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._due: dict[ShownUpdates, float] = {}
+        self._timer = QTimer(self)
+        self._timer.setSingleShot(True)
+        self._timer.timeout.connect(self._tick)
+
+    def wait_for(self, updates: ShownUpdates, due: float) -> None:
+        """Redraw ``updates`` at ``due`` (seconds on the monotonic clock), or sooner if it waits."""
+        if updates in self._due:
+            due = min(due, self._due[updates])
+        self._due[updates] = due
+        self._schedule()
+
+    def forget(self, updates: ShownUpdates) -> None:
+        """No redraw of ``updates`` is waiting any more."""
+        self._due.pop(updates, None)
+
+    def _schedule(self) -> None:
+        if not self._due:
+            self._timer.stop()
+            return
+        wait = min(self._due.values()) - time.monotonic()
+        milliseconds = math.ceil(wait * 1000) if wait > 0 else 0
+        if not self._timer.isActive() or self._timer.remainingTime() > milliseconds:
+            self._timer.start(milliseconds)
+
+    def _tick(self) -> None:
+        now = time.monotonic()
+        for gone in [updates for updates in self._due if not shiboken6.isValid(updates)]:
+            del self._due[gone]
+        ready = [
+            updates
+            for updates, due in self._due.items()
+            # A slow panel keeps its own pace: coming early would raise its share.
+            if due <= now + (ALIGNMENT if updates.gap <= READABLE_INTERVAL else 0.0)
+        ]
+        for updates in ready:
+            updates.flush(now)
+        self._schedule()
+
+
+_the_pacer: _Pacer | None = None
+
+
+def _pacer() -> _Pacer:
+    """The one clock, made with the first panel."""
+    global _the_pacer
+    if _the_pacer is None or not shiboken6.isValid(_the_pacer):
+        _the_pacer = _Pacer()
+    return _the_pacer

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 import shiboken6
-from PySide6.QtCore import QPoint, Qt
-from PySide6.QtGui import QAccessible, QKeySequence
+from PySide6.QtCore import QEvent, QObject, QPoint, Qt
+from PySide6.QtGui import QAccessible, QCursor, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractButton,
     QAbstractItemView,
@@ -363,7 +363,8 @@ def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(q
     qtbot.addWidget(view)
     view.set_matrix(np.array([[0.25, -1.0], [0.5, 2.0]]))
     view.show()
-    qtbot.waitExposed(view)
+    view.activateWindow()
+    qtbot.waitActive(view)
     cell = view.cells[1][0]
     qtbot.mouseMove(view, QPoint(2, 2))
     qtbot.mouseMove(cell, cell.rect().center())
@@ -375,3 +376,48 @@ def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(q
     # Selecting takes no Tab stop: the matrix is still one, at its current entry.
     stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
     assert stops == [view.current_cell()]
+    assert view.current_cell() is cell, "the entry clicked takes the focus"
+
+
+def test_an_entry_takes_a_click_only_while_the_pointer_is_over_its_matrix(qtbot):
+    view = MatrixView(2, 2, name="S")
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    others = [view.cells[0][1], view.cells[1][0], view.cells[1][1]]
+    qtbot.waitUntil(lambda: not view._pointer_over)
+    assert all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others)
+    QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
+    qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.ClickFocus for c in others))
+    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others))
+    assert view.current_cell().focusPolicy() == Qt.FocusPolicy.StrongFocus
+
+
+def test_a_new_value_paints_an_entry_once(qtbot):
+    """A label that can take the focus is painted a second time a turn after its new text."""
+    view = MatrixView(2, 2, name="S")
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    paints = []
+
+    class Counter(QObject):
+        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+            if event.type() == QEvent.Type.Paint:
+                paints.append(watched)
+            return False
+
+    # The pointer off the matrix, where an earlier test may have left it.
+    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    qtbot.waitUntil(lambda: not view._pointer_over)
+    counter = Counter()
+    entry = view.cells[1][1]
+    entry.installEventFilter(counter)
+    for value in (0.25, 0.5):
+        paints.clear()
+        view.set_matrix(np.full((2, 2), value))
+        for _ in range(5):
+            QApplication.processEvents()
+        assert paints == [entry], f"painted {len(paints)} times for one new value"

@@ -196,3 +196,48 @@ def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
     shown = window.status.text()
     assert shown.endswith("…") and len(shown) < len(window.status.full_text())
     assert window.status.toolTip() == window.status.full_text()
+
+
+def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot):
+    """Each widget that changes beside the scene costs its frame a composing of the window.
+
+    On clocks of their own, the panels after a slow one in a turn started later,
+    and came due again in other turns.
+    """
+    import time
+
+    from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+    from app.core.lesson import Lesson
+    from app.qt.controls.updates import ShownUpdates
+    from app.qt.state import RotationState
+
+    state = RotationState(Lesson())
+    window = QWidget()
+    layout = QVBoxLayout(window)
+    panels = [QWidget() for _ in range(3)]
+    for panel in panels:
+        panel.setMinimumSize(40, 40)
+        layout.addWidget(panel)
+    qtbot.addWidget(window)
+    window.show()
+    qtbot.waitExposed(window)
+    views = [
+        ShownUpdates(panels[0], state, lambda lesson: time.sleep(0.015)),
+        *(ShownUpdates(panel, state, lambda lesson: None) for panel in panels[1:]),
+    ]
+    _settle(qtbot)
+    turns = []
+    start = time.monotonic()
+    angle = 0.0
+    while time.monotonic() - start < 1.0:
+        angle += 1.0
+        before = [view.count for view in views]
+        state.set_angle(angle)
+        QApplication.processEvents()
+        drawn = [view.count > count for view, count in zip(views, before, strict=True)]
+        if any(drawn):
+            turns.append(drawn)
+        time.sleep(0.005)
+    assert len(turns) >= 4
+    assert all(all(drawn) for drawn in turns), turns
