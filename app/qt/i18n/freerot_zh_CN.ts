@@ -1624,8 +1624,8 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="196"/>
-        <source>0.  The whole rotation: θ = %1° at once</source>
-        <translation>0.  整体旋转：一次转过 θ = %1°</translation>
+        <source>0.  The whole rotation: θ at once</source>
+        <translation>0.  整体旋转：一次转过 θ</translation>
     </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="235"/>

@@ -61,9 +61,15 @@ def step_entries(step: fr.Step) -> set[tuple[int, int]]:
 
 
 def step_title(index: int, step: fr.Step) -> str:
-    """A line for the list of steps, with the step's angle and whether it is the identity."""
+    """A line for the list of steps, with the step's angle and whether it is the identity.
+
+    A step turned by θ, the lesson's own angle, shows no number: the list would
+    change with every frame of a play, and a list whose text changes is laid out
+    and painted again (5 ms a time). θ stands in the title below and in the angle
+    control.
+    """
     title = f"{index}.  {step_name(step)}"
-    if step.angle is not None:
+    if step.angle is not None and "θ" not in step.name:
         title += f"  ({number(math.degrees(step.angle), 2)}°)"
     if step.degenerate:
         title += QCoreApplication.translate("StepsPanel", "  — identity")
@@ -187,14 +193,18 @@ class StepsPanel(QWidget):
             self.state.set_step(row)
 
     def _fill_list(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
-        key = (lesson.method, lesson.point, lesson.direction, lesson.angle)
+        # θ changes no title, except where it makes a step the identity.
+        key = (
+            lesson.method,
+            lesson.point,
+            lesson.direction,
+            tuple(step.degenerate for step in decomposition.steps),
+        )
         if key == self._listed:
             return
         self._listed = key
         blocker = QSignalBlocker(self.list)
-        titles = [
-            tr_args(self.tr("0.  The whole rotation: θ = %1° at once"), number(lesson.angle, 1))
-        ]
+        titles = [self.tr("0.  The whole rotation: θ at once")]
         titles += [step_title(index, step) for index, step in enumerate(decomposition.steps, 1)]
         tips = [""] + [
             step_explanation(step) if step.degenerate else "" for step in decomposition.steps

@@ -273,6 +273,27 @@ def test_steps_panel_lists_degenerate_steps_as_identity_with_the_reason(qtbot, s
     assert not titles[4].endswith("— identity")
 
 
+def test_the_list_of_steps_is_left_alone_while_the_angle_changes(qtbot, state):
+    """A list whose text changes is laid out and painted again, 5 ms each frame of a play."""
+    panel = steps_panel(qtbot, state)
+    state.set_angle(30.0)
+    panel.updates.flush()
+    titles = [panel.list.item(row).text() for row in range(panel.list.count())]
+    changes = []
+    panel.list.model().dataChanged.connect(lambda *args: changes.append(args))
+    for angle in (31.5, 90.0, 275.25):
+        state.set_angle(angle)
+        panel.updates.flush()
+    assert changes == []
+    assert [panel.list.item(row).text() for row in range(panel.list.count())] == titles
+    # α and β follow from the axis and keep their numbers; θ's step is named by θ alone.
+    assert "°)" in titles[2] and "θ" in titles[4] and "°" not in titles[4]
+    # A turn of 0 makes θ's step the identity, which the list says.
+    state.set_angle(0.0)
+    panel.updates.flush()
+    assert panel.list.item(4).text().endswith("— identity")
+
+
 def test_choosing_a_row_or_a_method_goes_through_the_state(qtbot, state):
     panel = steps_panel(qtbot, state)
     panel.list.setCurrentRow(4)
