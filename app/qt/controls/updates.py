@@ -105,7 +105,8 @@ class ShownUpdates(QObject):
             # shown, and only if it can be seen. A tab behind another costs nothing at
             # start (the Compare tab's timings alone are a tenth of a second).
             return
-        elif on_screen(self._widget):
+        elif not _pacer().is_waiting(self) and on_screen(self._widget):
+            # A redraw that waits already will draw this lesson: it comes every frame of a play.
             _pacer().wait_for(self, self._drawn_at + self.gap)
 
     @property
@@ -173,6 +174,10 @@ class _Pacer(QObject):
             due = min(due, self._due[updates])
         self._due[updates] = due
         self._schedule()
+
+    def is_waiting(self, updates: ShownUpdates) -> bool:
+        """Whether a redraw of ``updates`` is due."""
+        return updates in self._due
 
     def forget(self, updates: ShownUpdates) -> None:
         """No redraw of ``updates`` is waiting any more."""
