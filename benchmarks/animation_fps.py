@@ -14,8 +14,11 @@ import statistics
 from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window, per_frame, spread
 
-FRAMES = 60
-ROUNDS = 7
+#: Short rounds, many of them: each ratio is taken between two runs a second apart,
+#: under the same load from the machine's other work. The panels redraw ten times a
+#: second, so a round of 20 frames holds several of their redraws.
+FRAMES = 20
+ROUNDS = 21
 SIZES = ((1280, 800), (1600, 1000))
 
 

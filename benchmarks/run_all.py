@@ -25,7 +25,7 @@ from benchmarks import (
 
 #: The window's benchmarks' rounds (and frames) in a ``--quick`` run.
 QUICK = {
-    "animation_fps": {"ROUNDS": 3, "FRAMES": 30},
+    "animation_fps": {"ROUNDS": 9, "FRAMES": 15},
     "big_model": {"ROUNDS": 2, "FRAMES": 20},
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
