@@ -304,8 +304,7 @@ class MatrixView(QFrame):
 
         The arrows reach every entry whatever its policy. A label that can take the
         focus is painted twice for each new text (Qt posts it a second update a turn
-        later): with 25 entries changing ten times a second while the angle plays,
-        that was a twentieth of every frame.
+        later): 25 entries change ten times a second while the angle plays.
         """
         if (row, column) == self._current:
             return Qt.FocusPolicy.StrongFocus
