@@ -241,3 +241,29 @@ def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot):
         time.sleep(0.005)
     assert len(turns) >= 4
     assert all(all(drawn) for drawn in turns), turns
+
+
+def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot):
+    from PySide6.QtWidgets import QWidget
+
+    from app.core.lesson import Lesson
+    from app.qt.controls.updates import READABLE_INTERVAL, ShownUpdates
+    from app.qt.state import RotationState
+
+    state = RotationState(Lesson())
+    kept, closed = QWidget(), QWidget()
+    for panel in (kept, closed):
+        panel.show()
+        qtbot.waitExposed(panel)
+    qtbot.addWidget(kept)
+    drawn = []
+    keep = ShownUpdates(kept, state, lambda lesson: drawn.append(lesson.angle))
+    ShownUpdates(closed, state, lambda lesson: drawn.append(-lesson.angle))
+    _settle(qtbot)
+    state.set_angle(10.0)
+    _settle(qtbot)
+    state.set_angle(20.0)  # within the readable interval: both redraws wait
+    closed.deleteLater()
+    QApplication.processEvents()
+    qtbot.waitUntil(lambda: not keep.pending, timeout=int(4 * READABLE_INTERVAL * 1000))
+    assert drawn[-1] == 20.0 and -20.0 not in drawn
