@@ -16,10 +16,10 @@ longer than a fiftieth of a second waits five times its redraw instead. A change
 after a quiet moment (a click, a key) is drawn at the next turn of the event loop.
 
 The panels keep one clock (:class:`_Pacer`): the redraws that are due within
-:data:`ALIGNMENT` of one another come in the same turn. Any widget that changes
-beside the scene costs the frame it changes in about 3 ms of composing on
-llvmpipe, however small the change: four panels on clocks of their own changed
-four frames in each tenth of a second, and on one clock they change one.
+:data:`ALIGNMENT` of one another come in the same turn, timed from the tick. Any
+widget that changes beside the scene costs the frame it changes in about 3 ms of
+composing on llvmpipe, however small the change; on clocks of their own, a slow
+panel pushed the panels drawn after it into other frames.
 
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted
@@ -99,7 +99,7 @@ class ShownUpdates(QObject):
         self._watch_dock()
         if self._widget.isWindow() and not self._widget.isVisible():
             # A panel used on its own: its first showing must find it drawn.
-            self._draw()
+            self._draw(time.monotonic())
         elif not self._widget.window().isVisible():
             # A window being built: each panel is drawn at the turn after the window is
             # shown, and only if it can be seen. A tab behind another costs nothing at
@@ -120,14 +120,14 @@ class ShownUpdates(QObject):
         if self._pending is not None and on_screen(self._widget):
             self._draw(time.monotonic() if now is None else now)
 
-    def _draw(self, now: float | None = None) -> None:
+    def _draw(self, now: float) -> None:
         assert self._pending is not None
         lesson, self._pending = self._pending, None
         self.count += 1
+        # ``now`` is the tick's time, not this panel's own start: the panels drawn in
+        # one turn stay due together.
+        self._drawn_at = now
         started = time.monotonic()
-        # The tick's time, not this panel's own start: the panels drawn in one turn
-        # stay due together.
-        self._drawn_at = started if now is None else now
         self._update(lesson)
         self._cost = time.monotonic() - started
 
