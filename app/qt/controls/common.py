@@ -13,6 +13,7 @@ from PySide6.QtGui import (
     QPainter,
     QPaintEvent,
     QPen,
+    QResizeEvent,
 )
 from PySide6.QtWidgets import (
     QApplication,
@@ -115,6 +116,11 @@ class FixedLabel(QLabel):
         if text == self.text():
             return
         super().setText(text)
+        if self._has_text_control():
+            # Such a label lays its text out at its first paint, and a layout during a
+            # paint asks for a second paint a turn later, in a frame of its own. Laid
+            # out now (20 µs), it is painted once.
+            self.heightForWidth(self.width())
         plain = self.textFormat() == Qt.TextFormat.PlainText or "<" not in text
         # The text's advance is a fraction of the cost of a size hint.
         if plain and "\n" not in text and self._width(text) <= self.width():
@@ -122,6 +128,16 @@ class FixedLabel(QLabel):
         hint = self.sizeHint()
         if hint.width() > self.width() or hint.height() > self.height():
             self._fit()
+
+    def _has_text_control(self) -> bool:
+        """Whether Qt draws the text through a text control, for the focus or a selection."""
+        selectable = (
+            Qt.TextInteractionFlag.TextSelectableByMouse
+            | Qt.TextInteractionFlag.TextSelectableByKeyboard
+        )
+        return self.focusPolicy() != Qt.FocusPolicy.NoFocus or bool(
+            self.textInteractionFlags() & selectable
+        )
 
     def _width(self, text: str) -> int:
         margins = self.contentsMargins()
@@ -210,6 +226,89 @@ class ElidedLabel(QWidget):
         super().changeEvent(event)
         if event.type() == QEvent.Type.FontChange:
             self.updateGeometry()
+
+
+class WrappedLabel(QWidget):
+    """Text wrapped to the width it is given, which asks for a layout only when its height changes.
+
+    A word-wrapped QLabel's new text asks every layout up to the window's to lay
+    out again, though its height mostly stays: the window's layout then moves
+    each dock and repaints their tab bars, a turn later, in a frame of its own.
+    Here the label lies in a widget without a layout, which sizes it by hand and
+    passes a request on only when the label's height for its width has changed.
+
+    Attributes
+    ----------
+    label : QLabel
+        The label itself, word-wrapped; its text is set through this widget.
+    """
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.label = QLabel(self)
+        self.label.setWordWrap(True)
+        policy = QSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Preferred)
+        policy.setHeightForWidth(True)
+        self.setSizePolicy(policy)
+        self._height = -1
+
+    def text(self) -> str:
+        """The label's text."""
+        return self.label.text()
+
+    def setText(self, text: str) -> None:  # noqa: N802 - Qt's name
+        """Show ``text``; the layouts around are asked again only if it needs another height."""
+        if text != self.label.text():
+            self.label.setText(text)
+            self._fit()
+
+    def setTextFormat(self, text_format: Qt.TextFormat) -> None:  # noqa: N802 - Qt's name
+        """The label's text format."""
+        self.label.setTextFormat(text_format)
+        self._fit()
+
+    def _fit(self) -> None:
+        # Also lays the text out before its paint, so that it is painted once.
+        height = self.label.heightForWidth(max(self.width(), 1))
+        if height != self._height:
+            self._height = height
+            self.updateGeometry()
+
+    def hasHeightForWidth(self) -> bool:  # noqa: N802 - Qt's name
+        """The height follows the width, as the label's does."""
+        return True
+
+    def heightForWidth(self, width: int) -> int:  # noqa: N802 - Qt's name
+        """The label's height at ``width``."""
+        return self.label.heightForWidth(width)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The label's size hint."""
+        return self.label.sizeHint()
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The label's smallest size."""
+        return self.label.minimumSizeHint()
+
+    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
+        """The label fills the widget; its height for the new width is the one to keep."""
+        super().resizeEvent(event)
+        self.label.setGeometry(self.rect())
+        self._height = self.label.heightForWidth(max(self.width(), 1))
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """A new font (presentation mode) changes the width wanted too."""
+        super().changeEvent(event)
+        if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
+            self._height = -1
+            self.updateGeometry()
+
+    def event(self, event: QEvent) -> bool:
+        """The label's own request is passed on only for a new height."""
+        if event.type() == QEvent.Type.LayoutRequest:
+            self._fit()
+            return True
+        return super().event(event)
 
 
 #: The keys that move between a matrix's entries, as (rows, columns) to move by.
@@ -303,8 +402,9 @@ class MatrixView(QFrame):
         """The current entry is the Tab stop; the others take a click while the pointer is over.
 
         The arrows reach every entry whatever its policy. A label that can take the
-        focus is painted twice for each new text (Qt posts it a second update a turn
-        later): 25 entries change ten times a second while the angle plays.
+        focus draws through a text control of its own, which must lay out each new
+        text before its paint: 25 entries change ten times a second while the angle
+        plays.
         """
         if (row, column) == self._current:
             return Qt.FocusPolicy.StrongFocus

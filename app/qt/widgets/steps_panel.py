@@ -23,7 +23,14 @@ from app.core import palette
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
-from app.qt.controls.common import EPS, MatrixView, cut_titles, heading, number
+from app.qt.controls.common import (
+    EPS,
+    MatrixView,
+    WrappedLabel,
+    cut_titles,
+    heading,
+    number,
+)
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
@@ -137,9 +144,9 @@ class StepsPanel(QWidget):
             buttons.addWidget(button)
         layout.addWidget(self.buttons)
 
-        self.title = QLabel()
+        # Its text changes at each redraw while the angle or a step plays.
+        self.title = WrappedLabel()
         self.title.setTextFormat(Qt.TextFormat.RichText)
-        self.title.setWordWrap(True)
         font = self.title.font()
         font.setPointSizeF(font.pointSizeF() * 1.15)
         self.title.setFont(font)

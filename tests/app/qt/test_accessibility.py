@@ -22,7 +22,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.qt.announcer import Announcer
-from app.qt.controls.common import MatrixView
+from app.qt.controls.common import MatrixView, number
 from app.qt.controls.updates import on_screen
 from app.qt.focus_cycle import enclosing_dock
 
@@ -395,24 +395,30 @@ def test_an_entry_takes_a_click_only_while_the_pointer_is_over_its_matrix(qtbot)
     assert view.current_cell().focusPolicy() == Qt.FocusPolicy.StrongFocus
 
 
+class _PaintCounter(QObject):
+    """Adds each widget it watches to ``paints`` when it is painted."""
+
+    def __init__(self, paints):
+        super().__init__()
+        self.paints = paints
+
+    def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+        if event.type() == QEvent.Type.Paint:
+            self.paints.append(watched)
+        return False
+
+
 def test_a_new_value_paints_an_entry_once(qtbot):
     """A label that can take the focus is painted a second time a turn after its new text."""
     view = MatrixView(2, 2, name="S")
     qtbot.addWidget(view)
     view.show()
     qtbot.waitExposed(view)
-    paints = []
-
-    class Counter(QObject):
-        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
-            if event.type() == QEvent.Type.Paint:
-                paints.append(watched)
-            return False
-
     # The pointer off the matrix, where an earlier test may have left it.
     QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
     qtbot.waitUntil(lambda: not view._pointer_over)
-    counter = Counter()
+    paints = []
+    counter = _PaintCounter(paints)
     entry = view.cells[1][1]
     entry.installEventFilter(counter)
     for value in (0.25, 0.5):
@@ -421,3 +427,31 @@ def test_a_new_value_paints_an_entry_once(qtbot):
         for _ in range(5):
             QApplication.processEvents()
         assert paints == [entry], f"painted {len(paints)} times for one new value"
+
+
+def test_an_entry_that_can_take_the_focus_is_painted_once_for_a_new_value(qtbot):
+    """Such a label lays its text out at its paint, which asks for a second paint a turn later."""
+    view = MatrixView(2, 2, name="S")
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    paints = []
+    counter = _PaintCounter(paints)
+    current, other = view.current_cell(), view.cells[1][1]
+    for entry in (current, other):
+        entry.installEventFilter(counter)
+    # The Tab stop with the pointer off the matrix; then every entry, with it over.
+    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    qtbot.waitUntil(lambda: not view._pointer_over)
+    QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
+    qtbot.waitUntil(lambda: other.focusPolicy() == Qt.FocusPolicy.ClickFocus)
+    assert current.focusPolicy() == Qt.FocusPolicy.StrongFocus
+    for value in (0.25, 0.5, -0.75):
+        paints.clear()
+        view.set_matrix(np.full((2, 2), value))
+        for _ in range(5):
+            QApplication.processEvents()
+        assert sorted(map(id, paints)) == sorted(map(id, (current, other))), (
+            f"{paints.count(current)} and {paints.count(other)} paints for one new value"
+        )
+    assert current.text() == other.text() == number(-0.75, 4)

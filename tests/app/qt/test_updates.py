@@ -1,9 +1,10 @@
 """Panels update only while shown, once per turn of the event loop, and catch up when shown."""
 
+from PySide6.QtCore import QEvent, QObject
 from PySide6.QtWidgets import QApplication
 
 import freerot as fr
-from app.qt.controls.common import FixedLabel, number
+from app.qt.controls.common import FixedLabel, WrappedLabel, number
 from app.qt.controls.updates import on_screen
 
 
@@ -166,8 +167,6 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
 
 
 def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
-    from PySide6.QtCore import QEvent, QObject
-
     # The docks are sized for the screen a few tenths of a second after the show, and the
     # tab titles fitted 0.1 s after that: only then is the window quiet.
     qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
@@ -267,3 +266,55 @@ def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot):
     QApplication.processEvents()
     qtbot.waitUntil(lambda: not keep.pending, timeout=int(4 * READABLE_INTERVAL * 1000))
     assert drawn[-1] == 20.0 and -20.0 not in drawn
+
+
+def test_a_new_angle_at_the_whole_rotation_lays_out_nothing(window, qtbot):
+    """The steps panel's title says θ at step 0; as a wrapped QLabel it asked for a layout."""
+    window.docks["steps"].raise_()
+    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
+    qtbot.wait(300)
+    _settle(qtbot)
+    panel = window.steps_panel
+    assert window.state.lesson.step == 0 and on_screen(panel)
+    requests = []
+
+    class Watch(QObject):
+        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+            if event.type() == QEvent.Type.LayoutRequest and watched is not panel.title:
+                requests.append(type(watched).__name__)
+            return False
+
+    watch = Watch()
+    QApplication.instance().installEventFilter(watch)
+    try:
+        for angle in (10.0, 20.5, 133.4):
+            window.state.set_angle(angle)
+            qtbot.waitUntil(lambda: not panel.updates.pending, timeout=2000)
+            _settle(qtbot)
+    finally:
+        QApplication.instance().removeEventFilter(watch)
+    assert requests == []
+    assert "θ = 133.4°" in panel.title.text()
+
+
+def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qtbot):
+    from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+    box = QWidget()
+    layout = QVBoxLayout(box)
+    label = WrappedLabel()
+    layout.addWidget(label)
+    layout.addStretch(1)
+    qtbot.addWidget(box)
+    box.resize(160, 400)
+    box.show()
+    qtbot.waitExposed(box)
+    label.setText("one line")
+    qtbot.waitUntil(lambda: label.height() == label.heightForWidth(label.width()))
+    one_line = label.height()
+    label.setText("many words that cannot all stand on one line of this narrow box " * 3)
+    qtbot.waitUntil(lambda: label.height() > 3 * one_line, timeout=2000)
+    assert label.label.geometry() == label.rect()
+    label.setText("one line again")
+    qtbot.waitUntil(lambda: label.height() == one_line, timeout=2000)
+    assert label.text() == "one line again"
