@@ -249,6 +249,8 @@ def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate, drawn):
     qtbot.keyClick(window.plotter, Qt.Key.Key_PageDown)
     qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
     assert (window.state.lesson.step, window.state.lesson.fraction) == (1, 1.0)
+    # The other test process's windows may have taken the focus while the step ran.
+    activate(window)
     qtbot.keyClick(window.plotter, Qt.Key.Key_PageDown)
     qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
     expected = fr.decompose(window.state.axis, 60.0, degrees=True).product(2)
@@ -257,6 +259,7 @@ def test_page_keys_run_the_steps_in_the_scene(window, qtbot, activate, drawn):
     drawn(window.steps_panel.updates, window.matrix_panel.updates)
     assert "Step 2 of 7" in window.steps_panel.title.text()
     assert "scene is at step 2 of 7" in window.matrix_panel.step_note.text()
+    activate(window)
     qtbot.keyClick(window.plotter, Qt.Key.Key_PageUp)
     qtbot.waitUntil(lambda: not window.step_player.playing, timeout=3000)
     assert window.state.lesson.step == 1
