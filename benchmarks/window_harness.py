@@ -88,6 +88,18 @@ def per_frame(action: Callable[[int], object], frames: int) -> float:
     return (time.perf_counter() - start) / frames
 
 
+def per_frame_with_cpu(action: Callable[[int], object], frames: int) -> tuple[float, float]:
+    """Seconds per call of ``action(frame)`` and its events, and the main thread's CPU seconds.
+
+    The main thread's time is steadier than the wall's on a shared machine, whose other
+    work stretches the wall time, and it is where the window's own work runs: llvmpipe
+    draws in threads of its own.
+    """
+    cpu = time.thread_time()
+    wall = per_frame(action, frames)
+    return wall, (time.thread_time() - cpu) / frames
+
+
 def spread(values: list[float]) -> str:
     """``median [min–max]`` of a list."""
     return f"{statistics.median(values):.2f} [{min(values):.2f}–{max(values):.2f}]"
