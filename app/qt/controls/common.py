@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import QEvent, QObject, QSize, Qt
@@ -261,6 +263,16 @@ class WrappedLabel(QWidget):
         if text != self.label.text():
             self.label.setText(text)
             self._fit()
+
+    def setFont(self, font: QFont | str | Sequence[str]) -> None:  # noqa: N802 - Qt's name
+        """The type of the widget and of its label.
+
+        The label is given it too, not left to inherit it: a style sheet's type set on a
+        panel (presentation mode) and taken off again leaves a label with the
+        application's type, unless the label has a type of its own.
+        """
+        super().setFont(font)
+        self.label.setFont(font)
 
     def setTextFormat(self, text_format: Qt.TextFormat) -> None:  # noqa: N802 - Qt's name
         """The label's text format."""

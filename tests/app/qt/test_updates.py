@@ -318,3 +318,24 @@ def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qt
     label.setText("one line again")
     qtbot.waitUntil(lambda: label.height() == one_line, timeout=2000)
     assert label.text() == "one line again"
+
+
+def test_a_wrapped_label_keeps_its_type_after_a_style_sheet_comes_and_goes(qtbot):
+    """Presentation mode sets the panels' type by a style sheet, and takes it off again."""
+    from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+    panel = QWidget()
+    label = WrappedLabel()
+    QVBoxLayout(panel).addWidget(label)
+    font = label.font()
+    font.setPointSizeF(font.pointSizeF() * 1.15)
+    label.setFont(font)
+    qtbot.addWidget(panel)
+    panel.show()
+    label.setText("<b>The whole rotation</b>: θ = 30.0° about the axis at once")
+    panel.setStyleSheet("QWidget { font-size: 18pt; }")
+    QApplication.processEvents()
+    assert label.label.font().pointSizeF() == 18.0
+    panel.setStyleSheet("")
+    QApplication.processEvents()
+    assert label.label.font().pointSizeF() == font.pointSizeF()
