@@ -253,6 +253,9 @@ class WrappedLabel(QWidget):
         policy.setHeightForWidth(True)
         self.setSizePolicy(policy)
         self._height = -1
+        # Whether a new text kept its height at the current width without telling the
+        # layout, which keeps the heights it was given for a few other widths.
+        self._unannounced = False
 
     def text(self) -> str:
         """The label's text."""
@@ -284,7 +287,13 @@ class WrappedLabel(QWidget):
         height = self.label.heightForWidth(max(self.width(), 1))
         if height != self._height:
             self._height = height
-            self.updateGeometry()
+            self._announce()
+        else:
+            self._unannounced = True
+
+    def _announce(self) -> None:
+        self._unannounced = False
+        self.updateGeometry()
 
     def hasHeightForWidth(self) -> bool:  # noqa: N802 - Qt's name
         """The height follows the width, as the label's does."""
@@ -307,13 +316,17 @@ class WrappedLabel(QWidget):
         super().resizeEvent(event)
         self.label.setGeometry(self.rect())
         self._height = self.label.heightForWidth(max(self.width(), 1))
+        if self._unannounced and self._height != self.height():
+            # Back at a width the layout had asked about before the text changed: its
+            # answer is the old text's, so it is asked again.
+            self._announce()
 
     def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
         """A new font (presentation mode) changes the width wanted too."""
         super().changeEvent(event)
         if event.type() in (QEvent.Type.FontChange, QEvent.Type.StyleChange):
             self._height = -1
-            self.updateGeometry()
+            self._announce()
 
     def event(self, event: QEvent) -> bool:
         """The label's own request is passed on only for a new height."""

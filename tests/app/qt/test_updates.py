@@ -339,3 +339,32 @@ def test_a_wrapped_label_keeps_its_type_after_a_style_sheet_comes_and_goes(qtbot
     panel.setStyleSheet("")
     QApplication.processEvents()
     assert label.label.font().pointSizeF() == font.pointSizeF()
+
+
+def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtbot):
+    """The layout keeps the heights it was given for a few widths; a new text may outdate them."""
+    from PySide6.QtWidgets import QVBoxLayout, QWidget
+
+    box = QWidget()
+    layout = QVBoxLayout(box)
+    label = WrappedLabel()
+    layout.addWidget(label)
+    layout.addStretch(1)
+    qtbot.addWidget(box)
+    box.resize(600, 400)
+    box.show()
+    qtbot.waitExposed(box)
+    label.setText("<b>Step 1 of 7</b>: translate by −u")
+    box.resize(200, 400)
+    qtbot.waitUntil(lambda: label.width() < 200)
+    box.resize(600, 400)
+    qtbot.waitUntil(lambda: label.width() > 500)
+    one_line = label.height()
+    # One line still at this width, but more at the narrow one the layout has asked about.
+    label.setText("<b>Step 2 of 7</b>: turn about X by α, until the axis lies in the XZ plane")
+    _settle(qtbot)
+    assert label.height() == one_line
+    box.resize(200, 400)
+    qtbot.waitUntil(lambda: label.width() < 200)
+    qtbot.waitUntil(lambda: label.height() == label.heightForWidth(label.width()), timeout=2000)
+    assert label.height() > 2 * one_line
