@@ -249,7 +249,12 @@ class WrappedLabel(QWidget):
         super().__init__(parent)
         self.label = QLabel(self)
         self.label.setWordWrap(True)
-        policy = QSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Preferred)
+        # A label's policy, for styles that space a layout's items by their kind.
+        policy = QSizePolicy(
+            QSizePolicy.Policy.Preferred,
+            QSizePolicy.Policy.Preferred,
+            QSizePolicy.ControlType.Label,
+        )
         policy.setHeightForWidth(True)
         self.setSizePolicy(policy)
         self._height = -1
