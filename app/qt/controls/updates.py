@@ -16,10 +16,10 @@ longer than a fiftieth of a second waits five times its redraw instead. A change
 after a quiet moment (a click, a key) is drawn at the next turn of the event loop.
 
 The panels keep one clock (:class:`_Pacer`): the redraws that are due within
-:data:`ALIGNMENT` of one another come in the same turn, timed from the tick. Any
-widget that changes beside the scene costs the frame it changes in about 3 ms of
-composing on llvmpipe, however small the change; on clocks of their own, a slow
-panel pushed the panels drawn after it into other frames.
+:data:`ALIGNMENT` of one another come in the same turn, timed from the tick. A
+frame in which any widget beside the scene changes costs the main thread one to
+two milliseconds more on llvmpipe, however small the change; on clocks of their
+own, a slow panel pushed the panels drawn after it into other frames.
 
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted

@@ -380,19 +380,28 @@ def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(q
 
 
 def test_an_entry_takes_a_click_only_while_the_pointer_is_over_its_matrix(qtbot):
-    view = MatrixView(2, 2, name="S")
-    qtbot.addWidget(view)
-    view.show()
-    qtbot.waitExposed(view)
-    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    view = _shown_matrix(qtbot)
+    _move_pointer_off(view)
     others = [view.cells[0][1], view.cells[1][0], view.cells[1][1]]
     qtbot.waitUntil(lambda: not view._pointer_over)
     assert all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others)
     QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
     qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.ClickFocus for c in others))
-    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    _move_pointer_off(view)
     qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others))
     assert view.current_cell().focusPolicy() == Qt.FocusPolicy.StrongFocus
+
+
+def _shown_matrix(qtbot):
+    view = MatrixView(2, 2, name="S")
+    qtbot.addWidget(view)
+    view.show()
+    qtbot.waitExposed(view)
+    return view
+
+
+def _move_pointer_off(view):
+    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
 
 
 class _PaintCounter(QObject):
@@ -410,12 +419,9 @@ class _PaintCounter(QObject):
 
 def test_a_new_value_paints_an_entry_once(qtbot):
     """A label that can take the focus is painted a second time a turn after its new text."""
-    view = MatrixView(2, 2, name="S")
-    qtbot.addWidget(view)
-    view.show()
-    qtbot.waitExposed(view)
+    view = _shown_matrix(qtbot)
     # The pointer off the matrix, where an earlier test may have left it.
-    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    _move_pointer_off(view)
     qtbot.waitUntil(lambda: not view._pointer_over)
     paints = []
     counter = _PaintCounter(paints)
@@ -431,17 +437,14 @@ def test_a_new_value_paints_an_entry_once(qtbot):
 
 def test_an_entry_that_can_take_the_focus_is_painted_once_for_a_new_value(qtbot):
     """Such a label lays its text out at its paint, which asks for a second paint a turn later."""
-    view = MatrixView(2, 2, name="S")
-    qtbot.addWidget(view)
-    view.show()
-    qtbot.waitExposed(view)
+    view = _shown_matrix(qtbot)
     paints = []
     counter = _PaintCounter(paints)
     current, other = view.current_cell(), view.cells[1][1]
     for entry in (current, other):
         entry.installEventFilter(counter)
     # The Tab stop with the pointer off the matrix; then every entry, with it over.
-    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
+    _move_pointer_off(view)
     qtbot.waitUntil(lambda: not view._pointer_over)
     QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
     qtbot.waitUntil(lambda: other.focusPolicy() == Qt.FocusPolicy.ClickFocus)

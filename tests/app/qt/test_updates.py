@@ -1,5 +1,7 @@
 """Panels update only while shown, once per turn of the event loop, and catch up when shown."""
 
+from contextlib import contextmanager
+
 from PySide6.QtCore import QEvent, QObject
 from PySide6.QtWidgets import QApplication
 
@@ -12,6 +14,33 @@ def _settle(qtbot):
     QApplication.processEvents()
     qtbot.wait(10)
     QApplication.processEvents()
+
+
+def _wait_until_quiet(window, qtbot):
+    # The docks are sized for the screen a few tenths of a second after the show, and the
+    # tab titles fitted 0.1 s after that: only then is the window quiet.
+    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
+    qtbot.wait(300)
+    _settle(qtbot)
+
+
+@contextmanager
+def _layout_requests(besides=None):
+    """The class names of the widgets sent a layout request meanwhile, ``besides`` aside."""
+    requests = []
+
+    class Watch(QObject):
+        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+            if event.type() == QEvent.Type.LayoutRequest and watched is not besides:
+                requests.append(type(watched).__name__)
+            return False
+
+    watch = Watch()
+    QApplication.instance().installEventFilter(watch)
+    try:
+        yield requests
+    finally:
+        QApplication.instance().removeEventFilter(watch)
 
 
 def test_a_tab_behind_another_does_not_update_and_catches_up_when_chosen(window, qtbot):
@@ -167,27 +196,11 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
 
 
 def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
-    # The docks are sized for the screen a few tenths of a second after the show, and the
-    # tab titles fitted 0.1 s after that: only then is the window quiet.
-    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
-    qtbot.wait(300)
-    _settle(qtbot)
-    requests = []
-
-    class Watch(QObject):
-        def eventFilter(self, watched, event):
-            if event.type() == QEvent.Type.LayoutRequest:
-                requests.append(type(watched).__name__)
-            return False
-
-    watch = Watch()
-    QApplication.instance().installEventFilter(watch)
-    try:
+    _wait_until_quiet(window, qtbot)
+    with _layout_requests() as requests:
         for angle in (10.0, 20.5, 33.25):
             window.status.set_full_text(f"θ = {angle}° and a long line after it " * 20)
             QApplication.processEvents()
-    finally:
-        QApplication.instance().removeEventFilter(watch)
     # A QLabel's new text made the status bar, then the window, lay out again, and the
     # window's layout then moved every dock again and repainted its tab bars.
     assert requests == []
@@ -271,33 +284,20 @@ def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot):
 def test_a_new_angle_at_the_whole_rotation_lays_out_nothing(window, qtbot):
     """The steps panel's title says θ at step 0; as a wrapped QLabel it asked for a layout."""
     window.docks["steps"].raise_()
-    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
-    qtbot.wait(300)
-    _settle(qtbot)
+    _wait_until_quiet(window, qtbot)
     panel = window.steps_panel
     assert window.state.lesson.step == 0 and on_screen(panel)
-    requests = []
-
-    class Watch(QObject):
-        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
-            if event.type() == QEvent.Type.LayoutRequest and watched is not panel.title:
-                requests.append(type(watched).__name__)
-            return False
-
-    watch = Watch()
-    QApplication.instance().installEventFilter(watch)
-    try:
+    with _layout_requests(besides=panel.title) as requests:
         for angle in (10.0, 20.5, 133.4):
             window.state.set_angle(angle)
             qtbot.waitUntil(lambda: not panel.updates.pending, timeout=2000)
             _settle(qtbot)
-    finally:
-        QApplication.instance().removeEventFilter(watch)
     assert requests == []
     assert "θ = 133.4°" in panel.title.text()
 
 
-def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qtbot):
+def _wrapped_label_in_box(qtbot, width):
+    """A WrappedLabel at the top of a shown box ``width`` wide, with room below it."""
     from PySide6.QtWidgets import QVBoxLayout, QWidget
 
     box = QWidget()
@@ -306,9 +306,14 @@ def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qt
     layout.addWidget(label)
     layout.addStretch(1)
     qtbot.addWidget(box)
-    box.resize(160, 400)
+    box.resize(width, 400)
     box.show()
     qtbot.waitExposed(box)
+    return box, label
+
+
+def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qtbot):
+    _, label = _wrapped_label_in_box(qtbot, 160)
     label.setText("one line")
     qtbot.waitUntil(lambda: label.height() == label.heightForWidth(label.width()))
     one_line = label.height()
@@ -322,16 +327,10 @@ def test_a_wrapped_label_asks_for_a_layout_when_its_text_needs_another_height(qt
 
 def test_a_wrapped_label_keeps_its_type_after_a_style_sheet_comes_and_goes(qtbot):
     """Presentation mode sets the panels' type by a style sheet, and takes it off again."""
-    from PySide6.QtWidgets import QVBoxLayout, QWidget
-
-    panel = QWidget()
-    label = WrappedLabel()
-    QVBoxLayout(panel).addWidget(label)
+    panel, label = _wrapped_label_in_box(qtbot, 400)
     font = label.font()
     font.setPointSizeF(font.pointSizeF() * 1.15)
     label.setFont(font)
-    qtbot.addWidget(panel)
-    panel.show()
     label.setText("<b>The whole rotation</b>: θ = 30.0° about the axis at once")
     panel.setStyleSheet("QWidget { font-size: 18pt; }")
     QApplication.processEvents()
@@ -343,17 +342,7 @@ def test_a_wrapped_label_keeps_its_type_after_a_style_sheet_comes_and_goes(qtbot
 
 def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtbot):
     """The layout keeps the heights it was given for a few widths; a new text may outdate them."""
-    from PySide6.QtWidgets import QVBoxLayout, QWidget
-
-    box = QWidget()
-    layout = QVBoxLayout(box)
-    label = WrappedLabel()
-    layout.addWidget(label)
-    layout.addStretch(1)
-    qtbot.addWidget(box)
-    box.resize(600, 400)
-    box.show()
-    qtbot.waitExposed(box)
+    box, label = _wrapped_label_in_box(qtbot, 600)
     label.setText("<b>Step 1 of 7</b>: translate by −u")
     box.resize(200, 400)
     qtbot.waitUntil(lambda: label.width() < 200)
