@@ -8,6 +8,7 @@ error is one line on stderr and exit status 2.
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import re
 import sys
@@ -532,6 +533,8 @@ def _open_app(argv: Sequence[str]) -> int:
     parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
     args = parser.parse_args(argv)
     _check_lesson(args.lesson)
+    # On again once the window has drawn its first frame: app.qt.window.collect_after_start.
+    gc.disable()
     try:
         from app.qt.window import run_app
     except ImportError as error:

@@ -2,7 +2,8 @@
 
 Start to first frame: from starting the process until the window has drawn its
 first frame of the scene (the airplane), both at 1600x1000. The window starts as
-``run_app`` starts it, with its formula images kept in a folder of the run's own:
+``freerot`` starts it, with Python's collector off until its first frame (app.cli,
+``run_app``), and with its formula images kept in a folder of the run's own:
 the rounds find the images of the run before, as every start but a user's first
 does, and the first start is timed apart with an empty folder each round. The
 app's modules load from their compiled bytecode, as an installed app's do (pip
@@ -10,6 +11,8 @@ compiles them at install, and a source checkout writes them at its first run):
 the rounds run without PYTHONDONTWRITEBYTECODE, which some shells set, and
 which would have every start compile freerot's sources again (0.1 s). Memory:
 the resident set after each has loaded the same 1 M-triangle STL and drawn it.
+The bare window runs as a plain program does, with the collector on; a last
+comparison, not a goal, has it off too, to show what the rest of the start costs.
 Run under scripts/headless (Xvfb, Mesa's llvmpipe here).
 """
 
@@ -39,22 +42,22 @@ def rss_mib():
 
 APP = (
     """
+import gc
+gc.disable()  # as app.cli does before it imports the window
 import sys, tempfile
 from pathlib import Path
 from PySide6.QtCore import QSettings, QTimer
-from PySide6.QtWidgets import QApplication
 from app.core.lesson import Lesson
 from app.io import formula_cache
-from app.qt.about import set_up_application
 from app.qt.state import RotationState
-from app.qt.window import MainWindow
-application = QApplication([])
-set_up_application(application)
+from app.qt.window import MainWindow, collect_after_start, prepare_application
+application = prepare_application()
 formula_cache.keep_in(Path(sys.argv[1]))
 settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)
 window = MainWindow(RotationState(Lesson()), settings)
 window.resize(1600, 1000)
 window.show()
+QTimer.singleShot(0, collect_after_start)
 """
     + _RSS
     + """
@@ -122,8 +125,17 @@ def _run(script: str, *arguments: str) -> tuple[float, float]:
     return time.perf_counter() - start, float(done.stdout.split()[-1])
 
 
+#: The bare window with the collector off from its first line, as the app starts.
+BARE_UNCOLLECTED = "import gc\ngc.disable()\n" + BARE
+
+
 def _compare(
-    label: str, arguments: tuple[str, ...], use: int, unit: str, first: bool = False
+    label: str,
+    arguments: tuple[str, ...],
+    use: int,
+    unit: str,
+    first: bool = False,
+    bare_script: str = BARE,
 ) -> list[float]:
     """App ÷ bare over the rounds; ``first``: each app round with an empty formula folder."""
     app: list[float] = []
@@ -134,7 +146,7 @@ def _compare(
         # pip would have written at install.
         _run(APP, kept, *arguments)
         for index in range(ROUNDS):
-            order = ((APP, app), (BARE, bare))
+            order = ((APP, app), (bare_script, bare))
             for script, values in order if index % 2 == 0 else reversed(order):
                 if first and script is APP:
                     with tempfile.TemporaryDirectory() as empty:
@@ -160,6 +172,14 @@ def main() -> None:
     summary.record(
         "the first start to first frame, no formula images kept, ÷ bare", "", summary.ratio(ratios)
     )
+    ratios = _compare(
+        "start to first frame, the bare window's collector off too",
+        (),
+        0,
+        "s",
+        bare_script=BARE_UNCOLLECTED,
+    )
+    summary.record("start to first frame ÷ bare, its collector off too", "", summary.ratio(ratios))
     with tempfile.TemporaryDirectory() as folder:
         path = sphere_stl(Path(folder), 1_000_000)
         ratios = _compare("RSS with the 1 M model (goal ≤ 1.25)", (str(path),), 1, "MiB")

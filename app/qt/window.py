@@ -463,15 +463,31 @@ class MainWindow(QMainWindow):
         )
 
         self.screw_display = ScrewDisplay(self.scene)
-        self.two_turns = TwoTurnsDialog(self.state, self.screw_display, self)
-        self.matrix_to_axis = MatrixToAxisDialog(self.state, self.screw_display, self)
-        self._action("Beyond", self.tr("&Two turns make one…"), self.two_turns.show, "Ctrl+2")
+        self._action("Beyond", self.tr("&Two turns make one…"), self.show_two_turns, "Ctrl+2")
         self._action(
-            "Beyond", self.tr("From &matrix to axis…"), self.matrix_to_axis.show, "Ctrl+Shift+M"
+            "Beyond", self.tr("From &matrix to axis…"), self.show_matrix_to_axis, "Ctrl+Shift+M"
         )
 
         self._action("Help", self.tr("&Conventions"), self.show_conventions, "F1")
         self.show_about = add_about_action(self, self.menus["Help"], lambda: self.renderer)
+
+    # The Beyond dialogs are built when first asked for: at start they would cost 20 ms
+    # of the window's build for what most lessons never open.
+    @functools.cached_property
+    def two_turns(self) -> TwoTurnsDialog:
+        """The "Two turns make one" dialog."""
+        return TwoTurnsDialog(self.state, self.screw_display, self)
+
+    @functools.cached_property
+    def matrix_to_axis(self) -> MatrixToAxisDialog:
+        """The "From matrix to axis" dialog."""
+        return MatrixToAxisDialog(self.state, self.screw_display, self)
+
+    def show_two_turns(self) -> None:
+        self.two_turns.show()
+
+    def show_matrix_to_axis(self) -> None:
+        self.matrix_to_axis.show()
 
     def _on_theme_change(self) -> None:
         self.scene.set_colours(*theme.scene_colours())
@@ -776,9 +792,24 @@ class MainWindow(QMainWindow):
         super().closeEvent(event)
 
 
-def run_app(lesson_path: str | None = None) -> int:
-    """Open the window, with a saved lesson if given, and run until it closes."""
-    lesson = load_lesson(lesson_path) if lesson_path else None
+def collect_after_start() -> None:
+    """Leave what the start made out of the collector's walks, and turn the collector on.
+
+    A start leaves 240,000 objects that live as long as the app, most of them VTK's and
+    Qt's wrappers. Python's collector would walk them all in each full collection, a
+    60 ms freeze of the window at a moment of its choosing (while a model opens, or in a
+    play); frozen after the first frame, they are left out of its walks. ``freerot``
+    starts with the collector off (:func:`app.cli.main`), since the same walks made
+    during the imports and the window's build cost the start 0.2–0.3 s; the few
+    thousand objects of garbage the start leaves (under a megabyte) are frozen with the
+    rest.
+    """
+    gc.freeze()
+    gc.enable()
+
+
+def prepare_application() -> QApplication:
+    """The application as the window starts in it: named, with its formula folder and type."""
     application = QApplication.instance() or QApplication(sys.argv[:1])
     assert isinstance(application, QApplication)
     set_up_application(application)
@@ -786,13 +817,16 @@ def run_app(lesson_path: str | None = None) -> int:
     font = application.font()
     font.setPointSizeF(max(font.pointSizeF(), 11.0))
     application.setFont(font)
+    return application
+
+
+def run_app(lesson_path: str | None = None) -> int:
+    """Open the window, with a saved lesson if given, and run until it closes."""
+    lesson = load_lesson(lesson_path) if lesson_path else None
+    application = prepare_application()
     window = MainWindow(RotationState())
     window.show()
-    # A start leaves 240,000 objects that live as long as the app, most of them VTK's
-    # and Qt's wrappers. Python's collector would walk them all in each full collection,
-    # a 60 ms freeze of the window at a moment of its choosing (while a model opens, or in
-    # a play); frozen after the first frame, they are left out of its walks.
-    QTimer.singleShot(0, gc.freeze)
+    QTimer.singleShot(0, collect_after_start)
     if lesson is not None and lesson_path is not None:
         # Its model file is read as any other, while the window already answers.
         window.document.show_lesson(lesson, lesson_path)

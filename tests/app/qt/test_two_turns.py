@@ -153,3 +153,17 @@ def test_a_closed_dialog_and_a_tab_behind_another_compute_nothing_until_shown(wi
     window.docks["plane"].raise_()
     qtbot.waitUntil(lambda: plane.updates.count > counted, timeout=2000)
     assert plane.turn.coordinates is not None
+
+
+def test_the_dialogs_are_built_when_first_opened_from_the_menu(window, qtbot):
+    # Most lessons never open them, so the window's start does not build them.
+    assert "two_turns" not in vars(window) and "matrix_to_axis" not in vars(window)
+    actions = {action.shortcut().toString(): action for action in window.menus["Beyond"].actions()}
+    actions["Ctrl+2"].trigger()
+    qtbot.waitExposed(window.two_turns)
+    assert window.two_turns.isVisible() and "matrix_to_axis" not in vars(window)
+    window.two_turns.close()
+    actions["Ctrl+Shift+M"].trigger()
+    qtbot.waitExposed(window.matrix_to_axis)
+    assert window.matrix_to_axis.isVisible()
+    window.matrix_to_axis.close()

@@ -184,17 +184,22 @@ def test_memory_stays_flat_over_slider_changes_and_ticks(window):
 
 def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
     code = (
-        "import sys\n"
+        "import gc, sys\n"
         "from PySide6.QtCore import QTimer\n"
         "from PySide6.QtWidgets import QApplication\n"
         "app = QApplication(sys.argv[:1])\n"
-        "from app.qt.window import run_app\n"
-        "import gc\n"
+        "from app.cli import main\n"
+        "unfrozen = []\n"
+        "def count(phase, info):\n"
+        "    if phase == 'start' and info['generation'] == 2 and not gc.get_freeze_count():\n"
+        "        unfrozen.append(info)\n"
+        "gc.callbacks.append(count)\n"
         "def close():\n"
-        "    print(gc.get_freeze_count(), len(gc.get_objects()))\n"
+        "    print(gc.isenabled(), len(unfrozen), gc.get_freeze_count(), len(gc.get_objects()))\n"
         "    [w.close() for w in app.topLevelWidgets()]\n"
-        "QTimer.singleShot(1500, close)\n"
-        "sys.exit(run_app())\n"
+        # From the window's first turn: the imports come after this line, in main.
+        "QTimer.singleShot(0, lambda: QTimer.singleShot(1500, close))\n"
+        "sys.exit(main([]))\n"
     )
     result = subprocess.run(
         [sys.executable, "-W", "error", "-c", code],
@@ -211,10 +216,11 @@ def test_the_app_opens_and_closes_in_its_own_process(tmp_path):
     assert "Traceback" not in result.stderr and "Warning" not in result.stderr
     # The formula it showed is kept for the next start, in the user's cache folder.
     assert list((tmp_path / "cache").rglob("formulas/*.png"))
-    # What the start made is out of the garbage collector's walks, and what came since is
-    # a small part of it.
-    frozen, walked = map(int, result.stdout.split())
-    assert frozen > 100_000 and walked < frozen / 5, (frozen, walked)
+    # The collector made no full walk while the window started, and is on again after it;
+    # what the start made is out of its walks, and what came since is a small part of it.
+    enabled, collections, frozen, walked = result.stdout.split()
+    assert enabled == "True" and collections == "0", result.stdout
+    assert int(frozen) > 100_000 and int(walked) < int(frozen) / 5, (frozen, walked)
 
 
 def test_a_bad_lesson_file_is_one_line_and_status_2(tmp_path):
