@@ -8,9 +8,10 @@ lesson changes only when asked ("Use as the lesson's axis").
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QCoreApplication, QSize, Qt
 from PySide6.QtGui import QHideEvent
 from PySide6.QtWidgets import (
+    QApplication,
     QDialog,
     QDialogButtonBox,
     QDoubleSpinBox,
@@ -20,6 +21,8 @@ from PySide6.QtWidgets import (
     QLineEdit,
     QPlainTextEdit,
     QPushButton,
+    QScrollArea,
+    QStyle,
     QVBoxLayout,
     QWidget,
 )
@@ -132,6 +135,44 @@ def _vector_fields(values: tuple[float, float, float]) -> tuple[QWidget, list[Ex
     return row, boxes
 
 
+class ScrollingBody(QScrollArea):
+    """A dialog's content, whole where the screen has room and scrolling where it has not.
+
+    The two-turns dialog is taller than a 1024×768 projector's screen, or a laptop's at
+    150 %: squeezed into it, its matrices' rows would print over each other. Its size
+    hint is the content's, so that the dialog opens as large as the screen allows.
+    """
+
+    def __init__(self, content: QWidget) -> None:
+        super().__init__()
+        self.content = content
+        self.setWidget(content)
+        self.setWidgetResizable(True)
+        self.setFrameShape(QScrollArea.Shape.NoFrame)
+        self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        # The fields inside take the focus, and the area scrolls to each as it does,
+        # whether Tab, Shift+Tab from the buttons below, or a click brought it there.
+        self.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+        application = QApplication.instance()
+        assert isinstance(application, QApplication)
+        application.focusChanged.connect(self._show_focus)
+
+    def _show_focus(self, _old: QWidget | None, new: QWidget | None) -> None:
+        if new is not None and self.content.isAncestorOf(new):
+            self.ensureWidgetVisible(new)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        content = self.content.sizeHint()
+        return QSize(
+            content.width() + self.verticalScrollBar().sizeHint().width(), content.height()
+        )
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        # As wide as the content, which never scrolls sideways; a few lines high.
+        lines = 6 * self.fontMetrics().height()
+        return QSize(self.sizeHint().width(), min(lines, self.content.sizeHint().height()))
+
+
 class TwoTurnsDialog(QDialog):
     """The lesson's turn, then a second turn, and the one motion they make.
 
@@ -151,7 +192,9 @@ class TwoTurnsDialog(QDialog):
         self.state = state
         self.display = display
         self.turns: TwoTurns | None = None
-        layout = QVBoxLayout(self)
+        body = QWidget()
+        layout = QVBoxLayout(body)
+        layout.setContentsMargins(0, 0, 0, 0)
         intro = QLabel(
             self.tr(
                 "First the lesson's turn, then a second one about another axis. Together they "
@@ -208,12 +251,16 @@ class TwoTurnsDialog(QDialog):
         layout.addWidget(self.product)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.close)
-        layout.addWidget(buttons)
+        outer = QVBoxLayout(self)
+        outer.addWidget(ScrollingBody(body), 1)
+        outer.addWidget(buttons)
         for box in (*self.point, *self.direction):
             box.valueChanged.connect(self.refresh)
         self.angle.valueChanged.connect(self.refresh)
         #: Whether the lesson changed while the dialog was closed.
         self._stale = False
+        #: Whether the dialog has been given its first size.
+        self._sized = False
         state.changed.connect(self._on_lesson_change)
         self.refresh()
 
@@ -259,6 +306,23 @@ class TwoTurnsDialog(QDialog):
             return
         label = _screw_label(reading.kind)
         self.display.show(reading.screw, reading.matrix, self.second_axis(), label=label)
+
+    def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
+        """At its first show, open as tall as its content where the screen has room.
+
+        Qt would open a window of its own at most two thirds of the screen high, so
+        that the matrices would scroll on a screen that has room for them.
+        """
+        if visible and not self._sized:
+            self._sized = True
+            room = self.screen().availableGeometry().height()
+            # The window's frame and title bar, which the screen must hold as well.
+            room -= 2 * self.style().pixelMetric(QStyle.PixelMetric.PM_TitleBarHeight)
+            hint = self.sizeHint()
+            self.resize(
+                hint.width(), max(self.minimumSizeHint().height(), min(hint.height(), room))
+            )
+        super().setVisible(visible)
 
     def showEvent(self, event: object) -> None:  # noqa: N802 - Qt's name
         """Catch up with the lesson, and draw the screw in the scene while open."""

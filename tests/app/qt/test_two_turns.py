@@ -2,9 +2,11 @@
 
 import numpy as np
 import pytest
-from PySide6.QtWidgets import QApplication
+from PySide6.QtCore import Qt
+from PySide6.QtWidgets import QApplication, QDialogButtonBox
 
 import freerot as fr
+from app.qt.two_turns import ScrollingBody
 
 
 def _set(boxes, values):
@@ -167,3 +169,29 @@ def test_the_dialogs_are_built_when_first_opened_from_the_menu(window, qtbot):
     qtbot.waitExposed(window.matrix_to_axis)
     assert window.matrix_to_axis.isVisible()
     window.matrix_to_axis.close()
+
+
+def test_two_turns_opens_whole_where_the_screen_has_room_and_scrolls_where_not(
+    window, qtbot, activate
+):
+    dialog = window.two_turns
+    dialog.show()
+    qtbot.waitExposed(dialog)
+    body = dialog.findChild(ScrollingBody)
+    # The test screen (1000 px high) has room for it all: nothing to scroll.
+    assert dialog.height() >= dialog.sizeHint().height()
+    assert body.verticalScrollBar().maximum() == 0
+    # On a 768 px screen a window of its own has about 700 px; here, less still.
+    dialog.resize(dialog.width(), 500)
+    qtbot.waitUntil(lambda: body.verticalScrollBar().maximum() > 0)
+    for view in dialog.matrices.values():
+        assert view.size() == view.sizeHint()
+    close = dialog.findChild(QDialogButtonBox)
+    assert dialog.rect().contains(close.geometry())
+    # Shift+Tab from Close reaches the last field, out of sight: the area scrolls to it.
+    activate(dialog)
+    close.button(QDialogButtonBox.StandardButton.Close).setFocus()
+    qtbot.keyClick(dialog.focusWidget(), Qt.Key.Key_Backtab)
+    assert dialog.focusWidget() is not None and body.widget().isAncestorOf(dialog.focusWidget())
+    qtbot.waitUntil(lambda: body.verticalScrollBar().value() > 0)
+    dialog.close()
