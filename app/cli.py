@@ -533,8 +533,16 @@ def _open_app(argv: Sequence[str]) -> int:
     parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
     args = parser.parse_args(argv)
     _check_lesson(args.lesson)
-    # On again once the window has drawn its first frame: app.qt.window.collect_after_start.
+    # On again once the window has drawn its first frame (collect_after_start in
+    # app.qt.window), or at once if it never opens.
     gc.disable()
+    try:
+        return _run_window(args.lesson)
+    finally:
+        gc.enable()
+
+
+def _run_window(lesson: str | None) -> int:
     try:
         from app.qt.window import run_app
     except ImportError as error:
@@ -544,7 +552,7 @@ def _open_app(argv: Sequence[str]) -> int:
         ) from None
 
     try:
-        status: int = run_app(args.lesson)
+        status: int = run_app(lesson)
     except LessonError as error:
         raise UsageError(str(error)) from None
     return status

@@ -241,3 +241,20 @@ def test_help_mentions_the_conventions(capsys):
         main(["matrix", "--help"])
     assert exit_info.value.code == 0
     assert "right-hand rule" in capsys.readouterr().out.replace("\n", " ")
+
+
+def test_a_window_that_cannot_open_leaves_the_collector_on(monkeypatch, capsys):
+    import gc
+
+    import app.qt.window
+    from app.core.lesson import LessonError
+
+    # The lesson was read when checked, and is refused when the window reads it again
+    # (changed on disk in between): the start stops before the window has a frame.
+    def refuse(path):
+        raise LessonError(f"{path}: not JSON")
+
+    monkeypatch.setattr(app.qt.window, "run_app", refuse)
+    assert main([]) == 2
+    assert "not JSON" in capsys.readouterr().err
+    assert gc.isenabled()
