@@ -533,7 +533,7 @@ def _open_app(argv: Sequence[str]) -> int:
     parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
     args = parser.parse_args(argv)
     _check_lesson(args.lesson)
-    # On again once the window has drawn its first frame (collect_after_start in
+    # On again at the window's first turn of events (collect_after_start in
     # app.qt.window), or at once if it never opens.
     gc.disable()
     try:

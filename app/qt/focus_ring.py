@@ -23,6 +23,8 @@ DARK_RING = "#8ab4f8"
 #: The ring's width, and how far it stands outside the control, in pixels.
 WIDTH = 3
 GAP = 1
+#: The room a ring takes outside its control, which a scrolled panel leaves at its edges.
+ROOM = WIDTH + GAP
 
 
 def focus_colour(colours: QPalette | None = None) -> QColor:

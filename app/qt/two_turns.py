@@ -30,14 +30,14 @@ from PySide6.QtWidgets import (
 import freerot as fr
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
+from app.qt import focus_ring
 from app.qt.controls import accessible
-from app.qt.controls.common import MatrixView, heading, number, vector
+from app.qt.controls.common import ErrorLabel, MatrixView, heading, number, vector
 from app.qt.controls.exact import ExactSpinBox
+from app.qt.controls.wheel import scroll_past_fields
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.scene.screw_display import ScrewDisplay
-
-ERROR_STYLE = "color: #b00020; font-weight: bold;"
 
 
 def _reading_text(reading: ScrewReading) -> str:
@@ -156,6 +156,7 @@ class ScrollingBody(QScrollArea):
         application = QApplication.instance()
         assert isinstance(application, QApplication)
         application.focusChanged.connect(self._show_focus)
+        scroll_past_fields(self)
 
     def _show_focus(self, _old: QWidget | None, new: QWidget | None) -> None:
         if new is not None and self.content.isAncestorOf(new):
@@ -194,7 +195,9 @@ class TwoTurnsDialog(QDialog):
         self.turns: TwoTurns | None = None
         body = QWidget()
         layout = QVBoxLayout(body)
-        layout.setContentsMargins(0, 0, 0, 0)
+        # Room inside the scrolled area for the focus ring, drawn around a field.
+        ring = focus_ring.ROOM
+        layout.setContentsMargins(ring, ring, ring, ring)
         intro = QLabel(
             self.tr(
                 "First the lesson's turn, then a second one about another axis. Together they "
@@ -226,8 +229,7 @@ class TwoTurnsDialog(QDialog):
         accessible.name(self.angle, self.tr("Second turn, angle in degrees"))
         form.addWidget(self.angle, 2, 1)
         layout.addLayout(form)
-        self.message = QLabel()
-        self.message.setStyleSheet(ERROR_STYLE)
+        self.message = ErrorLabel()
         self.message.setWordWrap(True)
         layout.addWidget(self.message)
         matrices = QGridLayout()
@@ -252,6 +254,13 @@ class TwoTurnsDialog(QDialog):
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.close)
         outer = QVBoxLayout(self)
+        margins = outer.contentsMargins()
+        outer.setContentsMargins(
+            max(0, margins.left() - ring),
+            max(0, margins.top() - ring),
+            max(0, margins.right() - ring),
+            margins.bottom(),
+        )
         outer.addWidget(ScrollingBody(body), 1)
         outer.addWidget(buttons)
         for box in (*self.point, *self.direction):
@@ -401,8 +410,7 @@ class MatrixToAxisDialog(QDialog):
         row.addWidget(self.from_lesson)
         row.addStretch(1)
         layout.addLayout(row)
-        self.message = QLabel()
-        self.message.setStyleSheet(ERROR_STYLE)
+        self.message = ErrorLabel()
         self.message.setWordWrap(True)
         layout.addWidget(self.message)
         self.found = ReadingView(state)

@@ -45,6 +45,7 @@ from app.qt.animation import Animator, StepPlayer
 from app.qt.controls.common import ElidedLabel, vector
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.controls.updates import ShownUpdates
+from app.qt.controls.wheel import scroll_past_fields
 from app.qt.detail import MotionDetail
 from app.qt.documents import FALLBACK_MODEL, LessonDocument
 from app.qt.i18n import tr_args
@@ -283,6 +284,7 @@ class MainWindow(QMainWindow):
                 520,
             )
         )
+        scroll_past_fields(scroll)
         dock.setWidget(scroll)
         self.addDockWidget(area, dock)
         return dock
@@ -798,11 +800,11 @@ def collect_after_start() -> None:
     A start leaves 240,000 objects that live as long as the app, most of them VTK's and
     Qt's wrappers. Python's collector would walk them all in each full collection, a
     60 ms freeze of the window at a moment of its choosing (while a model opens, or in a
-    play); frozen after the first frame, they are left out of its walks. ``freerot``
-    starts with the collector off (:func:`app.cli.main`), since the same walks made
-    during the imports and the window's build cost the start 0.2–0.3 s; the few
-    thousand objects of garbage the start leaves (under a megabyte) are frozen with the
-    rest.
+    play); frozen at the first turn of the event loop, as the window starts to draw its
+    first frame, they are left out of its walks. ``freerot`` starts with the collector
+    off (:func:`app.cli.main`), since the same walks made during the imports and the
+    window's build cost the start 0.2–0.3 s; the few thousand objects of garbage the
+    start leaves (under a megabyte) are frozen with the rest.
     """
     gc.freeze()
     gc.enable()

@@ -8,12 +8,14 @@ import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import QEvent, QObject, QSize, Qt
 from PySide6.QtGui import (
+    QColor,
     QEnterEvent,
     QFont,
     QFontDatabase,
     QKeyEvent,
     QPainter,
     QPaintEvent,
+    QPalette,
     QPen,
     QResizeEvent,
 )
@@ -85,6 +87,40 @@ def heading(text: str, wrap: bool = False) -> QLabel:
     label.setTextFormat(Qt.TextFormat.RichText)
     label.setWordWrap(wrap)
     return label
+
+
+#: The red of a refusal, as drawn on a light background.
+ERROR_RED = "#b00020"
+
+
+class ErrorLabel(QLabel):
+    """Why an entry was refused: bold, in a red that reads on the theme's background.
+
+    On the dark theme's grey the light theme's red would have a contrast of 1.9; it is
+    lifted to the 4.5 of body text, and again whenever the theme changes.
+    """
+
+    def __init__(self, text: str = "", parent: QWidget | None = None) -> None:
+        super().__init__(text, parent)
+        font = self.font()
+        font.setBold(True)
+        self.setFont(font)
+        self._colour = ""
+        self._use_theme_red()
+
+    def _use_theme_red(self) -> None:
+        red = palette.readable(ERROR_RED, theme.base_colour(), palette.MINIMUM_CONTRAST)
+        if red != self._colour:
+            self._colour = red
+            colours = self.palette()
+            colours.setColor(QPalette.ColorRole.WindowText, QColor(red))
+            self.setPalette(colours)
+
+    def changeEvent(self, event: QEvent) -> None:  # noqa: N802 - Qt's name
+        """Take the new theme's red."""
+        super().changeEvent(event)
+        if event.type() == QEvent.Type.PaletteChange:
+            self._use_theme_red()
 
 
 class FixedLabel(QLabel):

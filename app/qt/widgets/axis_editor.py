@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson
 from app.io.models import ModelLoadError
 from app.qt.controls import accessible
-from app.qt.controls.common import heading, snug, vector
+from app.qt.controls.common import ErrorLabel, heading, snug, vector
 from app.qt.controls.exact import ExactSpinBox
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
@@ -35,7 +35,6 @@ PRESETS = (
     ("Z", (0.0, 0.0, 1.0)),
     ("(1, 1, 1)", (1.0, 1.0, 1.0)),
 )
-ERROR_STYLE = "color: #b00020; font-weight: bold;"
 
 
 def _spin_box() -> QDoubleSpinBox:
@@ -79,8 +78,7 @@ class TwoPointsDialog(QDialog):
         accessible.name_components(self.q.boxes, self.tr("Point q"))
         form.addRow(self.tr("From p:"), self.p)
         form.addRow(self.tr("Towards q:"), self.q)
-        self.message = QLabel("")
-        self.message.setStyleSheet(ERROR_STYLE)
+        self.message = ErrorLabel()
         form.addRow(self.message)
         buttons = QDialogButtonBox(
             QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
@@ -182,9 +180,8 @@ class AxisEditor(QWidget):
         self.unit = QLabel()
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         layout.addWidget(self.unit)
-        self.message = QLabel("")
+        self.message = ErrorLabel()
         self.message.setWordWrap(True)
-        self.message.setStyleSheet(ERROR_STYLE)
         self.message.hide()
         layout.addWidget(self.message)
         presets = QHBoxLayout()

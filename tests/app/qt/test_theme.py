@@ -141,3 +141,34 @@ def test_a_change_of_the_systems_contrast_setting_applies_the_theme_again(qapp, 
     hints.accessibility().contrastPreferenceChanged.emit(Qt.ContrastPreference.HighContrast)
     assert changes == [True]
     menu.deleteLater()
+
+
+def test_a_refusal_reads_in_red_on_either_theme_and_follows_a_change(qtbot, state):
+    from app.qt.widgets.axis_editor import AxisEditor
+
+    editor = AxisEditor(state)
+    qtbot.addWidget(editor)
+    editor.show()
+    editor.direction.boxes[0].setValue(0.0)
+    editor.direction.boxes[1].setValue(0.0)
+    editor.direction.boxes[2].setValue(0.0)
+    assert editor.message.isVisible() and "nonzero" in editor.message.text()
+
+    def ink_and_ground():
+        colours = editor.message.palette()
+        ink = colours.color(QPalette.ColorRole.WindowText)
+        return ink, colours.color(QPalette.ColorRole.Window).name()
+
+    try:
+        for name in ("light", "dark", "light"):
+            theme.apply_theme(name)
+            ink, ground = ink_and_ground()
+            # Red, however lifted: the hue says "refused" before the words do.
+            assert ink.red() > 2 * max(ink.green(), ink.blue()), (name, ink.name())
+            assert palette.contrast_ratio(ink.name(), ground) >= palette.MINIMUM_CONTRAST, (
+                name,
+                ink.name(),
+                ground,
+            )
+    finally:
+        theme.apply_theme("system")
