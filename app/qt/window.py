@@ -199,7 +199,10 @@ class MainWindow(QMainWindow):
         right = Qt.DockWidgetArea.RightDockWidgetArea
         bottom = Qt.DockWidgetArea.BottomDockWidgetArea
         self.docks = {
-            "controls": self._dock(self.tr("Axis and angle"), controls, left),
+            # The lesson's own fields, which the wheel turns wherever the pointer is: the
+            # bar scrolls only while a refusal's line shows, and then the same wheel that
+            # made the refusal must be able to undo it.
+            "controls": self._dock(self.tr("Axis and angle"), controls, left, wheel_scrolls=False),
             "steps": self._dock(self.tr("Steps"), self.steps_panel, right),
             "frame": self._dock(self.tr("Frame A"), self.frame_panel, right),
             "plane": self._dock(self.tr("§1 Plane"), self.plane_panel, right),
@@ -270,7 +273,13 @@ class MainWindow(QMainWindow):
         self._first_frame_timer.timeout.connect(self._after_first_frame)
         self._first_frame_timer.start(FIRST_FRAME_WAIT_MS)
 
-    def _dock(self, title: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
+    def _dock(
+        self,
+        title: str,
+        widget: QWidget,
+        area: Qt.DockWidgetArea,
+        wheel_scrolls: bool = True,
+    ) -> QDockWidget:
         dock = QDockWidget(title, self)
         dock.setObjectName(f"dock_{title}")
         scroll = QScrollArea()
@@ -284,7 +293,8 @@ class MainWindow(QMainWindow):
                 520,
             )
         )
-        scroll_past_fields(scroll)
+        if wheel_scrolls:
+            scroll_past_fields(scroll)
         dock.setWidget(scroll)
         self.addDockWidget(area, dock)
         return dock

@@ -91,13 +91,16 @@ def heading(text: str, wrap: bool = False) -> QLabel:
 
 #: The red of a refusal, as drawn on a light background.
 ERROR_RED = "#b00020"
+#: The least contrast of a refusal on a high-contrast palette: WCAG's level AAA.
+HIGH_CONTRAST_ERROR = 7.0
 
 
 class ErrorLabel(QLabel):
     """Why an entry was refused: bold, in a red that reads on the theme's background.
 
     On the dark theme's grey the light theme's red would have a contrast of 1.9; it is
-    lifted to the 4.5 of body text, and again whenever the theme changes.
+    lifted to the 4.5 of body text (7 on a high-contrast palette, whose own text is at
+    least 15), and again whenever the theme changes.
     """
 
     def __init__(self, text: str = "", parent: QWidget | None = None) -> None:
@@ -109,7 +112,9 @@ class ErrorLabel(QLabel):
         self._use_theme_red()
 
     def _use_theme_red(self) -> None:
-        red = palette.readable(ERROR_RED, theme.base_colour(), palette.MINIMUM_CONTRAST)
+        high = theme.is_high_contrast(QApplication.palette(), ask_system=False)
+        least = HIGH_CONTRAST_ERROR if high else palette.MINIMUM_CONTRAST
+        red = palette.readable(ERROR_RED, theme.base_colour(), least)
         if red != self._colour:
             self._colour = red
             colours = self.palette()

@@ -159,16 +159,20 @@ def test_a_refusal_reads_in_red_on_either_theme_and_follows_a_change(qtbot, stat
         ink = colours.color(QPalette.ColorRole.WindowText)
         return ink, colours.color(QPalette.ColorRole.Window).name()
 
+    from PySide6.QtWidgets import QApplication
+
     try:
-        for name in ("light", "dark", "light"):
-            theme.apply_theme(name)
+        for name, least in (("light", 4.5), ("dark", 4.5), ("light", 4.5), ("high", 7.0)):
+            if name == "high":
+                # Windows' high-contrast black, whose own text is 21:1.
+                QApplication.setPalette(theme.high_contrast_palette(dark=True))
+            else:
+                theme.apply_theme(name)
+            QApplication.processEvents()  # a new palette reaches the widgets a turn later
             ink, ground = ink_and_ground()
             # Red, however lifted: the hue says "refused" before the words do.
-            assert ink.red() > 2 * max(ink.green(), ink.blue()), (name, ink.name())
-            assert palette.contrast_ratio(ink.name(), ground) >= palette.MINIMUM_CONTRAST, (
-                name,
-                ink.name(),
-                ground,
-            )
+            hue = ink.hslHue()
+            assert (hue >= 330 or hue <= 15) and ink.hslSaturation() > 80, (name, ink.name())
+            assert palette.contrast_ratio(ink.name(), ground) >= least, (name, ink.name(), ground)
     finally:
         theme.apply_theme("system")
