@@ -807,8 +807,8 @@ class MainWindow(QMainWindow):
 def collect_after_start() -> None:
     """Leave what the start made out of the collector's walks, and turn the collector on.
 
-    A start leaves 240,000 objects that live as long as the app, most of them VTK's and
-    Qt's wrappers. Python's collector would walk them all in each full collection, a
+    A start leaves over 300,000 objects that live as long as the app, most of them VTK's
+    and Qt's wrappers. Python's collector would walk them all in each full collection, a
     60 ms freeze of the window at a moment of its choosing (while a model opens, or in a
     play); frozen at the first turn of the event loop, as the window starts to draw its
     first frame, they are left out of its walks. ``freerot`` starts with the collector

@@ -126,8 +126,6 @@ def test_a_menu_opened_over_a_chosen_field_leaves_it_chosen(qtbot, activate):
     qtbot.waitUntil(spin.hasFocus)
     menu = QMenu()
     menu.addAction("Copy")
-    focus_moves = []
-    QApplication.instance().focusChanged.connect(lambda old, new: focus_moves.append(new))
     menu.popup(spin.mapToGlobal(spin.rect().center()))
     qtbot.waitUntil(menu.isVisible)
     menu.close()
