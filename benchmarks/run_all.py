@@ -1,10 +1,12 @@
-"""Run every benchmark, print each one's report and then the speed table: ``make bench``.
+"""Run every benchmark, print each one's report and the speed tables: ``make bench``.
 
-The table at the end (markdown) is what the README's speed section shows, from
-one run. ``--quick`` takes fewer rounds and frames of the window's benchmarks,
-for a loaded machine; the table says which run made it. The window's
-benchmarks need a display: run ``make bench`` on a screen or under
-scripts/headless (Xvfb with Mesa's llvmpipe); without one they are skipped.
+The tables at the end (markdown, one per benchmark) are also written into
+docs/benchmarks.md, each between its markers, with the run they come from;
+``--no-page`` only prints them. ``--quick`` takes fewer rounds and frames of
+the window's benchmarks, for a loaded machine; each table says which run made
+it. The window's benchmarks need a display: run ``make bench`` on a screen
+or under scripts/headless (Xvfb with Mesa's llvmpipe); without one they are
+skipped, and their tables in the page stay as they were.
 """
 
 import argparse
@@ -39,10 +41,18 @@ def _load() -> str:
         return "unknown"
 
 
-def main() -> None:
+def build_parser() -> argparse.ArgumentParser:
+    """The options of ``python -m benchmarks.run_all``."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="fewer rounds of the window's ones")
-    options = parser.parse_args()
+    parser.add_argument(
+        "--no-page", action="store_true", help="print the tables without writing docs/benchmarks.md"
+    )
+    return parser
+
+
+def main() -> None:
+    options = build_parser().parse_args()
     # The benchmarks read their own command line when run alone.
     del sys.argv[1:]
     started = time.monotonic()
@@ -63,12 +73,16 @@ def main() -> None:
     else:
         print("No display: the window's benchmarks are skipped (run under scripts/headless).\n")
     minutes = (time.monotonic() - started) / 60
-    print(
-        f"Speed table: `make bench{' QUICK=1' if options.quick else ''}`, {minutes:.0f} min, "
-        f"{os.cpu_count()} cores, {platform.system()}, load average at the end {_load()}"
+    run = (
+        f"From `make bench{' QUICK=1' if options.quick else ''}` on {time.strftime('%Y-%m-%d')}: "
+        f"{minutes:.0f} min, {os.cpu_count()} cores, {platform.system()}, "
+        f"load average at the end {_load()}."
     )
-    print()
+    print(f"Speed tables. {run}\n")
     print(summary.markdown())
+    if not options.no_page:
+        summary.write_page(run)
+        print(f"\nWritten into {summary.PAGE}")
 
 
 if __name__ == "__main__":
