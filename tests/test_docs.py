@@ -25,7 +25,6 @@ import sys
 import pytest
 
 from app import cli
-from benchmarks import run_all
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DOCS = ROOT / "docs"
@@ -177,6 +176,9 @@ def python_problem(words: list[str]) -> str | None:
         if module == "pip":
             return pip_problem(arguments)
         if module == "benchmarks.run_all":
+            # Imported only here: the benchmarks import scipy and their peers.
+            from benchmarks import run_all
+
             return parse_problem(run_all.build_parser(), arguments)
         if importlib.util.find_spec(module) is None:
             return f"python -m {module}: no such module"
