@@ -178,3 +178,50 @@ def test_large_batches_share_the_cores_and_still_reduce_and_refuse():
     directions[count - 1] = 0.0
     with pytest.raises(ValueError, match=f"got a zero vector in row {count - 1}"):
         fr.matrix_from_axis_angle(directions, angles)
+
+
+_CALL_EVERY_KERNEL = """
+import numpy as np
+from freerot import _fast
+kernels = _fast.load()
+rows = np.ones((3, 3))
+kernels.rotate_rows(rows, np.eye(3), np.zeros(3), 1e150, np.empty((3, 3)))
+kernels.rotate_rows_parallel(rows, np.eye(3), np.zeros(3), 1e150, np.empty((3, 3)))
+kernels.first_bad_row(rows, 1e150)
+kernels.batch_matrices(rows, np.ones(3), np.empty((3, 3, 3)))
+kernels.batch_matrices_parallel(rows, np.ones(3), np.empty((3, 3, 3)))
+"""
+# The row function that the matrix kernels call is compiled into each of them.
+KERNELS = (
+    "rotate_rows",
+    "rotate_rows_parallel",
+    "first_bad_row",
+    "batch_matrices",
+    "batch_matrices_parallel",
+)
+
+
+def test_a_second_process_loads_every_kernel_from_numbas_cache(tmp_path):
+    import os
+    import re
+    import subprocess
+    import sys
+
+    environment = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path), "NUMBA_DEBUG_CACHE": "1"}
+    environment.pop("FREEROT_BACKEND", None)
+
+    def start():
+        done = subprocess.run(
+            [sys.executable, "-c", _CALL_EVERY_KERNEL],
+            env=environment,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
+        return done.stdout + done.stderr
+
+    start()  # compiles, and saves to the cache
+    second = start()
+    assert "data saved" not in second, second
+    loaded = set(re.findall(r"data loaded from '[^']*_kernels\.(\w+)-\d+\.", second))
+    assert loaded == set(KERNELS), second
