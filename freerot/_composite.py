@@ -112,113 +112,146 @@ def composite_steps(axis: Axis, theta: float) -> tuple[Step, ...]:
     u = axis.point
     c = axis.direction
     angles = composite_angles(c)
-    alpha, beta = angles.alpha, angles.beta
     rx = _rx(angles.cos_alpha, angles.sin_alpha)
     ry = _ry(angles.cos_beta, angles.sin_beta)
-    along_x = angles.cos_beta == 0.0 and c[1] == 0.0 and c[2] == 0.0
-    in_xz = c[1] == 0.0
-    along_z = c[0] == 0.0 and c[1] == 0.0 and c[2] > 0.0
-    no_turn = theta == 0.0
+    alpha_reason = _alpha_identity_reason(c, angles)
+    beta_reason = _beta_identity_reason(c, angles)
+    return (
+        _translate_to_origin(u),
+        _align_about_x(rx, angles.alpha, rx @ c, alpha_reason),
+        _align_about_y(ry, angles.beta, beta_reason),
+        _turn_about_z(theta),
+        _undo_about_y(ry, angles.beta, beta_reason),
+        _undo_about_x(rx, angles.alpha, alpha_reason),
+        _translate_back(u),
+    )
 
-    if along_x:
-        alpha_reason = (
+
+def _alpha_identity_reason(c: FloatArray, angles: CompositeAngles) -> str:
+    """Why step 2 (about X by α) is the identity for the direction c, or "" if it is not."""
+    if angles.cos_beta == 0.0 and c[1] == 0.0 and c[2] == 0.0:
+        return (
             "The axis lies along ±X, so a turn about X cannot move it: α is undefined and "
             "this step is the identity (α = 0)."
         )
-    elif in_xz:
-        alpha_reason = (
-            "The axis already lies in the XZ plane (c2 = 0), so this step is the identity."
-        )
-    else:
-        alpha_reason = ""
-    if angles.sin_beta == 0.0 and angles.cos_beta > 0.0:
-        beta_reason = (
-            "The axis already lies along +Z (c1 = 0), so this step is the identity."
-            if along_z
-            else "After step 2 the axis already lies along +Z (c1 = 0): this step is the identity."
-        )
-    else:
-        beta_reason = ""
-    half_turn = abs(theta) == math.pi
-    shown_u = fmt.vector(u)
-    aligned = rx @ c
-    steps = (
-        translation_step(
-            "Translate by −u",
-            -u,
-            f"Move the whole scene by −u = {fmt.vector(-u)}, so that the axis point "
-            f"u = {shown_u} comes to the origin and the axis passes through O.",
-            "The origin is already on the axis (u = 0), so nothing moves.",
-        ),
-        Step(
-            name="Rotate about X by α",
-            matrix=homogeneous(rx),
-            angle=alpha,
-            explanation=alpha_reason
-            or f"Turn about the X axis by α = {fmt.degrees(alpha)}, until the axis lies in the "
-            f"XZ plane: c becomes {fmt.vector(aligned)}.",
-            formula=ALPHA_FORMULA,
-            formula_latex=ALPHA_LATEX,
-            degenerate=bool(alpha_reason),
-            partial=lambda t: homogeneous(rot_x(t * alpha)),
-        ),
-        Step(
-            name="Rotate about Y by β",
-            matrix=homogeneous(ry),
-            angle=beta,
-            explanation=beta_reason
-            or f"Turn about the Y axis by β = {fmt.degrees(beta)}, until the axis lies along +Z: "
-            "the rotation axis is now the Z axis.",
-            formula=BETA_FORMULA,
-            formula_latex=BETA_LATEX,
-            degenerate=bool(beta_reason),
-            partial=lambda t: homogeneous(rot_y(t * beta)),
-        ),
-        Step(
-            name="Rotate about Z by θ",
-            matrix=homogeneous(rot_z(theta)),
-            angle=theta,
-            explanation=(
-                "θ = 0, so nothing turns: this step is the identity."
-                if no_turn
-                else "The rotation itself: a half turn (θ = 180°) about Z, which is now the "
-                "rotation axis; every point goes to the opposite side of it."
-                if half_turn
-                else f"The rotation itself: turn by θ = {fmt.degrees(theta)} about Z, which is "
-                "now the rotation axis (§1's plane rotation in the XY plane)."
-            ),
-            degenerate=no_turn,
-            partial=lambda t: homogeneous(rot_z(t * theta)),
-        ),
-        Step(
-            name="Undo the Y rotation: −β",
-            matrix=homogeneous(ry.T),
-            angle=-beta + 0.0,
-            explanation=(beta_reason and "Step 3 was the identity, so is its inverse.")
-            or f"Turn back about Y by −β = {fmt.degrees(-beta)}; Ry(−β) = Ry(β)ᵀ.",
-            formula="−β",
-            formula_latex=r"$-\beta$",
-            degenerate=bool(beta_reason),
-            partial=lambda t: homogeneous(rot_y(-t * beta)),
-        ),
-        Step(
-            name="Undo the X rotation: −α",
-            matrix=homogeneous(rx.T),
-            angle=-alpha + 0.0,
-            explanation=(alpha_reason and "Step 2 was the identity, so is its inverse.")
-            or f"Turn back about X by −α = {fmt.degrees(-alpha)}; the axis has its own "
-            "direction c again.",
-            formula="−α",
-            formula_latex=r"$-\alpha$",
-            degenerate=bool(alpha_reason),
-            partial=lambda t: homogeneous(rot_x(-t * alpha)),
-        ),
-        translation_step(
-            "Translate back by +u",
-            u,
-            f"Move everything back by +u = {shown_u}: the axis is where it started, "
-            "and the object has turned by θ about it.",
-            "u = 0, so nothing moves: the rotation is complete.",
-        ),
+    if c[1] == 0.0:
+        return "The axis already lies in the XZ plane (c2 = 0), so this step is the identity."
+    return ""
+
+
+def _beta_identity_reason(c: FloatArray, angles: CompositeAngles) -> str:
+    """Why step 3 (about Y by β) is the identity for the direction c, or "" if it is not."""
+    if not (angles.sin_beta == 0.0 and angles.cos_beta > 0.0):
+        return ""
+    if c[0] == 0.0 and c[1] == 0.0 and c[2] > 0.0:
+        return "The axis already lies along +Z (c1 = 0), so this step is the identity."
+    return "After step 2 the axis already lies along +Z (c1 = 0): this step is the identity."
+
+
+def _translate_to_origin(u: FloatArray) -> Step:
+    """Step 1: the translation by −u."""
+    return translation_step(
+        "Translate by −u",
+        -u,
+        f"Move the whole scene by −u = {fmt.vector(-u)}, so that the axis point "
+        f"u = {fmt.vector(u)} comes to the origin and the axis passes through O.",
+        "The origin is already on the axis (u = 0), so nothing moves.",
     )
-    return steps
+
+
+def _align_about_x(rx: FloatArray, alpha: float, aligned: FloatArray, reason: str) -> Step:
+    """Step 2: about X by α, which takes the direction to ``aligned`` in the XZ plane."""
+    return Step(
+        name="Rotate about X by α",
+        matrix=homogeneous(rx),
+        angle=alpha,
+        explanation=reason
+        or f"Turn about the X axis by α = {fmt.degrees(alpha)}, until the axis lies in the "
+        f"XZ plane: c becomes {fmt.vector(aligned)}.",
+        formula=ALPHA_FORMULA,
+        formula_latex=ALPHA_LATEX,
+        degenerate=bool(reason),
+        partial=lambda t: homogeneous(rot_x(t * alpha)),
+    )
+
+
+def _align_about_y(ry: FloatArray, beta: float, reason: str) -> Step:
+    """Step 3: about Y by β, which takes the direction onto +Z."""
+    return Step(
+        name="Rotate about Y by β",
+        matrix=homogeneous(ry),
+        angle=beta,
+        explanation=reason
+        or f"Turn about the Y axis by β = {fmt.degrees(beta)}, until the axis lies along +Z: "
+        "the rotation axis is now the Z axis.",
+        formula=BETA_FORMULA,
+        formula_latex=BETA_LATEX,
+        degenerate=bool(reason),
+        partial=lambda t: homogeneous(rot_y(t * beta)),
+    )
+
+
+def _turn_about_z(theta: float) -> Step:
+    """Step 4: the rotation itself, by θ about Z."""
+    if theta == 0.0:
+        explanation = "θ = 0, so nothing turns: this step is the identity."
+    elif abs(theta) == math.pi:
+        explanation = (
+            "The rotation itself: a half turn (θ = 180°) about Z, which is now the "
+            "rotation axis; every point goes to the opposite side of it."
+        )
+    else:
+        explanation = (
+            f"The rotation itself: turn by θ = {fmt.degrees(theta)} about Z, which is "
+            "now the rotation axis (§1's plane rotation in the XY plane)."
+        )
+    return Step(
+        name="Rotate about Z by θ",
+        matrix=homogeneous(rot_z(theta)),
+        angle=theta,
+        explanation=explanation,
+        degenerate=theta == 0.0,
+        partial=lambda t: homogeneous(rot_z(t * theta)),
+    )
+
+
+def _undo_about_y(ry: FloatArray, beta: float, reason: str) -> Step:
+    """Step 5: back about Y by −β, the inverse of step 3."""
+    return Step(
+        name="Undo the Y rotation: −β",
+        matrix=homogeneous(ry.T),
+        angle=-beta + 0.0,
+        explanation=(reason and "Step 3 was the identity, so is its inverse.")
+        or f"Turn back about Y by −β = {fmt.degrees(-beta)}; Ry(−β) = Ry(β)ᵀ.",
+        formula="−β",
+        formula_latex=r"$-\beta$",
+        degenerate=bool(reason),
+        partial=lambda t: homogeneous(rot_y(-t * beta)),
+    )
+
+
+def _undo_about_x(rx: FloatArray, alpha: float, reason: str) -> Step:
+    """Step 6: back about X by −α, the inverse of step 2."""
+    return Step(
+        name="Undo the X rotation: −α",
+        matrix=homogeneous(rx.T),
+        angle=-alpha + 0.0,
+        explanation=(reason and "Step 2 was the identity, so is its inverse.")
+        or f"Turn back about X by −α = {fmt.degrees(-alpha)}; the axis has its own "
+        "direction c again.",
+        formula="−α",
+        formula_latex=r"$-\alpha$",
+        degenerate=bool(reason),
+        partial=lambda t: homogeneous(rot_x(-t * alpha)),
+    )
+
+
+def _translate_back(u: FloatArray) -> Step:
+    """Step 7: the translation by +u, which puts the axis back where it was."""
+    return translation_step(
+        "Translate back by +u",
+        u,
+        f"Move everything back by +u = {fmt.vector(u)}: the axis is where it started, "
+        "and the object has turned by θ about it.",
+        "u = 0, so nothing moves: the rotation is complete.",
+    )
