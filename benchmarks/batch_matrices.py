@@ -11,10 +11,12 @@ each timed call).
 
 from __future__ import annotations
 
+import os
 import sys
 
 import numpy as np
 import pytransform3d.batch_rotations as pbr
+import scipy
 from scipy.spatial.transform import Rotation
 
 import freerot as fr
@@ -61,15 +63,28 @@ SCIPY = "scipy from_rotvec(θ·c/|c|).as_matrix()"
 SIZES = tuple(10**k for k in range(8))
 
 
+def environment() -> str:
+    """The versions, BLAS settings and machine load that these timings were taken with."""
+    blas = [
+        f"{key}={value}" for key, value in sorted(os.environ.items()) if key.startswith("OPENBLAS_")
+    ]
+    return (
+        f"numpy {np.__version__}, scipy {scipy.__version__}, freerot backend {fr.backend()}; "
+        f"{' '.join(blas) or 'no OPENBLAS_* set'}; load average {os.getloadavg()[0]:.1f}"
+    )
+
+
 def main() -> None:
     """Print medians and freerot ÷ scipy for batches of 1, 10, … 10⁷ matrices.
 
     ``python -m benchmarks.batch_matrices 1 100`` measures the sizes given only.
     """
     sizes = tuple(int(float(arg)) for arg in sys.argv[1:]) or SIZES
+    print(environment())
     summary = []
     for count in sizes:
-        repeats = 15 if count <= 10**5 else 7 if count <= 10**6 else 5
+        # Small batches take microseconds, so more rounds cost little and steady the medians.
+        repeats = 21 if count <= 10**5 else 7 if count <= 10**6 else 5
         results = rounds(candidates(count), count=repeats, target_seconds=0.05)
         print(f"{count:.0e} matrices from (direction, angle), ms per batch")
         print(table(results, unit="ms", scale=1e3))
@@ -82,6 +97,7 @@ def main() -> None:
             )
             summary.append((count, name, median, low, high))
         print()
+    print(f"At the end: {environment()}")
     print(
         "Speed of freerot ÷ speed of scipy (scipy's time / freerot's), median [min–max] of rounds"
     )
