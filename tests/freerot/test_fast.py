@@ -225,3 +225,22 @@ def test_a_second_process_loads_every_kernel_from_numbas_cache(tmp_path):
     assert "data saved" not in second, second
     loaded = set(re.findall(r"data loaded from '[^']*_kernels\.(\w+)-\d+\.", second))
     assert loaded == set(KERNELS), second
+
+
+def test_without_numba_the_numpy_code_runs_and_the_kernels_stay_unimported():
+    import subprocess
+    import sys
+
+    # A None in sys.modules makes `import numba` raise ImportError, as when it is not installed.
+    script = """
+import sys
+sys.modules["numba"] = None
+import numpy as np
+import freerot as fr
+assert fr.backend() == "numpy", fr.backend()
+matrices = fr.matrix_from_axis_angle(np.ones((3000, 3)), np.full(3000, 0.5))
+assert matrices.shape == (3000, 3, 3)
+assert "freerot._kernels" not in sys.modules
+"""
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
