@@ -628,6 +628,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_USAGE
     except BrokenPipeError:
         return 0
+    except KeyboardInterrupt:  # Ctrl-C: one line, the reader child and its folder gone by now
+        print(f"{command}: interrupted", file=sys.stderr)
+        return 128 + 2  # as a shell reports a command ended by SIGINT
     return 0
 
 

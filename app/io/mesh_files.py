@@ -13,6 +13,13 @@ a few environment variables), because a student's folder may hold its own
 system has them (``RLIMIT_AS`` on Linux, ``RLIMIT_CPU`` on every POSIX
 system) and a watchdog in the parent elsewhere, and every system reports an
 overrun with the same message.
+
+Each read has a folder of its own, ``freerot-mesh-<pid>-…`` in the temporary
+folder (:func:`reading_folder`), with the child's working folder, its log and
+its result. The child ends when the parent does and removes that folder
+(:class:`app.io.mesh_reader.ParentWatch`); a folder whose owner is gone all
+the same (the child killed with it) is removed at the next start
+(:func:`remove_stale_folders`).
 """
 
 from __future__ import annotations
@@ -20,7 +27,10 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
+import shutil
 import signal
+import stat
 import subprocess
 import sys
 import tempfile
@@ -167,11 +177,12 @@ def reader_command(source: Path, target: Path, display_limit: int | None = None)
 
     With ``display_limit`` the child also writes a lighter copy of a larger mesh.
     """
+    paths = [mesh_reader.WATCH_FLAG, str(source), str(target)]
     if getattr(sys, "frozen", False):
-        command = [sys.executable, READER_SUBCOMMAND, str(source), str(target)]
+        command = [sys.executable, READER_SUBCOMMAND, *paths]
     else:
         root = str(Path(__file__).resolve().parents[2])
-        command = [sys.executable, "-I", "-c", _BOOTSTRAP, root, str(source), str(target)]
+        command = [sys.executable, "-I", "-c", _BOOTSTRAP, root, *paths]
     if display_limit is not None:
         command += ["--display-limit", str(int(display_limit))]
     return command
@@ -192,10 +203,11 @@ def start_reader(
     Its messages go to the file ``log``: a pipe could fill with VTK's warnings
     about a broken file and stall the child. Its working folder is a new empty
     one beside ``log``, so nothing the user keeps in the current folder can be
-    imported or read by a relative name.
+    imported or read by a relative name. Its stdin is a pipe kept open until it
+    ends (:func:`wait_reader`, :func:`stop_reader`): it ends when that pipe does.
     """
     command = reader_command(Path(source).absolute(), Path(target).absolute(), display_limit)
-    return _spawn(command, log, subprocess.DEVNULL)
+    return _spawn(command, log, subprocess.PIPE)
 
 
 def _spawn(command: list[str], log: Path, stdin: int) -> subprocess.Popen[bytes]:
@@ -228,7 +240,7 @@ def start_waiting_reader(log: Path) -> subprocess.Popen[bytes]:
 
     It imports what a read needs and then waits on its stdin for one request
     (:func:`send_request`); it reads one file and ends. It ends too when its
-    stdin closes unused, as when the app ends, however the app ends.
+    stdin closes, used or not, as when the app ends, however the app ends.
     """
     return _spawn(waiting_reader_command(), log, subprocess.PIPE)
 
@@ -236,7 +248,9 @@ def start_waiting_reader(log: Path) -> subprocess.Popen[bytes]:
 def send_request(
     child: subprocess.Popen[bytes], source: Path, target: Path, display_limit: int | None = None
 ) -> None:
-    """Ask a waiting reader to read ``source`` into ``target``; its stdin is closed after.
+    """Ask a waiting reader to read ``source`` into ``target``.
+
+    Its stdin stays open until it ends (:func:`release_reader`): the child ends when it closes.
 
     Raises
     ------
@@ -249,12 +263,8 @@ def send_request(
     # ASCII JSON: a file name's bytes that are not UTF-8 travel as escapes and come back whole.
     request = json.dumps(arguments).encode("ascii") + b"\n"
     assert child.stdin is not None
-    try:
-        child.stdin.write(request)
-        child.stdin.flush()
-    finally:
-        with contextlib.suppress(OSError):
-            child.stdin.close()
+    child.stdin.write(request)
+    child.stdin.flush()
 
 
 def _other_format(name: str) -> str:
@@ -262,7 +272,11 @@ def _other_format(name: str) -> str:
 
 
 def stop_reader(child: subprocess.Popen[bytes]) -> None:
-    """Kill the child (its whole process group on POSIX) and wait for it."""
+    """Kill the child (its whole process group on POSIX), wait for it and close its pipe.
+
+    The pipe is closed after: a child that saw it close would remove its folder,
+    which is the parent's to remove once the child is stopped.
+    """
     killpg = getattr(os, "killpg", None)
     if _posix() and killpg is not None:
         with contextlib.suppress(ProcessLookupError, PermissionError):
@@ -270,6 +284,61 @@ def stop_reader(child: subprocess.Popen[bytes]) -> None:
     with contextlib.suppress(ProcessLookupError):
         child.kill()
     child.wait()
+    release_reader(child)
+
+
+def release_reader(child: subprocess.Popen[bytes]) -> None:
+    """Close the pipe to a child that has ended, which it watched (see :func:`start_reader`)."""
+    if child.stdin is not None:
+        with contextlib.suppress(OSError):
+            child.stdin.close()
+
+
+#: The owner's process id in a reading folder's name, ``freerot-mesh-<pid>-…``.
+_OWNER = re.compile(rf"{mesh_reader.FOLDER_PREFIX}(\d+)-")
+
+
+def reading_folder() -> tempfile.TemporaryDirectory[str]:
+    """A new folder for one read, in the temporary folder, named with this process's id."""
+    return tempfile.TemporaryDirectory(prefix=f"{mesh_reader.FOLDER_PREFIX}{os.getpid()}-")
+
+
+def remove_stale_folders(root: Path | None = None) -> list[Path]:
+    """Remove the reading folders left by processes that have ended, as after a crash.
+
+    Only folders named for a process that no longer runs, and on POSIX owned
+    by this user, are removed: never another running freerot's, never a link.
+
+    Parameters
+    ----------
+    root : Path, optional
+        Where to look; the temporary folder by default.
+
+    Returns
+    -------
+    removed : list of Path
+    """
+    import psutil
+
+    removed = []
+    folder_root = Path(tempfile.gettempdir()) if root is None else root
+    for folder in folder_root.glob(f"{mesh_reader.FOLDER_PREFIX}*"):
+        owner = _OWNER.match(folder.name)
+        if owner is None or int(owner.group(1)) == os.getpid():
+            continue
+        try:
+            status = folder.lstat()
+        except OSError:
+            continue
+        if not stat.S_ISDIR(status.st_mode) or (
+            hasattr(os, "getuid") and status.st_uid != os.getuid()
+        ):
+            continue
+        if psutil.pid_exists(int(owner.group(1))):
+            continue
+        shutil.rmtree(folder, ignore_errors=True)
+        removed.append(folder)
+    return removed
 
 
 def too_slow(name: str) -> str:
@@ -333,6 +402,7 @@ def wait_reader(child: subprocess.Popen[bytes], name: str, started: float) -> in
             raise ModelLoadError(reason)
         time.sleep(delay)
         delay = min(delay * 2, WATCH_SECONDS)
+    release_reader(child)
     return child.returncode
 
 
@@ -571,7 +641,8 @@ def read_mesh(path: str | os.PathLike[str]) -> pv.PolyData:
         unreadable, too slow, or malformed (with where, when known).
     """
     file = check_file(path)
-    with tempfile.TemporaryDirectory(prefix="freerot-mesh-") as folder:
+    remove_stale_folders()
+    with reading_folder() as folder:
         target = Path(folder) / RESULT_FILE
         log = Path(folder) / "reader.log"
         started = time.monotonic()

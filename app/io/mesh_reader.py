@@ -16,14 +16,24 @@ VTK sees the file, its header is checked against its size and the caps, and
 a glTF's URIs and buffers against its folder (:mod:`app.io.mesh_headers`).
 A refusal is one line on stderr and exit status 4, any other Python error
 exit status 3; a crash is the parent's to report.
+
+The child runs in a session of its own, so that Ctrl-C in a terminal does not
+reach it; it must then end when its parent ends, however the parent ends. Its
+stdin is a pipe from the parent, read to its end by a thread
+(:class:`ParentWatch`): the end comes when the parent closes it or dies, even
+by SIGKILL, on every system. Then the child removes the folder the parent made
+for the read and ends at once.
 """
 
 from __future__ import annotations
 
 import contextlib
 import os
+import queue
+import shutil
 import sys
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -31,6 +41,8 @@ from typing import TYPE_CHECKING
 EXIT_UNREADABLE = 3
 EXIT_USAGE = 2
 EXIT_REFUSED = 4
+#: The parent ended (closed or lost the pipe on stdin) before the read was done.
+EXIT_ORPHANED = 5
 MAX_POINTS = 20_000_000
 MAX_TRIANGLES = 40_000_000
 #: ``freerot _read-mesh IN OUT`` runs :func:`main` in a frozen bundle.
@@ -38,6 +50,10 @@ READER_SUBCOMMAND = "_read-mesh"
 #: ``mesh_reader --wait`` imports what a read needs, then reads its arguments
 #: from one line of stdin (a JSON list of strings), so the start is paid ahead.
 WAIT_FLAG = "--wait"
+#: ``mesh_reader --watch-parent IN OUT`` ends when its stdin, a pipe from the parent, ends.
+WATCH_FLAG = "--watch-parent"
+#: The folder the parent makes for a read: ``freerot-mesh-<parent's pid>-…``.
+FOLDER_PREFIX = "freerot-mesh-"
 #: The last line on stderr when the memory ran out (RLIMIT_AS, on Linux).
 MEMORY_MESSAGE = "too large to read within the memory limit"
 
@@ -295,10 +311,62 @@ def _vtk_errors() -> Iterator[list[str]]:
         root.removeHandler(handler)
 
 
-def wait_for_request() -> int:
-    """Import what a read needs, then read the file named on one line of stdin.
+class ParentWatch:
+    """Read the parent's pipe, file descriptor ``pipe``, to its end in a thread, then end.
 
-    An empty stdin (the parent ended or let this reader go) ends it quietly.
+    The first line is the request of a waiting reader (:meth:`request`).
+    VTK's readers let go of the GIL, so the thread runs during a long read. It
+    reads the descriptor itself, not ``sys.stdin``: a daemon thread blocked
+    holding the lock of a Python file aborts the interpreter's exit.
+    """
+
+    def __init__(self, pipe: int) -> None:
+        self._pipe = pipe
+        self._lines: queue.Queue[bytes] = queue.Queue()
+        threading.Thread(target=self._watch, name="freerot-parent-watch", daemon=True).start()
+
+    def request(self) -> bytes:
+        """The first line from the parent; empty if the pipe ended first."""
+        return self._lines.get()
+
+    def _watch(self) -> None:
+        received = b""
+        try:
+            while b"\n" not in received and (part := os.read(self._pipe, 1 << 12)):
+                received += part
+            self._lines.put(received.partition(b"\n")[0] if b"\n" in received else b"")
+            while os.read(self._pipe, 1 << 12):
+                pass
+        except OSError:
+            self._lines.put(b"")
+        orphaned()
+
+
+def orphaned() -> None:  # pragma: no cover - ends the process
+    """End at once, the parent gone: first remove the folder it made for this read.
+
+    The working folder is ``freerot-mesh-…/work-…`` (:func:`app.io.mesh_files.start_reader`);
+    any other folder is left alone. The log on stderr is closed first, since
+    Windows removes no open file, and the working folder left.
+    """
+    folder = Path.cwd().parent
+    if folder.name.startswith(FOLDER_PREFIX):
+        with contextlib.suppress(OSError):
+            os.chdir(folder.parent)
+        with contextlib.suppress(OSError):
+            os.close(2)
+        # The main thread may still write its result there: a second pass takes what it wrote.
+        for _ in range(3):
+            shutil.rmtree(folder, ignore_errors=True)
+            if not folder.exists():
+                break
+    os._exit(EXIT_ORPHANED)
+
+
+def wait_for_request(watch: ParentWatch) -> int:
+    """Import what a read needs, then read the file named on the first line from the parent.
+
+    An empty pipe (the parent ended or let this reader go) ends it quietly.
     """
     import importlib
     import json
@@ -308,7 +376,7 @@ def wait_for_request() -> int:
     for module in _READ_MODULES:
         with contextlib.suppress(ImportError):
             importlib.import_module(module)
-    line = sys.stdin.readline()
+    line = watch.request().decode("ascii", "replace")
     if not line.strip():
         return 0
     try:
@@ -318,7 +386,7 @@ def wait_for_request() -> int:
     if not isinstance(arguments, list) or not all(isinstance(a, str) for a in arguments):
         print(f"expected a JSON list of arguments, got {line.strip()[:100]!r}", file=sys.stderr)
         return EXIT_USAGE
-    status = main(arguments)
+    status = read(arguments)
     sys.stderr.flush()
     # The result is written and closed: the parent waits for the exit, and tearing
     # down pyvista's and VTK's modules would add a tenth of a second to every open.
@@ -329,10 +397,20 @@ def main(arguments: list[str]) -> int:
     """Read ``arguments[0]`` and write its triangles to ``arguments[1]``.
 
     ``--display-limit N`` after them adds a lighter copy of at most N triangles;
-    ``--wait`` alone reads the arguments from stdin (:func:`wait_for_request`).
+    ``--wait`` alone reads the arguments from stdin (:func:`wait_for_request`);
+    ``--watch-parent`` first ends the child when its stdin ends (:class:`ParentWatch`).
+    Both take stdin to be the parent's pipe.
     """
     if arguments == [WAIT_FLAG]:
-        return wait_for_request()
+        return wait_for_request(ParentWatch(0))
+    if arguments[:1] == [WATCH_FLAG]:
+        ParentWatch(0)
+        arguments = arguments[1:]
+    return read(arguments)
+
+
+def read(arguments: list[str]) -> int:
+    """:func:`main` for ``IN OUT [--display-limit N]``, its exit status."""
     try:
         source, target, display_limit = _arguments(arguments)
     except ValueError as error:
@@ -352,7 +430,9 @@ def main(arguments: list[str]) -> int:
         # see that file, or a link named .obj to a glTF would skip the glTF's checks.
         real = Path(source).resolve(strict=True)
         companions = check_before_parsing(real, MAX_POINTS, MAX_TRIANGLES)
-        with tempfile.TemporaryDirectory(prefix="freerot-name-") as folder, _vtk_errors() as errors:
+        # Beside the result, in the folder the parent made: removed with it, however it ends.
+        staging = tempfile.TemporaryDirectory(prefix="freerot-name-", dir=Path(target).parent)
+        with staging as folder, _vtk_errors() as errors:
             data = pv.read(stage(real, Path(folder), companions))
         if isinstance(data, pv.MultiBlock):
             data = data.combine()

@@ -40,9 +40,7 @@ _WAITING: weakref.WeakSet[subprocess.Popen[bytes]] = weakref.WeakSet()
 
 
 def _stop_waiting_reader(child: subprocess.Popen[bytes]) -> None:
-    if child.stdin is not None:
-        with contextlib.suppress(OSError):
-            child.stdin.close()
+    # Killed before its stdin closes: seeing it close, the child would remove its folder.
     with contextlib.suppress(OSError):
         mesh_files.stop_reader(child)
 
@@ -169,6 +167,8 @@ class ModelLoader(QObject):
         # The waiting reader, also where the loader's deletion can find it.
         self._waiting_box: list[subprocess.Popen[bytes]] = []
         self.destroyed.connect(functools.partial(_stop_all, self._waiting_box))
+        # What a reader killed with an earlier run of the app left behind.
+        mesh_files.remove_stale_folders()
 
     @property
     def busy(self) -> bool:
@@ -208,7 +208,7 @@ class ModelLoader(QObject):
             return
         if self.start_reader is not mesh_files.start_reader:
             return
-        folder = tempfile.TemporaryDirectory(prefix="freerot-mesh-")
+        folder = mesh_files.reading_folder()
         try:
             child = mesh_files.start_waiting_reader(Path(folder.name) / "reader.log")
         except OSError:
@@ -259,7 +259,7 @@ class ModelLoader(QObject):
             # A warm reader answers a small file in a few tens of milliseconds.
             self._timer.start(CHECK_POLL_MS)
             return
-        self._folder = tempfile.TemporaryDirectory(prefix="freerot-mesh-")
+        self._folder = mesh_files.reading_folder()
         self._target = Path(self._folder.name) / mesh_files.RESULT_FILE
         self._log = Path(self._folder.name) / "reader.log"
         self._child = self.start_reader(file, self._target, self._log, self.display_limit)
@@ -282,6 +282,7 @@ class ModelLoader(QObject):
         self._timer.setInterval(POLL_MS)
         if self._child is not None:
             _WAITING.discard(self._child)
+            mesh_files.release_reader(self._child)
         self._child = None
         if self._keep_warm:
             self.warm_up()

@@ -1,5 +1,9 @@
 """The command line reads a model file once: one reader child per render or animation."""
 
+import os
+import signal
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -7,6 +11,7 @@ import pyvista as pv
 
 from app.cli import main
 from app.io import mesh_files
+from tests.app.io.test_mesh_files import ROOT, ended, reading_child, until, write_big_stl
 
 
 @pytest.fixture
@@ -43,3 +48,30 @@ def test_animate_with_a_model_file_starts_the_reader_once(tmp_path, model, reade
     assert main([*args, "--size", "80x60", "--fps", "10", "--seconds", "0.1", "-o", str(out)]) == 0
     assert out.stat().st_size > 0
     assert reader_starts == [model]
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGINT")
+def test_ctrl_c_during_a_read_is_one_line_and_leaves_no_reader_or_folder(tmp_path):
+    model = write_big_stl(tmp_path / "big.stl")
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    script = "import sys; from app.cli import main; sys.exit(main())"
+    command = ["render", "--model", str(model), "-o", str(tmp_path / "out.png")]
+    app = subprocess.Popen(
+        [sys.executable, "-c", script, *command],
+        cwd=ROOT,
+        env={**os.environ, "TMPDIR": str(temporary)},
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert until(lambda: reading_child(app.pid, model) is not None, 60), "VTK reads"
+        reader = reading_child(app.pid, model)
+        app.send_signal(signal.SIGINT)  # what Ctrl-C sends: the reader is in its own session
+        _, stderr = app.communicate(timeout=60)
+    finally:
+        app.kill()
+        app.wait()
+    assert stderr == "freerot render: interrupted\n"
+    assert app.returncode == 130
+    assert ended(reader) and list(temporary.iterdir()) == []

@@ -1,7 +1,12 @@
 """The safe loader: every format reads, and every broken file ends in a mesh or a clear error."""
 
 import os
+import signal
+import subprocess
+import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
 
 import numpy as np
 import psutil
@@ -11,6 +16,8 @@ from app.io import mesh_files
 from app.io.mesh_files import ModelLoadError, read_mesh
 from app.io.mesh_reader import write_result
 from tests.app.io.fuzz_cases import FORMATS, cases, write_valid
+
+ROOT = Path(__file__).resolve().parents[3]
 
 
 def reader_children(ignore: int | None = None) -> list[int]:
@@ -174,6 +181,7 @@ def test_the_child_writes_a_lighter_copy_above_the_display_limit(tmp_path):
     target, log = tmp_path / "out.arrays", tmp_path / "log"
     child = mesh_files.start_reader(source, target, log, display_limit=500)
     assert child.wait(timeout=mesh_files.TIME_LIMIT_SECONDS) == 0, log.read_text()
+    mesh_files.release_reader(child)
     full = mesh_files.mesh_from_result(target, "ball.ply")
     light = mesh_files.display_from_result(target, "ball.ply")
     assert full.n_cells == ball.n_cells and light is not None
@@ -187,6 +195,7 @@ def test_the_child_writes_a_lighter_copy_above_the_display_limit(tmp_path):
     assert np.linalg.norm(faint.points, axis=1).max() <= 0.5 + 1e-9
     child = mesh_files.start_reader(source, target, log, display_limit=10**6)
     assert child.wait(timeout=mesh_files.TIME_LIMIT_SECONDS) == 0
+    mesh_files.release_reader(child)
     assert mesh_files.display_from_result(target, "ball.ply") is None, "light enough already"
     assert mesh_files.display_from_result(target, "ball.ply", "faint") is None
 
@@ -276,6 +285,106 @@ def test_a_strip_that_no_grid_keeps_gets_no_lighter_copy_and_is_refused_as_flat(
     target, log = tmp_path / mesh_files.RESULT_FILE, tmp_path / "reader.log"
     child = mesh_files.start_reader(path, target, log, 40_000)
     assert child.wait(timeout=60) == 0, log.read_text()
+    mesh_files.release_reader(child)
     assert mesh_files.display_from_result(target, "strip.ply") is None, "the model alone"
     with pytest.raises(ModelLoadError, match=f"none of its {count} faces has an area"):
         mesh_files.mesh_from_result(target, "strip.ply")
+
+
+def write_big_stl(path, triangles=2_000_000):
+    """A binary STL of scattered triangles, 100 MB by default: seconds for VTK to read."""
+    records = np.zeros(triangles, dtype=[("normal", "<f4", 3), ("corners", "<f4", 9), ("a", "<u2")])
+    records["corners"] = np.random.default_rng(5).random((triangles, 9), dtype=np.float32)
+    with open(path, "wb") as stream:
+        stream.write(bytes(80) + np.uint32(triangles).tobytes())
+        stream.write(records.tobytes())
+    return path
+
+
+def until(condition, seconds):
+    """Whether ``condition()`` holds within ``seconds``, looked at every 20 ms."""
+    deadline = time.monotonic() + seconds
+    while not condition():
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.02)
+    return True
+
+
+def ended(pid):
+    """Whether the process has ended (a zombie waits only for its new parent to reap it)."""
+    try:
+        return psutil.Process(pid).status() == psutil.STATUS_ZOMBIE
+    except psutil.NoSuchProcess:
+        return True
+
+
+def reading_child(parent, model):
+    """The pid of ``parent``'s child while it has ``model`` open, else None."""
+    for child in psutil.Process(parent).children():
+        try:
+            if any(opened.path == str(model) for opened in child.open_files()):
+                return child.pid
+        except psutil.Error:
+            continue
+    return None
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
+def test_a_parent_killed_mid_read_leaves_no_reader_and_no_folder(tmp_path):
+    model = write_big_stl(tmp_path / "big.stl")
+    temporary = tmp_path / "tmp"
+    temporary.mkdir()
+    script = "import sys; from app.io.mesh_files import read_mesh; read_mesh(sys.argv[1])"
+    app = subprocess.Popen(
+        [sys.executable, "-c", script, str(model)],
+        cwd=ROOT,
+        env={**os.environ, "TMPDIR": str(temporary)},
+    )
+    try:
+        assert until(lambda: reading_child(app.pid, model) is not None, 60), "VTK reads"
+        reader = reading_child(app.pid, model)
+        (folder,) = temporary.glob("freerot-mesh-*")
+        assert folder.name.startswith(f"freerot-mesh-{app.pid}-") and not ended(reader)
+        app.send_signal(signal.SIGKILL)
+        app.wait()
+        # The issue's bound: the child and its 100 MB read's folder gone 2 s after the parent.
+        assert until(lambda: ended(reader) and not folder.exists(), 2.0), (
+            f"reader {reader} ended: {ended(reader)}; left: {list(temporary.rglob('*'))}"
+        )
+    finally:
+        app.kill()
+        app.wait()
+
+
+def test_only_the_folders_of_ended_processes_are_removed_at_the_next_start(tmp_path):
+    finished = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    gone = int(finished.stdout)
+    running = subprocess.Popen(
+        [sys.executable, "-c", "import sys; sys.stdin.read()"], stdin=subprocess.PIPE
+    )
+    stale = tmp_path / f"freerot-mesh-{gone}-crashed"
+    (stale / "work-x").mkdir(parents=True)
+    (stale / mesh_files.RESULT_FILE).write_bytes(bytes(1000))
+    another = tmp_path / f"freerot-mesh-{running.pid}-running"
+    mine = tmp_path / f"freerot-mesh-{os.getpid()}-mine"
+    unknown = tmp_path / "freerot-mesh-a1b2c3"  # no owner in its name: kept
+    kept = tmp_path / "kept"
+    for folder in (another, mine, unknown, kept):
+        folder.mkdir()
+    (kept / "notes.txt").write_text("mine")
+    link = tmp_path / f"freerot-mesh-{gone}-link"
+    link.symlink_to(kept, target_is_directory=True)
+    try:
+        assert mesh_files.remove_stale_folders(tmp_path) == [stale]
+    finally:
+        running.stdin.close()
+        running.wait()
+    assert not stale.exists()
+    assert another.is_dir() and mine.is_dir() and unknown.is_dir()
+    assert link.is_symlink() and (kept / "notes.txt").read_text() == "mine"

@@ -163,10 +163,12 @@ def test_a_frozen_bundle_runs_the_reader_as_a_hidden_subcommand(tmp_path, monkey
     assert command == [
         sys.executable,
         "_read-mesh",
+        "--watch-parent",
         str(model),
         str(tmp_path / mesh_files.RESULT_FILE),
     ]
-    assert main(command[1:]) == 0
+    # Without the watch of its stdin, which is the parent's pipe only in a child.
+    assert main([command[1], *command[3:]]) == 0
     mesh = mesh_files.mesh_from_result(tmp_path / mesh_files.RESULT_FILE, model.name)
     assert mesh.n_points == 74
 

@@ -1,5 +1,6 @@
 """The loader's waiting reader: started ahead, isolated as every reader, used once, never left."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -12,7 +13,7 @@ import pytest
 from app.io import mesh_files
 from app.qt.loader import ModelLoader
 from tests.app.io.fuzz_cases import write_valid
-from tests.app.io.test_mesh_files import reader_children
+from tests.app.io.test_mesh_files import reader_children, until
 
 
 def _gone(pid, seconds=10.0):
@@ -115,3 +116,33 @@ def test_a_waiting_reader_ends_with_the_app_however_it_ends(tmp_path):
     app.communicate(b"\n", timeout=20)
     assert app.returncode == -signal.SIGKILL
     assert _gone(waiting), "killed, the app leaves no reader behind"
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
+def test_a_waiting_reader_removes_its_folder_when_the_app_is_killed(tmp_path):
+    script = textwrap.dedent(
+        """
+        import os, signal, sys
+        from pathlib import Path
+        from app.io import mesh_files
+        folder = mesh_files.reading_folder()
+        child = mesh_files.start_waiting_reader(Path(folder.name) / "reader.log")
+        print(child.pid, folder.name, flush=True)
+        sys.stdin.readline()
+        os.kill(os.getpid(), signal.SIGKILL)
+        """
+    )
+    app = subprocess.Popen(
+        [sys.executable, "-c", script, str(tmp_path)],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        cwd=mesh_files.Path(mesh_files.__file__).parents[2],
+        env={**os.environ, "TMPDIR": str(tmp_path)},
+        text=True,
+    )
+    pid, name = app.stdout.readline().split()
+    folder = mesh_files.Path(name)
+    assert folder.parent == tmp_path and (folder / "reader.log").exists()
+    app.communicate("\n", timeout=20)
+    assert app.returncode == -signal.SIGKILL
+    assert _gone(int(pid), 2.0) and until(lambda: not folder.exists(), 2.0), list(folder.rglob("*"))
