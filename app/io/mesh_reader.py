@@ -426,14 +426,17 @@ def read(arguments: list[str]) -> int:
         import numpy as np
         import pyvista as pv
 
-        # VTK picks its reader by the suffix of the file a link leads to: the checks must
-        # see that file, or a link named .obj to a glTF would skip the glTF's checks.
-        real = Path(source).resolve(strict=True)
-        companions = check_before_parsing(real, MAX_POINTS, MAX_TRIANGLES)
+        # The name the user chose picks the reader, as it picked the checks: pyvista
+        # would pick it by the suffix of the file a link leads to, which may have none.
+        typed = Path(source)
+        suffix = typed.suffix.lower()
+        companions = check_before_parsing(typed, MAX_POINTS, MAX_TRIANGLES)
+        real = typed.resolve(strict=True)
         # Beside the result, in the folder the parent made: removed with it, however it ends.
         staging = tempfile.TemporaryDirectory(prefix="freerot-name-", dir=Path(target).parent)
         with staging as folder, _vtk_errors() as errors:
-            data = pv.read(stage(real, Path(folder), companions))
+            staged = stage(real, Path(folder), companions, suffix=suffix)
+            data = pv.read(staged, force_ext=suffix)
         if isinstance(data, pv.MultiBlock):
             data = data.combine()
         check_counts(data.n_points, 0, MAX_POINTS, MAX_TRIANGLES)
@@ -479,9 +482,18 @@ def read(arguments: list[str]) -> int:
         return EXIT_UNREADABLE
     except Exception as error:  # VTK's readers raise many kinds
         reason = " ".join(str(error).split()) or type(error).__name__
-        print(reason[:300], file=sys.stderr)
+        print(_as_typed(reason, Path(source))[:300], file=sys.stderr)
         return EXIT_UNREADABLE
     return 0
+
+
+def _as_typed(reason: str, source: Path) -> str:
+    """``reason`` naming ``source`` as the user typed it, not the file a link leads to."""
+    with contextlib.suppress(OSError, RuntimeError):
+        real = str(source.resolve())
+        if real != str(source):
+            reason = reason.replace(real, str(source))
+    return reason
 
 
 if __name__ == "__main__":

@@ -37,7 +37,9 @@ def _link(source: Path, target: Path, *, symbolic: bool) -> None:
             shutil.copyfile(source, target)
 
 
-def stage(source: Path, folder: Path, companions: Sequence[str] = ()) -> Path:
+def stage(
+    source: Path, folder: Path, companions: Sequence[str] = (), suffix: str | None = None
+) -> Path:
     """The name to give VTK for ``source``: itself, or a staged ``model.<suffix>`` in ``folder``.
 
     Parameters
@@ -49,6 +51,9 @@ def stage(source: Path, folder: Path, companions: Sequence[str] = ()) -> Path:
     companions : sequence of str
         The files the model names, relative to its folder with ``/`` (as
         :func:`app.io.mesh_headers.check_before_parsing` returns them).
+    suffix : str, optional
+        The staged model's suffix: that of the name the user chose, when
+        ``source`` is the file a link leads to. By default ``source``'s.
 
     Returns
     -------
@@ -74,7 +79,8 @@ def stage(source: Path, folder: Path, companions: Sequence[str] = ()) -> Path:
     # The model's own name must not be one its buffers or images take.
     taken = {relative.parts[0] for relative in relatives}
     number = 0
-    while (name := f"model{number or ''}{source.suffix.lower()}") in taken:
+    ending = source.suffix.lower() if suffix is None else suffix
+    while (name := f"model{number or ''}{ending}") in taken:
         number += 1
     staged = folder / name
     _link(source, staged, symbolic=False)

@@ -53,15 +53,15 @@ def gltf(folder: Path, uri: str = "mesh.bin", stride: int | None = None, name="m
     return path
 
 
-def test_a_link_named_as_another_format_is_checked_as_the_file_it_leads_to(tmp_path):
-    # VTK reads a link by its target's suffix: a link named .obj to a glTF whose buffer
-    # lies outside its folder must meet the glTF's checks, not be read as an OBJ.
+def test_a_link_named_as_another_format_is_read_as_the_format_its_name_says(tmp_path):
+    # The name the user chose picks the reader: a link named .obj to a glTF whose buffer
+    # lies outside its folder is read as an OBJ, which follows no URI, never as the glTF.
     inner = tmp_path / "inner"
     inner.mkdir()
     gltf(tmp_path, name="beside.gltf")  # ../mesh.bin from inner: a triangle to be read
     gltf(inner, uri="../mesh.bin", name="evil.gltf")
     (inner / "model.obj").symlink_to("evil.gltf")
-    with pytest.raises(ModelLoadError, match=r"model\.obj: .*got one that leaves it \('\.\.'\)"):
+    with pytest.raises(ModelLoadError, match=r"^model\.obj: the file holds no points; .* OBJ"):
         read_mesh(inner / "model.obj")
 
 
@@ -407,3 +407,27 @@ def test_a_model_with_flat_faces_first_and_one_real_face_after_loads(tmp_path):
     result = tmp_path / mesh_files.RESULT_FILE
     write_result(result, points=points, triangles=triangles)
     assert mesh_files.mesh_from_result(result, "slivers.ply").n_cells == 101
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="symbolic links need a privilege")
+def test_a_model_behind_a_link_is_read_by_the_name_the_user_chose(tmp_path):
+    # The file a link leads to may have no suffix, or one of another format, and lie
+    # anywhere: the reader is picked by the link's name, and no message names the target.
+    pv.Cube().triangulate().save(tmp_path / "cube.stl")
+    blob = tmp_path / "store" / "blob"
+    blob.parent.mkdir()
+    (tmp_path / "cube.stl").rename(blob)
+    link = tmp_path / "link.stl"
+    link.symlink_to(blob)
+    mesh = read_mesh(link)
+    assert mesh.n_points == 8 and mesh.n_cells == 12
+    secret = tmp_path / "shadow.stl"
+    secret.symlink_to("/etc/shadow")
+    other = tmp_path / "host.obj"
+    other.symlink_to("/etc/hostname")
+    for path in (secret, other):
+        with pytest.raises(ModelLoadError) as refused:
+            read_mesh(path)
+        message = str(refused.value)
+        assert message.startswith(f"{path.name}: ") and "/etc/" not in message, message
+        assert "pyvista" not in message, message
