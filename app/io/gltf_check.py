@@ -7,7 +7,11 @@ may read (``/etc/passwd``, ``/proc/self/mem``, ``/dev/zero``), and a negative
 buffer's. So the JSON is read here first, with no network ever: an external
 URI must be a plain relative path to a regular file inside the model's own
 folder, a ``data:`` URI must hold what its buffer declares, and every buffer
-view and accessor must fit the buffer it reads. No Qt, no VTK.
+view and accessor must fit the buffer it reads. VTK's reader also trusts the
+scene's structure: a primitive of mode 99, a node that is its own child or a
+descendant of itself, and a skin naming a joint twice or a node that does not
+exist each crashed it, so the nodes must form trees and every reference must
+name something that exists. No Qt, no VTK.
 """
 
 from __future__ import annotations
@@ -94,6 +98,9 @@ def check_gltf(path: Path, max_points: int) -> tuple[str, ...]:
             companions.append(unquote(uri))
     view_lengths = _check_buffer_views(document, buffer_lengths)
     _check_accessors(document, view_lengths, max_points)
+    _check_meshes(document)
+    _check_nodes(document)
+    _check_skins(document)
     return tuple(dict.fromkeys(companions))
 
 
@@ -342,3 +349,118 @@ def _fits(
             f"{where}: {count} elements from byte {offset} need {end} bytes, "
             f"got a bufferView of {lengths[view]}"
         )
+
+
+#: A primitive's modes: points, lines, line loop, line strip, triangles, strip, fan.
+PRIMITIVE_MODES = range(7)
+
+
+def _reference(value: Any, key: str, where: str, document: dict[str, Any]) -> int:
+    """An index ``value`` into ``document[key]``, refused unless it names an item there."""
+    total = len(_list(document, key))
+    if type(value) is not int or not 0 <= value < total:
+        raise GltfRefused(
+            f"{where}: expected one of the {total} {key} (0 to {total - 1}), "
+            f"got {printable(repr(value))}"
+        )
+    return value
+
+
+def _references(item: Any, field: str, key: str, where: str, document: dict[str, Any]) -> list[int]:
+    """The indices into ``document[key]`` listed in ``item[field]``, each checked."""
+    values = _field(item, field)
+    if values is None:
+        return []
+    if not isinstance(values, list):
+        raise GltfRefused(f"{where}.{field}: expected a list, got {type(values).__name__}")
+    return [
+        _reference(value, key, f"{where}.{field}[{number}]", document)
+        for number, value in enumerate(values)
+    ]
+
+
+def _check_meshes(document: dict[str, Any]) -> None:
+    for index, mesh in enumerate(_list(document, "meshes")):
+        primitives = _field(mesh, "primitives")
+        if not isinstance(primitives, list):
+            raise GltfRefused(f"meshes[{index}].primitives: expected a list, got none")
+        for number, primitive in enumerate(primitives):
+            where = f"meshes[{index}].primitives[{number}]"
+            mode = _field(primitive, "mode")
+            if mode is not None and (type(mode) is not int or mode not in PRIMITIVE_MODES):
+                raise GltfRefused(
+                    f"{where}.mode: expected a mode from 0 to 6 (points to triangle fan), "
+                    f"got {printable(repr(mode))}"
+                )
+            attributes = _field(primitive, "attributes")
+            if not isinstance(attributes, dict):
+                raise GltfRefused(f"{where}.attributes: expected an object, got none")
+            for name, accessor in attributes.items():
+                _reference(accessor, "accessors", f"{where}.attributes.{printable(name)}", document)
+            if _field(primitive, "indices") is not None:
+                _reference(primitive["indices"], "accessors", f"{where}.indices", document)
+
+
+#: What a node may name besides its children, and the list each names an item of.
+_NODE_REFERENCES = {"mesh": "meshes", "skin": "skins", "camera": "cameras"}
+
+
+def _check_nodes(document: dict[str, Any]) -> None:
+    """Refuse nodes that are not trees (a node its own child, two parents, a cycle)."""
+    nodes = _list(document, "nodes")
+    parents: dict[int, int] = {}
+    for index, node in enumerate(nodes):
+        where = f"nodes[{index}]"
+        for child in _references(node, "children", "nodes", where, document):
+            if child == index:
+                raise GltfRefused(f"{where}.children: expected other nodes, got itself ({index})")
+            if child in parents:
+                raise GltfRefused(
+                    f"{where}.children: node {child} is already a child of node "
+                    f"{parents[child]}; expected each node to have one parent at most"
+                )
+            parents[child] = index
+        for key, listed in _NODE_REFERENCES.items():
+            if _field(node, key) is not None:
+                _reference(node[key], listed, f"{where}.{key}", document)
+    _check_no_cycle(parents, len(nodes))
+    for index, scene in enumerate(_list(document, "scenes")):
+        _references(scene, "nodes", "nodes", f"scenes[{index}]", document)
+    if "scene" in document:
+        _reference(document["scene"], "scenes", "scene", document)
+
+
+def _check_no_cycle(parents: dict[int, int], count: int) -> None:
+    """Refuse a node that is its own ancestor; each node is walked up once."""
+    rooted: set[int] = set()
+    for start in range(count):
+        walk: set[int] = set()
+        node: int | None = start
+        while node is not None and node not in rooted:
+            if node in walk:
+                raise GltfRefused(
+                    f"nodes[{start}]: expected a tree of nodes, got a cycle through node {node} "
+                    "(a node that is its own descendant)"
+                )
+            walk.add(node)
+            node = parents.get(node)
+        rooted.update(walk)
+
+
+def _check_skins(document: dict[str, Any]) -> None:
+    for index, skin in enumerate(_list(document, "skins")):
+        where = f"skins[{index}]"
+        joints = _references(skin, "joints", "nodes", where, document)
+        if not joints:
+            raise GltfRefused(f"{where}.joints: expected a list of nodes, got none")
+        repeated = next((joint for joint in joints if joints.count(joint) > 1), None)
+        if repeated is not None:
+            raise GltfRefused(
+                f"{where}.joints: expected each node once, got node {repeated} more than once"
+            )
+        if _field(skin, "skeleton") is not None:
+            _reference(skin["skeleton"], "nodes", f"{where}.skeleton", document)
+        if _field(skin, "inverseBindMatrices") is not None:
+            _reference(
+                skin["inverseBindMatrices"], "accessors", f"{where}.inverseBindMatrices", document
+            )

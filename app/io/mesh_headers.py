@@ -17,6 +17,7 @@ from pathlib import Path
 
 from app.core.safe_read import FileRefused, printable, read_part
 from app.io.gltf_check import GltfRefused, check_gltf
+from app.io.mesh_bodies import BodyRefused, PlyProperty, check_obj_indices, check_ply_lists
 
 HEADER_BYTES = 1 << 16
 #: What each format is called in a message.
@@ -74,9 +75,14 @@ def check_before_parsing(path: Path, max_points: int, max_triangles: int) -> tup
         head = read_part(path, 0, HEADER_BYTES, size)
     except (GltfRefused, FileRefused) as error:
         raise MeshRefused(str(error)) from None
-    if suffix == ".ply":
-        _check_ply(head, size, max_points, max_triangles)
-    elif suffix == ".stl":
+    try:
+        if suffix == ".ply":
+            _check_ply(path, head, size, max_points, max_triangles)
+        elif suffix == ".obj":
+            check_obj_indices(path)
+    except BodyRefused as error:
+        raise MeshRefused(str(error)) from None
+    if suffix == ".stl":
         _check_stl(head, size, max_triangles)
     elif suffix == ".vtk":
         _check_vtk(head, size, max_points)
@@ -111,7 +117,7 @@ def _ply_type(word: str, number: int, line: str) -> str:
     return word
 
 
-def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> None:
+def _check_ply(path: Path, head: bytes, size: int, max_points: int, max_triangles: int) -> None:
     # The line that is end_header, not the words inside a comment before it.
     end = re.search(rb"^end_header[ \t]*\r?(?:\n|$)", head, re.MULTILINE)
     if not head.startswith(b"ply") or end is None:
@@ -121,7 +127,9 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
         )
     lines = head[: end.start()].decode("ascii", "replace").splitlines()
     binary = any(line.startswith("format binary") for line in lines)
+    order = ">" if any(line.startswith("format binary_big_endian") for line in lines) else "<"
     elements: list[tuple[str, int, int]] = []  # name, count, fewest bytes each
+    layout: list[tuple[str, int, list[PlyProperty]]] = []
     for number, line in enumerate(lines, start=1):
         words = line.split()
         if not words:
@@ -133,6 +141,7 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
                     "'element NAME COUNT'"
                 )
             elements.append((words[1], int(words[2]), 0))
+            layout.append((words[1], int(words[2]), []))
         elif words[0] == "property" and elements:
             name, count, least = elements[-1]
             if len(words) >= 2 and words[1] == "list":
@@ -145,9 +154,11 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
                 # An empty list still has its count.
                 each = _PLY_BYTES[_ply_type(words[2], number, line)]
                 least += each if binary else 2
+                layout[-1][2].append((words[2], words[3]))
             elif len(words) == 3:
                 each = _PLY_BYTES[_ply_type(words[1], number, line)]
                 least += each if binary else 2
+                layout[-1][2].append((None, words[1]))
             else:
                 raise MeshRefused(
                     f"malformed: header line {number} {printable(line)!r}: expected "
@@ -170,6 +181,7 @@ def _check_ply(head: bytes, size: int, max_points: int, max_triangles: int) -> N
     if needed > body:
         declared = ", ".join(f"{count} {name}" for name, count, _ in elements)
         raise _short(f"'{printable(declared, 60)}'", needed, body)
+    check_ply_lists(path, end.end(), order if binary else None, layout, max_points)
 
 
 def _check_stl(head: bytes, size: int, max_triangles: int) -> None:

@@ -431,3 +431,164 @@ def test_a_model_behind_a_link_is_read_by_the_name_the_user_chose(tmp_path):
         message = str(refused.value)
         assert message.startswith(f"{path.name}: ") and "/etc/" not in message, message
         assert "pyvista" not in message, message
+
+
+def _ply_with_face_lists(folder, count_type, counts, ascii_text=False):
+    """A PLY of a triangle whose faces' lists declare ``counts``.
+
+    A count up to 4 is followed by as many corners (0 1 2 0), a larger or negative
+    one by three: the file is short of what it declares.
+    """
+    codes = {"uchar": "<B", "int": "<i", "uint": "<I"}
+    head = (
+        f"ply\nformat {'ascii' if ascii_text else 'binary_little_endian'} 1.0\n"
+        "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+        f"element face {len(counts)}\nproperty list {count_type} int vertex_indices\nend_header\n"
+    ).encode()
+    if ascii_text:
+        body = b"0 0 0\n1 0 0\n0 1 0\n" + b"".join(
+            b"%d %s\n" % (count, " ".join(map(str, _corners(count))).encode()) for count in counts
+        )
+    else:
+        body = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], "<f4").tobytes() + b"".join(
+            struct.pack(codes[count_type], count) + np.array(_corners(count), "<i4").tobytes()
+            for count in counts
+        )
+    path = folder / "faces.ply"
+    path.write_bytes(head + body)
+    return path
+
+
+def _corners(count):
+    return [0, 1, 2, 0][:count] if 0 <= count <= 4 else [0, 1, 2]
+
+
+def _gltf_changed(folder, change):
+    path = gltf(folder)
+    document = json.loads(path.read_text(encoding="utf-8"))
+    change(document)
+    path.write_text(json.dumps(document), encoding="utf-8")
+    return path
+
+
+def _obj_without_texture_coordinates(folder):
+    path = folder / "part.obj"
+    path.write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n", encoding="utf-8")
+    return path
+
+
+def _skin_cycle(document):
+    document["nodes"] = [{"mesh": 0, "skin": 0}, {"children": [2]}, {"children": [1]}]
+    document["skins"] = [{"joints": [1, 2]}]
+
+
+def _primitive(**fields):
+    return lambda document: document["meshes"][0]["primitives"][0].update(fields)
+
+
+def _nodes(*nodes):
+    return lambda document: document.update(nodes=list(nodes))
+
+
+#: The eight files that crashed VTK's readers (issue 36, item 7), and what each is told.
+CRASHING_FILES = [
+    (
+        _obj_without_texture_coordinates,
+        r"part\.obj: malformed: a face names texture coordinate 1, but the file defines none "
+        r"\(no 'vt' lines\)",
+    ),
+    (
+        lambda folder: _ply_with_face_lists(folder, "int", [2**31 - 1]),
+        r"faces\.ply: malformed: face 0 declares a list of 2147483647 items, expected 0 to "
+        r"20000000",
+    ),
+    (
+        lambda folder: _ply_with_face_lists(folder, "uchar", [3] * 100 + [255]),
+        r"faces\.ply: malformed: the file ends inside face 100 of the 101 its header declares",
+    ),
+    (
+        lambda folder: _ply_with_face_lists(folder, "uint", [4_000_000_000]),
+        r"faces\.ply: malformed: face 0 declares a list of 4000000000 items",
+    ),
+    (
+        lambda folder: _gltf_changed(folder, _primitive(mode=99)),
+        r"model\.gltf: meshes\[0\]\.primitives\[0\]\.mode: expected a mode from 0 to 6 "
+        r"\(points to triangle fan\), got 99",
+    ),
+    (
+        lambda folder: _gltf_changed(
+            folder, _nodes({"mesh": 0, "children": [1]}, {"children": [0]})
+        ),
+        r"model\.gltf: nodes\[0\]: expected a tree of nodes, got a cycle through node 0",
+    ),
+    (
+        lambda folder: _gltf_changed(folder, _nodes({"mesh": 0, "children": [0]})),
+        r"model\.gltf: nodes\[0\]\.children: expected other nodes, got itself \(0\)",
+    ),
+    (
+        lambda folder: _gltf_changed(folder, _skin_cycle),
+        r"model\.gltf: nodes\[1\]: expected a tree of nodes, got a cycle through node 1",
+    ),
+]
+
+
+@pytest.mark.parametrize(("build", "message"), CRASHING_FILES)
+def test_files_that_crashed_vtk_are_refused_saying_what_is_wrong(tmp_path, build, message):
+    with pytest.raises(ModelLoadError, match=message) as refused:
+        read_mesh(build(tmp_path))
+    assert "crashed" not in str(refused.value)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            lambda d: d.update(skins=[{"joints": [0, 0]}]),
+            r"skins\[0\]\.joints: expected each node once, got node 0 more than once",
+        ),
+        (
+            lambda d: d.update(skins=[{"joints": [5]}]),
+            r"skins\[0\]\.joints\[0\]: expected one of the 1 nodes \(0 to 0\), got 5",
+        ),
+        (
+            _nodes({"mesh": 0}, {"children": [0]}, {"children": [0]}),
+            r"nodes\[2\]\.children: node 0 is already a child of node 1",
+        ),
+        (
+            _primitive(indices=9),
+            r"meshes\[0\]\.primitives\[0\]\.indices: expected one of the 2 accessors",
+        ),
+    ],
+)
+def test_a_gltf_whose_nodes_or_skins_name_what_is_not_there_is_refused(tmp_path, change, message):
+    with pytest.raises(GltfRefused, match=message):
+        check_gltf(_gltf_changed(tmp_path, change), 1000)
+
+
+@pytest.mark.parametrize(
+    ("counts", "message"),
+    [
+        ([2**31 - 1], "face 0 declares a list of 2147483647 items, expected 0 to 20000000"),
+        ([-1], "face 0 declares a list of -1 items, expected 0 to 20000000"),
+        ([255], "face 0 declares a list of 255 items, but its line holds 3"),
+    ],
+)
+def test_an_ascii_ply_s_lists_are_checked_against_their_lines(tmp_path, counts, message):
+    path = _ply_with_face_lists(tmp_path, "int", counts, ascii_text=True)
+    with pytest.raises(ModelLoadError, match=message):
+        read_mesh(path)
+
+
+def test_ply_and_obj_files_whose_lists_and_indices_hold_load(tmp_path):
+    assert read_mesh(_ply_with_face_lists(tmp_path, "uchar", [3] * 5)).n_cells == 5
+    # Triangles and quads mixed take the walk face by face; indented OBJ lines count too.
+    assert read_mesh(_ply_with_face_lists(tmp_path, "uchar", [3, 4, 3])).n_cells >= 3
+    ascii_text = _ply_with_face_lists(tmp_path, "uchar", [3, 4, 3], ascii_text=True)
+    assert read_mesh(ascii_text).n_cells >= 3
+    obj = tmp_path / "part.obj"
+    obj.write_text(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n  vt 0 0\nvt 1 0\nvn 0 0 1\n"
+        "f 1/1/1 2/2/1 4/2/1 3/1/1\n\tf 1//1 2//1 3//-1\nf 1/-1 2/-2 3/1\n",
+        encoding="utf-8",
+    )
+    assert read_mesh(obj).n_cells == 4
