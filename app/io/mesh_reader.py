@@ -31,6 +31,7 @@ import contextlib
 import os
 import queue
 import shutil
+import stat
 import sys
 import tempfile
 import threading
@@ -404,9 +405,21 @@ def main(arguments: list[str]) -> int:
     if arguments == [WAIT_FLAG]:
         return wait_for_request(ParentWatch(0))
     if arguments[:1] == [WATCH_FLAG]:
-        ParentWatch(0)
+        if _stdin_is_a_pipe():
+            ParentWatch(0)
         arguments = arguments[1:]
     return read(arguments)
+
+
+def _stdin_is_a_pipe() -> bool:
+    """Whether stdin is a pipe to watch: a bundle without a console may have no stdin at all.
+
+    Watching a closed or missing stdin would end every read at once.
+    """
+    try:
+        return stat.S_ISFIFO(os.fstat(0).st_mode)
+    except OSError:
+        return False
 
 
 def read(arguments: list[str]) -> int:

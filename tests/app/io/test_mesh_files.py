@@ -388,3 +388,14 @@ def test_only_the_folders_of_ended_processes_are_removed_at_the_next_start(tmp_p
     assert not stale.exists()
     assert another.is_dir() and mine.is_dir() and unknown.is_dir()
     assert link.is_symlink() and (kept / "notes.txt").read_text() == "mine"
+
+
+def test_a_reader_with_no_pipe_on_stdin_reads_all_the_same(tmp_path):
+    # A bundle without a console may give the child no stdin: nothing to watch, no reason to end.
+    model = write_valid("stl", tmp_path)
+    target = tmp_path / mesh_files.RESULT_FILE
+    command = mesh_files.reader_command(model, target)
+    assert mesh_files.mesh_reader.WATCH_FLAG in command
+    done = subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, check=False)
+    assert done.returncode == 0, done.stderr
+    assert mesh_files.mesh_from_result(target, model.name).n_cells == 144
