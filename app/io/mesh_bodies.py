@@ -2,9 +2,10 @@
 
 VTK's readers trust what a file's body says as much as its header: a PLY
 face whose list of corners counts 2³¹−1 or −1, or 255 where the file holds
-three, and an OBJ face naming a texture coordinate or a normal the file never
-defines, each crashed the reader. So a PLY's lists are walked, every count
-checked against what follows it, and an OBJ's faces are scanned for the
+three, or names a vertex past the last, and an OBJ face naming a texture
+coordinate or a normal the file never defines, each crashed the reader. So a
+PLY's lists are walked, every count checked against what follows it and every
+corner of a face against the vertices, and an OBJ's faces are scanned for the
 indices of texture coordinates and normals, each checked against how many
 the file defines. Each refusal says what was expected and what was found.
 """
@@ -14,6 +15,7 @@ from __future__ import annotations
 import mmap
 import re
 import struct
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 from typing import BinaryIO
@@ -32,6 +34,8 @@ _PLY_CODES = {
 }  # fmt: skip
 #: How much of an OBJ is scanned at a time.
 OBJ_CHUNK_BYTES = 16 << 20
+#: About how many lines of an ASCII PLY are checked at a time.
+ASCII_LINES_AT_A_TIME = 1 << 16
 
 
 class BodyRefused(ValueError):
@@ -56,15 +60,37 @@ def check_ply_lists(
     """
     if not any(kind is not None for _, _, properties in elements for kind, _ in properties):
         return  # no list: the header's sizes were the whole check
+    vertices = next((count for name, count, _ in elements if name == "vertex"), 0)
     with open(path, "rb") as stream:
         if binary is None:
             stream.seek(start)
-            _walk_ascii(stream, elements, max_items)
+            _walk_ascii(stream, elements, max_items, vertices)
             return
         with mmap.mmap(stream.fileno(), 0, access=mmap.ACCESS_READ) as data:
             position = start
             for element in elements:
-                position = _walk_binary(data, position, binary, element, max_items)
+                corners = _corners_of(element, vertices)
+                position = _walk_binary(data, position, binary, element, max_items, corners)
+
+
+def _corners_of(element: PlyElement, vertices: int) -> int | None:
+    """How many vertices a list of whole numbers in ``element`` may name: a face's; else None.
+
+    A face's lists of whole numbers are its corners (``vertex_indices``), which
+    VTK's reader follows without a check.
+    """
+    return vertices if element[0] == "face" else None
+
+
+def _bad_corner(name: str, index: int, corner: int, vertices: int) -> BodyRefused:
+    return BodyRefused(
+        f"malformed: {name} {index} names vertex {corner}, expected 0 to {vertices - 1} "
+        f"(the file's {vertices} vertices); export it again"
+    )
+
+
+#: The PLY types of whole numbers, whose lists in a face are its corners.
+_WHOLE = frozenset(kind for kind, code in _PLY_CODES.items() if code not in "fd")
 
 
 def _refused_count(name: str, index: int, count: int, max_items: int) -> BodyRefused:
@@ -82,32 +108,51 @@ def _cut_short(name: str, index: int, total: int) -> BodyRefused:
 
 
 def _walk_binary(
-    data: mmap.mmap, position: int, order: str, element: PlyElement, max_items: int
+    data: mmap.mmap,
+    position: int,
+    order: str,
+    element: PlyElement,
+    max_items: int,
+    corners: int | None,
 ) -> int:
-    """Where ``element``'s records end, from ``position``, each list's count checked."""
+    """Where ``element``'s records end, from ``position``, each list's count checked.
+
+    With ``corners``, the items of its lists of whole numbers must be below it.
+    """
     name, total, properties = element
     sizes = [struct.calcsize(_PLY_CODES[kind]) for _, kind in properties]
     lists = [number for number, (count, _) in enumerate(properties) if count is not None]
     if not lists:
         return position + total * sum(sizes)
     if len(lists) == 1 and total:
-        end = _uniform_end(data, position, order, element, sizes, lists[0])
+        end = _uniform_end(data, position, order, element, sizes, lists[0], corners)
         if end is not None:
             return end
     counts = {kind: struct.Struct(order + _PLY_CODES[kind]) for kind, _ in properties if kind}
+    lists_of: dict[tuple[str, int], struct.Struct] = {}
     for index in range(total):
-        for (kind, _), size in zip(properties, sizes, strict=True):
-            if kind is not None:
-                if position + counts[kind].size > len(data):
-                    raise _cut_short(name, index, total)
-                (count,) = counts[kind].unpack_from(data, position)
-                if not 0 <= count <= max_items:
-                    raise _refused_count(name, index, count, max_items)
-                position += counts[kind].size + count * size
-            else:
+        for (kind, item), size in zip(properties, sizes, strict=True):
+            if kind is None:
                 position += size
-        if position > len(data):
-            raise _cut_short(name, index, total)
+                continue
+            if position + counts[kind].size > len(data):
+                raise _cut_short(name, index, total)
+            (count,) = counts[kind].unpack_from(data, position)
+            if not 0 <= count <= max_items:
+                raise _refused_count(name, index, count, max_items)
+            position += counts[kind].size + count * size
+            if position > len(data):
+                raise _cut_short(name, index, total)
+            if corners is not None and item in _WHOLE and count:
+                items = lists_of.get((item, count))
+                if items is None:
+                    items = lists_of[item, count] = struct.Struct(
+                        f"{order}{count}{_PLY_CODES[item]}"
+                    )
+                named = items.unpack_from(data, position - count * size)
+                if min(named) < 0 or max(named) >= corners:
+                    wrong = min(named) if min(named) < 0 else max(named)
+                    raise _bad_corner(name, index, wrong, corners)
     return position
 
 
@@ -118,14 +163,16 @@ def _uniform_end(
     element: PlyElement,
     sizes: list[int],
     listed: int,
+    corners: int | None,
 ) -> int | None:
     """Where the records end if every list has as many items as the first, else None.
 
     One pass of numpy over the counts, where the walk item by item takes a
     second for a million faces: nearly every model's faces are all triangles.
+    With ``corners``, a list of whole numbers is checked to name items below it.
     """
-    _, total, properties = element
-    kind = properties[listed][0]
+    name, total, properties = element
+    kind, item = properties[listed]
     assert kind is not None
     before, after = sum(sizes[:listed]), sum(sizes[listed + 1 :])
     count_type = np.dtype(order + _PLY_CODES[kind])
@@ -138,26 +185,79 @@ def _uniform_end(
     counts = np.ndarray(
         (total,), count_type, buffer=data, offset=position + before, strides=(record,)
     )
-    return position + total * record if bool((counts == first).all()) else None
+    if not bool((counts == first).all()):
+        return None
+    if corners is not None and item in _WHOLE and first:
+        items = np.ndarray(
+            (total, first),
+            np.dtype(order + _PLY_CODES[item]),
+            buffer=data,
+            offset=position + before + count_type.itemsize,
+            strides=(record, sizes[listed]),
+        )
+        wrong = (items < 0) | (items >= corners)
+        if wrong.any():
+            index = int(np.flatnonzero(wrong.any(axis=1))[0])
+            raise _bad_corner(name, index, int(items[index][wrong[index]][0]), corners)
+    return position + total * record
 
 
-def _walk_ascii(stream: BinaryIO, elements: Sequence[PlyElement], max_items: int) -> None:
+def _walk_ascii(
+    stream: BinaryIO, elements: Sequence[PlyElement], max_items: int, vertices: int
+) -> None:
     """Check each line's lists against the numbers the line holds: one element a line."""
-    for name, total, properties in elements:
+    for element in elements:
+        name, total, properties = element
         has_list = any(kind is not None for kind, _ in properties)
-        for index in range(total):
-            line = stream.readline()
-            if not line:
+        corners = _corners_of(element, vertices)
+        index = 0
+        while index < total:
+            lines = stream.readlines(min(total - index, ASCII_LINES_AT_A_TIME) * 16)
+            if not lines:
                 raise _cut_short(name, index, total)
-            if has_list:
-                _check_ascii_record(line.split(), name, index, properties, max_items)
+            if len(lines) > total - index:  # the next element's: read again after
+                stream.seek(-sum(map(len, lines[total - index :])), 1)
+                del lines[total - index :]
+            if has_list and not _uniform_lines(lines, properties, max_items, corners):
+                for number, line in enumerate(lines):
+                    _check_ascii_record(line.split(), element, index + number, max_items, corners)
+            index += len(lines)
+
+
+def _uniform_lines(
+    lines: list[bytes], properties: Sequence[PlyProperty], max_items: int, corners: int | None
+) -> bool:
+    """Whether ``lines`` are lists alone, each of as many whole numbers as the first, all good.
+
+    One pass of numpy over a block of faces, where the walk line by line takes
+    seconds for a million: nearly every model's faces are all triangles. False
+    sends the block to that walk, which says what is wrong.
+    """
+    if len(properties) != 1 or properties[0][1] not in _WHOLE:
+        return False
+    width = len(lines[0].split())
+    with warnings.catch_warnings():
+        # numpy warns where it stops short of the end, at what is no whole number.
+        warnings.simplefilter("error")
+        try:
+            values = np.fromstring(b"".join(lines), dtype=np.int64, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return False
+    if not width or len(values) != width * len(lines):
+        return False
+    table = values.reshape(len(lines), width)
+    if not ((table[:, 0] == width - 1).all() and width - 1 <= max_items):
+        return False
+    items = table[:, 1:]
+    return corners is None or bool(((items >= 0) & (items < corners)).all())
 
 
 def _check_ascii_record(
-    words: list[bytes], name: str, index: int, properties: Sequence[PlyProperty], max_items: int
+    words: list[bytes], element: PlyElement, index: int, max_items: int, corners: int | None
 ) -> None:
+    name, _, properties = element
     place = 0
-    for kind, _ in properties:
+    for kind, item in properties:
         if kind is None:
             place += 1
             continue
@@ -176,6 +276,15 @@ def _check_ascii_record(
                 f"malformed: {name} {index} declares a list of {count} items, but its line "
                 f"holds {len(words) - place - 1}; export it again"
             )
+        if corners is not None and item in _WHOLE and count:
+            try:
+                named = [int(word) for word in words[place + 1 : place + 1 + count]]
+            except ValueError:
+                named = []  # not whole numbers: the reader refuses them by itself
+            if named and (min(named) < 0 or max(named) >= corners):
+                raise _bad_corner(
+                    name, index, min(named) if min(named) < 0 else max(named), corners
+                )
         place += 1 + count
 
 

@@ -3,6 +3,7 @@
 import json
 import os
 import pwd
+import re
 import signal
 import struct
 import subprocess
@@ -592,3 +593,19 @@ def test_ply_and_obj_files_whose_lists_and_indices_hold_load(tmp_path):
         encoding="utf-8",
     )
     assert read_mesh(obj).n_cells == 4
+
+
+@pytest.mark.parametrize("ascii_text", [False, True])
+@pytest.mark.parametrize(("counts", "face"), [([3] * 4, 3), ([3, 4, 3, 3], 3)])
+def test_a_ply_face_naming_a_vertex_past_the_last_is_refused(tmp_path, ascii_text, counts, face):
+    # All triangles take numpy's one pass, triangles and quads the walk face by face.
+    path = _ply_with_face_lists(tmp_path, "uchar", counts, ascii_text=ascii_text)
+    data = path.read_bytes()
+    if ascii_text:
+        data = data[: data.rindex(b"\n3 0 1 2")] + b"\n3 0 1 999999\n"
+    else:
+        data = data[: -3 * 4] + np.array([0, 1, 999999], "<i4").tobytes()
+    path.write_bytes(data)
+    expected = f"faces.ply: malformed: face {face} names vertex 999999, expected 0 to 2"
+    with pytest.raises(ModelLoadError, match=re.escape(expected)):
+        read_mesh(path)

@@ -12,7 +12,7 @@ import pytest
 
 from app.io import mesh_files
 from app.qt.loader import ModelLoader
-from tests.app.io.fuzz_cases import write_valid
+from tests.app.io.fuzz_cases import cases, write_valid
 from tests.app.io.test_mesh_files import reader_children, until
 
 
@@ -69,16 +69,18 @@ def test_an_open_uses_the_waiting_reader_and_the_next_one_is_started_after(loade
 def test_a_crash_of_the_waiting_reader_is_reported_as_a_crash_of_any_reader(
     loader, qtbot, tmp_path
 ):
-    data = write_valid("ply-binary", tmp_path).read_bytes()
-    broken = tmp_path / "broken.ply"
-    broken.write_bytes(data[: int(len(data) * 0.9)])
+    # A binary legacy VTK with flipped bytes still crashes VTK's reader (a short PLY is
+    # refused before it now).
+    broken = next(
+        path for kind, name, path in cases(tmp_path) if (kind, name) == ("vtk-binary", "flipped-1")
+    )
     waiting = loader.waiting_pid
     warm = _read(loader, qtbot, broken)
     assert _gone(waiting)
     with pytest.raises(mesh_files.ModelLoadError) as cold:
         mesh_files.read_mesh(broken)
-    crashed = "the reader crashed on this PLY file (SIGSEGV); try exporting it again as STL"
-    assert warm == str(cold.value) == f"broken.ply: {crashed}"
+    crashed = "the reader crashed on this legacy VTK file (SIGSEGV); try exporting it again as STL"
+    assert warm == str(cold.value) == f"{broken.name}: {crashed}"
 
 
 def test_cancel_and_stop_leave_no_reader(loader, qtbot, tmp_path):
