@@ -1,5 +1,6 @@
 """The loader's waiting reader: started ahead, isolated as every reader, used once, never left."""
 
+import os
 import signal
 import subprocess
 import sys
@@ -11,8 +12,8 @@ import pytest
 
 from app.io import mesh_files
 from app.qt.loader import ModelLoader
-from tests.app.io.fuzz_cases import write_valid
-from tests.app.io.test_mesh_files import reader_children
+from tests.app.io.fuzz_cases import cases, write_valid
+from tests.app.io.test_mesh_files import reader_children, until
 
 
 def _gone(pid, seconds=10.0):
@@ -68,16 +69,18 @@ def test_an_open_uses_the_waiting_reader_and_the_next_one_is_started_after(loade
 def test_a_crash_of_the_waiting_reader_is_reported_as_a_crash_of_any_reader(
     loader, qtbot, tmp_path
 ):
-    data = write_valid("ply-binary", tmp_path).read_bytes()
-    broken = tmp_path / "broken.ply"
-    broken.write_bytes(data[: int(len(data) * 0.9)])
+    # A binary legacy VTK with flipped bytes still crashes VTK's reader (a short PLY is
+    # refused before it now).
+    broken = next(
+        path for kind, name, path in cases(tmp_path) if (kind, name) == ("vtk-binary", "flipped-1")
+    )
     waiting = loader.waiting_pid
     warm = _read(loader, qtbot, broken)
     assert _gone(waiting)
     with pytest.raises(mesh_files.ModelLoadError) as cold:
         mesh_files.read_mesh(broken)
-    crashed = "the reader crashed on this PLY file (SIGSEGV); try exporting it again as STL"
-    assert warm == str(cold.value) == f"broken.ply: {crashed}"
+    crashed = "the reader crashed on this legacy VTK file (SIGSEGV); try exporting it again as STL"
+    assert warm == str(cold.value) == f"{broken.name}: {crashed}"
 
 
 def test_cancel_and_stop_leave_no_reader(loader, qtbot, tmp_path):
@@ -115,3 +118,33 @@ def test_a_waiting_reader_ends_with_the_app_however_it_ends(tmp_path):
     app.communicate(b"\n", timeout=20)
     assert app.returncode == -signal.SIGKILL
     assert _gone(waiting), "killed, the app leaves no reader behind"
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
+def test_a_waiting_reader_removes_its_folder_when_the_app_is_killed(tmp_path):
+    script = textwrap.dedent(
+        """
+        import os, signal, sys
+        from pathlib import Path
+        from app.io import mesh_files
+        folder = mesh_files.reading_folder()
+        child = mesh_files.start_waiting_reader(Path(folder.name) / "reader.log")
+        print(child.pid, folder.name, flush=True)
+        sys.stdin.readline()
+        os.kill(os.getpid(), signal.SIGKILL)
+        """
+    )
+    app = subprocess.Popen(
+        [sys.executable, "-c", script, str(tmp_path)],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        cwd=mesh_files.Path(mesh_files.__file__).parents[2],
+        env={**os.environ, "TMPDIR": str(tmp_path)},
+        text=True,
+    )
+    pid, name = app.stdout.readline().split()
+    folder = mesh_files.Path(name)
+    assert folder.parent == tmp_path and (folder / "reader.log").exists()
+    app.communicate("\n", timeout=20)
+    assert app.returncode == -signal.SIGKILL
+    assert _gone(int(pid), 2.0) and until(lambda: not folder.exists(), 2.0), list(folder.rglob("*"))
