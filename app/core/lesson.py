@@ -219,7 +219,7 @@ class Lesson:
             point=_vector(axis.get("point"), "axis.point", COORDINATE_LIMIT),
             direction=direction,
             angle=_number(data.get("angle_degrees"), "angle_degrees", -ANGLE_LIMIT, ANGLE_LIMIT),
-            model=_text(data.get("model"), "model", MODEL_LENGTH_LIMIT, one_line=True),
+            model=_text(data.get("model"), "model", MODEL_LENGTH_LIMIT, one_line=True, path=True),
             method=method,
             step=step,
             fraction=fraction,
@@ -412,7 +412,7 @@ def _vector(value: Any, name: str, limit: float) -> Vector:
     return (x, y, z)
 
 
-def _text(value: Any, name: str, limit: int, one_line: bool = False) -> str:
+def _text(value: Any, name: str, limit: int, one_line: bool = False, path: bool = False) -> str:
     if not isinstance(value, str) or not value:
         raise LessonError(f"{name}: expected a non-empty text, got {_shown(value)}")
     if len(value) > limit:
@@ -420,7 +420,9 @@ def _text(value: Any, name: str, limit: int, one_line: bool = False) -> str:
             f"{name}: expected at most {limit} characters, got {len(value)}: {_shown(value)}"
         )
     try:
-        value.encode("utf-8")
+        # A file name's bytes that are not UTF-8 are lone surrogates (os.fsdecode), which
+        # the file keeps as \u escapes; in any other text they are refused.
+        value.encode("utf-8", "surrogateescape" if path else "strict")
     except UnicodeEncodeError as error:
         raise LessonError(
             f"{name}: expected text that can be saved, got a lone surrogate "
@@ -443,6 +445,25 @@ def _flag(value: Any, name: str) -> bool:
 def _reject_constant(name: str) -> _Unreadable:
     # Kept to be refused by the field's own check, which names the field.
     return _Unreadable(name)
+
+
+def check_lesson(lesson: Lesson) -> Lesson:
+    """Refuse a lesson that :func:`load_lesson` would refuse: one set of limits for both.
+
+    The state checks every lesson it makes with this, and :func:`save_lesson`
+    checks again before writing, so that whatever is saved opens again.
+
+    Returns
+    -------
+    lesson : Lesson
+        The same lesson, as a file would give it back.
+
+    Raises
+    ------
+    LessonError
+        Naming the field and its limit, as opening such a file would.
+    """
+    return Lesson.from_dict(lesson.to_dict())
 
 
 def load_lesson(path: str | os.PathLike[str]) -> Lesson:
@@ -488,17 +509,38 @@ def _write_text(path: Path, text: str) -> None:
     path.write_text(text, encoding="utf-8")
 
 
+def _json_text(lesson: Lesson) -> str:
+    """The file's text: readable UTF-8, or all escapes where a model's name is not UTF-8."""
+    data = lesson.to_dict()
+    text = json.dumps(data, indent=2, ensure_ascii=False, allow_nan=False) + "\n"
+    try:
+        text.encode("utf-8")
+    except UnicodeEncodeError:
+        text = json.dumps(data, indent=2, ensure_ascii=True, allow_nan=False) + "\n"
+    return text
+
+
 def save_lesson(lesson: Lesson, path: str | os.PathLike[str]) -> None:
     """Write a lesson file atomically: the old file stays whole until the new one is complete.
 
     The text goes to a temporary file in the same folder, is flushed to disk,
-    and then replaces the target in one step.
+    and then replaces the target in one step (see
+    :func:`app.core.atomic.write_atomically` for links and special files).
+
+    Raises
+    ------
+    LessonError
+        For a lesson that :func:`load_lesson` would refuse (checked with
+        :func:`check_lesson`), or a target that cannot be written.
     """
     file = Path(path)
     try:
-        text = json.dumps(lesson.to_dict(), indent=2, ensure_ascii=False, allow_nan=False) + "\n"
-        text.encode("utf-8")
-    except (ValueError, UnicodeEncodeError) as error:
+        check_lesson(lesson)
+    except LessonError as error:
+        raise LessonError(f"{display_name(file)}: cannot be saved ({error})") from None
+    try:
+        text = _json_text(lesson)
+    except ValueError as error:
         raise LessonError(
             f"{display_name(file)}: cannot be saved ({printable(str(error))})"
         ) from None

@@ -228,9 +228,13 @@ class ModelLibrary(ModelLoader):
             self.read(chosen, lambda _: self._show_file(chosen))
 
     def _show_file(self, path: str) -> None:
-        self.remember(path)
         # A new model: its own orbit point, and the camera fits it (the scene does that).
-        self.state.set_model(path)
+        try:
+            self.state.set_model(path)
+        except ValueError as error:  # a name that a lesson file cannot hold
+            self._show_error(str(error))
+            return
+        self.remember(path)
         self.opened.emit(path)
 
     def _on_loaded(self, path: str, mesh: pv.PolyData) -> None:

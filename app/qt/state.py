@@ -13,9 +13,7 @@ from collections.abc import Sequence
 from PySide6.QtCore import QObject, Signal
 
 import freerot as fr
-from app.core.lesson import ANGLE_LIMIT, COORDINATE_LIMIT, Lesson, ViewOptions
-
-#: The angle control's range, in degrees.
+from app.core.lesson import ANGLE_LIMIT, COORDINATE_LIMIT, Lesson, ViewOptions, check_lesson
 
 
 class RotationState(QObject):
@@ -45,29 +43,39 @@ class RotationState(QObject):
         return self._lesson.axis
 
     def _store(self, lesson: Lesson) -> None:
+        # The limits a file is opened with: what the state holds can always be saved.
+        check_lesson(lesson)
         if lesson != self._lesson:
             self._lesson = lesson
             self.changed.emit(lesson)
 
     def set_lesson(self, lesson: Lesson) -> None:
-        """Replace the whole lesson, as when one is opened."""
+        """Replace the whole lesson, as when one is opened.
+
+        Raises
+        ------
+        ValueError
+            For a lesson that could not be saved and opened again.
+        """
         lesson.axis  # noqa: B018 - raises ValueError for an invalid axis
         self._store(lesson)
 
     def set_axis(self, point: Sequence[float], direction: Sequence[float]) -> None:
         """Set the axis through ``point`` along ``direction``.
 
+        The direction is kept as given while it is within the lesson's limits,
+        and otherwise scaled to unit length, as :class:`freerot.Axis` stores it.
+
         Raises
         ------
         ValueError
-            From :class:`freerot.Axis`, naming what is wrong; the lesson is
-            then unchanged.
+            From :class:`freerot.Axis`, naming what is wrong, or for a point
+            beyond the lesson's limits; the lesson is then unchanged.
         """
-        fr.Axis(point, direction)
+        axis = fr.Axis(point, direction)
         self._store(
             self._lesson.replace(
-                point=tuple(float(v) for v in point),
-                direction=tuple(float(v) for v in direction),
+                point=_checked_point(point, "point"), direction=_kept_direction(direction, axis)
             )
         )
 
@@ -80,9 +88,13 @@ class RotationState(QObject):
             When p and q are the same point, or not points.
         """
         axis = fr.Axis.through(p, q)
+        _checked_point(q, "q")
         difference = tuple(float(b) - float(a) for a, b in zip(p, q, strict=True))
         self._store(
-            self._lesson.replace(point=tuple(float(v) for v in axis.point), direction=difference)
+            self._lesson.replace(
+                point=_checked_point(axis.point.tolist(), "point"),
+                direction=_kept_direction(difference, axis),
+            )
         )
 
     def set_angle(self, degrees: float) -> None:
@@ -103,18 +115,25 @@ class RotationState(QObject):
         ValueError
             As :meth:`set_axis` and :meth:`set_angle` do; the lesson is then unchanged.
         """
-        fr.Axis(point, direction)
+        axis = fr.Axis(point, direction)
         angle = _checked_angle(degrees)
         self._store(
             self._lesson.replace(
-                point=tuple(float(v) for v in point),
-                direction=tuple(float(v) for v in direction),
+                point=_checked_point(point, "point"),
+                direction=_kept_direction(direction, axis),
                 angle=angle,
             )
         )
 
     def set_model(self, model: str) -> None:
-        """Show another model, a built-in's name or a file's path; its points start afresh."""
+        """Show another model, a built-in's name or a file's path; its points start afresh.
+
+        Raises
+        ------
+        ValueError
+            For a name that a lesson file cannot hold: empty, over 4096
+            characters or with control characters.
+        """
         self._store(self._lesson.replace(model=model, orbit_point=None, probe_point=None))
 
     def set_method(self, method: str) -> None:
@@ -145,10 +164,7 @@ class RotationState(QObject):
         if point is None:
             self._store(self._lesson.replace(orbit_point=None))
             return
-        values = tuple(float(v) for v in point)
-        if len(values) != 3 or not all(math.isfinite(v) for v in values):
-            raise ValueError(f"orbit point: expected three finite numbers, got {point!r}")
-        self._store(self._lesson.replace(orbit_point=values))
+        self._store(self._lesson.replace(orbit_point=_checked_point(point, "orbit point")))
 
     def set_probe_point(self, point: Sequence[float] | None) -> None:
         """Follow ``point`` in §4 and §1, or with None the orbit point.
@@ -161,15 +177,7 @@ class RotationState(QObject):
         if point is None:
             self._store(self._lesson.replace(probe_point=None))
             return
-        values = tuple(float(v) for v in point)
-        if len(values) != 3 or not all(
-            math.isfinite(v) and abs(v) <= COORDINATE_LIMIT for v in values
-        ):
-            raise ValueError(
-                f"probe point: expected three finite numbers within ±{COORDINATE_LIMIT:g}, "
-                f"got {point!r}"
-            )
-        self._store(self._lesson.replace(probe_point=values))
+        self._store(self._lesson.replace(probe_point=_checked_point(point, "probe point")))
 
     def set_view(self, **options: bool) -> None:
         """Show or hide parts of the scene: the fields of :class:`ViewOptions`."""
@@ -179,6 +187,25 @@ class RotationState(QObject):
         if unknown:
             raise ValueError(f"view: expected some of {', '.join(names)}, got {sorted(unknown)}")
         self._store(self._lesson.replace(view=ViewOptions(**{**current.__dict__, **options})))
+
+
+def _checked_point(point: Sequence[float], name: str) -> tuple[float, float, float]:
+    values = tuple(float(v) for v in point)
+    if len(values) != 3 or not all(math.isfinite(v) and abs(v) <= COORDINATE_LIMIT for v in values):
+        raise ValueError(
+            f"{name}: expected three finite numbers within ±{COORDINATE_LIMIT:g}, "
+            f"got {tuple(point)!r}"
+        )
+    return (values[0], values[1], values[2])
+
+
+def _kept_direction(direction: Sequence[float], axis: fr.Axis) -> tuple[float, float, float]:
+    """The direction as given if a lesson file can hold it, else the axis's unit vector."""
+    values = tuple(float(v) for v in direction)
+    if all(abs(v) <= COORDINATE_LIMIT for v in values):
+        return (values[0], values[1], values[2])
+    x, y, z = (float(v) for v in axis.direction)
+    return (x, y, z)
 
 
 def _checked_angle(degrees: float) -> float:

@@ -117,9 +117,16 @@ class ReadingView(QWidget):
         if self.reading is None or self.reading.kind != "rotation":
             return
         screw = self.reading.screw
-        self.state.set_turn(
-            tuple(screw.axis.point), tuple(screw.axis.direction), float(np.degrees(screw.angle))
-        )
+        try:
+            self.state.set_turn(
+                tuple(screw.axis.point),
+                tuple(screw.axis.direction),
+                float(np.degrees(screw.angle)),
+            )
+        except ValueError as error:
+            # Nearly opposite turns about nearly parallel axes meet beyond a lesson's limits.
+            self.use.setEnabled(False)
+            self.use.setToolTip(library_text(str(error)))
 
 
 def _vector_fields(values: tuple[float, float, float]) -> tuple[QWidget, list[ExactSpinBox]]:

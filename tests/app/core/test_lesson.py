@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -167,3 +168,25 @@ def test_lessons_from_before_the_named_view_and_the_probe_point_load_with_none()
     loaded = Lesson.from_dict(old)
     assert loaded.camera_view is None and loaded.probe_point is None
     assert loaded == FULL.replace(camera_view=None, probe_point=None)
+
+
+def test_save_refuses_what_open_would_refuse_and_writes_nothing(tmp_path):
+    target = tmp_path / "far.json"
+    for lesson, field in [
+        (Lesson(direction=(2e6, 1e6, 0.0)), "axis.direction[0]: expected a number from -1e+06"),
+        (Lesson(angle=1e308), "angle_degrees: expected a number from -360 to 360"),
+        (Lesson(model="two\nlines"), "model: expected one line"),
+        (Lesson(camera=((1e10, 0.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0))), "camera.position"),
+    ]:
+        with pytest.raises(LessonError, match=re.escape(f"far.json: cannot be saved ({field}")):
+            save_lesson(lesson, target)
+        assert list(tmp_path.iterdir()) == []
+
+
+def test_a_model_file_whose_name_is_not_utf8_is_saved_and_opened_again(tmp_path):
+    # os.fsdecode gives the byte 0xe9 of a Latin-1 name as the lone surrogate U+DCE9.
+    lesson = Lesson(model=os.fsdecode(os.fsencode(tmp_path) + b"/caf\xe9.obj"), title="Café")
+    save_lesson(lesson, tmp_path / "lesson.json")
+    assert load_lesson(tmp_path / "lesson.json") == lesson
+    with pytest.raises(LessonError, match="title: expected text that can be saved"):
+        save_lesson(lesson.replace(title="bad \udce9 title"), tmp_path / "lesson.json")

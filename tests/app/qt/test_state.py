@@ -1,6 +1,10 @@
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from app.core.lesson import Lesson
+from app.core.lesson import COORDINATE_LIMIT, Lesson, load_lesson, save_lesson
+from app.qt.state import RotationState
 
 
 def test_changes_emit_the_new_lesson(qtbot, state):
@@ -59,3 +63,76 @@ def test_step_range_follows_the_method(state):
 def test_an_invalid_lesson_is_refused(state):
     with pytest.raises(ValueError, match="direction"):
         state.set_lesson(Lesson(direction=(0.0, 0.0, 0.0)))
+
+
+def test_the_axis_through_far_apart_points_is_saved_as_a_lesson_that_opens(state, tmp_path):
+    # The case: q - p = (2e6, 1e6, 0) is beyond what a lesson file holds.
+    state.set_axis_through((-1e6, 0, 0), (1e6, 1e6, 0))
+    assert all(abs(v) <= COORDINATE_LIMIT for v in state.lesson.direction)
+    assert np.allclose(state.axis.direction, np.array([2.0, 1.0, 0.0]) / np.sqrt(5.0))
+    save_lesson(state.lesson, tmp_path / "far.json")
+    assert load_lesson(tmp_path / "far.json") == state.lesson
+
+
+def test_a_direction_within_the_limits_is_kept_as_typed(state):
+    state.set_axis_through((0, 0, 0), (1, 1, 1))
+    assert state.lesson.direction == (1.0, 1.0, 1.0)
+
+
+def test_what_a_file_cannot_hold_is_refused_naming_it_and_nothing_changes(qtbot, state):
+    before = state.lesson
+    cases = [
+        (lambda: state.set_axis((2e6, 0, 0), (1, 0, 0)), "point: expected three finite"),
+        (lambda: state.set_orbit_point((0, 0, 1e308)), "orbit point: expected three finite"),
+        (lambda: state.set_model("bad\nname"), "model: expected one line"),
+        (lambda: state.set_model("m" * 5000), "model: expected at most 4096 characters"),
+        (lambda: state.set_lesson(Lesson(angle=1e308)), "angle_degrees: expected a number"),
+    ]
+    with qtbot.assertNotEmitted(state.changed):
+        for change, message in cases:
+            with pytest.raises(ValueError, match=message):
+                change()
+    assert state.lesson is before
+
+
+def _points(finite: bool = False):
+    coordinate = st.floats(-1e6, 1e6) | st.sampled_from([-1e6, 1e6, 0.0, -0.0, 5e-324])
+    if not finite:
+        coordinate = coordinate | st.floats() | st.sampled_from([2e6, 1e308, -1e300])
+    return st.tuples(coordinate, coordinate, coordinate)
+
+
+_CHANGES = st.one_of(
+    st.tuples(st.just("set_axis"), _points(), _points()),
+    st.tuples(st.just("set_axis_through"), _points(finite=True), _points(finite=True)),
+    st.tuples(st.just("set_axis_through"), _points(), _points()),
+    st.tuples(st.just("set_turn"), _points(), _points(), st.floats()),
+    st.tuples(st.just("set_angle"), st.floats() | st.floats(-360, 360)),
+    st.tuples(st.just("set_orbit_point"), st.none() | _points()),
+    st.tuples(st.just("set_probe_point"), st.none() | _points()),
+    st.tuples(st.just("set_model"), st.text(max_size=30) | st.just("n" * 5000)),
+    st.tuples(st.just("set_method"), st.sampled_from(["composite", "frame", "bogus"])),
+    st.tuples(st.just("set_step"), st.integers(-1, 8), st.floats(-0.5, 1.5)),
+    st.tuples(st.just("set_view"), st.sampled_from(["ghost", "parallel"]), st.booleans()),
+)
+
+
+@settings(max_examples=150, deadline=None)
+@given(changes=st.lists(_CHANGES, min_size=1, max_size=6))
+def test_every_lesson_the_state_can_hold_survives_save_and_load_unchanged(
+    qapp, tmp_path_factory, changes
+):
+    state = RotationState(Lesson())
+    path = tmp_path_factory.mktemp("property") / "lesson.json"
+    for name, *args in changes:
+        before = state.lesson
+        try:
+            if name == "set_view":
+                state.set_view(**{args[0]: args[1]})
+            else:
+                getattr(state, name)(*args)
+        except ValueError:
+            assert state.lesson is before
+            continue
+        save_lesson(state.lesson, path)
+        assert load_lesson(path) == state.lesson
