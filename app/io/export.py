@@ -23,7 +23,7 @@ import pyvista as pv
 
 import freerot as fr
 from app.core import timeline
-from app.core.atomic import write_atomically
+from app.core.atomic import resolve_target, write_atomically
 from app.core.lesson import Lesson
 from app.core.palette import DEFAULT, Palette
 from app.io import models
@@ -267,6 +267,10 @@ def _check_target(path: str | os.PathLike[str], suffixes: tuple[str, ...]) -> Pa
         )
     if not target.parent.is_dir():
         raise ExportError(f"{target.name}: the folder {target.parent} does not exist")
+    try:
+        resolve_target(target)  # a FIFO or a device is refused before any frame is drawn
+    except OSError as error:
+        raise ExportError(f"{target.name}: cannot be written ({error.strerror})") from None
     return target
 
 

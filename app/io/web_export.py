@@ -30,7 +30,7 @@ import pyvista as pv
 
 import freerot as fr
 from app.core import palette
-from app.core.atomic import write_atomically
+from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
 from app.core.placement import GUIDES, placement
@@ -383,6 +383,10 @@ def export_html(
         raise WebExportError(f"{target.name}: expected a .html file, got {target.suffix or 'none'}")
     if target.is_dir():
         raise WebExportError(f"{target.name}: expected a file, got a folder")
+    try:
+        resolve_target(target)  # a FIFO or a device is refused before the page is made
+    except OSError as error:
+        raise WebExportError(f"{target.name}: cannot be written ({error.strerror})") from None
     data = _data(lesson, mesh, limit, colours)
     encoded = _render(data).encode("utf-8")
     try:

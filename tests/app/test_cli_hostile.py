@@ -2,6 +2,7 @@
 
 import os
 import random
+import stat
 
 import pytest
 
@@ -104,3 +105,44 @@ def test_fuzz_arguments_give_status_0_or_2_with_one_line(capsys):
         else:
             assert captured.out and not captured.err, argv
     assert statuses[0] > 20 and statuses[2] > 800, statuses
+
+
+_OUTPUTS = [
+    ["render", "--model", "die", "-o"],
+    ["export-html", "--model", "die", "--direction", "1,1,1", "--angle", "30", "-o"],
+    ["animate", "--model", "die", "--direction", "1,1,1", "--to", "30", "-o"],
+]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="this system cannot make a FIFO")
+@pytest.mark.parametrize("command", _OUTPUTS, ids=lambda command: command[0])
+def test_a_fifo_as_the_output_is_refused_and_stays_a_fifo(capsys, tmp_path, command):
+    suffix = {"render": ".png", "export-html": ".html", "animate": ".gif"}[command[0]]
+    fifo = tmp_path / f"out{suffix}"
+    os.mkfifo(fifo)
+    status, _, err = run(capsys, *command, str(fifo))
+    assert status == 2 and one_line(err).endswith(
+        f"-o: {fifo.name}: cannot be written (it is a FIFO, expected a regular file or a new name)"
+    )
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert [p.name for p in tmp_path.iterdir()] == [fifo.name]
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() != 0, reason="mknod needs root")
+def test_a_device_node_as_the_output_is_refused_and_stays_a_device(capsys, tmp_path):
+    device = tmp_path / "out.png"
+    os.mknod(device, stat.S_IFCHR | 0o600, os.makedev(1, 3))
+    status, _, err = run(capsys, "render", "--model", "die", "-o", str(device))
+    assert status == 2 and "it is a character device, expected a regular file" in one_line(err)
+    assert stat.S_ISCHR(os.lstat(device).st_mode)
+
+
+def test_an_output_through_a_symlink_writes_the_file_it_leads_to(capsys, tmp_path):
+    real = tmp_path / "pages" / "lesson.html"
+    real.parent.mkdir()
+    real.write_text("old", encoding="utf-8")
+    link = tmp_path / "lesson.html"
+    os.symlink(real, link)
+    status, _, _ = run(capsys, *_OUTPUTS[1], str(link))
+    assert status == 0 and link.is_symlink()
+    assert real.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
