@@ -27,7 +27,7 @@ import pyvista as pv
 
 import freerot as fr
 from app.core import formatting as fmt
-from app.core.lesson import ANGLE_LIMIT, Lesson
+from app.core.lesson import ANGLE_LIMIT, Lesson, check_lesson
 from app.core.palette import DEFAULT, Palette
 from app.core.placement import caption, model_matrix
 from app.io import models
@@ -130,6 +130,34 @@ def _shown(vector: tuple[float, float, float]) -> str:
     return ", ".join(fmt.number(v) for v in vector)
 
 
+def checked_lesson(lesson: Lesson) -> Lesson:
+    """``lesson`` if the widgets can show it and a file can hold it.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument: ``angle``, ``method``, ``step``, the axis, or a
+        field of the lesson file (:func:`app.core.lesson.check_lesson`).
+    """
+    lesson.axis  # noqa: B018 - a bad axis raises here, before anything is drawn
+    if isinstance(lesson.angle, bool) or not isinstance(lesson.angle, (int, float)):
+        raise ValueError(f"angle: expected a number of degrees, got {lesson.angle!r}"[:200])
+    if not -ANGLE_LIMIT <= lesson.angle <= ANGLE_LIMIT:  # also refuses NaN
+        raise ValueError(
+            f"angle: expected {-ANGLE_LIMIT:g} to {ANGLE_LIMIT:g} degrees, got {lesson.angle:g}"
+        )
+    if not isinstance(lesson.method, str) or lesson.method not in fr.DECOMPOSITIONS:
+        raise ValueError(
+            f"method: expected one of {', '.join(fr.DECOMPOSITIONS)}, got {lesson.method!r}"[:200]
+        )
+    steps = fr.STEP_COUNTS[lesson.method]
+    if isinstance(lesson.step, bool) or not isinstance(lesson.step, int):
+        raise ValueError(f"step: expected a whole number, got {lesson.step!r}"[:200])
+    if not 0 <= lesson.step <= steps:
+        raise ValueError(f"step: expected 0 to {steps}, got {lesson.step}")
+    return check_lesson(lesson)
+
+
 class NotebookView:
     """A lesson's scene with ipywidgets for the axis, the angle and the step.
 
@@ -166,7 +194,8 @@ class NotebookView:
     ) -> None:
         import ipywidgets as widgets
 
-        self.lesson = lesson if lesson is not None else Lesson()
+        # Checked as set() checks a change: a widget would otherwise clamp or refuse the value.
+        self.lesson = checked_lesson(lesson if lesson is not None else Lesson())
         self._mesh = mesh if mesh is not None else models.model_mesh(self.lesson.model)
         self.backend = choose_backend(backend)
         self.size = size
@@ -229,18 +258,8 @@ class NotebookView:
         changed : bool
         """
         try:
-            lesson = self.lesson.replace(**changes)
-            lesson.axis  # noqa: B018 - a bad axis raises here, before anything is drawn
-            if not -ANGLE_LIMIT <= lesson.angle <= ANGLE_LIMIT:
-                raise ValueError(
-                    f"angle: expected {-ANGLE_LIMIT:g} to {ANGLE_LIMIT:g} degrees, "
-                    f"got {lesson.angle:g}"
-                )
-            if not 0 <= lesson.step <= fr.STEP_COUNTS[lesson.method]:
-                raise ValueError(
-                    f"step: expected 0 to {fr.STEP_COUNTS[lesson.method]}, got {lesson.step}"
-                )
-        except (ValueError, KeyError, TypeError) as error:
+            lesson = checked_lesson(self.lesson.replace(**changes))
+        except (ValueError, TypeError) as error:
             self.message.value = f'<span style="color:#c0392b">{html.escape(str(error))}</span>'
             return False
         self.message.value = ""
@@ -357,9 +376,14 @@ def show(
     -------
     view : NotebookView
         Displayed when it is a cell's last expression.
+
+    Raises
+    ------
+    ValueError
+        For a change that :meth:`NotebookView.set` would refuse, such as
+        ``angle=1e308`` or ``method="bogus"``, naming it (:func:`checked_lesson`).
     """
     chosen = lesson if lesson is not None else Lesson()
     if changes:
-        chosen = chosen.replace(**changes)
-        chosen.axis  # noqa: B018 - a bad axis raises here, naming the argument
+        chosen = checked_lesson(chosen.replace(**changes))
     return NotebookView(chosen, mesh=mesh, backend=backend, size=size, colours=colours)

@@ -1,5 +1,6 @@
 """The notebook front end: the example notebook run headless, and the view's widgets."""
 
+import re
 from pathlib import Path
 
 import nbformat
@@ -110,3 +111,28 @@ def test_the_scene_can_be_drawn_in_the_classic_colours():
         assert pv.Color(actor.prop.color).hex_rgb == CLASSIC.world[0]
     finally:
         shown.close()
+
+
+@pytest.mark.parametrize(
+    ("changes", "message"),
+    [
+        ({"angle": 1e308}, "angle: expected -360 to 360 degrees, got 1e+308"),
+        ({"angle": float("nan")}, "angle: expected -360 to 360 degrees, got nan"),
+        ({"method": "bogus"}, "method: expected one of composite, frame, got 'bogus'"),
+        ({"step": 9}, "step: expected 0 to 7, got 9"),
+        ({"direction": (2e6, 1.0, 0.0)}, "axis.direction[0]: expected a number from -1e+06"),
+        ({"model": "two\nlines"}, "model: expected one line"),
+    ],
+)
+def test_show_refuses_what_set_refuses_naming_it(changes, message):
+    with pytest.raises(ValueError, match=re.escape(message)):
+        show(backend="static", **changes)
+    with pytest.raises(ValueError, match=re.escape(message)):
+        NotebookView(Lesson().replace(**changes), backend="static")
+
+
+def test_set_refuses_a_bogus_method_with_a_message_and_keeps_the_lesson(view):
+    before = view.lesson
+    assert view.set(method="bogus") is False
+    assert "method: expected one of composite, frame, got &#x27;bogus&#x27;" in view.message.value
+    assert view.set(angle=1e308) is False and view.lesson is before
