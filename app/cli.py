@@ -396,6 +396,15 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
         value is not None for value in (args.point, args.direction, args.axis_from, args.axis_to)
     )
     if given_axis:
+        if args.axis_from is None and args.axis_to is None:
+            # The lesson's axis is the base: --point or --direction alone changes only its part.
+            args = argparse.Namespace(
+                **vars(args)
+                | {
+                    "point": lesson.point if args.point is None else args.point,
+                    "direction": lesson.direction if args.direction is None else args.direction,
+                }
+            )
         axis = axis_from_arguments(args)
         direction = (
             tuple(float(v) for v in axis.direction)
@@ -448,6 +457,11 @@ def _run_render(args: argparse.Namespace) -> None:
 def _run_animate(args: argparse.Namespace) -> None:
     from app.io import export
 
+    for option, degrees in (("--from", args.start), ("--to", args.end)):
+        if degrees is not None and not -ANGLE_LIMIT <= degrees <= ANGLE_LIMIT:
+            raise UsageError(
+                f"{option}: expected {-ANGLE_LIMIT:g} to {ANGLE_LIMIT:g} degrees, got {degrees:g}"
+            )
     lesson = lesson_from_arguments(args)
     mesh = _read_model(lesson)
     if args.steps:

@@ -6,7 +6,7 @@ import stat
 
 import pytest
 
-from app.cli import main
+from app.cli import build_parser, lesson_from_arguments, main
 from app.core.lesson import Lesson, save_lesson
 
 
@@ -146,3 +146,31 @@ def test_an_output_through_a_symlink_writes_the_file_it_leads_to(capsys, tmp_pat
     status, _, _ = run(capsys, *_OUTPUTS[1], str(link))
     assert status == 0 and link.is_symlink()
     assert real.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+
+
+@pytest.mark.parametrize(("option", "value"), [("--to", "1e308"), ("--from", "-1e308")])
+def test_an_animation_angle_beyond_360_is_one_line_naming_the_option(
+    capsys, tmp_path, option, value
+):
+    out = tmp_path / "turn.gif"
+    status, _, err = run(
+        capsys, "animate", "--model", "die", "--direction", "1,1,1", option, value, "-o", str(out)
+    )
+    assert status == 2 and one_line(err).endswith(
+        f"{option}: expected -360 to 360 degrees, got {float(value):g}"
+    )
+    assert not out.exists()
+
+
+def test_export_html_with_a_lesson_and_only_a_point_keeps_the_lessons_direction(capsys, tmp_path):
+    path = tmp_path / "lesson.json"
+    save_lesson(Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), model="die"), path)
+    out = tmp_path / "lesson.html"
+    status, _, err = run(capsys, "export-html", str(path), "--point", "0,0,0", "-o", str(out))
+    assert status == 0 and err == "" and out.is_file()
+    args = build_parser().parse_args(["export-html", str(path), "--point", "4,5,6", "-o", "x"])
+    lesson = lesson_from_arguments(args)
+    assert lesson.point == (4.0, 5.0, 6.0) and lesson.direction == (0.0, 1.0, 1.0)
+    args = build_parser().parse_args(["export-html", str(path), "--direction", "1,0,0", "-o", "x"])
+    lesson = lesson_from_arguments(args)
+    assert lesson.point == (1.0, 2.0, 3.0) and lesson.direction == (1.0, 0.0, 0.0)
