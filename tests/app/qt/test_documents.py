@@ -1,5 +1,8 @@
 """The window's lesson file: open, save, unsaved changes, exports, and presentation mode."""
 
+import os
+import stat
+
 import imageio.v3 as iio
 import pytest
 from PySide6.QtCore import Qt
@@ -146,3 +149,30 @@ def test_a_name_that_looks_like_markup_is_shown_as_text_in_the_error(window, qtb
     ((text_format, text),) = seen
     assert text_format == Qt.TextFormat.PlainText
     assert name in text
+
+
+def test_the_axis_through_far_apart_points_saves_a_lesson_that_opens(window, tmp_path, errors):
+    # The issue's case, through the dialog's own path: q - p = (2e6, 1e6, 0).
+    assert window.axis_editor.apply_two_points((-1e6, 0.0, 0.0), (1e6, 1e6, 0.0))
+    path = tmp_path / "far.json"
+    assert window.document.save_as(str(path))
+    saved = load_lesson(path)
+    window.state.set_angle(10.0)
+    window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+    assert window.document.open(str(path)) and not errors
+    assert window.state.lesson == saved
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="this system has no FIFOs")
+def test_saving_over_a_fifo_says_why_and_keeps_the_lesson_modified(window, tmp_path, errors):
+    fifo = tmp_path / "lesson.json"
+    os.mkfifo(fifo)
+    window.state.set_angle(20.0)
+    assert not window.document.save_as(str(fifo))
+    assert window.document.modified and stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert errors == [
+        (
+            "The lesson cannot be saved",
+            "lesson.json: cannot be written (it is a FIFO, expected a regular file or a new name)",
+        )
+    ]
