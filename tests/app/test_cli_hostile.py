@@ -2,10 +2,11 @@
 
 import os
 import random
+import stat
 
 import pytest
 
-from app.cli import main
+from app.cli import build_parser, lesson_from_arguments, main
 from app.core.lesson import Lesson, save_lesson
 
 
@@ -104,3 +105,72 @@ def test_fuzz_arguments_give_status_0_or_2_with_one_line(capsys):
         else:
             assert captured.out and not captured.err, argv
     assert statuses[0] > 20 and statuses[2] > 800, statuses
+
+
+_OUTPUTS = [
+    ["render", "--model", "die", "-o"],
+    ["export-html", "--model", "die", "--direction", "1,1,1", "--angle", "30", "-o"],
+    ["animate", "--model", "die", "--direction", "1,1,1", "--to", "30", "-o"],
+]
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="this system cannot make a FIFO")
+@pytest.mark.parametrize("command", _OUTPUTS, ids=lambda command: command[0])
+def test_a_fifo_as_the_output_is_refused_and_stays_a_fifo(capsys, tmp_path, command):
+    suffix = {"render": ".png", "export-html": ".html", "animate": ".gif"}[command[0]]
+    fifo = tmp_path / f"out{suffix}"
+    os.mkfifo(fifo)
+    status, _, err = run(capsys, *command, str(fifo))
+    assert status == 2 and one_line(err).endswith(
+        f"-o: {fifo.name}: cannot be written (it is a FIFO, expected a regular file or a new name)"
+    )
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+    assert [p.name for p in tmp_path.iterdir()] == [fifo.name]
+
+
+@pytest.mark.skipif(not hasattr(os, "geteuid") or os.geteuid() != 0, reason="mknod needs root")
+def test_a_device_node_as_the_output_is_refused_and_stays_a_device(capsys, tmp_path):
+    device = tmp_path / "out.png"
+    os.mknod(device, stat.S_IFCHR | 0o600, os.makedev(1, 3))
+    status, _, err = run(capsys, "render", "--model", "die", "-o", str(device))
+    assert status == 2 and "it is a character device, expected a regular file" in one_line(err)
+    assert stat.S_ISCHR(os.lstat(device).st_mode)
+
+
+def test_an_output_through_a_symlink_writes_the_file_it_leads_to(capsys, tmp_path):
+    real = tmp_path / "pages" / "lesson.html"
+    real.parent.mkdir()
+    real.write_text("old", encoding="utf-8")
+    link = tmp_path / "lesson.html"
+    os.symlink(real, link)
+    status, _, _ = run(capsys, *_OUTPUTS[1], str(link))
+    assert status == 0 and link.is_symlink()
+    assert real.read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+
+
+@pytest.mark.parametrize(("option", "value"), [("--to", "1e308"), ("--from", "-1e308")])
+def test_an_animation_angle_beyond_360_is_one_line_naming_the_option(
+    capsys, tmp_path, option, value
+):
+    out = tmp_path / "turn.gif"
+    status, _, err = run(
+        capsys, "animate", "--model", "die", "--direction", "1,1,1", option, value, "-o", str(out)
+    )
+    assert status == 2 and one_line(err).endswith(
+        f"{option}: expected -360 to 360 degrees, got {float(value):g}"
+    )
+    assert not out.exists()
+
+
+def test_export_html_with_a_lesson_and_only_a_point_keeps_the_lessons_direction(capsys, tmp_path):
+    path = tmp_path / "lesson.json"
+    save_lesson(Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), model="die"), path)
+    out = tmp_path / "lesson.html"
+    status, _, err = run(capsys, "export-html", str(path), "--point", "0,0,0", "-o", str(out))
+    assert status == 0 and err == "" and out.is_file()
+    args = build_parser().parse_args(["export-html", str(path), "--point", "4,5,6", "-o", "x"])
+    lesson = lesson_from_arguments(args)
+    assert lesson.point == (4.0, 5.0, 6.0) and lesson.direction == (0.0, 1.0, 1.0)
+    args = build_parser().parse_args(["export-html", str(path), "--direction", "1,0,0", "-o", "x"])
+    lesson = lesson_from_arguments(args)
+    assert lesson.point == (1.0, 2.0, 3.0) and lesson.direction == (1.0, 0.0, 0.0)
