@@ -122,8 +122,6 @@ def main() -> None:
                 box.setValue(value)
         dialog.angle.setValue(float(degrees))
         dialog.show()
-        dialog.resize(dialog.sizeHint().width(), min(dialog.sizeHint().height(), 960))
-        dialog.move(window.geometry().right() - dialog.width(), window.geometry().top() + 30)
     if args.presentation:
         window.presentation.enter()
 
@@ -148,12 +146,6 @@ def main() -> None:
             bar.setValue(bar.maximum())
             QApplication.processEvents()
         picture = window.grab()
-        if args.two_turns:
-            # The dialog is its own window: paint it over the window's image where it stands.
-            painter = QPainter(picture)
-            offset = window.two_turns.geometry().topLeft() - window.geometry().topLeft()
-            painter.drawPixmap(offset, window.two_turns.grab())
-            painter.end()
         if about_dialog:
             dialog = about_dialog[0].grab()
             painter = QPainter(picture)

@@ -1,28 +1,30 @@
 """Beyond the paper: two turns made one, and a matrix read back as an axis.
 
-Two dialogs that stay open beside the scene. Each reads a rigid motion as a
-screw (``app.core.screws``) and draws its axis in the scene while open; the
-lesson changes only when asked ("Use as the lesson's axis").
+A panel beside the scene and a dialog. Each reads a rigid motion as a screw
+(``app.core.screws``) and draws its axis in the scene while open; the lesson
+changes only when asked ("Use as the lesson's axis").
 """
 
 from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import QCoreApplication, QSize, Qt
-from PySide6.QtGui import QHideEvent
+from PySide6.QtGui import QHideEvent, QShowEvent
 from PySide6.QtWidgets import (
     QApplication,
+    QCheckBox,
     QDialog,
     QDialogButtonBox,
+    QDockWidget,
     QDoubleSpinBox,
     QGridLayout,
     QHBoxLayout,
     QLabel,
     QLineEdit,
+    QMainWindow,
     QPlainTextEdit,
     QPushButton,
     QScrollArea,
-    QStyle,
     QVBoxLayout,
     QWidget,
 )
@@ -136,11 +138,11 @@ def _vector_fields(values: tuple[float, float, float]) -> tuple[QWidget, list[Ex
 
 
 class ScrollingBody(QScrollArea):
-    """A dialog's content, whole where the screen has room and scrolling where it has not.
+    """A panel's content, whole where the screen has room and scrolling where it has not.
 
-    The two-turns dialog is taller than a 1024×768 projector's screen, or a laptop's at
+    The two-turns panel is taller than a 1024×768 projector's screen, or a laptop's at
     150 %: squeezed into it, its matrices' rows would print over each other. Its size
-    hint is the content's, so that the dialog opens as large as the screen allows.
+    hint is the content's, so that the panel takes all the room its dock area gives.
     """
 
     def __init__(self, content: QWidget) -> None:
@@ -169,13 +171,22 @@ class ScrollingBody(QScrollArea):
         )
 
     def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
-        # As wide as the content, which never scrolls sideways; a few lines high.
+        # As narrow as the content can be, which never scrolls sideways, so that a side
+        # panel's width leaves the scene its room; a few lines high.
         lines = 6 * self.fontMetrics().height()
-        return QSize(self.sizeHint().width(), min(lines, self.content.sizeHint().height()))
+        width = self.content.minimumSizeHint().width() + self.verticalScrollBar().sizeHint().width()
+        return QSize(width, min(lines, self.content.sizeHint().height()))
 
 
-class TwoTurnsDialog(QDialog):
-    """The lesson's turn, then a second turn, and the one motion they make.
+class TwoTurnsPanel(QDockWidget):
+    """The lesson's turn, then a second turn, and the one motion they make: a side panel.
+
+    A panel among the side panels, tabbed with ``beside``, so that the scene stays
+    whole beside it: a dialog of its own stood over the scene on a 1024×768
+    projector. While it shows, the scene draws the product's screw axis, the
+    second axis and the model as the two turns leave it; closed, it takes them
+    away again, unless "Keep the screw in the scene" is ticked: then they stay,
+    and follow the lesson, until the panel is closed with the box cleared.
 
     Parameters
     ----------
@@ -183,13 +194,21 @@ class TwoTurnsDialog(QDialog):
         The first turn is the lesson's axis and angle.
     display : ScrewDisplay
         Where the product's screw axis is drawn.
+    window : QMainWindow
+        Whose dock area the panel joins, closed until shown.
+    beside : QDockWidget
+        The dock whose tabs the panel joins.
     """
 
     def __init__(
-        self, state: RotationState, display: ScrewDisplay, parent: QWidget | None = None
+        self,
+        state: RotationState,
+        display: ScrewDisplay,
+        window: QMainWindow,
+        beside: QDockWidget,
     ) -> None:
-        super().__init__(parent)
-        self.setWindowTitle(self.tr("Two turns make one"))
+        super().__init__(self.tr("Two turns make one"), window)
+        self.setObjectName("dock_two_turns")
         self.state = state
         self.display = display
         self.turns: TwoTurns | None = None
@@ -208,18 +227,47 @@ class TwoTurnsDialog(QDialog):
             )
         )
         intro.setWordWrap(True)
-        intro.setMinimumWidth(420)
         layout.addWidget(intro)
-        form = QGridLayout()
-        form.addWidget(heading(self.tr("Second turn: point")), 0, 0)
+        layout.addLayout(self._second_turn_form())
+        self.message = ErrorLabel()
+        self.message.setWordWrap(True)
+        layout.addWidget(self.message)
+        layout.addLayout(self._matrix_views())
+        layout.addWidget(heading(self.tr("As one motion")))
+        self.product = ReadingView(state)
+        self.summary, self.use = self.product.summary, self.product.use
+        layout.addWidget(self.product)
+        self.keep = QCheckBox(self.tr("Keep the screw after closing"))
+        self.keep.toggled.connect(self._on_keep_toggled)
+        layout.addWidget(self.keep)
+        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
+        buttons.rejected.connect(self.close)
+        layout.addWidget(buttons)
+        layout.addStretch(1)
+        self.setWidget(ScrollingBody(body))
+        for box in (*self.point, *self.direction):
+            box.valueChanged.connect(self.refresh)
+        self.angle.valueChanged.connect(self.refresh)
+        #: Whether the lesson changed while nothing of the panel was shown.
+        self._stale = False
+        state.changed.connect(self._on_lesson_change)
+        window.addDockWidget(window.dockWidgetArea(beside), self)
+        window.tabifyDockWidget(beside, self)
+        self.hide()
+        self.refresh()
+
+    def _second_turn_form(self) -> QVBoxLayout:
+        # Each title above its fields, so that the panel is as narrow as a side panel.
+        form = QVBoxLayout()
+        form.addWidget(heading(self.tr("Second turn: point")))
         point_row, self.point = _vector_fields((1.0, 0.0, 0.0))
-        form.addWidget(point_row, 0, 1)
-        form.addWidget(heading(self.tr("direction")), 1, 0)
+        form.addWidget(point_row)
+        form.addWidget(heading(self.tr("direction")))
         direction_row, self.direction = _vector_fields((0.0, 0.0, 1.0))
-        form.addWidget(direction_row, 1, 1)
+        form.addWidget(direction_row)
         accessible.name_components(self.point, self.tr("Second turn, point"))
         accessible.name_components(self.direction, self.tr("Second turn, direction"))
-        form.addWidget(heading(self.tr("angle")), 2, 0)
+        form.addWidget(heading(self.tr("angle")))
         self.angle = QDoubleSpinBox()
         self.angle.setRange(-ANGLE_LIMIT, ANGLE_LIMIT)
         self.angle.setDecimals(1)
@@ -227,51 +275,42 @@ class TwoTurnsDialog(QDialog):
         self.angle.setValue(90.0)
         self.angle.setKeyboardTracking(False)
         accessible.name(self.angle, self.tr("Second turn, angle in degrees"))
-        form.addWidget(self.angle, 2, 1)
-        layout.addLayout(form)
-        self.message = ErrorLabel()
-        self.message.setWordWrap(True)
-        layout.addWidget(self.message)
+        form.addWidget(self.angle)
+        return form
+
+    def _matrix_views(self) -> QGridLayout:
         matrices = QGridLayout()
         self.matrices = {}
-        for column, (key, title) in enumerate(
+        for row, (key, title) in enumerate(
             (
                 ("first", self.tr("M₁: the lesson's turn")),
                 ("second", self.tr("M₂: the second turn")),
                 ("product", "M = M₂·M₁"),
             )
         ):
-            # One above another, so that the dialog is narrow enough to stand beside the scene.
-            matrices.addWidget(heading(title), 2 * column, 0)
+            # One above another, so that the panel is narrow enough to stand beside the scene.
+            matrices.addWidget(heading(title), 2 * row, 0)
             view = MatrixView(4, 4, decimals=3, name=title)
-            matrices.addWidget(view, 2 * column + 1, 0)
+            # Closer columns than the usual panels', to fit a 1024×768 screen's side panel.
+            grid = view.layout()
+            assert isinstance(grid, QGridLayout)
+            grid.setHorizontalSpacing(grid.horizontalSpacing() // 2)
+            grid.setContentsMargins(4, 4, 4, 4)
+            matrices.addWidget(view, 2 * row + 1, 0)
             self.matrices[key] = view
-        layout.addLayout(matrices)
-        layout.addWidget(heading(self.tr("As one motion")))
-        self.product = ReadingView(state)
-        self.summary, self.use = self.product.summary, self.product.use
-        layout.addWidget(self.product)
-        buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
-        buttons.rejected.connect(self.close)
-        outer = QVBoxLayout(self)
-        margins = outer.contentsMargins()
-        outer.setContentsMargins(
-            max(0, margins.left() - ring),
-            max(0, margins.top() - ring),
-            max(0, margins.right() - ring),
-            margins.bottom(),
-        )
-        outer.addWidget(ScrollingBody(body), 1)
-        outer.addWidget(buttons)
-        for box in (*self.point, *self.direction):
-            box.valueChanged.connect(self.refresh)
-        self.angle.valueChanged.connect(self.refresh)
-        #: Whether the lesson changed while the dialog was closed.
-        self._stale = False
-        #: Whether the dialog has been given its first size.
-        self._sized = False
-        state.changed.connect(self._on_lesson_change)
-        self.refresh()
+        return matrices
+
+    def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
+        """Opened, come in front of the panels it is tabbed with, not behind them."""
+        opening = visible and self.isHidden()
+        super().setVisible(visible)
+        if opening:
+            self.raise_()
+
+    @property
+    def screw_shown(self) -> bool:
+        """Whether the scene should draw the screw now: while the panel shows, or if kept."""
+        return self.isVisible() or self.keep.isChecked()
 
     def second_axis(self) -> fr.Axis:
         """The second turn's axis, as typed.
@@ -303,7 +342,7 @@ class TwoTurnsDialog(QDialog):
         self.matrices["second"].set_matrix(result.second)
         self.matrices["product"].set_matrix(result.product.matrix)
         self.product.show_reading(result.product)
-        if self.isVisible():
+        if self.screw_shown:
             self._draw()
 
     def _draw(self) -> None:
@@ -316,41 +355,29 @@ class TwoTurnsDialog(QDialog):
         label = _screw_label(reading.kind)
         self.display.show(reading.screw, reading.matrix, self.second_axis(), label=label)
 
-    def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
-        """At its first show, open as tall as its content where the screen has room.
-
-        Qt would open a window of its own at most two thirds of the screen high, so
-        that the matrices would scroll on a screen that has room for them.
-        """
-        if visible and not self._sized:
-            self._sized = True
-            room = self.screen().availableGeometry().height()
-            # The window's frame and title bar, which the screen must hold as well.
-            room -= 2 * self.style().pixelMetric(QStyle.PixelMetric.PM_TitleBarHeight)
-            hint = self.sizeHint()
-            self.resize(
-                hint.width(), max(self.minimumSizeHint().height(), min(hint.height(), room))
-            )
-        super().setVisible(visible)
-
-    def showEvent(self, event: object) -> None:  # noqa: N802 - Qt's name
-        """Catch up with the lesson, and draw the screw in the scene while open."""
-        super().showEvent(event)  # type: ignore[arg-type]
+    def showEvent(self, event: QShowEvent) -> None:  # noqa: N802 - Qt's name
+        """Catch up with the lesson, and draw the screw in the scene while shown."""
+        super().showEvent(event)
         if self._stale:
             self._stale = False
-            self.refresh()  # which draws, the dialog being visible
+            self.refresh()  # which draws, the panel being visible
         else:
             self._draw()
 
     def hideEvent(self, event: QHideEvent) -> None:  # noqa: N802 - Qt's name
-        """Leave the scene as it was, however the dialog is closed (Esc too)."""
-        self.display.hide()
+        """Give the scene back to the lesson, however the panel goes, unless the screw is kept."""
+        if not self.keep.isChecked():
+            self.display.hide()
         super().hideEvent(event)
 
+    def _on_keep_toggled(self, keep: bool) -> None:
+        if not keep and not self.isVisible():
+            self.display.hide()
+
     def _on_lesson_change(self, _lesson: Lesson) -> None:
-        # A closed dialog computes nothing (a play changes the lesson every frame): it
-        # catches up when opened.
-        if self.isVisible():
+        # Nothing shown computes nothing (a play changes the lesson every frame): the
+        # panel catches up when shown. A kept screw follows the lesson.
+        if self.screw_shown:
             self.refresh()
         else:
             self._stale = True

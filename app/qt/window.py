@@ -58,7 +58,7 @@ from app.qt.probe import ProbePoint
 from app.qt.settle import QUIET_MS
 from app.qt.state import RotationState
 from app.qt.texts import caption_text, model_title
-from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsDialog
+from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsPanel
 from app.qt.undo import LessonHistory
 from app.qt.web_page import export_web_page
 from app.qt.widgets.angle_control import AngleControl
@@ -486,9 +486,9 @@ class MainWindow(QMainWindow):
     # The Beyond dialogs are built when first asked for: at start they would cost 20 ms
     # of the window's build for what most lessons never open.
     @functools.cached_property
-    def two_turns(self) -> TwoTurnsDialog:
-        """The "Two turns make one" dialog."""
-        return TwoTurnsDialog(self.state, self.screw_display, self)
+    def two_turns(self) -> TwoTurnsPanel:
+        """The "Two turns make one" panel, tabbed with the steps beside the scene."""
+        return TwoTurnsPanel(self.state, self.screw_display, self, beside=self.docks["steps"])
 
     @functools.cached_property
     def matrix_to_axis(self) -> MatrixToAxisDialog:

@@ -1787,11 +1787,16 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
 </context>
 <context>
-    <name>TwoTurnsDialog</name>
+    <name>TwoTurnsPanel</name>
     <message>
         <location filename="../two_turns.py" line="150"/>
         <source>Two turns make one</source>
         <translation>两次旋转合为一次</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="230"/>
+        <source>Keep the screw after closing</source>
+        <translation>关闭后保留螺旋轴</translation>
     </message>
     <message>
         <location filename="../two_turns.py" line="157"/>

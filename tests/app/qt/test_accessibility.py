@@ -102,12 +102,19 @@ def test_every_control_and_matrix_entry_has_a_spoken_name(window, qtbot):
         show_tabs(window, qtbot, index)
         missing += unnamed(window)
     assert missing == []
-    for dialog in (window.two_turns, window.matrix_to_axis):
-        dialog.show()
-        qtbot.waitExposed(dialog)
-        assert unnamed(dialog) == [], dialog.windowTitle()
-        assert len(controls_of(dialog)) >= 4
-        dialog.close()
+    # The two-turns panel is one of the window's docks, the other a dialog of its own.
+    panel = window.two_turns
+    panel.show()
+    qtbot.waitUntil(lambda: on_screen(panel))
+    assert unnamed(window) == []
+    assert len([w for w in controls_of(window) if panel.isAncestorOf(w)]) >= 4
+    panel.close()
+    dialog = window.matrix_to_axis
+    dialog.show()
+    qtbot.waitExposed(dialog)
+    assert unnamed(dialog) == [], dialog.windowTitle()
+    assert len(controls_of(dialog)) >= 4
+    dialog.close()
 
     box = window.axis_editor.direction.boxes[0]
     assert box.accessibleName() == "Direction c, x component"

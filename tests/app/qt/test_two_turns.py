@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from PySide6.QtCore import Qt
+from PySide6.QtCore import QPoint, Qt
 from PySide6.QtWidgets import QApplication, QDialogButtonBox
 
 import freerot as fr
@@ -59,7 +59,7 @@ def test_two_turns_about_skew_axes_make_a_screw_that_follows_the_lesson(window, 
     assert "θ = 180.0000°" in dialog.summary.text() and "no slide" in dialog.summary.text()
     _set(dialog.direction, (0.0, 0.0, 0.0))
     assert "Second turn: direction" in dialog.message.text()
-    dialog.reject()
+    dialog.close()
     assert not window.scene.actors["screw_axis"].GetVisibility()
 
 
@@ -171,27 +171,107 @@ def test_the_dialogs_are_built_when_first_opened_from_the_menu(window, qtbot):
     window.matrix_to_axis.close()
 
 
-def test_two_turns_opens_whole_where_the_screen_has_room_and_scrolls_where_not(
+def test_two_turns_scrolls_in_its_side_panel_and_follows_the_focus(window, qtbot, activate):
+    window.resize(1024, 768)
+    panel = window.two_turns
+    panel.show()
+    qtbot.waitExposed(panel)
+    body = panel.findChild(ScrollingBody)
+    # A 768 px screen's side panel is shorter than the panel's content: it scrolls.
+    qtbot.waitUntil(lambda: body.verticalScrollBar().maximum() > 0)
+    for view in panel.matrices.values():
+        assert view.size() == view.sizeHint()
+    close = panel.findChild(QDialogButtonBox).button(QDialogButtonBox.StandardButton.Close)
+    # Tab to the Close button, out of sight at the end: the area scrolls to it.
+    activate(window)
+    close.setFocus(Qt.FocusReason.TabFocusReason)
+    qtbot.waitUntil(lambda: body.verticalScrollBar().value() > 0)
+    seen = body.viewport().rect()
+    assert seen.contains(close.mapTo(body.viewport(), close.rect().center()))
+    panel.close()
+
+
+def _scene_image(window):
+    QApplication.processEvents()
+    return np.asarray(window.plotter.screenshot(return_img=True), dtype=np.int16)
+
+
+def _changed(image, lesson_image):
+    """How many pixels of the scene differ from the lesson's own picture."""
+    if image.shape != lesson_image.shape:
+        return image.size
+    return int((image != lesson_image).any(axis=-1).sum())
+
+
+def _open_from_the_menu(window, qtbot, activate):
+    activate(window)
+    qtbot.keyClick(window, Qt.Key.Key_2, Qt.KeyboardModifier.ControlModifier)
+    qtbot.waitExposed(window.two_turns)
+    return window.two_turns
+
+
+def _on_the_box(check_box):
+    """A point on a check box's square, which the row's width may leave far from its middle."""
+    return QPoint(check_box.height() // 2, check_box.height() // 2)
+
+
+def _click_close(panel, qtbot):
+    body = panel.findChild(ScrollingBody)
+    close = panel.findChild(QDialogButtonBox).button(QDialogButtonBox.StandardButton.Close)
+    body.ensureWidgetVisible(close)
+    qtbot.mouseClick(close, Qt.MouseButton.LeftButton)
+
+
+def test_two_turns_is_a_panel_beside_the_scene_and_close_gives_the_scene_back(
     window, qtbot, activate
 ):
-    dialog = window.two_turns
-    dialog.show()
-    qtbot.waitExposed(dialog)
-    body = dialog.findChild(ScrollingBody)
-    # The test screen (1000 px high) has room for it all: nothing to scroll.
-    assert dialog.height() >= dialog.sizeHint().height()
-    assert body.verticalScrollBar().maximum() == 0
-    # On a 768 px screen a window of its own has about 700 px; here, less still.
-    dialog.resize(dialog.width(), 500)
-    qtbot.waitUntil(lambda: body.verticalScrollBar().maximum() > 0)
-    for view in dialog.matrices.values():
-        assert view.size() == view.sizeHint()
-    close = dialog.findChild(QDialogButtonBox)
-    assert dialog.rect().contains(close.geometry())
-    # Shift+Tab from Close reaches the last field, out of sight: the area scrolls to it.
-    activate(dialog)
-    close.button(QDialogButtonBox.StandardButton.Close).setFocus()
-    qtbot.keyClick(dialog.focusWidget(), Qt.Key.Key_Backtab)
-    assert dialog.focusWidget() is not None and body.widget().isAncestorOf(dialog.focusWidget())
-    qtbot.waitUntil(lambda: body.verticalScrollBar().value() > 0)
-    dialog.close()
+    window.resize(1024, 768)
+    qtbot.waitUntil(lambda: window.width() == 1024 and not window.layout_policy.settling)
+    lesson_image = _scene_image(window)
+    panel = _open_from_the_menu(window, qtbot, activate)
+    # A panel tabbed with the steps, in front of them, and nowhere over the scene.
+    assert window.dockWidgetArea(panel) == window.dockWidgetArea(window.docks["steps"])
+    assert panel in window.tabifiedDockWidgets(window.docks["steps"])
+    assert not panel.visibleRegion().isEmpty()
+    scene = window.plotter.geometry()
+    scene.moveTopLeft(window.plotter.mapTo(window, window.plotter.rect().topLeft()))
+    placed = panel.geometry()
+    assert not placed.intersects(scene), (placed, scene)
+    assert window.plotter.width() >= 0.6 * window.width(), "the scene stays the largest"
+    with_screw = _scene_image(window)
+    assert _changed(with_screw, lesson_image) > 1000, "the screw axis and the moved model"
+    assert window.scene.actors["product_model"].GetVisibility()
+    _click_close(panel, qtbot)
+    assert not panel.isVisible()
+    for role in ("screw_axis", "second_axis", "product_model", "label_screw_0"):
+        assert not window.scene.actors[role].GetVisibility(), role
+    np.testing.assert_array_equal(_scene_image(window), lesson_image)
+
+
+def test_a_kept_screw_stays_after_close_follows_the_lesson_and_goes_when_unticked(
+    window, qtbot, activate
+):
+    qtbot.waitUntil(lambda: not window.layout_policy.settling)
+    lesson_image = _scene_image(window)
+    panel = _open_from_the_menu(window, qtbot, activate)
+    assert _changed(_scene_image(window), lesson_image) > 1000
+    panel.findChild(ScrollingBody).ensureWidgetVisible(panel.keep)
+    qtbot.mouseClick(panel.keep, Qt.MouseButton.LeftButton, pos=_on_the_box(panel.keep))
+    assert panel.keep.isChecked()
+    _click_close(panel, qtbot)
+    assert not panel.isVisible()
+    assert window.scene.actors["screw_axis"].GetVisibility()
+    assert _changed(_scene_image(window), lesson_image) > 1000, "the screw is kept"
+    window.state.set_angle(-30.0)
+    first = fr.transform_about_axis(window.state.lesson.axis, -30.0, degrees=True)
+    np.testing.assert_allclose(panel.turns.first, first, atol=1e-15)
+    np.testing.assert_allclose(
+        window.scene.actors["product_model"].user_matrix, panel.turns.product.matrix
+    )
+    window.state.set_angle(60.0)
+    panel = _open_from_the_menu(window, qtbot, activate)
+    panel.findChild(ScrollingBody).ensureWidgetVisible(panel.keep)
+    qtbot.mouseClick(panel.keep, Qt.MouseButton.LeftButton, pos=_on_the_box(panel.keep))
+    assert not panel.keep.isChecked()
+    _click_close(panel, qtbot)
+    np.testing.assert_array_equal(_scene_image(window), lesson_image)
