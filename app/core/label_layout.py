@@ -216,6 +216,7 @@ def place_labels(
     gap: float = 2.0,
     keep_clear: list[Box] | None = None,
     avoid: Occupancy | None = None,
+    lines: Occupancy | None = None,
 ) -> list[Box]:
     """Boxes for labels near their anchors, apart from one another and inside the view.
 
@@ -241,6 +242,10 @@ def place_labels(
         Where the model is on the screen. A label keeps off it if a place a few
         label heights from its anchor is free; if none is, it is placed as if
         the model were not there.
+    lines : Occupancy, optional
+        Where thin lines are drawn (the angles' arcs, the axes): a label on a line
+        reads as crossed out. A label keeps off them wherever a place near its
+        anchor is free; a label on the model is worse, and is kept off first.
 
     Returns
     -------
@@ -261,11 +266,25 @@ def place_labels(
         def free(box: Box) -> bool:
             return not any(box.overlaps(other, gap) for other in taken)
 
+        def off_lines(box: Box) -> bool:
+            return lines is None or not lines.covers(box)
+
         choice = None
         if avoid is not None:
             reach = len(_DIRECTIONS) * (_AVOID_RINGS + 1)
-            nearest = itertools.islice(_near(ax, ay, w, h, width, height, margin), reach)
-            choice = next((b for b in nearest if not avoid.covers(b) and free(b)), None)
+            nearest = list(
+                itertools.islice(
+                    _near(ax, ay, w, h, width, height, margin), reach + len(_DIRECTIONS)
+                )
+            )
+            off_model = [b for b in nearest if not avoid.covers(b) and free(b)]
+            # Off the lines and the model, a little further out if need be; else off the
+            # model near the anchor, over a thin line at worst.
+            choice = next((b for b in off_model if off_lines(b)), None)
+            choice = choice or next((b for b in off_model if b in nearest[:reach]), None)
+        if choice is None and lines is not None:
+            near = _near(ax, ay, w, h, width, height, margin)
+            choice = next((b for b in near if off_lines(b) and free(b)), None)
         if choice is None:
             choice = next((b for b in _near(ax, ay, w, h, width, height, margin) if free(b)), None)
         if choice is None:

@@ -314,3 +314,46 @@ def printed_matrix(lesson: Lesson) -> FloatArray:
     matrix[:3, :3] = printed
     matrix[:3, 3] = axis.point - printed @ axis.point
     return matrix
+
+
+#: Steps' poses whose model centre lies further than this many model radii from the model
+#: at rest are not framed: with u far from O (a part at 3000, u beside it), the steps carry
+#: the model to O and back, and a view of both would shrink the model to a dot.
+FRAMED_STEP_REACH = 5.0
+
+
+def step_poses(lesson: Lesson, centre: FloatArray, radius: float) -> list[FloatArray]:
+    """The model's 4x4 matrices the camera frames: every step of the method, and between.
+
+    Parameters
+    ----------
+    lesson : Lesson
+    centre : ndarray, shape (3,)
+        The model's centre at rest.
+    radius : float
+        The model's bounding radius.
+
+    Returns
+    -------
+    poses : list of ndarray, shape (4, 4)
+        The whole rotation, then each step's end and its halfway point (a turn
+        sweeps the model through an arc, of which the ends alone do not show
+        the middle), whatever step the lesson shows: a camera fitted once keeps
+        the whole decomposition in view as the steps play. Poses farther than
+        :data:`FRAMED_STEP_REACH` radii from the model at rest are left out.
+    """
+    decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    poses = [fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)]
+    for step in range(1, len(decomposition.steps) + 1):
+        poses.append(decomposition.product(step, 0.5))
+        poses.append(decomposition.product(step, 1.0))
+    near = FRAMED_STEP_REACH * radius
+    return [m for m in poses if np.linalg.norm(m[:3, :3] @ centre + m[:3, 3] - centre) <= near]
+
+
+def step_corners(
+    corners: FloatArray, lesson: Lesson, centre: FloatArray, radius: float
+) -> FloatArray:
+    """``corners``, shape (N, 3), moved by each of :func:`step_poses`, stacked: shape (K·N, 3)."""
+    poses = step_poses(lesson, centre, radius)
+    return np.vstack([corners @ m[:3, :3].T + m[:3, 3] for m in poses] or [corners])

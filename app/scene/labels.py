@@ -30,8 +30,11 @@ FloatArray = NDArray[np.float64]
 #: Bold DejaVu Sans: it has θ, α, β and the primes that VTK's own fonts lack.
 LABEL_FONT = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans-Bold.ttf")
 
-#: Kept between labels, in lines: letters a couple of pixels apart read as one word ("cZ").
-GAP = 0.25
+#: Kept between labels, in lines: two words a few pixels apart read as one phrase
+#: ("start fixed"), and letters as one word ("cZ").
+GAP = 0.5
+#: The side of the cells that mark where lines are drawn, in pixels.
+LINE_CELL = 4.0
 
 
 @dataclass
@@ -69,6 +72,11 @@ class ScreenLabels:
         #: Spheres the user grabs (the axis handles), as (centre in the world, shape (3,),
         #: radius) pairs, asked at layout: labels keep off their footprint on the screen.
         self.grips: Callable[[], list[tuple[FloatArray, float]]] | None = None
+        #: Points along the thin lines shown (world, shape (N, 3)), asked at layout: labels
+        #: keep off the pixels they fall in where there is room. None for no lines.
+        self.lines: Callable[[], FloatArray | None] | None = None
+        #: Where those lines were on the screen at the last layout, or None.
+        self.line_cells: Occupancy | None = None
         self._observer = plotter.renderer.AddObserver("StartEvent", self._on_render)
 
     def set(
@@ -167,6 +175,13 @@ class ScreenLabels:
             if surface is None or not len(surface)
             else Occupancy.from_points(self.project(surface), (width, height))
         )
+        drawn = None if self.lines is None else self.lines()
+        # Cells of a fixed size: thin lines are no surface whose spread sets the cells.
+        self.line_cells = (
+            None
+            if drawn is None or not len(drawn)
+            else Occupancy.from_points(self.project(drawn), (width, height), LINE_CELL, LINE_CELL)
+        )
         line = max((h for _, h in sizes), default=0.0)
         boxes = place_labels(
             anchors,
@@ -175,6 +190,7 @@ class ScreenLabels:
             gap=max(2.0, GAP * line),
             keep_clear=clear,
             avoid=self.occupancy,
+            lines=self.line_cells,
         )
         self._boxes = {}
         for (key, label), box, (dx, dy) in zip(shown, boxes, offsets, strict=True):

@@ -37,8 +37,10 @@ from app.core.placement import (
     model_matrix,
     placement,
     printed_matrix,
+    step_corners,
     vertices_of,
 )
+from app.scene.label_lines import drawn_lines
 from app.scene.labels import ScreenLabels
 
 FloatArray = NDArray[np.float64]
@@ -272,6 +274,7 @@ class Scene:
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
         self.labels.avoid = self._model_surface
+        self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
         self._surface = np.zeros((0, 3))
         self._caption_rect: Box | None = None
         self._lesson: Lesson | None = None
@@ -678,16 +681,18 @@ class Scene:
         self.plotter.reset_camera_clipping_range()
 
     def framed_points(self) -> FloatArray:
-        """What the camera frames: the model at rest and as shown, and the axis near it.
+        """What the camera frames: the model at rest, as shown and at every step, and the axis.
 
         Returns
         -------
         points : ndarray, shape (N, 3)
-            The corners of the model's box at rest and moved as the lesson
-            shows it, the axis from 1.35 model radii before the foot of the
-            model's centre to as far after it, and the orbit when it is no
-            larger than the model. A far u or a far orbit is left out, so
-            that a far axis does not shrink the model to a dot.
+            The corners of the model's box at rest, moved as the lesson shows
+            it and moved by every step of its method (so that a camera framed
+            once keeps the whole decomposition in view), the axis from 1.35
+            model radii before the foot of the model's centre to as far after
+            it, and the orbit when it is no larger than the model. A far u or a
+            far orbit is left out, so that a far axis does not shrink the model
+            to a dot, and so are steps that carry the model far from its place.
         """
         assert self._placement is not None and self._mesh is not None
         place = self._placement
@@ -697,6 +702,7 @@ class Scene:
         if self._lesson is not None:
             matrix = model_matrix(self._lesson)
             parts.append(corners @ matrix[:3, :3].T + matrix[:3, 3])
+            parts.append(self._step_box())
         c = place.frame[:, 2]
         parts.append(place.foot + np.outer((-1.35 * place.radius, 1.35 * place.radius), c))
         if place.orbit_radius <= 3 * place.radius:
@@ -804,6 +810,7 @@ class Scene:
     def _scene_bounds(self) -> tuple[float, ...]:
         assert self._placement is not None
         place = self._placement
+        steps = () if self._lesson is None else (self._step_box(),)
         points = np.vstack(
             (
                 place.arrow_start,
@@ -812,6 +819,7 @@ class Scene:
                 place.centre + place.radius,
                 place.orbit_foot + place.orbit_radius,
                 place.orbit_foot - place.orbit_radius,
+                *steps,
             )
         )
         # Symmetric about the model's centre, so that the model is in the middle of
@@ -819,6 +827,15 @@ class Scene:
         reach = np.max(np.abs(points - place.centre), axis=0)
         low, high = place.centre - reach, place.centre + reach
         return (low[0], high[0], low[1], high[1], low[2], high[2])
+
+    def _step_box(self) -> FloatArray:
+        """The corners of the model's box as every step of the lesson's method leaves it."""
+        assert self._placement is not None and self._lesson is not None
+        assert self._mesh is not None
+        place = self._placement
+        x0, x1, y0, y1, z0, z1 = self._mesh.bounds
+        corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+        return step_corners(corners, self._lesson, place.centre, place.radius)
 
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh

@@ -96,3 +96,22 @@ def test_surface_samples_cover_a_large_face_with_no_vertex_inside():
     np.testing.assert_array_equal(samples, surface_samples(square, [[0, 1, 2], [0, 2, 3]], 400))
     dense = np.random.default_rng(1).random((5000, 3))
     assert len(surface_samples(dense, np.zeros((0, 3), dtype=int), 1000)) == 1000
+
+
+def test_a_label_keeps_off_a_thin_line_through_its_first_place():
+    view = (400.0, 300.0)
+    # A horizontal line just above the anchor, where the first place beside it would be.
+    line = np.column_stack((np.linspace(0, 400, 800), np.full(800, 160.0)))
+    cells = Occupancy.from_points(line, view, 4.0, 4.0)
+    (without,) = place_labels([(200.0, 150.0)], [(60.0, 20.0)], view)
+    assert cells.covers(without), "the first place beside the anchor is on the line"
+    (box,) = place_labels([(200.0, 150.0)], [(60.0, 20.0)], view, lines=cells)
+    assert not cells.covers(box)
+    assert abs((box.x0 + box.x1) / 2 - 200.0) < 80 and abs((box.y0 + box.y1) / 2 - 150) < 80
+    # Off the model first: with the model all round the line's free side, the label
+    # stays off the model and crosses the line.
+    model = Occupancy.from_points(
+        np.array([(x, y) for x in range(0, 400, 3) for y in range(0, 150, 3)], dtype=float), view
+    )
+    (box,) = place_labels([(200.0, 150.0)], [(60.0, 20.0)], view, avoid=model, lines=cells)
+    assert not model.covers(box)

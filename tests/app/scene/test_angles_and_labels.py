@@ -242,7 +242,8 @@ def test_labels_keep_off_the_model_where_there_is_room(scene):
     shown = scene.labels.boxes()
     assert len(shown) >= 7
     assert {key: _vertices_in(scene, box) for key, box in shown.items()} == dict.fromkeys(shown, 0)
-    scene.labels.avoid = None
+    # Nor the lines, which keep the labels elsewhere as well.
+    scene.labels.avoid = scene.labels.lines = None
     scene.plotter.render()
     covered = [k for k, b in scene.labels.boxes().items() if _vertices_in(scene, b)]
     assert covered, "without the footprint some labels sit on the model"
@@ -280,3 +281,63 @@ def test_a_far_axis_frames_the_model_and_the_axis_near_it_not_a_far_u(
         assert scene.labels.actor("frame_0").GetTextProperty().GetOpacity() == 0.0
         scene.show(lesson.replace(point=(0.0, 0.0, 0.5)))
         assert scene.labels.actor("frame_2").GetTextProperty().GetOpacity() == 1.0
+
+
+CROWDED = Lesson(point=(1.0, 0.5, 0.0), direction=(1, 1, 1), angle=90.0)
+
+
+@pytest.fixture
+def projector_scene():
+    """The scene as large as a 1024×768 window leaves it beside the panels."""
+    plotter = pv.Plotter(off_screen=True, window_size=(730, 390))
+    scene = Scene(plotter)
+    scene.show(CROWDED, models.builtin_model(CROWDED.model), render=False)
+    yield scene
+    plotter.close()
+
+
+def _arc_pixels(scene):
+    shown = []
+    for name in ("theta", "alpha", "beta"):
+        actor = scene.actors[f"arc_{name}"]
+        if actor.GetVisibility():
+            matrix = np.asarray(actor.user_matrix)
+            points = np.asarray(actor.mapper.dataset.points)
+            shown.append(points @ matrix[:3, :3].T + matrix[:3, 3])
+    return scene.labels.project(np.vstack(shown)) if shown else np.zeros((0, 2))
+
+
+@pytest.mark.parametrize("step", range(8))
+def test_labels_keep_off_the_arcs_and_well_apart_at_every_step(projector_scene, step):
+    scene = projector_scene
+    scene.show(CROWDED.replace(step=step))
+    scene.plotter.screenshot(return_img=True)
+    boxes = drawn_boxes(scene)
+    arcs = _arc_pixels(scene)
+    for key, (x0, y0, x1, y1) in boxes.items():
+        inside = (arcs[:, 0] > x0) & (arcs[:, 0] < x1) & (arcs[:, 1] > y0) & (arcs[:, 1] < y1)
+        assert not inside.any(), (step, key, scene.labels.actor(key).GetInput())
+    for (k1, a), (k2, b) in itertools.combinations(boxes.items(), 2):
+        # Two words closer than a third of a line read as one phrase ("start fixed").
+        gap = 0.35 * min(a[3] - a[1], b[3] - b[1])
+        apart = a[2] + gap <= b[0] or b[2] + gap <= a[0] or a[3] + gap <= b[1] or b[3] + gap <= a[1]
+        assert apart, (step, k1, k2, a, b)
+
+
+@pytest.mark.parametrize("point", [(3.0, 1.0, 0.0), (1.0, 0.5, 0.0), (-2.0, 0.0, 1.5)])
+def test_the_fitted_camera_keeps_the_model_in_view_through_every_step(projector_scene, point):
+    scene = projector_scene
+    width, height = scene.plotter.window_size
+    lesson = CROWDED.replace(point=point)
+    scene.show(lesson)
+    scene.fit_camera()  # as at the lesson's start, or F
+    camera = scene.camera()
+    points = np.asarray(scene.mesh.points)
+    for step in range(8):
+        for fraction in (0.25, 0.5, 1.0):
+            shown = lesson.replace(step=step, fraction=fraction)
+            scene.show(shown)
+            assert scene.camera() == camera, "the steps do not move the camera"
+            matrix = model_matrix(shown)
+            xy = scene.labels.project(points @ matrix[:3, :3].T + matrix[:3, 3])
+            assert np.all((xy >= 0) & (xy <= (width, height))), (step, fraction)

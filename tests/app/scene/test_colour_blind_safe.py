@@ -52,7 +52,8 @@ def rendered_colours(offscreen, colours: Palette, background: str = "white"):
             image = offscreen.plotter.screenshot(return_img=True)
             scene.actors[role].SetVisibility(False)
             mask = np.any(image != empty, axis=2)
-            assert mask.sum() >= 20, f"{role}: expected its pixels in the image, got {mask.sum()}"
+            # A dozen pixels at least: on this small view b, seen end-on, is about 20.
+            assert mask.sum() >= 12, f"{role}: expected its pixels in the image, got {mask.sum()}"
             found[role] = {
                 vision: np.median(
                     (image if vision is None else cv.simulate_image(image, vision))[mask], axis=0
