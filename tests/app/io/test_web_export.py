@@ -12,7 +12,7 @@ import pyvista as pv
 import freerot as fr
 from app.cli import main
 from app.core.lesson import Lesson
-from app.io import web_export
+from app.io import models, web_export
 from app.io.web_export import WebExportError, build_page, export_html
 
 CHROMIUM = Path("/usr/bin/chromium")
@@ -351,3 +351,59 @@ def test_the_page_draws_in_the_palette_it_is_given():
     classic = web_export.page_data(lesson, mesh, colours=CLASSIC)["palette"]
     assert classic["world"] == list(CLASSIC.world) and classic["frame"] == list(CLASSIC.frame)
     assert classic["axis"] == CLASSIC.axis and classic["orbit"] == CLASSIC.orbit
+
+
+@pytest.fixture(scope="module")
+def app_scene(lesson):
+    """The app's own scene, off-screen, for the matrices its actors are drawn with."""
+    from app.scene.scene import Scene
+
+    plotter = pv.Plotter(off_screen=True, window_size=(320, 240))
+    scene = Scene(plotter)
+    scene.show(lesson, models.builtin_model(lesson.model), render=False)
+    yield scene
+    plotter.close()
+
+
+def _app_transforms(scene, lesson):
+    scene.show(lesson, render=False)
+    actors = scene.actors
+    return {
+        "model": actors["model"].user_matrix,
+        "moving": actors["orbit_marker"].user_matrix,
+        "carried": actors["axis"].user_matrix,
+        "frame": actors["frame_a"].user_matrix,
+    }
+
+
+@pytest.mark.parametrize("method", fr.DECOMPOSITIONS)
+def test_the_page_draws_every_step_with_the_apps_matrices_the_triad_not_turned_by_theta(
+    page, lesson, app_scene, method
+):
+    page.js("window.freerot.set({angle: 60, step: 0, fraction: 1})")
+    page.page.select_option("#method", method)
+    page.wait_until(f"window.freerot.state.method === '{method}'")
+    count = len(fr.decompose(lesson.axis, 60.0, method, degrees=True).steps)
+    shown = lesson.replace(angle=60.0, method=method)
+    for step in range(count + 1):
+        if step:
+            page.page.click("#next")
+            page.wait_until(
+                f"window.freerot.state.step === {step} && window.freerot.state.fraction === 1"
+            )
+        drawn = page.js("window.freerot.transforms()")
+        expected = _app_transforms(app_scene, shown.replace(step=step, fraction=1.0))
+        for name, matrix in expected.items():
+            np.testing.assert_allclose(
+                np.reshape(drawn[name], (4, 4)), matrix, atol=1e-6, err_msg=f"{name} at {step}"
+            )
+    # The frame triad is frame A carried by the steps: after the last it is A again.
+    np.testing.assert_allclose(np.reshape(drawn["frame"], (4, 4)), np.eye(4), atol=1e-6)
+    # Part-way through the turn by θ, as a play shows it.
+    turn = 4 if method == "composite" else 3
+    page.js(f"window.freerot.set({{step: {turn}, fraction: 0.5}})")
+    drawn = page.js("window.freerot.transforms()")
+    expected = _app_transforms(app_scene, shown.replace(step=turn, fraction=0.5))
+    for name, matrix in expected.items():
+        np.testing.assert_allclose(np.reshape(drawn[name], (4, 4)), matrix, atol=1e-6)
+    page.js("window.freerot.set({method: 'composite', step: 0, fraction: 1})")
