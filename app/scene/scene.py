@@ -314,6 +314,9 @@ class Scene:
         self.caption_fits = True
         #: The named view the camera keeps (along the axis it follows the axis), or None.
         self.view_name: str | None = None
+        #: Where the last fit put the camera, so that a change that takes the model out of view
+        #: fits it again; a hand on the camera since then keeps it where the hand left it.
+        self._fitted_camera: Camera | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
         # VTK's order-independent translucency adds passes over the whole view to every
@@ -394,10 +397,30 @@ class Scene:
             self.look("axis")
         elif kept_view is not None:
             self.look(kept_view)
-        elif new_model:
+        elif new_model or self._steps_leave_the_view(previous, lesson):
             self.fit_camera(render=False)
         if render:
             self.plotter.render()
+
+    def _steps_leave_the_view(self, previous: Lesson, lesson: Lesson) -> bool:
+        """Whether a new axis, angle, step or method takes what a fit frames out of the view.
+
+        Only for a camera the user has not moved since its last fit: the fit frames
+        every step, but of the axis it was made for, and after a new u the model
+        would leave the view, at step 3 or at once. A camera moved by hand stays.
+        """
+        if self._fitted_camera is None or self.camera() != self._fitted_camera:
+            return False
+        if (previous.axis, previous.angle, previous.step, previous.method) == (
+            lesson.axis,
+            lesson.angle,
+            lesson.step,
+            lesson.method,
+        ):
+            return False
+        width, height = self.plotter.window_size
+        xy = self.labels.project(self.framed_points())
+        return not bool(np.all(np.isfinite(xy) & (xy >= 0) & (xy <= (width, height))))
 
     def set_motion(self, lesson: Lesson) -> None:
         """Move the actors for the lesson's angle and step; the meshes stay."""
@@ -792,6 +815,7 @@ class Scene:
             towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
             up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
             self._frame(towards, up / np.linalg.norm(up))
+            self._fitted_camera = self.camera()
             if render:
                 self.plotter.render()
             return
@@ -804,6 +828,7 @@ class Scene:
         self.plotter.renderer.reset_camera(render=False, bounds=bounds)
         camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
+        self._fitted_camera = self.camera()
         if render:
             self.plotter.render()
 

@@ -330,6 +330,7 @@ def test_the_fitted_camera_keeps_the_model_in_view_through_every_step(projector_
     width, height = scene.plotter.window_size
     lesson = CROWDED.replace(point=point)
     scene.show(lesson)
+    scene.plotter.screenshot(return_img=True)  # past pyvista's reset of the first render
     scene.fit_camera()  # as at the lesson's start, or F
     camera = scene.camera()
     points = np.asarray(scene.mesh.points)
@@ -341,3 +342,30 @@ def test_the_fitted_camera_keeps_the_model_in_view_through_every_step(projector_
             matrix = model_matrix(shown)
             xy = scene.labels.project(points @ matrix[:3, :3].T + matrix[:3, 3])
             assert np.all((xy >= 0) & (xy <= (width, height))), (step, fraction)
+
+
+def test_a_step_after_a_new_axis_refits_a_fitted_camera_not_one_turned_by_hand(
+    projector_scene,
+):
+    scene = projector_scene
+    width, height = scene.plotter.window_size
+    scene.show(CROWDED.replace(point=(0.2, 0.0, 0.0)))  # the lesson at the app's start
+    scene.plotter.screenshot(return_img=True)  # past pyvista's reset of the first render
+    scene.fit_camera()
+    # The user types a u away from O, then steps through the decomposition.
+    lesson = CROWDED.replace(point=(3.0, 1.0, 0.0))
+    scene.show(lesson)
+    points = np.asarray(scene.mesh.points)
+    for step in range(8):
+        shown = lesson.replace(step=step)
+        scene.show(shown)
+        matrix = model_matrix(shown)
+        xy = scene.labels.project(points @ matrix[:3, :3].T + matrix[:3, 3])
+        assert np.all((xy >= 0) & (xy <= (width, height))), step
+    # A camera turned by hand stays where the hand left it, in view or not.
+    scene.show(lesson)
+    scene.plotter.camera.azimuth = 20.0
+    turned = scene.camera()
+    for step in range(8):
+        scene.show(lesson.replace(point=(-3.0, 1.0, 1.0), step=step))
+        assert scene.camera() == turned
