@@ -37,8 +37,10 @@ from app.core.placement import (
     model_matrix,
     placement,
     printed_matrix,
+    step_corners,
     vertices_of,
 )
+from app.scene.label_lines import drawn_lines
 from app.scene.labels import ScreenLabels
 
 FloatArray = NDArray[np.float64]
@@ -272,6 +274,7 @@ class Scene:
         self.labels = ScreenLabels(plotter)
         self.labels.keep_clear = self._caption_box
         self.labels.avoid = self._model_surface
+        self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
         self._surface = np.zeros((0, 3))
         self._caption_rect: Box | None = None
         self._lesson: Lesson | None = None
@@ -311,6 +314,9 @@ class Scene:
         self.caption_fits = True
         #: The named view the camera keeps (along the axis it follows the axis), or None.
         self.view_name: str | None = None
+        #: Where the last fit put the camera, so that a change that takes the model out of view
+        #: fits it again; a hand on the camera since then keeps it where the hand left it.
+        self._fitted_camera: Camera | None = None
         plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
         plotter.enable_lightkit()
         # VTK's order-independent translucency adds passes over the whole view to every
@@ -391,10 +397,30 @@ class Scene:
             self.look("axis")
         elif kept_view is not None:
             self.look(kept_view)
-        elif new_model:
+        elif new_model or self._steps_leave_the_view(previous, lesson):
             self.fit_camera(render=False)
         if render:
             self.plotter.render()
+
+    def _steps_leave_the_view(self, previous: Lesson, lesson: Lesson) -> bool:
+        """Whether a new axis, angle, step or method takes what a fit frames out of the view.
+
+        Only for a camera the user has not moved since its last fit: the fit frames
+        every step, but of the axis it was made for, and after a new u the model
+        would leave the view, at step 3 or at once. A camera moved by hand stays.
+        """
+        if self._fitted_camera is None or self.camera() != self._fitted_camera:
+            return False
+        if (previous.axis, previous.angle, previous.step, previous.method) == (
+            lesson.axis,
+            lesson.angle,
+            lesson.step,
+            lesson.method,
+        ):
+            return False
+        width, height = self.plotter.window_size
+        xy = self.labels.project(self.framed_points())
+        return not bool(np.all(np.isfinite(xy) & (xy >= 0) & (xy <= (width, height))))
 
     def set_motion(self, lesson: Lesson) -> None:
         """Move the actors for the lesson's angle and step; the meshes stay."""
@@ -678,16 +704,18 @@ class Scene:
         self.plotter.reset_camera_clipping_range()
 
     def framed_points(self) -> FloatArray:
-        """What the camera frames: the model at rest and as shown, and the axis near it.
+        """What the camera frames: the model at rest, as shown and at every step, and the axis.
 
         Returns
         -------
         points : ndarray, shape (N, 3)
-            The corners of the model's box at rest and moved as the lesson
-            shows it, the axis from 1.35 model radii before the foot of the
-            model's centre to as far after it, and the orbit when it is no
-            larger than the model. A far u or a far orbit is left out, so
-            that a far axis does not shrink the model to a dot.
+            The corners of the model's box at rest, moved as the lesson shows
+            it and moved by every step of its method (so that a camera framed
+            once keeps the whole decomposition in view), the axis from 1.35
+            model radii before the foot of the model's centre to as far after
+            it, and the orbit when it is no larger than the model. A far u or a
+            far orbit is left out, so that a far axis does not shrink the model
+            to a dot, and so are steps that carry the model far from its place.
         """
         assert self._placement is not None and self._mesh is not None
         place = self._placement
@@ -697,6 +725,7 @@ class Scene:
         if self._lesson is not None:
             matrix = model_matrix(self._lesson)
             parts.append(corners @ matrix[:3, :3].T + matrix[:3, 3])
+            parts.append(self._step_box())
         c = place.frame[:, 2]
         parts.append(place.foot + np.outer((-1.35 * place.radius, 1.35 * place.radius), c))
         if place.orbit_radius <= 3 * place.radius:
@@ -786,6 +815,7 @@ class Scene:
             towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
             up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
             self._frame(towards, up / np.linalg.norm(up))
+            self._fitted_camera = self.camera()
             if render:
                 self.plotter.render()
             return
@@ -798,12 +828,14 @@ class Scene:
         self.plotter.renderer.reset_camera(render=False, bounds=bounds)
         camera.zoom(1.1)  # type: ignore[no-untyped-call]
         self.plotter.reset_camera_clipping_range()
+        self._fitted_camera = self.camera()
         if render:
             self.plotter.render()
 
     def _scene_bounds(self) -> tuple[float, ...]:
         assert self._placement is not None
         place = self._placement
+        steps = () if self._lesson is None else (self._step_box(),)
         points = np.vstack(
             (
                 place.arrow_start,
@@ -812,6 +844,7 @@ class Scene:
                 place.centre + place.radius,
                 place.orbit_foot + place.orbit_radius,
                 place.orbit_foot - place.orbit_radius,
+                *steps,
             )
         )
         # Symmetric about the model's centre, so that the model is in the middle of
@@ -819,6 +852,15 @@ class Scene:
         reach = np.max(np.abs(points - place.centre), axis=0)
         low, high = place.centre - reach, place.centre + reach
         return (low[0], high[0], low[1], high[1], low[2], high[2])
+
+    def _step_box(self) -> FloatArray:
+        """The corners of the model's box as every step of the lesson's method leaves it."""
+        assert self._placement is not None and self._lesson is not None
+        assert self._mesh is not None
+        place = self._placement
+        x0, x1, y0, y1, z0, z1 = self._mesh.bounds
+        corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+        return step_corners(corners, self._lesson, place.centre, place.radius)
 
     def _set_model(self, mesh: pv.PolyData) -> None:
         self._mesh = mesh
