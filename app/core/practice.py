@@ -161,14 +161,85 @@ _SYMBOLS = {
 #: Superscripts, replaced before NFKC would turn ``3²`` into ``32``.
 _POWERS = {"²": "**2", "³": "**3"}
 _VULGAR = re.compile("[\u00bc-\u00be\u2150-\u215e]")
-_NUMBER = r"(?:\d+(?:\.\d*)?|\.\d+)"
 _DECIMAL_COMMA = re.compile(r"(?<=\d),(?=\d)")
+
+#: The longest answer read, in characters as typed: a formula for one entry is far shorter,
+#: and the cap comes before any other work so that a pasted page is refused at once.
+ANSWER_LIMIT = 100
 
 #: What the fields say about what may be typed.
 INPUT_HELP = (
     "sin, cos and tan take radians, as in cos(pi/6); write ° for degrees, as in cos(30°). "
     "pi and π are both known."
 )
+
+
+def _number_end(text: str, start: int) -> int:
+    """Where the number that starts at ``start`` ends (``start`` itself if none does).
+
+    A number is digits with an optional point and more digits, or a point and digits.
+    """
+    end = start
+    while end < len(text) and text[end].isdecimal():
+        end += 1
+    if end < len(text) and text[end] == "." and (end > start or _is_digit(text, end + 1)):
+        end += 1
+        while end < len(text) and text[end].isdecimal():
+            end += 1
+    return end
+
+
+def _is_digit(text: str, index: int) -> bool:
+    return index < len(text) and text[index].isdecimal()
+
+
+def _after_spaces(text: str, index: int) -> int:
+    while index < len(text) and text[index].isspace():
+        index += 1
+    return index
+
+
+def _degrees_and_roots(text: str) -> str:
+    """``30°`` as ``(30*°)``, ``(…)°`` as ``(…)*°`` and ``√3`` as ``sqrt(3)``, in one pass.
+
+    One scan from left to right, each character looked at a bounded number
+    of times: regular expressions for the same work backtracked over a long
+    run of digits, in time that grew with its square.
+    """
+    pieces = []
+    index = 0
+    while index < len(text):
+        character = text[index]
+        end = _number_end(text, index)
+        if end > index:
+            degree = _after_spaces(text, end)
+            if degree < len(text) and text[degree] == "°":
+                pieces.append(f"({text[index:end]}*{_DEGREE})")
+                index = degree + 1
+            else:
+                pieces.append(text[index:end])
+                index = end
+            continue
+        # Only ")" and "√" look past the spaces after them (a number does above), so a
+        # run of spaces is looked over once ahead and once in passing.
+        after = _after_spaces(text, index + 1) if character in ")√" else index + 1
+        if character == ")" and after < len(text) and text[after] == "°":
+            pieces.append(f")*{_DEGREE}")
+            index = after + 1
+        elif character == "√":
+            root_end = _number_end(text, after)
+            degree = _after_spaces(text, root_end)
+            if root_end > after and not (degree < len(text) and text[degree] == "°"):
+                # √3 is sqrt(3); √30° is left to the number, as sqrt(30°).
+                pieces.append(f"sqrt({text[after:root_end]})")
+                index = root_end
+            else:
+                pieces.append("sqrt")
+                index += 1
+        else:
+            pieces.append(character)
+            index += 1
+    return "".join(pieces)
 
 
 def normalised(text: str, degrees: bool = False) -> str:
@@ -182,6 +253,7 @@ def normalised(text: str, degrees: bool = False) -> str:
     Parameters
     ----------
     text : str
+        At most :data:`ANSWER_LIMIT` characters, which :func:`parse_number` checks first.
     degrees : bool
         Whether the answer itself is in degrees, so that a final ``°`` is its unit.
     """
@@ -195,10 +267,7 @@ def normalised(text: str, degrees: bool = False) -> str:
         text = _DECIMAL_COMMA.sub(".", text)
     if degrees and text.endswith("°"):
         text = text[:-1].rstrip()
-    text = re.sub(rf"({_NUMBER})\s*°", rf"(\1*{_DEGREE})", text)
-    text = re.sub(r"\)\s*°", f")*{_DEGREE}", text)
-    text = re.sub(rf"√\s*({_NUMBER})", r"sqrt(\1)", text).replace("√", "sqrt")
-    return text
+    return _degrees_and_roots(text)
 
 
 def parse_number(
@@ -225,12 +294,16 @@ def parse_number(
     ValueError
         Naming the entry and quoting at most 80 characters of what was typed.
     """
-    cleaned = normalised(text, degrees)
+    typed = text.strip()
+    if len(typed) > ANSWER_LIMIT:
+        raise ValueError(
+            f"{name}: expected a number of at most {ANSWER_LIMIT} characters, "
+            f"got {len(typed)} characters"
+        )
+    cleaned = normalised(typed, degrees)
     if not cleaned:
         raise ValueError(f"{name}: expected a number, got nothing")
-    expected = f"{name}: expected a number such as {examples}, got {printable(repr(text.strip()))}"
-    if len(cleaned) > 100:
-        raise ValueError(expected)
+    expected = f"{name}: expected a number such as {examples}, got {printable(repr(typed))}"
     try:
         tree = ast.parse(cleaned, mode="eval")
         value = _evaluate(tree.body)

@@ -196,6 +196,11 @@ CORE_STRINGS = (
 VERDICT = re.compile(
     r"^(?P<name>\S+) is not right: it comes from (?P<formula>.+?)\.(?P<hint> .*)?$"
 )
+#: An answer refused for its length before it is read.
+TOO_LONG = re.compile(
+    r"^(?P<name>\S+): expected a number of at most (?P<limit>\d+) characters, "
+    r"got (?P<length>\d+) characters$"
+)
 #: An answer that is not a number.
 NOT_A_NUMBER = re.compile(
     r"^(?P<name>\S+): expected a number such as (?P<examples>.+), got (?P<got>.*)$"
@@ -213,6 +218,16 @@ def verdict_text(message: str) -> str:
         )
         hint = (found["hint"] or "").strip()
         return text + (" " + library_text(hint) if hint else "")
+    found = TOO_LONG.match(message)
+    if found is not None:
+        return tr_args(
+            QCoreApplication.translate(
+                "Practice", "%1: expected a number of at most %2 characters, got %3 characters"
+            ),
+            found["name"],
+            found["limit"],
+            found["length"],
+        )
     found = NOT_A_NUMBER.match(message)
     if found is not None:
         return tr_args(

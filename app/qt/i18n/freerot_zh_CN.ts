@@ -1373,6 +1373,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>%1: expected a number such as %2, got %3</source>
         <translation>%1：应输入一个数，例如 %2，实际输入为 %3</translation>
     </message>
+    <message>
+        <location filename="../texts.py" line="224"/>
+        <source>%1: expected a number of at most %2 characters, got %3 characters</source>
+        <translation>%1：应输入不超过 %2 个字符的数，实际输入了 %3 个字符</translation>
+    </message>
 </context>
 <context>
     <name>PracticePanel</name>

@@ -194,3 +194,83 @@ def test_an_exercise_rotation_is_formula_3_of_the_unit_direction():
     np.testing.assert_allclose(
         exercise.rotation, 2 * np.outer(exercise.unit, exercise.unit) - np.eye(3), atol=1e-15
     )
+
+
+def test_a_pasted_page_is_refused_by_its_length_before_it_is_read(monkeypatch):
+    from app.core import practice
+
+    def never(*_):
+        raise AssertionError("the text was read before its length was checked")
+
+    monkeypatch.setattr(practice, "normalised", never)
+    for text in ("1" * 40_000, "1" * 20_000 + "°", "√" + " " * 32_765 + "3"):
+        with pytest.raises(ValueError) as caught:
+            parse_number(text, "r11")
+        message = str(caught.value)
+        assert message == (
+            f"r11: expected a number of at most 100 characters, got {len(text)} characters"
+        )
+
+
+def test_an_answer_at_the_limit_is_still_read():
+    assert parse_number("1" * 99 + "°", "α", degrees=True) == float("1" * 99)
+    assert parse_number(" " * 200 + "√3/2" + " " * 200, "r11") == pytest.approx(math.sqrt(3) / 2)
+    assert parse_number("cos(  60 ° )", "r11") == pytest.approx(0.5)
+    assert parse_number("√ 3 ", "r11") == pytest.approx(math.sqrt(3))
+    assert parse_number("√30°", "r11") == pytest.approx(math.sqrt(math.radians(30)))
+    assert parse_number("(1+2)°", "r11") == pytest.approx(math.radians(3))
+
+
+def _patterns_in(module):
+    """Every regular expression a module's source writes, as (call, pattern text)."""
+    import ast
+    import inspect
+
+    found = []
+    for node in ast.walk(ast.parse(inspect.getsource(module))):
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and isinstance(node.func.value, ast.Name)
+            and node.func.value.id == "re"
+        ):
+            first = node.args[0] if node.args else None
+            text = first.value if isinstance(first, ast.Constant) else None
+            found.append((node.func.attr, text))
+    return found
+
+
+def _repeats(pattern):
+    """Whether a parsed regular expression repeats anything an unbounded number of times."""
+    import re._parser as parser  # the parser behind re.compile, to read a pattern's structure
+
+    def walk(items):
+        for op, argument in items:
+            if op in (parser.MAX_REPEAT, parser.MIN_REPEAT, parser.POSSESSIVE_REPEAT):
+                low, high, body = argument
+                if high == parser.MAXREPEAT or walk(body):
+                    return True
+            elif op in (parser.SUBPATTERN, parser.ATOMIC_GROUP):
+                if walk(argument[-1]):
+                    return True
+            elif op in (parser.BRANCH,):
+                if any(walk(branch) for branch in argument[1]):
+                    return True
+            elif op in (parser.ASSERT, parser.ASSERT_NOT) and walk(argument[1]):
+                return True
+        return False
+
+    return walk(parser.parse(pattern))
+
+
+def test_every_pattern_of_the_answer_reader_is_linear_by_construction():
+    from app.core import practice
+
+    patterns = _patterns_in(practice)
+    assert patterns, "the reader compiles its patterns"
+    for call, text in patterns:
+        assert call == "compile" and text is not None, f"re.{call} with a pattern built at run time"
+        # With no unbounded repeat, a match from any position looks at a bounded
+        # number of characters: the whole search is linear in the text's length.
+        assert not _repeats(text), f"{text!r} repeats without a bound"
+    assert _repeats(r"(\d+(?:\.\d*)?)\s*°") and _repeats(r"(?<=\d),(?=(?:\d)+)")

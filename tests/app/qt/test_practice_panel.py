@@ -1,5 +1,6 @@
 """The practice panel shows what a student typed as text, never as markup."""
 
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QTextDocument
 
 from app.core.practice import INPUT_HELP, Exercise, PracticeSession
@@ -37,3 +38,30 @@ def test_the_panel_says_that_the_functions_take_radians(qtbot, state):
             field.setText(text)
     panel.check()
     assert "All right" in panel.feedback.text()
+
+
+def test_a_40000_character_answer_is_refused_by_its_length(qtbot, state, monkeypatch):
+    from app.core import practice
+
+    read = practice.normalised
+
+    def short_only(text, *rest):
+        assert len(text) <= 100, "an answer was read before its length was checked"
+        return read(text, *rest)
+
+    monkeypatch.setattr(practice, "normalised", short_only)
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    panel.pose(Exercise((0, 0, 1), 30.0))
+    pasted = "1" * 40_000
+    field = panel.entries[0][0]
+    field.setText(pasted)
+    kept = len(field.text())  # a QLineEdit keeps up to its maxLength, 32767
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    expected = f"r11: expected a number of at most 100 characters, got {kept} characters"
+    assert expected in shown(field.toolTip())
+    assert expected in shown(panel.feedback.text())
+    panel.pose(Exercise((1, 1, 1), 30.0, "angles"))
+    panel.alpha.setText(pasted)
+    panel.check()
+    assert "α: expected a number of at most 100 characters" in shown(panel.alpha.toolTip())
