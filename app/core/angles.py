@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.formatting import TRUE_MINUS, number
 from app.core.lesson import Lesson
 from app.core.placement import Placement
 
@@ -90,7 +91,7 @@ def arc(
 
 
 def _degrees(radians: float) -> str:
-    return f"{np.degrees(radians) + 0.0:.1f}°".replace("-", "−")
+    return number(float(np.degrees(radians)), 1, minus=TRUE_MINUS) + "°"
 
 
 def _theta_step(decomposition: fr.Decomposition) -> int:

@@ -15,6 +15,38 @@ def clean(value: float) -> float:
     return float(value) + 0.0
 
 
+#: A value below this fraction of the largest shown with it is what rounding left of a zero,
+#: such as the 2.2e-16 in a permutation matrix; the library's step texts use the same bound.
+NOISE = 1e-12
+
+
+def without_noise(
+    values: Sequence[float] | NDArray[np.float64], scale: float | None = None
+) -> NDArray[np.float64]:
+    """``values`` with rounding residue and negative zeros made 0, for showing.
+
+    Parameters
+    ----------
+    values : array_like
+        A number, a vector or a matrix.
+    scale : float, optional
+        The size the residue is measured against; by default the largest of
+        ``values``. A translation t = u − R·u passes |u|, since its residue
+        comes from u's.
+
+    Returns
+    -------
+    shown : ndarray of float
+        A copy; JSON output keeps the full values instead.
+    """
+    array = np.array(values, dtype=np.float64)
+    finite = np.abs(array[np.isfinite(array)])
+    size = float(finite.max(initial=0.0)) if scale is None else max(float(scale), 0.0)
+    array[np.abs(array) < NOISE * size] = 0.0
+    cleaned: NDArray[np.float64] = array + 0.0
+    return cleaned
+
+
 #: The minus sign for reading on screen; "-" is kept where text is read back or pasted.
 TRUE_MINUS = "−"
 
@@ -50,10 +82,14 @@ def number(value: float, decimals: int | None = None, *, minus: str = "-") -> st
 
 
 def plain_matrix(
-    matrix: NDArray[np.float64], precision: int | None = None, indent: str = "  "
+    matrix: NDArray[np.float64],
+    precision: int | None = None,
+    indent: str = "  ",
+    scale: float | None = None,
 ) -> str:
-    """Rows of numbers aligned on their columns."""
-    cells = [[number(v, precision) for v in row] for row in np.atleast_2d(matrix)]
+    """Rows of numbers aligned on their columns, residue below ``scale``'s shown as 0."""
+    shown = without_noise(np.atleast_2d(matrix), scale)
+    cells = [[number(v, precision) for v in row] for row in shown]
     widths = [max(len(row[j]) for row in cells) for j in range(len(cells[0]))]
     return "\n".join(
         indent + "  ".join(cell.rjust(width) for cell, width in zip(row, widths, strict=True))
@@ -61,16 +97,22 @@ def plain_matrix(
     )
 
 
-def latex_matrix(matrix: NDArray[np.float64], precision: int | None = 6) -> str:
-    r"""A ``pmatrix`` environment to paste into a LaTeX document."""
-    rows = [" & ".join(number(v, precision) for v in row) for row in np.atleast_2d(matrix)]
+def latex_matrix(
+    matrix: NDArray[np.float64], precision: int | None = 6, scale: float | None = None
+) -> str:
+    r"""A ``pmatrix`` environment to paste into LaTeX, residue below ``scale``'s shown as 0."""
+    shown = without_noise(np.atleast_2d(matrix), scale)
+    rows = [" & ".join(number(v, precision) for v in row) for row in shown]
     return "\\begin{pmatrix}\n" + " \\\\\n".join("  " + row for row in rows) + "\n\\end{pmatrix}"
 
 
-def numpy_matrix(matrix: NDArray[np.float64], precision: int | None = None) -> str:
-    """An ``np.array([...])`` expression to paste into Python."""
+def numpy_matrix(
+    matrix: NDArray[np.float64], precision: int | None = None, scale: float | None = None
+) -> str:
+    """An ``np.array([...])`` expression to paste into Python, residue shown as 0."""
     rows = [
-        "[" + ", ".join(number(v, precision) for v in row) + "]" for row in np.atleast_2d(matrix)
+        "[" + ", ".join(number(v, precision) for v in row) + "]"
+        for row in without_noise(np.atleast_2d(matrix), scale)
     ]
     return "np.array([\n    " + ",\n    ".join(rows) + ",\n])"
 
@@ -80,9 +122,15 @@ def vector(
     decimals: int | None = None,
     *,
     minus: str = "-",
+    scale: float | None = None,
 ) -> str:
-    """A vector as ``(x, y, z)``, each component as :func:`number` formats it."""
-    return "(" + ", ".join(number(v, decimals, minus=minus) for v in values) + ")"
+    """A vector as ``(x, y, z)``, each component as :func:`number` formats it.
+
+    Rounding residue, measured against ``scale`` (by default the largest
+    component; see :func:`without_noise`), is shown as 0.
+    """
+    shown = without_noise(values, scale)
+    return "(" + ", ".join(number(v, decimals, minus=minus) for v in shown) + ")"
 
 
 def as_lists(matrix: NDArray[np.float64]) -> list[list[float]] | list[float]:

@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.formatting import number
 from app.core.lesson import Lesson
 
 FloatArray = NDArray[np.float64]
@@ -294,8 +295,7 @@ def caption(lesson: Lesson) -> str:
     step = decomposition.steps[lesson.step - 1]
     text = f"Step {lesson.step} of {count}: {step.name}"
     if step.angle is not None:
-        degrees = np.degrees(step.angle) + 0.0
-        text += f" ({degrees:.1f}°)"
+        text += f" ({number(float(np.degrees(step.angle)), 1)}°)"
     return text.replace("-", "−")
 
 

@@ -9,6 +9,8 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
+
 import freerot as fr
 from app.core import formatting as fmt
 
@@ -48,6 +50,9 @@ def matrix_report(
         raise ValueError(f"format: expected one of {FORMATS}, got {format!r}")
     matrix = fr.derive(axis, degrees, method, degrees=True)
     rotation, offset = matrix[:3, :3], matrix[:3, 3]
+    # t = u − R·u keeps the residue of u's size: measured against it, a t that is
+    # zero (u on an axis through the origin) shows as zero.
+    size = max(1.0, float(np.max(np.abs(axis.point))), float(np.max(np.abs(offset))))
     if format == "json":
         return fmt.json_document(
             {
@@ -65,22 +70,22 @@ def matrix_report(
         return (
             f"% {header(axis, degrees)}\n"
             f"R = {fmt.latex_matrix(rotation, digits)}\n\n"
-            f"M = {fmt.latex_matrix(matrix, digits)}\n\n"
-            f"t = {fmt.latex_matrix(offset[:, None], digits)}"
+            f"M = {fmt.latex_matrix(matrix, digits, size)}\n\n"
+            f"t = {fmt.latex_matrix(offset[:, None], digits, size)}"
         )
     if format == "numpy":
         return (
             f"# {header(axis, degrees)}\n"
             f"R = {fmt.numpy_matrix(rotation, precision)}\n"
-            f"M = {fmt.numpy_matrix(matrix, precision)}\n"
-            f"t = np.array({fmt.as_lists(offset)})"
+            f"M = {fmt.numpy_matrix(matrix, precision, size)}\n"
+            f"t = np.array({fmt.as_lists(fmt.without_noise(offset, size))})"
         )
     return (
         f"{header(axis, degrees)}\n"
         f"method: {method}; a point p goes to R·(p − u) + u = M·(p, 1)\n\n"
         f"R (3x3):\n{fmt.plain_matrix(rotation, precision)}\n\n"
-        f"M (4x4):\n{fmt.plain_matrix(matrix, precision)}\n\n"
-        f"t = u − R·u:\n  {fmt.vector(offset, precision)}"
+        f"M (4x4):\n{fmt.plain_matrix(matrix, precision, scale=size)}\n\n"
+        f"t = u − R·u:\n  {fmt.vector(offset, precision, scale=size)}"
     )
 
 
@@ -138,15 +143,16 @@ def steps_report(
             indent=2,
         )
     digits = 6 if precision is None else precision
+    size = max(1.0, float(np.max(np.abs(axis.point))))
     if format == "latex":
         blocks = [f"% {header(axis, degrees)}; M = {product_name}"]
         for index, step in enumerate(decomposition.steps, start=1):
-            matrix = fmt.latex_matrix(step.matrix, digits)
+            matrix = fmt.latex_matrix(step.matrix, digits, size)
             comment = f"% Step {index}: {step.name}"
             if step.formula_latex:
                 comment += f"\n% {step.formula_latex}"
             blocks.append(f"{comment}\nS_{{{index}}} = {matrix}")
-        blocks.append(f"M = {fmt.latex_matrix(decomposition.matrix, digits)}")
+        blocks.append(f"M = {fmt.latex_matrix(decomposition.matrix, digits, size)}")
         return "\n\n".join(blocks)
     lines = [
         header(axis, degrees),
@@ -162,8 +168,8 @@ def steps_report(
         lines.append(f"  {step.explanation}")
         if step.formula:
             lines.append(f"  {step.formula}")
-        lines.append(fmt.plain_matrix(step.matrix, digits, indent="    "))
+        lines.append(fmt.plain_matrix(step.matrix, digits, indent="    ", scale=size))
         lines.append("")
     lines.append(f"Product M = {product_name}:")
-    lines.append(fmt.plain_matrix(decomposition.matrix, digits, indent="    "))
+    lines.append(fmt.plain_matrix(decomposition.matrix, digits, indent="    ", scale=size))
     return "\n".join(lines)

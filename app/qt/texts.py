@@ -14,6 +14,7 @@ import numpy as np
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 
 import freerot as fr
+from app.core.formatting import number
 from app.core.lesson import Lesson
 from app.io import models
 from app.qt.i18n import library_text, tr_args
@@ -275,8 +276,7 @@ def caption_text(lesson: Lesson) -> str:
         library_text(step.name),
     )
     if step.angle is not None:
-        degrees = np.degrees(step.angle) + 0.0
-        text += f" ({degrees:.1f}°)"
+        text += f" ({number(float(np.degrees(step.angle)), 1)}°)"
     return text.replace("-", "−")
 
 

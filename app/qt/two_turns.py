@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
 )
 
 import freerot as fr
+from app.core.formatting import without_noise
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
 from app.qt import focus_ring
@@ -117,8 +118,15 @@ class ReadingView(QWidget):
         if self.reading is None or self.reading.kind != "rotation":
             return
         screw = self.reading.screw
+        # The axis found carries rounding residue, such as a u.y of −5.6e−17 where 0 is
+        # meant: the lesson takes the values as they are shown, residue made 0.
+        size = max(1.0, float(np.max(np.abs(self.reading.matrix[:3, 3]))))
+        point = without_noise(screw.axis.point, max(size, float(np.max(np.abs(screw.axis.point)))))
+        direction = without_noise(screw.axis.direction)
         self.state.set_turn(
-            tuple(screw.axis.point), tuple(screw.axis.direction), float(np.degrees(screw.angle))
+            (float(point[0]), float(point[1]), float(point[2])),
+            (float(direction[0]), float(direction[1]), float(direction[2])),
+            float(np.degrees(screw.angle)),
         )
 
 

@@ -42,7 +42,7 @@ from app.io import formula_cache, models
 from app.qt import colours, i18n, keyboard_access, theme
 from app.qt.about import add_about_action, formula_folder, set_up_application
 from app.qt.animation import Animator, StepPlayer
-from app.qt.controls.common import ElidedLabel, vector
+from app.qt.controls.common import ElidedLabel, number, vector
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.controls.updates import ShownUpdates
 from app.qt.controls.wheel import scroll_past_fields
@@ -722,7 +722,7 @@ class MainWindow(QMainWindow):
                 self.tr("Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4"),
                 vector(axis.point, 3),
                 vector(axis.direction, 3),
-                f"{lesson.angle:.1f}",
+                number(lesson.angle, 1),
                 model,
             )
             + f"   ·   OpenGL: {self.renderer}"

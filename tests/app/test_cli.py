@@ -258,3 +258,42 @@ def test_a_window_that_cannot_open_leaves_the_collector_on(monkeypatch, capsys):
     assert main([]) == 2
     assert "not JSON" in capsys.readouterr().err
     assert gc.isenabled()
+
+
+def _printed_numbers(text):
+    return [float(token) for token in re.findall(r"-?\d+\.\d+(?:e-?\d+)?|-?\d+e-?\d+", text)]
+
+
+@pytest.mark.parametrize("format", ["text", "latex", "numpy"])
+def test_rounding_residue_is_printed_as_zero(capsys, format):
+    # R for (1, 1, 1) and 120° permutes the axes: its entries are 0 and 1, and
+    # the arithmetic leaves 2.2e-16 where a 0 belongs.
+    computed = fr.matrix_from_axis_angle((1, 1, 1), 120, degrees=True)
+    assert 0 < np.min(np.abs(computed[computed != 0])) < 1e-12, "the case has residue"
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "1,1,1", "--angle", "120", "--format", format
+    )
+    assert status == 0
+    values = _printed_numbers(out.split("\n", 1)[1])
+    assert values and all(v == 0 or abs(v) >= 1e-12 for v in values)
+    assert "-0.0" not in out and "e-1" not in out
+
+
+def test_rounding_residue_of_t_is_measured_against_u(capsys):
+    # u on the axis through the origin: t = u − R·u is zero, left as about 1e-10 by
+    # arithmetic at u's size.
+    status, out, _ = run(
+        capsys, "matrix", "--point", "1e6,1e6,1e6", "--direction", "1,1,1", "--angle", "40"
+    )
+    assert status == 0
+    assert out.rstrip().endswith("(0.0, 0.0, 0.0)")
+
+
+def test_steps_text_shows_no_negative_zero_and_no_residue(capsys):
+    status, out, _ = run(
+        capsys, "steps", "--direction", "1,1,1", "--angle", "120", "--precision", "17"
+    )
+    assert status == 0
+    values = _printed_numbers(out)
+    assert all(v == 0 or abs(v) >= 1e-12 for v in values)
+    assert not re.search(r"-0\.0+(?!\d*[1-9])", out)

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable
 
-from PySide6.QtGui import QValidator
+from PySide6.QtGui import QFocusEvent, QResizeEvent, QValidator
 from PySide6.QtWidgets import QDoubleSpinBox, QWidget
 
 #: The largest coordinate a field accepts.
@@ -28,6 +29,20 @@ def shortest_text(value: float) -> str:
     return text.replace("-", "−")
 
 
+def fitted_text(value: float, fits: Callable[[str], bool]) -> str:
+    """``value`` as :func:`shortest_text` writes it, or rounded to the most digits that ``fits``.
+
+    Examples: 0.7071067811865476 in a narrow field is 0.70710678; −5.5511151231257827e−17
+    is −5.55e−17, never cut to "−5.5511151", which reads as −5.5.
+    """
+    text = shortest_text(value)
+    for digits in range(16, 0, -1):
+        if fits(text):
+            return text
+        text = shortest_text(float(f"{value:.{digits}g}"))
+    return text
+
+
 def parse_number(text: str) -> float:
     """Read a typed number, with a true minus sign or a hyphen, and a comma or a point.
 
@@ -48,6 +63,9 @@ class ExactSpinBox(QDoubleSpinBox):
 
     QDoubleSpinBox rounds to its decimals; here they are all of a double's,
     and the text shown is the shortest that reads back as the same value.
+    Where that is wider than the field, the field shows the value rounded to
+    the digits that fit, with every digit in its tooltip and while it has the
+    focus; the value itself is kept whole.
     """
 
     def __init__(self, parent: QWidget | None = None) -> None:
@@ -59,11 +77,44 @@ class ExactSpinBox(QDoubleSpinBox):
         self.setMinimumWidth(78)
 
     def textFromValue(self, value: float) -> str:  # noqa: N802 - Qt's name
-        """The shortest exact text."""
-        return shortest_text(value)
+        """The shortest exact text, or while the field is not being edited, what fits of it."""
+        full = shortest_text(value)
+        shown = full if self.hasFocus() else fitted_text(value, self._fits)
+        self.setToolTip("" if shown == full else full)
+        return shown
+
+    def _fits(self, text: str) -> bool:
+        editor = self.lineEdit()
+        margins = editor.textMargins()
+        room = editor.contentsRect().width() - margins.left() - margins.right() - 4
+        return editor.fontMetrics().horizontalAdvance(text) <= room
+
+    def _show_value(self) -> None:
+        text = self.textFromValue(self.value())
+        if text != self.lineEdit().text():
+            self.lineEdit().setText(text)
+
+    def focusInEvent(self, event: QFocusEvent) -> None:  # noqa: N802 - Qt's name
+        """Show every digit while the value is edited."""
+        super().focusInEvent(event)
+        self._show_value()
+        self.selectAll()
+
+    def focusOutEvent(self, event: QFocusEvent) -> None:  # noqa: N802 - Qt's name
+        """Take what was typed, then show what of it fits."""
+        super().focusOutEvent(event)
+        self._show_value()
+
+    def resizeEvent(self, event: QResizeEvent) -> None:  # noqa: N802 - Qt's name
+        """Fit the shown digits to the new width."""
+        super().resizeEvent(event)
+        if not self.hasFocus():
+            self._show_value()
 
     def valueFromText(self, text: str) -> float:  # noqa: N802 - Qt's name
-        """The number typed; the value kept when it is not one."""
+        """The number typed; the value kept when it is not one, or is the rounded text shown."""
+        if text == fitted_text(self.value(), self._fits):
+            return self.value()
         try:
             return parse_number(text)
         except ValueError:

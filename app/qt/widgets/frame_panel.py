@@ -13,7 +13,7 @@ import freerot as fr
 from app.core.lesson import Lesson
 from app.core.sections import frame_coordinates
 from app.qt import colours
-from app.qt.controls.common import MatrixView, heading, in_eps, vector
+from app.qt.controls.common import MatrixView, heading, in_eps, number, vector
 from app.qt.controls.point_in_frame import PointInFrame
 from app.qt.controls.probe_row import default_point
 from app.qt.controls.updates import ShownUpdates
@@ -101,7 +101,7 @@ class FramePanel(QWidget):
             "<br>".join(
                 (
                     f"v1 = c = {vector(construction.c)}",
-                    f"v1·v2 = {construction.dot:.4f}",
+                    f"v1·v2 = {number(construction.dot)}",
                     f"v2′ = v2 − (v1·v2)·v1 = {vector(construction.projection)}",
                     f"a = v2′ / |v2′| = {vector(construction.a)}",
                     f"b = c × a = {vector(construction.b)}",

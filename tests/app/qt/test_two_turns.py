@@ -195,3 +195,28 @@ def test_two_turns_opens_whole_where_the_screen_has_room_and_scrolls_where_not(
     assert dialog.focusWidget() is not None and body.widget().isAncestorOf(dialog.focusWidget())
     qtbot.waitUntil(lambda: body.verticalScrollBar().value() > 0)
     dialog.close()
+
+
+def test_a_turn_found_with_rounding_residue_becomes_the_lesson_without_it(window, qtbot):
+    # Two turns about parallel axes along (1, 1, 0) make a half turn whose direction
+    # comes out with a z of 1.5e-17 and whose point has residue too.
+    window.state.set_axis((0, 0, 0), (1, 1, 0))
+    window.state.set_angle(60.0)
+    dialog = window.two_turns
+    dialog.show()
+    _set(dialog.point, (1.0, 0.0, 0.0))
+    _set(dialog.direction, (1.0, 1.0, 0.0))
+    dialog.angle.setValue(120.0)
+    screw = dialog.turns.product.screw
+    assert 0 < abs(screw.axis.direction[2]) < 1e-15, "the case has residue"
+    product = dialog.turns.product.matrix
+    dialog.use.click()
+    lesson = window.state.lesson
+    assert lesson.direction[2] == 0.0
+    assert all(v == 0 or abs(v) > 1e-12 for v in (*lesson.point, *lesson.direction))
+    np.testing.assert_allclose(
+        fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True), product, atol=1e-12
+    )
+    shown = [box.text() for box in window.axis_editor.direction.boxes]
+    assert shown[2] == "0" and not any("e" in text for text in shown)
+    dialog.close()
