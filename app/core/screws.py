@@ -7,6 +7,7 @@ a translation); about skew axes, a screw with a slide.
 
 from __future__ import annotations
 
+import json
 import math
 import re
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
 
@@ -118,7 +120,8 @@ def parse_motion(matrix_text: str, translation_text: str = "") -> FloatArray:
     matrix_text : str
         16 numbers (a 4x4 matrix, row by row) or 9 (a 3x3 R), separated by
         spaces, commas, semicolons, brackets or new lines, as numpy, MATLAB or
-        a spreadsheet print them.
+        a spreadsheet print them; or any of ``freerot matrix``'s outputs (text,
+        NumPy, LaTeX, JSON), from which M is taken, or R and t.
     translation_text : str
         With a 3x3 R, the 3 numbers of t; empty for none.
 
@@ -132,8 +135,11 @@ def parse_motion(matrix_text: str, translation_text: str = "") -> FloatArray:
     ValueError
         For text that is not numbers, or the wrong count of them.
     """
-    numbers = _numbers(matrix_text, "matrix")
-    shift = _numbers(translation_text, "t") if translation_text.strip() else []
+    numbers, shift = _matrix_and_shift(matrix_text)
+    if translation_text.strip():
+        if shift:
+            raise ValueError("t: expected it in the matrix's text or in its field, got both")
+        shift = _numbers(translation_text, "t")
     matrix = np.eye(4)
     if len(numbers) == 16:
         if shift:
@@ -156,11 +162,92 @@ def parse_motion(matrix_text: str, translation_text: str = "") -> FloatArray:
     return matrix
 
 
-_SEPARATORS = re.compile(r"[\s,;\[\]\(\)|]+")
+#: What a matrix is named in freerot's outputs, numpy's and MATLAB's: the whole motion first.
+_MOTION_NAMES = ("M", "matrix")
+_ROTATION_NAMES = ("R", "rotation")
+_SHIFT_NAMES = ("t", "translation")
+#: A line that names what follows: "M =", "R (3x3):", "t = u − R·u:", "ans =".
+_LABEL = re.compile(r"^[ \t]*([A-Za-z]\w{0,30})[ \t]*(?:\(\d+x\d+\))?[ \t]*[=:]")
+#: Comment lines: freerot's header in the NumPy (#) and LaTeX (%) outputs.
+_COMMENT = re.compile(r"^[ \t]*[#%].*$", re.MULTILINE)
+#: Words around the numbers in numpy's, LaTeX's and MATLAB's text.
+_WRAPPERS = re.compile(
+    r"\\(?:begin|end)\{[a-zA-Z*]{1,20}\}|\\\\|&|\b(?:np\.|numpy\.)?(?:as)?array\b"
+    r"|\b(?:np\.|numpy\.)?float(?:64|32)\b"
+    r"|dtype[ \t]*=[ \t]*\w{1,20}|\.\.\.|\\(?:left|right)\b"
+)
+#: MATLAB's common factor, as in "1.0e+03 *" above the columns.
+_FACTOR = re.compile(r"(\d(?:\.\d{1,20})?e[+-]?\d{1,3})[ \t]*\*")
+
+
+def _matrix_and_shift(text: str) -> tuple[list[float], list[float]]:
+    """The matrix's numbers and, where the text gives it apart, t's."""
+    text = text.replace("−", "-")
+    if text.lstrip().startswith("{"):
+        return _from_json(text)
+    sections = _sections(_COMMENT.sub("", text))
+    named = {name: body for name, body in sections.items() if name}
+    for name in _MOTION_NAMES:
+        if name in named:
+            return _numbers(named[name], "matrix"), []
+    for name in _ROTATION_NAMES:
+        if name in named:
+            shift = next((named[n] for n in _SHIFT_NAMES if n in named), "")
+            return _numbers(named[name], "matrix"), _numbers(shift, "t") if shift else []
+    bodies = [body for body in sections.values() if body.strip()]
+    if len(bodies) > 1:
+        listed = ", ".join(name or "(unnamed)" for name in sections if sections[name].strip())
+        raise ValueError(f"matrix: expected one matrix, got several: {listed}")
+    return _numbers(bodies[0] if bodies else "", "matrix"), []
+
+
+def _sections(text: str) -> dict[str, str]:
+    """The text's parts by the name on the line that starts each ("" before any name)."""
+    sections: dict[str, list[str]] = {"": []}
+    current = ""
+    for line in text.splitlines():
+        label = _LABEL.match(line)
+        if label is None:
+            sections[current].append(line)
+            continue
+        current = label.group(1)
+        rest = line[label.end() :]
+        # "t = u − R·u:" names t and says what it is; the numbers follow on the next line.
+        sections.setdefault(current, []).append("" if rest.rstrip().endswith(":") else rest)
+    return {name: "\n".join(lines) for name, lines in sections.items()}
+
+
+def _from_json(text: str) -> tuple[list[float], list[float]]:
+    try:
+        document = json.loads(text)
+    except ValueError:
+        raise ValueError(
+            "matrix: expected JSON such as freerot matrix --format json writes, "
+            "got text that is not JSON"
+        ) from None
+    if not isinstance(document, dict):
+        raise ValueError("matrix: expected a JSON object, got another JSON value")
+    for name in _MOTION_NAMES:
+        if name in document:
+            return _numbers(json.dumps(document[name]), "matrix"), []
+    for name in _ROTATION_NAMES:
+        if name in document:
+            shift: object = next((document[n] for n in _SHIFT_NAMES if n in document), [])
+            return _numbers(json.dumps(document[name]), "matrix"), _numbers(json.dumps(shift), "t")
+    keys = printable(", ".join(sorted(str(key) for key in document)) or "none")
+    raise ValueError(f'matrix: expected a key "matrix" or "rotation", got {keys}')
+
+
+_SEPARATORS = re.compile(r"[\s,;\[\]\(\)\{\}|]+")
 
 
 def _numbers(text: str, name: str) -> list[float]:
-    cleaned = text.replace("−", "-").replace("array", "")
+    cleaned = _WRAPPERS.sub(" ", text.replace("−", "-"))
+    factor = 1.0
+    found = _FACTOR.search(cleaned)
+    if found is not None:
+        factor = float(found.group(1))
+        cleaned = cleaned[: found.start()] + " " + cleaned[found.end() :]
     values = []
     for token in _SEPARATORS.split(cleaned):
         if not token:
@@ -168,10 +255,10 @@ def _numbers(text: str, name: str) -> list[float]:
         try:
             value = float(token)
         except ValueError:
-            raise ValueError(f"{name}: expected numbers, got {token!r}") from None
+            raise ValueError(f"{name}: expected numbers, got {printable(repr(token))}") from None
         if not math.isfinite(value):
             raise ValueError(f"{name}: expected finite numbers, got {token!r}")
-        values.append(value)
+        values.append(value * factor)
     return values
 
 

@@ -22,6 +22,7 @@ from PySide6.QtWidgets import (
     QPlainTextEdit,
     QPushButton,
     QScrollArea,
+    QSizePolicy,
     QStyle,
     QVBoxLayout,
     QWidget,
@@ -39,6 +40,12 @@ from app.qt.controls.wheel import scroll_past_fields
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.scene.screw_display import ScrewDisplay
+
+#: The lines of text kept for the matrix dialog's error or reading: a reading is its summary,
+#: three to five lines where the dialog is narrow, a blank line and four of u, c, θ and d.
+RESULT_LINES = 11
+#: The matrix field's height in lines: a 4x4 matrix, or freerot's NumPy output in part.
+MATRIX_LINES = 8
 
 
 def _reading_text(reading: ScrewReading) -> str:
@@ -84,6 +91,8 @@ class ReadingView(QWidget):
         self.summary.setTextFormat(Qt.TextFormat.RichText)
         self.summary.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         layout.addWidget(self.summary)
+        # Room to spare goes above the button, which then stays where it is as the text changes.
+        layout.addStretch(1)
         row = QHBoxLayout()
         self.use = QPushButton(
             QCoreApplication.translate("TwoTurns", "Use as the lesson's axis and angle")
@@ -402,6 +411,10 @@ class MatrixToAxisDialog(QDialog):
             self.tr("M, or R"),
             self.tr("Rows on lines, numbers apart by spaces or commas"),
         )
+        # The field keeps its height and the room to spare goes to the reading below
+        # the buttons, so that they stay where they are as the text there comes and goes.
+        self.matrix.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
+        self.matrix.setFixedHeight(self.fontMetrics().lineSpacing() * MATRIX_LINES + 12)
         layout.addWidget(self.matrix)
         layout.addWidget(heading(self.tr("t (with a 3×3 R)")))
         self.translation = QLineEdit()
@@ -420,13 +433,23 @@ class MatrixToAxisDialog(QDialog):
         layout.addLayout(row)
         self.message = ErrorLabel()
         self.message.setWordWrap(True)
-        layout.addWidget(self.message)
         self.found = ReadingView(state)
         self.summary, self.use = self.found.summary, self.found.use
-        layout.addWidget(self.found)
+        layout.addWidget(self._results(), 1)
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
         buttons.rejected.connect(self.close)
         layout.addWidget(buttons)
+
+    def _results(self) -> QWidget:
+        """The error or the reading, with room kept for them whether shown or not."""
+        results = QWidget()
+        column = QVBoxLayout(results)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(self.message)
+        column.addWidget(self.found, 1)
+        lines = self.fontMetrics().lineSpacing() * RESULT_LINES
+        results.setMinimumHeight(lines + self.use.sizeHint().height() + column.spacing())
+        return results
 
     def take_lesson(self) -> None:
         """Fill in the lesson's 4x4 matrix, as a start."""

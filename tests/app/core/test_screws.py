@@ -1,5 +1,7 @@
 """Two turns made one, and a matrix read back as an axis: the app's screw display."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -108,3 +110,66 @@ def test_a_matrix_that_is_not_a_rigid_motion_is_refused_with_the_reason(matrix, 
     with pytest.raises(fr.NotRigidMotionError) as error:
         read_motion(matrix)
     assert error.value.reason == reason
+
+
+def _freerot_output(*args):
+    from app.core import report
+
+    axis = fr.Axis((1, 2, 3), (0, 1, 1))
+    return report.matrix_report(axis, 40.0, "closed_form", *args)
+
+
+@pytest.mark.parametrize(
+    ("text_format", "precision", "tolerance"),
+    [("text", None, 0), ("numpy", None, 0), ("json", None, 0), ("latex", None, 1e-5)],
+)
+def test_every_output_of_freerot_matrix_is_read_back(text_format, precision, tolerance):
+    motion = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 40.0, degrees=True)
+    read = parse_motion(_freerot_output(text_format, precision))
+    np.testing.assert_allclose(read, motion, rtol=0, atol=tolerance)
+
+
+def test_r_and_t_named_apart_are_read_together():
+    motion = fr.transform_about_axis(fr.Axis((1, 2, 3), (0, 1, 1)), 40.0, degrees=True)
+    text = _freerot_output("numpy")
+    only_r_and_t = "\n".join(line for line in text.split("M = ")[0].splitlines()) + (
+        "\nt = np.array(" + repr(list(motion[:3, 3])) + ")"
+    )
+    np.testing.assert_allclose(parse_motion(only_r_and_t), motion, atol=1e-15)
+    document = json.dumps(
+        {"rotation": motion[:3, :3].tolist(), "translation": motion[:3, 3].tolist()}
+    )
+    np.testing.assert_array_equal(parse_motion(document), motion)
+    with pytest.raises(ValueError, match="t: expected it in the matrix's text or in its field"):
+        parse_motion(only_r_and_t, "1 2 3")
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        # numpy's print() and repr, with exponents and negative zeros.
+        "[[ 1.  0.  0.  0.]\n [ 0.  0. -1.  0.]\n [ 0.  1.  0.  0.]\n [ 0.  0.  0.  1.]]",
+        "array([[ 1.00000000e+00,  0.00000000e+00,  0.00000000e+00,  0.0],\n"
+        "       [ 0.00000000e+00,  6.12323400e-17, -1.00000000e+00,  0.0],\n"
+        "       [ 0.00000000e+00,  1.00000000e+00,  6.12323400e-17,  0.0],\n"
+        "       [ 0.0, 0.0, 0.0, 1.0]], dtype=float64)",
+        "M = np.array([[1, 0, 0, 0], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])",
+        # MATLAB's display, its literal, and its common factor.
+        "M =\n\n     1     0     0     0\n     0     0    -1     0\n"
+        "     0     1     0     0\n     0     0     0     1\n",
+        "ans =\n\n   1.0e+03 *\n\n    0.0010         0         0         0\n"
+        "         0         0   -0.0010         0\n         0    0.0010         0         0\n"
+        "         0         0         0    0.0010\n",
+        "[1 0 0 0; 0 0 -1 0; 0 1 0 0; 0 0 0 1]",
+    ],
+)
+def test_what_numpy_and_matlab_print_is_read(text):
+    quarter_turn = fr.transform_about_axis(fr.Axis((0, 0, 0), (1, 0, 0)), 90.0, degrees=True)
+    np.testing.assert_allclose(parse_motion(text), quarter_turn, atol=1e-15)
+
+
+def test_text_with_two_unknown_matrices_is_refused_naming_them():
+    with pytest.raises(ValueError, match="matrix: expected one matrix, got several: A, B"):
+        parse_motion("A = [1 0 0; 0 1 0; 0 0 1]\nB = [1 0 0; 0 1 0; 0 0 1]")
+    with pytest.raises(ValueError, match="matrix: expected JSON"):
+        parse_motion("{not json")

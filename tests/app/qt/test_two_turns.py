@@ -220,3 +220,39 @@ def test_a_turn_found_with_rounding_residue_becomes_the_lesson_without_it(window
     shown = [box.text() for box in window.axis_editor.direction.boxes]
     assert shown[2] == "0" and not any("e" in text for text in shown)
     dialog.close()
+
+
+def _button_places(dialog):
+    from PySide6.QtWidgets import QPushButton
+
+    return {
+        button.text(): button.mapTo(dialog, button.rect().topLeft())
+        for button in dialog.findChildren(QPushButton)
+        if button.isVisible()
+    }
+
+
+def test_matrix_to_axis_reads_freerots_numpy_output_and_its_buttons_stay_put(window, qtbot):
+    from app.core import report
+
+    dialog = window.matrix_to_axis
+    dialog.show()
+    qtbot.waitExposed(dialog)
+    QApplication.processEvents()
+    places = _button_places(dialog)
+    axis = fr.Axis((1, 2, 3), (0, 1, 1))
+    dialog.matrix.setPlainText(report.matrix_report(axis, 40.0, "closed_form", "numpy"))
+    assert dialog.read(), dialog.message.text()
+    assert "θ = 40.0000°" in dialog.summary.text()
+    QApplication.processEvents()
+    assert _button_places(dialog) == places, "the result moved the buttons"
+    dialog.matrix.setPlainText("M = np.array([[1, 2], [3, x]])")
+    assert not dialog.read()
+    assert "expected numbers, got 'x'" in dialog.message.text()
+    QApplication.processEvents()
+    assert _button_places(dialog) == places, "the error moved the buttons"
+    dialog.matrix.setPlainText("1 0 0\n0 1 0\n0 0 -1")
+    assert not dialog.read() and "reflection" in dialog.message.text()
+    QApplication.processEvents()
+    assert _button_places(dialog) == places
+    dialog.close()
