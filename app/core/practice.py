@@ -26,8 +26,11 @@ from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
 
-#: How close an answer must be: entries of R to ±0.005, angles to ±0.5°.
-ENTRY_TOLERANCE = 0.005
+#: The decimals an entry of R is asked to, and how close it must be: half a unit in the
+#: third decimal, so that 0.866 is right for √3/2 = 0.86603 and 0.87 is not.
+ENTRY_DECIMALS = 4
+ENTRY_TOLERANCE = 0.0005
+#: How close an angle must be, in degrees.
 ANGLE_TOLERANCE = 0.5
 
 KINDS = ("matrix", "angles")
@@ -92,11 +95,13 @@ class Exercise:
         if self.kind == "angles":
             return (
                 f"For {axis}, find the composite's angles: α, the turn about X that brings the "
-                "axis into the XZ plane, and β, the turn about Y that then brings it onto +Z."
+                "axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. "
+                f"Give them in degrees: each is right within ±{ANGLE_TOLERANCE:g}°."
             )
         return (
             f"Rotate by θ = {self.angle:g}° about {axis}. Make c unit length, then give "
-            "the nine entries of R."
+            f"the nine entries of R to {ENTRY_DECIMALS} decimals, or exactly: each is right "
+            f"within ±{ENTRY_TOLERANCE:g}."
         )
 
 
@@ -169,8 +174,8 @@ ANSWER_LIMIT = 100
 
 #: What the fields say about what may be typed.
 INPUT_HELP = (
-    "sin, cos and tan take radians, as in cos(pi/6); write ° for degrees, as in cos(30°). "
-    "pi and π are both known."
+    "sin, cos and tan take radians, as in cos(pi/6); write ° or deg for degrees, as in "
+    "cos(30°) or cos(30deg). pi and π are both known."
 )
 
 
@@ -199,8 +204,18 @@ def _after_spaces(text: str, index: int) -> int:
     return index
 
 
+def _degree_sign_end(text: str, index: int) -> int:
+    """Where a degree sign at ``index``, ``°`` or ``deg`` (not ``degree``), ends; else ``index``."""
+    if text.startswith("°", index):
+        return index + 1
+    end = index + 3
+    if text.startswith("deg", index) and not (end < len(text) and text[end].isalnum()):
+        return end
+    return index
+
+
 def _degrees_and_roots(text: str) -> str:
-    """``30°`` as ``(30*°)``, ``(…)°`` as ``(…)*°`` and ``√3`` as ``sqrt(3)``, in one pass.
+    """``30°`` and ``30deg`` as ``(30*°)``, ``(…)°`` as ``(…)*°`` and ``√3`` as ``sqrt(3)``.
 
     One scan from left to right, each character looked at a bounded number
     of times: regular expressions for the same work backtracked over a long
@@ -213,9 +228,10 @@ def _degrees_and_roots(text: str) -> str:
         end = _number_end(text, index)
         if end > index:
             degree = _after_spaces(text, end)
-            if degree < len(text) and text[degree] == "°":
+            sign_end = _degree_sign_end(text, degree)
+            if sign_end > degree:
                 pieces.append(f"({text[index:end]}*{_DEGREE})")
-                index = degree + 1
+                index = sign_end
             else:
                 pieces.append(text[index:end])
                 index = end
@@ -223,13 +239,13 @@ def _degrees_and_roots(text: str) -> str:
         # Only ")" and "√" look past the spaces after them (a number does above), so a
         # run of spaces is looked over once ahead and once in passing.
         after = _after_spaces(text, index + 1) if character in ")√" else index + 1
-        if character == ")" and after < len(text) and text[after] == "°":
+        if character == ")" and _degree_sign_end(text, after) > after:
             pieces.append(f")*{_DEGREE}")
-            index = after + 1
+            index = _degree_sign_end(text, after)
         elif character == "√":
             root_end = _number_end(text, after)
             degree = _after_spaces(text, root_end)
-            if root_end > after and not (degree < len(text) and text[degree] == "°"):
+            if root_end > after and _degree_sign_end(text, degree) == degree:
                 # √3 is sqrt(3); √30° is left to the number, as sqrt(30°).
                 pieces.append(f"sqrt({text[after:root_end]})")
                 index = root_end
@@ -267,6 +283,8 @@ def normalised(text: str, degrees: bool = False) -> str:
         text = _DECIMAL_COMMA.sub(".", text)
     if degrees and text.endswith("°"):
         text = text[:-1].rstrip()
+    elif degrees and text.endswith("deg"):
+        text = text[:-3].rstrip()
     return _degrees_and_roots(text)
 
 
@@ -339,6 +357,56 @@ def _evaluate(node: ast.expr) -> float:
     raise ValueError("not a number")
 
 
+def degrees_meant(text: str) -> tuple[float, str] | None:
+    """What ``text`` is worth if each sine, cosine or tangent of a bare number meant degrees.
+
+    ``cos(30)`` is the cosine of 30 radians; a student who typed it most often
+    meant 30°.
+
+    Returns
+    -------
+    value, first : (float, str) or None
+        The value so read and the first such number as typed, such as ``"30"``;
+        None when the text has no trigonometric function of a bare number, or
+        is not an answer at all.
+    """
+    typed = text.strip()
+    if len(typed) > ANSWER_LIMIT:
+        return None
+    try:
+        tree = ast.parse(normalised(typed), mode="eval")
+    except SyntaxError:
+        return None
+    bare = []
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Name)
+            and node.func.id in ("sin", "cos", "tan")
+            and len(node.args) == 1
+            and _is_bare_number(node.args[0])
+        ):
+            bare.append(ast.unparse(node.args[0]))
+            node.args = [ast.BinOp(node.args[0], ast.Mult(), ast.Name(_DEGREE, ast.Load()))]
+    if not bare:
+        return None
+    try:
+        value = _evaluate(tree.body)
+    except (ValueError, TypeError, ZeroDivisionError, OverflowError):
+        return None
+    return (value, bare[0]) if math.isfinite(value) else None
+
+
+def _is_bare_number(node: ast.expr) -> bool:
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        node = node.operand
+    return (
+        isinstance(node, ast.Constant)
+        and isinstance(node.value, (int, float))
+        and not isinstance(node.value, bool)
+    )
+
+
 @dataclass(frozen=True)
 class Verdict:
     """The check of one typed entry.
@@ -397,7 +465,14 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
                 continue
             hint = ""
             rank_one, rest = terms[i, j]
-            if i != j and _close(given, rank_one - rest, ENTRY_TOLERANCE):
+            meant = degrees_meant(texts[i][j])
+            if meant is not None and _close(meant[0], answer[i, j], ENTRY_TOLERANCE):
+                number = meant[1]
+                hint = (
+                    f" Did you mean {number}°? sin, cos and tan read {number} as radians; "
+                    f"type {number}° or {number}deg."
+                )
+            elif i != j and _close(given, rank_one - rest, ENTRY_TOLERANCE):
                 # R's transpose differs from R just in the sign of the sine terms.
                 hint = f" The sign of the sin θ term is flipped: that is r{j + 1}{i + 1}'s value."
             elif _close(given, unnormalised[i, j], ENTRY_TOLERANCE):

@@ -23,7 +23,7 @@ from app.qt.i18n import library_text, tr_args
 LIBRARY_STRINGS = (
     QT_TRANSLATE_NOOP(
         "freerot",
-        "sin, cos and tan take radians, as in cos(pi/%1); write ° for degrees, as in cos(%2°). pi and π are both known.",
+        "sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.",
     ),
     QT_TRANSLATE_NOOP(
         "freerot", "No motion at all: the identity. Every point stays; any line is an axis."
@@ -179,11 +179,15 @@ CORE_STRINGS = (
     QT_TRANSLATE_NOOP("freerot", "given"),
     QT_TRANSLATE_NOOP(
         "freerot",
-        "Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R.",
+        "Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.",
     ),
     QT_TRANSLATE_NOOP(
         "freerot",
-        "For the axis through the origin along (%1, %2, %3), find the composite's angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z.",
+        "For the axis through the origin along (%1, %2, %3), find the composite's angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.",
     ),
     QT_TRANSLATE_NOOP("freerot", "Score: no exercise answered yet."),
     QT_TRANSLATE_NOOP("freerot", "Score: %1 of %2 solved, %3 at the first check."),

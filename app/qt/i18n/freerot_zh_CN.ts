@@ -1468,14 +1468,29 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="213"/>
-        <source>Each entry is right within ±%1. Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
-        <translation>每个元素误差在 ±%1 以内即为正确。可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
+        <location filename="../widgets/practice_panel.py" line="190"/>
+        <source>Type ° into the answer field; deg does the same</source>
+        <translation>在答案框中输入 °；输入 deg 效果相同</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="219"/>
-        <source>Each angle is right within ±%1°.</source>
-        <translation>每个角度误差在 ±%1° 以内即为正确。</translation>
+        <location filename="../widgets/practice_panel.py" line="193"/>
+        <source>Degree sign</source>
+        <translation>度数符号</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="194"/>
+        <source>Types ° at the cursor of the answer field last used</source>
+        <translation>在最近使用的答案框的光标处输入 °</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="198"/>
+        <source>types °, as in cos(30°)</source>
+        <translation>输入 °，例如 cos(30°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="246"/>
+        <source>Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
+        <translation>可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
         <location filename="../widgets/practice_panel.py" line="263"/>
@@ -1872,9 +1887,9 @@ fingers curling the way the object turns.&lt;/li&gt;
     <name>freerot</name>
     <message>
         <location filename="../texts.py" line="23"/>
-        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° for degrees, as in cos(%2°). pi and π are both known.</source>
+        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.</source>
         <extracomment>The library&apos;s step names, explanations and errata, by their English text.</extracomment>
-        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 °，例如 cos(%2°)。pi 和 π 都可以使用。</translation>
+        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 ° 或 deg，例如 cos(%2°) 或 cos(%3deg)。pi 和 π 都可以使用。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="27"/>
@@ -2199,13 +2214,18 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../texts.py" line="179"/>
-        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R.</source>
-        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素。</translation>
+        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.</source>
+        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素，保留 %5 位小数或写出精确值：每个元素误差在 ±%6 以内即为正确。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="183"/>
-        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z.</source>
-        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。</translation>
+        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.</source>
+        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。以度为单位作答：每个角误差在 ±%4° 以内即为正确。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="190"/>
+        <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
+        <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="187"/>

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QSignalBlocker, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QObject, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -19,8 +19,7 @@ from PySide6.QtWidgets import (
 
 from app.core.formatting import number
 from app.core.practice import (
-    ANGLE_TOLERANCE,
-    ENTRY_TOLERANCE,
+    ENTRY_DECIMALS,
     INPUT_HELP,
     Exercise,
     PracticeSession,
@@ -157,6 +156,7 @@ class PracticePanel(QWidget):
         actions.addWidget(self.check_button, 0, 0)
         actions.addWidget(self.reveal_button, 0, 1)
         actions.addWidget(self.show_button, 1, 0, 1, 2)
+        layout.addLayout(self._degree_row())
         layout.addLayout(actions)
 
         self.tolerance = QLabel()
@@ -177,9 +177,44 @@ class PracticePanel(QWidget):
 
         self._checked: list[tuple[QLineEdit, bool]] = []
         self._wrong: list[str] = []
+        self._last_field: QLineEdit | None = None
+        for field in [self.alpha, self.beta, *(f for row in self.entries for f in row)]:
+            field.installEventFilter(self)
         self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
         self.new_exercise()
         colours.notifier().changed.connect(self.restyle)
+
+    def _degree_row(self) -> QHBoxLayout:
+        """The ° button, for keyboards without the sign, and what it does."""
+        row = QHBoxLayout()
+        self.degree_button = QPushButton("°")
+        # It leaves the focus in the answer field, where the sign goes.
+        self.degree_button.setFocusPolicy(Qt.FocusPolicy.NoFocus)
+        self.degree_button.setToolTip(self.tr("Type ° into the answer field; deg does the same"))
+        accessible.name(
+            self.degree_button,
+            self.tr("Degree sign"),
+            self.tr("Types ° at the cursor of the answer field last used"),
+        )
+        self.degree_button.clicked.connect(self.type_degree)
+        metrics = self.degree_button.fontMetrics()
+        self.degree_button.setFixedWidth(metrics.horizontalAdvance("°") + 3 * metrics.height())
+        row.addWidget(self.degree_button)
+        row.addWidget(QLabel(self.tr("types °, as in cos(30°)")), 1)
+        return row
+
+    def type_degree(self) -> None:
+        """Type ° at the cursor of the answer field that had the focus last, or the first."""
+        fields = self.fields
+        field = self._last_field if self._last_field in fields else fields[0]
+        field.insert("°")
+        field.setFocus()
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Remember the answer field last focused, for the ° button."""
+        if event.type() == QEvent.Type.FocusIn and isinstance(watched, QLineEdit):
+            self._last_field = watched
+        return super().eventFilter(watched, event)
 
     @property
     def fields(self) -> list[QLineEdit]:
@@ -207,17 +242,14 @@ class PracticePanel(QWidget):
             field.clear()
             field.setStyleSheet("")
             field.setToolTip("")
+        # The statement says how close an answer must be; this, what may be typed.
         self.tolerance.setText(
-            tr_args(
-                self.tr(
-                    "Each entry is right within ±%1. Fractions and roots are fine: "
-                    "1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5)."
-                ),
-                f"{ENTRY_TOLERANCE:g}",
+            self.tr(
+                "Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; "
+                "so is a decimal comma (0,5)."
             )
-            if kind == "matrix"
-            else tr_args(self.tr("Each angle is right within ±%1°."), f"{ANGLE_TOLERANCE:g}")
         )
+        self.tolerance.setVisible(kind == "matrix")
         self.feedback.setText("")
         self.fields[0].setFocus()
 
@@ -292,7 +324,7 @@ class PracticePanel(QWidget):
             answer = exercise.rotation
             for i, row in enumerate(self.entries):
                 for j, field in enumerate(row):
-                    field.setText(number(answer[i, j], 4))
+                    field.setText(number(answer[i, j], ENTRY_DECIMALS))
         self._checked = []
         for field in self.fields:
             field.setStyleSheet("")

@@ -274,3 +274,29 @@ def test_every_pattern_of_the_answer_reader_is_linear_by_construction():
         # number of characters: the whole search is linear in the text's length.
         assert not _repeats(text), f"{text!r} repeats without a bound"
     assert _repeats(r"(\d+(?:\.\d*)?)\s*°") and _repeats(r"(?<=\d),(?=(?:\d)+)")
+
+
+def test_four_decimals_are_asked_and_the_tolerance_tells_0_87_from_0_866():
+    exercise = Exercise((0, 0, 1), 30.0)
+    assert "to 4 decimals" in exercise.statement() and "±0.0005" in exercise.statement()
+    assert "±0.5°" in Exercise((1, 1, 1), 30.0, "angles").statement()
+    answer = typed(exercise.rotation, 4)
+    for text, right in (("0.866", True), ("0.8660", True), ("√3/2", True), ("0.87", False)):
+        answer[0][0] = text
+        assert check_matrix(exercise, answer)[0].correct is right, text
+
+
+def test_a_sine_of_degrees_typed_as_radians_is_told_so():
+    exercise = Exercise((0, 0, 1), 30.0)
+    answer = typed(exercise.rotation, 4)
+    answer[0][0], answer[1][0] = "cos(30)", "sin(31)"
+    verdicts = check_matrix(exercise, answer)
+    assert not verdicts[0].correct
+    assert "Did you mean 30°? sin, cos and tan read 30 as radians" in verdicts[0].message
+    assert "Did you mean" not in verdicts[3].message, "31° is not right either"
+    for text in ("cos(30°)", "cos(30deg)", "cos(30 deg)", "cos((15+15)deg)", "cos(π/6)"):
+        answer[0][0] = text
+        assert check_matrix(exercise, answer)[0].correct, text
+    assert parse_number("45deg", "α", degrees=True) == 45.0
+    with pytest.raises(ValueError, match="expected a number"):
+        parse_number("30degrees", "r11")

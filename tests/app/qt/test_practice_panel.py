@@ -65,3 +65,29 @@ def test_a_40000_character_answer_is_refused_by_its_length(qtbot, state, monkeyp
     panel.alpha.setText(pasted)
     panel.check()
     assert "α: expected a number of at most 100 characters" in shown(panel.alpha.toolTip())
+
+
+def test_the_degree_button_types_into_the_field_in_use_and_a_radian_slip_is_hinted(
+    qtbot, state, activate
+):
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    panel.show()
+    activate(panel)
+    panel.pose(Exercise((0, 0, 1), 30.0))
+    assert "within ±0.0005" in panel.statement.text()
+    field = panel.entries[1][0]
+    field.setFocus()
+    qtbot.waitUntil(field.hasFocus)
+    qtbot.keyClicks(field, "sin(30")
+    qtbot.mouseClick(panel.degree_button, Qt.MouseButton.LeftButton)
+    qtbot.keyClicks(field, ")")
+    assert field.text() == "sin(30°)" and field.hasFocus()
+    panel.entries[0][0].setText("cos(30)")
+    panel.check()
+    assert "Did you mean 30°?" in shown(panel.entries[0][0].toolTip())
+    assert "Did you mean" not in shown(field.toolTip())
+    panel.pose(Exercise((1, 1, 1), 30.0, "angles"))
+    assert not panel.tolerance.isVisible() and "±0.5°" in panel.statement.text()
+    qtbot.mouseClick(panel.degree_button, Qt.MouseButton.LeftButton)
+    assert panel.alpha.text() == "°", "the angle field in use"
