@@ -239,6 +239,12 @@ def build_parser() -> _Parser:
         metavar="DIGITS",
         help="digits after the point (default: every digit; 6 for latex)",
     )
+    matrix.add_argument(
+        "--exact",
+        action="store_true",
+        help="exact entries such as \\frac{\\sqrt{3}}{2} where the direction is whole numbers "
+        "and the angle a multiple of 15 degrees (text or latex; needs freerot[exact])",
+    )
     matrix.set_defaults(run=_run_matrix)
 
     steps = commands.add_parser(
@@ -377,7 +383,24 @@ def _option_message(error: ValueError, names: dict[str, str]) -> str:
 
 def _run_matrix(args: argparse.Namespace) -> str:
     axis = axis_from_arguments(args)
-    return report.matrix_report(axis, args.angle, args.method, args.format, args.precision)
+    if not args.exact:
+        return report.matrix_report(axis, args.angle, args.method, args.format, args.precision)
+    if args.format not in report.EXACT_FORMATS:
+        raise UsageError(f"--exact: expected --format text or latex, got {args.format}")
+    given = args.direction
+    if given is None:
+        # The axis through two points keeps to − from, which may be whole numbers.
+        given = tuple(b - a for a, b in zip(args.axis_from, args.axis_to, strict=True))
+    try:
+        return report.matrix_report(
+            axis, args.angle, args.method, args.format, args.precision, True, given
+        )
+    except ImportError as error:
+        if (error.name or "").partition(".")[0] != "sympy":
+            raise
+        raise UsageError(
+            "--exact needs sympy, which is not installed: pip install 'freerot[exact]'"
+        ) from None
 
 
 def _run_steps(args: argparse.Namespace) -> str:

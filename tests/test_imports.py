@@ -41,3 +41,13 @@ def test_text_commands_import_neither_qt_nor_pyvista(subcommand):
 @pytest.mark.parametrize("module", ["app.cli", "app.core.formatting"])
 def test_qt_free_modules_stay_qt_free(module):
     assert not _heavy(_modules_after(f"import {module}"))
+
+
+def test_sympy_is_imported_only_for_exact_entries():
+    code = (
+        "import contextlib, io\nfrom app.cli import main\n"
+        "with contextlib.redirect_stdout(io.StringIO()):\n"
+        "    main(['matrix', '--direction', '0,0,1', '--angle', '30', '--format', 'latex'])"
+    )
+    assert "sympy" not in _modules_after(code)
+    assert "sympy" in _modules_after(code.replace("'latex'", "'latex', '--exact'"))

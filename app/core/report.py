@@ -10,11 +10,15 @@ import json
 import math
 
 import numpy as np
+from numpy.typing import NDArray
 
 import freerot as fr
+from app.core import exact as exact_values
 from app.core import formatting as fmt
 
 FORMATS = ("text", "json", "latex", "numpy")
+#: The formats that can show exact entries.
+EXACT_FORMATS = ("text", "latex")
 STEPS_FORMATS = ("text", "json", "latex")
 
 
@@ -32,6 +36,8 @@ def matrix_report(
     method: str = "closed_form",
     format: str = "text",
     precision: int | None = None,
+    exact: bool = False,
+    direction: tuple[float, float, float] | None = None,
 ) -> str:
     """R, the 4x4 matrix M and t = u − R·u in one of :data:`FORMATS`.
 
@@ -45,9 +51,20 @@ def matrix_report(
     format : {"text", "json", "latex", "numpy"}
     precision : int, optional
         Digits after the point; every digit by default (6 for LaTeX).
+    exact : bool
+        Exact entries such as √3/2 where the rotation has them (see
+        :mod:`app.core.exact`; needs sympy), in text or LaTeX; otherwise the
+        decimals, with a note that says why.
+    direction : 3 floats, optional
+        c as given, for the exact entries: ``axis`` keeps it unit.
     """
     if format not in FORMATS:
         raise ValueError(f"format: expected one of {FORMATS}, got {format!r}")
+    if exact and format not in EXACT_FORMATS:
+        raise ValueError(f"exact: expected format text or latex, got {format}")
+    if exact:
+        given = axis.direction if direction is None else direction
+        return _exact_matrix_report(axis, degrees, given, method, format, precision)
     matrix = fr.derive(axis, degrees, method, degrees=True)
     rotation, offset = matrix[:3, :3], matrix[:3, 3]
     # t = u − R·u keeps the residue of u's size: measured against it, a t that is
@@ -87,6 +104,68 @@ def matrix_report(
         f"M (4x4):\n{fmt.plain_matrix(matrix, precision, scale=size)}\n\n"
         f"t = u − R·u:\n  {fmt.vector(offset, precision, scale=size)}"
     )
+
+
+def _exact_matrix_report(
+    axis: fr.Axis,
+    degrees: float,
+    direction: tuple[float, float, float] | NDArray[np.float64],
+    method: str,
+    format: str,
+    precision: int | None,
+) -> str:
+    """The matrix report with exact entries, or with decimals and a note on why not."""
+    try:
+        rotation = exact_values.exact_rotation(direction, degrees)
+    except exact_values.NotExactError as error:
+        decimals = matrix_report(axis, degrees, method, format, precision)
+        return _with_note(decimals, f"{error}; the entries are decimals.", format)
+    try:
+        motion = exact_values.exact_motion(axis.point, direction, degrees)
+    except exact_values.NotExactError as error:
+        decimals = matrix_report(axis, degrees, method, format, precision)
+        note = f"R is exact: {_flat(rotation)}. M and t: {error}; they are decimals."
+        return _with_note(decimals, note, format)
+    offset = [[row[3]] for row in motion[:3]]
+    if format == "latex":
+        return (
+            f"% {header(axis, degrees)}; exact entries\n"
+            f"R = {_latex_cells(rotation)}\n\n"
+            f"M = {_latex_cells(motion)}\n\n"
+            f"t = {_latex_cells(offset)}"
+        )
+    return (
+        f"{header(axis, degrees)}\n"
+        "exact entries; a point p goes to R·(p − u) + u = M·(p, 1)\n\n"
+        f"R (3x3):\n{_plain_cells(rotation)}\n\n"
+        f"M (4x4):\n{_plain_cells(motion)}\n\n"
+        f"t = u − R·u:\n  ({', '.join(row[0].text for row in offset)})"
+    )
+
+
+def _with_note(report: str, note: str, format: str) -> str:
+    """``report`` with ``note`` after its first line, as a comment in LaTeX."""
+    first, rest = report.split("\n", 1)
+    line = f"% {note[0].upper()}{note[1:]}" if format == "latex" else note[0].upper() + note[1:]
+    return f"{first}\n{line}\n{rest}"
+
+
+def _flat(cells: list[list[exact_values.ExactEntry]]) -> str:
+    return "; ".join(", ".join(cell.text for cell in row) for row in cells)
+
+
+def _plain_cells(cells: list[list[exact_values.ExactEntry]], indent: str = "  ") -> str:
+    texts = [[cell.text for cell in row] for row in cells]
+    widths = [max(len(row[j]) for row in texts) for j in range(len(texts[0]))]
+    return "\n".join(
+        indent + "  ".join(text.rjust(width) for text, width in zip(row, widths, strict=True))
+        for row in texts
+    )
+
+
+def _latex_cells(cells: list[list[exact_values.ExactEntry]]) -> str:
+    rows = [" & ".join(cell.latex for cell in row) for row in cells]
+    return "\\begin{pmatrix}\n" + " \\\\\n".join("  " + row for row in rows) + "\n\\end{pmatrix}"
 
 
 def _step_degrees(step: fr.Step) -> float | None:

@@ -297,3 +297,45 @@ def test_steps_text_shows_no_negative_zero_and_no_residue(capsys):
     values = _printed_numbers(out)
     assert all(v == 0 or abs(v) >= 1e-12 for v in values)
     assert not re.search(r"-0\.0+(?!\d*[1-9])", out)
+
+
+def _latex_entries(out, name="R"):
+    body = out.split(f"{name} = \\begin{{pmatrix}}\n", 1)[1].split("\n\\end{pmatrix}", 1)[0]
+    return [cell.strip() for row in body.split("\\\\") for cell in row.split("&")]
+
+
+def test_exact_latex_entries_for_a_permutation_and_for_30_degrees(capsys):
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "1,1,1", "--angle", "120", "--format", "latex", "--exact"
+    )
+    assert status == 0
+    assert _latex_entries(out) == ["0", "0", "1", "1", "0", "0", "0", "1", "0"]
+    assert "exact entries" in out.splitlines()[0]
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "0,0,1", "--angle", "30", "--format", "latex", "--exact"
+    )
+    assert status == 0
+    assert _latex_entries(out)[:2] == ["\\frac{\\sqrt{3}}{2}", "-\\frac{1}{2}"]
+    status, out, _ = run(capsys, "matrix", "--direction", "1,1,0", "--angle", "45", "--exact")
+    assert status == 0 and "(2 + √2)/4  (2 - √2)/4   1/2" in out
+
+
+def test_a_rotation_with_no_exact_form_falls_back_to_decimals_with_a_note(capsys):
+    status, out, _ = run(
+        capsys,
+        "matrix",
+        *("--direction", "0.3,0.1,2", "--angle", "30", "--format", "latex", "--exact"),
+    )
+    assert status == 0
+    note = out.splitlines()[1]
+    assert note == (
+        "% Not exact: the direction (0.3, 0.1, 2) is not made of whole numbers from −12 to 12; "
+        "the entries are decimals."
+    )
+    assert all(re.fullmatch(r"-?\d\.\d{6}", cell) for cell in _latex_entries(out))
+    status, out, _ = run(capsys, "matrix", "--direction", "0,0,1", "--angle", "37", "--exact")
+    assert status == 0 and "Not exact: θ = 37° is not a multiple of 15°" in out
+    status, _, err = run(
+        capsys, "matrix", "--direction", "0,0,1", "--angle", "30", "--format", "json", "--exact"
+    )
+    assert status == 2 and "--exact: expected --format text or latex, got json" in err
