@@ -48,6 +48,10 @@ def vector(values: NDArray[np.float64] | tuple[float, ...], decimals: int = 4) -
     return formatting.vector(values, decimals, minus=formatting.TRUE_MINUS)
 
 
+def _is_decimal(text: str) -> bool:
+    return text.replace("−", "-").lstrip("-").replace(".", "", 1).isdigit()
+
+
 def in_eps(value: float) -> str:
     """A small error in units of machine epsilon, such as ``2.2e-16 (1.0 ε)``."""
     return f"{value:.2g} ({value / EPS:.1f} ε)"
@@ -209,6 +213,14 @@ class FixedLabel(QLabel):
     def _fit(self) -> None:
         hint = self.sizeHint()
         self.setFixedSize(max(hint.width(), self.width()), max(hint.height(), self.height()))
+
+    def fit_sample(self) -> None:
+        """Narrow the label back to its sample's size, after a wider text than usual."""
+        # A fixed size holds the size hint at the wider text's: free it first.
+        self.setMinimumSize(0, 0)
+        self.setMaximumSize(16777215, 16777215)
+        QLabel.setText(self, self.sample)
+        self.setFixedSize(self.sizeHint())
 
 
 class ElidedLabel(QWidget):
@@ -420,6 +432,8 @@ class MatrixView(QFrame):
     ):
         super().__init__(parent)
         self.decimals = decimals
+        #: Whether entries other than numbers are shown, which may have widened the cells.
+        self._showing_texts = False
         self._current = (0, 0)
         self._shaded: tuple[set[tuple[int, int]], str] = (set(), palette.CHANGED_ACCENT)
         self.setFrameShape(QFrame.Shape.NoFrame)
@@ -584,13 +598,25 @@ class MatrixView(QFrame):
 
     def set_matrix(self, matrix: NDArray[np.float64]) -> None:
         """Show the values of ``matrix``, and tell a screen reader the entries that changed."""
+        self.set_texts([[number(value, self.decimals) for value in row] for row in matrix])
+
+    def set_texts(self, texts: Sequence[Sequence[str]]) -> None:
+        """Show ``texts``, such as exact entries (√3/2), in place of numbers.
+
+        Entries wider than the numbers widen their column; numbers shown again
+        narrow it back.
+        """
         names = self._cell_names
+        exact = any(not _is_decimal(text) for row in texts for text in row)
         for i, row in enumerate(self.cells):
             for j, cell in enumerate(row):
-                text = number(matrix[i, j], self.decimals)
+                text = texts[i][j]
                 if text != cell.text():
+                    if not exact and self._showing_texts:
+                        cell.fit_sample()
                     cell.setText(text)
                     cell.setAccessibleName(names[i][j].replace("%4", text))
+        self._showing_texts = exact
 
     def text_at(self, row: int, column: int) -> str:
         """The shown text of one entry."""

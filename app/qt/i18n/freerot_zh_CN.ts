@@ -1036,6 +1036,21 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixPanel</name>
     <message>
+        <location filename="../widgets/matrix_panel.py" line="127"/>
+        <source>Exact values (√3/2, 1/3)</source>
+        <translation>精确值（√3/2、1/3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="130"/>
+        <source>Where c is whole numbers and θ a multiple of 15°, R and M show their entries exactly</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，R 和 M 的元素以精确值显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="335"/>
+        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
+        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
+    </message>
+    <message>
         <location filename="../widgets/matrix_panel.py" line="44"/>
         <source>Gimbal lock: Y = ±90°, so only Z ∓ X is defined; X is set to 0.</source>
         <translation>万向节锁：Y = ±90°，只有 Z ∓ X 有定义；X 取 0。</translation>
@@ -2226,6 +2241,26 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../texts.py" line="190"/>
         <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
         <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="193"/>
+        <source>R and M are exact.</source>
+        <translation>R 和 M 均为精确值。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="195"/>
+        <source>R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.</source>
+        <translation>R 和 M：无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="198"/>
+        <source>R and M: not exact: θ = %1° is not a multiple of %2°.</source>
+        <translation>R 和 M：无精确值：θ = %1° 不是 %2° 的倍数。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="200"/>
+        <source>R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.</source>
+        <translation>R 为精确值。M：无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="187"/>

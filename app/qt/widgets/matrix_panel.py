@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, Qt
 from PySide6.QtGui import QGuiApplication
 from PySide6.QtWidgets import (
     QBoxLayout,
+    QCheckBox,
     QFormLayout,
     QGridLayout,
     QHBoxLayout,
@@ -20,13 +22,14 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import formatting, report
+from app.core.exact import ExactEntry, NotExactError, exact_motion, exact_rotation
 from app.core.lesson import Lesson
 from app.qt import theme
 from app.qt.controls import accessible
 from app.qt.controls.common import FixedLabel, MatrixView, heading, number, vector
 from app.qt.controls.folding import WidthFolds
 from app.qt.controls.updates import ShownUpdates
-from app.qt.i18n import tr_args
+from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 
 
@@ -62,6 +65,38 @@ def _values_text(c1: float, c2: float, c3: float, cos: float, sin: float) -> str
     )
 
 
+#: How many lessons' exact entries the panel keeps.
+EXACT_CACHE = 64
+
+
+@dataclass(frozen=True)
+class ExactMatrices:
+    """A lesson's R and M with exact entries, each None where it has none, and a note."""
+
+    rotation: list[list[ExactEntry]] | None
+    motion: list[list[ExactEntry]] | None
+    note: str
+
+
+def exact_matrices(lesson: Lesson) -> ExactMatrices:
+    """R's and M's exact entries for ``lesson``; sympy is imported at the first call.
+
+    Raises
+    ------
+    ImportError
+        When sympy, the ``exact`` extra, is not installed.
+    """
+    try:
+        rotation = exact_rotation(lesson.direction, lesson.angle)
+    except NotExactError as error:
+        return ExactMatrices(None, None, f"R and M: {error}.")
+    try:
+        motion = exact_motion(lesson.point, lesson.direction, lesson.angle)
+    except NotExactError as error:
+        return ExactMatrices(rotation, None, f"R is exact. M: {error}.")
+    return ExactMatrices(rotation, motion, "R and M are exact.")
+
+
 def note_colour() -> str:
     """Brown on a light theme, amber on a dark one: a note set apart from the values."""
     return "#f0b060" if theme.is_dark() else "#7a4a00"
@@ -91,6 +126,22 @@ class MatrixPanel(QWidget):
         rotation_block.addWidget(self.step_note)
         self.rotation = MatrixView(3, 3, name=self.tr("R"))
         rotation_block.addWidget(self.rotation)
+        self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
+        self.exact.setToolTip(
+            self.tr(
+                "Where c is whole numbers and θ a multiple of 15°, R and M show their "
+                "entries exactly"
+            )
+        )
+        self.exact.toggled.connect(self._on_exact_toggled)
+        rotation_block.addWidget(self.exact)
+        self.exact_note = QLabel()
+        self.exact_note.setWordWrap(True)
+        self.exact_note.setStyleSheet(f"color: {note_colour()};")
+        self.exact_note.hide()
+        rotation_block.addWidget(self.exact_note)
+        #: Exact entries found, by (direction, angle, point): sympy takes milliseconds each.
+        self._exact_found: dict[tuple[object, ...], ExactMatrices] = {}
         # A stretch, not AlignTop, keeps the block at the top: an aligned layout is given
         # its size hint's height, which is too short once the note wraps at another width.
         rotation_block.addStretch(1)
@@ -183,6 +234,7 @@ class MatrixPanel(QWidget):
         super().changeEvent(event)
         if event.type() == QEvent.Type.PaletteChange:
             self.step_note.setStyleSheet(f"color: {note_colour()};")
+            self.exact_note.setStyleSheet(f"color: {note_colour()};")
 
     def set_stacked(self, stacked: bool) -> None:
         """The numbers, formula (3) and the readouts one under another, for a narrow side dock."""
@@ -218,6 +270,8 @@ class MatrixPanel(QWidget):
         """Show R and M alone, as in presentation mode, or everything."""
         self.compact = compact
         self.step_note.setVisible(not compact and self.state.lesson.step > 0)
+        self.exact.setVisible(not compact)
+        self.exact_note.setVisible(not compact and self.exact.isChecked())
         self._set_headings(self.state.lesson.step)
         self.symbols_column.setVisible(not compact)
         self.readouts_column.setVisible(not compact)
@@ -249,6 +303,42 @@ class MatrixPanel(QWidget):
         """Put the matrix on the clipboard as NumPy, LaTeX or plain text."""
         QGuiApplication.clipboard().setText(self.copy_text(fmt))
 
+    def _on_exact_toggled(self, _checked: bool) -> None:
+        self._on_lesson_change(self.state.lesson)
+
+    def _exact_entries(self, lesson: Lesson) -> ExactMatrices:
+        """R's and M's exact entries (M's None where u has none), or why there are none."""
+        key = (lesson.direction, lesson.angle, lesson.point)
+        if key not in self._exact_found:
+            if len(self._exact_found) > EXACT_CACHE:
+                self._exact_found.clear()
+            self._exact_found[key] = exact_matrices(lesson)
+        return self._exact_found[key]
+
+    def _show_numbers(self, lesson: Lesson, rotation: np.ndarray, matrix: np.ndarray) -> None:
+        """R and M in decimals, or exactly when that is asked for and they have a form."""
+        self.exact_note.setVisible(self.exact.isChecked() and not self.compact)
+        if not self.exact.isChecked():
+            self.rotation.set_matrix(rotation)
+            self.matrix.set_matrix(matrix)
+            return
+        try:
+            found = self._exact_entries(lesson)
+        except ImportError:
+            self.exact.setChecked(False)
+            self.exact.setEnabled(False)
+            self.exact.setToolTip(self.tr("Exact values need sympy: pip install 'freerot[exact]'"))
+            return
+        if found.rotation is None:
+            self.rotation.set_matrix(rotation)
+        else:
+            self.rotation.set_texts([[entry.display for entry in row] for row in found.rotation])
+        if found.motion is None:
+            self.matrix.set_matrix(matrix)
+        else:
+            self.matrix.set_texts([[entry.display for entry in row] for row in found.motion])
+        self.exact_note.setText(library_text(found.note))
+
     def _on_lesson_change(self, lesson: Lesson) -> None:
         count = fr.STEP_COUNTS[lesson.method]
         self.step_note.setVisible(not self.compact and lesson.step > 0)
@@ -263,8 +353,7 @@ class MatrixPanel(QWidget):
         axis = lesson.axis
         matrix = fr.transform_about_axis(axis, lesson.angle, degrees=True)
         rotation = matrix[:3, :3]
-        self.rotation.set_matrix(rotation)
-        self.matrix.set_matrix(matrix)
+        self._show_numbers(lesson, rotation, matrix)
         terms = fr.closed_form_terms(axis.direction, lesson.angle, degrees=True)
         for i in range(3):
             for j in range(3):

@@ -596,3 +596,33 @@ def test_an_exact_field_too_narrow_for_its_digits_shows_them_rounded(qtbot, acti
     box.setFixedWidth(300)
     qtbot.waitUntil(lambda: box.text() == "0.7071067811865476")
     assert box.toolTip() == ""
+
+
+def test_matrix_panel_shows_exact_entries_where_there_are_some(qtbot, state):
+    panel = MatrixPanel(state)
+    qtbot.addWidget(panel)
+    panel.show()
+
+    def row_of(view, i=0, columns=3):
+        return [view.text_at(i, j) for j in range(columns)]
+
+    state.set_axis((1, 0, 0), (0, 0, 1))
+    state.set_angle(30.0)
+    qtbot.waitUntil(lambda: row_of(panel.rotation) == ["0.8660", "−0.5000", "0.0000"])
+    narrow = panel.matrix.cells[0][3].width()
+    panel.exact.setChecked(True)
+    qtbot.waitUntil(lambda: row_of(panel.rotation) == ["√3/2", "−1/2", "0"])
+    assert panel.matrix.text_at(0, 3) == "(2 − √3)/2" and panel.matrix.text_at(1, 3) == "−1/2"
+    assert panel.matrix.cells[0][3].width() > narrow, "the exact entry is wider"
+    assert panel.exact_note.text() == "R and M are exact."
+    state.set_axis((0, 0, 0), (0.3, 0.1, 2))
+    qtbot.waitUntil(lambda: "(0.3, 0.1, 2) is not made of whole numbers" in panel.exact_note.text())
+    assert panel.rotation.text_at(0, 0) == "0.8690"
+    state.set_axis((0.1234, 0, 0), (0, 0, 1))
+    qtbot.waitUntil(lambda: "M: not exact: u has 0.1234" in panel.exact_note.text())
+    assert panel.rotation.text_at(0, 0) == "√3/2"
+    assert panel.matrix.text_at(0, 0) == "0.8660"
+    panel.exact.setChecked(False)
+    qtbot.waitUntil(lambda: panel.rotation.text_at(0, 0) == "0.8660")
+    assert not panel.exact_note.isVisible()
+    assert panel.matrix.cells[0][3].width() == narrow, "the column narrows back"
