@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.practice import parse_number
 from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
@@ -242,7 +243,10 @@ _SEPARATORS = re.compile(r"[\s,;\[\]\(\)\{\}|]+")
 
 
 def _numbers(text: str, name: str) -> list[float]:
-    cleaned = _WRAPPERS.sub(" ", text.replace("−", "-"))
+    text = text.replace("−", "-")
+    if any(sign in text for sign in ("\\frac", "\\sqrt", "√", "/")):
+        return _exact_numbers(text, name)
+    cleaned = _WRAPPERS.sub(" ", text)
     factor = 1.0
     found = _FACTOR.search(cleaned)
     if found is not None:
@@ -260,6 +264,80 @@ def _numbers(text: str, name: str) -> list[float]:
             raise ValueError(f"{name}: expected finite numbers, got {token!r}")
         values.append(value * factor)
     return values
+
+
+#: Where one exact entry ends: LaTeX's & and \\, a comma or a semicolon, a bracket of a
+#: row, a new line, or the two spaces or more between freerot's text columns.
+_EXACT_CELLS = re.compile(r"\\\\|&|[,;\n\[\]\t]| {2,}")
+_ENVIRONMENTS = re.compile(r"\\(?:begin|end)\{[a-zA-Z*]{1,20}\}|\b(?:np\.|numpy\.)?array\b")
+
+
+def _exact_numbers(text: str, name: str) -> list[float]:
+    r"""Entries such as √3/2 and \frac{2 - \sqrt{2}}{4}, as freerot matrix --exact writes them."""
+    arithmetic = _latex_arithmetic(_ENVIRONMENTS.sub("\n", text))
+    values = []
+    for cell in _EXACT_CELLS.split(arithmetic):
+        entry = _balanced(cell.strip())
+        if not entry:
+            continue
+        try:
+            values.append(_exact_number(entry, name))
+        except ValueError:
+            # "1/2 1 0": entries one space apart, as typed by hand.
+            values.extend(_exact_number(_balanced(part), name) for part in entry.split())
+    return values
+
+
+def _exact_number(entry: str, name: str) -> float:
+    try:
+        return parse_number(entry, name, "0.5, 1/2, √3/2 or (2 + √2)/4")
+    except ValueError as error:
+        raise ValueError(str(error).replace("expected a number", "expected numbers")) from None
+
+
+def _balanced(cell: str) -> str:
+    """A cell without the bracket of a vector that the split left on it: "(0" is 0."""
+    surplus = cell.count("(") - cell.count(")")
+    if surplus > 0:
+        stripped = cell.lstrip("(")
+        cell = "(" * max(len(cell) - len(stripped) - surplus, 0) + stripped
+    elif surplus < 0:
+        stripped = cell.rstrip(")")
+        cell = stripped + ")" * max(len(cell) - len(stripped) + surplus, 0)
+    return cell.strip()
+
+
+def _latex_arithmetic(text: str) -> str:
+    r"""\frac{a}{b} as ((a)/(b)) and \sqrt{n} as √(n), in one pass with a stack of braces."""
+    pieces = []
+    opened: list[str] = []
+    index = 0
+    while index < len(text):
+        for command in ("\\frac{", "\\sqrt{"):
+            if text.startswith(command, index):
+                pieces.append("((" if command == "\\frac{" else "√(")
+                opened.append(command)
+                index += len(command)
+                break
+        else:
+            character = text[index]
+            index += 1
+            if character == "{":
+                opened.append("{")
+            elif character == "}" and opened:
+                kind = opened.pop()
+                if kind == "\\frac{" and text.startswith("{", index):
+                    # The numerator ends and the denominator begins.
+                    pieces.append(")/(")
+                    opened.append("denominator")
+                    index += 1
+                elif kind == "denominator":
+                    pieces.append("))")
+                elif kind != "{":
+                    pieces.append(")")
+            else:
+                pieces.append(character)
+    return "".join(pieces)
 
 
 def _number(value: float, decimals: int = 4) -> str:

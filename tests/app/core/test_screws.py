@@ -173,3 +173,27 @@ def test_text_with_two_unknown_matrices_is_refused_naming_them():
         parse_motion("A = [1 0 0; 0 1 0; 0 0 1]\nB = [1 0 0; 0 1 0; 0 0 1]")
     with pytest.raises(ValueError, match="matrix: expected JSON"):
         parse_motion("{not json")
+
+
+@pytest.mark.parametrize("text_format", ["text", "latex"])
+@pytest.mark.parametrize(
+    ("point", "direction", "degrees"),
+    [((0, 0, 0), (1, 1, 0), 45), ((1, 0.5, 0), (0, 0, 1), 30), ((0, 0, 0), (2, 3, 6), 75)],
+)
+def test_freerots_exact_entries_are_read_back(text_format, point, direction, degrees):
+    from app.core import report
+
+    axis = fr.Axis(point, direction)
+    text = report.matrix_report(axis, degrees, "closed_form", text_format, None, True, direction)
+    assert "√" in text or "\\sqrt" in text
+    np.testing.assert_allclose(
+        parse_motion(text), fr.transform_about_axis(axis, degrees, degrees=True), atol=1e-12
+    )
+
+
+def test_exact_entries_typed_by_hand_and_one_that_is_not_a_number():
+    read = parse_motion("(2 + √2)/4, 1/2, 0; 1/2 1 0; 0 0 3√2/4")
+    np.testing.assert_allclose(read[0, :3], [(2 + 2**0.5) / 4, 0.5, 0])
+    np.testing.assert_allclose(read[2, 2], 3 * 2**0.5 / 4)
+    with pytest.raises(ValueError, match="matrix: expected numbers such as .*, got 'x'"):
+        parse_motion("1/2 x 0; 0 1 0; 0 0 1")
