@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (
 
 from app.core.formatting import number
 from app.core.practice import (
+    ANSWER_LIMIT,
     ENTRY_DECIMALS,
     INPUT_HELP,
     Exercise,
@@ -48,6 +49,11 @@ def field_style(correct: bool) -> str:
     border = f"2px solid {right_ink}" if correct else f"2px dashed {wrong_ink}"
     return f"background: {background}; color: {text}; border: {border};"
 
+
+#: What an answer field holds: more than is read, so that a long answer is refused by its
+#: length rather than cut to one that reads, and little enough that Qt lays out a pasted page,
+#: cut to it, at once (32 767 characters, Qt's default, took 100 ms a field to draw).
+FIELD_LIMIT = 4 * ANSWER_LIMIT
 
 KIND_TITLES = {
     "matrix": QT_TRANSLATE_NOOP("PracticePanel", "the matrix R"),
@@ -114,6 +120,7 @@ class PracticePanel(QWidget):
             row = []
             for j in range(3):
                 field = QLineEdit()
+                field.setMaxLength(FIELD_LIMIT)
                 field.setFont(monospace())
                 field.setPlaceholderText(f"r{i + 1}{j + 1}")
                 accessible.name(
@@ -134,6 +141,7 @@ class PracticePanel(QWidget):
         self.beta = QLineEdit()
         named = ((self.tr("α (degrees)"), self.alpha), (self.tr("β (degrees)"), self.beta))
         for index, (name, angle_field) in enumerate(named):
+            angle_field.setMaxLength(FIELD_LIMIT)
             angles.addWidget(QLabel(name), index, 0)
             angle_field.setFont(monospace())
             accessible.name(angle_field, name, self.tr("Enter checks"))

@@ -56,7 +56,10 @@ def test_a_40000_character_answer_is_refused_by_its_length(qtbot, state, monkeyp
     pasted = "1" * 40_000
     field = panel.entries[0][0]
     field.setText(pasted)
-    kept = len(field.text())  # a QLineEdit keeps up to its maxLength, 32767
+    kept = len(field.text())
+    # Cut to a short line that Qt lays out at once (32 767 characters took 100 ms a field),
+    # yet longer than an answer is read, so that it is refused, not read cut.
+    assert 100 < kept <= 400
     qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
     expected = f"r11: expected a number of at most 100 characters, got {kept} characters"
     assert expected in shown(field.toolTip())
