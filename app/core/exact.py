@@ -17,6 +17,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+import freerot as fr
+
 #: Three numbers, as a tuple or an array.
 Vector = Sequence[float] | NDArray[np.float64]
 
@@ -214,3 +216,90 @@ def _as_sympy_writes(value: Any) -> ExactEntry:
 
     text = sympy.sstr(value).replace("sqrt", "√")
     return ExactEntry(text, text.replace("-", "−"), sympy.latex(value), float(value))
+
+
+def exact_steps(
+    point: Vector, direction: Vector, degrees: float
+) -> tuple[list[list[list[ExactEntry]]], list[list[list[ExactEntry]]]]:
+    """The composite's seven step matrices S1 … S7 and their products P1 … P7, exactly.
+
+    α and β come from c's components (cos α = c3/d, sin α = c2/d with
+    d = √(c2² + c3²); cos β = d, sin β = −c1), so they are exact wherever R is.
+    Each matrix is checked against freerot's own steps.
+
+    Returns
+    -------
+    steps, products : lists of 7 matrices of ExactEntry, 4x4 each
+
+    Raises
+    ------
+    NotExactError
+        As :func:`exact_motion`.
+    """
+    import sympy
+
+    x, y, z = whole_direction(direction)
+    angle = whole_angle(degrees)
+    if not (x or y or z):
+        raise NotExactError("not exact: the direction is zero")
+    u = sympy.Matrix([_short_decimal(value) for value in point])
+    matrices = _composite_matrices(x, y, z, angle, u)
+    products = []
+    product = sympy.eye(4)
+    for matrix in matrices:
+        product = (matrix * product).applyfunc(sympy.expand)
+        products.append(product)
+    numeric = fr.decompose(fr.Axis(point, direction), float(degrees), "composite", degrees=True)
+    for matrix, step in zip(matrices, numeric.steps, strict=True):
+        if not np.allclose(np.array(matrix.evalf(), dtype=float), step.matrix, atol=1e-9):
+            raise NotExactError(f"not exact: step {step.name!r} is not the one written out")
+    return [_entries(matrix) for matrix in matrices], [_entries(p) for p in products]
+
+
+def _composite_matrices(x: int, y: int, z: int, angle: int, u: Any) -> list[Any]:
+    """T(−u), Rx(α), Ry(β), Rz(θ), Ry(−β), Rx(−α), T(u) of §2, in sympy."""
+    import sympy
+
+    length = sympy.sqrt(x * x + y * y + z * z)
+    c1, c2, c3 = x / length, y / length, z / length
+    d = sympy.sqrt(c2**2 + c3**2)
+    # An axis along X needs no turn about X: that step is the identity.
+    cos_a, sin_a = (c3 / d, c2 / d) if d != 0 else (sympy.Integer(1), sympy.Integer(0))
+    cos_b, sin_b = d, -c1
+    theta = sympy.Rational(angle, 180) * sympy.pi
+    cos_t, sin_t = sympy.cos(theta), sympy.sin(theta)
+
+    def block(rotation: Any) -> Any:
+        matrix = sympy.eye(4)
+        matrix[:3, :3] = rotation
+        return matrix
+
+    def shift(offset: Any) -> Any:
+        matrix = sympy.eye(4)
+        matrix[:3, 3] = offset
+        return matrix
+
+    def about_x(cos: Any, sin: Any) -> Any:
+        return block(sympy.Matrix([[1, 0, 0], [0, cos, -sin], [0, sin, cos]]))
+
+    def about_y(cos: Any, sin: Any) -> Any:
+        return block(sympy.Matrix([[cos, 0, sin], [0, 1, 0], [-sin, 0, cos]]))
+
+    turn = block(sympy.Matrix([[cos_t, -sin_t, 0], [sin_t, cos_t, 0], [0, 0, 1]]))
+    return [
+        shift(-u),
+        about_x(cos_a, sin_a),
+        about_y(cos_b, sin_b),
+        turn,
+        about_y(cos_b, -sin_b),
+        about_x(cos_a, -sin_a),
+        shift(u),
+    ]
+
+
+def _entries(matrix: Any) -> list[list[ExactEntry]]:
+    import sympy
+
+    return [
+        [_entry(sympy.expand(matrix[i, j])) for j in range(matrix.cols)] for i in range(matrix.rows)
+    ]

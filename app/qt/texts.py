@@ -189,6 +189,14 @@ CORE_STRINGS = (
         "freerot",
         "Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.",
     ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5",
+    ),
+    QT_TRANSLATE_NOOP("freerot", "not exact: θ = %1° is not a multiple of %2°"),
+    QT_TRANSLATE_NOOP(
+        "freerot", "not exact: u has %1, not a number of at most %2 decimals within ±%3"
+    ),
     QT_TRANSLATE_NOOP("freerot", "R and M are exact."),
     QT_TRANSLATE_NOOP(
         "freerot",

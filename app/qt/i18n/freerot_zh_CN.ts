@@ -1565,6 +1565,41 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepsPanel</name>
     <message>
+        <location filename="../widgets/steps_panel.py" line="180"/>
+        <source>Exact values (√3/2, 1/3)</source>
+        <translation>精确值（√3/2、1/3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="183"/>
+        <source>Where c is whole numbers and θ a multiple of 15°, the composite&apos;s steps and their products show their entries exactly, once a step has run</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，复合变换的各步及其乘积在该步完成后以精确值显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="265"/>
+        <source>Exact values are for the composite&apos;s steps.</source>
+        <translation>精确值只用于复合变换的各步。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="268"/>
+        <source>Exact values once the step has run.</source>
+        <translation>该步完成后显示精确值。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="279"/>
+        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
+        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="282"/>
+        <source>Decimals: %1.</source>
+        <translation>以小数显示：%1。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="291"/>
+        <source>The entries are exact.</source>
+        <translation>各元素均为精确值。</translation>
+    </message>
+    <message>
         <location filename="../widgets/steps_panel.py" line="34"/>
         <source>Composite: 7 steps (§2)</source>
         <translation>复合变换：7 步（§2）</translation>
@@ -2241,6 +2276,21 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../texts.py" line="190"/>
         <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
         <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="205"/>
+        <source>not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5</source>
+        <translation>无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="208"/>
+        <source>not exact: θ = %1° is not a multiple of %2°</source>
+        <translation>无精确值：θ = %1° 不是 %2° 的倍数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="210"/>
+        <source>not exact: u has %1, not a number of at most %2 decimals within ±%3</source>
+        <translation>无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数</translation>
     </message>
     <message>
         <location filename="../texts.py" line="193"/>

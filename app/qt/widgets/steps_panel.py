@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QSignalBlocker, Qt
 from PySide6.QtWidgets import (
+    QCheckBox,
     QComboBox,
     QHBoxLayout,
     QLabel,
@@ -20,6 +21,7 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import palette
+from app.core.exact import ExactEntry, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
@@ -33,7 +35,7 @@ from app.qt.controls.common import (
 )
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
-from app.qt.i18n import tr_args
+from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.qt.texts import step_explanation, step_name
 
@@ -81,6 +83,12 @@ def step_title(index: int, step: fr.Step) -> str:
     if step.degenerate:
         title += QCoreApplication.translate("StepsPanel", "  — identity")
     return title
+
+
+#: How many lessons' exact steps the panel keeps.
+EXACT_CACHE = 64
+#: The seven exact step matrices and their seven products.
+ExactSteps = tuple[list[list[list[ExactEntry]]], list[list[list[ExactEntry]]]]
 
 
 class StepsPanel(QWidget):
@@ -170,7 +178,22 @@ class StepsPanel(QWidget):
         self.check = QLabel()
         self.check.setWordWrap(True)
         layout.addWidget(self.check)
+        self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
+        self.exact.setToolTip(
+            self.tr(
+                "Where c is whole numbers and θ a multiple of 15°, the composite's steps "
+                "and their products show their entries exactly, once a step has run"
+            )
+        )
+        self.exact.toggled.connect(lambda _: self._on_lesson_change(self.state.lesson))
+        layout.addWidget(self.exact)
+        self.exact_note = QLabel()
+        self.exact_note.setWordWrap(True)
+        self.exact_note.hide()
+        layout.addWidget(self.exact_note)
         layout.addStretch(1)
+        #: Exact steps found, by (point, direction, angle): sympy takes milliseconds each.
+        self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
 
         self._listed: tuple[object, ...] = ()
         player.playing_changed.connect(self._on_playing_changed)
@@ -243,6 +266,7 @@ class StepsPanel(QWidget):
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
+            self._show_exact(lesson)
             return
         step = decomposition.steps[lesson.step - 1]
         k = lesson.step
@@ -294,6 +318,40 @@ class StepsPanel(QWidget):
         else:
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
+        self._show_exact(lesson)
+
+    def _show_exact(self, lesson: Lesson) -> None:
+        """The step's and the product's entries exactly, where asked for and they have them."""
+        self.exact_note.setVisible(self.exact.isChecked())
+        if not self.exact.isChecked():
+            return
+        if lesson.method != "composite":
+            self.exact_note.setText(self.tr("Exact values are for the composite's steps."))
+            return
+        if lesson.step > 0 and lesson.fraction != 1.0:
+            self.exact_note.setText(self.tr("Exact values once the step has run."))
+            return
+        key = (lesson.point, lesson.direction, lesson.angle)
+        try:
+            if key not in self._exact_found:
+                if len(self._exact_found) > EXACT_CACHE:
+                    self._exact_found.clear()
+                self._exact_found[key] = exact_steps(lesson.point, lesson.direction, lesson.angle)
+        except ImportError:
+            self.exact.setChecked(False)
+            self.exact.setEnabled(False)
+            self.exact.setToolTip(self.tr("Exact values need sympy: pip install 'freerot[exact]'"))
+            return
+        except NotExactError as error:
+            self.exact_note.setText(tr_args(self.tr("Decimals: %1."), library_text(str(error))))
+            return
+        steps, products = self._exact_found[key]
+        k = lesson.step
+        if k > 0:
+            self.step_matrix.set_texts([[entry.display for entry in row] for row in steps[k - 1]])
+        product = products[k - 1] if k > 0 else products[-1]
+        self.product_matrix.set_texts([[entry.display for entry in row] for row in product])
+        self.exact_note.setText(self.tr("The entries are exact."))
 
     def _name_matrices(self, step: str, product: str) -> None:
         """Call the matrices by the heading's names, S3 and P3, when the step changes."""

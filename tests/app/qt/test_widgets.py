@@ -626,3 +626,25 @@ def test_matrix_panel_shows_exact_entries_where_there_are_some(qtbot, state):
     qtbot.waitUntil(lambda: panel.rotation.text_at(0, 0) == "0.8660")
     assert not panel.exact_note.isVisible()
     assert panel.matrix.cells[0][3].width() == narrow, "the column narrows back"
+
+
+def test_steps_panel_shows_the_composites_steps_exactly(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    panel.show()
+    state.set_axis((0, 0, 0), (1, 1, 1))
+    state.set_angle(60.0)
+    state.set_method("composite")
+    panel.exact.setChecked(True)
+    state.set_step(3)
+    # Step 3 turns about Y by β, cos β = √(2/3): written √6/3, not 0.8165.
+    qtbot.waitUntil(lambda: panel.step_matrix.text_at(0, 0) == "√6/3")
+    assert panel.step_matrix.text_at(0, 2) == "−√3/3"
+    assert panel.exact_note.text() == "The entries are exact."
+    state.set_step(7)
+    qtbot.waitUntil(lambda: panel.product_matrix.text_at(0, 0) == "2/3")
+    assert [panel.product_matrix.text_at(0, j) for j in range(4)] == ["2/3", "−1/3", "2/3", "0"]
+    state.set_angle(37.0)
+    qtbot.waitUntil(lambda: "θ = 37° is not a multiple of 15°" in panel.exact_note.text())
+    assert panel.product_matrix.text_at(0, 3) == "0.0000"
+    panel.exact.setChecked(False)
+    assert not panel.exact_note.isVisible()
