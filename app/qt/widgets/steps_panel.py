@@ -191,6 +191,8 @@ class StepsPanel(QWidget):
         self.exact_note.setWordWrap(True)
         self.exact_note.hide()
         layout.addWidget(self.exact_note)
+        #: Presentation mode's: the current step and its matrices only.
+        self.compact = False
         layout.addStretch(1)
         #: Exact steps found, by (point, direction, angle): sympy takes milliseconds each.
         self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
@@ -201,8 +203,10 @@ class StepsPanel(QWidget):
 
     def set_compact(self, compact: bool) -> None:
         """Only the current step and its matrices, as in presentation mode, or everything."""
-        for widget in (self.method_row, self.list, self.buttons):
+        for widget in (self.method_row, self.list, self.buttons, self.exact):
             widget.setVisible(not compact)
+        self.compact = compact
+        self.exact_note.setVisible(not compact and self.exact.isChecked())
 
     def play_or_stop(self) -> None:
         """Play every step from the start, or stop a play-through."""
@@ -322,7 +326,7 @@ class StepsPanel(QWidget):
 
     def _show_exact(self, lesson: Lesson) -> None:
         """The step's and the product's entries exactly, where asked for and they have them."""
-        self.exact_note.setVisible(self.exact.isChecked())
+        self.exact_note.setVisible(self.exact.isChecked() and not self.compact)
         if not self.exact.isChecked():
             return
         if lesson.method != "composite":
