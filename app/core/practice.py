@@ -26,8 +26,11 @@ from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
 
-#: How close an answer must be: entries of R to ±0.005, angles to ±0.5°.
-ENTRY_TOLERANCE = 0.005
+#: The decimals an entry of R is asked to, and how close it must be: half a unit in the
+#: third decimal, so that 0.866 is right for √3/2 = 0.86603 and 0.87 is not.
+ENTRY_DECIMALS = 4
+ENTRY_TOLERANCE = 0.0005
+#: How close an angle must be, in degrees.
 ANGLE_TOLERANCE = 0.5
 
 KINDS = ("matrix", "angles")
@@ -92,11 +95,13 @@ class Exercise:
         if self.kind == "angles":
             return (
                 f"For {axis}, find the composite's angles: α, the turn about X that brings the "
-                "axis into the XZ plane, and β, the turn about Y that then brings it onto +Z."
+                "axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. "
+                f"Give them in degrees: each is right within ±{ANGLE_TOLERANCE:g}°."
             )
         return (
             f"Rotate by θ = {self.angle:g}° about {axis}. Make c unit length, then give "
-            "the nine entries of R."
+            f"the nine entries of R to {ENTRY_DECIMALS} decimals, or exactly: each is right "
+            f"within ±{ENTRY_TOLERANCE:g}."
         )
 
 
@@ -161,14 +166,98 @@ _SYMBOLS = {
 #: Superscripts, replaced before NFKC would turn ``3²`` into ``32``.
 _POWERS = {"²": "**2", "³": "**3"}
 _VULGAR = re.compile("[\u00bc-\u00be\u2150-\u215e]")
-_NUMBER = r"(?:\d+(?:\.\d*)?|\.\d+)"
 _DECIMAL_COMMA = re.compile(r"(?<=\d),(?=\d)")
+
+#: The longest answer read, in characters as typed: a formula for one entry is far shorter,
+#: and the cap comes before any other work so that a pasted page is refused at once.
+ANSWER_LIMIT = 100
 
 #: What the fields say about what may be typed.
 INPUT_HELP = (
-    "sin, cos and tan take radians, as in cos(pi/6); write ° for degrees, as in cos(30°). "
-    "pi and π are both known."
+    "sin, cos and tan take radians, as in cos(pi/6); write ° or deg for degrees, as in "
+    "cos(30°) or cos(30deg). pi and π are both known."
 )
+
+
+def _number_end(text: str, start: int) -> int:
+    """Where the number that starts at ``start`` ends (``start`` itself if none does).
+
+    A number is digits with an optional point and more digits, or a point and digits.
+    """
+    end = start
+    while end < len(text) and text[end].isdecimal():
+        end += 1
+    if end < len(text) and text[end] == "." and (end > start or _is_digit(text, end + 1)):
+        end += 1
+        while end < len(text) and text[end].isdecimal():
+            end += 1
+    return end
+
+
+def _is_digit(text: str, index: int) -> bool:
+    return index < len(text) and text[index].isdecimal()
+
+
+def _after_spaces(text: str, index: int) -> int:
+    while index < len(text) and text[index].isspace():
+        index += 1
+    return index
+
+
+def _degree_sign_end(text: str, index: int) -> int:
+    """Where a degree sign at ``index``, ``°`` or ``deg`` (not ``degree``), ends; else ``index``."""
+    if text.startswith("°", index):
+        return index + 1
+    end = index + 3
+    if text.startswith("deg", index) and not (end < len(text) and text[end].isalnum()):
+        return end
+    return index
+
+
+def _degrees_and_roots(text: str) -> str:
+    """``30°`` and ``30deg`` as ``(30*°)``, ``(…)°`` as ``(…)*°`` and ``√3`` as ``sqrt(3)``.
+
+    One scan from left to right, each character looked at a bounded number
+    of times: regular expressions for the same work backtracked over a long
+    run of digits, in time that grew with its square.
+    """
+    pieces = []
+    index = 0
+    while index < len(text):
+        character = text[index]
+        end = _number_end(text, index)
+        if end > index:
+            degree = _after_spaces(text, end)
+            sign_end = _degree_sign_end(text, degree)
+            if sign_end > degree:
+                pieces.append(f"({text[index:end]}*{_DEGREE})")
+                index = sign_end
+            else:
+                pieces.append(text[index:end])
+                index = end
+            continue
+        # Only ")" and "√" look past the spaces after them (a number does above), so a
+        # run of spaces is looked over once ahead and once in passing.
+        after = _after_spaces(text, index + 1) if character in ")√" else index + 1
+        if character == ")" and _degree_sign_end(text, after) > after:
+            pieces.append(f")*{_DEGREE}")
+            index = _degree_sign_end(text, after)
+        elif character == "√":
+            if pieces and pieces[-1][-1:].isdecimal() or pieces[-1:] == [")"]:
+                pieces.append("*")  # 2√3, as a teacher writes it, is 2·√3
+            root_end = _number_end(text, after)
+            degree = _after_spaces(text, root_end)
+            if root_end > after and _degree_sign_end(text, degree) == degree:
+                # √3 is sqrt(3); √30° is left to the number, as sqrt(30°).
+                pieces.append(f"sqrt({text[after:root_end]})")
+                index = root_end
+            else:
+                pieces.append("sqrt")
+                index += 1
+        else:
+            pieces.append(character)
+            index += 1
+    return "".join(pieces)
 
 
 def normalised(text: str, degrees: bool = False) -> str:
@@ -182,6 +271,7 @@ def normalised(text: str, degrees: bool = False) -> str:
     Parameters
     ----------
     text : str
+        At most :data:`ANSWER_LIMIT` characters, which :func:`parse_number` checks first.
     degrees : bool
         Whether the answer itself is in degrees, so that a final ``°`` is its unit.
     """
@@ -195,10 +285,9 @@ def normalised(text: str, degrees: bool = False) -> str:
         text = _DECIMAL_COMMA.sub(".", text)
     if degrees and text.endswith("°"):
         text = text[:-1].rstrip()
-    text = re.sub(rf"({_NUMBER})\s*°", rf"(\1*{_DEGREE})", text)
-    text = re.sub(r"\)\s*°", f")*{_DEGREE}", text)
-    text = re.sub(rf"√\s*({_NUMBER})", r"sqrt(\1)", text).replace("√", "sqrt")
-    return text
+    elif degrees and text.endswith("deg"):
+        text = text[:-3].rstrip()
+    return _degrees_and_roots(text)
 
 
 def parse_number(
@@ -225,12 +314,16 @@ def parse_number(
     ValueError
         Naming the entry and quoting at most 80 characters of what was typed.
     """
-    cleaned = normalised(text, degrees)
+    typed = text.strip()
+    if len(typed) > ANSWER_LIMIT:
+        raise ValueError(
+            f"{name}: expected a number of at most {ANSWER_LIMIT} characters, "
+            f"got {len(typed)} characters"
+        )
+    cleaned = normalised(typed, degrees)
     if not cleaned:
         raise ValueError(f"{name}: expected a number, got nothing")
-    expected = f"{name}: expected a number such as {examples}, got {printable(repr(text.strip()))}"
-    if len(cleaned) > 100:
-        raise ValueError(expected)
+    expected = f"{name}: expected a number such as {examples}, got {printable(repr(typed))}"
     try:
         tree = ast.parse(cleaned, mode="eval")
         value = _evaluate(tree.body)
@@ -264,6 +357,56 @@ def _evaluate(node: ast.expr) -> float:
     ):
         return _FUNCTIONS[node.func.id](_evaluate(node.args[0]))
     raise ValueError("not a number")
+
+
+def degrees_meant(text: str) -> tuple[float, str] | None:
+    """What ``text`` is worth if each sine, cosine or tangent of a bare number meant degrees.
+
+    ``cos(30)`` is the cosine of 30 radians; a student who typed it most often
+    meant 30°.
+
+    Returns
+    -------
+    value, first : (float, str) or None
+        The value so read and the first such number as typed, such as ``"30"``;
+        None when the text has no trigonometric function of a bare number, or
+        is not an answer at all.
+    """
+    typed = text.strip()
+    if len(typed) > ANSWER_LIMIT:
+        return None
+    try:
+        tree = ast.parse(normalised(typed), mode="eval")
+    except SyntaxError:
+        return None
+    bare = []
+    for node in ast.walk(tree):
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Name)
+            and node.func.id in ("sin", "cos", "tan")
+            and len(node.args) == 1
+            and _is_bare_number(node.args[0])
+        ):
+            bare.append(ast.unparse(node.args[0]))
+            node.args = [ast.BinOp(node.args[0], ast.Mult(), ast.Name(_DEGREE, ast.Load()))]
+    if not bare:
+        return None
+    try:
+        value = _evaluate(tree.body)
+    except (ValueError, TypeError, ZeroDivisionError, OverflowError):
+        return None
+    return (value, bare[0]) if math.isfinite(value) else None
+
+
+def _is_bare_number(node: ast.expr) -> bool:
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, (ast.USub, ast.UAdd)):
+        node = node.operand
+    return (
+        isinstance(node, ast.Constant)
+        and isinstance(node.value, (int, float))
+        and not isinstance(node.value, bool)
+    )
 
 
 @dataclass(frozen=True)
@@ -324,7 +467,14 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
                 continue
             hint = ""
             rank_one, rest = terms[i, j]
-            if i != j and _close(given, rank_one - rest, ENTRY_TOLERANCE):
+            meant = degrees_meant(texts[i][j])
+            if meant is not None and _close(meant[0], answer[i, j], ENTRY_TOLERANCE):
+                number = meant[1]
+                hint = (
+                    f" Did you mean {number}°? sin, cos and tan read {number} as radians; "
+                    f"type {number}° or {number}deg."
+                )
+            elif i != j and _close(given, rank_one - rest, ENTRY_TOLERANCE):
                 # R's transpose differs from R just in the sign of the sine terms.
                 hint = f" The sign of the sin θ term is flipped: that is r{j + 1}{i + 1}'s value."
             elif _close(given, unnormalised[i, j], ENTRY_TOLERANCE):

@@ -14,6 +14,7 @@ import numpy as np
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 
 import freerot as fr
+from app.core.formatting import number
 from app.core.lesson import Lesson
 from app.io import models
 from app.qt.i18n import library_text, tr_args
@@ -22,7 +23,7 @@ from app.qt.i18n import library_text, tr_args
 LIBRARY_STRINGS = (
     QT_TRANSLATE_NOOP(
         "freerot",
-        "sin, cos and tan take radians, as in cos(pi/%1); write ° for degrees, as in cos(%2°). pi and π are both known.",
+        "sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.",
     ),
     QT_TRANSLATE_NOOP(
         "freerot", "No motion at all: the identity. Every point stays; any line is an axis."
@@ -178,11 +179,33 @@ CORE_STRINGS = (
     QT_TRANSLATE_NOOP("freerot", "given"),
     QT_TRANSLATE_NOOP(
         "freerot",
-        "Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R.",
+        "Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.",
     ),
     QT_TRANSLATE_NOOP(
         "freerot",
-        "For the axis through the origin along (%1, %2, %3), find the composite's angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z.",
+        "For the axis through the origin along (%1, %2, %3), find the composite's angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5",
+    ),
+    QT_TRANSLATE_NOOP("freerot", "not exact: θ = %1° is not a multiple of %2°"),
+    QT_TRANSLATE_NOOP(
+        "freerot", "not exact: u has %1, not a number of at most %2 decimals within ±%3"
+    ),
+    QT_TRANSLATE_NOOP("freerot", "R and M are exact."),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.",
+    ),
+    QT_TRANSLATE_NOOP("freerot", "R and M: not exact: θ = %1° is not a multiple of %2°."),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.",
     ),
     QT_TRANSLATE_NOOP("freerot", "Score: no exercise answered yet."),
     QT_TRANSLATE_NOOP("freerot", "Score: %1 of %2 solved, %3 at the first check."),
@@ -195,6 +218,11 @@ CORE_STRINGS = (
 #: A practice verdict: which entry, where it comes from, and a hint.
 VERDICT = re.compile(
     r"^(?P<name>\S+) is not right: it comes from (?P<formula>.+?)\.(?P<hint> .*)?$"
+)
+#: An answer refused for its length before it is read.
+TOO_LONG = re.compile(
+    r"^(?P<name>\S+): expected a number of at most (?P<limit>\d+) characters, "
+    r"got (?P<length>\d+) characters$"
 )
 #: An answer that is not a number.
 NOT_A_NUMBER = re.compile(
@@ -213,6 +241,16 @@ def verdict_text(message: str) -> str:
         )
         hint = (found["hint"] or "").strip()
         return text + (" " + library_text(hint) if hint else "")
+    found = TOO_LONG.match(message)
+    if found is not None:
+        return tr_args(
+            QCoreApplication.translate(
+                "Practice", "%1: expected a number of at most %2 characters, got %3 characters"
+            ),
+            found["name"],
+            found["limit"],
+            found["length"],
+        )
     found = NOT_A_NUMBER.match(message)
     if found is not None:
         return tr_args(
@@ -260,8 +298,7 @@ def caption_text(lesson: Lesson) -> str:
         library_text(step.name),
     )
     if step.angle is not None:
-        degrees = np.degrees(step.angle) + 0.0
-        text += f" ({degrees:.1f}°)"
+        text += f" ({number(float(np.degrees(step.angle)), 1)}°)"
     return text.replace("-", "−")
 
 

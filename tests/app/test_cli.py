@@ -258,3 +258,84 @@ def test_a_window_that_cannot_open_leaves_the_collector_on(monkeypatch, capsys):
     assert main([]) == 2
     assert "not JSON" in capsys.readouterr().err
     assert gc.isenabled()
+
+
+def _printed_numbers(text):
+    return [float(token) for token in re.findall(r"-?\d+\.\d+(?:e-?\d+)?|-?\d+e-?\d+", text)]
+
+
+@pytest.mark.parametrize("format", ["text", "latex", "numpy"])
+def test_rounding_residue_is_printed_as_zero(capsys, format):
+    # R for (1, 1, 1) and 120° permutes the axes: its entries are 0 and 1, and
+    # the arithmetic leaves 2.2e-16 where a 0 belongs.
+    computed = fr.matrix_from_axis_angle((1, 1, 1), 120, degrees=True)
+    assert 0 < np.min(np.abs(computed[computed != 0])) < 1e-12, "the case has residue"
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "1,1,1", "--angle", "120", "--format", format
+    )
+    assert status == 0
+    values = _printed_numbers(out.split("\n", 1)[1])
+    assert values and all(v == 0 or abs(v) >= 1e-12 for v in values)
+    assert "-0.0" not in out and "e-1" not in out
+
+
+def test_rounding_residue_of_t_is_measured_against_u(capsys):
+    # u on the axis through the origin: t = u − R·u is zero, left as about 1e-10 by
+    # arithmetic at u's size.
+    status, out, _ = run(
+        capsys, "matrix", "--point", "1e6,1e6,1e6", "--direction", "1,1,1", "--angle", "40"
+    )
+    assert status == 0
+    assert out.rstrip().endswith("(0.0, 0.0, 0.0)")
+
+
+def test_steps_text_shows_no_negative_zero_and_no_residue(capsys):
+    status, out, _ = run(
+        capsys, "steps", "--direction", "1,1,1", "--angle", "120", "--precision", "17"
+    )
+    assert status == 0
+    values = _printed_numbers(out)
+    assert all(v == 0 or abs(v) >= 1e-12 for v in values)
+    assert not re.search(r"-0\.0+(?!\d*[1-9])", out)
+
+
+def _latex_entries(out, name="R"):
+    body = out.split(f"{name} = \\begin{{pmatrix}}\n", 1)[1].split("\n\\end{pmatrix}", 1)[0]
+    return [cell.strip() for row in body.split("\\\\") for cell in row.split("&")]
+
+
+def test_exact_latex_entries_for_a_permutation_and_for_30_degrees(capsys):
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "1,1,1", "--angle", "120", "--format", "latex", "--exact"
+    )
+    assert status == 0
+    assert _latex_entries(out) == ["0", "0", "1", "1", "0", "0", "0", "1", "0"]
+    assert "exact entries" in out.splitlines()[0]
+    status, out, _ = run(
+        capsys, "matrix", "--direction", "0,0,1", "--angle", "30", "--format", "latex", "--exact"
+    )
+    assert status == 0
+    assert _latex_entries(out)[:2] == ["\\frac{\\sqrt{3}}{2}", "-\\frac{1}{2}"]
+    status, out, _ = run(capsys, "matrix", "--direction", "1,1,0", "--angle", "45", "--exact")
+    assert status == 0 and "(2 + √2)/4  (2 - √2)/4   1/2" in out
+
+
+def test_a_rotation_with_no_exact_form_falls_back_to_decimals_with_a_note(capsys):
+    status, out, _ = run(
+        capsys,
+        "matrix",
+        *("--direction", "0.3,0.1,2", "--angle", "30", "--format", "latex", "--exact"),
+    )
+    assert status == 0
+    note = out.splitlines()[1]
+    assert note == (
+        "% Not exact: the direction (0.3, 0.1, 2) is not made of whole numbers from −12 to 12; "
+        "the entries are decimals."
+    )
+    assert all(re.fullmatch(r"-?\d\.\d{6}", cell) for cell in _latex_entries(out))
+    status, out, _ = run(capsys, "matrix", "--direction", "0,0,1", "--angle", "37", "--exact")
+    assert status == 0 and "Not exact: θ = 37° is not a multiple of 15°" in out
+    status, _, err = run(
+        capsys, "matrix", "--direction", "0,0,1", "--angle", "30", "--format", "json", "--exact"
+    )
+    assert status == 2 and "--exact: expected --format text or latex, got json" in err

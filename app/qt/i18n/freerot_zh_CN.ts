@@ -1036,6 +1036,21 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixPanel</name>
     <message>
+        <location filename="../widgets/matrix_panel.py" line="127"/>
+        <source>Exact values (√3/2, 1/3)</source>
+        <translation>精确值（√3/2、1/3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="130"/>
+        <source>Where c is whole numbers and θ a multiple of 15°, R and M show their entries exactly</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，R 和 M 的元素以精确值显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/matrix_panel.py" line="335"/>
+        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
+        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
+    </message>
+    <message>
         <location filename="../widgets/matrix_panel.py" line="44"/>
         <source>Gimbal lock: Y = ±90°, so only Z ∓ X is defined; X is set to 0.</source>
         <translation>万向节锁：Y = ±90°，只有 Z ∓ X 有定义；X 取 0。</translation>
@@ -1373,6 +1388,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>%1: expected a number such as %2, got %3</source>
         <translation>%1：应输入一个数，例如 %2，实际输入为 %3</translation>
     </message>
+    <message>
+        <location filename="../texts.py" line="224"/>
+        <source>%1: expected a number of at most %2 characters, got %3 characters</source>
+        <translation>%1：应输入不超过 %2 个字符的数，实际输入了 %3 个字符</translation>
+    </message>
 </context>
 <context>
     <name>PracticePanel</name>
@@ -1463,14 +1483,29 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="213"/>
-        <source>Each entry is right within ±%1. Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
-        <translation>每个元素误差在 ±%1 以内即为正确。可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
+        <location filename="../widgets/practice_panel.py" line="190"/>
+        <source>Type ° into the answer field; deg does the same</source>
+        <translation>在答案框中输入 °；输入 deg 效果相同</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="219"/>
-        <source>Each angle is right within ±%1°.</source>
-        <translation>每个角度误差在 ±%1° 以内即为正确。</translation>
+        <location filename="../widgets/practice_panel.py" line="193"/>
+        <source>Degree sign</source>
+        <translation>度数符号</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="194"/>
+        <source>Types ° at the cursor of the answer field last used</source>
+        <translation>在最近使用的答案框的光标处输入 °</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="198"/>
+        <source>types °, as in cos(30°)</source>
+        <translation>输入 °，例如 cos(30°)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="246"/>
+        <source>Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
+        <translation>可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
         <location filename="../widgets/practice_panel.py" line="263"/>
@@ -1529,6 +1564,41 @@ fingers curling the way the object turns.&lt;/li&gt;
 </context>
 <context>
     <name>StepsPanel</name>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="180"/>
+        <source>Exact values (√3/2, 1/3)</source>
+        <translation>精确值（√3/2、1/3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="183"/>
+        <source>Where c is whole numbers and θ a multiple of 15°, the composite&apos;s steps and their products show their entries exactly, once a step has run</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，复合变换的各步及其乘积在该步完成后以精确值显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="265"/>
+        <source>Exact values are for the composite&apos;s steps.</source>
+        <translation>精确值只用于复合变换的各步。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="268"/>
+        <source>Exact values once the step has run.</source>
+        <translation>该步完成后显示精确值。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="279"/>
+        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
+        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="282"/>
+        <source>Decimals: %1.</source>
+        <translation>以小数显示：%1。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="291"/>
+        <source>The entries are exact.</source>
+        <translation>各元素均为精确值。</translation>
+    </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="34"/>
         <source>Composite: 7 steps (§2)</source>
@@ -1872,9 +1942,9 @@ fingers curling the way the object turns.&lt;/li&gt;
     <name>freerot</name>
     <message>
         <location filename="../texts.py" line="23"/>
-        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° for degrees, as in cos(%2°). pi and π are both known.</source>
+        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.</source>
         <extracomment>The library&apos;s step names, explanations and errata, by their English text.</extracomment>
-        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 °，例如 cos(%2°)。pi 和 π 都可以使用。</translation>
+        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 ° 或 deg，例如 cos(%2°) 或 cos(%3deg)。pi 和 π 都可以使用。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="27"/>
@@ -2199,13 +2269,53 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../texts.py" line="179"/>
-        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R.</source>
-        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素。</translation>
+        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.</source>
+        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素，保留 %5 位小数或写出精确值：每个元素误差在 ±%6 以内即为正确。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="183"/>
-        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z.</source>
-        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。</translation>
+        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.</source>
+        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。以度为单位作答：每个角误差在 ±%4° 以内即为正确。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="190"/>
+        <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
+        <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="205"/>
+        <source>not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5</source>
+        <translation>无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="208"/>
+        <source>not exact: θ = %1° is not a multiple of %2°</source>
+        <translation>无精确值：θ = %1° 不是 %2° 的倍数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="210"/>
+        <source>not exact: u has %1, not a number of at most %2 decimals within ±%3</source>
+        <translation>无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="193"/>
+        <source>R and M are exact.</source>
+        <translation>R 和 M 均为精确值。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="195"/>
+        <source>R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.</source>
+        <translation>R 和 M：无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="198"/>
+        <source>R and M: not exact: θ = %1° is not a multiple of %2°.</source>
+        <translation>R 和 M：无精确值：θ = %1° 不是 %2° 的倍数。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="200"/>
+        <source>R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.</source>
+        <translation>R 为精确值。M：无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数。</translation>
     </message>
     <message>
         <location filename="../texts.py" line="187"/>

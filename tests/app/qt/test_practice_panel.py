@@ -1,5 +1,6 @@
 """The practice panel shows what a student typed as text, never as markup."""
 
+from PySide6.QtCore import Qt
 from PySide6.QtGui import QTextDocument
 
 from app.core.practice import INPUT_HELP, Exercise, PracticeSession
@@ -37,3 +38,59 @@ def test_the_panel_says_that_the_functions_take_radians(qtbot, state):
             field.setText(text)
     panel.check()
     assert "All right" in panel.feedback.text()
+
+
+def test_a_40000_character_answer_is_refused_by_its_length(qtbot, state, monkeypatch):
+    from app.core import practice
+
+    read = practice.normalised
+
+    def short_only(text, *rest):
+        assert len(text) <= 100, "an answer was read before its length was checked"
+        return read(text, *rest)
+
+    monkeypatch.setattr(practice, "normalised", short_only)
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    panel.pose(Exercise((0, 0, 1), 30.0))
+    pasted = "1" * 40_000
+    field = panel.entries[0][0]
+    field.setText(pasted)
+    kept = len(field.text())
+    # Cut to a short line that Qt lays out at once (32 767 characters took 100 ms a field),
+    # yet longer than an answer is read, so that it is refused, not read cut.
+    assert 100 < kept <= 400
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    expected = f"r11: expected a number of at most 100 characters, got {kept} characters"
+    assert expected in shown(field.toolTip())
+    assert expected in shown(panel.feedback.text())
+    panel.pose(Exercise((1, 1, 1), 30.0, "angles"))
+    panel.alpha.setText(pasted)
+    panel.check()
+    assert "α: expected a number of at most 100 characters" in shown(panel.alpha.toolTip())
+
+
+def test_the_degree_button_types_into_the_field_in_use_and_a_radian_slip_is_hinted(
+    qtbot, state, activate
+):
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    panel.show()
+    activate(panel)
+    panel.pose(Exercise((0, 0, 1), 30.0))
+    assert "within ±0.0005" in panel.statement.text()
+    field = panel.entries[1][0]
+    field.setFocus()
+    qtbot.waitUntil(field.hasFocus)
+    qtbot.keyClicks(field, "sin(30")
+    qtbot.mouseClick(panel.degree_button, Qt.MouseButton.LeftButton)
+    qtbot.keyClicks(field, ")")
+    assert field.text() == "sin(30°)" and field.hasFocus()
+    panel.entries[0][0].setText("cos(30)")
+    panel.check()
+    assert "Did you mean 30°?" in shown(panel.entries[0][0].toolTip())
+    assert "Did you mean" not in shown(field.toolTip())
+    panel.pose(Exercise((1, 1, 1), 30.0, "angles"))
+    assert not panel.tolerance.isVisible() and "±0.5°" in panel.statement.text()
+    qtbot.mouseClick(panel.degree_button, Qt.MouseButton.LeftButton)
+    assert panel.alpha.text() == "°", "the angle field in use"

@@ -566,3 +566,85 @@ def test_compare_panel_folds_four_methods_a_row_to_two_then_one(qtbot, state):
             for view in panel.matrices.values()
         }
         assert len(columns) == min(across, len(panel.matrices))
+
+
+def test_an_exact_field_too_narrow_for_its_digits_shows_them_rounded(qtbot, activate):
+    from PySide6.QtCore import Qt
+
+    from app.qt.controls.exact import ExactSpinBox
+
+    box = ExactSpinBox()
+    qtbot.addWidget(box)
+    box.setFixedWidth(90)
+    box.show()
+    qtbot.waitExposed(box)
+    value = 0.7071067811865476
+    box.setValue(value)
+    shown = box.text()
+    assert shown != "0.7071067811865476" and float(shown) == pytest.approx(value, abs=1e-4)
+    assert not "0.7071067811865476".startswith(shown), "rounded, not cut"
+    assert box.toolTip() == "0.7071067811865476"
+    box.setValue(-5.551115123125783e-17)
+    assert box.text() in ("−5.55e−17", "−5.6e−17", "−6e−17", "−5.551e−17", "−5.55e−17")
+    box.setValue(value)
+    activate(box)
+    box.setFocus(Qt.FocusReason.TabFocusReason)
+    qtbot.waitUntil(lambda: box.text() == "0.7071067811865476")
+    box.clearFocus()
+    qtbot.waitUntil(lambda: box.text() == shown)
+    assert box.value() == value, "the rounded text shown does not change the value"
+    box.setFixedWidth(300)
+    qtbot.waitUntil(lambda: box.text() == "0.7071067811865476")
+    assert box.toolTip() == ""
+
+
+def test_matrix_panel_shows_exact_entries_where_there_are_some(qtbot, state):
+    panel = MatrixPanel(state)
+    qtbot.addWidget(panel)
+    panel.show()
+
+    def row_of(view, i=0, columns=3):
+        return [view.text_at(i, j) for j in range(columns)]
+
+    state.set_axis((1, 0, 0), (0, 0, 1))
+    state.set_angle(30.0)
+    qtbot.waitUntil(lambda: row_of(panel.rotation) == ["0.8660", "−0.5000", "0.0000"])
+    narrow = panel.matrix.cells[0][3].width()
+    panel.exact.setChecked(True)
+    qtbot.waitUntil(lambda: row_of(panel.rotation) == ["√3/2", "−1/2", "0"])
+    assert panel.matrix.text_at(0, 3) == "(2 − √3)/2" and panel.matrix.text_at(1, 3) == "−1/2"
+    assert panel.matrix.cells[0][3].width() > narrow, "the exact entry is wider"
+    assert panel.exact_note.text() == "R and M are exact."
+    state.set_axis((0, 0, 0), (0.3, 0.1, 2))
+    qtbot.waitUntil(lambda: "(0.3, 0.1, 2) is not made of whole numbers" in panel.exact_note.text())
+    assert panel.rotation.text_at(0, 0) == "0.8690"
+    state.set_axis((0.1234, 0, 0), (0, 0, 1))
+    qtbot.waitUntil(lambda: "M: not exact: u has 0.1234" in panel.exact_note.text())
+    assert panel.rotation.text_at(0, 0) == "√3/2"
+    assert panel.matrix.text_at(0, 0) == "0.8660"
+    panel.exact.setChecked(False)
+    qtbot.waitUntil(lambda: panel.rotation.text_at(0, 0) == "0.8660")
+    assert not panel.exact_note.isVisible()
+    assert panel.matrix.cells[0][3].width() == narrow, "the column narrows back"
+
+
+def test_steps_panel_shows_the_composites_steps_exactly(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    panel.show()
+    state.set_axis((0, 0, 0), (1, 1, 1))
+    state.set_angle(60.0)
+    state.set_method("composite")
+    panel.exact.setChecked(True)
+    state.set_step(3)
+    # Step 3 turns about Y by β, cos β = √(2/3): written √6/3, not 0.8165.
+    qtbot.waitUntil(lambda: panel.step_matrix.text_at(0, 0) == "√6/3")
+    assert panel.step_matrix.text_at(0, 2) == "−√3/3"
+    assert panel.exact_note.text() == "The entries are exact."
+    state.set_step(7)
+    qtbot.waitUntil(lambda: panel.product_matrix.text_at(0, 0) == "2/3")
+    assert [panel.product_matrix.text_at(0, j) for j in range(4)] == ["2/3", "−1/3", "2/3", "0"]
+    state.set_angle(37.0)
+    qtbot.waitUntil(lambda: "θ = 37° is not a multiple of 15°" in panel.exact_note.text())
+    assert panel.product_matrix.text_at(0, 3) == "0.0000"
+    panel.exact.setChecked(False)
+    assert not panel.exact_note.isVisible()
