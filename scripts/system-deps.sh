@@ -15,7 +15,7 @@ packages=(
     libxcb-image0 libxcb-keysyms1 libxcb-randr0 libxcb-render-util0 libxcb-render0
     libxcb-shape0 libxcb-shm0 libxcb-sync1 libxcb-xfixes0 libxcb-xinerama0 libxcb-xkb1
     libxrender1 libxext6 libxi6 libsm6 libice6 libdbus-1-3 libfontconfig1 libglib2.0-0
-    fonts-dejavu-core fonts-wqy-microhei openbox x11-utils
+    fonts-dejavu-core fonts-wqy-microhei openbox x11-utils xdotool
     chromium
     desktop-file-utils appstream
 )

@@ -55,9 +55,21 @@ def is_tab_stop(widget: QWidget, window: QWidget) -> bool:
     if isinstance(widget, QTabBar) and widget.parentWidget() is window:
         return False
     dock = enclosing_dock(widget)
-    # A dock's content can be covered whole by its children, which leaves it no visible
-    # region of its own; the dock keeps its title's, unless it is behind another's tab.
-    return dock is None or on_screen(dock)
+    return dock is None or in_front(dock, window)
+
+
+def in_front(dock: QDockWidget, window: QWidget) -> bool:
+    """Whether ``dock`` is shown, and not behind another dock's tab.
+
+    A dock behind a tab is covered whole by the one in front, in the same place. Its
+    visible region cannot tell: a dock whose title bar is an empty widget (the axis and
+    angle bar in the compact layout) is covered whole by its own content, and its region
+    is empty as well. What the window has at the dock's centre can: the dock in front.
+    """
+    if not dock.isVisible() or dock.isFloating() or dock.width() == 0 or dock.height() == 0:
+        return on_screen(dock)
+    found = window.childAt(dock.mapTo(window, dock.rect().center()))
+    return found is not None and (found is dock or dock.isAncestorOf(found))
 
 
 class FocusCycle(FocusKeyFilter):

@@ -1,0 +1,132 @@
+"""The window as ``freerot`` opens it, answering questions about itself on stdin.
+
+Run by :mod:`tests.app.qt.desktop_session` on its own X screen under openbox,
+while the keys and clicks come from ``xdotool`` as a user's would::
+
+    python -m tests.app.qt.desktop_driver SETTINGS.ini
+
+Each line read is a question; each answer is one line of JSON on stdout:
+
+``report``
+    Where the focus is, the lesson's u, c, θ and step, whether presentation is on,
+    and how many colours the scene shows on the screen now.
+``where NAME``
+    The centre of a named control on the screen (``u.x``, ``c.z``, ``theta``), to click.
+``shot PATH``
+    The whole screen saved as a PNG at ``PATH``.
+"""
+
+import json
+import sys
+
+from PySide6.QtCore import QSettings, QSocketNotifier, QTimer
+from PySide6.QtGui import QGuiApplication
+from PySide6.QtWidgets import QApplication, QMenu, QWidget
+
+from app.qt.focus_cycle import enclosing_dock
+from app.qt.state import RotationState
+from app.qt.window import MainWindow, collect_after_start, prepare_application
+
+
+def controls(window: MainWindow) -> dict[str, QWidget]:
+    """The lesson's fields by the names a lesson speaks of."""
+    named: dict[str, QWidget] = {}
+    for letter, vector in (("u", window.axis_editor.point), ("c", window.axis_editor.direction)):
+        for axis, box in zip("xyz", vector.boxes, strict=True):
+            named[f"{letter}.{axis}"] = box
+    named["theta"] = window.angle_control.spin
+    named["play"] = window.angle_control.play
+    return named
+
+
+def describe(window: MainWindow, widget: QWidget | None) -> str:
+    """A name for the focus widget: a lesson's field, or its class and its dock's title."""
+    if widget is None:
+        return "none"
+    for name, control in controls(window).items():
+        if widget is control or control.isAncestorOf(widget):
+            return name
+    if widget is window.plotter or window.plotter.isAncestorOf(widget):
+        return "scene"
+    dock = enclosing_dock(widget)
+    where = dock.objectName().removeprefix("dock_") if dock is not None else "window"
+    label = widget.accessibleName() or getattr(widget, "text", lambda: "")()
+    return f"{where}:{type(widget).__name__}:{label}"
+
+
+def scene_colours(window: MainWindow) -> int:
+    """How many colours the scene's part of the screen shows: one or two when it is blank."""
+    view = window.plotter
+    if not view.isVisible():
+        return 0
+    corner = view.mapToGlobal(view.rect().topLeft())
+    screen = QGuiApplication.primaryScreen()
+    image = screen.grabWindow(0, corner.x(), corner.y(), view.width(), view.height()).toImage()
+    step = max(1, min(image.width(), image.height()) // 60)
+    seen = {
+        image.pixel(x, y)
+        for x in range(0, image.width(), step)
+        for y in range(0, image.height(), step)
+    }
+    return len(seen)
+
+
+def report(window: MainWindow) -> dict[str, object]:
+    """What a test asks of the window after the keys it sent."""
+    lesson = window.state.lesson
+    popup = QApplication.activePopupWidget()
+    return {
+        "focus": describe(window, QApplication.focusWidget()),
+        "u": list(lesson.axis.point),
+        "c": list(lesson.axis.direction),
+        "theta": lesson.angle,
+        "step": lesson.step,
+        "presenting": window.presentation.active,
+        "full_screen": window.isFullScreen(),
+        "active": window.isActiveWindow(),
+        "menu_open": isinstance(popup, QMenu),
+        "scene_colours": scene_colours(window),
+        "playing": window.animator.playing or window.step_player.playing,
+        "size": [window.width(), window.height()],
+    }
+
+
+def answer(window: MainWindow, line: str) -> object:
+    """The answer to one question."""
+    command, _, argument = line.strip().partition(" ")
+    if command == "report":
+        return report(window)
+    if command == "where":
+        widget = controls(window)[argument]
+        centre = widget.mapToGlobal(widget.rect().center())
+        return [centre.x(), centre.y()]
+    if command == "shot":
+        QGuiApplication.primaryScreen().grabWindow(0).save(argument)
+        return argument
+    return {"error": f"expected report, where or shot, got {line!r}"}
+
+
+def main() -> int:
+    """Open the window with the settings file given, and answer until stdin closes."""
+    application = prepare_application()
+    settings = QSettings(sys.argv[1], QSettings.Format.IniFormat)
+    window = MainWindow(RotationState(), settings)
+    window.show()
+    QTimer.singleShot(0, collect_after_start)
+    notifier = QSocketNotifier(sys.stdin.fileno(), QSocketNotifier.Type.Read)
+
+    def on_question() -> None:
+        line = sys.stdin.readline()
+        if not line:
+            notifier.setEnabled(False)
+            # Not quit(): that closes the window, which would ask to save the changed lesson.
+            application.exit(0)
+            return
+        print(json.dumps(answer(window, line)), flush=True)
+
+    notifier.activated.connect(on_question)
+    return application.exec()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
