@@ -2,7 +2,7 @@
 
 The window calls :func:`install` once its menus are built. It gives the
 scene and the status line their accessible names, draws a visible focus ring,
-puts F6 and Shift+F6 in the View menu, gives the menu actions that had no key
+puts F6 and Shift+F6 in View ▸ Panels, gives the menu actions that had no key
 one (:mod:`app.qt.keys`), lets the orbit point be typed, and announces the
 step and the angle as they change.
 """
@@ -45,10 +45,10 @@ class KeyboardAccess(QObject):
         window.status.setAccessibleName(self.tr("Status"))
         self.ring = FocusRing(self)
         self.cycle = FocusCycle(window, window.plotter, list(window.docks.values()))
-        view = window.menus["View"]
-        view.addSeparator()
-        view.addAction(self.cycle.next_action)
-        view.addAction(self.cycle.previous_action)
+        panels = window.menus["Panels"]
+        panels.addSeparator()
+        panels.addAction(self.cycle.next_action)
+        panels.addAction(self.cycle.previous_action)
         for name, key in keys.VIEW_KEYS.items():
             self._key(window, window.view_actions[name], key)
         self._key(window, window.handles_action, keys.HANDLES_KEY)

@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
     QMainWindow,
+    QMenu,
     QMessageBox,
     QScrollArea,
     QVBoxLayout,
@@ -356,63 +357,7 @@ class MainWindow(QMainWindow):
             self.menus["Edit"].addAction(action)
             self.addAction(action)
 
-        view = self.menus["View"]
-        for dock in self.docks.values():
-            view.addAction(dock.toggleViewAction())
-        self._action(
-            "View", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
-        )
-        view.addSeparator()
-        self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
-        view.addMenu(self.theme_menu)
-        self.classic_colours = colours.ClassicColoursAction(
-            self.settings, self.scene.set_palette, self
-        )
-        view.addAction(self.classic_colours)
-        self.language_menu = i18n.LanguageMenu(self.settings, self)
-        view.addMenu(self.language_menu)
-        view.addSeparator()
-        self.view_actions: dict[str, QAction] = {}
-        for name, text in (
-            ("ghost", self.tr("Ghost of the start pose")),
-            ("orbit", self.tr("Orbit circle")),
-            ("frame", self.tr("Frame A triad")),
-            ("world_axes", self.tr("World axes")),
-            ("wrong_ghost", self.tr("Formula (3) as printed: the wrong ghost")),
-        ):
-            action = QAction(text, self, checkable=True)
-            action.toggled.connect(lambda checked, n=name: self.state.set_view(**{n: checked}))
-            view.addAction(action)
-            self.view_actions[name] = action
-        view.addSeparator()
-        self.handles_action = QAction(
-            self.tr("Axis handles (drag u and the tip; Shift snaps)"), self
-        )
-        self.handles_action.setCheckable(True)
-        self.handles_action.setChecked(True)
-        self.handles_action.toggled.connect(self._show_handles)
-        view.addAction(self.handles_action)
-        self._action("View", self.tr("Fit the camera"), self.scene.fit_camera, "F")
-        view_titles = {
-            "axis": self.tr("Look along the axis (down c, from its tip)"),
-            "x": self.tr("Look along X (X towards you)"),
-            "y": self.tr("Look along Y (Y towards you)"),
-            "z": self.tr("Look along Z, from above"),
-            "iso": self.tr("Isometric"),
-        }
-        for name, (text, key) in VIEWS.items():
-            title = view_titles.get(name, text)
-            self._action("View", title, functools.partial(self.look, name), key)
-        self.view_actions["parallel"] = self._action(
-            "View", self.tr("Parallel projection"), lambda on: self.state.set_view(parallel=on), "5"
-        )
-        self.view_actions["parallel"].setCheckable(True)
-        view.addSeparator()
-        self._action("View", self.tr("Presentation"), self.presentation.toggle, "F11")
-        self._action("View", self.tr("Start the presentation"), self.presentation.enter, "F5")
-        self.leave_action = self._action(
-            "View", self.tr("Leave the presentation or the picking"), self._escape, "Esc"
-        )
+        self._build_view_menu()
 
         self._action("Model", self.tr("&Gallery…"), self.show_gallery, "Ctrl+G")
         self.menus["Model"].addSeparator()
@@ -482,6 +427,77 @@ class MainWindow(QMainWindow):
 
         self._action("Help", self.tr("&Conventions"), self.show_conventions, "F1")
         self.show_about = add_about_action(self, self.menus["Help"], lambda: self.renderer)
+
+    def _build_view_menu(self) -> None:
+        """View: the panels and the camera in submenus, so that it fits a 768-pixel screen."""
+        view = self.menus["View"]
+        # Thirty-odd entries stood taller than 768 pixels, and Qt put the last in a second
+        # column: the docks and the camera's views are a submenu each.
+        panels = self.menus["Panels"] = view.addMenu(self.tr("&Panels"))
+        for dock in self.docks.values():
+            panels.addAction(dock.toggleViewAction())
+        panels.addSeparator()
+        self._action(
+            "Panels", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
+        )
+        view.addSeparator()
+        self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
+        view.addMenu(self.theme_menu)
+        self.classic_colours = colours.ClassicColoursAction(
+            self.settings, self.scene.set_palette, self
+        )
+        view.addAction(self.classic_colours)
+        self.language_menu = i18n.LanguageMenu(self.settings, self)
+        view.addMenu(self.language_menu)
+        view.addSeparator()
+        self.view_actions: dict[str, QAction] = {}
+        for name, text in (
+            ("ghost", self.tr("Ghost of the start pose")),
+            ("orbit", self.tr("Orbit circle")),
+            ("frame", self.tr("Frame A triad")),
+            ("world_axes", self.tr("World axes")),
+            ("wrong_ghost", self.tr("Formula (3) as printed: the wrong ghost")),
+        ):
+            action = QAction(text, self, checkable=True)
+            action.toggled.connect(lambda checked, n=name: self.state.set_view(**{n: checked}))
+            view.addAction(action)
+            self.view_actions[name] = action
+        self.handles_action = QAction(
+            self.tr("Axis handles (drag u and the tip; Shift snaps)"), self
+        )
+        self.handles_action.setCheckable(True)
+        self.handles_action.setChecked(True)
+        self.handles_action.toggled.connect(self._show_handles)
+        view.addAction(self.handles_action)
+        view.addSeparator()
+        self._build_camera_menu(view.addMenu(self.tr("&Camera")))
+        view.addSeparator()
+        self._action("View", self.tr("Presentation"), self.presentation.toggle, "F11")
+        self._action("View", self.tr("Start the presentation"), self.presentation.enter, "F5")
+        self.leave_action = self._action(
+            "View", self.tr("Leave the presentation or the picking"), self._escape, "Esc"
+        )
+
+    def _build_camera_menu(self, camera: QMenu) -> None:
+        self.menus["Camera"] = camera
+        self._action("Camera", self.tr("Fit the camera"), self.scene.fit_camera, "F")
+        view_titles = {
+            "axis": self.tr("Look along the axis (down c, from its tip)"),
+            "x": self.tr("Look along X (X towards you)"),
+            "y": self.tr("Look along Y (Y towards you)"),
+            "z": self.tr("Look along Z, from above"),
+            "iso": self.tr("Isometric"),
+        }
+        for name, (text, key) in VIEWS.items():
+            title = view_titles.get(name, text)
+            self._action("Camera", title, functools.partial(self.look, name), key)
+        self.view_actions["parallel"] = self._action(
+            "Camera",
+            self.tr("Parallel projection"),
+            lambda on: self.state.set_view(parallel=on),
+            "5",
+        )
+        self.view_actions["parallel"].setCheckable(True)
 
     # The Beyond dialogs are built when first asked for: at start they would cost 20 ms
     # of the window's build for what most lessons never open.

@@ -1032,6 +1032,14 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>面板(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Camera</source>
+        <translation>相机(&amp;C)</translation>
+    </message>
 </context>
 <context>
     <name>MatrixPanel</name>

@@ -245,7 +245,7 @@ def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_sta
     assert QApplication.focusWidget() is window.plotter
     qtbot.keyClick(window.plotter, Qt.Key.Key_F6, Qt.KeyboardModifier.ShiftModifier)
     assert QApplication.focusWidget() is expected[-1].widget()
-    assert window.access.cycle.next_action in window.menus["View"].actions()
+    assert window.access.cycle.next_action in window.menus["Panels"].actions()
 
     window.docks["matrix"].raise_()
     rotation = window.matrix_panel.rotation

@@ -395,3 +395,36 @@ def test_what_can_wait_comes_after_the_first_frame_is_on_the_screen(qtbot, setti
         window.removeEventFilter(frames)
         window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         window.close()
+
+
+def _one_column_height(menu):
+    """The height ``menu`` needs to show every entry in one column, in pixels."""
+    from PySide6.QtWidgets import QStyle
+
+    menu.ensurePolished()
+    menu.adjustSize()
+    rows = sum(menu.actionGeometry(action).height() for action in menu.actions())
+    style = menu.style()
+    frame = style.pixelMetric(QStyle.PixelMetric.PM_MenuPanelWidth, None, menu)
+    margin = style.pixelMetric(QStyle.PixelMetric.PM_MenuVMargin, None, menu)
+    return rows + 2 * (frame + margin)
+
+
+def test_every_menu_fits_a_768_pixel_screen_in_one_column(window):
+    from PySide6.QtGui import QFont
+    from PySide6.QtWidgets import QApplication, QMenu
+
+    # The app's type is at least 11 points (prepare_application); a menu in it on a
+    # projector of 768 pixels, less the title bar's and the taskbar's rows.
+    font = QFont(QApplication.font())
+    font.setPointSizeF(max(font.pointSizeF(), 11.0))
+    room = 768 - 60
+    menus = [action.menu() for action in window.menuBar().actions()]
+    heights = {}
+    while menus:
+        menu = menus.pop()
+        menu.setFont(font)
+        heights[menu.title()] = _one_column_height(menu)
+        menus.extend(a.menu() for a in menu.actions() if isinstance(a.menu(), QMenu))
+    too_tall = {title: height for title, height in heights.items() if height > room}
+    assert not too_tall, f"taller than {room} px: {too_tall}"
