@@ -56,13 +56,20 @@ class LayoutHold(QObject):
         self._quiet.start()
 
     def release(self) -> None:
-        """Paint again, and draw once."""
+        """Paint again, and draw once: the whole window, and the widget's scene in it."""
         if not self.holding:
             return
         self._quiet.stop()
         self._longest.stop()
         self.widget.removeEventFilter(self)
         self.widget.setUpdatesEnabled(True)
+        # The scene's view is an OpenGL widget, whose picture Qt lays into the window's
+        # when it paints the window. Painted while the view was held (the window manager's
+        # last resize fell inside the hold), the window is laid out without it, and the
+        # view's own repaints do not lay it in again: the scene stayed blank after a
+        # presentation, about one toggle in ten at 1366×768, through renders and keys,
+        # until a menu's closing repainted the window. A repaint of the whole window does.
+        self.widget.window().update()
         self.draw()
 
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name

@@ -82,6 +82,7 @@ def report(window: MainWindow) -> dict[str, object]:
         "theta": lesson.angle,
         "step": lesson.step,
         "presenting": window.presentation.active,
+        "holding": window.presentation.hold.holding,
         "full_screen": window.isFullScreen(),
         "active": window.isActiveWindow(),
         "menu_open": isinstance(popup, QMenu),

@@ -145,9 +145,10 @@ class Desktop:
             state = self.report()
         return state
 
-    def key(self, *keys: str) -> None:
-        """Press and release each key in turn, through the X server as a keyboard would."""
-        subprocess.run(["xdotool", "key", "--delay", "60", *keys], env=self.environment, check=True)
+    def key(self, *keys: str, delay_ms: int = 60) -> None:
+        """Press and release each key in turn, ``delay_ms`` apart, as a keyboard would."""
+        command = ["xdotool", "key", "--delay", str(delay_ms), *keys]
+        subprocess.run(command, env=self.environment, check=True)
 
     def type(self, text: str) -> None:
         """Type ``text`` as a keyboard would."""
