@@ -9,7 +9,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from PySide6.QtCore import QByteArray, Qt, QTimer
+from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer
 from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication, QDockWidget, QMainWindow, QScrollArea, QWidget
 
@@ -34,12 +34,28 @@ MATRIX_HEIGHT = 0.21
 #: The range of type sizes, in points, the panels are fitted within.
 LARGEST_TYPE = 20
 SMALLEST_TYPE = 7
+#: The panels that can be shown large, one at a time, in the order L goes through them.
+LARGE_PANELS = ("steps", "frame", "plane", "errata", "practice", "matrix", "compare")
+#: The large panel's share of the screen's width, and the largest type it is fitted to:
+#: wide enough for a step's 4×4 matrix in 18-point digits at 1024×768.
+LARGE_WIDTH = 0.55
+LARGE_LARGEST_TYPE = 40
+#: The panels shown whole when large, not reduced: the matrix panel with formula (3).
+WHOLE_WHEN_LARGE = ("matrix",)
+#: The least type a large panel is set in; one that would need less scrolls down instead.
+LEGIBLE_TYPE = 18
+#: Points added or taken by Ctrl + and Ctrl −, and the most either way.
+TYPE_STEP = 2
+TYPE_OFFSET_MOST = 20
+#: Where the larger/smaller choice is remembered.
+TYPE_OFFSET_KEY = "presentation/type_offset"
 
 
-def fits_without_scrolling(scroll: QScrollArea) -> bool:
-    """Whether the panel in ``scroll`` shows whole in its viewport."""
+def fits_without_scrolling(scroll: QScrollArea, down: bool = False) -> bool:
+    """Whether the panel in ``scroll`` shows whole in its viewport (or its width, if ``down``)."""
     QApplication.processEvents()
-    return scroll.verticalScrollBar().maximum() == 0 and scroll.horizontalScrollBar().maximum() == 0
+    sideways = scroll.horizontalScrollBar().maximum() == 0
+    return sideways and (down or scroll.verticalScrollBar().maximum() == 0)
 
 
 def panel_style(points: int) -> str:
@@ -55,8 +71,16 @@ def panel_style(points: int) -> str:
     )
 
 
-def fit_type(dock: QDockWidget) -> int:
+def fit_type(dock: QDockWidget, largest: int = LARGEST_TYPE, down: bool = False) -> int:
     """The largest type size at which a dock's panel needs no scroll bar; it is left set.
+
+    Parameters
+    ----------
+    dock : QDockWidget
+    largest : int
+        The largest size tried, in points.
+    down : bool
+        Whether the panel may scroll down, so that only its width must fit.
 
     Returns
     -------
@@ -66,18 +90,28 @@ def fit_type(dock: QDockWidget) -> int:
     scroll = dock.widget()
     panel = panel_of(dock)
     if not isinstance(scroll, QScrollArea) or panel is None:
-        return LARGEST_TYPE
-    low, high = SMALLEST_TYPE, LARGEST_TYPE
+        return largest
+    low, high = SMALLEST_TYPE, largest
     while low < high:
         middle = (low + high + 1) // 2
         panel.setStyleSheet(panel_style(middle))
-        if fits_without_scrolling(scroll):
+        if fits_without_scrolling(scroll, down):
             low = middle
         else:
             high = middle - 1
     panel.setStyleSheet(panel_style(low))
-    fits_without_scrolling(scroll)
+    fits_without_scrolling(scroll, down)
     return low
+
+
+def fit_large(dock: QDockWidget) -> int:
+    """The type for a panel shown large: whole if it can be read so, else scrolling down."""
+    points = fit_type(dock, LARGE_LARGEST_TYPE)
+    if points >= LEGIBLE_TYPE:
+        return points
+    # The errata and Compare are longer than a screen at any type to be read from the
+    # back of the room: they keep a reading size and scroll, rather than shrink to 7 pt.
+    return max(points, fit_type(dock, LEGIBLE_TYPE, down=True))
 
 
 #: How long after leaving the freed memory goes back to the system.
@@ -109,6 +143,8 @@ class Stage:
         The scene's widget, which takes the keys.
     lesson : callable
         The lesson shown now, for the caption.
+    settings : QSettings, optional
+        Where the larger or smaller type chosen with Ctrl + and Ctrl − is remembered.
     """
 
     window: QMainWindow
@@ -117,6 +153,18 @@ class Stage:
     scene: Scene
     view: QWidget
     lesson: Callable[[], Lesson]
+    settings: QSettings | None = None
+
+
+def _saved_offset(settings: QSettings | None) -> int:
+    """The remembered larger or smaller type, in points; 0 if none or unreadable."""
+    if settings is None:
+        return 0
+    try:
+        offset = int(str(settings.value(TYPE_OFFSET_KEY, 0)))
+    except ValueError:
+        return 0
+    return max(-TYPE_OFFSET_MOST, min(TYPE_OFFSET_MOST, offset))
 
 
 def _release_memory() -> None:
@@ -146,6 +194,11 @@ class Presentation:
     panels, reduced to the current step and R and M. Space plays, ← and →
     turn by 1°, Page Up and Page Down move between steps, Esc leaves.
 
+    Any one panel can be shown large instead (:meth:`show_large`; L and Shift+L go
+    through them): it takes over half the screen, in type up to 40 pt, or scrolls
+    down at 18 pt if it is longer than the screen. Ctrl + and Ctrl − make the type
+    larger or smaller, and the choice is remembered.
+
     Parameters
     ----------
     stage : Stage
@@ -162,6 +215,44 @@ class Presentation:
         #: The scene is drawn once the window has settled, not at each size on the way.
         self.hold = LayoutHold(stage.view, stage.scene.plotter.render)
         self._titles: dict[str, QWidget] = {}
+        #: The panel shown large, one of :data:`LARGE_PANELS`; None shows the steps and R.
+        self.large: str | None = None
+        #: Points added to the fitted type by Ctrl + and taken by Ctrl −.
+        self.type_offset = _saved_offset(stage.settings)
+        self._styled: set[str] = set()
+        self._fitting = False
+        self._fit_again = False
+        #: The large panels stood one part under another, and how each stood before.
+        self._unstack: dict[str, bool] = {}
+
+    def shown(self) -> tuple[str, ...]:
+        """The docks a presentation shows now: the large panel, or the steps and R."""
+        return (self.large,) if self.large is not None else SHOWN_DOCKS
+
+    def show_large(self, name: str | None) -> None:
+        """Show one panel large (None: the steps and R again), now if presenting, else next."""
+        if name is not None and name not in LARGE_PANELS:
+            raise ValueError(f"large panel: expected one of {LARGE_PANELS} or None, got {name!r}")
+        self.large = name
+        if self.active:
+            self.hold.hold()
+            self._arrange()
+            QTimer.singleShot(0, self._refresh)
+
+    def cycle_large(self, step: int) -> str | None:
+        """Show the next (step 1) or previous (step −1) panel large; returns its name."""
+        order: list[str | None] = [None, *LARGE_PANELS]
+        self.show_large(order[(order.index(self.large) + step) % len(order)])
+        return self.large
+
+    def change_type(self, step: int) -> None:
+        """Make the panels' type larger (step 1) or smaller (step −1), and remember it."""
+        offset = self.type_offset + step * TYPE_STEP
+        self.type_offset = max(-TYPE_OFFSET_MOST, min(TYPE_OFFSET_MOST, offset))
+        if self.stage.settings is not None:
+            self.stage.settings.setValue(TYPE_OFFSET_KEY, self.type_offset)
+        if self.active:
+            self._refresh()
 
     def toggle(self) -> None:
         """Enter or leave presentation mode."""
@@ -180,30 +271,65 @@ class Presentation:
         self.type_sizes = {}
         self._layout = window.saveState()
         self._was_maximized = window.isMaximized()
-        for name, dock in stage.docks.items():
-            dock.setVisible(name in SHOWN_DOCKS)
-        for view in stage.compact:
-            view.set_compact(True)
-        # Only the docks that stay take the style: restyling every hidden panel as well
-        # cost most of a toggle's time, and memory that Qt's style caches kept.
-        self._style_docks()
         window.menuBar().hide()
         window.statusBar().hide()
         stage.scene.set_presentation(True)
         stage.scene.captions = True
-        # The steps beside the scene, R and M beneath it, in the compact layout as well.
-        window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, stage.docks["steps"])
-        window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, stage.docks["matrix"])
-        for name in SHOWN_DOCKS:
-            stage.docks[name].show()
-            stage.docks[name].raise_()
-            # The panels say what they are; their title bars would only take the scene's room.
-            stage.docks[name].setTitleBarWidget(self._bare_title(name))
+        self._arrange()
         window.showFullScreen()
         self._size_docks()
         stage.view.setFocus()
         # The caption and the type follow the screen, whose size is known once full screen.
         QTimer.singleShot(150, self._refresh)
+
+    def _arrange(self) -> None:
+        """Show only the docks presented now, in their places, styled."""
+        stage, window = self.stage, self.stage.window
+        shown = self.shown()
+        whole = panel_of(stage.docks[self.large]) if self.large in WHOLE_WHEN_LARGE else None
+        for view in stage.compact:
+            view.set_compact(view is not whole)  # type: ignore[comparison-overlap]
+        for name, dock in stage.docks.items():
+            dock.setVisible(name in shown)
+        self._unstyle(self._styled - set(shown))
+        # Only the docks that stay take the style: restyling every hidden panel as well
+        # cost most of a toggle's time, and memory that Qt's style caches kept.
+        self._style_docks()
+        right = Qt.DockWidgetArea.RightDockWidgetArea
+        if self.large is None:
+            # The steps beside the scene, R and M beneath it, in the compact layout as well.
+            window.addDockWidget(right, stage.docks["steps"])
+            window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, stage.docks["matrix"])
+        else:
+            window.addDockWidget(right, stage.docks[self.large])
+            self._stack(self.large)
+        for name in shown:
+            stage.docks[name].show()
+            stage.docks[name].raise_()
+            # The panels say what they are; their title bars would only take the scene's room.
+            stage.docks[name].setTitleBarWidget(self._bare_title(name))
+        self._size_docks()
+
+    def _stack(self, name: str) -> None:
+        # R beside M, and Compare's methods side by side, are too wide for large type.
+        panel = panel_of(self.stage.docks[name])
+        if panel is not None and hasattr(panel, "set_stacked") and name not in self._unstack:
+            self._unstack[name] = bool(getattr(panel, "stacked", False))
+            panel.set_stacked(True)
+
+    def _unstyle(self, names: set[str]) -> None:
+        for name in names:
+            if name in self._unstack:
+                panel_of(self.stage.docks[name]).set_stacked(self._unstack.pop(name))  # type: ignore[union-attr]
+            dock = self.stage.docks[name]
+            # A palette with nothing set inherits the window's again.
+            dock.setPalette(QPalette())
+            dock.setAutoFillBackground(False)
+            dock.setTitleBarWidget(None)  # type: ignore[arg-type]
+            panel = panel_of(dock)
+            if panel is not None:
+                panel.setStyleSheet("")
+        self._styled -= names
 
     def _bare_title(self, name: str) -> QWidget:
         # One empty title bar per dock, kept: a dock does not delete the title bar it is
@@ -218,7 +344,8 @@ class Presentation:
         # and then none again kept 3-8 MiB of Qt's memory per 40 toggles, where a panel's
         # did not.
         ink, paper = (QColor(colour) for colour in INK_AND_PAPER[is_dark()])
-        for name in SHOWN_DOCKS:
+        for name in self.shown():
+            self._styled.add(name)
             dock = self.stage.docks[name]
             palette = QPalette(dock.palette())
             for role in (QPalette.ColorRole.WindowText, QPalette.ColorRole.Text):
@@ -234,6 +361,12 @@ class Presentation:
     def _size_docks(self) -> None:
         stage, window = self.stage, self.stage.window
         screen = window.screen().geometry()
+        if self.large is not None:
+            large = stage.docks[self.large]
+            window.resizeDocks(
+                [large], [round(LARGE_WIDTH * screen.width())], Qt.Orientation.Horizontal
+            )
+            return
         window.resizeDocks(
             [stage.docks["steps"]],
             [round(STEPS_WIDTH * screen.width())],
@@ -259,18 +392,42 @@ class Presentation:
                 window.showFullScreen()
             QTimer.singleShot(100, lambda: self._refresh(tries + 1))
             return
+        if self._fitting:
+            # Fitting hands the event loop the keys (L, Ctrl +) that ask for a new fit.
+            self._fit_again = True
+            return
+        self._fitting = True
+        try:
+            self._fit()
+        finally:
+            self._fitting = False
+        if self._fit_again:
+            self._fit_again = False
+            QTimer.singleShot(0, self._refresh)
+
+    def _fit(self) -> None:
+        stage = self.stage
         self._size_docks()
-        steps = fit_type(stage.docks["steps"])
-        # R and M take the largest type that fits their share of the height, to be read
-        # from the back of the room. The strip keeps its share: shrunk to what the type
-        # needs, it would resize the scene once more at every toggle, and each size of the
-        # OpenGL view's buffers is memory held for a while (an extra resize doubled the
+        # Each panel takes the largest type that fits its share of the screen, to be read
+        # from the back of the room. R and M's strip keeps its share: shrunk to what the
+        # type needs, it would resize the scene once more at every toggle, and each size of
+        # the OpenGL view's buffers is memory held for a while (an extra resize doubled the
         # resident size's growth over 40 toggles).
-        matrix = fit_type(stage.docks["matrix"])
+        if self.large is None:
+            sizes = {name: fit_type(stage.docks[name]) for name in SHOWN_DOCKS}
+        else:
+            sizes = {self.large: fit_large(stage.docks[self.large])}
+        if self.type_offset:
+            for name, points in sizes.items():
+                sizes[name] = max(SMALLEST_TYPE, points + self.type_offset)
+                panel = panel_of(stage.docks[name])
+                if panel is not None:
+                    panel.setStyleSheet(panel_style(sizes[name]))
         stage.scene.refresh_caption(stage.lesson())
         if not self.hold.holding:  # else the hold's end draws it
             stage.scene.plotter.render()
-        self.type_sizes = {"steps": steps, "matrix": matrix}
+        if self.active:
+            self.type_sizes = sizes
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
@@ -284,15 +441,7 @@ class Presentation:
         stage, window = self.stage, self.stage.window
         self.active = False
         self.hold.hold()
-        for name in SHOWN_DOCKS:
-            dock = stage.docks[name]
-            # A palette with nothing set inherits the window's again.
-            dock.setPalette(QPalette())
-            dock.setAutoFillBackground(False)
-            dock.setTitleBarWidget(None)  # type: ignore[arg-type]
-            panel = panel_of(dock)
-            if panel is not None:
-                panel.setStyleSheet("")
+        self._unstyle(set(self._styled))
         window.menuBar().show()
         window.statusBar().show()
         for view in stage.compact:

@@ -54,7 +54,7 @@ from app.qt.keys import KeyboardFocus
 from app.qt.layout import LayoutPolicy
 from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
-from app.qt.presentation import Presentation, Stage
+from app.qt.presentation import LARGE_PANELS, Presentation, Stage
 from app.qt.probe import ProbePoint
 from app.qt.settle import QUIET_MS
 from app.qt.state import RotationState
@@ -249,6 +249,7 @@ class MainWindow(QMainWindow):
                 scene=self.scene,
                 view=self.plotter,
                 lesson=lambda: self.state.lesson,
+                settings=self.settings,
             )
         )
         self.status = ElidedLabel()
@@ -477,6 +478,40 @@ class MainWindow(QMainWindow):
         self.leave_action = self._action(
             "View", self.tr("Leave the presentation or the picking"), self._escape, "Esc"
         )
+        self._build_presented_menu(view.addMenu(self.tr("Presented &panel")))
+
+    def _build_presented_menu(self, menu: QMenu) -> None:
+        """View ▸ Presented panel: which panel a presentation shows large, and its type."""
+        self.menus["Presented"] = menu
+        group = QActionGroup(self)
+        self.large_actions: dict[str | None, QAction] = {}
+        choices: list[tuple[str | None, str]] = [(None, self.tr("Steps and matrix"))]
+        choices += [(name, self.docks[name].windowTitle()) for name in LARGE_PANELS]
+        for name, title in choices:
+            action = QAction(title, self, checkable=True)
+            action.triggered.connect(functools.partial(self.presentation.show_large, name))
+            group.addAction(action)
+            menu.addAction(action)
+            self.large_actions[name] = action
+        self.large_actions[None].setChecked(True)
+        menu.addSeparator()
+        for text, step, key in (
+            (self.tr("Next panel large"), 1, "L"),
+            (self.tr("Previous panel large"), -1, "Shift+L"),
+        ):
+            self._action("Presented", text, functools.partial(self._cycle_large, step), key)
+        menu.addSeparator()
+        larger = self._action(
+            "Presented", self.tr("Larger type"), lambda: self.presentation.change_type(1)
+        )
+        larger.setShortcuts([QKeySequence("Ctrl++"), QKeySequence("Ctrl+=")])
+        smaller = self._action(
+            "Presented", self.tr("Smaller type"), lambda: self.presentation.change_type(-1)
+        )
+        smaller.setShortcuts([QKeySequence("Ctrl+-")])
+
+    def _cycle_large(self, step: int) -> None:
+        self.large_actions[self.presentation.cycle_large(step)].setChecked(True)
 
     def _build_camera_menu(self, camera: QMenu) -> None:
         self.menus["Camera"] = camera

@@ -1040,6 +1040,30 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>&amp;Camera</source>
         <translation>相机(&amp;C)</translation>
     </message>
+    <message>
+        <source>Presented &amp;panel</source>
+        <translation>演示面板(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Steps and matrix</source>
+        <translation>步骤与矩阵</translation>
+    </message>
+    <message>
+        <source>Next panel large</source>
+        <translation>下一个放大面板</translation>
+    </message>
+    <message>
+        <source>Previous panel large</source>
+        <translation>上一个放大面板</translation>
+    </message>
+    <message>
+        <source>Larger type</source>
+        <translation>放大字号</translation>
+    </message>
+    <message>
+        <source>Smaller type</source>
+        <translation>缩小字号</translation>
+    </message>
 </context>
 <context>
     <name>MatrixPanel</name>

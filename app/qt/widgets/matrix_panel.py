@@ -75,6 +75,8 @@ class MatrixPanel(QWidget):
         self.state = state
         outer = QBoxLayout(QBoxLayout.Direction.LeftToRight, self)
         self.outer = outer
+        #: Whether the parts stand one under another (:meth:`set_stacked`).
+        self.stacked = False
 
         # R above M, or side by side in presentation mode, where height is short.
         self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
@@ -186,6 +188,7 @@ class MatrixPanel(QWidget):
 
     def set_stacked(self, stacked: bool) -> None:
         """The numbers, formula (3) and the readouts one under another, for a narrow side dock."""
+        self.stacked = stacked
         self.outer.setDirection(
             QBoxLayout.Direction.TopToBottom if stacked else QBoxLayout.Direction.LeftToRight
         )

@@ -145,3 +145,28 @@ def test_presentation_entered_as_the_window_first_shows_is_laid_out_as_one_enter
             window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
             window.close()
     assert laid_out[0] == laid_out[1]
+
+
+def test_the_presented_panel_menu_chooses_the_large_panel_and_the_type_is_remembered(
+    qtbot, settings
+):
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+
+    offsets = []
+    for _ in range(2):
+        window = MainWindow(RotationState(Lesson()), settings)
+        try:
+            offsets.append(window.presentation.type_offset)
+            window.large_actions["errata"].trigger()
+            assert window.presentation.shown() == ("errata",)
+            window.large_actions[None].trigger()
+            assert window.presentation.shown() == ("steps", "matrix")
+            window.presentation.change_type(1)
+        finally:
+            window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+            window.close()
+    assert offsets == [0, 2]

@@ -1,4 +1,4 @@
-"""The hold on the scene's painting while presentation is entered and left, on a real desktop.
+"""Presentation entered and left, and its panels shown large, on a real desktop.
 
 The scene's view is an OpenGL widget laid into the window's picture when the window
 is painted. A window painted while the view was held was laid out without the
@@ -41,3 +41,31 @@ def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
         desktop.key("Left")
         state = desktop.wait_for(lambda state, a=angle: state["theta"] == a, "a turn back")
         assert state["scene_colours"] > 2, f"the scene is blank after presentation {round_ + 1}"
+
+
+def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_back(desktop):
+    # A test of presentation.py driven as a teacher does; it shares this file's desktops.
+    from app.qt.presentation import LARGE_PANELS, LEGIBLE_TYPE
+
+    desktop.key("F11")
+    for step in (1, 2, 3):
+        desktop.key("Next")
+        desktop.wait_for(lambda state, s=step: state["step"] == s and not state["playing"])
+    for name in LARGE_PANELS:
+        desktop.key("l")
+        state = desktop.wait_for(
+            lambda state, n=name: (
+                state["large"] == n and list(state["type_sizes"]) == [n] and not state["holding"]
+            ),
+            f"{name} large",
+        )
+        assert state["type_sizes"][name] >= LEGIBLE_TYPE - 2, state["type_sizes"]
+        if name == "steps":
+            # S₃ and P₃, which were 8 pixels high beside the scene.
+            assert state["step_digit_points"] >= LEGIBLE_TYPE, state
+            desktop.key("ctrl+plus")
+            desktop.wait_for(lambda state: state["type_offset"] == 2, "Ctrl + to take")
+    desktop.key("l")
+    desktop.wait_for(lambda state: state["large"] is None and len(state["type_sizes"]) == 2)
+    desktop.key("Escape")
+    desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
