@@ -256,7 +256,23 @@ class MainWindow(QMainWindow):
         self.statusBar().addPermanentWidget(self.status, 1)
         self.status_updates = ShownUpdates(self.status, state, self._show_status)
         self._build_menus()
-        self.access = keyboard_access.install(self)
+        self.access = keyboard_access.install(
+            keyboard_access.Parts(
+                window=self,
+                scene=self.plotter,
+                status=self.status,
+                docks=self.docks,
+                panels_menu=self.menus["Panels"],
+                model_menu=self.menus["Model"],
+                view_actions=self.view_actions,
+                handles_action=self.handles_action,
+                classic_colours=self.classic_colours,
+                state=self.state,
+                players=(self.animator.playing_changed, self.step_player.playing_changed),
+                ask_orbit_point=self.axis_editor.ask_orbit_point,
+            )
+        )
+        self.axis_editor.orbit_of = self.probe_point.orbit
         self._restore_settings()
 
         state.changed.connect(self._on_lesson_change)

@@ -76,7 +76,7 @@ class Desktop:
         }
         self.environment.pop("WAYLAND_DISPLAY", None)
         try:
-            self._start(["openbox"], quiet=True)
+            self._manager_log = folder / "openbox.log"
             self._wait_for_manager()
             self.window = self._start(
                 [sys.executable, "-m", "tests.app.qt.desktop_driver", str(folder / "settings.ini")]
@@ -106,7 +106,16 @@ class Desktop:
         # The window must be mapped after the manager runs and says what it supports,
         # which Qt reads once, when it connects; else it stays unmanaged.
         deadline = time.monotonic() + PATIENCE
+        manager: subprocess.Popen[str] | None = None
         while time.monotonic() < deadline:
+            if manager is None or manager.poll() is not None:
+                # An openbox that ended at once (its display not yet taking clients) is
+                # started again.
+                with open(self._manager_log, "a") as log:
+                    manager = subprocess.Popen(
+                        ["openbox"], env=self.environment, stdout=log, stderr=log, text=True
+                    )
+                self._processes.append(manager)
             supported = subprocess.run(
                 ["xprop", "-root", "_NET_SUPPORTED"],
                 env=self.environment,
@@ -116,7 +125,7 @@ class Desktop:
             if "_NET_WM_STATE_FULLSCREEN" in supported:
                 return
             time.sleep(0.1)
-        raise RuntimeError("openbox did not start")
+        raise RuntimeError(f"openbox did not start: {self._manager_log.read_text()[-2000:]}")
 
     def ask(self, question: str) -> object:
         """Ask the window a question (see :mod:`tests.app.qt.desktop_driver`)."""
