@@ -140,6 +140,11 @@ class _Resized(QObject):
         """Call ``then()`` once the window has not been resized for a while."""
         self._timer.start()
 
+    @property
+    def waiting(self) -> bool:
+        """Whether ``then()`` is still to come after the last resize."""
+        return self._timer.isActive()
+
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
         """Start (or restart) the wait on a resize of the window."""
         if event.type() == QEvent.Type.Resize:
@@ -317,6 +322,11 @@ class LayoutPolicy:
         self._sized_for = (width, height)
         for name, asked in self._asked.items():
             window.resizeDocks([docks[name]], [asked], vertical)
+
+    @property
+    def resizing(self) -> bool:
+        """Whether the window was resized a moment ago and its tab titles are still to fit."""
+        return self._resized.waiting
 
     @property
     def settling(self) -> bool:

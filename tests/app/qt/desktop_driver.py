@@ -83,6 +83,8 @@ def report(window: MainWindow) -> dict[str, object]:
         "step": lesson.step,
         "presenting": window.presentation.active,
         "holding": window.presentation.hold.holding,
+        # The docks sized again and the tab titles fitted after the window's last resize.
+        "layout_busy": window.layout_policy.settling or window.layout_policy.resizing,
         "large": window.presentation.large,
         "type_sizes": window.presentation.type_sizes,
         "type_offset": window.presentation.type_offset,

@@ -31,8 +31,15 @@ def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
         desktop.key("F11", "Next", "Next", "Next", delay_ms=250)
         desktop.key("ctrl+z", "ctrl+z", "Escape")
         desktop.wait_for(
-            lambda state: not (state["presenting"] or state["playing"] or state["holding"]),
-            "the window back and drawn",
+            lambda state: (
+                not (
+                    state["presenting"]
+                    or state["playing"]
+                    or state["holding"]
+                    or state["layout_busy"]
+                )
+            ),
+            "the window back, laid out and drawn",
         )
         # A turn of 1° and back, which draws the scene twice more and did not bring it back.
         angle = desktop.report()["theta"]
