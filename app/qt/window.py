@@ -28,6 +28,7 @@ from PySide6.QtWidgets import (
     QApplication,
     QDockWidget,
     QMainWindow,
+    QMenu,
     QMessageBox,
     QScrollArea,
     QVBoxLayout,
@@ -53,7 +54,7 @@ from app.qt.keys import KeyboardFocus
 from app.qt.layout import LayoutPolicy
 from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
-from app.qt.presentation import Presentation, Stage
+from app.qt.presentation import LARGE_PANELS, Presentation, Stage
 from app.qt.probe import ProbePoint
 from app.qt.settle import QUIET_MS
 from app.qt.state import RotationState
@@ -248,13 +249,30 @@ class MainWindow(QMainWindow):
                 scene=self.scene,
                 view=self.plotter,
                 lesson=lambda: self.state.lesson,
+                settings=self.settings,
             )
         )
         self.status = ElidedLabel()
         self.statusBar().addPermanentWidget(self.status, 1)
         self.status_updates = ShownUpdates(self.status, state, self._show_status)
         self._build_menus()
-        self.access = keyboard_access.install(self)
+        self.access = keyboard_access.install(
+            keyboard_access.Parts(
+                window=self,
+                scene=self.plotter,
+                status=self.status,
+                docks=self.docks,
+                panels_menu=self.menus["Panels"],
+                model_menu=self.menus["Model"],
+                view_actions=self.view_actions,
+                handles_action=self.handles_action,
+                classic_colours=self.classic_colours,
+                state=self.state,
+                players=(self.animator.playing_changed, self.step_player.playing_changed),
+                ask_orbit_point=self.axis_editor.ask_orbit_point,
+            )
+        )
+        self.axis_editor.orbit_of = self.probe_point.orbit
         self._restore_settings()
 
         state.changed.connect(self._on_lesson_change)
@@ -356,63 +374,7 @@ class MainWindow(QMainWindow):
             self.menus["Edit"].addAction(action)
             self.addAction(action)
 
-        view = self.menus["View"]
-        for dock in self.docks.values():
-            view.addAction(dock.toggleViewAction())
-        self._action(
-            "View", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
-        )
-        view.addSeparator()
-        self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
-        view.addMenu(self.theme_menu)
-        self.classic_colours = colours.ClassicColoursAction(
-            self.settings, self.scene.set_palette, self
-        )
-        view.addAction(self.classic_colours)
-        self.language_menu = i18n.LanguageMenu(self.settings, self)
-        view.addMenu(self.language_menu)
-        view.addSeparator()
-        self.view_actions: dict[str, QAction] = {}
-        for name, text in (
-            ("ghost", self.tr("Ghost of the start pose")),
-            ("orbit", self.tr("Orbit circle")),
-            ("frame", self.tr("Frame A triad")),
-            ("world_axes", self.tr("World axes")),
-            ("wrong_ghost", self.tr("Formula (3) as printed: the wrong ghost")),
-        ):
-            action = QAction(text, self, checkable=True)
-            action.toggled.connect(lambda checked, n=name: self.state.set_view(**{n: checked}))
-            view.addAction(action)
-            self.view_actions[name] = action
-        view.addSeparator()
-        self.handles_action = QAction(
-            self.tr("Axis handles (drag u and the tip; Shift snaps)"), self
-        )
-        self.handles_action.setCheckable(True)
-        self.handles_action.setChecked(True)
-        self.handles_action.toggled.connect(self._show_handles)
-        view.addAction(self.handles_action)
-        self._action("View", self.tr("Fit the camera"), self.scene.fit_camera, "F")
-        view_titles = {
-            "axis": self.tr("Look along the axis (down c, from its tip)"),
-            "x": self.tr("Look along X (X towards you)"),
-            "y": self.tr("Look along Y (Y towards you)"),
-            "z": self.tr("Look along Z, from above"),
-            "iso": self.tr("Isometric"),
-        }
-        for name, (text, key) in VIEWS.items():
-            title = view_titles.get(name, text)
-            self._action("View", title, functools.partial(self.look, name), key)
-        self.view_actions["parallel"] = self._action(
-            "View", self.tr("Parallel projection"), lambda on: self.state.set_view(parallel=on), "5"
-        )
-        self.view_actions["parallel"].setCheckable(True)
-        view.addSeparator()
-        self._action("View", self.tr("Presentation"), self.presentation.toggle, "F11")
-        self._action("View", self.tr("Start the presentation"), self.presentation.enter, "F5")
-        self.leave_action = self._action(
-            "View", self.tr("Leave the presentation or the picking"), self._escape, "Esc"
-        )
+        self._build_view_menu()
 
         self._action("Model", self.tr("&Gallery…"), self.show_gallery, "Ctrl+G")
         self.menus["Model"].addSeparator()
@@ -482,6 +444,111 @@ class MainWindow(QMainWindow):
 
         self._action("Help", self.tr("&Conventions"), self.show_conventions, "F1")
         self.show_about = add_about_action(self, self.menus["Help"], lambda: self.renderer)
+
+    def _build_view_menu(self) -> None:
+        """View: the panels and the camera in submenus, so that it fits a 768-pixel screen."""
+        view = self.menus["View"]
+        # Thirty-odd entries stood taller than 768 pixels, and Qt put the last in a second
+        # column: the docks and the camera's views are a submenu each.
+        panels = self.menus["Panels"] = view.addMenu(self.tr("&Panels"))
+        for dock in self.docks.values():
+            panels.addAction(dock.toggleViewAction())
+        panels.addSeparator()
+        self._action(
+            "Panels", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
+        )
+        view.addSeparator()
+        self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
+        view.addMenu(self.theme_menu)
+        self.classic_colours = colours.ClassicColoursAction(
+            self.settings, self.scene.set_palette, self
+        )
+        view.addAction(self.classic_colours)
+        self.language_menu = i18n.LanguageMenu(self.settings, self)
+        view.addMenu(self.language_menu)
+        view.addSeparator()
+        self.view_actions: dict[str, QAction] = {}
+        for name, text in (
+            ("ghost", self.tr("Ghost of the start pose")),
+            ("orbit", self.tr("Orbit circle")),
+            ("frame", self.tr("Frame A triad")),
+            ("world_axes", self.tr("World axes")),
+            ("wrong_ghost", self.tr("Formula (3) as printed: the wrong ghost")),
+        ):
+            action = QAction(text, self, checkable=True)
+            action.toggled.connect(lambda checked, n=name: self.state.set_view(**{n: checked}))
+            view.addAction(action)
+            self.view_actions[name] = action
+        self.handles_action = QAction(
+            self.tr("Axis handles (drag u and the tip; Shift snaps)"), self
+        )
+        self.handles_action.setCheckable(True)
+        self.handles_action.setChecked(True)
+        self.handles_action.toggled.connect(self._show_handles)
+        view.addAction(self.handles_action)
+        view.addSeparator()
+        self._build_camera_menu(view.addMenu(self.tr("&Camera")))
+        view.addSeparator()
+        self._action("View", self.tr("Presentation"), self.presentation.toggle, "F11")
+        self._action("View", self.tr("Start the presentation"), self.presentation.enter, "F5")
+        self.leave_action = self._action(
+            "View", self.tr("Leave the presentation or the picking"), self._escape, "Esc"
+        )
+        self._build_presented_menu(view.addMenu(self.tr("Presented &panel")))
+
+    def _build_presented_menu(self, menu: QMenu) -> None:
+        """View ▸ Presented panel: which panel a presentation shows large, and its type."""
+        self.menus["Presented"] = menu
+        group = QActionGroup(self)
+        self.large_actions: dict[str | None, QAction] = {}
+        choices: list[tuple[str | None, str]] = [(None, self.tr("Steps and matrix"))]
+        choices += [(name, self.docks[name].windowTitle()) for name in LARGE_PANELS]
+        for name, title in choices:
+            action = QAction(title, self, checkable=True)
+            action.triggered.connect(functools.partial(self.presentation.show_large, name))
+            group.addAction(action)
+            menu.addAction(action)
+            self.large_actions[name] = action
+        self.large_actions[None].setChecked(True)
+        menu.addSeparator()
+        for text, step, key in (
+            (self.tr("Next panel large"), 1, "L"),
+            (self.tr("Previous panel large"), -1, "Shift+L"),
+        ):
+            self._action("Presented", text, functools.partial(self._cycle_large, step), key)
+        menu.addSeparator()
+        larger = self._action(
+            "Presented", self.tr("Larger type"), lambda: self.presentation.change_type(1)
+        )
+        larger.setShortcuts([QKeySequence("Ctrl++"), QKeySequence("Ctrl+=")])
+        smaller = self._action(
+            "Presented", self.tr("Smaller type"), lambda: self.presentation.change_type(-1)
+        )
+        smaller.setShortcuts([QKeySequence("Ctrl+-")])
+
+    def _cycle_large(self, step: int) -> None:
+        self.large_actions[self.presentation.cycle_large(step)].setChecked(True)
+
+    def _build_camera_menu(self, camera: QMenu) -> None:
+        self.menus["Camera"] = camera
+        self._action("Camera", self.tr("Fit the camera"), self.scene.fit_camera, "F")
+        view_titles = {
+            "axis": self.tr("Look along the axis (down c, from its tip)"),
+            "x": self.tr("Look along X (X towards you)"),
+            "y": self.tr("Look along Y (Y towards you)"),
+            "z": self.tr("Look along Z, from above"),
+            "iso": self.tr("Isometric"),
+        }
+        for name, (text, key) in VIEWS.items():
+            title = view_titles.get(name, text)
+            self._action("Camera", title, functools.partial(self.look, name), key)
+        self.view_actions["parallel"] = self._action(
+            "Camera",
+            self.tr("Parallel projection"),
+            lambda on: self.state.set_view(parallel=on),
+            "5",
+        )
+        self.view_actions["parallel"].setCheckable(True)
 
     # The Beyond dialogs are built when first asked for: at start they would cost 20 ms
     # of the window's build for what most lessons never open.

@@ -1,0 +1,78 @@
+"""Presentation entered and left, and its panels shown large, on a real desktop.
+
+The scene's view is an OpenGL widget laid into the window's picture when the window
+is painted. A window painted while the view was held was laid out without the
+scene, and the scene stayed blank after leaving presentation, about one toggle in
+ten, until a menu was opened. The keys come from xdotool through openbox, as a
+teacher's do (see ``desktop_session``).
+"""
+
+import pytest
+
+from tests.app.qt.desktop_session import Desktop, missing_programs
+
+#: Toggles per screen: the blank scene came about once in ten at 1366×768.
+ROUNDS = 15
+
+
+@pytest.fixture(params=[(1024, 768), (1366, 768)], ids=lambda size: f"{size[0]}x{size[1]}")
+def desktop(request, tmp_path):
+    missing = missing_programs()
+    if missing:
+        pytest.fail(f"missing {', '.join(missing)}: run scripts/system-deps.sh")
+    with Desktop(*request.param, tmp_path) as running:
+        yield running
+
+
+def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
+    for round_ in range(ROUNDS):
+        # In, to step 3, undo twice and out, at a teacher's pace on a clicker: the window
+        # manager's resizes then fall among the keys.
+        desktop.key("F11", "Next", "Next", "Next", delay_ms=250)
+        desktop.key("ctrl+z", "ctrl+z", "Escape")
+        desktop.wait_for(
+            lambda state: (
+                not (
+                    state["presenting"]
+                    or state["playing"]
+                    or state["holding"]
+                    or state["layout_busy"]
+                )
+            ),
+            "the window back, laid out and drawn",
+        )
+        # A turn of 1° and back, which draws the scene twice more and did not bring it back.
+        angle = desktop.report()["theta"]
+        desktop.key("Right")
+        desktop.wait_for(lambda state, a=angle: state["theta"] == a + 1, "a turn of 1°")
+        desktop.key("Left")
+        state = desktop.wait_for(lambda state, a=angle: state["theta"] == a, "a turn back")
+        assert state["scene_colours"] > 2, f"the scene is blank after presentation {round_ + 1}"
+
+
+def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_back(desktop):
+    # A test of presentation.py driven as a teacher does; it shares this file's desktops.
+    from app.qt.presentation import LARGE_PANELS, LEGIBLE_TYPE
+
+    desktop.key("F11")
+    for step in (1, 2, 3):
+        desktop.key("Next")
+        desktop.wait_for(lambda state, s=step: state["step"] == s and not state["playing"])
+    for name in LARGE_PANELS:
+        desktop.key("l")
+        state = desktop.wait_for(
+            lambda state, n=name: (
+                state["large"] == n and list(state["type_sizes"]) == [n] and not state["holding"]
+            ),
+            f"{name} large",
+        )
+        assert state["type_sizes"][name] >= LEGIBLE_TYPE - 2, state["type_sizes"]
+        if name == "steps":
+            # S₃ and P₃, which were 8 pixels high beside the scene.
+            assert state["step_digit_points"] >= LEGIBLE_TYPE, state
+            desktop.key("ctrl+plus")
+            desktop.wait_for(lambda state: state["type_offset"] == 2, "Ctrl + to take")
+    desktop.key("l")
+    desktop.wait_for(lambda state: state["large"] is None and len(state["type_sizes"]) == 2)
+    desktop.key("Escape")
+    desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
