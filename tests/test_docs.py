@@ -307,3 +307,19 @@ def test_a_wrong_command_or_link_is_caught(tmp_path):
     page = tmp_path / "page.md"
     page.write_text("[a](missing.md) [b](#no-such-heading)\n\n# A heading\n", encoding="utf-8")
     assert len(link_problems(page)) == 2
+
+
+def test_architecture_names_every_module():
+    # A new module with no row in "Where each thing lives" is one the guide never mentions.
+    page = DOCS / "architecture.md"
+    linked = {
+        (page.parent / target.partition("#")[0]).resolve()
+        for target in _LINK.findall(prose(page.read_text(encoding="utf-8")))
+    }
+    modules = [
+        path
+        for folder in ("app", "freerot")
+        for path in sorted((ROOT / folder).rglob("*.py"))
+        if path.name != "__init__.py"
+    ]
+    assert [str(path.relative_to(ROOT)) for path in modules if path not in linked] == []
