@@ -8,8 +8,10 @@ error is one line on stderr and exit status 2.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import math
+import os
 import re
 import sys
 from collections.abc import Callable, Sequence
@@ -649,6 +651,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ValueError as error:  # a check in freerot that the parser could not make
         print(_shortened(f"{command}: error: {error}"), file=sys.stderr)
         return EXIT_USAGE
+    except BrokenPipeError:  # a reader such as `head` that has all it wants
+        _silence_stdout()
+        return 0
     except OSError as error:  # a name the system refuses: too long, a loop, not a folder
         name = "" if error.filename is None else f"{shown(str(error.filename))}: "
         print(_shortened(f"{command}: error: {name}{os_reason(error)}"), file=sys.stderr)
@@ -663,12 +668,18 @@ def main(argv: Sequence[str] | None = None) -> int:
             file=sys.stderr,
         )
         return EXIT_USAGE
-    except BrokenPipeError:
-        return 0
     except KeyboardInterrupt:  # Ctrl-C: one line, the reader child and its folder gone by now
         print(f"{command}: interrupted", file=sys.stderr)
         return 128 + 2  # as a shell reports a command ended by SIGINT
     return 0
+
+
+def _silence_stdout() -> None:
+    """Point stdout at the null device, so that Python's flush at exit finds no broken pipe."""
+    with contextlib.suppress(OSError, ValueError):
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
 
 
 if __name__ == "__main__":

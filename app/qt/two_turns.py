@@ -207,7 +207,7 @@ class TwoTurnsPanel(QDockWidget):
     whole beside it: a dialog of its own stood over the scene on a 1024×768
     projector. While it shows, the scene draws the product's screw axis, the
     second axis and the model as the two turns leave it; closed, it takes them
-    away again, unless "Keep the screw in the scene" is ticked: then they stay,
+    away again, unless "Keep the screw after closing" is ticked: then they stay,
     and follow the lesson, until the panel is closed with the box cleared.
 
     Parameters
@@ -441,7 +441,10 @@ class MatrixToAxisDialog(QDialog):
         accessible.name(
             self.matrix,
             self.tr("M, or R"),
-            self.tr("Rows on lines, numbers apart by spaces or commas"),
+            self.tr(
+                "Rows on lines, numbers apart by spaces or commas, "
+                "or what freerot matrix, numpy or MATLAB print"
+            ),
         )
         # The field keeps its height and the room to spare goes to the reading below
         # the buttons, so that they stay where they are as the text there comes and goes.

@@ -1,4 +1,5 @@
 import json
+import os
 import re
 import subprocess
 import sys
@@ -339,3 +340,34 @@ def test_a_rotation_with_no_exact_form_falls_back_to_decimals_with_a_note(capsys
         capsys, "matrix", "--direction", "0,0,1", "--angle", "30", "--format", "json", "--exact"
     )
     assert status == 2 and "--exact: expected --format text or latex, got json" in err
+
+
+def test_a_reader_that_closes_the_pipe_early_gets_no_error_line():
+    # `freerot matrix --format json | head -c 10`: head leaves, and the rest of the
+    # output meets a closed pipe.
+    read_end, write_end = os.pipe()
+    os.close(read_end)
+    try:
+        finished = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "app",
+                "matrix",
+                "--direction",
+                "1,1,1",
+                "--angle",
+                "30",
+                "--format",
+                "json",
+            ],
+            stdout=write_end,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=60,
+            check=False,
+        )
+    finally:
+        os.close(write_end)
+    assert finished.stderr == ""
+    assert finished.returncode == 0

@@ -1201,8 +1201,8 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../two_turns.py" line="322"/>
-        <source>Rows on lines, numbers apart by spaces or commas</source>
-        <translation>每行一行矩阵，数字之间用空格或逗号分隔</translation>
+        <source>Rows on lines, numbers apart by spaces or commas, or what freerot matrix, numpy or MATLAB print</source>
+        <translation>每行一行矩阵，数字之间用空格或逗号分隔；也可粘贴 freerot matrix、numpy 或 MATLAB 的输出</translation>
     </message>
     <message>
         <location filename="../two_turns.py" line="325"/>
