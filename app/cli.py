@@ -218,8 +218,20 @@ def build_parser() -> _Parser:
     )
     parser.add_argument("--version", action="version", version=f"freerot {fr.__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    # The order here is the order of the commands in --help.
     axis = _axis_parent()
+    _add_matrix_command(commands, axis)
+    _add_steps_command(commands, axis)
+    scene = _scene_parent()
+    loose_axis = _axis_parent(angle_required=False)
+    _add_render_command(commands, [loose_axis, scene])
+    _add_animate_command(commands, [loose_axis, scene])
+    _add_export_html_command(commands, loose_axis)
+    return parser
 
+
+def _add_matrix_command(commands: argparse._SubParsersAction[_Parser], axis: _Parser) -> None:
+    """``freerot matrix``: R, M and t in text, JSON, LaTeX or numpy."""
     matrix = commands.add_parser(
         "matrix",
         parents=[axis],
@@ -249,6 +261,9 @@ def build_parser() -> _Parser:
     )
     matrix.set_defaults(run=_run_matrix)
 
+
+def _add_steps_command(commands: argparse._SubParsersAction[_Parser], axis: _Parser) -> None:
+    """``freerot steps``: each step of a derivation with its matrix."""
     steps = commands.add_parser(
         "steps",
         parents=[axis],
@@ -271,11 +286,14 @@ def build_parser() -> _Parser:
     )
     steps.set_defaults(run=_run_steps)
 
-    scene = _scene_parent()
-    loose_axis = _axis_parent(angle_required=False)
+
+def _add_render_command(
+    commands: argparse._SubParsersAction[_Parser], parents: list[_Parser]
+) -> None:
+    """``freerot render``: one picture of the scene, drawn off-screen."""
     render = commands.add_parser(
         "render",
-        parents=[loose_axis, scene],
+        parents=parents,
         help="draw the scene off-screen to a PNG",
         description="Draw the scene off-screen, with no window and no display needed.",
         epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png",
@@ -284,9 +302,14 @@ def build_parser() -> _Parser:
     render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")
     render.set_defaults(run=_run_render)
 
+
+def _add_animate_command(
+    commands: argparse._SubParsersAction[_Parser], parents: list[_Parser]
+) -> None:
+    """``freerot animate``: the turn, or the steps played through, as a GIF or an MP4."""
     animate = commands.add_parser(
         "animate",
-        parents=[loose_axis, scene],
+        parents=parents,
         help="write the rotation, or the step-by-step play-through, as a GIF or an MP4",
         description="Turn the model from --from to --to degrees, or with --steps run every "
         "step of the derivation, into OUT.gif or OUT.mp4.",
@@ -308,6 +331,11 @@ def build_parser() -> _Parser:
     )
     animate.set_defaults(run=_run_animate)
 
+
+def _add_export_html_command(
+    commands: argparse._SubParsersAction[_Parser], loose_axis: _Parser
+) -> None:
+    """``freerot export-html``: the lesson as one self-contained web page."""
     web = commands.add_parser(
         "export-html",
         parents=[loose_axis],
@@ -329,7 +357,6 @@ def build_parser() -> _Parser:
     )
     web.add_argument("-o", "--output", required=True, metavar="OUT.html", help="the file to write")
     web.set_defaults(run=_run_export_html)
-    return parser
 
 
 def _joined_values(argv: Sequence[str]) -> list[str]:
