@@ -84,34 +84,61 @@ class PracticePanel(QWidget):
         self.state = state
         self.session = session if session is not None else PracticeSession()
         layout = QVBoxLayout(self)
+        layout.addLayout(self._kind_row())
+        layout.addLayout(self._start_row())
+        layout.addWidget(self._statement_label())
+        layout.addWidget(self._matrix_fields())
+        layout.addWidget(self._angle_fields())
+        actions = self._action_buttons()
+        layout.addLayout(self._degree_row())
+        layout.addLayout(actions)
+        self._add_messages(layout)
 
-        choose = QHBoxLayout()
-        choose.addWidget(QLabel(self.tr("Find")))
+        self._checked: list[tuple[QLineEdit, bool]] = []
+        self._wrong: list[str] = []
+        self._last_field: QLineEdit | None = None
+        for field in [self.alpha, self.beta, *(f for row in self.entries for f in row)]:
+            field.installEventFilter(self)
+        self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
+        self.new_exercise()
+        colours.notifier().changed.connect(self.restyle)
+
+    def _kind_row(self) -> QHBoxLayout:
+        """What to find: the matrix R, or the composite's α and β."""
+        row = QHBoxLayout()
+        row.addWidget(QLabel(self.tr("Find")))
         self.kind = QComboBox()
         for kind, title in KIND_TITLES.items():
             self.kind.addItem(self.tr(str(title)), kind)
-        choose.addWidget(cut_titles(self.kind), 1)
+        row.addWidget(cut_titles(self.kind), 1)
         accessible.name(self.kind, self.tr("Find"), self.tr("What the exercise asks for"))
-        layout.addLayout(choose)
-        starts = QHBoxLayout()
+        return row
+
+    def _start_row(self) -> QHBoxLayout:
+        """Whether exercises use round numbers, and the button that poses the next one."""
+        row = QHBoxLayout()
         self.presets = QCheckBox(self.tr("Round numbers"))
         self.presets.setToolTip(
             self.tr("Axes such as (1, 2, 2) and (2, 3, 6), whose lengths are whole")
         )
         self.presets.setChecked(True)
-        starts.addWidget(self.presets)
+        row.addWidget(self.presets)
         self.new_button = QPushButton(self.tr("New exercise"))
         self.new_button.clicked.connect(self.new_exercise)
-        starts.addWidget(self.new_button)
-        layout.addLayout(starts)
+        row.addWidget(self.new_button)
+        return row
 
+    def _statement_label(self) -> QLabel:
+        """The exercise's statement, a little larger than the text around it."""
         self.statement = QLabel()
         self.statement.setWordWrap(True)
         font = self.statement.font()
         font.setPointSizeF(font.pointSizeF() * 1.1)
         self.statement.setFont(font)
-        layout.addWidget(self.statement)
+        return self.statement
 
+    def _matrix_fields(self) -> QWidget:
+        """The 3 × 3 fields of the answer R, row by row, each checked by Enter."""
         self.matrix_box = QWidget()
         grid = QGridLayout(self.matrix_box)
         grid.setContentsMargins(0, 0, 0, 0)
@@ -132,8 +159,10 @@ class PracticePanel(QWidget):
                 grid.addWidget(field, i, j)
                 row.append(field)
             self.entries.append(row)
-        layout.addWidget(self.matrix_box)
+        return self.matrix_box
 
+    def _angle_fields(self) -> QWidget:
+        """The fields of the answers α and β, each beside its name."""
         self.angles_box = QWidget()
         angles = QGridLayout(self.angles_box)
         angles.setContentsMargins(0, 0, 0, 0)
@@ -147,8 +176,10 @@ class PracticePanel(QWidget):
             accessible.name(angle_field, name, self.tr("Enter checks"))
             angle_field.returnPressed.connect(self.check)
             angles.addWidget(angle_field, index, 1)
-        layout.addWidget(self.angles_box)
+        return self.angles_box
 
+    def _action_buttons(self) -> QGridLayout:
+        """Check, Reveal the answer and Show in the scene."""
         # Two rows: three buttons in one are wider than a side dock on a 1024-pixel projector.
         actions = QGridLayout()
         self.check_button = QPushButton(self.tr("Check"))
@@ -164,9 +195,10 @@ class PracticePanel(QWidget):
         actions.addWidget(self.check_button, 0, 0)
         actions.addWidget(self.reveal_button, 0, 1)
         actions.addWidget(self.show_button, 1, 0, 1, 2)
-        layout.addLayout(self._degree_row())
-        layout.addLayout(actions)
+        return actions
 
+    def _add_messages(self, layout: QVBoxLayout) -> None:
+        """What may be typed, the verdicts, and the session's score, at the foot of the panel."""
         self.tolerance = QLabel()
         self.tolerance.setWordWrap(True)
         layout.addWidget(self.tolerance)
@@ -182,15 +214,6 @@ class PracticePanel(QWidget):
         self.score = QLabel(library_text(self.session.score.text()))
         layout.addWidget(self.score)
         layout.addStretch(1)
-
-        self._checked: list[tuple[QLineEdit, bool]] = []
-        self._wrong: list[str] = []
-        self._last_field: QLineEdit | None = None
-        for field in [self.alpha, self.beta, *(f for row in self.entries for f in row)]:
-            field.installEventFilter(self)
-        self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
-        self.new_exercise()
-        colours.notifier().changed.connect(self.restyle)
 
     def _degree_row(self) -> QHBoxLayout:
         """The ° button, for keyboards without the sign, and what it does."""
