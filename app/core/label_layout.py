@@ -9,7 +9,7 @@ background rather than on the surface.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -254,49 +254,68 @@ def place_labels(
     """
     if len(anchors) != len(sizes):
         raise ValueError(f"sizes: expected one per anchor ({len(anchors)}), got {len(sizes)}")
-    width, height = view
     taken = list(keep_clear or [])
+
+    def free(box: Box) -> bool:
+        return not any(box.overlaps(other, gap) for other in taken)
+
     placed: list[Box] = []
-    for (ax, ay), (w, h) in zip(anchors, sizes, strict=True):
-        w = min(float(w), width - 2 * margin)
-        h = min(float(h), height - 2 * margin)
-        ax = float(np.clip(ax, margin, width - margin)) if np.isfinite(ax) else width / 2
-        ay = float(np.clip(ay, margin, height - margin)) if np.isfinite(ay) else height / 2
-
-        def free(box: Box) -> bool:
-            return not any(box.overlaps(other, gap) for other in taken)
-
-        def off_lines(box: Box) -> bool:
-            return lines is None or not lines.covers(box)
-
-        choice = None
-        if avoid is not None:
-            reach = len(_DIRECTIONS) * (_AVOID_RINGS + 1)
-            nearest = list(
-                itertools.islice(
-                    _near(ax, ay, w, h, width, height, margin), reach + len(_DIRECTIONS)
-                )
-            )
-            off_model = [b for b in nearest if not avoid.covers(b) and free(b)]
-            # Off the lines and the model, a little further out if need be; else off the
-            # model near the anchor, over a thin line at worst.
-            choice = next((b for b in off_model if off_lines(b)), None)
-            choice = choice or next((b for b in off_model if b in nearest[:reach]), None)
-        if choice is None and lines is not None:
-            near = _near(ax, ay, w, h, width, height, margin)
-            choice = next((b for b in near if off_lines(b) and free(b)), None)
-        if choice is None:
-            choice = next((b for b in _near(ax, ay, w, h, width, height, margin) if free(b)), None)
-        if choice is None:
-            choice = next(
-                (b for b in _everywhere(ax, ay, w, h, width, height, margin) if free(b)), None
-            )
-        if choice is None:
-            # A view too small for every label: the last one goes where it is nearest.
-            choice = _clamped(ax, ay, w, h, width, height, margin)
+    for anchor, size in zip(anchors, sizes, strict=True):
+        choice = _choose(_fitted(anchor, size, view, margin), free, avoid, lines)
         taken.append(choice)
         placed.append(choice)
     return placed
+
+
+#: A label to place, as :func:`_near`, :func:`_everywhere` and :func:`_clamped` take it:
+#: the anchor (x, y), the label's width and height, the view's width and height, the margin.
+_Label = tuple[float, float, float, float, float, float, float]
+
+
+def _fitted(
+    anchor: tuple[float, float], size: tuple[float, float], view: tuple[float, float], margin: float
+) -> _Label:
+    """The label cut to the view, and its anchor moved into it (to the middle if not finite)."""
+    width, height = view
+    (ax, ay), (w, h) = anchor, size
+    w = min(float(w), width - 2 * margin)
+    h = min(float(h), height - 2 * margin)
+    ax = float(np.clip(ax, margin, width - margin)) if np.isfinite(ax) else width / 2
+    ay = float(np.clip(ay, margin, height - margin)) if np.isfinite(ay) else height / 2
+    return ax, ay, w, h, width, height, margin
+
+
+def _choose(
+    label: _Label,
+    free: Callable[[Box], bool],
+    avoid: Occupancy | None,
+    lines: Occupancy | None,
+) -> Box:
+    """The best free place for ``label``: off the model, then off the lines, then any nearest."""
+    choice = _off_model(label, free, avoid, lines) if avoid is not None else None
+    if choice is None and lines is not None:
+        choice = next((b for b in _near(*label) if not lines.covers(b) and free(b)), None)
+    if choice is None:
+        choice = next((b for b in _near(*label) if free(b)), None)
+    if choice is None:
+        choice = next((b for b in _everywhere(*label) if free(b)), None)
+    if choice is None:
+        # A view too small for every label: the last one goes where it is nearest.
+        choice = _clamped(*label)
+    return choice
+
+
+def _off_model(
+    label: _Label, free: Callable[[Box], bool], avoid: Occupancy, lines: Occupancy | None
+) -> Box | None:
+    """A free place off the model a few label heights from the anchor, if there is one."""
+    reach = len(_DIRECTIONS) * (_AVOID_RINGS + 1)
+    nearest = list(itertools.islice(_near(*label), reach + len(_DIRECTIONS)))
+    off_model = [b for b in nearest if not avoid.covers(b) and free(b)]
+    # Off the lines and the model, a little further out if need be; else off the
+    # model near the anchor, over a thin line at worst.
+    choice = next((b for b in off_model if lines is None or not lines.covers(b)), None)
+    return choice or next((b for b in off_model if b in nearest[:reach]), None)
 
 
 def _clamped(
