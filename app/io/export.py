@@ -221,30 +221,11 @@ def export_animation(
         For a bad target or size.
     """
     target = _check_target(path, ANIMATION_SUFFIXES)
-    width, height = check_size(size)
-    if not 1.0 <= fps <= 60.0:
-        raise ExportError(f"fps: expected 1 to 60 frames a second, got {fps:g}")
     video = target.suffix.lower() == ".mp4"
-    if video and (width % 2 or height % 2):
-        raise ExportError(f"size: an MP4 needs an even width and height, got {width}x{height}")
-    if video and importlib.util.find_spec("imageio_ffmpeg") is None:
-        raise ExportError(f"{target.name}: {MP4_NEEDS_VIDEO}")
-    import imageio.v2 as imageio
+    width, height = _animation_size(target.name, size, fps, video)
 
     def write(temporary: Path) -> None:
-        writer: Any
-        if video:
-            writer = imageio.get_writer(
-                temporary,
-                format="FFMPEG",
-                fps=fps,
-                codec="libx264",
-                quality=8,
-                macro_block_size=2,
-                ffmpeg_log_level="error",
-            )
-        else:
-            writer = GifWriter(temporary, fps)
+        writer = _frame_writer(temporary, fps, video)
         with writer, OffscreenScene((width, height), presentation, colours) as offscreen:
             for index, lesson in enumerate(lessons, start=1):
                 frame_mesh = None
@@ -256,6 +237,42 @@ def export_animation(
 
     _write_atomically(target, write)
     return target
+
+
+def _animation_size(name: str, size: tuple[int, int], fps: float, video: bool) -> tuple[int, int]:
+    """The frames' width and height, once the size and ``fps`` suit the file ``name``.
+
+    Raises
+    ------
+    ExportError
+        For a size or an fps out of range, an odd size for an MP4, or an MP4
+        without imageio-ffmpeg.
+    """
+    width, height = check_size(size)
+    if not 1.0 <= fps <= 60.0:
+        raise ExportError(f"fps: expected 1 to 60 frames a second, got {fps:g}")
+    if video and (width % 2 or height % 2):
+        raise ExportError(f"size: an MP4 needs an even width and height, got {width}x{height}")
+    if video and importlib.util.find_spec("imageio_ffmpeg") is None:
+        raise ExportError(f"{name}: {MP4_NEEDS_VIDEO}")
+    return width, height
+
+
+def _frame_writer(temporary: Path, fps: float, video: bool) -> Any:
+    """A writer of frames into ``temporary``: ffmpeg's H.264 for an MP4, else a GIF."""
+    import imageio.v2 as imageio
+
+    if video:
+        return imageio.get_writer(
+            temporary,
+            format="FFMPEG",
+            fps=fps,
+            codec="libx264",
+            quality=8,
+            macro_block_size=2,
+            ffmpeg_log_level="error",
+        )
+    return GifWriter(temporary, fps)
 
 
 def _check_target(path: str | os.PathLike[str], suffixes: tuple[str, ...]) -> Path:
