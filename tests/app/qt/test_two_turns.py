@@ -203,6 +203,15 @@ def _changed(image, lesson_image):
     return int((image != lesson_image).any(axis=-1).sum())
 
 
+def _wait_for_the_lesson_image(window, qtbot, lesson_image):
+    # The scene's redraw waits for the window's redraw clock, which a loaded machine
+    # may not reach within one pass of the event loop.
+    try:
+        qtbot.waitUntil(lambda: _changed(_scene_image(window), lesson_image) == 0, timeout=10_000)
+    finally:
+        np.testing.assert_array_equal(_scene_image(window), lesson_image)
+
+
 def _open_from_the_menu(window, qtbot, activate):
     activate(window)
     qtbot.keyClick(window, Qt.Key.Key_2, Qt.KeyboardModifier.ControlModifier)
@@ -245,7 +254,7 @@ def test_two_turns_is_a_panel_beside_the_scene_and_close_gives_the_scene_back(
     assert not panel.isVisible()
     for role in ("screw_axis", "second_axis", "product_model", "label_screw_0"):
         assert not window.scene.actors[role].GetVisibility(), role
-    np.testing.assert_array_equal(_scene_image(window), lesson_image)
+    _wait_for_the_lesson_image(window, qtbot, lesson_image)
 
 
 def test_a_kept_screw_stays_after_close_follows_the_lesson_and_goes_when_unticked(
@@ -274,7 +283,7 @@ def test_a_kept_screw_stays_after_close_follows_the_lesson_and_goes_when_unticke
     qtbot.mouseClick(panel.keep, Qt.MouseButton.LeftButton, pos=_on_the_box(panel.keep))
     assert not panel.keep.isChecked()
     _click_close(panel, qtbot)
-    np.testing.assert_array_equal(_scene_image(window), lesson_image)
+    _wait_for_the_lesson_image(window, qtbot, lesson_image)
 
 
 def test_a_turn_found_with_rounding_residue_becomes_the_lesson_without_it(window, qtbot):
