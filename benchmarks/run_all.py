@@ -29,6 +29,7 @@ QUICK = {
     "big_model": {"ROUNDS": 2, "FRAMES": 20},
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
+    "panel_pace": {"SECONDS": 1.0},
 }
 
 
@@ -52,9 +53,9 @@ def main() -> None:
         print()
     windows = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
     if windows:
-        from benchmarks import animation_fps, app_start, big_model, gif_export
+        from benchmarks import animation_fps, app_start, big_model, gif_export, panel_pace
 
-        for window_module in (animation_fps, big_model, app_start, gif_export):
+        for window_module in (animation_fps, big_model, app_start, gif_export, panel_pace):
             if options.quick:
                 for name, value in QUICK[window_module.__name__.rpartition(".")[2]].items():
                     setattr(window_module, name, value)

@@ -1,27 +1,78 @@
 """Panels update only while shown, once per turn of the event loop, and catch up when shown."""
 
+import itertools
+import time
 from contextlib import contextmanager
 
+import pytest
 from PySide6.QtCore import QEvent, QObject
 from PySide6.QtWidgets import QApplication
 
 import freerot as fr
+from app.qt.controls import updates as updates_module
 from app.qt.controls.common import FixedLabel, WrappedLabel, number
-from app.qt.controls.updates import on_screen
+from app.qt.controls.updates import READABLE_INTERVAL, on_screen
 
 
-def _settle(qtbot):
-    QApplication.processEvents()
-    qtbot.wait(10)
-    QApplication.processEvents()
+class ManualClock:
+    """The pacer's clock, moved on by the test: its timings no longer hang on the machine's speed.
+
+    The pacer's QTimer still fires on the real clock, but only what is due on this one is
+    drawn; a test that moves the clock on and then calls :func:`_turn` runs the tick the
+    timer would have run, at once.
+    """
+
+    def __init__(self, now):
+        self.now = now
+
+    def monotonic(self):
+        return self.now
+
+    def advance(self, seconds):
+        self.now += seconds
+
+
+@pytest.fixture
+def clock(monkeypatch):
+    manual = ManualClock(time.monotonic())
+    monkeypatch.setattr(updates_module, "time", manual)
+    return manual
+
+
+def _turn(clock):
+    """The pacer's tick, if a redraw is due by ``clock``: the turn in which its timer fires."""
+    pacer = updates_module._pacer()
+    if pacer._due and min(pacer._due.values()) <= clock.now:
+        pacer._tick()
+
+
+def _drawn(window, qtbot):
+    """Wait for the turn in which the status line, always on screen, drew the latest lesson."""
+    qtbot.waitUntil(lambda: not window.status_updates.pending, timeout=2000)
 
 
 def _wait_until_quiet(window, qtbot):
     # The docks are sized for the screen a few tenths of a second after the show, and the
-    # tab titles fitted 0.1 s after that: only then is the window quiet.
-    qtbot.waitUntil(lambda: not window.layout_policy.settling, timeout=5000)
-    qtbot.wait(300)
-    _settle(qtbot)
+    # tab titles are fitted a while after the last resize: only then is the window quiet.
+    policy = window.layout_policy
+    qtbot.waitUntil(
+        lambda: (
+            window.started
+            and not policy._arranged_unshown
+            and not policy.settling
+            and not policy._resized._timer.isActive()
+        ),
+        timeout=5000,
+    )
+    # What those laid out may ask for a layout of its own, at a later turn.
+    with _layout_requests() as requests:
+
+        def no_request_in_a_turn():
+            requests.clear()
+            QApplication.processEvents()
+            return not requests
+
+        qtbot.waitUntil(no_request_in_a_turn, timeout=5000)
 
 
 @contextmanager
@@ -45,15 +96,14 @@ def _layout_requests(besides=None):
 
 def test_a_tab_behind_another_does_not_update_and_catches_up_when_chosen(window, qtbot):
     window.docks["steps"].raise_()
-    _settle(qtbot)
     errata = window.errata_panel
     # Qt reports a dock behind another's tab as visible; it is not on screen.
-    assert errata.isVisible() and not on_screen(errata)
+    qtbot.waitUntil(lambda: errata.isVisible() and not on_screen(errata), timeout=2000)
     before = errata.updates.count
     shown_before = errata.printed.text_at(0, 0)
     for angle in (10.0, 20.0, 30.0):
         window.state.set_angle(angle)
-        _settle(qtbot)
+        _drawn(window, qtbot)
     assert errata.updates.count == before and errata.updates.pending
     assert errata.printed.text_at(0, 0) == shown_before
     window.docks["errata"].raise_()
@@ -65,10 +115,10 @@ def test_a_tab_behind_another_does_not_update_and_catches_up_when_chosen(window,
 def test_a_closed_dock_does_not_update_and_catches_up_when_opened(window, qtbot):
     matrix = window.matrix_panel
     window.docks["matrix"].close()
-    _settle(qtbot)
+    qtbot.waitUntil(lambda: not on_screen(matrix), timeout=2000)
     before = matrix.updates.count
     window.state.set_angle(45.0)
-    _settle(qtbot)
+    _drawn(window, qtbot)
     assert matrix.updates.count == before and matrix.updates.pending
     window.docks["matrix"].show()
     window.docks["matrix"].raise_()
@@ -76,13 +126,14 @@ def test_a_closed_dock_does_not_update_and_catches_up_when_opened(window, qtbot)
     assert matrix.rotation.text_at(0, 0) != "" and matrix.updates.count == before + 1
 
 
-def test_a_burst_of_changes_is_one_update_of_the_shown_panel(window, qtbot):
+def test_a_burst_of_changes_is_one_update_of_the_shown_panel(window, qtbot, clock):
     matrix = window.matrix_panel
-    _settle(qtbot)
+    qtbot.waitUntil(lambda: not matrix.updates.pending, timeout=2000)
     before = matrix.updates.count
     for index in range(5):
         window.state.set_angle(5.0 * index)
-    _settle(qtbot)
+    clock.advance(READABLE_INTERVAL)
+    qtbot.waitUntil(lambda: not matrix.updates.pending, timeout=2000)
     assert matrix.updates.count == before + 1
     lesson = window.state.lesson
     expected = fr.transform_about_axis(lesson.axis, 20.0, degrees=True)[0, 0]
@@ -103,7 +154,7 @@ def test_formulas_behind_a_tab_are_drawn_when_it_is_chosen(window, qtbot):
     from app.qt.controls.formula import FormulaLabel
 
     window.docks["steps"].raise_()
-    _settle(qtbot)
+    qtbot.waitUntil(lambda: not on_screen(window.errata_panel), timeout=2000)
     labels = window.errata_panel.findChildren(FormulaLabel)
     assert len(labels) >= 6 and not any(label.drawn for label in labels)
     window.docks["errata"].raise_()
@@ -111,49 +162,51 @@ def test_formulas_behind_a_tab_are_drawn_when_it_is_chosen(window, qtbot):
     assert labels[0].drawn and not labels[0].pixmap().isNull()
 
 
-def _play(window, qtbot, seconds, step=0.01):
-    """Change the angle every ``step`` seconds for ``seconds``, as a play does."""
-    import time
+def _play(window, clock, seconds, step=0.01):
+    """Change the angle every ``step`` seconds for ``seconds``, as a play does.
 
-    start = time.monotonic()
-    angle = 0.0
-    while time.monotonic() - start < seconds:
+    Returns the last angle and, for each of ``views``' redraws, the time it came.
+    """
+    views = (window.matrix_panel.updates, window.angle_control.updates, window.status_updates)
+    drawn_at = {view: [] for view in views}
+    angle, end = 0.0, clock.now + seconds
+    while clock.now < end:
+        clock.advance(step)
         angle += 1.0
+        counts = [view.count for view in views]
         window.state.set_angle(angle)
-        QApplication.processEvents()
-        qtbot.wait(int(step * 1000))
-    return time.monotonic() - start, angle
+        _turn(clock)
+        for view, count in zip(views, counts, strict=True):
+            drawn_at[view] += [clock.now] * (view.count - count)
+    return angle, drawn_at
 
 
-def test_while_the_angle_keeps_changing_panels_are_redrawn_at_a_readable_rate(window, qtbot):
-    from app.qt.controls.updates import READABLE_INTERVAL
-
+def test_while_the_angle_keeps_changing_panels_are_redrawn_at_a_readable_rate(window, qtbot, clock):
     matrix, angle_control, status = window.matrix_panel, window.angle_control, window.status
-    _settle(qtbot)
-    qtbot.wait(int(2 * READABLE_INTERVAL * 1000))
-    counts = [view.count for view in (matrix.updates, angle_control.updates, window.status_updates)]
-    elapsed, last = _play(window, qtbot, 0.6)
-    # A coarse timer may fire up to 5 % early; a change after each redraw makes one more.
-    limit = elapsed / (0.95 * READABLE_INTERVAL) + 2
-    for view, before in zip(
-        (matrix.updates, angle_control.updates, window.status_updates), counts, strict=True
-    ):
-        assert 2 <= view.count - before <= limit, (view.count - before, limit)
-    # The last angle of the run is drawn once the interval has passed.
     qtbot.waitUntil(lambda: not matrix.updates.pending and not window.status_updates.pending)
+    clock.advance(2 * READABLE_INTERVAL)
+    last, drawn_at = _play(window, clock, 0.6)
+    for times in drawn_at.values():
+        gaps = [later - earlier for earlier, later in itertools.pairwise(times)]
+        # Once every interval, not sooner, and not later than the change after it.
+        assert len(times) >= 5 and times == list(drawn_at.values())[0], drawn_at
+        assert all(
+            READABLE_INTERVAL - 1e-9 <= gap <= READABLE_INTERVAL + 0.01 + 1e-9 for gap in gaps
+        )
+    # The last angle of the run is drawn once the interval has passed.
+    clock.advance(READABLE_INTERVAL)
+    # The status line is asked again after the scene's frame: it is judged by its text.
+    qtbot.waitUntil(lambda: not matrix.updates.pending and f"θ = {last:.1f}°" in status.full_text())
     lesson = window.state.lesson
     expected = fr.transform_about_axis(lesson.axis, last, degrees=True)[0, 0]
     assert matrix.rotation.text_at(0, 0) == number(expected)
-    assert f"θ = {last:.1f}°" in status.full_text()
     assert angle_control.spin.value() == last
 
 
-def test_a_change_after_a_quiet_moment_is_drawn_at_the_next_turn(window, qtbot):
-    from app.qt.controls.updates import READABLE_INTERVAL
-
+def test_a_change_after_a_quiet_moment_is_drawn_at_the_next_turn(window, qtbot, clock):
     matrix = window.matrix_panel
-    _settle(qtbot)
-    qtbot.wait(int(2 * READABLE_INTERVAL * 1000))
+    qtbot.waitUntil(lambda: not matrix.updates.pending, timeout=2000)
+    clock.advance(2 * READABLE_INTERVAL)
     before = matrix.updates.count
     window.state.set_angle(33.0)
     QApplication.processEvents()
@@ -161,38 +214,44 @@ def test_a_change_after_a_quiet_moment_is_drawn_at_the_next_turn(window, qtbot):
     assert "θ = 33.0°" in window.status.full_text()
 
 
-def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_coming(qtbot):
-    import time
-
+def _shown_panel(qtbot):
     from PySide6.QtWidgets import QWidget
 
+    panel = QWidget()
+    qtbot.addWidget(panel)
+    panel.show()
+    qtbot.waitExposed(panel)
+    return panel
+
+
+def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_coming(qtbot, clock):
     from app.core.lesson import Lesson
     from app.qt.controls.updates import BUSY_SHARE, ShownUpdates
     from app.qt.state import RotationState
 
     state = RotationState(Lesson())
-    panel = QWidget()
-    qtbot.addWidget(panel)
-    panel.show()
-    qtbot.waitExposed(panel)
     drawn = []
 
     def slow_redraw(lesson):
-        time.sleep(0.05)
-        drawn.append(lesson.angle)
+        clock.advance(0.05)
+        drawn.append((clock.now, lesson.angle))
 
-    updates = ShownUpdates(panel, state, slow_redraw)
-    start = time.monotonic()
-    angle = 0.0
-    while time.monotonic() - start < 1.0:
+    updates = ShownUpdates(_shown_panel(qtbot), state, slow_redraw)
+    qtbot.waitUntil(lambda: not updates.pending, timeout=2000)
+    clock.advance(1.0)
+    start, angle = clock.now, 0.0
+    while clock.now - start < 1.0:
+        clock.advance(0.01)
         angle += 1.0
         state.set_angle(angle)
-        qtbot.wait(10)
-    elapsed = time.monotonic() - start
+        _turn(clock)
+    ends = [at for at, _ in drawn[1:]]
     # Each redraw of 50 ms is followed by 200 ms without one: a redraw every 0.25 s.
-    assert 2 <= updates.count <= elapsed * BUSY_SHARE / 0.05 / 0.95 + 2
+    gaps = [later - earlier for earlier, later in itertools.pairwise(ends)]
+    assert len(ends) >= 4 and all(0.05 / BUSY_SHARE - 1e-9 <= gap <= 0.27 for gap in gaps), gaps
+    clock.advance(0.05 / BUSY_SHARE)
     qtbot.waitUntil(lambda: not updates.pending, timeout=2000)
-    assert drawn[-1] == angle, "the last lesson is drawn"
+    assert drawn[-1][1] == angle, "the last lesson is drawn"
 
 
 def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
@@ -210,14 +269,12 @@ def test_a_new_status_line_repaints_it_and_lays_out_nothing(window, qtbot):
     assert window.status.toolTip() == window.status.full_text()
 
 
-def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot):
+def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot, clock):
     """Each widget that changes beside the scene costs its frame a composing of the window.
 
     On clocks of their own, the panels after a slow one in a turn started later,
     and came due again in other turns.
     """
-    import time
-
     from PySide6.QtWidgets import QVBoxLayout, QWidget
 
     from app.core.lesson import Lesson
@@ -235,31 +292,30 @@ def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot):
     window.show()
     qtbot.waitExposed(window)
     views = [
-        ShownUpdates(panels[0], state, lambda lesson: time.sleep(0.015)),
+        ShownUpdates(panels[0], state, lambda lesson: clock.advance(0.015)),
         *(ShownUpdates(panel, state, lambda lesson: None) for panel in panels[1:]),
     ]
-    _settle(qtbot)
+    qtbot.waitUntil(lambda: not any(view.pending for view in views), timeout=2000)
     turns = []
-    start = time.monotonic()
-    angle = 0.0
-    while time.monotonic() - start < 1.0:
+    start, angle = clock.now, 0.0
+    while clock.now - start < 1.0:
         angle += 1.0
         before = [view.count for view in views]
         state.set_angle(angle)
-        QApplication.processEvents()
+        _turn(clock)
         drawn = [view.count > count for view, count in zip(views, before, strict=True)]
         if any(drawn):
             turns.append(drawn)
-        time.sleep(0.005)
+        clock.advance(0.005)
     assert len(turns) >= 4
     assert all(all(drawn) for drawn in turns), turns
 
 
-def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot):
+def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot, clock):
     from PySide6.QtWidgets import QWidget
 
     from app.core.lesson import Lesson
-    from app.qt.controls.updates import READABLE_INTERVAL, ShownUpdates
+    from app.qt.controls.updates import ShownUpdates
     from app.qt.state import RotationState
 
     state = RotationState(Lesson())
@@ -271,13 +327,16 @@ def test_a_panel_closed_while_its_redraw_waits_is_left_out_of_the_clock(qtbot):
     drawn = []
     keep = ShownUpdates(kept, state, lambda lesson: drawn.append(lesson.angle))
     ShownUpdates(closed, state, lambda lesson: drawn.append(-lesson.angle))
-    _settle(qtbot)
+    qtbot.waitUntil(lambda: not keep.pending, timeout=2000)
+    clock.advance(READABLE_INTERVAL)
     state.set_angle(10.0)
-    _settle(qtbot)
-    state.set_angle(20.0)  # within the readable interval: both redraws wait
+    qtbot.waitUntil(lambda: not keep.pending, timeout=2000)
+    state.set_angle(20.0)  # within the readable interval, as the clock stands: both redraws wait
     closed.deleteLater()
     QApplication.processEvents()
-    qtbot.waitUntil(lambda: not keep.pending, timeout=int(4 * READABLE_INTERVAL * 1000))
+    assert keep.pending and 10.0 in drawn and 20.0 not in drawn
+    clock.advance(READABLE_INTERVAL)
+    qtbot.waitUntil(lambda: not keep.pending, timeout=2000)
     assert drawn[-1] == 20.0 and -20.0 not in drawn
 
 
@@ -291,7 +350,7 @@ def test_a_new_angle_at_the_whole_rotation_lays_out_nothing(window, qtbot):
         for angle in (10.0, 20.5, 133.4):
             window.state.set_angle(angle)
             qtbot.waitUntil(lambda: not panel.updates.pending, timeout=2000)
-            _settle(qtbot)
+            QApplication.processEvents()
     assert requests == []
     assert "θ = 133.4°" in panel.title.text()
 
@@ -351,7 +410,7 @@ def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtb
     one_line = label.height()
     # One line still at this width, but more at the narrow one the layout has asked about.
     label.setText("<b>Step 2 of 7</b>: turn about X by α, until the axis lies in the XZ plane")
-    _settle(qtbot)
+    QApplication.processEvents()
     assert label.height() == one_line
     box.resize(200, 400)
     qtbot.waitUntil(lambda: label.width() < 200)
