@@ -141,6 +141,8 @@ def test_a_save_killed_at_any_moment_leaves_a_whole_lesson(tmp_path):
             [sys.executable, "-c", SAVER, str(path)], stdout=subprocess.PIPE, text=True
         )
         assert saver.stdout.readline().strip() == "ready"
+        # Not a wait for anything: the kill is meant to land at a different moment of the
+        # save each time, and the saver says nothing between its writes.
         time.sleep(0.01 + 0.013 * attempt)
         saver.send_signal(signal.SIGKILL)
         saver.wait(timeout=30)

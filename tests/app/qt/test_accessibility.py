@@ -1,5 +1,8 @@
 """A screen reader's names, the Tab order, F6 between panes, the menu keys and the announcements."""
 
+import itertools
+import time
+
 import numpy as np
 import pytest
 import shiboken6
@@ -288,13 +291,19 @@ def test_a_play_is_announced_at_most_once_a_interval_and_where_it_stops(state, q
 
     animator = Animator(state)
     announcer.watch_player(animator.playing_changed)
+    said_at = []
+    say = announcer.announce
+    announcer.announce = lambda text: (said_at.append(time.monotonic()), say(text))
     animator.mode = "spin"
     animator.speed = 90.0
     animator.start()
-    qtbot.wait(1000)
+    qtbot.waitUntil(lambda: len(said_at) >= 3, timeout=5000)
     animator.stop()
     during = announcer.announced[1:]
-    assert 1 <= len(during) <= 1.0 / 0.3 + 2
+    # The last may come sooner: a play's stop is announced at once.
+    gaps = [later - earlier for earlier, later in itertools.pairwise(said_at[:-1])]
+    # A busy machine only spaces them further; a coarse timer may fire 5 % early.
+    assert len(during) >= 3 and all(gap >= 0.95 * 0.3 for gap in gaps), gaps
     assert during[-1] == f"The whole rotation, θ = {state.lesson.angle:.1f}°".replace("-", "−")
 
     state.set_step(3)

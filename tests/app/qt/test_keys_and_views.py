@@ -102,9 +102,31 @@ def test_blank_keys_blank_the_scene_and_a_second_press_brings_it_back(window, qt
 
 
 def test_b_in_a_field_is_typed_not_blanking(window, qtbot):
+    from PySide6.QtCore import QEvent, QObject
+
+    class Keys(QObject):
+        def __init__(self):
+            super().__init__()
+            self.pressed = []
+
+        def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
+            if event.type() == QEvent.Type.KeyPress:
+                self.pressed.append(event.key())
+            return False
+
+    # The same key in the scene blanks it: what the field is tested against.
+    qtbot.keyClick(window.plotter, Qt.Key.Key_B)
+    assert window.scene.blanked
+    qtbot.keyClick(window.plotter, Qt.Key.Key_B)
+    assert not window.scene.blanked
     field = window.axis_editor.point.boxes[0]
+    keys = Keys()
+    field.installEventFilter(keys)
     field.setFocus()
+    qtbot.waitUntil(field.hasFocus, timeout=2000)
     qtbot.keyClick(field, Qt.Key.Key_B)
+    field.removeEventFilter(keys)
+    assert keys.pressed == [Qt.Key.Key_B], "the field was given the key"
     assert not window.scene.blanked
 
 

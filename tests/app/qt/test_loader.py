@@ -23,6 +23,8 @@ def _gone(pid, seconds=10.0):
                 return True
         except psutil.NoSuchProcess:
             return True
+        # Polled: the reader is the loader's child, so this process may not wait for it
+        # (that would reap it from under the loader), and its end sends no signal here.
         time.sleep(0.05)
     return False
 

@@ -239,11 +239,17 @@ def test_a_file_whose_name_is_not_utf8_opens_once(window, qtbot, tmp_path, messa
     path = os.fsdecode(os.fsencode(tmp_path) + b"/caf\xe9.obj")
     with open(os.fsencode(path), "w") as handle:
         handle.write("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
-    reads = []
+    reads, started = [], []
     window.library.loaded.connect(lambda name, _: reads.append(name))
+    read = window.library.read
+    # A read the window asks for again starts while the first one's result is handed out.
+    window.library.read = lambda name, *args, **options: (
+        started.append(name),
+        read(name, *args, **options),
+    )
     load(window, qtbot, path)
-    qtbot.wait(300)
     assert not messages and not window.library.busy
+    assert started == [path], "one read, and none again for the lesson's model"
     assert reads == [path] and window.state.lesson.model == path
     assert window.library.holds(path)
 
@@ -295,8 +301,10 @@ def test_keeping_u_leaves_the_lesson_as_it_was(window, qtbot, tmp_path, messages
 def test_a_model_near_the_axis_asks_nothing(window, qtbot, tmp_path, messages):
     path = tmp_path / "near.stl"
     pv.Cube(center=(1.0, 0.0, 0.0)).triangulate().save(path)
-    load(window, qtbot, path)
-    qtbot.wait(200)
+    # The question is asked, or not, as the opened model is shown.
+    with qtbot.waitSignal(window.library.opened, timeout=20000):
+        window.library.open_model(str(path))
+    assert window.scene.placement is not None and not window.scene.placement.far_from_axis
     assert window.far_model_question is None
     assert window.state.lesson.point == pytest.approx((0.2, 0.0, 0.0))
 

@@ -4,9 +4,10 @@ import gc
 import resource
 import sys
 
+import pytest
 from PySide6.QtGui import QColor, QPalette
 
-from app.qt.presentation import DOCK_TYPE, INK_AND_PAPER, RELEASE_DELAY_MS
+from app.qt.presentation import DOCK_TYPE, INK_AND_PAPER
 from app.qt.theme import is_dark
 
 
@@ -16,9 +17,27 @@ def _rss_mib():
     return pages * resource.getpagesize() / 2**20
 
 
-def _toggle(window, qtbot, times):
+@pytest.fixture
+def releases(monkeypatch):
+    """The times the freed heap went back to the system, a while after each leave."""
+    from app.qt import presentation
+
+    released = []
+    release = presentation._release_memory
+
+    def counted():
+        release()
+        released.append(True)
+
+    monkeypatch.setattr(presentation, "_release_memory", counted)
+    return released
+
+
+def _toggle(window, qtbot, times, releases):
     presentation = window.presentation
+    leaves = len(releases)
     for _ in range(times):
+        leaves += presentation.active
         presentation.toggle()
         # As a teacher's toggles come: each once the window has settled, been drawn and,
         # on entering, had its type fitted to the screen.
@@ -29,14 +48,16 @@ def _toggle(window, qtbot, times):
             ),
             timeout=5000,
         )
-    qtbot.wait(2 * RELEASE_DELAY_MS)
+    qtbot.waitUntil(lambda: len(releases) == leaves, timeout=5000)
 
 
-def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot):
-    _toggle(window, qtbot, 4)  # the type, the formulas and the buffers of both sizes, once
+def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot, releases):
+    _toggle(
+        window, qtbot, 4, releases
+    )  # the type, the formulas and the buffers of both sizes, once
     gc.collect()
     start, blocks = _rss_mib(), sys.getallocatedblocks()
-    _toggle(window, qtbot, 40)
+    _toggle(window, qtbot, 40, releases)
     gc.collect()
     growth, kept = _rss_mib() - start, sys.getallocatedblocks() - blocks
     assert not window.presentation.active and window.menuBar().isVisible()
@@ -46,7 +67,7 @@ def test_forty_presentation_toggles_keep_the_memory_within_10_mib(window, qtbot)
         # Memory kept per toggle grows in every round; a one-off block the allocator takes
         # in passing (11 MiB, seen once) does not: a second round must grow as much.
         start = _rss_mib()
-        _toggle(window, qtbot, 40)
+        _toggle(window, qtbot, 40, releases)
         gc.collect()
         growth = min(growth, _rss_mib() - start)
     assert growth <= 10.0, f"the resident size grew {growth:.1f} MiB in 40 toggles, twice"
@@ -135,7 +156,10 @@ def test_presentation_entered_as_the_window_first_shows_is_laid_out_as_one_enter
             window.presentation.enter()
             qtbot.waitUntil(lambda w=window: bool(w.presentation.type_sizes), timeout=5000)
             qtbot.waitUntil(lambda w=window: w.started, timeout=5000)
-            qtbot.wait(200)
+            qtbot.waitUntil(
+                lambda w=window: not w.presentation.hold.holding and not w.layout_policy.settling,
+                timeout=5000,
+            )
             docks = window.presentation.stage.docks
             laid_out.append(
                 (window.presentation.type_sizes, docks["matrix"].height(), docks["steps"].width())
