@@ -70,6 +70,14 @@ def window(qtbot, settings):
     main_window.close()
 
 
+@pytest.fixture
+def errors(window):
+    """The (title, message) of each error the window's lesson file would have shown."""
+    shown = []
+    window.document.show_error = lambda title, message: shown.append((title, message))
+    return shown
+
+
 @pytest.fixture(autouse=True)
 def no_leaks(qapp):
     """Fail a test that leaves a window open, a plotter unclosed or a timer running."""

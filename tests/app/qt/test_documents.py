@@ -8,13 +8,6 @@ from PySide6.QtWidgets import QMessageBox, QProgressDialog
 from app.core.lesson import Lesson, load_lesson, save_lesson
 
 
-@pytest.fixture
-def errors(window):
-    shown = []
-    window.document.show_error = lambda title, message: shown.append((title, message))
-    return shown
-
-
 def test_save_then_open_round_trips_and_clears_the_modified_mark(window, tmp_path, errors):
     document = window.document
     assert not document.modified and not window.isWindowModified()

@@ -3,16 +3,7 @@
 import json
 import os
 
-import pytest
-
 from app.core.lesson import Lesson, save_lesson
-
-
-@pytest.fixture
-def errors(window):
-    shown = []
-    window.document.show_error = lambda title, message: shown.append((title, message))
-    return shown
 
 
 def test_hostile_lessons_open_a_dialog_and_keep_the_lesson(window, tmp_path, errors):

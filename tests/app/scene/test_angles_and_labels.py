@@ -26,13 +26,9 @@ VISIBLE_AT = {
 
 
 @pytest.fixture
-def scene():
-    plotter = pv.Plotter(off_screen=True, window_size=(640, 400))
-    scene = Scene(plotter)
-    # The scene reads no file: like the window, the test hands it the mesh of the first model.
-    scene.show(Lesson(), models.builtin_model(Lesson().model), render=False)
-    yield scene
-    plotter.close()
+def scene(scene_of):
+    # Room for the labels laid out after projection.
+    return scene_of((640, 400))
 
 
 def _shown(scene):

@@ -7,7 +7,6 @@ import pyvista as pv
 import freerot as fr
 from app.core.lesson import Lesson, ViewOptions
 from app.core.placement import GUIDES, frame_matrix, printed_matrix
-from app.io import models
 from app.scene.scene import Scene
 
 AXES = {
@@ -18,16 +17,6 @@ AXES = {
     "-Z": ((0.0, 0.0, 0.0), (0.0, 0.0, -2.0)),
     "in XZ": ((0.0, 0.0, 0.0), (1.0, 0.0, 1.0)),
 }
-
-
-@pytest.fixture
-def scene():
-    plotter = pv.Plotter(off_screen=True, window_size=(400, 300))
-    scene = Scene(plotter)
-    # The scene reads no file: like the window, the test hands it the mesh of the first model.
-    scene.show(Lesson(), models.builtin_model(Lesson().model), render=False)
-    yield scene
-    plotter.close()
 
 
 @pytest.mark.parametrize("method", fr.DECOMPOSITIONS)
