@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
-import importlib
 import sys
 
 
 def main() -> int:
     """Hand over to the command line, or say in one line why it cannot run."""
-    # Looked up by name: the library itself never depends on the app's package.
+    # The one import of the app by the library, named in the import contracts: the command
+    # line is the app's, and the library's own modules never import it.
     try:
-        command = importlib.import_module("app.cli").main
+        from app.cli import main as command
     except ImportError as error:
         print(
             f"python -m freerot: the command line is missing ({error.name}); "

@@ -8,15 +8,62 @@ its angle in degrees and its 4x4 matrix, and the product M.
 from __future__ import annotations
 
 import html
-from typing import TYPE_CHECKING
+from collections.abc import Sequence
+from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
 
 from freerot._format import degrees, vector
 
 if TYPE_CHECKING:
-    from freerot._steps import Decomposition, Step
+    from freerot._axis import Axis
     from freerot._validation import FloatArray
+
+
+# What the displays read of a step and of a decomposition. ``freerot._steps`` imports this
+# module for the steps' own ``_repr_html_``; naming its classes here would close a circle.
+
+
+class Step(Protocol):
+    """What a display reads of a :class:`freerot.Step`."""
+
+    @property
+    def name(self) -> str: ...  # noqa: D102 - as freerot.Step's attributes
+
+    @property
+    def matrix(self) -> FloatArray: ...  # noqa: D102
+
+    @property
+    def angle(self) -> float | None: ...  # noqa: D102
+
+    @property
+    def explanation(self) -> str: ...  # noqa: D102
+
+    @property
+    def formula(self) -> str: ...  # noqa: D102
+
+    @property
+    def degenerate(self) -> bool: ...  # noqa: D102
+
+
+class Decomposition(Protocol):
+    """What a display reads of a :class:`freerot.Decomposition`."""
+
+    @property
+    def method(self) -> str: ...  # noqa: D102 - as freerot.Decomposition's attributes
+
+    @property
+    def axis(self) -> Axis: ...  # noqa: D102
+
+    @property
+    def angle(self) -> float: ...  # noqa: D102
+
+    @property
+    def steps(self) -> Sequence[Step]: ...  # noqa: D102
+
+    @property
+    def matrix(self) -> FloatArray: ...  # noqa: D102
+
 
 #: Significant digits of a matrix entry: enough to check a product by hand
 #: or against another tool, few enough that a 4x4 matrix stays narrow.

@@ -41,3 +41,24 @@ def test_text_commands_import_neither_qt_nor_pyvista(subcommand):
 @pytest.mark.parametrize("module", ["app.cli", "app.core.formatting"])
 def test_qt_free_modules_stay_qt_free(module):
     assert not _heavy(_modules_after(f"import {module}"))
+
+
+def _circles(graph, modules):
+    """The import circles among ``modules``: each a set of modules that reach one another."""
+    reach = {m: graph.find_downstream_modules(m) & modules for m in modules}
+    circles = {frozenset({m} | {o for o in reach[m] if m in reach[o]}) for m in modules}
+    return {circle for circle in circles if len(circle) > 1}
+
+
+def test_the_library_has_no_import_circle_and_imports_the_app_only_from_its_main():
+    grimp = pytest.importorskip("grimp")
+    graph = grimp.build_graph("freerot", "app")
+    library = {m for m in graph.modules if m.split(".")[0] == "freerot"}
+    assert _circles(graph, library) == set()
+    upward = {
+        (importer, imported)
+        for importer in library
+        for imported in graph.find_modules_directly_imported_by(importer)
+        if imported.split(".")[0] == "app"
+    }
+    assert upward == {("freerot.__main__", "app.cli")}
