@@ -67,4 +67,5 @@ def rotate_cylindrical(
     r, phi, height = cylindrical_coordinates(points, frame, origin)
     turned = phi + theta
     local = np.column_stack((r * np.cos(turned), r * np.sin(turned), height))
-    return local @ frame.T + origin
+    result: FloatArray = local @ frame.T + origin
+    return result

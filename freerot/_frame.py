@@ -214,4 +214,5 @@ def from_frame(A: Any, u: Any, x: Any) -> FloatArray:
     if origin.shape != (3,):
         raise ValueError(f"u: expected a point of shape (3,), got {describe(u)}")
     coordinates = check_points(x, "x")
-    return coordinates @ frame.T + origin
+    result: FloatArray = coordinates @ frame.T + origin
+    return result

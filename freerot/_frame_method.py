@@ -33,7 +33,8 @@ def frame_rotation(direction: FloatArray, theta: float) -> FloatArray:
     R : ndarray, shape (3, 3)
     """
     frame = frame_construction(direction).matrix
-    return frame @ rot_z(theta) @ frame.T
+    result: FloatArray = frame @ rot_z(theta) @ frame.T
+    return result
 
 
 def _turn(axis_direction: FloatArray, angle: float, t: float) -> FloatArray:

@@ -65,7 +65,8 @@ class Step:
         if fraction == 0.0:
             return np.eye(4)
         if fraction == 1.0:
-            return self.matrix.copy()
+            result: FloatArray = self.matrix.copy()
+            return result
         return self.partial(fraction)
 
     def _repr_html_(self) -> str:

@@ -171,12 +171,14 @@ def surface_samples(
     """
     points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     if len(triangles) == 0:
-        return points[:: max(1, len(points) // count)].copy()
+        result: NDArray[np.float64] = points[:: max(1, len(points) // count)].copy()
+        return result
     triangles = np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
     areas = _twice_areas(points, triangles)
     total = float(areas.sum())
     if not total > 0:
-        return points[:: max(1, len(points) // count)].copy()
+        result = points[:: max(1, len(points) // count)].copy()
+        return result
     levels = (np.arange(count) + 0.5) * (total / count)
     chosen = np.minimum(np.searchsorted(np.cumsum(areas), levels), len(triangles) - 1)
     steps = np.arange(1, count + 1, dtype=np.float64)

@@ -49,4 +49,5 @@ class ProbePoint:
                 raise ValueError(f"model {lesson.model!r}: expected vertices, got none")
             self._point = placement(vertices, lesson).orbit_point
             self._key = key
-        return self._point.copy()
+        result: FloatArray = self._point.copy()
+        return result

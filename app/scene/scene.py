@@ -461,7 +461,8 @@ class Scene:
         if model is None or not model.GetVisibility() or not len(self._surface):
             return None
         matrix = np.asarray(model.user_matrix, dtype=np.float64)
-        return self._surface @ matrix[:3, :3].T + matrix[:3, 3]
+        result: FloatArray = self._surface @ matrix[:3, :3].T + matrix[:3, 3]
+        return result
 
     def _caption_box(self) -> list[Box]:
         """Where the caption stands, in the renderer's pixels, so that labels keep off it."""

@@ -15,7 +15,7 @@ def test_direction_is_stored_as_a_unit_vector():
 def test_axis_is_frozen_and_its_arrays_read_only():
     axis = fr.Axis((0, 0, 0), (1, 0, 0))
     with pytest.raises(AttributeError):
-        axis.point = np.ones(3)
+        axis.point = np.ones(3)  # type: ignore[misc]  # the assignment is the test
     with pytest.raises(ValueError):
         axis.direction[0] = 2.0
 

@@ -76,7 +76,7 @@ def test_axis_along_z_has_identity_alignments():
 def test_axis_along_minus_z_turns_a_half_turn_about_y():
     steps = fr.decompose(fr.Axis((0, 0, 0), (0, 0, -1)), 0.5).steps
     assert steps[1].degenerate and not steps[2].degenerate
-    assert abs(steps[2].angle) == pytest.approx(math.pi)
+    assert steps[2].angle is not None and abs(steps[2].angle) == pytest.approx(math.pi)
 
 
 def test_zero_angle_and_origin_are_explained():
