@@ -31,10 +31,7 @@ lint: $(STAMP)
 	$(BIN)/python scripts/check_translations.py
 
 test: lint
-	# The image comparisons run alone first: after some other test files in the same
-	# process they drew differently, an order dependence not yet found.
-	scripts/headless $(BIN)/python -m pytest tests/app/scene/test_images.py
-	scripts/headless $(BIN)/python -m pytest -n 2 --dist loadfile --deselect tests/app/scene/test_images.py
+	scripts/headless $(BIN)/python -m pytest -n 2 --dist loadfile
 
 bench: $(STAMP)
 	scripts/headless $(BIN)/python -m benchmarks.run_all $(if $(QUICK),--quick)
