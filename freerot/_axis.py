@@ -35,7 +35,7 @@ class Axis:
     array([0., 0., 1.])
     """
 
-    __slots__ = ("_point", "_direction")
+    __slots__ = ("_direction", "_point")
     _point: FloatArray
     _direction: FloatArray
 

@@ -28,41 +28,41 @@ class Step(Protocol):
     """What a display reads of a :class:`freerot.Step`."""
 
     @property
-    def name(self) -> str: ...  # noqa: D102 - as freerot.Step's attributes
+    def name(self) -> str: ...
 
     @property
-    def matrix(self) -> FloatArray: ...  # noqa: D102
+    def matrix(self) -> FloatArray: ...
 
     @property
-    def angle(self) -> float | None: ...  # noqa: D102
+    def angle(self) -> float | None: ...
 
     @property
-    def explanation(self) -> str: ...  # noqa: D102
+    def explanation(self) -> str: ...
 
     @property
-    def formula(self) -> str: ...  # noqa: D102
+    def formula(self) -> str: ...
 
     @property
-    def degenerate(self) -> bool: ...  # noqa: D102
+    def degenerate(self) -> bool: ...
 
 
 class Decomposition(Protocol):
     """What a display reads of a :class:`freerot.Decomposition`."""
 
     @property
-    def method(self) -> str: ...  # noqa: D102 - as freerot.Decomposition's attributes
+    def method(self) -> str: ...
 
     @property
-    def axis(self) -> Axis: ...  # noqa: D102
+    def axis(self) -> Axis: ...
 
     @property
-    def angle(self) -> float: ...  # noqa: D102
+    def angle(self) -> float: ...
 
     @property
-    def steps(self) -> Sequence[Step]: ...  # noqa: D102
+    def steps(self) -> Sequence[Step]: ...
 
     @property
-    def matrix(self) -> FloatArray: ...  # noqa: D102
+    def matrix(self) -> FloatArray: ...
 
 
 #: Significant digits of a matrix entry: enough to check a product by hand

@@ -18,7 +18,7 @@ from freerot import _fast
 
 # The reference lives with the tests, which are not installed: find it from here.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from tests.freerot import exact  # noqa: E402
+from tests.freerot import exact
 
 try:  # a peer for comparison, in the dev extra
     from transforms3d.axangles import axangle2mat

@@ -13,7 +13,7 @@ from app.io.mesh_files import ModelLoadError, read_mesh
 
 # The cases live with the tests, which are not installed: find them from here.
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from tests.app.io.fuzz_cases import cases  # noqa: E402
+from tests.app.io.fuzz_cases import cases
 
 
 def outcome(path: Path) -> tuple[str, str]:

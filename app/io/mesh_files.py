@@ -210,7 +210,7 @@ def _spawn(command: list[str], log: Path, stdin: int) -> subprocess.Popen[bytes]
             stderr=messages,
             cwd=work,
             env=reader_environment(),
-            preexec_fn=limits,  # noqa: PLW1509 - the limits must be set before exec
+            preexec_fn=limits,  # the limits must be set before exec
             start_new_session=_posix(),
         )
 

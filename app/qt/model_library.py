@@ -302,7 +302,7 @@ def thumbnail(name: str, size: tuple[int, int] = (220, 165)) -> QPixmap:
 class Gallery(QDialog):
     """The built-in models as pictures; choosing one sets the lesson's model."""
 
-    _pictures: dict[str, QPixmap] = {}
+    _pictures: dict[str, QPixmap] = {}  # noqa: RUF012 - drawn once, for every gallery
 
     def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
         super().__init__(parent)

@@ -16,7 +16,7 @@ def test_axis_is_frozen_and_its_arrays_read_only():
     axis = fr.Axis((0, 0, 0), (1, 0, 0))
     with pytest.raises(AttributeError):
         axis.point = np.ones(3)  # type: ignore[misc]  # the assignment is the test
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="read-only"):
         axis.direction[0] = 2.0
 
 

@@ -113,7 +113,7 @@ def test_transform_about_axis_fixes_the_axis_point():
 
 
 def test_transform_about_axis_wants_an_axis():
-    with pytest.raises(ValueError, match="axis: expected a freerot.Axis"):
+    with pytest.raises(ValueError, match=r"axis: expected a freerot.Axis"):
         fr.transform_about_axis(((0, 0, 0), (0, 0, 1)), 1.0)  # type: ignore[arg-type]  # the test
 
 

@@ -17,7 +17,7 @@ AXIS = fr.Axis((1, -2, 0.5), (1, 2, 3))
 class _Tables(HTMLParser):
     """Checks that tags nest and close, and collects the matrices' cells."""
 
-    VOID = {"br", "hr", "img", "meta"}
+    VOID = frozenset({"br", "hr", "img", "meta"})
 
     def __init__(self):
         super().__init__()

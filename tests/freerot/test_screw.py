@@ -241,13 +241,13 @@ def test_rotation_and_translation_are_checked_by_name():
 
 def test_a_screw_checks_its_fields():
     axis = fr.Axis((0, 0, 0), (0, 0, 1))
-    with pytest.raises(ValueError, match="axis: expected a freerot.Axis"):
+    with pytest.raises(ValueError, match=r"axis: expected a freerot.Axis"):
         fr.Screw((0, 0, 1), 0.0, 0.0)  # type: ignore[arg-type]  # the wrong type is the test
     with pytest.raises(ValueError, match="angle: expected a finite number, got nan"):
         fr.Screw(axis, math.nan, 0.0)
     with pytest.raises(ValueError, match="slide: expected a real number, got '1'"):
         fr.Screw(axis, 0.0, "1")  # type: ignore[arg-type]  # the wrong type is the test
-    with pytest.raises(ValueError, match="screw: expected a freerot.Screw"):
+    with pytest.raises(ValueError, match=r"screw: expected a freerot.Screw"):
         fr.matrix_from_screw(np.eye(4))  # type: ignore[arg-type]  # the wrong type is the test
     with pytest.raises(AttributeError):
         fr.Screw(axis, 0.0, 0.0).angle = 1.0  # type: ignore[misc]

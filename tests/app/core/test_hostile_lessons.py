@@ -71,7 +71,7 @@ def test_a_fifo_is_refused_at_once_without_waiting_for_a_writer(tmp_path):
 def _error(call) -> BaseException | None:
     try:
         call()
-    except BaseException as error:  # noqa: BLE001 - handed to the test to inspect
+    except BaseException as error:  # handed to the test to inspect
         return error
     return None
 
@@ -138,7 +138,7 @@ def test_a_lesson_larger_than_the_cap_is_refused_without_reading_it_all(tmp_path
     path = tmp_path / "big.json"
     with open(path, "wb") as handle:
         handle.truncate(50 << 30)  # sparse: 50 GiB claimed, nothing on disk
-    with pytest.raises(LessonError, match="big.json: too large, expected at most"):
+    with pytest.raises(LessonError, match=r"big.json: too large, expected at most"):
         load_lesson(path)
 
 

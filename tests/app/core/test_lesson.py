@@ -29,7 +29,7 @@ def test_a_fraction_outside_0_to_1_is_refused():
     data = Lesson().to_dict()
     data["derivation"]["fraction"] = 1.5
     with pytest.raises(
-        LessonError, match="derivation.fraction: expected a number from 0 to 1, got 1.5"
+        LessonError, match=r"derivation.fraction: expected a number from 0 to 1, got 1.5"
     ):
         Lesson.from_dict(data)
 
@@ -117,7 +117,7 @@ def test_nan_and_garbage_files_are_refused(tmp_path):
     with pytest.raises(LessonError, match="expected UTF-8 JSON text"):
         load_lesson(path)
     path.write_text("[" * 100000, encoding="utf-8")
-    with pytest.raises(LessonError, match="levels of nesting|not JSON"):
+    with pytest.raises(LessonError, match=r"levels of nesting|not JSON"):
         load_lesson(path)
 
 

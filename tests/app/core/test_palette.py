@@ -13,7 +13,7 @@ def test_contrast_ratio_spans_one_to_twenty_one():
     )
 
 
-@pytest.mark.parametrize("base, text", [("#ffffff", "#000000"), ("#2b2d31", "#eeeeee")])
+@pytest.mark.parametrize(("base", "text"), [("#ffffff", "#000000"), ("#2b2d31", "#eeeeee")])
 @pytest.mark.parametrize(
     "accent", [palette.CHANGED_ACCENT, palette.WRONG_ACCENT, palette.RIGHT_ACCENT]
 )

@@ -114,7 +114,7 @@ def test_trigonometric_functions_take_radians_and_degrees_need_the_sign():
 
 
 def test_what_was_typed_is_quoted_short_and_on_one_line():
-    with pytest.raises(ValueError) as caught:
+    with pytest.raises(ValueError, match="r11: expected") as caught:
         parse_number("<h1>" + "x" * 5000 + "\n</h1>", "r11")
     message = str(caught.value)
     assert "\n" not in message and len(message) < 200

@@ -148,14 +148,14 @@ def test_a_cancelled_export_leaves_the_old_file_and_no_part(tmp_path):
 def test_export_refuses_bad_targets(tmp_path):
     frames = list(export.angle_frames(LESSON, 0.0, 60.0, 2))
     with pytest.raises(
-        export.ExportError, match="expected a file ending in .gif or .mp4, got .avi"
+        export.ExportError, match=r"expected a file ending in .gif or .mp4, got .avi"
     ):
         export.export_animation(frames, tmp_path / "a.avi", frames=2)
     with pytest.raises(
         export.ExportError, match="an MP4 needs an even width and height, got 321x200"
     ):
         export.export_animation(frames, tmp_path / "a.mp4", frames=2, size=(321, 200))
-    with pytest.raises(export.ExportError, match="the folder .* does not exist"):
+    with pytest.raises(export.ExportError, match=r"the folder .* does not exist"):
         export.render_image(LESSON, tmp_path / "none" / "a.png", size=SMALL)
     assert not list(tmp_path.iterdir())
 

@@ -170,10 +170,10 @@ def test_a_fifo_a_device_and_a_folder_named_as_models_are_refused_at_once(tmp_pa
     with pytest.raises(ModelLoadError, match=r"^pipe.stl: expected a regular file, got a FIFO"):
         read_mesh(tmp_path / "pipe.stl")
     os.symlink("/dev/zero", tmp_path / "zero.ply")
-    with pytest.raises(ModelLoadError, match="zero.ply: expected a regular file, got a character"):
+    with pytest.raises(ModelLoadError, match=r"zero.ply: expected a regular file, got a character"):
         read_mesh(tmp_path / "zero.ply")
     (tmp_path / "folder.obj").mkdir()
-    with pytest.raises(ModelLoadError, match="folder.obj: expected a regular file, got a folder"):
+    with pytest.raises(ModelLoadError, match=r"folder.obj: expected a regular file, got a folder"):
         read_mesh(tmp_path / "folder.obj")
 
 
@@ -311,7 +311,7 @@ def test_vtk_running_out_of_memory_is_too_large_not_a_crash(tmp_path):
         "# vtk DataFile Version 3.0\nx\nASCII\nDATASET STRUCTURED_POINTS\n"
         "DIMENSIONS -4000 4000 1\nORIGIN 0 0 0\nSPACING 1 1 1\n"
     )
-    with pytest.raises(ModelLoadError, match="grid.vtk: too large to read within 2 GiB"):
+    with pytest.raises(ModelLoadError, match=r"grid.vtk: too large to read within 2 GiB"):
         read_mesh(path)
 
 

@@ -91,7 +91,7 @@ def test_size_and_time_limits(tmp_path, monkeypatch):
         read_mesh(path)
     monkeypatch.setattr(mesh_files, "MAX_FILE_BYTES", 1 << 30)
     monkeypatch.setattr(mesh_files, "TIME_LIMIT_SECONDS", 0.01)
-    with pytest.raises(ModelLoadError, match="too slow to read, stopped after 0.01 s"):
+    with pytest.raises(ModelLoadError, match=r"too slow to read, stopped after 0.01 s"):
         read_mesh(path)
     assert not reader_children(), "the stopped child is gone"
 
@@ -127,7 +127,7 @@ def test_the_checks_on_the_childs_arrays(tmp_path):
     with pytest.raises(ModelLoadError, match=r"expected points of shape \(N, 3\)"):
         mesh_files.mesh_from_result(result, "x.ply")
     result.write_bytes(b"not the child's arrays")
-    with pytest.raises(ModelLoadError, match="x.ply: unreadable"):
+    with pytest.raises(ModelLoadError, match=r"x.ply: unreadable"):
         mesh_files.mesh_from_result(result, "x.ply")
     write_result(result, points=points, triangles=np.array([[0, 1, 2]]))
     result.write_bytes(result.read_bytes()[:-4])
@@ -135,7 +135,7 @@ def test_the_checks_on_the_childs_arrays(tmp_path):
         mesh_files.mesh_from_result(result, "x.ply")
     with open(result, "wb") as stream:
         np.save(stream, np.array([None, "text"], dtype=object), allow_pickle=True)
-    with pytest.raises(ModelLoadError, match="unreadable .record points holds Python objects"):
+    with pytest.raises(ModelLoadError, match=r"unreadable .record points holds Python objects"):
         mesh_files.mesh_from_result(result, "x.ply")
     assert os.path.exists(result)
 

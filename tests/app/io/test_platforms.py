@@ -174,6 +174,6 @@ def test_a_frozen_bundle_runs_the_reader_as_a_hidden_subcommand(tmp_path, monkey
 def test_a_stopped_child_is_gone_and_the_message_is_the_same(tmp_path, monkeypatch):
     model = write_valid("stl-ascii", tmp_path)
     monkeypatch.setattr(mesh_files, "TIME_LIMIT_SECONDS", 0.05)
-    with pytest.raises(ModelLoadError, match="too slow to read, stopped after 0.05 s"):
+    with pytest.raises(ModelLoadError, match=r"too slow to read, stopped after 0.05 s"):
         read_mesh(model)
     assert psutil.Process().children(recursive=True) == []

@@ -255,7 +255,7 @@ def test_a_bad_target_or_limit_is_an_error_and_the_old_file_stays(tmp_path):
     with pytest.raises(WebExportError, match="expected a whole number of at least 100, got 5"):
         export_html(Lesson(), old, limit=5)
     assert old.read_text(encoding="utf-8") == "the old page"
-    with pytest.raises(WebExportError, match="expected a .html file, got .png"):
+    with pytest.raises(WebExportError, match=r"expected a .html file, got .png"):
         export_html(Lesson(), tmp_path / "lesson.png")
     (tmp_path / "folder.html").mkdir()
     with pytest.raises(WebExportError, match="expected a file, got a folder"):

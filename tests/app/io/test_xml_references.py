@@ -71,6 +71,6 @@ def test_a_plain_vtp_is_still_read(tmp_path):
     path = tmp_path / "plain.vtp"
     pv.Sphere(theta_resolution=8, phi_resolution=8).save(path)
     assert check_before_parsing(Path(path), 1000, 1000) == ()
+    path.write_text("<?xml version='1.0'?>\n<!-- -->\n" + " " * 70000, encoding="utf-8")
     with pytest.raises(MeshRefused, match=r'expected <VTKFile type="PolyData"> in its first'):
-        path.write_text("<?xml version='1.0'?>\n<!-- -->\n" + " " * 70000, encoding="utf-8")
         check_before_parsing(path, 1000, 1000)

@@ -1,5 +1,7 @@
 """The step player: moves through the derivation, each frame from the elapsed time."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -74,7 +76,7 @@ def test_steps_ease_in_and_out_monotonically(player):
     player.next()
     fractions = [player.position_at(t / 100)[1] for t in range(101)]
     assert fractions[0] == 0.0 and fractions[-1] == 1.0
-    assert all(b >= a for a, b in zip(fractions, fractions[1:], strict=False))
+    assert all(b >= a for a, b in itertools.pairwise(fractions))
     assert fractions[10] < 0.1, "a step starts gently"
 
 
@@ -88,6 +90,6 @@ def test_choosing_another_derivation_stops_the_player(qtbot, player, state):
 def test_the_step_and_its_fraction_are_checked(state):
     with pytest.raises(ValueError, match="step: expected a whole number from 0 to 7, got 8"):
         state.set_step(8)
-    with pytest.raises(ValueError, match="step fraction: expected 0 to 1, got 1.5"):
+    with pytest.raises(ValueError, match=r"step fraction: expected 0 to 1, got 1.5"):
         state.set_step(2, 1.5)
     assert RotationState().lesson.fraction == 1.0

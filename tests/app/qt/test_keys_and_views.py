@@ -84,7 +84,7 @@ def test_undo_and_redo_keys(window, qtbot):
         Qt.KeyboardModifier.ControlModifier | Qt.KeyboardModifier.ShiftModifier,
     )
     assert window.state.lesson.angle == 10.0
-    assert [a.text() for a in window.menus["Edit"].actions()][0].startswith("&Undo")
+    assert next(a.text() for a in window.menus["Edit"].actions()).startswith("&Undo")
 
 
 def test_blank_keys_blank_the_scene_and_a_second_press_brings_it_back(window, qtbot):

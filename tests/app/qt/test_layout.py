@@ -84,7 +84,7 @@ def probe(request, probes):
 
 
 def test_the_first_launch_fits_the_screen_with_the_scene_largest(probe):
-    result, least, width = probe
+    result, least, _width = probe
     normal = result["normal"]
     assert normal["fits"], f"frame {normal['frame']} outside {normal['available']}"
     assert normal["scene_share"] >= least, normal

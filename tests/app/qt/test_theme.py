@@ -96,7 +96,7 @@ def _system_palette(window, text, base=None, entered=None):
 
 
 @pytest.mark.parametrize(
-    "window, text",
+    ("window", "text"),
     [("#000000", "#ffffff"), ("#000000", "#ffff00"), ("#ffffff", "#000000")],
     ids=["high-contrast-black", "high-contrast-1", "high-contrast-white"],
 )

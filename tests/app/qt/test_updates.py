@@ -189,7 +189,7 @@ def test_while_the_angle_keeps_changing_panels_are_redrawn_at_a_readable_rate(wi
     for times in drawn_at.values():
         gaps = [later - earlier for earlier, later in itertools.pairwise(times)]
         # Once every interval, not sooner, and not later than the change after it.
-        assert len(times) >= 5 and times == list(drawn_at.values())[0], drawn_at
+        assert len(times) >= 5 and times == next(iter(drawn_at.values())), drawn_at
         assert all(
             READABLE_INTERVAL - 1e-9 <= gap <= READABLE_INTERVAL + 0.01 + 1e-9 for gap in gaps
         )

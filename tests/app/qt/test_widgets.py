@@ -381,7 +381,7 @@ def test_practice_angles_reveal_and_show_in_the_scene(qtbot, state):
     exercise = panel.session.exercise
     assert exercise.kind == "angles" and not panel.matrix_box.isVisibleTo(panel)
     panel.reveal()
-    alpha, beta = exercise.alignment_angles
+    alpha, _beta = exercise.alignment_angles
     assert float(panel.alpha.text()) == pytest.approx(alpha, abs=0.01)
     panel.check()
     assert "Score: 0 of 1 solved" in panel.score.text(), "a revealed answer does not score"

@@ -192,7 +192,7 @@ def test_labels_and_the_caption_grow_with_the_systems_text_scaling(scene):
     assert scene.caption_points >= caption
     scene.set_presentation(True)
     assert scene.labels.font_size == 51
-    with pytest.raises(ValueError, match="scale: expected a number from 0.5 to 4, got nan"):
+    with pytest.raises(ValueError, match=r"scale: expected a number from 0.5 to 4, got nan"):
         scene.set_text_scale(float("nan"))
 
 
