@@ -137,6 +137,9 @@ def test_a_large_model_is_set_up_in_one_turn_and_drawn_in_a_later_one(
     window, qtbot, tmp_path, messages
 ):
     window.library.display_limit = 400
+    # The full model comes back once nothing has moved for a while: on a loaded machine that
+    # while could pass before the first frame's turn. Here it never passes.
+    window.detail._settle.setInterval(3_600_000)
     path = tmp_path / "ball.ply"
     pv.Sphere(theta_resolution=40, phi_resolution=40).save(path)
     frames = []  # whether each frame drew the lighter copy
