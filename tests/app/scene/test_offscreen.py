@@ -59,7 +59,11 @@ def test_a_library_is_present_only_if_it_loads(tmp_path):
 
 
 def test_use_offscreen_window_sets_the_variable_only_for_a_choice(monkeypatch):
-    monkeypatch.delenv("VTK_DEFAULT_OPENGL_WINDOW", raising=False)
+    # Set first, so that monkeypatch records the variable and takes it away again after the
+    # test: delenv of a variable that is not there records nothing, and the EGL window chosen
+    # below then stayed for every later render of the process, which drew differently.
+    monkeypatch.setenv("VTK_DEFAULT_OPENGL_WINDOW", DEFAULT_WINDOW)
+    monkeypatch.delenv("VTK_DEFAULT_OPENGL_WINDOW")
     monkeypatch.setattr(offscreen, "choose_offscreen_window", lambda: DEFAULT_WINDOW)
     assert offscreen.use_offscreen_window() == DEFAULT_WINDOW
     assert "VTK_DEFAULT_OPENGL_WINDOW" not in offscreen.os.environ
