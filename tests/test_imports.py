@@ -51,3 +51,30 @@ def test_sympy_is_imported_only_for_exact_entries():
     )
     assert "sympy" not in _modules_after(code)
     assert "sympy" in _modules_after(code.replace("'latex'", "'latex', '--exact'"))
+
+
+def _circles(graph, modules):
+    """The import circles among ``modules``: each a set of modules that reach one another."""
+    reach = {m: graph.find_downstream_modules(m) & modules for m in modules}
+    circles = {frozenset({m} | {o for o in reach[m] if m in reach[o]}) for m in modules}
+    return {circle for circle in circles if len(circle) > 1}
+
+
+def test_the_library_has_no_import_circle_and_imports_the_app_only_from_its_main():
+    grimp = pytest.importorskip("grimp")
+    graph = grimp.build_graph("freerot", "app")
+    library = {m for m in graph.modules if m.split(".")[0] == "freerot"}
+    assert _circles(graph, library) == set()
+    upward = {
+        (importer, imported)
+        for importer in library
+        for imported in graph.find_modules_directly_imported_by(importer)
+        if imported.split(".")[0] == "app"
+    }
+    assert upward == {("freerot.__main__", "app.cli")}
+
+
+def test_no_module_of_the_app_or_the_library_imports_itself_through_others():
+    grimp = pytest.importorskip("grimp")
+    graph = grimp.build_graph("freerot", "app")
+    assert _circles(graph, set(graph.modules)) == set()

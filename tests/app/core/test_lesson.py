@@ -30,7 +30,7 @@ def test_a_fraction_outside_0_to_1_is_refused():
     data = Lesson().to_dict()
     data["derivation"]["fraction"] = 1.5
     with pytest.raises(
-        LessonError, match="derivation.fraction: expected a number from 0 to 1, got 1.5"
+        LessonError, match=r"derivation.fraction: expected a number from 0 to 1, got 1.5"
     ):
         Lesson.from_dict(data)
 
@@ -118,7 +118,7 @@ def test_nan_and_garbage_files_are_refused(tmp_path):
     with pytest.raises(LessonError, match="expected UTF-8 JSON text"):
         load_lesson(path)
     path.write_text("[" * 100000, encoding="utf-8")
-    with pytest.raises(LessonError, match="levels of nesting|not JSON"):
+    with pytest.raises(LessonError, match=r"levels of nesting|not JSON"):
         load_lesson(path)
 
 
@@ -142,6 +142,8 @@ def test_a_save_killed_at_any_moment_leaves_a_whole_lesson(tmp_path):
             [sys.executable, "-c", SAVER, str(path)], stdout=subprocess.PIPE, text=True
         )
         assert saver.stdout.readline().strip() == "ready"
+        # Not a wait for anything: the kill is meant to land at a different moment of the
+        # save each time, and the saver says nothing between its writes.
         time.sleep(0.01 + 0.013 * attempt)
         saver.send_signal(signal.SIGKILL)
         saver.wait(timeout=30)

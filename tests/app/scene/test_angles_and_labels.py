@@ -26,13 +26,9 @@ VISIBLE_AT = {
 
 
 @pytest.fixture
-def scene():
-    plotter = pv.Plotter(off_screen=True, window_size=(640, 400))
-    scene = Scene(plotter)
-    # The scene reads no file: like the window, the test hands it the mesh of the first model.
-    scene.show(Lesson(), models.builtin_model(Lesson().model), render=False)
-    yield scene
-    plotter.close()
+def scene(scene_of):
+    # Room for the labels laid out after projection.
+    return scene_of((640, 400))
 
 
 def _shown(scene):
@@ -196,7 +192,7 @@ def test_labels_and_the_caption_grow_with_the_systems_text_scaling(scene):
     assert scene.caption_points >= caption
     scene.set_presentation(True)
     assert scene.labels.font_size == 51
-    with pytest.raises(ValueError, match="scale: expected a number from 0.5 to 4, got nan"):
+    with pytest.raises(ValueError, match=r"scale: expected a number from 0.5 to 4, got nan"):
         scene.set_text_scale(float("nan"))
 
 
