@@ -243,7 +243,7 @@ def _degrees_and_roots(text: str) -> str:
             pieces.append(f")*{_DEGREE}")
             index = _degree_sign_end(text, after)
         elif character == "√":
-            if pieces and pieces[-1][-1:].isdecimal() or pieces[-1:] == [")"]:
+            if (pieces and pieces[-1][-1:].isdecimal()) or pieces[-1:] == [")"]:
                 pieces.append("*")  # 2√3, as a teacher writes it, is 2·√3
             root_end = _number_end(text, after)
             degree = _after_spaces(text, root_end)

@@ -29,11 +29,13 @@ def resample(points: FloatArray, count: int = SAMPLES) -> FloatArray:
     """``count`` points evenly along the polyline through ``points``, shape (N, 3)."""
     points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     if len(points) < 2:
-        return points.copy()
+        alone: FloatArray = points.copy()
+        return alone
     lengths = np.linalg.norm(np.diff(points, axis=0), axis=1)
     along = np.concatenate(([0.0], np.cumsum(lengths)))
     if along[-1] <= 0:
-        return points[:1].copy()
+        first: FloatArray = points[:1].copy()
+        return first
     wanted = np.linspace(0.0, along[-1], count)
     return np.column_stack([np.interp(wanted, along, points[:, k]) for k in range(3)])
 

@@ -13,6 +13,7 @@ def _functions(path):
     tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
     for node in ast.walk(tree):
         if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            assert node.end_lineno is not None
             yield node.name, node.lineno, node.end_lineno - node.lineno + 1
 
 

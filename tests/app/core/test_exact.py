@@ -52,5 +52,5 @@ def test_the_motion_with_a_point_of_few_decimals_is_exact_too():
 def test_a_rotation_without_a_short_exact_form_says_why(direction, degrees, reason):
     with pytest.raises(NotExactError, match=re.escape(reason)):
         exact_rotation(direction, degrees)
-    with pytest.raises(NotExactError, match="u has 0.1234"):
+    with pytest.raises(NotExactError, match=r"u has 0\.1234"):
         exact_motion((0.1234, 0, 0), (0, 0, 1), 30)

@@ -204,7 +204,7 @@ def test_a_pasted_page_is_refused_by_its_length_before_it_is_read(monkeypatch):
 
     monkeypatch.setattr(practice, "normalised", never)
     for text in ("1" * 40_000, "1" * 20_000 + "°", "√" + " " * 32_765 + "3"):
-        with pytest.raises(ValueError) as caught:
+        with pytest.raises(ValueError, match="at most 100 characters") as caught:
             parse_number(text, "r11")
         message = str(caught.value)
         assert message == (
@@ -247,7 +247,7 @@ def _repeats(pattern):
     def walk(items):
         for op, argument in items:
             if op in (parser.MAX_REPEAT, parser.MIN_REPEAT, parser.POSSESSIVE_REPEAT):
-                low, high, body = argument
+                _low, high, body = argument
                 if high == parser.MAXREPEAT or walk(body):
                     return True
             elif op in (parser.SUBPATTERN, parser.ATOMIC_GROUP):

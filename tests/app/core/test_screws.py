@@ -195,5 +195,5 @@ def test_exact_entries_typed_by_hand_and_one_that_is_not_a_number():
     read = parse_motion("(2 + √2)/4, 1/2, 0; 1/2 1 0; 0 0 3√2/4")
     np.testing.assert_allclose(read[0, :3], [(2 + 2**0.5) / 4, 0.5, 0])
     np.testing.assert_allclose(read[2, 2], 3 * 2**0.5 / 4)
-    with pytest.raises(ValueError, match="matrix: expected numbers such as .*, got 'x'"):
+    with pytest.raises(ValueError, match=r"matrix: expected numbers such as .*, got 'x'"):
         parse_motion("1/2 x 0; 0 1 0; 0 0 1")
