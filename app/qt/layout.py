@@ -391,5 +391,5 @@ class LayoutPolicy:
         return panel.minimumSizeHint().width() + bar + 2 * scroll.frameWidth() + tabs
 
     def default_state(self) -> QByteArray:
-        """The dock layout that fits the screen, for View > Restore the default layout."""
+        """The dock layout that fits the screen, for View > Panels > Restore the default layout."""
         return self.window.saveState()
