@@ -10,21 +10,18 @@ the scene stays the largest thing on the screen.
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QByteArray, QEvent, QObject, QRect, Qt, QTimer
 from PySide6.QtGui import QFont
 from PySide6.QtWidgets import (
     QBoxLayout,
+    QDockWidget,
     QMainWindow,
     QScrollArea,
     QTabBar,
     QTabWidget,
     QWidget,
 )
-
-if TYPE_CHECKING:
-    from PySide6.QtWidgets import QDockWidget
 
 #: Logical pixels of available width below which the compact layout is used.
 COMPACT_BELOW = 1400
@@ -67,7 +64,9 @@ def fit_tab_titles(window: QMainWindow, docks: list[QDockWidget]) -> None:
     point at a time down to :data:`TAB_LEAST_POINTS`, until they fit; a group with
     room has the window's type again.
     """
-    titles = {dock.windowTitle(): dock for dock in docks}
+    # A dock the window adds when first asked for (Two turns make one) joins a group too.
+    every = (*docks, *window.findChildren(QDockWidget))
+    titles = {dock.windowTitle(): dock for dock in every}
     for bar in window.findChildren(QTabBar):
         if bar.parentWidget() is not window or not bar.isVisible() or bar.count() == 0:
             continue
@@ -241,6 +240,10 @@ class LayoutPolicy:
             self._arranged_unshown = False
             self.size_docks(self.window.width(), self.window.height())
             self._fill_shortfalls_later()
+
+    def fit_tabs_later(self) -> None:
+        """Fit the docks' tab titles again once the window is quiet: a group has a new tab."""
+        self._resized.start()
 
     def fit(self) -> None:
         """The arrangement that fits the screen the window is on now, as on a first launch."""

@@ -564,6 +564,7 @@ class MainWindow(QMainWindow):
 
     def show_two_turns(self) -> None:
         self.two_turns.show()
+        self.layout_policy.fit_tabs_later()
 
     def show_matrix_to_axis(self) -> None:
         self.matrix_to_axis.show()

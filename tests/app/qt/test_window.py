@@ -364,6 +364,44 @@ def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there
     assert bar.font().pointSizeF() == 11.0 and spare() >= 0
 
 
+def test_a_group_is_fitted_when_a_dock_added_later_is_in_front(qtbot):
+    # Two turns make one joins the side group when first opened, in front of the others.
+    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QTabBar
+
+    from app.qt.layout import fit_tab_titles
+
+    window = QMainWindow()
+    qtbot.addWidget(window)
+    font = window.font()
+    font.setPointSizeF(11.0)
+    window.setFont(font)
+    window.setCentralWidget(QLabel("scene"))
+    window.setTabPosition(Qt.DockWidgetArea.RightDockWidgetArea, QTabWidget.TabPosition.West)
+    docks = []
+    for title in ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Two turns make one"):
+        dock = QDockWidget(title, window)
+        dock.setWidget(QLabel(title))
+        window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
+        if docks:
+            window.tabifyDockWidget(docks[0], dock)
+        docks.append(dock)
+    later = docks.pop()
+    later.raise_()
+    window.setAttribute(Qt.WidgetAttribute.WA_ShowWithoutActivating)
+    window.show()
+    qtbot.waitExposed(window)
+    (bar,) = [b for b in window.findChildren(QTabBar) if b.isVisible()]
+
+    def spare():
+        hints = sum(bar.tabSizeHint(i).height() for i in range(bar.count()))
+        return later.height() - hints
+
+    window.resize(700, 560)
+    qtbot.waitUntil(lambda: later.height() <= 560 and spare() < 0)
+    fit_tab_titles(window, docks)  # the window's own list, which lacks the later dock
+    assert spare() >= 0 and bar.font().pointSizeF() < 11.0
+
+
 def test_what_can_wait_comes_after_the_first_frame_is_on_the_screen(qtbot, settings):
     from PySide6.QtCore import QEvent, QObject
     from PySide6.QtWidgets import QMessageBox
