@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 import freerot as fr
 from app.core import report
-from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, load_lesson
+from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
 from app.core.safe_read import os_reason, printable
 
 if TYPE_CHECKING:
@@ -451,7 +451,30 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
         if not 0 <= step <= count:
             raise UsageError(f"--step: expected 0 to {count}, got {step}")
         changes["step"] = step
-    return lesson.replace(**changes, fraction=1.0)
+    return _within_lesson_limits(lesson.replace(**changes, fraction=1.0), args)
+
+
+def _within_lesson_limits(lesson: Lesson, args: argparse.Namespace) -> Lesson:
+    """``lesson`` if a lesson file could hold its axis, else the refusal naming the option.
+
+    freerot takes coordinates up to 1e300, a lesson up to 1e6: what the commands
+    draw is a lesson, so that the window could open what they show. The angle,
+    the method and the step are checked before; the model is left to its reader,
+    whose refusal says more (the name too long, no such file).
+    """
+    try:
+        return check_lesson(lesson)
+    except LessonError as error:
+        message = str(error)
+    field = message.partition(":")[0].partition("[")[0]
+    by_points = args.axis_from is not None or args.axis_to is not None
+    options = {
+        "axis.point": "--axis-from/--axis-to" if by_points else "--point",
+        "axis.direction": "--axis-from/--axis-to" if by_points else "--direction",
+    }
+    if field not in options:
+        return lesson
+    raise UsageError(f"{options[field]}: {message}")
 
 
 def _read_model(lesson: Lesson) -> pv.PolyData:

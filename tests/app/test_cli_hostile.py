@@ -174,3 +174,27 @@ def test_export_html_with_a_lesson_and_only_a_point_keeps_the_lessons_direction(
     args = build_parser().parse_args(["export-html", str(path), "--direction", "1,0,0", "-o", "x"])
     lesson = lesson_from_arguments(args)
     assert lesson.point == (1.0, 2.0, 3.0) and lesson.direction == (1.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize(
+    ("command", "option", "value", "output"),
+    [
+        ("render", "--point", "1e7,0,0", "a.png"),
+        ("animate", "--direction", "1e7,1,1", "a.gif"),
+        ("export-html", "--point", "-2e6,0,0", "a.html"),
+    ],
+)
+def test_an_axis_beyond_a_lessons_limits_is_refused_naming_the_option(
+    capsys, tmp_path, command, option, value, output
+):
+    # freerot accepts coordinates up to 1e300, a lesson up to 1e6: what is drawn is a lesson.
+    lesson = tmp_path / "lesson.json"
+    save_lesson(Lesson(model="die"), lesson)
+    arguments = [str(lesson)] if command == "export-html" else ["--lesson", str(lesson)]
+    target = tmp_path / output
+    status, _, err = run(capsys, command, *arguments, option, value, "-o", str(target))
+    line = one_line(err)
+    assert status == 2, line
+    assert line.startswith(f"freerot {command}: error: {option}: "), line
+    assert "expected a number from -1e+06 to 1e+06" in line, line
+    assert not target.exists()
