@@ -60,6 +60,8 @@ for index in range(start, len(cases)):
                 outcome = "loaded"
             except ModelLoadError as error:
                 outcome = "clean refusal" if clean(str(error)) else "unclean refusal"
+                if "reader crashed" in str(error):  # contained in the child, but a crash of VTK's
+                    print(f"#{index} {str(error)[:200]!r}", file=sys.stderr)
         else:
             from app.cli import main
             out, err = io.StringIO(), io.StringIO()
@@ -263,6 +265,53 @@ def model_cases(folder: Path) -> list[str]:
     write_valid("stl-binary", hostile).rename(newline)
     paths += [str(hostile / n) for n in ("zero.ply", "folder.obj", "liar.ply", "liar.stl")]
     paths += [str(bomb), odd, str(newline), str(hostile / ("m" * 5000 + ".stl"))]
+    return paths + crashing_model_cases(models / "crashed-vtk")
+
+
+def crashing_model_cases(folder: Path, seed: int = 7) -> list[str]:
+    """The eight files that crashed VTK's readers (issue 36, item 7), and their kin.
+
+    The kin: PLY face lists of hostile counts, binary and ASCII, and glTF files
+    whose primitive modes, node trees and skins are hostile, as the tests build them.
+    """
+    from tests.app.io import test_hostile_models as hostile
+
+    rng = random.Random(seed)
+    counts = [0, 1, 2, 3, 4, 255, -1, 2**31 - 1, 2**32 - 1, 4_000_000_000]
+    builds = [build for build, _ in hostile.CRASHING_FILES]
+    for count_type in ("uchar", "int", "uint"):
+        for ascii_text in (False, True):
+            for _ in range(6):
+                chosen = [rng.choice(counts) for _ in range(rng.randint(1, 5))]
+                if count_type == "uchar":
+                    chosen = [c for c in chosen if 0 <= c <= 255] or [255]
+                elif count_type == "int":
+                    chosen = [c for c in chosen if c < 2**31] or [-1]
+                else:
+                    chosen = [c for c in chosen if c >= 0] or [2**32 - 1]
+                builds.append(
+                    lambda case, t=count_type, c=chosen, a=ascii_text: hostile._ply_with_face_lists(
+                        case, t, c, ascii_text=a
+                    )
+                )
+    changes = [hostile._primitive(mode=mode) for mode in (-1, 7, 2**31, 2.5, "4", None)]
+    changes += [
+        hostile._nodes(*nodes)
+        for nodes in (
+            [{"mesh": 0, "children": [1]}, {"children": [2]}, {"children": [0]}],
+            [{"mesh": 0, "children": [-1]}], [{"mesh": 0, "children": [2**40]}],
+            [{"mesh": 0, "children": "0"}], [{"mesh": 0}, {"children": [0, 0]}],
+            [{"mesh": 0, "children": [1]}, {"children": [1]}],
+        )
+    ]  # fmt: skip
+    marks = hostile.test_a_gltf_whose_nodes_or_skins_name_what_is_not_there_is_refused.pytestmark
+    changes += [change for change, _ in marks[0].args[1]]
+    builds += [lambda case, c=change: hostile._gltf_changed(case, c) for change in changes]
+    paths = []
+    for number, build in enumerate(builds):
+        case = folder / str(number)
+        case.mkdir(parents=True)
+        paths.append(str(build(case)))
     return paths
 
 
@@ -293,6 +342,25 @@ def command_cases(count: int, folder: Path, seed: int = 14) -> list[list[str]]:
         cases.append(["render", "--model", model, "-o", out])
     cases.append(["render", "--model", "die", "-o", str(folder / ("o" * 5000 + ".png"))])
     cases.append(["render", "--lesson", "/dev/zero", "-o", out])
+    return cases + checked_value_cases(folder)
+
+
+def checked_value_cases(folder: Path) -> list[list[str]]:
+    """Values that reached freerot unchecked before (issue 36, item 8), with a saved lesson."""
+    sys.path.insert(0, str(ROOT))
+    from app.core.lesson import Lesson, save_lesson
+
+    lesson = str(folder / "checked.json")
+    save_lesson(Lesson(model="die"), lesson)
+    axis = ["--direction", "1,1,1", "--angle", "30"]
+    gif, page = str(folder / "out.gif"), str(folder / "out.html")
+    ends = [(option, value) for option in ("--from", "--to") for value in ("1e308", "nan", "1e18")]
+    cases = [["animate", *axis, option, value, "-o", gif] for option, value in ends]
+    for option, value in [("--point", "0,0,0"), ("--point", "1e308,0,0"), ("--point", "1e7,0,0"),
+                          ("--direction", "0,0,0"), ("--direction", "1e-320,0,0"),
+                          ("--angle", "1e308"), ("--step", "99"), ("--step", "-1"),
+                          ("--max-triangles", "0"), ("--max-triangles", "-5")]:  # fmt: skip
+        cases.append(["export-html", lesson, option, value, "-o", page])
     return cases
 
 
