@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import functools
 import gc
+import signal
+import socket
 import sys
+from types import FrameType
 
 from PySide6.QtCore import (
     QT_TRANSLATE_NOOP,
@@ -12,7 +15,9 @@ from PySide6.QtCore import (
     QCoreApplication,
     QEvent,
     QMimeData,
+    QObject,
     QSettings,
+    QSocketNotifier,
     Qt,
     QTimer,
 )
@@ -832,14 +837,72 @@ def prepare_application() -> QApplication:
     return application
 
 
+class InterruptCloses:
+    """Make SIGINT, Ctrl-C in the terminal, close the window at once and end the event loop.
+
+    Python runs a signal's handler only between bytecodes, never while Qt's loop
+    waits in C++, and a KeyboardInterrupt raised in a slot or a VTK callback
+    left the app running, or ended it with a traceback. Here the signal's
+    wakeup byte goes to a socket that Qt watches, which wakes the loop; the
+    handler closes every window without asking to save, as SIGTERM would end
+    the app, and :func:`run_app` then says so in one line.
+    """
+
+    def __init__(self, parent: QObject) -> None:
+        self.interrupted = False
+        self._reader, self._writer = socket.socketpair()
+        self._writer.setblocking(False)
+        signal.set_wakeup_fd(self._writer.fileno())
+        self._notifier = QSocketNotifier(self._reader.fileno(), QSocketNotifier.Type.Read, parent)
+        self._notifier.activated.connect(lambda: self._reader.recv(64))
+        signal.signal(signal.SIGINT, self._on_interrupt)
+
+    def _on_interrupt(self, signum: int, frame: FrameType | None) -> None:
+        # It may come while the window is half built: only a flag, and the rest posted,
+        # since the loop may not run yet and a quit before it starts would be lost.
+        self.interrupted = True
+        QTimer.singleShot(0, self._close_all)
+
+    def close(self) -> None:
+        """Give SIGINT back to Python's handler and close the sockets."""
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.set_wakeup_fd(-1)
+        self._notifier.setEnabled(False)
+        self._reader.close()
+        self._writer.close()
+
+    @staticmethod
+    def _close_all() -> None:
+        for widget in QApplication.topLevelWidgets():
+            if isinstance(widget, MainWindow) and hasattr(widget, "document"):
+                widget.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+        QApplication.closeAllWindows()
+        QApplication.quit()
+
+
 def run_app(lesson_path: str | None = None) -> int:
-    """Open the window, with a saved lesson if given, and run until it closes."""
+    """Open the window, with a saved lesson if given, and run until it closes.
+
+    Raises
+    ------
+    KeyboardInterrupt
+        After SIGINT closed the window (:class:`InterruptCloses`).
+    """
     lesson = load_lesson(lesson_path) if lesson_path else None
     application = prepare_application()
-    window = MainWindow(RotationState())
-    window.show()
-    QTimer.singleShot(0, collect_after_start)
-    if lesson is not None and lesson_path is not None:
-        # Its model file is read as any other, while the window already answers.
-        window.document.show_lesson(lesson, lesson_path)
-    return application.exec()
+    # Before the window is built: a KeyboardInterrupt inside its build left pyvista's
+    # half-made plotter to fail again as the interpreter ended.
+    interrupt = InterruptCloses(application)
+    try:
+        window = MainWindow(RotationState())
+        window.show()
+        QTimer.singleShot(0, collect_after_start)
+        if lesson is not None and lesson_path is not None:
+            # Its model file is read as any other, while the window already answers.
+            window.document.show_lesson(lesson, lesson_path)
+        status = application.exec()
+    finally:
+        interrupt.close()
+    if interrupt.interrupted:
+        raise KeyboardInterrupt
+    return status

@@ -395,3 +395,51 @@ def test_what_can_wait_comes_after_the_first_frame_is_on_the_screen(qtbot, setti
         window.removeEventFilter(frames)
         window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         window.close()
+
+
+#: Runs the app as ``freerot`` does, saying on stdout when its event loop has started.
+_APP_SAYING_WHEN_IT_LOOPS = """
+import sys
+from PySide6.QtCore import QTimer
+from app.cli import main
+from app.qt.window import prepare_application
+prepare_application()
+QTimer.singleShot(0, lambda: print("looping", flush=True))
+sys.exit(main([]))
+"""
+
+
+@pytest.mark.parametrize("moment", ["while it starts", "while it waits in its loop"])
+def test_ctrl_c_in_the_terminal_closes_the_window_with_one_line(tmp_path, moment):
+    """SIGINT, as Ctrl-C sends, ends the app at once, idle in Qt's loop or not, with one line."""
+    import os
+    import signal
+
+    import psutil
+
+    env = dict(os.environ, TMPDIR=str(tmp_path), XDG_CONFIG_HOME=str(tmp_path / "config"))
+    app = subprocess.Popen(
+        [sys.executable, "-c", _APP_SAYING_WHEN_IT_LOOPS],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        env=env,
+        cwd=tmp_path,
+    )
+    try:
+        if moment == "while it starts":
+            # The window starts a mesh reader while it is built.
+            parent = psutil.Process(app.pid)
+            while not parent.children() and app.poll() is None:
+                pass
+        else:
+            assert app.stdout is not None
+            assert app.stdout.readline() == b"looping\n"
+        app.send_signal(signal.SIGINT)
+        _, err = app.communicate(timeout=60)
+    finally:
+        if app.poll() is None:
+            app.kill()
+            app.communicate()
+    assert app.returncode == 128 + signal.SIGINT, err.decode()
+    assert err.decode().splitlines()[-1:] == ["freerot: interrupted"], err.decode()
+    assert b"Traceback" not in err and b"Exception ignored" not in err, err.decode()
