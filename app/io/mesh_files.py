@@ -428,7 +428,7 @@ def failure_reason(name: str, returncode: int, stderr: bytes) -> str:
         return too_large(name)
     if returncode == EXIT_UNREADABLE and last:
         return (
-            f"{name}: unreadable as {kind} ({last}); check that it is a {kind} file, "
+            f"{name}: unreadable as {kind} ({last}); check that it is {with_article(kind)} file, "
             f"or export it again as {_other_format(name)}"
         )
     if returncode in _SLOW_SIGNALS:
@@ -552,6 +552,15 @@ def display_from_result(result: Path, name: str, copy: str = "display") -> pv.Po
     return _checked_mesh(points, triangles, name)
 
 
+#: The letters whose names begin with a vowel sound: an OBJ, an STL, but a PLY, a glTF.
+_VOWEL_SOUNDS = frozenset("AEFHILMNORSX")
+
+
+def with_article(kind: str) -> str:
+    """``kind``, a format's name, after "a" or "an" as it is read aloud."""
+    return f"{'an' if kind[:1] in _VOWEL_SOUNDS else 'a'} {kind}"
+
+
 def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.PolyData:
     kind = format_name(name)
     if points.ndim != 2 or points.shape[1] != 3 or points.dtype != np.float64:
@@ -560,7 +569,8 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
         raise ModelLoadError(f"{name}: malformed, expected triangles of shape (M, 3)")
     if len(points) == 0:
         raise ModelLoadError(
-            f"{name}: the file holds no points; check that it is a {kind} file with a surface"
+            f"{name}: the file holds no points; check that it is {with_article(kind)} file "
+            "with a surface"
         )
     if len(triangles) == 0:
         raise ModelLoadError(

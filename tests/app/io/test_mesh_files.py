@@ -399,3 +399,13 @@ def test_a_reader_with_no_pipe_on_stdin_reads_all_the_same(tmp_path):
     done = subprocess.run(command, stdin=subprocess.DEVNULL, capture_output=True, check=False)
     assert done.returncode == 0, done.stderr
     assert mesh_files.mesh_from_result(target, model.name).n_cells == 144
+
+
+def test_a_text_file_named_as_a_model_is_told_with_the_right_article(tmp_path):
+    # A password file linked as a model: text, which VTK's OBJ reader takes for no points.
+    path = tmp_path / "part.obj"
+    path.write_text("root:x:0:0:root:/root:/bin/bash\nuser:x:1000:1000::/home/user:/bin/sh\n")
+    with pytest.raises(ModelLoadError) as refused:
+        read_mesh(path)
+    message = str(refused.value)
+    assert "check that it is an OBJ file" in message, message
