@@ -1,9 +1,11 @@
 """Faults the app must survive: kills during saves, concurrent writers, odd targets, signals.
 
-Run from the repository root (the ``soak`` row needs a display, so use
-``scripts/headless`` for it)::
+Run from the repository root (the ``soak`` row and ``--gui`` need a display,
+so use ``scripts/headless`` for them); the whole battery takes about four
+minutes on two cores::
 
     python scripts/fault_battery.py [--rows kills,writers,...] [--kills 250] [--writes 600]
+    scripts/headless python scripts/fault_battery.py --rows signals,soak --gui 3
 
 Rows (issue 36's battery, the parts that are not files to open):
 

@@ -11,6 +11,13 @@ Outcomes: loaded (for a lesson: it also saved and read back equal), clean
 refusal (the app's own error, one line), unclean refusal (the app's error
 but several lines or over 400 characters), uncaught (any other exception),
 hang, crash.
+
+The models include the eight files that crashed VTK's readers (issue 36) and
+their kin; a reader child that crashed is listed under the table even when
+its refusal was clean. The command lines include animate --from/--to and
+export-html LESSON with hostile axis options. Defaults take about two and a
+half minutes on two cores. For the faults (kills, signals, links, the window)
+see ``scripts/fault_battery.py``.
 """
 
 from __future__ import annotations
