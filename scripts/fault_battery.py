@@ -119,7 +119,7 @@ def practice_row(_: argparse.Namespace) -> Result:
                 counts["loaded"] += 1
             except ValueError as error:
                 counts["clean refusal" if one_line(str(error)) else "unclean refusal"] += 1
-            except Exception as error:  # noqa: BLE001 - the count is the point
+            except Exception as error:  # the count is the point
                 counts["uncaught"] += 1
                 notes.append(f"practice {piece!r}×{length}: {type(error).__name__}: {error}")
             slowest = max(slowest, time.perf_counter() - started)
@@ -170,7 +170,7 @@ def save_open_row(args: argparse.Namespace) -> Result:
             except LessonError as error:
                 counts["clean refusal" if one_line(str(error)) else "unclean refusal"] += 1
                 continue
-            except Exception as error:  # noqa: BLE001
+            except Exception as error:
                 counts["uncaught"] += 1
                 notes.append(f"save {changes}: {type(error).__name__}: {error}")
                 continue
@@ -426,7 +426,7 @@ def _save_case(target: Path, expected: str) -> tuple[str, str | None]:
         ):
             return "failed", f"refused, but the target changed: {message}"
         return ("clean refusal" if expected == "refused" else "failed"), message
-    except Exception as error:  # noqa: BLE001
+    except Exception as error:
         return "uncaught", f"{type(error).__name__}: {error}"
     if expected == "refused":
         return "failed", f"saved over what should be refused ({stat.filemode(before or 0)})"
@@ -493,7 +493,7 @@ def _model_case(path: Path, expected: str) -> tuple[str, str | None]:
         if not message.startswith(path.name):
             return "unclean refusal", message
         return ("clean refusal" if expected == "refused" else "failed"), message
-    except Exception as error:  # noqa: BLE001
+    except Exception as error:
         return "uncaught", f"{type(error).__name__}: {error}"
     return ("loaded" if expected == "loaded" else "failed"), None
 
@@ -669,7 +669,7 @@ def notebook_row(_: argparse.Namespace) -> Result:
             counts["clean refusal" if one_line(str(error)) else "unclean refusal"] += 1
             if not one_line(str(error)):
                 notes.append(f"notebook {change!r:.60}: {str(error)[:200]!r}")
-        except Exception as error:  # noqa: BLE001
+        except Exception as error:
             counts["uncaught"] += 1
             notes.append(f"notebook {change!r:.60}: {type(error).__name__}: {error}")
         else:
