@@ -212,6 +212,12 @@ def _wait_for_the_lesson_image(window, qtbot, lesson_image):
         np.testing.assert_array_equal(_scene_image(window), lesson_image)
 
 
+def _screw_pixels(image):
+    """How many pixels of the scene are drawn in the screw axis's crimson."""
+    crimson = np.array([0xC2, 0x18, 0x5B], dtype=np.int16)
+    return int((np.abs(image[..., :3] - crimson).max(axis=-1) < 40).sum())
+
+
 def _open_from_the_menu(window, qtbot, activate):
     activate(window)
     qtbot.keyClick(window, Qt.Key.Key_2, Qt.KeyboardModifier.ControlModifier)
@@ -271,6 +277,7 @@ def test_a_kept_screw_stays_after_close_follows_the_lesson_and_goes_when_unticke
     assert not panel.isVisible()
     assert window.scene.actors["screw_axis"].GetVisibility()
     assert _changed(_scene_image(window), lesson_image) > 1000, "the screw is kept"
+    assert _screw_pixels(_scene_image(window)) > 50
     window.state.set_angle(-30.0)
     first = fr.transform_about_axis(window.state.lesson.axis, -30.0, degrees=True)
     np.testing.assert_allclose(panel.turns.first, first, atol=1e-15)
@@ -283,7 +290,11 @@ def test_a_kept_screw_stays_after_close_follows_the_lesson_and_goes_when_unticke
     qtbot.mouseClick(panel.keep, Qt.MouseButton.LeftButton, pos=_on_the_box(panel.keep))
     assert not panel.keep.isChecked()
     _click_close(panel, qtbot)
-    _wait_for_the_lesson_image(window, qtbot, lesson_image)
+    for role in ("screw_axis", "second_axis", "product_model", "label_screw_0"):
+        assert not window.scene.actors[role].GetVisibility(), role
+    # The camera may have framed the turn at −30° anew, so the picture is not the first
+    # one again: the screw's own colour is what must be gone from it.
+    qtbot.waitUntil(lambda: _screw_pixels(_scene_image(window)) == 0, timeout=10_000)
 
 
 def test_a_turn_found_with_rounding_residue_becomes_the_lesson_without_it(window, qtbot):
