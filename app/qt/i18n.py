@@ -111,12 +111,23 @@ def template(text: str) -> tuple[str, list[str]]:
     return NUMBER.sub(take, text), numbers
 
 
+#: A hyphen that stands for a minus sign: before a digit, and not inside a word or an
+#: exponent (1e-06) or after a closing bracket.
+ASCII_MINUS = re.compile(r"(?<![A-Za-z0-9_.)\]])-(?=\d)")
+
+
 def library_text(text: str) -> str:
-    """A string from the freerot library in the interface's language."""
-    if not text or _language == "en":
+    """A string from the freerot library in the interface's language, with true minus signs.
+
+    The library writes plain ASCII for terminals and code; the window writes −, as its
+    panels and captions do, so that a step's text and its list agree.
+    """
+    if not text:
         return text
-    shape, numbers = template(text)
-    return tr_args(QCoreApplication.translate(LIBRARY, shape), *numbers)
+    if _language != "en":
+        shape, numbers = template(text)
+        text = tr_args(QCoreApplication.translate(LIBRARY, shape), *numbers)
+    return ASCII_MINUS.sub("−", text)
 
 
 def scene_font(default: str) -> str:

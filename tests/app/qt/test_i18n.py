@@ -114,6 +114,11 @@ def test_library_text_keeps_the_numbers():
     assert i18n.tr_args("%1 of %2, %1", "a", "b") == "a of b, a"
 
 
+def test_library_text_writes_a_true_minus_but_leaves_exponents_and_words():
+    shown = i18n.library_text("Turn about the Y axis by β = -35.26°, from -1e+06 to 1e-06 (x-1)")
+    assert shown == "Turn about the Y axis by β = −35.26°, from −1e+06 to 1e-06 (x-1)"
+
+
 def test_an_unknown_language_is_refused():
     with pytest.raises(ValueError, match="expected one of en, zh_CN, got 'fr'"):
         i18n.install("fr")

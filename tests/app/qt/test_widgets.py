@@ -7,6 +7,7 @@ from PySide6.QtWidgets import QApplication, QLabel
 import freerot as fr
 from app.qt.animation import SPIN, Animator
 from app.qt.controls.common import number, vector
+from app.qt.i18n import library_text
 from app.qt.widgets.angle_control import AngleControl
 from app.qt.widgets.axis_editor import AxisEditor
 from app.qt.widgets.frame_panel import FramePanel
@@ -254,7 +255,7 @@ def test_steps_panel_shows_each_step_and_the_product_so_far(qtbot, state, method
         assert panel.list.currentRow() == k
         step = decomposition.steps[k - 1]
         assert f"Step {k} of {count}: {step.name}" in panel.title.text()
-        assert panel.explanation.text() == step.explanation
+        assert panel.explanation.text() == library_text(step.explanation)
         np.testing.assert_allclose(shown(panel.step_matrix, 4, 4), step.matrix, atol=5e-5)
         np.testing.assert_allclose(
             shown(panel.product_matrix, 4, 4), decomposition.product(k), atol=5e-5
