@@ -3,6 +3,7 @@
     python scripts/screenshot.py OUT.png [--size 1600x1000] [--step K] [--method frame]
         [--tab steps|frame|errata|practice] [--bottom matrix|compare] [--wrong-ghost]
         [--point X,Y,Z] [--direction X,Y,Z] [--angle DEG] [--practice-demo] [--presentation]
+        [--large steps|frame|plane|errata|practice|matrix|compare]
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
@@ -49,6 +50,7 @@ def main() -> None:
     parser.add_argument("--wrong-ghost", action="store_true")
     parser.add_argument("--practice-demo", action="store_true")
     parser.add_argument("--presentation", action="store_true")
+    parser.add_argument("--large", help="in presentation, the panel shown large")
     parser.add_argument("--model", help="a mesh file to load as the model")
     parser.add_argument("--drag", type=_triple, help="drag the tip handle to this point")
     parser.add_argument("--about", action="store_true", help="show Help > About over the window")
@@ -123,6 +125,8 @@ def main() -> None:
         dialog.angle.setValue(float(degrees))
         dialog.show()
     if args.presentation:
+        if args.large:
+            window.presentation.show_large(args.large)
         window.presentation.enter()
 
     about_dialog = []

@@ -40,6 +40,10 @@ LARGE_PANELS = ("steps", "frame", "plane", "errata", "practice", "matrix", "comp
 #: wide enough for a step's 4×4 matrix in 18-point digits at 1024×768.
 LARGE_WIDTH = 0.55
 LARGE_LARGEST_TYPE = 40
+#: The most of the screen's width a large panel takes to be read at :data:`LEGIBLE_TYPE`,
+#: leaving the scene a quarter, and the share added at each try.
+LARGE_WIDEST = 0.75
+WIDEN_STEP = 0.05
 #: The panels shown whole when large, not reduced: the matrix panel with formula (3).
 WHOLE_WHEN_LARGE = ("matrix",)
 #: The least type a large panel is set in; one that would need less scrolls down instead.
@@ -224,6 +228,13 @@ class Presentation:
         self._fit_again = False
         #: The large panels stood one part under another, and how each stood before.
         self._unstack: dict[str, bool] = {}
+        #: The share of the screen's width the large panel was widened to, to be legible.
+        self._large_share = LARGE_WIDTH
+
+    @property
+    def fitting(self) -> bool:
+        """Whether the panels' type is being fitted now, or is to be fitted again."""
+        return self._fitting or self._fit_again
 
     def shown(self) -> tuple[str, ...]:
         """The docks a presentation shows now: the large panel, or the steps and R."""
@@ -234,6 +245,7 @@ class Presentation:
         if name is not None and name not in LARGE_PANELS:
             raise ValueError(f"large panel: expected one of {LARGE_PANELS} or None, got {name!r}")
         self.large = name
+        self._large_share = LARGE_WIDTH
         if self.active:
             self.hold.hold()
             self._arrange()
@@ -364,7 +376,7 @@ class Presentation:
         if self.large is not None:
             large = stage.docks[self.large]
             window.resizeDocks(
-                [large], [round(LARGE_WIDTH * screen.width())], Qt.Orientation.Horizontal
+                [large], [round(self._large_share * screen.width())], Qt.Orientation.Horizontal
             )
             return
         window.resizeDocks(
@@ -416,7 +428,7 @@ class Presentation:
         if self.large is None:
             sizes = {name: fit_type(stage.docks[name]) for name in SHOWN_DOCKS}
         else:
-            sizes = {self.large: fit_large(stage.docks[self.large])}
+            sizes = {self.large: self._fit_widening(self.large)}
         if self.type_offset:
             for name, points in sizes.items():
                 sizes[name] = max(SMALLEST_TYPE, points + self.type_offset)
@@ -428,6 +440,23 @@ class Presentation:
             stage.scene.plotter.render()
         if self.active:
             self.type_sizes = sizes
+
+    def _fit_widening(self, name: str) -> int:
+        """Fit a large panel's type, widening it until its digits are legible.
+
+        Frame A, §1, the errata and formula (3) are limited by their width, not their
+        height: at 55 % of 1024 pixels they fitted 16 or 17 points. The scene gives up
+        some of its share rather than the class its reading size.
+        """
+        dock = self.stage.docks[name]
+        self._large_share = LARGE_WIDTH
+        self._size_docks()
+        points = fit_large(dock)
+        while points < LEGIBLE_TYPE and self._large_share < LARGE_WIDEST - 1e-9:
+            self._large_share = min(LARGE_WIDEST, self._large_share + WIDEN_STEP)
+            self._size_docks()
+            points = fit_large(dock)
+        return points
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""

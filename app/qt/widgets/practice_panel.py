@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import html
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QObject, QSignalBlocker, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QObject, QSignalBlocker, QSize, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -13,6 +13,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QLineEdit,
     QPushButton,
+    QSizePolicy,
     QVBoxLayout,
     QWidget,
 )
@@ -59,6 +60,27 @@ KIND_TITLES = {
     "matrix": QT_TRANSLATE_NOOP("PracticePanel", "the matrix R"),
     "angles": QT_TRANSLATE_NOOP("PracticePanel", "the composite's α and β"),
 }
+
+
+class NarrowButton(QPushButton):
+    """A button as wide as its sign and a little room, in whatever type it is set.
+
+    A fixed width measured once was too narrow for its sign in presentation's larger type.
+    """
+
+    def __init__(self, text: str, parent: QWidget | None = None) -> None:
+        super().__init__(text, parent)
+        self.setSizePolicy(QSizePolicy.Policy.Fixed, QSizePolicy.Policy.Fixed)
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The sign's width and three line heights, at the button's type now."""
+        metrics = self.fontMetrics()
+        width = metrics.horizontalAdvance(self.text()) + 3 * metrics.height()
+        return QSize(width, super().sizeHint().height())
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """No narrower than :meth:`sizeHint`."""
+        return self.sizeHint()
 
 
 class PracticePanel(QWidget):
@@ -195,7 +217,7 @@ class PracticePanel(QWidget):
     def _degree_row(self) -> QHBoxLayout:
         """The ° button, for keyboards without the sign, and what it does."""
         row = QHBoxLayout()
-        self.degree_button = QPushButton("°")
+        self.degree_button = NarrowButton("°")
         # It leaves the focus in the answer field, where the sign goes.
         self.degree_button.setFocusPolicy(Qt.FocusPolicy.NoFocus)
         self.degree_button.setToolTip(self.tr("Type ° into the answer field; deg does the same"))
@@ -205,8 +227,6 @@ class PracticePanel(QWidget):
             self.tr("Types ° at the cursor of the answer field last used"),
         )
         self.degree_button.clicked.connect(self.type_degree)
-        metrics = self.degree_button.fontMetrics()
-        self.degree_button.setFixedWidth(metrics.horizontalAdvance("°") + 3 * metrics.height())
         row.addWidget(self.degree_button)
         row.addWidget(QLabel(self.tr("types °, as in cos(30°)")), 1)
         return row

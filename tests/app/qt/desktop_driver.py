@@ -21,7 +21,15 @@ import sys
 
 from PySide6.QtCore import QSettings, QSocketNotifier, QTimer
 from PySide6.QtGui import QGuiApplication
-from PySide6.QtWidgets import QApplication, QMenu, QWidget
+from PySide6.QtWidgets import (
+    QAbstractButton,
+    QAbstractSpinBox,
+    QApplication,
+    QLabel,
+    QMenu,
+    QScrollArea,
+    QWidget,
+)
 
 from app.qt.focus_cycle import enclosing_dock
 from app.qt.state import RotationState
@@ -71,6 +79,46 @@ def scene_colours(window: MainWindow) -> int:
     return len(seen)
 
 
+def _digit_widgets(panel: QWidget) -> list[QWidget]:
+    """The panel's shown labels, fields and buttons that hold a digit."""
+    found: list[QWidget] = []
+    for child in panel.findChildren(QWidget):
+        if not child.isVisibleTo(panel):
+            continue
+        if not isinstance(child, QLabel | QAbstractButton | QAbstractSpinBox):
+            continue
+        if any(character.isdigit() for character in child.text()):
+            found.append(child)
+    return found
+
+
+def presented_type(window: MainWindow) -> dict[str, object]:
+    """The least digit size in each presented panel, in points, and its parts cut at the right.
+
+    A part is cut when it reaches past the right edge of the dock's view, or is
+    narrower than the least width its contents need.
+    """
+    digits: dict[str, float] = {}
+    cut: dict[str, list[str]] = {}
+    for name in window.presentation.shown() if window.presentation.active else ():
+        scroll = window.docks[name].widget()
+        if not isinstance(scroll, QScrollArea) or scroll.widget() is None:
+            continue
+        panel, viewport = scroll.widget(), scroll.viewport()
+        sizes = [child.font().pointSizeF() for child in _digit_widgets(panel)]
+        digits[name] = min(sizes) if sizes else 0.0
+        cut[name] = [
+            f"{type(child).__name__}:{getattr(child, 'text', lambda: '')()[:30]}"
+            for child in panel.findChildren(QWidget)
+            if child.isVisibleTo(panel)
+            and (
+                child.mapTo(viewport, child.rect().topRight()).x() >= viewport.width()
+                or child.width() < child.minimumSizeHint().width()
+            )
+        ]
+    return {"digit_points": digits, "cut": cut}
+
+
 def report(window: MainWindow) -> dict[str, object]:
     """What a test asks of the window after the keys it sent."""
     lesson = window.state.lesson
@@ -88,6 +136,8 @@ def report(window: MainWindow) -> dict[str, object]:
         "large": window.presentation.large,
         "type_sizes": window.presentation.type_sizes,
         "type_offset": window.presentation.type_offset,
+        # Fitting tries type sizes, and hands the event loop this question in between.
+        "fitting": window.presentation.fitting,
         "step_digit_points": window.steps_panel.step_matrix.cells[0][0].font().pointSizeF(),
         "full_screen": window.isFullScreen(),
         "active": window.isActiveWindow(),
@@ -95,6 +145,7 @@ def report(window: MainWindow) -> dict[str, object]:
         "scene_colours": scene_colours(window),
         "playing": window.animator.playing or window.step_player.playing,
         "size": [window.width(), window.height()],
+        **presented_type(window),
     }
 
 

@@ -62,16 +62,24 @@ def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_ba
         desktop.key("l")
         state = desktop.wait_for(
             lambda state, n=name: (
-                state["large"] == n and list(state["type_sizes"]) == [n] and not state["holding"]
+                state["large"] == n
+                and list(state["type_sizes"]) == [n]
+                and not (state["holding"] or state["fitting"])
             ),
             f"{name} large",
         )
-        assert state["type_sizes"][name] >= LEGIBLE_TYPE - 2, state["type_sizes"]
+        # Every panel's digits, measured on its labels, fields and buttons, not only the
+        # type it was fitted to: the matrix panel's were 17 points, frame A's 16.
+        assert state["digit_points"][name] >= LEGIBLE_TYPE, (name, state["digit_points"])
+        assert state["cut"][name] == [], (name, state["cut"])
         if name == "steps":
             # S₃ and P₃, which were 8 pixels high beside the scene.
             assert state["step_digit_points"] >= LEGIBLE_TYPE, state
             desktop.key("ctrl+plus")
             desktop.wait_for(lambda state: state["type_offset"] == 2, "Ctrl + to take")
+            # Back, so that each panel after is measured at the type it was fitted to.
+            desktop.key("ctrl+minus")
+            desktop.wait_for(lambda state: state["type_offset"] == 0, "Ctrl − to take")
     desktop.key("l")
     desktop.wait_for(lambda state: state["large"] is None and len(state["type_sizes"]) == 2)
     desktop.key("Escape")
