@@ -167,7 +167,9 @@ def main() -> None:
 
     def grab_when_ready(waited: int = 0) -> None:
         # Presentation fits its type once the window is full screen.
-        if args.presentation and not window.presentation.type_sizes and waited < 10000:
+        presentation = window.presentation
+        fitted = presentation.type_sizes and not presentation.fitting
+        if args.presentation and not (fitted and not presentation.hold.holding) and waited < 10000:
             QTimer.singleShot(200, lambda: grab_when_ready(waited + 200))
             return
         QTimer.singleShot(500, grab)

@@ -31,6 +31,10 @@ SHOWN_DOCKS = ("steps", "matrix")
 #: keeps the rest, over half the screen.
 STEPS_WIDTH = 0.33
 MATRIX_HEIGHT = 0.21
+#: The most of the screen's width the steps are widened to, to fill their column's height
+#: with larger digits, and how full the column must be not to widen it.
+STEPS_WIDEST = 0.45
+FILLED = 0.8
 #: The range of type sizes, in points, the panels are fitted within.
 LARGEST_TYPE = 20
 SMALLEST_TYPE = 7
@@ -116,6 +120,22 @@ def fit_large(dock: QDockWidget) -> int:
     # The errata and Compare are longer than a screen at any type to be read from the
     # back of the room: they keep a reading size and scroll, rather than shrink to 7 pt.
     return max(points, fit_type(dock, LEGIBLE_TYPE, down=True))
+
+
+def filled_height(dock: QDockWidget) -> float:
+    """How much of its view's height a dock's panel fills, from 0 to 1 or more."""
+    scroll = dock.widget()
+    panel = panel_of(dock)
+    if not isinstance(scroll, QScrollArea) or panel is None or scroll.viewport().height() <= 0:
+        return 1.0
+    width = scroll.viewport().width()
+    layout = panel.layout()
+    needed = (
+        layout.totalHeightForWidth(width)
+        if layout is not None and layout.hasHeightForWidth()
+        else panel.sizeHint().height()
+    )
+    return needed / scroll.viewport().height()
 
 
 #: How long after leaving the freed memory goes back to the system.
@@ -230,6 +250,11 @@ class Presentation:
         self._unstack: dict[str, bool] = {}
         #: The share of the screen's width the large panel was widened to, to be legible.
         self._large_share = LARGE_WIDTH
+        #: The steps' share of the screen's width, kept from one entry to the next so that
+        #: the scene is not resized once more at every toggle.
+        self._steps_share = STEPS_WIDTH
+        #: The window's corners as they were before presenting.
+        self._corners: dict[Qt.Corner, Qt.DockWidgetArea] = {}
 
     @property
     def fitting(self) -> bool:
@@ -283,6 +308,11 @@ class Presentation:
         self.type_sizes = {}
         self._layout = window.saveState()
         self._was_maximized = window.isMaximized()
+        corner = Qt.Corner.BottomRightCorner
+        self._corners = {corner: window.corner(corner)}
+        # R and M beneath the scene and the steps alike: the full width for their digits,
+        # and the steps' column, whose lower part was empty, gives up the height.
+        window.setCorner(corner, Qt.DockWidgetArea.BottomDockWidgetArea)
         window.menuBar().hide()
         window.statusBar().hide()
         stage.scene.set_presentation(True)
@@ -381,7 +411,7 @@ class Presentation:
             return
         window.resizeDocks(
             [stage.docks["steps"]],
-            [round(STEPS_WIDTH * screen.width())],
+            [round(self._steps_share * screen.width())],
             Qt.Orientation.Horizontal,
         )
         window.resizeDocks(
@@ -426,7 +456,8 @@ class Presentation:
         # the OpenGL view's buffers is memory held for a while (an extra resize doubled the
         # resident size's growth over 40 toggles).
         if self.large is None:
-            sizes = {name: fit_type(stage.docks[name]) for name in SHOWN_DOCKS}
+            sizes = {"steps": self._fit_filling("steps")}
+            sizes["matrix"] = fit_type(stage.docks["matrix"])
         else:
             sizes = {self.large: self._fit_widening(self.large)}
         if self.type_offset:
@@ -458,6 +489,24 @@ class Presentation:
             points = fit_large(dock)
         return points
 
+    def _fit_filling(self, name: str) -> int:
+        """Fit the steps' type, widening their column until the digits fill its height.
+
+        At a third of 1024 pixels a step's 4×4 matrices fitted 10 points and left the
+        lower half of the column empty. Wider by the share left empty, the type grows in
+        proportion and the text wraps as before, so the panel grows to fill the column.
+        """
+        dock = self.stage.docks[name]
+        points = fit_type(dock)
+        for _ in range(2):
+            fill = filled_height(dock)
+            if fill >= FILLED or self._steps_share >= STEPS_WIDEST - 1e-9:
+                break
+            self._steps_share = min(STEPS_WIDEST, self._steps_share * 0.95 / max(fill, 0.1))
+            self._size_docks()
+            points = fit_type(dock)
+        return points
+
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
         if self.active:
@@ -482,6 +531,8 @@ class Presentation:
             window.showMaximized()
         else:
             window.showNormal()
+        for corner, area in self._corners.items():
+            window.setCorner(corner, area)
         window.restoreState(self._layout)
         # After the layout has settled, whose churn is most of what would stay.
         QTimer.singleShot(RELEASE_DELAY_MS, _release_memory)

@@ -32,6 +32,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.qt.focus_cycle import enclosing_dock
+from app.qt.presentation import filled_height
 from app.qt.state import RotationState
 from app.qt.window import MainWindow, collect_after_start, prepare_application
 
@@ -93,12 +94,14 @@ def _digit_widgets(panel: QWidget) -> list[QWidget]:
 
 
 def presented_type(window: MainWindow) -> dict[str, object]:
-    """The least digit size in each presented panel, in points, and its parts cut at the right.
+    """Each presented panel's least digit size, in points, its share of its view's height
+    filled, and its parts cut at the right.
 
     A part is cut when it reaches past the right edge of the dock's view, or is
     narrower than the least width its contents need.
     """
     digits: dict[str, float] = {}
+    filled: dict[str, float] = {}
     cut: dict[str, list[str]] = {}
     for name in window.presentation.shown() if window.presentation.active else ():
         scroll = window.docks[name].widget()
@@ -107,6 +110,7 @@ def presented_type(window: MainWindow) -> dict[str, object]:
         panel, viewport = scroll.widget(), scroll.viewport()
         sizes = [child.font().pointSizeF() for child in _digit_widgets(panel)]
         digits[name] = min(sizes) if sizes else 0.0
+        filled[name] = filled_height(window.docks[name])
         cut[name] = [
             f"{type(child).__name__}:{getattr(child, 'text', lambda: '')()[:30]}"
             for child in panel.findChildren(QWidget)
@@ -116,7 +120,7 @@ def presented_type(window: MainWindow) -> dict[str, object]:
                 or child.width() < child.minimumSizeHint().width()
             )
         ]
-    return {"digit_points": digits, "cut": cut}
+    return {"digit_points": digits, "filled": filled, "cut": cut}
 
 
 def report(window: MainWindow) -> dict[str, object]:

@@ -52,7 +52,7 @@ def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
 
 def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_back(desktop):
     # A test of presentation.py driven as a teacher does; it shares this file's desktops.
-    from app.qt.presentation import LARGE_PANELS, LEGIBLE_TYPE
+    from app.qt.presentation import FILLED, LARGE_PANELS, LEGIBLE_TYPE
 
     desktop.key("F11")
     for step in (1, 2, 3):
@@ -81,6 +81,18 @@ def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_ba
             desktop.key("ctrl+minus")
             desktop.wait_for(lambda state: state["type_offset"] == 0, "Ctrl − to take")
     desktop.key("l")
-    desktop.wait_for(lambda state: state["large"] is None and len(state["type_sizes"]) == 2)
+    state = desktop.wait_for(
+        lambda state: (
+            state["large"] is None
+            and len(state["type_sizes"]) == 2
+            and not (state["holding"] or state["fitting"])
+        )
+    )
+    # Beside the scene the steps' digits were 10 points with the column's lower half empty:
+    # the column fills, or its digits are as large as a large panel's.
+    steps = (state["filled"]["steps"], state["digit_points"]["steps"])
+    assert steps[0] >= FILLED or steps[1] >= LEGIBLE_TYPE, steps
+    assert state["digit_points"]["matrix"] >= 14, state["digit_points"]
+    assert state["cut"] == {"steps": [], "matrix": []}, state["cut"]
     desktop.key("Escape")
     desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
