@@ -27,13 +27,12 @@ DOCK_TYPE = 18
 
 #: The docks a presentation keeps: the current step and the matrix.
 SHOWN_DOCKS = ("steps", "matrix")
-#: The share of the screen's width for the steps, and of its height for R and M; the scene
-#: keeps the rest, over half the screen.
-STEPS_WIDTH = 0.33
-MATRIX_HEIGHT = 0.21
-#: The most of the screen's width the steps are widened to, to fill their column's height
-#: with larger digits, and how full the column must be not to widen it.
-STEPS_WIDEST = 0.45
+#: The share of the screen's width for the column of the steps with R and M under them;
+#: the scene keeps the rest, over half the screen, at its full height.
+COLUMN_WIDTH = 0.39
+#: The steps' share of the column's height until it is split by what each panel needs.
+STEPS_HEIGHT = 0.6
+#: How much of the column a presentation's panels fill together, at the least.
 FILLED = 0.8
 #: The range of type sizes, in points, the panels are fitted within.
 LARGEST_TYPE = 20
@@ -122,20 +121,24 @@ def fit_large(dock: QDockWidget) -> int:
     return max(points, fit_type(dock, LEGIBLE_TYPE, down=True))
 
 
+def needed_height(dock: QDockWidget) -> int:
+    """The height a dock's panel needs at its width now, in pixels; 0 if it has none."""
+    scroll = dock.widget()
+    panel = panel_of(dock)
+    if not isinstance(scroll, QScrollArea) or panel is None:
+        return 0
+    layout = panel.layout()
+    if layout is not None and layout.hasHeightForWidth():
+        return layout.totalHeightForWidth(scroll.viewport().width())
+    return panel.sizeHint().height()
+
+
 def filled_height(dock: QDockWidget) -> float:
     """How much of its view's height a dock's panel fills, from 0 to 1 or more."""
     scroll = dock.widget()
-    panel = panel_of(dock)
-    if not isinstance(scroll, QScrollArea) or panel is None or scroll.viewport().height() <= 0:
+    if not isinstance(scroll, QScrollArea) or scroll.viewport().height() <= 0:
         return 1.0
-    width = scroll.viewport().width()
-    layout = panel.layout()
-    needed = (
-        layout.totalHeightForWidth(width)
-        if layout is not None and layout.hasHeightForWidth()
-        else panel.sizeHint().height()
-    )
-    return needed / scroll.viewport().height()
+    return needed_height(dock) / scroll.viewport().height()
 
 
 #: How long after leaving the freed memory goes back to the system.
@@ -250,11 +253,8 @@ class Presentation:
         self._unstack: dict[str, bool] = {}
         #: The share of the screen's width the large panel was widened to, to be legible.
         self._large_share = LARGE_WIDTH
-        #: The steps' share of the screen's width, kept from one entry to the next so that
-        #: the scene is not resized once more at every toggle.
-        self._steps_share = STEPS_WIDTH
-        #: The window's corners as they were before presenting.
-        self._corners: dict[Qt.Corner, Qt.DockWidgetArea] = {}
+        #: The steps' share of the column's height.
+        self._steps_height = STEPS_HEIGHT
 
     @property
     def fitting(self) -> bool:
@@ -308,11 +308,6 @@ class Presentation:
         self.type_sizes = {}
         self._layout = window.saveState()
         self._was_maximized = window.isMaximized()
-        corner = Qt.Corner.BottomRightCorner
-        self._corners = {corner: window.corner(corner)}
-        # R and M beneath the scene and the steps alike: the full width for their digits,
-        # and the steps' column, whose lower part was empty, gives up the height.
-        window.setCorner(corner, Qt.DockWidgetArea.BottomDockWidgetArea)
         window.menuBar().hide()
         window.statusBar().hide()
         stage.scene.set_presentation(True)
@@ -339,9 +334,15 @@ class Presentation:
         self._style_docks()
         right = Qt.DockWidgetArea.RightDockWidgetArea
         if self.large is None:
-            # The steps beside the scene, R and M beneath it, in the compact layout as well.
+            # The steps beside the scene and R over M under them, in the compact layout as
+            # well: the steps alone left the lower half of their column empty.
             window.addDockWidget(right, stage.docks["steps"])
-            window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, stage.docks["matrix"])
+            window.splitDockWidget(
+                stage.docks["steps"], stage.docks["matrix"], Qt.Orientation.Vertical
+            )
+            matrix = panel_of(stage.docks["matrix"])
+            if matrix is not None and hasattr(matrix, "set_compact"):
+                matrix.set_compact(True, beside=False)
         else:
             window.addDockWidget(right, stage.docks[self.large])
             self._stack(self.large)
@@ -411,12 +412,13 @@ class Presentation:
             return
         window.resizeDocks(
             [stage.docks["steps"]],
-            [round(self._steps_share * screen.width())],
+            [round(COLUMN_WIDTH * screen.width())],
             Qt.Orientation.Horizontal,
         )
+        steps = round(self._steps_height * screen.height())
         window.resizeDocks(
-            [stage.docks["matrix"]],
-            [round(MATRIX_HEIGHT * screen.height())],
+            [stage.docks["steps"], stage.docks["matrix"]],
+            [steps, screen.height() - steps],
             Qt.Orientation.Vertical,
         )
 
@@ -456,8 +458,7 @@ class Presentation:
         # the OpenGL view's buffers is memory held for a while (an extra resize doubled the
         # resident size's growth over 40 toggles).
         if self.large is None:
-            sizes = {"steps": self._fit_filling("steps")}
-            sizes["matrix"] = fit_type(stage.docks["matrix"])
+            sizes = self._fit_column()
         else:
             sizes = {self.large: self._fit_widening(self.large)}
         if self.type_offset:
@@ -489,23 +490,20 @@ class Presentation:
             points = fit_large(dock)
         return points
 
-    def _fit_filling(self, name: str) -> int:
-        """Fit the steps' type, widening their column until the digits fill its height.
+    def _fit_column(self) -> dict[str, int]:
+        """Fit the steps' and R and M's type, the column split by the height each needs.
 
-        At a third of 1024 pixels a step's 4×4 matrices fitted 10 points and left the
-        lower half of the column empty. Wider by the share left empty, the type grows in
-        proportion and the text wraps as before, so the panel grows to fill the column.
+        Each is first set in the largest type its width allows; the column is then split
+        in proportion to the heights they take so, and each fitted to its part.
         """
-        dock = self.stage.docks[name]
-        points = fit_type(dock)
-        for _ in range(2):
-            fill = filled_height(dock)
-            if fill >= FILLED or self._steps_share >= STEPS_WIDEST - 1e-9:
-                break
-            self._steps_share = min(STEPS_WIDEST, self._steps_share * 0.95 / max(fill, 0.1))
-            self._size_docks()
-            points = fit_type(dock)
-        return points
+        docks = [self.stage.docks[name] for name in SHOWN_DOCKS]
+        for dock in docks:
+            fit_type(dock, down=True)
+        needed = [needed_height(dock) for dock in docks]
+        if all(needed):
+            self._steps_height = needed[0] / sum(needed)
+        self._size_docks()
+        return {name: fit_type(dock) for name, dock in zip(SHOWN_DOCKS, docks, strict=True)}
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
@@ -531,8 +529,6 @@ class Presentation:
             window.showMaximized()
         else:
             window.showNormal()
-        for corner, area in self._corners.items():
-            window.setCorner(corner, area)
         window.restoreState(self._layout)
         # After the layout has settled, whose churn is most of what would stay.
         QTimer.singleShot(RELEASE_DELAY_MS, _release_memory)

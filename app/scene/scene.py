@@ -45,6 +45,24 @@ from app.scene.labels import ScreenLabels
 
 FloatArray = NDArray[np.float64]
 
+
+def caption_lines(text: str, lines: int) -> str:
+    """A caption on one line, on two after the step number, or on three before the angle."""
+    if lines >= 2:
+        text = text.replace(": ", ":\n", 1)
+    if lines < 3:
+        return text
+    if " (" in text.split("\n", 1)[-1]:
+        head, _, angle = text.rpartition(" (")
+        return f"{head}\n({angle}"
+    if "\n" not in text and " " in text:
+        # The whole turn's caption has no step number: it breaks at its middle space.
+        spaces = [at for at, letter in enumerate(text) if letter == " "]
+        middle = min(spaces, key=lambda at: abs(at - len(text) / 2))
+        return f"{text[:middle]}\n{text[middle + 1 :]}"
+    return text
+
+
 #: The longest caption, "Step 6 of 7: Undo the X rotation: −α (−45.0°)" and its like.
 CAPTION_CHARACTERS = 48
 #: How many points of the model's surface stand for it when labels keep off it.
@@ -510,7 +528,7 @@ class Scene:
             return
         self._caption_shown = key
         size, lines = self._caption_layout(lesson, width)
-        shown = text.replace(": ", ":\n", 1) if lines == 2 else text
+        shown = caption_lines(text, lines)
         scale = self._dpi_scale()
         bottom = height - lines * 2.6 * size * scale - 14
         self._caption_rect = Box(8.0, bottom - 6, 24 + self._caption_width(shown, size), height)
@@ -635,12 +653,20 @@ class Scene:
         widest = max(self._caption_width(t, size) for t in texts)
         if widest <= room:
             return size, 1
-        split = [t.replace(": ", ":\n", 1) for t in texts]
+        split = [caption_lines(t, 2) for t in texts]
         widest = max(self._caption_width(t, size) for t in split)
+        if widest > room and self.presentation:
+            # Beside presentation's column of steps and R and M the scene is too narrow for
+            # two lines in a projector's type: the angle goes on a third.
+            split = [caption_lines(t, 3) for t in texts]
+            widest = max(self._caption_width(t, size) for t in split)
+            lines = 3
+        else:
+            lines = 2
         while widest > room and size > 8:
             size = max(8, int(size * room / widest))
             widest = max(self._caption_width(t, size) for t in split)
-        return size, 2
+        return size, lines
 
     def camera(self) -> Camera:
         """Where the scene is seen from now, as a lesson stores it."""

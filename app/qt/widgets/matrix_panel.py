@@ -269,8 +269,16 @@ class MatrixPanel(QWidget):
             for j, cell in enumerate(row):
                 cell.setText(symbolic_entry(i, j, two_lines))
 
-    def set_compact(self, compact: bool) -> None:
-        """Show R and M alone, as in presentation mode, or everything."""
+    def set_compact(self, compact: bool, beside: bool = True) -> None:
+        """Show R and M alone, as in presentation mode, or everything.
+
+        Parameters
+        ----------
+        compact : bool
+        beside : bool
+            Whether R and M, alone, stand side by side (in a strip) or M under R (in a
+            column).
+        """
         self.compact = compact
         self.step_note.setVisible(not compact and self.state.lesson.step > 0)
         self.exact.setVisible(not compact)
@@ -279,9 +287,11 @@ class MatrixPanel(QWidget):
         self.symbols_column.setVisible(not compact)
         self.readouts_column.setVisible(not compact)
         self.numbers.setDirection(
-            QBoxLayout.Direction.LeftToRight if compact else QBoxLayout.Direction.TopToBottom
+            QBoxLayout.Direction.LeftToRight
+            if compact and beside
+            else QBoxLayout.Direction.TopToBottom
         )
-        self.numbers.setSpacing(40 if compact else 6)
+        self.numbers.setSpacing(40 if compact and beside else 6)
         self.folds.refit()
 
     def essential_height(self) -> int:

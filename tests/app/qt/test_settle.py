@@ -88,11 +88,10 @@ def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_ba
             and not (state["holding"] or state["fitting"])
         )
     )
-    # Beside the scene the steps' digits were 10 points with the column's lower half empty:
-    # the column fills, or its digits are as large as a large panel's.
-    steps = (state["filled"]["steps"], state["digit_points"]["steps"])
-    assert steps[0] >= FILLED or steps[1] >= LEGIBLE_TYPE, steps
-    assert state["digit_points"]["matrix"] >= 14, state["digit_points"]
+    # Beside the scene the steps' digits were 10 points with the column's lower half empty,
+    # and R and M's 12: now R and M fill the column under the steps, in larger type.
+    assert state["filled"]["steps"] >= FILLED, state["filled"]
+    assert min(state["digit_points"].values()) >= 13, state["digit_points"]
     assert state["cut"] == {"steps": [], "matrix": []}, state["cut"]
     desktop.key("Escape")
     desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
