@@ -56,9 +56,10 @@ def caption_lines(text: str, lines: int) -> str:
         head, _, angle = text.rpartition(" (")
         return f"{head}\n({angle}"
     if "\n" not in text and " " in text:
-        # The whole turn's caption has no step number: it breaks at its middle space.
+        # The whole turn's caption has no step number: it breaks at the first space past
+        # its middle, which keeps "θ = 60°" together.
         spaces = [at for at, letter in enumerate(text) if letter == " "]
-        middle = min(spaces, key=lambda at: abs(at - len(text) / 2))
+        middle = next((at for at in spaces if at >= len(text) / 2), spaces[-1])
         return f"{text[:middle]}\n{text[middle + 1 :]}"
     return text
 

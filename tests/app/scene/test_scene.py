@@ -294,3 +294,16 @@ def test_a_small_model_far_from_the_axis_point_is_drawn(centre):
     model = np.array(pv.Color(scene.colours.model).int_rgb)
     assert np.sum(np.all(np.abs(image - model) < 60, axis=2)) > 1000
     plotter.close()
+
+
+def test_a_caption_goes_on_three_lines_with_the_angle_last_and_the_whole_turn_s_at_its_middle():
+    from app.scene.scene import caption_lines
+
+    step = "Step 6 of 7: Undo the X rotation: −α (−45.0°)"
+    assert caption_lines(step, 1) == step
+    assert caption_lines(step, 2) == "Step 6 of 7:\nUndo the X rotation: −α (−45.0°)"
+    assert caption_lines(step, 3) == "Step 6 of 7:\nUndo the X rotation: −α\n(−45.0°)"
+    assert caption_lines("Rotation by θ = 60° about the axis", 3) == (
+        "Rotation by θ = 60°\nabout the axis"
+    )
+    assert caption_lines("Step 1 of 7: Translate by −u", 3) == "Step 1 of 7:\nTranslate by −u"
