@@ -218,12 +218,14 @@ class Presentation:
     Full screen, type as large as fits (up to 20 pt), black on white (or
     light on black in a dark theme), thick lines and large labels in the
     scene with a caption naming the step, and only the steps and matrix
-    panels, reduced to the current step and R and M. Space plays, ← and →
+    panels, reduced to the current step with R over M beneath it, in a column
+    beside the scene at its full height. Space plays, ← and →
     turn by 1°, Page Up and Page Down move between steps, Esc leaves.
 
     Any one panel can be shown large instead (:meth:`show_large`; L and Shift+L go
     through them): it takes over half the screen, in type up to 40 pt, or scrolls
-    down at 18 pt if it is longer than the screen. Ctrl + and Ctrl − make the type
+    down at 18 pt if it is longer than the screen; one whose width allows less is
+    widened, up to three quarters of the screen. Ctrl + and Ctrl − make the type
     larger or smaller, and the choice is remembered.
 
     Parameters
