@@ -27,10 +27,13 @@ DOCK_TYPE = 18
 
 #: The docks a presentation keeps: the current step and the matrix.
 SHOWN_DOCKS = ("steps", "matrix")
-#: The share of the screen's width for the steps, and of its height for R and M; the scene
-#: keeps the rest, over half the screen.
-STEPS_WIDTH = 0.33
-MATRIX_HEIGHT = 0.21
+#: The share of the screen's width for the column of the steps with R and M under them;
+#: the scene keeps the rest, over half the screen, at its full height.
+COLUMN_WIDTH = 0.39
+#: The steps' share of the column's height until it is split by what each panel needs.
+STEPS_HEIGHT = 0.6
+#: How much of the column a presentation's panels fill together, at the least.
+FILLED = 0.8
 #: The range of type sizes, in points, the panels are fitted within.
 LARGEST_TYPE = 20
 SMALLEST_TYPE = 7
@@ -40,6 +43,10 @@ LARGE_PANELS = ("steps", "frame", "plane", "errata", "practice", "matrix", "comp
 #: wide enough for a step's 4×4 matrix in 18-point digits at 1024×768.
 LARGE_WIDTH = 0.55
 LARGE_LARGEST_TYPE = 40
+#: The most of the screen's width a large panel takes to be read at :data:`LEGIBLE_TYPE`,
+#: leaving the scene a quarter, and the share added at each try.
+LARGE_WIDEST = 0.75
+WIDEN_STEP = 0.05
 #: The panels shown whole when large, not reduced: the matrix panel with formula (3).
 WHOLE_WHEN_LARGE = ("matrix",)
 #: The least type a large panel is set in; one that would need less scrolls down instead.
@@ -112,6 +119,26 @@ def fit_large(dock: QDockWidget) -> int:
     # The errata and Compare are longer than a screen at any type to be read from the
     # back of the room: they keep a reading size and scroll, rather than shrink to 7 pt.
     return max(points, fit_type(dock, LEGIBLE_TYPE, down=True))
+
+
+def needed_height(dock: QDockWidget) -> int:
+    """The height a dock's panel needs at its width now, in pixels; 0 if it has none."""
+    scroll = dock.widget()
+    panel = panel_of(dock)
+    if not isinstance(scroll, QScrollArea) or panel is None:
+        return 0
+    layout = panel.layout()
+    if layout is not None and layout.hasHeightForWidth():
+        return layout.totalHeightForWidth(scroll.viewport().width())
+    return panel.sizeHint().height()
+
+
+def filled_height(dock: QDockWidget) -> float:
+    """How much of its view's height a dock's panel fills, from 0 to 1 or more."""
+    scroll = dock.widget()
+    if not isinstance(scroll, QScrollArea) or scroll.viewport().height() <= 0:
+        return 1.0
+    return needed_height(dock) / scroll.viewport().height()
 
 
 #: How long after leaving the freed memory goes back to the system.
@@ -191,12 +218,14 @@ class Presentation:
     Full screen, type as large as fits (up to 20 pt), black on white (or
     light on black in a dark theme), thick lines and large labels in the
     scene with a caption naming the step, and only the steps and matrix
-    panels, reduced to the current step and R and M. Space plays, ← and →
+    panels, reduced to the current step with R over M beneath it, in a column
+    beside the scene at its full height. Space plays, ← and →
     turn by 1°, Page Up and Page Down move between steps, Esc leaves.
 
     Any one panel can be shown large instead (:meth:`show_large`; L and Shift+L go
     through them): it takes over half the screen, in type up to 40 pt, or scrolls
-    down at 18 pt if it is longer than the screen. Ctrl + and Ctrl − make the type
+    down at 18 pt if it is longer than the screen; one whose width allows less is
+    widened, up to three quarters of the screen. Ctrl + and Ctrl − make the type
     larger or smaller, and the choice is remembered.
 
     Parameters
@@ -224,6 +253,15 @@ class Presentation:
         self._fit_again = False
         #: The large panels stood one part under another, and how each stood before.
         self._unstack: dict[str, bool] = {}
+        #: The share of the screen's width the large panel was widened to, to be legible.
+        self._large_share = LARGE_WIDTH
+        #: The steps' share of the column's height.
+        self._steps_height = STEPS_HEIGHT
+
+    @property
+    def fitting(self) -> bool:
+        """Whether the panels' type is being fitted now, or is to be fitted again."""
+        return self._fitting or self._fit_again
 
     def shown(self) -> tuple[str, ...]:
         """The docks a presentation shows now: the large panel, or the steps and R."""
@@ -234,6 +272,7 @@ class Presentation:
         if name is not None and name not in LARGE_PANELS:
             raise ValueError(f"large panel: expected one of {LARGE_PANELS} or None, got {name!r}")
         self.large = name
+        self._large_share = LARGE_WIDTH
         if self.active:
             self.hold.hold()
             self._arrange()
@@ -297,9 +336,15 @@ class Presentation:
         self._style_docks()
         right = Qt.DockWidgetArea.RightDockWidgetArea
         if self.large is None:
-            # The steps beside the scene, R and M beneath it, in the compact layout as well.
+            # The steps beside the scene and R over M under them, in the compact layout as
+            # well: the steps alone left the lower half of their column empty.
             window.addDockWidget(right, stage.docks["steps"])
-            window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, stage.docks["matrix"])
+            window.splitDockWidget(
+                stage.docks["steps"], stage.docks["matrix"], Qt.Orientation.Vertical
+            )
+            matrix = panel_of(stage.docks["matrix"])
+            if matrix is not None and hasattr(matrix, "set_compact"):
+                matrix.set_compact(True, beside=False)
         else:
             window.addDockWidget(right, stage.docks[self.large])
             self._stack(self.large)
@@ -364,17 +409,18 @@ class Presentation:
         if self.large is not None:
             large = stage.docks[self.large]
             window.resizeDocks(
-                [large], [round(LARGE_WIDTH * screen.width())], Qt.Orientation.Horizontal
+                [large], [round(self._large_share * screen.width())], Qt.Orientation.Horizontal
             )
             return
         window.resizeDocks(
             [stage.docks["steps"]],
-            [round(STEPS_WIDTH * screen.width())],
+            [round(COLUMN_WIDTH * screen.width())],
             Qt.Orientation.Horizontal,
         )
+        steps = round(self._steps_height * screen.height())
         window.resizeDocks(
-            [stage.docks["matrix"]],
-            [round(MATRIX_HEIGHT * screen.height())],
+            [stage.docks["steps"], stage.docks["matrix"]],
+            [steps, screen.height() - steps],
             Qt.Orientation.Vertical,
         )
 
@@ -414,9 +460,9 @@ class Presentation:
         # the OpenGL view's buffers is memory held for a while (an extra resize doubled the
         # resident size's growth over 40 toggles).
         if self.large is None:
-            sizes = {name: fit_type(stage.docks[name]) for name in SHOWN_DOCKS}
+            sizes = self._fit_column()
         else:
-            sizes = {self.large: fit_large(stage.docks[self.large])}
+            sizes = {self.large: self._fit_widening(self.large)}
         if self.type_offset:
             for name, points in sizes.items():
                 sizes[name] = max(SMALLEST_TYPE, points + self.type_offset)
@@ -428,6 +474,38 @@ class Presentation:
             stage.scene.plotter.render()
         if self.active:
             self.type_sizes = sizes
+
+    def _fit_widening(self, name: str) -> int:
+        """Fit a large panel's type, widening it until its digits are legible.
+
+        Frame A, §1, the errata and formula (3) are limited by their width, not their
+        height: at 55 % of 1024 pixels they fitted 16 or 17 points. The scene gives up
+        some of its share rather than the class its reading size.
+        """
+        dock = self.stage.docks[name]
+        self._large_share = LARGE_WIDTH
+        self._size_docks()
+        points = fit_large(dock)
+        while points < LEGIBLE_TYPE and self._large_share < LARGE_WIDEST - 1e-9:
+            self._large_share = min(LARGE_WIDEST, self._large_share + WIDEN_STEP)
+            self._size_docks()
+            points = fit_large(dock)
+        return points
+
+    def _fit_column(self) -> dict[str, int]:
+        """Fit the steps' and R and M's type, the column split by the height each needs.
+
+        Each is first set in the largest type its width allows; the column is then split
+        in proportion to the heights they take so, and each fitted to its part.
+        """
+        docks = [self.stage.docks[name] for name in SHOWN_DOCKS]
+        for dock in docks:
+            fit_type(dock, down=True)
+        needed = [needed_height(dock) for dock in docks]
+        if all(needed):
+            self._steps_height = needed[0] / sum(needed)
+        self._size_docks()
+        return {name: fit_type(dock) for name, dock in zip(SHOWN_DOCKS, docks, strict=True)}
 
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""

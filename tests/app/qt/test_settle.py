@@ -52,7 +52,7 @@ def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
 
 def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_back(desktop):
     # A test of presentation.py driven as a teacher does; it shares this file's desktops.
-    from app.qt.presentation import LARGE_PANELS, LEGIBLE_TYPE
+    from app.qt.presentation import FILLED, LARGE_PANELS, LEGIBLE_TYPE
 
     desktop.key("F11")
     for step in (1, 2, 3):
@@ -62,17 +62,36 @@ def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_ba
         desktop.key("l")
         state = desktop.wait_for(
             lambda state, n=name: (
-                state["large"] == n and list(state["type_sizes"]) == [n] and not state["holding"]
+                state["large"] == n
+                and list(state["type_sizes"]) == [n]
+                and not (state["holding"] or state["fitting"])
             ),
             f"{name} large",
         )
-        assert state["type_sizes"][name] >= LEGIBLE_TYPE - 2, state["type_sizes"]
+        # Every panel's digits, measured on its labels, fields and buttons, not only the
+        # type it was fitted to: the matrix panel's were 17 points, frame A's 16.
+        assert state["digit_points"][name] >= LEGIBLE_TYPE, (name, state["digit_points"])
+        assert state["cut"][name] == [], (name, state["cut"])
         if name == "steps":
             # S₃ and P₃, which were 8 pixels high beside the scene.
             assert state["step_digit_points"] >= LEGIBLE_TYPE, state
             desktop.key("ctrl+plus")
             desktop.wait_for(lambda state: state["type_offset"] == 2, "Ctrl + to take")
+            # Back, so that each panel after is measured at the type it was fitted to.
+            desktop.key("ctrl+minus")
+            desktop.wait_for(lambda state: state["type_offset"] == 0, "Ctrl − to take")
     desktop.key("l")
-    desktop.wait_for(lambda state: state["large"] is None and len(state["type_sizes"]) == 2)
+    state = desktop.wait_for(
+        lambda state: (
+            state["large"] is None
+            and len(state["type_sizes"]) == 2
+            and not (state["holding"] or state["fitting"])
+        )
+    )
+    # Beside the scene the steps' digits were 10 points with the column's lower half empty,
+    # and R and M's 12: now R and M fill the column under the steps, in larger type.
+    assert state["filled"]["steps"] >= FILLED, state["filled"]
+    assert min(state["digit_points"].values()) >= 13, state["digit_points"]
+    assert state["cut"] == {"steps": [], "matrix": []}, state["cut"]
     desktop.key("Escape")
     desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
