@@ -127,7 +127,9 @@ def main() -> None:
     if args.presentation:
         if args.large:
             window.presentation.show_large(args.large)
-        window.presentation.enter()
+        # After the first frames, as a teacher presses F11: entered before the window has
+        # drawn once, the scene stays blank behind the presentation's hold.
+        QTimer.singleShot(1000, window.presentation.enter)
 
     about_dialog = []
     if args.about:
