@@ -213,9 +213,64 @@ def readable(colour: str, background: str, minimum: float = LABEL_CONTRAST) -> s
     """
     if contrast_ratio(colour, background) >= minimum:
         return colour
-    towards = "#ffffff" if relative_luminance(background) < 0.18 else "#000000"
+    towards = "#ffffff" if is_dark_background(background) else "#000000"
     for step in range(5, 101, 5):
         candidate = blend(towards, colour, step / 100)
         if contrast_ratio(candidate, background) >= minimum:
             return candidate
     return towards
+
+
+#: On a dark scene the black dots of u and the fixed points, the model's dark second
+#: part and the grey ghost would be lost: light ones stand in for them there.
+DARK_POINT = "#eeeeee"
+DARK_MODEL_DETAIL = "#d9e2ec"
+DARK_GHOST = "#e6ebf0"
+
+
+def is_dark_background(background: str) -> bool:
+    """Whether ``background`` is dark, so that what is drawn on it must be light."""
+    return relative_luminance(background) < 0.18
+
+
+def scene_strokes(colours: Palette) -> dict[str, str]:
+    """Every colour the scene draws as a line, a dot or a label on its background, by name.
+
+    The ghost is left out: it is translucent, and what shows is its blend with
+    the background, not its colour.
+    """
+    strokes = {f"world_{i}": c for i, c in enumerate(colours.world)}
+    strokes |= {f"frame_{i}": c for i, c in enumerate(colours.frame)}
+    for name in ("axis", "point", "orbit", "model", "model_detail", "wrong_ghost", "guide", "mark"):
+        strokes[name] = getattr(colours, name)
+    return strokes | {f"angle_{name}": c for name, c in colours.angles.items()}
+
+
+def on_background(colours: Palette, background: str) -> Palette:
+    """``colours`` as the scene draws them on ``background``: unchanged on a light one.
+
+    On a dark background each colour keeps its hue and is lifted towards white just
+    enough to reach :data:`LABEL_CONTRAST`; the black dots, the model's dark part and
+    the grey ghost become light.
+    """
+    if not is_dark_background(background):
+        return colours
+
+    def lift(colour: str) -> str:
+        return readable(colour, background)
+
+    return replace(
+        colours,
+        world=(lift(colours.world[0]), lift(colours.world[1]), lift(colours.world[2])),
+        frame=(lift(colours.frame[0]), lift(colours.frame[1]), lift(colours.frame[2])),
+        axis=lift(colours.axis),
+        point=DARK_POINT,
+        orbit=lift(colours.orbit),
+        model=lift(colours.model),
+        model_detail=DARK_MODEL_DETAIL,
+        ghost=DARK_GHOST,
+        wrong_ghost=lift(colours.wrong_ghost),
+        guide=lift(colours.guide),
+        mark=lift(colours.mark),
+        angles={name: lift(colour) for name, colour in colours.angles.items()},
+    )

@@ -27,7 +27,14 @@ from app.core.angles import ARC_POINTS, angle_marks
 from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.label_layout import Box, surface_samples
 from app.core.lesson import Camera, Lesson
-from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette, readable
+from app.core.palette import (
+    BACKGROUND,
+    DEFAULT,
+    TEXT_COLOUR,
+    Palette,
+    on_background,
+    readable,
+)
 from app.core.placement import (
     GUIDES,
     Placement,
@@ -325,7 +332,9 @@ class Scene:
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
-        #: The colours of the axes, the triad, the ghosts and the arcs.
+        #: The palette chosen in the settings, and the colours of the axes, the triad, the
+        #: ghosts and the arcs drawn from it on the background (lighter on a dark one).
+        self.chosen_colours: Palette = DEFAULT
         self.colours: Palette = DEFAULT
         self.caption_points = 0
         #: How much larger than usual the labels and captions are set, from the system's font.
@@ -565,11 +574,15 @@ class Scene:
             with contextlib.suppress(KeyError):  # the axis, and its labels, may not be drawn yet
                 self.labels.actor(key).GetTextProperty().SetColor(pv.Color(text).float_rgb)
         self._veil_ghost_labels()
+        if on_background(self.chosen_colours, background) != self.colours:
+            self.set_palette(self.chosen_colours, render=False)
         if self.captions and self._lesson is not None:
             self.refresh_caption(self._lesson)
 
     def set_palette(self, colours: Palette, *, render: bool = True) -> None:
         """Draw everything in ``colours`` from now on, recolouring the actors in place."""
+        self.chosen_colours = colours
+        colours = on_background(colours, self.background_colour)
         self.colours = colours
         if self._mesh is not None and "part" in self._mesh.cell_data:
             # A model of two parts is coloured through a lookup table: add it again.

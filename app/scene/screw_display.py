@@ -11,6 +11,7 @@ import pyvista as pv
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.palette import readable
 from app.scene.scene import Scene
 
 FloatArray = NDArray[np.float64]
@@ -19,6 +20,16 @@ SCREW_COLOUR = "#c2185b"
 SECOND_AXIS_COLOUR = "#6d4c41"
 PRODUCT_COLOUR = "#2e7d32"
 ROLES = ("screw_axis", "second_axis", "product_model")
+
+
+def screw_colours(background: str) -> dict[str, str]:
+    """The screw axis's, the second axis's and the moved model's colours on ``background``.
+
+    Each keeps its hue, lifted towards white on a dark background just enough to be seen.
+    """
+    colours = {"screw_axis": SCREW_COLOUR, "second_axis": SECOND_AXIS_COLOUR}
+    colours["product_model"] = PRODUCT_COLOUR
+    return {role: readable(colour, background) for role, colour in colours.items()}
 
 
 class ScrewDisplay:
@@ -58,10 +69,13 @@ class ScrewDisplay:
         if place is None or scene.mesh is None:
             return
         reach = 1.6 * place.radius + float(np.linalg.norm(place.centre - screw.axis.point))
-        self._line("screw_axis", screw.axis, reach, 0.014 * place.radius, SCREW_COLOUR, 1.0)
+        colours = screw_colours(scene.background_colour)
+        self._line(
+            "screw_axis", screw.axis, reach, 0.014 * place.radius, colours["screw_axis"], 1.0
+        )
         if second_axis is not None:
             self._line(
-                "second_axis", second_axis, reach, 0.008 * place.radius, SECOND_AXIS_COLOUR, 0.8
+                "second_axis", second_axis, reach, 0.008 * place.radius, colours["second_axis"], 0.8
             )
         elif "second_axis" in scene.actors:
             scene.actors["second_axis"].SetVisibility(False)
@@ -69,18 +83,19 @@ class ScrewDisplay:
             scene.actors["product_model"] = scene.plotter.add_mesh(
                 scene.mesh,
                 name="product_model",
-                color=PRODUCT_COLOUR,
+                color=colours["product_model"],
                 opacity=0.45,
                 reset_camera=False,
                 render=False,
             )
+        scene.actors["product_model"].prop.color = colours["product_model"]
         if scene.actors["product_model"].mapper.dataset is not scene.mesh:
             scene.actors["product_model"].mapper.dataset = scene.mesh
         scene.actors["product_model"].user_matrix = np.asarray(motion, dtype=np.float64)
         scene.actors["product_model"].SetVisibility(True)
         tip = screw.axis.point + 0.9 * reach * screw.axis.direction
         scene.actors["label_screw_0"] = scene.labels.set(
-            "screw_0", tip, label, SCREW_COLOUR, priority=0
+            "screw_0", tip, label, colours["screw_axis"], priority=0
         )
         scene.actors["label_screw_0"].SetVisibility(True)
         self.shown = True
@@ -105,6 +120,8 @@ class ScrewDisplay:
         scene = self.scene
         if role in scene.actors:
             scene.actors[role].mapper.dataset = mesh
+            # The theme may have changed since it was drawn.
+            scene.actors[role].prop.color = colour
         else:
             scene.actors[role] = scene.plotter.add_mesh(
                 mesh, name=role, color=colour, opacity=opacity, reset_camera=False, render=False

@@ -85,3 +85,42 @@ def test_every_label_colour_reads_on_either_scene_background(colours, background
         palette.readable(palette.DEFAULT.angles["alpha"], palette.DARK_BACKGROUND)
         != (palette.DEFAULT.angles["alpha"])
     )
+
+
+#: Colours the light theme draws below 3:1 on white. They stay: the light scene's image
+#: references are kept, and the orange axis is drawn as a thick tube with a dot at u.
+LIGHT_EXCEPTIONS = {("default", "axis"), ("classic", "orbit")}
+SCENE_BACKGROUNDS = {
+    "light": palette.BACKGROUND,
+    "dark": palette.DARK_BACKGROUND,
+    "high-contrast dark": palette.HIGH_CONTRAST_BACKGROUNDS["dark"][0],
+}
+
+
+@pytest.mark.parametrize("theme", SCENE_BACKGROUNDS)
+@pytest.mark.parametrize("chosen", list(palette.PALETTES.values()), ids=list(palette.PALETTES))
+def test_every_colour_the_scene_draws_shows_on_its_theme_s_background(chosen, theme):
+    background = SCENE_BACKGROUNDS[theme]
+    drawn = palette.on_background(chosen, background)
+    faint = {
+        name: round(palette.contrast_ratio(colour, background), 2)
+        for name, colour in palette.scene_strokes(drawn).items()
+        if palette.contrast_ratio(colour, background) < palette.LABEL_CONTRAST
+        and not (theme == "light" and (chosen.name, name) in LIGHT_EXCEPTIONS)
+    }
+    assert not faint, f"below 3:1 on {theme} {background}: {faint}"
+
+
+def test_the_light_scene_keeps_its_palette_and_the_dark_one_keeps_each_hue():
+    import colorsys
+
+    for chosen in palette.PALETTES.values():
+        assert palette.on_background(chosen, palette.BACKGROUND) == chosen
+        dark = palette.on_background(chosen, palette.DARK_BACKGROUND)
+        light_strokes = palette.scene_strokes(chosen)
+        for name, colour in palette.scene_strokes(dark).items():
+            if name in ("point", "model_detail"):
+                continue  # black and navy become near white: no hue to keep
+            hue = colorsys.rgb_to_hls(*palette.rgb(colour))[0]
+            was = colorsys.rgb_to_hls(*palette.rgb(light_strokes[name]))[0]
+            assert min(abs(hue - was), 1 - abs(hue - was)) < 0.02, (chosen.name, name)

@@ -296,3 +296,31 @@ def test_a_caption_goes_on_three_lines_with_the_angle_last_and_the_whole_turn_s_
         "Rotation by θ = 60°\nabout the axis"
     )
     assert caption_lines("Step 1 of 7: Translate by −u", 3) == "Step 1 of 7:\nTranslate by −u"
+
+
+def _only_the_ghost(scene):
+    """An image of the scene with every actor hidden but the ghost of the start pose."""
+    for role, actor in scene.actors.items():
+        actor.SetVisibility(role == "ghost")
+    scene.plotter.render()  # screenshot keeps the last image drawn otherwise
+    return scene.plotter.screenshot(return_img=True).astype(int)
+
+
+def test_on_the_dark_background_the_ghost_stands_out_at_least_as_on_the_light_one(scene):
+    from app.core.palette import DARK_BACKGROUND, DARK_TEXT_COLOUR
+
+    def ghost_levels(background, text):
+        """How many levels of 255 the ghost's typical pixel lies from the background."""
+        scene.set_colours(background, text)
+        image = _only_the_ghost(scene)
+        # Leave out the bottom quarter, where the corner axes stand.
+        image = image[: image.shape[0] * 3 // 4]
+        back = np.array(pv.Color(background).int_rgb)
+        ghost = image[np.any(np.abs(image - back) > 3, axis=2)]
+        assert len(ghost) > 1000, "the ghost is not drawn"
+        return float(np.max(np.abs(np.median(ghost, axis=0) - back)))
+
+    light = ghost_levels("white", "#000000")
+    dark = ghost_levels(DARK_BACKGROUND, DARK_TEXT_COLOUR)
+    # A projector lifts a dark scene's blacks: its ghost wants at least the light one's step.
+    assert dark >= max(30.0, light), (light, dark)
