@@ -8,7 +8,7 @@ changes only when asked ("Use as the lesson's axis").
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, QSize, Qt
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QSize, Qt
 from PySide6.QtGui import QHideEvent, QShowEvent
 from PySide6.QtWidgets import (
     QApplication,
@@ -266,7 +266,10 @@ class TwoTurnsPanel(QDockWidget):
         buttons.rejected.connect(self.close)
         layout.addWidget(buttons)
         layout.addStretch(1)
-        self.setWidget(ScrollingBody(body))
+        scrolling = ScrollingBody(body)
+        self.setWidget(scrolling)
+        self._viewport = scrolling.viewport()
+        self._viewport.installEventFilter(self)
         for box in (*self.point, *self.direction):
             box.valueChanged.connect(self.refresh)
         self.angle.valueChanged.connect(self.refresh)
@@ -313,14 +316,45 @@ class TwoTurnsPanel(QDockWidget):
             # One above another, so that the panel is narrow enough to stand beside the scene.
             matrices.addWidget(heading(title), 2 * row, 0)
             view = MatrixView(4, 4, decimals=3, name=title)
-            # Closer columns than the usual panels', to fit a 1024×768 screen's side panel.
-            grid = view.layout()
-            assert isinstance(grid, QGridLayout)
-            grid.setHorizontalSpacing(grid.horizontalSpacing() // 2)
-            grid.setContentsMargins(4, 4, 4, 4)
             matrices.addWidget(view, 2 * row + 1, 0)
             self.matrices[key] = view
+        grid = self.matrices["first"].layout()
+        assert isinstance(grid, QGridLayout)
+        #: The usual panels' room between the columns and at the brackets, kept where it fits.
+        self._roomy = (grid.horizontalSpacing(), grid.contentsMargins().left())
+        # Close until the panel's width is known, so that they never widen the side panel.
+        for view in self.matrices.values():
+            self._space_matrix(view, self._roomy[0] // 2, 4)
         return matrices
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Give the matrices the room the panel's new width allows."""
+        if event.type() == QEvent.Type.Resize and watched is self._viewport:
+            self._fit_matrices(self._viewport.width())
+        return super().eventFilter(watched, event)
+
+    def _fit_matrices(self, width: int) -> None:
+        """The usual spacing where the matrices fit ``width`` with it, closer columns if not.
+
+        Brackets are drawn in a matrix's side margins. The close fallback, half the
+        spacing and 4 px margins, is for a side panel narrower than the usual spacing needs.
+        """
+        room = width - 2 * focus_ring.ROOM  # the body's margins, kept for the focus ring
+        spacing, margin = self._roomy
+        for view in self.matrices.values():
+            self._space_matrix(view, spacing, margin)
+        widest = max(view.sizeHint().width() for view in self.matrices.values())
+        if widest > room:
+            for view in self.matrices.values():
+                self._space_matrix(view, spacing // 2, 4)
+
+    @staticmethod
+    def _space_matrix(view: MatrixView, spacing: int, margin: int) -> None:
+        grid = view.layout()
+        assert isinstance(grid, QGridLayout)
+        if grid.horizontalSpacing() != spacing or grid.contentsMargins().left() != margin:
+            grid.setHorizontalSpacing(spacing)
+            grid.setContentsMargins(margin, 4, margin, 4)
 
     def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
         """Opened, come in front of the panels it is tabbed with, not behind them."""

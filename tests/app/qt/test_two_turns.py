@@ -356,3 +356,34 @@ def test_matrix_to_axis_reads_freerots_numpy_output_and_its_buttons_stay_put(win
     QApplication.processEvents()
     assert _button_places(dialog) == places
     dialog.close()
+
+
+def test_at_1024_by_768_the_matrices_keep_the_usual_room_at_brackets_and_between_columns(
+    window, qtbot
+):
+    from itertools import pairwise
+
+    from app.qt.controls.common import MatrixView
+
+    usual_view = MatrixView(4, 4)
+    usual = usual_view.layout()
+    spacing, margin = usual.horizontalSpacing(), usual.contentsMargins().left()
+    # As a first launch on a 1024×768 screen lays the window out: the compact arrangement.
+    window.layout_policy.arrange(True)
+    window.resize(1024, 768)
+    window.layout_policy.size_docks(1024, 768)
+    qtbot.waitUntil(lambda: window.width() == 1024 and not window.layout_policy.settling)
+    panel = window.two_turns
+    panel.show()
+    qtbot.waitExposed(panel)
+    for name, view in panel.matrices.items():
+        qtbot.waitUntil(lambda view=view: view.size() == view.sizeHint())
+        for row in view.cells:
+            boxes = [cell.geometry() for cell in row]
+            # The brackets are drawn in the view's side margins.
+            assert boxes[0].left() >= margin, (name, boxes[0].left())
+            assert view.width() - 1 - boxes[-1].right() >= margin, (name, view.width(), boxes[-1])
+            for left, right in pairwise(boxes):
+                assert right.left() - left.right() - 1 >= spacing, (name, left, right)
+    assert panel.widget().viewport().width() >= view.width(), "the matrices fit the panel"
+    panel.close()
