@@ -101,3 +101,19 @@ def no_leaks(qapp):
 
 
 pv.OFF_SCREEN = False
+
+
+#: The screens below the wide layout's width, where the axis and angle bar has no title.
+SMALL_SCREENS = [(1024, 768), (1366, 768)]
+
+
+@pytest.fixture(params=SMALL_SCREENS, ids=lambda size: f"{size[0]}x{size[1]}")
+def desktop(request, tmp_path):
+    """The app on a private Xvfb screen with openbox, driven by xdotool (``desktop_session``)."""
+    from tests.app.qt.desktop_session import Desktop, missing_programs
+
+    missing = missing_programs()
+    if missing:
+        pytest.fail(f"missing {', '.join(missing)}: run scripts/system-deps.sh")
+    with Desktop(*request.param, tmp_path) as running:
+        yield running

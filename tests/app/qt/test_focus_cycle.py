@@ -1,21 +1,5 @@
 """Tab and F6 on classroom screens, with real keys through openbox (see ``desktop_session``)."""
 
-import pytest
-
-from tests.app.qt.desktop_session import Desktop, missing_programs
-
-#: The screens below the wide layout's width, where the axis and angle bar has no title.
-SMALL_SCREENS = [(1024, 768), (1366, 768)]
-
-
-@pytest.fixture(params=SMALL_SCREENS, ids=lambda size: f"{size[0]}x{size[1]}")
-def desktop(request, tmp_path):
-    missing = missing_programs()
-    if missing:
-        pytest.fail(f"missing {', '.join(missing)}: run scripts/system-deps.sh")
-    with Desktop(*request.param, tmp_path) as running:
-        yield running
-
 
 def _focus_is(name):
     return lambda state: state["focus"] == name

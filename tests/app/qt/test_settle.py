@@ -7,21 +7,8 @@ ten, until a menu was opened. The keys come from xdotool through openbox, as a
 teacher's do (see ``desktop_session``).
 """
 
-import pytest
-
-from tests.app.qt.desktop_session import Desktop, missing_programs
-
 #: Toggles per screen: the blank scene came about once in ten at 1366×768.
 ROUNDS = 15
-
-
-@pytest.fixture(params=[(1024, 768), (1366, 768)], ids=lambda size: f"{size[0]}x{size[1]}")
-def desktop(request, tmp_path):
-    missing = missing_programs()
-    if missing:
-        pytest.fail(f"missing {', '.join(missing)}: run scripts/system-deps.sh")
-    with Desktop(*request.param, tmp_path) as running:
-        yield running
 
 
 def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):

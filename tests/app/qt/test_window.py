@@ -320,10 +320,13 @@ def test_the_bottom_panels_stack_for_a_narrow_dock_and_spread_again(window):
     window.matrix_panel.set_stacked(False)
 
 
-def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there_is_room(qtbot):
-    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QTabBar
+def _tabbed_group(qtbot, titles, front):
+    """A window in 11-point type with one group of docks tabbed on its right, shown.
 
-    from app.qt.layout import TAB_LEAST_POINTS, fit_tab_titles
+    ``front`` is the index of the dock raised in front; returns the window, its docks
+    and the group's tab bar.
+    """
+    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QTabBar
 
     window = QMainWindow()
     qtbot.addWidget(window)
@@ -333,19 +336,27 @@ def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there
     window.setCentralWidget(QLabel("scene"))
     window.setTabPosition(Qt.DockWidgetArea.RightDockWidgetArea, QTabWidget.TabPosition.West)
     docks = []
-    for title in ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Matrix", "Compare"):
+    for title in titles:
         dock = QDockWidget(title, window)
         dock.setWidget(QLabel(title))
         window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
         if docks:
             window.tabifyDockWidget(docks[0], dock)
         docks.append(dock)
-    docks[0].raise_()
+    docks[front].raise_()
     # Not made active: the other tests' windows on the same display keep their keys.
     window.setAttribute(Qt.WidgetAttribute.WA_ShowWithoutActivating)
     window.show()
     qtbot.waitExposed(window)
     (bar,) = [b for b in window.findChildren(QTabBar) if b.isVisible()]
+    return window, docks, bar
+
+
+def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there_is_room(qtbot):
+    from app.qt.layout import TAB_LEAST_POINTS, fit_tab_titles
+
+    titles = ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Matrix", "Compare")
+    window, docks, bar = _tabbed_group(qtbot, titles, front=0)
 
     def front():
         return next(d for d in docks if d.windowTitle() == bar.tabText(bar.currentIndex()))
@@ -366,31 +377,11 @@ def test_tab_titles_too_long_for_their_group_are_set_smaller_and_back_when_there
 
 def test_a_group_is_fitted_when_a_dock_added_later_is_in_front(qtbot):
     # Two turns make one joins the side group when first opened, in front of the others.
-    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow, QTabBar
-
     from app.qt.layout import fit_tab_titles
 
-    window = QMainWindow()
-    qtbot.addWidget(window)
-    font = window.font()
-    font.setPointSizeF(11.0)
-    window.setFont(font)
-    window.setCentralWidget(QLabel("scene"))
-    window.setTabPosition(Qt.DockWidgetArea.RightDockWidgetArea, QTabWidget.TabPosition.West)
-    docks = []
-    for title in ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Two turns make one"):
-        dock = QDockWidget(title, window)
-        dock.setWidget(QLabel(title))
-        window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
-        if docks:
-            window.tabifyDockWidget(docks[0], dock)
-        docks.append(dock)
+    titles = ("Steps", "Frame A", "§1 Plane", "Errata", "Practice", "Two turns make one")
+    window, docks, bar = _tabbed_group(qtbot, titles, front=-1)
     later = docks.pop()
-    later.raise_()
-    window.setAttribute(Qt.WidgetAttribute.WA_ShowWithoutActivating)
-    window.show()
-    qtbot.waitExposed(window)
-    (bar,) = [b for b in window.findChildren(QTabBar) if b.isVisible()]
 
     def spare():
         hints = sum(bar.tabSizeHint(i).height() for i in range(bar.count()))
