@@ -52,6 +52,22 @@ def _is_decimal(text: str) -> bool:
     return text.replace("−", "-").lstrip("-").replace(".", "", 1).isdigit()
 
 
+def folded_entry(text: str, fold: int) -> str:
+    """An exact entry spelt for a narrower matrix: ``fold`` 0 as given, 1 tight, 2 on two lines.
+
+    Tight drops the spaces around a sum's signs, ``(1+√3)/3``; two lines put a
+    fraction's denominator under its numerator, ``(1+√3)`` over ``/3``. Numbers
+    and short entries keep their one line whatever the fold.
+    """
+    if fold <= 0 or _is_decimal(text):
+        return text
+    tight = text.replace(" + ", "+").replace(" − ", "−")
+    if fold == 1 or ")/" not in tight:
+        return tight
+    cut = tight.rindex(")/") + 1
+    return f"{tight[:cut]}\n{tight[cut:]}"
+
+
 def in_eps(value: float) -> str:
     """A small error in units of machine epsilon, such as ``2.2e-16 (1.0 ε)``."""
     return f"{value:.2g} ({value / EPS:.1f} ε)"
@@ -434,6 +450,10 @@ class MatrixView(QFrame):
         self.decimals = decimals
         #: Whether entries other than numbers are shown, which may have widened the cells.
         self._showing_texts = False
+        #: How the exact entries are spelt to fit a narrow dock (:func:`folded_entry`).
+        self.fold = 0
+        #: The entries as given, whatever their fold.
+        self._texts: list[list[str]] = []
         self._current = (0, 0)
         self._shaded: tuple[set[tuple[int, int]], str] = (set(), palette.CHANGED_ACCENT)
         self.setFrameShape(QFrame.Shape.NoFrame)
@@ -608,18 +628,51 @@ class MatrixView(QFrame):
         """
         names = self._cell_names
         exact = any(not _is_decimal(text) for row in texts for text in row)
+        self._texts = [list(row) for row in texts]
         for i, row in enumerate(self.cells):
             for j, cell in enumerate(row):
                 text = texts[i][j]
-                if text != cell.text():
+                shown = folded_entry(text, self.fold) if exact else text
+                if shown != cell.text():
                     if not exact and self._showing_texts:
                         cell.fit_sample()
-                    cell.setText(text)
+                    cell.setText(shown)
                     cell.setAccessibleName(names[i][j].replace("%4", text))
         self._showing_texts = exact
+        layout = self.layout()
+        assert isinstance(layout, QGridLayout)
+        spacing = 10 if exact and self.fold else 18
+        if layout.horizontalSpacing() != spacing:
+            layout.setHorizontalSpacing(spacing)
+
+    def set_fold(self, fold: int) -> None:
+        """Spell the exact entries tight (1) or on two lines (2) to fit a narrow dock, or not (0).
+
+        Folded exact entries also stand closer, column to column; numbers are as ever.
+        """
+        if fold == self.fold:
+            return
+        self.fold = fold
+        if not self._showing_texts:
+            return
+        # Each entry narrows to its sample first: a fixed size only ever grows.
+        for row in self.cells:
+            for cell in row:
+                cell.fit_sample()
+        self.set_texts(self._texts)
+        # Laid out now, the matrix tells the panel its new width at once, for the next fold.
+        layout = self.layout()
+        if layout is not None:
+            layout.activate()
 
     def text_at(self, row: int, column: int) -> str:
-        """The shown text of one entry."""
+        """The text of one entry as given, whatever its fold."""
+        if self._texts:
+            return self._texts[row][column]
+        return self.cells[row][column].text()
+
+    def shown_at(self, row: int, column: int) -> str:
+        """The text of one entry as shown, tight or on two lines in a narrow dock."""
         return self.cells[row][column].text()
 
     def highlight(

@@ -222,8 +222,11 @@ class MatrixPanel(QWidget):
         readouts.addStretch(1)
         outer.addWidget(self.readouts_column)
 
-        #: Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too.
-        self.folds = WidthFolds(self, 2, self._fold)
+        #: The exact entries shown, or None for decimals: the folds refit when they change.
+        self._exact_shown: tuple[object, ...] | None = None
+        #: Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too;
+        #: 3: exact entries tight, (1+√3)/3; 4: each exact entry on two lines.
+        self.folds = WidthFolds(self, 4, self._fold)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     @property
@@ -252,9 +255,12 @@ class MatrixPanel(QWidget):
 
         Three entries of about 25 characters side by side are wider than a 1024×768
         projector's side dock, and R, the formula and the readouts side by side wider
-        than the bottom dock of a 1600-pixel window.
+        than the bottom dock of a 1600-pixel window. Exact entries, such as four of
+        (1 + √3)/3 in a row of M, are spelt tight from level 3 and on two lines at 4.
         """
         two_lines = level >= 1
+        for view in (self.rotation, self.matrix):
+            view.set_fold(max(level - 2, 0))
         self.readouts_form.setRowWrapPolicy(
             QFormLayout.RowWrapPolicy.WrapAllRows
             if level >= 2
@@ -334,6 +340,7 @@ class MatrixPanel(QWidget):
         if not self.exact.isChecked():
             self.rotation.set_matrix(rotation)
             self.matrix.set_matrix(matrix)
+            self._refit_for_exact(None)
             return
         try:
             found = self._exact_entries(lesson)
@@ -351,6 +358,14 @@ class MatrixPanel(QWidget):
         else:
             self.matrix.set_texts([[entry.display for entry in row] for row in found.motion])
         self.exact_note.setText(library_text(found.note))
+        exact = found.rotation is not None
+        self._refit_for_exact((lesson.direction, lesson.angle, lesson.point) if exact else None)
+
+    def _refit_for_exact(self, shown: tuple[object, ...] | None) -> None:
+        """Fold anew when other exact entries, or decimals again, are shown: their width differs."""
+        if shown != self._exact_shown:
+            self._exact_shown = shown
+            self.folds.refit()
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         count = fr.STEP_COUNTS[lesson.method]

@@ -33,6 +33,7 @@ from app.qt.controls.common import (
     heading,
     number,
 )
+from app.qt.controls.folding import WidthFolds
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
@@ -198,6 +199,10 @@ class StepsPanel(QWidget):
         self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
 
         self._listed: tuple[object, ...] = ()
+        #: The exact entries shown, or None for decimals: the folds refit when they change.
+        self._exact_shown: tuple[object, ...] | None = None
+        #: Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.
+        self.folds = WidthFolds(self, 2, self._fold)
         player.playing_changed.connect(self._on_playing_changed)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
@@ -207,6 +212,21 @@ class StepsPanel(QWidget):
             widget.setVisible(not compact)
         self.compact = compact
         self.exact_note.setVisible(not compact and self.exact.isChecked())
+
+    def _fold(self, level: int) -> None:
+        """Exact entries tight from level 1, on two lines at 2; decimals are as ever.
+
+        Four exact entries such as (1 + √3)/3 side by side are wider than a 1024×768
+        projector's side dock.
+        """
+        for view in (self.step_matrix, self.product_matrix):
+            view.set_fold(level)
+
+    def _refit_for_exact(self, shown: tuple[object, ...] | None) -> None:
+        """Fold anew when other exact entries, or decimals again, are shown: their width differs."""
+        if shown != self._exact_shown:
+            self._exact_shown = shown
+            self.folds.refit()
 
     def play_or_stop(self) -> None:
         """Play every step from the start, or stop a play-through."""
@@ -328,12 +348,15 @@ class StepsPanel(QWidget):
         """The step's and the product's entries exactly, where asked for and they have them."""
         self.exact_note.setVisible(self.exact.isChecked() and not self.compact)
         if not self.exact.isChecked():
+            self._refit_for_exact(None)
             return
         if lesson.method != "composite":
             self.exact_note.setText(self.tr("Exact values are for the composite's steps."))
+            self._refit_for_exact(None)
             return
         if lesson.step > 0 and lesson.fraction != 1.0:
             self.exact_note.setText(self.tr("Exact values once the step has run."))
+            self._refit_for_exact(None)
             return
         key = (lesson.point, lesson.direction, lesson.angle)
         try:
@@ -348,6 +371,7 @@ class StepsPanel(QWidget):
             return
         except NotExactError as error:
             self.exact_note.setText(tr_args(self.tr("Decimals: %1."), library_text(str(error))))
+            self._refit_for_exact(None)
             return
         steps, products = self._exact_found[key]
         k = lesson.step
@@ -356,6 +380,7 @@ class StepsPanel(QWidget):
         product = products[k - 1] if k > 0 else products[-1]
         self.product_matrix.set_texts([[entry.display for entry in row] for row in product])
         self.exact_note.setText(self.tr("The entries are exact."))
+        self._refit_for_exact((key, k))
 
     def _name_matrices(self, step: str, product: str) -> None:
         """Call the matrices by the heading's names, S3 and P3, when the step changes."""

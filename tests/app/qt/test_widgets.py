@@ -649,3 +649,104 @@ def test_steps_panel_shows_the_composites_steps_exactly(qtbot, state):
     assert panel.product_matrix.text_at(0, 3) == "0.0000"
     panel.exact.setChecked(False)
     assert not panel.exact_note.isVisible()
+
+
+#: The width of a side dock's view on a 1024×768 projector, less a little for the
+#: platform's type: what the Steps and Matrix panels have there.
+SIDE_DOCK_1024 = 380
+
+
+def _last_columns_inside(scroll, views):
+    """The matrices whose last column, bracket margin included, lies outside the dock's view."""
+    port = scroll.viewport()
+    outside = []
+    for view in views:
+        if not view.isVisible():
+            continue
+        right = view.mapTo(port, view.rect().topRight()).x()
+        last = view.cells[0][-1]
+        cell_right = last.mapTo(port, last.rect().topRight()).x()
+        if right > port.width() or cell_right > port.width():
+            outside.append((view.name, right, port.width()))
+    return outside
+
+
+@pytest.fixture
+def window_type():
+    """The application's type at least 11 pt, as the window sets it, for the widths it has."""
+    application = QApplication.instance()
+    before = application.font()
+    font = application.font()
+    font.setPointSizeF(max(font.pointSizeF(), 11.0))
+    application.setFont(font)
+    yield
+    application.setFont(before)
+
+
+def _in_side_dock(qtbot, panel):
+    from PySide6.QtWidgets import QScrollArea
+
+    scroll = QScrollArea()
+    scroll.setWidgetResizable(True)
+    scroll.setWidget(panel)
+    qtbot.addWidget(scroll)
+    scroll.resize(SIDE_DOCK_1024 + scroll.verticalScrollBar().sizeHint().width(), 700)
+    scroll.show()
+    qtbot.waitExposed(scroll)
+    return scroll
+
+
+def test_steps_panel_folds_wide_exact_entries_into_a_1024_side_dock(qtbot, state, window_type):
+    state.set_axis((1, 2, 3), (1, 1, 1))
+    state.set_angle(30.0)
+    state.set_method("composite")
+    state.set_step(3)
+    panel = steps_panel(qtbot, state)
+    scroll = _in_side_dock(qtbot, panel)
+    bar = scroll.horizontalScrollBar()
+    qtbot.waitUntil(lambda: bar.maximum() == 0)
+    panel.exact.setChecked(True)
+    qtbot.waitUntil(lambda: panel.exact_note.text() == "The entries are exact.")
+    QApplication.processEvents()
+    assert bar.maximum() == 0, (panel.folds.level, panel.minimumSizeHint().width())
+    assert not _last_columns_inside(scroll, (panel.step_matrix, panel.product_matrix))
+    # The whole rotation's M, at step 0, as well.
+    state.set_step(0)
+    qtbot.waitUntil(lambda: panel.product_matrix.text_at(0, 0) == "(1 + √3)/3")
+    QApplication.processEvents()
+    assert bar.maximum() == 0, (panel.folds.level, panel.minimumSizeHint().width())
+    assert not _last_columns_inside(scroll, (panel.product_matrix,))
+    # Unticked, the decimals stand unfolded again.
+    panel.exact.setChecked(False)
+    qtbot.waitUntil(lambda: panel.folds.level == 0)
+    assert bar.maximum() == 0
+
+
+def test_matrix_panel_folds_wide_exact_entries_into_a_1024_side_dock(qtbot, state, window_type):
+    state.set_axis((1, 2, 3), (1, 1, 1))
+    state.set_angle(30.0)
+    panel = MatrixPanel(state)
+    panel.set_stacked(True)
+    scroll = _in_side_dock(qtbot, panel)
+    bar = scroll.horizontalScrollBar()
+    qtbot.waitUntil(lambda: bar.maximum() == 0)
+    panel.exact.setChecked(True)
+    qtbot.waitUntil(lambda: panel.exact_note.text() == "R and M are exact.")
+    QApplication.processEvents()
+    assert "√" in panel.matrix.text_at(0, 0)
+    assert bar.maximum() == 0, (panel.folds.level, panel.minimumSizeHint().width())
+    assert not _last_columns_inside(scroll, (panel.rotation, panel.matrix))
+    panel.exact.setChecked(False)
+    qtbot.waitUntil(lambda: panel.matrix.text_at(0, 0).replace(".", "").isdigit())
+    QApplication.processEvents()
+    assert bar.maximum() == 0
+
+
+def test_an_exact_entry_folds_tight_then_onto_two_lines():
+    from app.qt.controls.common import folded_entry
+
+    assert folded_entry("(1 + √3)/3", 0) == "(1 + √3)/3"
+    assert folded_entry("(1 + √3)/3", 1) == "(1+√3)/3"
+    assert folded_entry("(3 − 2√3)/3", 2) == "(3−2√3)\n/3"
+    assert folded_entry("−√3/2", 2) == "−√3/2", "a short entry keeps its one line"
+    assert folded_entry("−0.5000", 2) == "−0.5000"
