@@ -64,7 +64,13 @@ class WidthFolds(QObject):
     def _set(self, level: int) -> None:
         self.level = level
         self._fold(level)
-        # A layout's minimum is cached until it is activated: the next step reads it.
+        # A layout's minimum is cached until it is activated, and a widget tells its parent
+        # of a new minimum only once its own layout is: the innermost first, for the next
+        # step reads the panel's. Pre-order listed, each widget's descendants follow it.
+        for widget in reversed(self.panel.findChildren(QWidget)):
+            inner = widget.layout()
+            if inner is not None:
+                inner.activate()
         layout = self.panel.layout()
         if layout is not None:
             layout.activate()
