@@ -750,3 +750,28 @@ def test_an_exact_entry_folds_tight_then_onto_two_lines():
     assert folded_entry("(3 − 2√3)/3", 2) == "(3−2√3)\n/3"
     assert folded_entry("−√3/2", 2) == "−√3/2", "a short entry keeps its one line"
     assert folded_entry("−0.5000", 2) == "−0.5000"
+
+
+def test_matrix_panel_folds_exact_entries_no_further_than_its_dock_needs(qtbot, state, window_type):
+    from PySide6.QtWidgets import QScrollArea
+
+    state.set_axis((1, 2, 3), (1, 1, 1))
+    state.set_angle(30.0)
+    panel = MatrixPanel(state)
+    panel.set_stacked(True)
+    scroll = QScrollArea()
+    scroll.setWidgetResizable(True)
+    scroll.setWidget(panel)
+    qtbot.addWidget(scroll)
+    scroll.resize(2400, 900)
+    scroll.show()
+    qtbot.waitExposed(scroll)
+    panel.exact.setChecked(True)
+    qtbot.waitUntil(lambda: panel.exact_note.text() == "R and M are exact.")
+    one_line = panel.matrix.minimumSizeHint().width() + 2 * panel.layout().contentsMargins().left()
+    # Room for M's exact entries on one line, not for formula (3)'s: only the formula folds.
+    scroll.resize(one_line + 20 + scroll.verticalScrollBar().sizeHint().width(), 900)
+    qtbot.waitUntil(lambda: panel.two_line_symbols)
+    QApplication.processEvents()
+    assert panel.matrix.fold == 0, panel.folds.level
+    assert panel.matrix.shown_at(0, 0) == "(1 + √3)/3"
