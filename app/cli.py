@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import gc
 import math
 import os
 import re
@@ -21,6 +20,7 @@ import freerot as fr
 from app.core import report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
 from app.core.safe_read import os_reason, printable
+from app.core.start_collector import paused_until_start
 
 if TYPE_CHECKING:
     import pyvista as pv
@@ -622,13 +622,8 @@ def _open_app(argv: Sequence[str]) -> int:
     parser.add_argument("lesson", nargs="?", help="a lesson saved from the app (.json)")
     args = parser.parse_args(argv)
     _check_lesson(args.lesson)
-    # On again at the window's first turn of events (collect_after_start in
-    # app.qt.window), or at once if it never opens.
-    gc.disable()
-    try:
+    with paused_until_start():
         return _run_window(args.lesson)
-    finally:
-        gc.enable()
 
 
 def _run_window(lesson: str | None) -> int:

@@ -43,14 +43,15 @@ def rss_mib():
 APP = (
     """
 import gc
-gc.disable()  # as app.cli does before it imports the window
+gc.disable()  # as app.cli does before it imports the window (app.core.start_collector)
 import sys, tempfile
 from pathlib import Path
 from PySide6.QtCore import QSettings, QTimer
 from app.core.lesson import Lesson
 from app.io import formula_cache
 from app.qt.state import RotationState
-from app.qt.window import MainWindow, collect_after_start, prepare_application
+from app.core.start_collector import collect_after_start
+from app.qt.window import MainWindow, prepare_application
 application = prepare_application()
 formula_cache.keep_in(Path(sys.argv[1]))
 settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import functools
-import gc
 import signal
 import socket
 import sys
@@ -44,6 +43,7 @@ from pyvistaqt import QtInteractor
 from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
 from app.core.safe_read import display_name
+from app.core.start_collector import collect_after_start
 from app.io import formula_cache, models
 from app.qt import colours, i18n, keyboard_access, theme
 from app.qt.about import add_about_action, formula_folder, set_up_application
@@ -875,22 +875,6 @@ class MainWindow(QMainWindow):
         self.plotter.close()
         self.library.stop_waiting()
         super().closeEvent(event)
-
-
-def collect_after_start() -> None:
-    """Leave what the start made out of the collector's walks, and turn the collector on.
-
-    A start leaves over 300,000 objects that live as long as the app, most of them VTK's
-    and Qt's wrappers. Python's collector would walk them all in each full collection, a
-    60 ms freeze of the window at a moment of its choosing (while a model opens, or in a
-    play); frozen at the first turn of the event loop, as the window starts to draw its
-    first frame, they are left out of its walks. ``freerot`` starts with the collector
-    off (:func:`app.cli.main`), since the same walks made during the imports and the
-    window's build cost the start 0.2–0.3 s; the few thousand objects of garbage the
-    start leaves (under a megabyte) are frozen with the rest.
-    """
-    gc.freeze()
-    gc.enable()
 
 
 def prepare_application() -> QApplication:

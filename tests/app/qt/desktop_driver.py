@@ -31,10 +31,11 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.core.start_collector import collect_after_start
 from app.qt.focus_cycle import enclosing_dock
 from app.qt.presentation import filled_height
 from app.qt.state import RotationState
-from app.qt.window import MainWindow, collect_after_start, prepare_application
+from app.qt.window import MainWindow, prepare_application
 
 
 def controls(window: MainWindow) -> dict[str, QWidget]:
