@@ -503,26 +503,21 @@ def targets_row(_: argparse.Namespace) -> Result:
     notes: list[str] = []
     with tempfile.TemporaryDirectory(prefix="freerot-battery-") as name:
         folder = Path(name)
-        for case, make, expected in _save_targets(folder):
-            try:
-                target = make()
-            except PermissionError as error:
-                notes.append(f"save to {case}: not made here ({error})")
-                continue
-            outcome, note = _save_case(target, expected)
-            counts[f"save: {outcome}"] += 1
-            if outcome not in ("saved", "clean refusal"):
-                notes.append(f"save to {case}: {outcome}: {note}")
-        for case, make, expected in _model_targets(folder):
-            try:
-                path = make()
-            except PermissionError as error:
-                notes.append(f"model {case}: not made here ({error})")
-                continue
-            outcome, note = _model_case(path, expected)
-            counts[f"model: {outcome}"] += 1
-            if outcome not in ("loaded", "clean refusal"):
-                notes.append(f"model {case}: {outcome}: {note}")
+        kinds = (
+            ("save to", "save", _save_targets, _save_case, "saved"),
+            ("model", "model", _model_targets, _model_case, "loaded"),
+        )
+        for label, key, cases, run, fine in kinds:
+            for case, make, expected in cases(folder):
+                try:
+                    path = make()
+                except PermissionError as error:
+                    notes.append(f"{label} {case}: not made here ({error})")
+                    continue
+                outcome, note = run(path, expected)
+                counts[f"{key}: {outcome}"] += 1
+                if outcome not in (fine, "clean refusal"):
+                    notes.append(f"{label} {case}: {outcome}: {note}")
     return counts, notes
 
 

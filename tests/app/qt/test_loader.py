@@ -96,55 +96,53 @@ def test_cancel_and_stop_leave_no_reader(loader, qtbot, tmp_path):
     assert _gone(waiting, 0.5) and loader.waiting_pid is None and not reader_children()
 
 
-@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
-def test_a_waiting_reader_ends_with_the_app_however_it_ends(tmp_path):
-    script = textwrap.dedent(
-        """
-        import os, signal, sys
-        from pathlib import Path
-        from app.io import mesh_files
-        child = mesh_files.start_waiting_reader(Path(sys.argv[1]) / "reader.log")
-        print(child.pid, flush=True)
-        sys.stdin.readline()
-        os.kill(os.getpid(), signal.SIGKILL)
-        """
-    )
+#: An app that starts a waiting reader, prints what it made, and kills itself on a line.
+KILLED_APP = """
+import os, signal, sys
+from pathlib import Path
+from app.io import mesh_files
+{start}
+sys.stdin.readline()
+os.kill(os.getpid(), signal.SIGKILL)
+"""
+
+
+def _app_killed_after(start, tmp_path, **environment):
+    """The app running ``start``, with the first line it printed; killed once given a line."""
     app = subprocess.Popen(
-        [sys.executable, "-c", script, str(tmp_path)],
+        [sys.executable, "-c", KILLED_APP.format(start=textwrap.dedent(start)), str(tmp_path)],
         stdin=subprocess.PIPE,
         stdout=subprocess.PIPE,
         cwd=mesh_files.Path(mesh_files.__file__).parents[2],
+        env={**os.environ, **environment},
+        text=True,
     )
-    waiting = int(app.stdout.readline())
+    return app, app.stdout.readline()
+
+
+@pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
+def test_a_waiting_reader_ends_with_the_app_however_it_ends(tmp_path):
+    start = """
+        child = mesh_files.start_waiting_reader(Path(sys.argv[1]) / "reader.log")
+        print(child.pid, flush=True)
+    """
+    app, printed = _app_killed_after(start, tmp_path)
+    waiting = int(printed)
     assert not _gone(waiting, 0.2)
-    app.communicate(b"\n", timeout=20)
+    app.communicate("\n", timeout=20)
     assert app.returncode == -signal.SIGKILL
     assert _gone(waiting), "killed, the app leaves no reader behind"
 
 
 @pytest.mark.skipif(sys.platform == "win32", reason="SIGKILL")
 def test_a_waiting_reader_removes_its_folder_when_the_app_is_killed(tmp_path):
-    script = textwrap.dedent(
-        """
-        import os, signal, sys
-        from pathlib import Path
-        from app.io import mesh_files
+    start = """
         folder = mesh_files.reading_folder()
         child = mesh_files.start_waiting_reader(Path(folder.name) / "reader.log")
         print(child.pid, folder.name, flush=True)
-        sys.stdin.readline()
-        os.kill(os.getpid(), signal.SIGKILL)
-        """
-    )
-    app = subprocess.Popen(
-        [sys.executable, "-c", script, str(tmp_path)],
-        stdin=subprocess.PIPE,
-        stdout=subprocess.PIPE,
-        cwd=mesh_files.Path(mesh_files.__file__).parents[2],
-        env={**os.environ, "TMPDIR": str(tmp_path)},
-        text=True,
-    )
-    pid, name = app.stdout.readline().split()
+    """
+    app, printed = _app_killed_after(start, tmp_path, TMPDIR=str(tmp_path))
+    pid, name = printed.split()
     folder = mesh_files.Path(name)
     assert folder.parent == tmp_path and (folder / "reader.log").exists()
     app.communicate("\n", timeout=20)
