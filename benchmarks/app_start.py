@@ -48,14 +48,13 @@ import sys, tempfile
 from pathlib import Path
 from PySide6.QtCore import QSettings, QTimer
 from app.core.lesson import Lesson
-from app.io import formula_cache
+from app.qt.context import AppContext
 from app.qt.state import RotationState
 from app.core.start_collector import collect_after_start
 from app.qt.window import MainWindow, prepare_application
 application = prepare_application()
-formula_cache.keep_in(Path(sys.argv[1]))
 settings = QSettings(tempfile.mktemp(suffix=".ini"), QSettings.Format.IniFormat)
-window = MainWindow(RotationState(Lesson()), settings)
+window = MainWindow(RotationState(Lesson()), settings, AppContext(Path(sys.argv[1])))
 window.resize(1600, 1000)
 window.show()
 QTimer.singleShot(0, collect_after_start)

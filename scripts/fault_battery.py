@@ -724,6 +724,8 @@ def soak_row(args: argparse.Namespace) -> Result:
     from PySide6.QtWidgets import QApplication, QLineEdit, QMessageBox
 
     from app.core.lesson import check_lesson
+    from app.qt.about import formula_folder
+    from app.qt.context import AppContext
     from app.qt.state import RotationState
     from app.qt.widgets.practice_panel import FIELD_LIMIT
     from app.qt.window import MainWindow, prepare_application
@@ -759,7 +761,7 @@ def soak_row(args: argparse.Namespace) -> Result:
     heart.start(50)
     with tempfile.TemporaryDirectory(prefix="freerot-battery-") as name:
         settings = QSettings(str(Path(name) / "settings.ini"), QSettings.Format.IniFormat)
-        window = MainWindow(RotationState(Lesson()), settings)
+        window = MainWindow(RotationState(Lesson()), settings, AppContext(formula_folder()))
         window.resize(1024, 768)
         window.show()
         _answers(application)

@@ -34,31 +34,45 @@ MAX_BYTES = 4 * 1024 * 1024
 _PNG_START = b"\x89PNG\r\n\x1a\n"
 _PNG_END = b"IEND\xaeB`\x82"
 
-_folder: Path | None = None
-_pruned = False
 
+class FormulaCache:
+    """Formula images kept in one folder, or in memory only.
 
-def keep_in(folder: Path | None) -> None:
-    """Keep formula images in ``folder`` from now on; None keeps them in memory only."""
-    global _folder, _pruned
-    _folder = folder
-    _pruned = False
+    Parameters
+    ----------
+    folder : Path or None
+        Where the images are kept; None keeps none on disk.
 
-
-def formula_png(latex: str, points: float = 14.0, colour: str = "#000000", dpi: int = 96) -> bytes:
-    """The PNG of ``latex``, from the folder if it was set before, else set now and kept.
-
-    The parameters and the errors are those of :func:`app.scene.formulas.render_formula`.
+    Notes
+    -----
+    Each window has its own (on its application context): the folder is the
+    same for every run, and a file is replaced in one step, so two caches on
+    one folder, in two windows or two processes, only ever read whole images.
     """
-    if _folder is None:
-        return render_formula(latex, points, colour, dpi)
-    path = _folder / f"{_key(latex, points, colour, dpi)}.png"
-    kept = _read(path)
-    if kept is not None:
-        return kept
-    png = render_formula(latex, points, colour, dpi)
-    _write(path, png)
-    return png
+
+    def __init__(self, folder: Path | None = None) -> None:
+        self.folder = folder
+        self._pruned = False
+
+    def png(
+        self, latex: str, points: float = 14.0, colour: str = "#000000", dpi: int = 96
+    ) -> bytes:
+        """The PNG of ``latex``, from the folder if it was set before, else set now and kept.
+
+        The parameters and the errors are those of :func:`app.scene.formulas.render_formula`.
+        """
+        if self.folder is None:
+            return render_formula(latex, points, colour, dpi)
+        path = self.folder / f"{_key(latex, points, colour, dpi)}.png"
+        kept = _read(path)
+        if kept is not None:
+            return kept
+        png = render_formula(latex, points, colour, dpi)
+        if _write(path, png) and not self._pruned:
+            # Once a run: a folder of 2000 files is not scanned at every write.
+            self._pruned = True
+            prune(path.parent)
+        return png
 
 
 def _key(latex: str, points: float, colour: str, dpi: int) -> str:
@@ -88,11 +102,11 @@ def _read(path: Path) -> bytes | None:
     return None
 
 
-def _write(path: Path, png: bytes) -> None:
+def _write(path: Path, png: bytes) -> bool:
+    """Write ``png`` to ``path`` in one step; whether it was written."""
     # Not app.core.atomic.write_atomically, which a saved lesson needs: a cache can lose
     # an image to a crash, and need not sync each one to disk nor scan a folder of
     # 2000 files for stale parts at every write; prune() clears its parts once a run.
-    global _pruned
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         descriptor, name = tempfile.mkstemp(prefix=".", suffix=".part", dir=path.parent)
@@ -104,10 +118,8 @@ def _write(path: Path, png: bytes) -> None:
         finally:
             Path(name).unlink(missing_ok=True)
     except OSError:
-        return
-    if not _pruned:
-        _pruned = True
-        prune(path.parent)
+        return False
+    return True
 
 
 def prune(folder: Path, limit: int = MAX_FILES, now: float | None = None) -> int:

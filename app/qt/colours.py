@@ -2,7 +2,7 @@
 
 The choice is remembered in the settings and applied at once: the scene recolours
 its actors in place, and every panel that marks something in colour listens to
-:func:`notifier` and restyles itself.
+its window's :class:`Colours` and restyles itself.
 """
 
 from __future__ import annotations
@@ -18,29 +18,6 @@ from app.core.palette import CLASSIC, DEFAULT, Palette
 SETTING = "view/classic_colours"
 
 
-class _Notifier(QObject):
-    """Tells the panels that the palette changed."""
-
-    changed = Signal(object)
-
-
-_current: Palette = DEFAULT
-_notifier: _Notifier | None = None
-
-
-def current() -> Palette:
-    """The palette the app draws in now."""
-    return _current
-
-
-def notifier() -> _Notifier:
-    """The object whose ``changed(Palette)`` signal is emitted when the palette changes."""
-    global _notifier
-    if _notifier is None:
-        _notifier = _Notifier()
-    return _notifier
-
-
 def saved_palette(settings: QSettings) -> Palette:
     """The palette the settings remember: the default unless classic colours were chosen."""
     value = settings.value(SETTING, False)
@@ -48,13 +25,40 @@ def saved_palette(settings: QSettings) -> Palette:
     return CLASSIC if classic else DEFAULT
 
 
-def use(colours: Palette) -> None:
-    """Draw in ``colours`` from now on, and tell the panels if that is a change."""
-    global _current
-    if colours == _current:
-        return
-    _current = colours
-    notifier().changed.emit(colours)
+class Colours(QObject):
+    """The palette one window draws in, and the signal that tells its panels of a change.
+
+    Each window has its own (on its :class:`~app.qt.context.AppContext`), so
+    that two windows, or a test and the next, never see each other's choice.
+
+    Parameters
+    ----------
+    palette : Palette
+        The palette to start with.
+
+    Signals
+    -------
+    changed(Palette)
+        Emitted by :meth:`use` when the palette changes.
+    """
+
+    changed = Signal(object)
+
+    def __init__(self, palette: Palette = DEFAULT, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self._current = palette
+
+    @property
+    def current(self) -> Palette:
+        """The palette drawn in now."""
+        return self._current
+
+    def use(self, palette: Palette) -> None:
+        """Draw in ``palette`` from now on, and tell the panels if that is a change."""
+        if palette == self._current:
+            return
+        self._current = palette
+        self.changed.emit(palette)
 
 
 class ClassicColoursAction(QAction):
@@ -64,6 +68,8 @@ class ClassicColoursAction(QAction):
     ----------
     settings : QSettings
         Where the choice is remembered; it is applied when the action is made.
+    colours : Colours
+        The window's palette, which the action switches.
     on_change : callable
         Called with the new :class:`~app.core.palette.Palette` after a change.
     """
@@ -71,6 +77,7 @@ class ClassicColoursAction(QAction):
     def __init__(
         self,
         settings: QSettings,
+        colours: Colours,
         on_change: Callable[[Palette], None],
         parent: QWidget | None = None,
     ) -> None:
@@ -79,6 +86,7 @@ class ClassicColoursAction(QAction):
             parent,
         )
         self.settings = settings
+        self.colours = colours
         self.on_change = on_change
         self.setCheckable(True)
         self.setStatusTip(
@@ -88,8 +96,8 @@ class ClassicColoursAction(QAction):
                 "with every common colour blindness.",
             )
         )
-        use(saved_palette(settings))
-        self.setChecked(current() is CLASSIC)
+        colours.use(saved_palette(settings))
+        self.setChecked(colours.current is CLASSIC)
         self.toggled.connect(self.choose)
 
     def choose(self, classic: bool) -> None:
@@ -98,5 +106,5 @@ class ClassicColoursAction(QAction):
         if self.isChecked() != classic:
             with QSignalBlocker(self):
                 self.setChecked(classic)
-        use(CLASSIC if classic else DEFAULT)
-        self.on_change(current())
+        self.colours.use(CLASSIC if classic else DEFAULT)
+        self.on_change(self.colours.current)

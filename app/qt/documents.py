@@ -21,7 +21,8 @@ from PySide6.QtWidgets import (
 
 from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
-from app.qt import colours, file_dialogs
+from app.qt import file_dialogs
+from app.qt.colours import Colours
 from app.qt.controls.common import plain_message
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
@@ -58,6 +59,9 @@ class LessonDocument(QObject):
         Where the camera is read from when saving and exporting.
     library : ModelLibrary
         Where the model's mesh comes from, and through which a lesson's model file is read.
+    colours : Colours, optional
+        The window's palette, in which images, animations and web pages are exported;
+        by default the default palette.
 
     Signals
     -------
@@ -67,9 +71,16 @@ class LessonDocument(QObject):
     modified_changed = Signal(bool)
 
     def __init__(
-        self, parent: QWidget, state: RotationState, scene: Scene, library: ModelLibrary
+        self,
+        parent: QWidget,
+        state: RotationState,
+        scene: Scene,
+        library: ModelLibrary,
+        *,
+        colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
+        self.colours = colours if colours is not None else Colours(parent=self)
         self.window = parent
         self.state = state
         self.scene = scene
@@ -227,7 +238,7 @@ class LessonDocument(QObject):
                 chosen,
                 size,
                 mesh=self.library.original(lesson.model),
-                colours=colours.current(),
+                colours=self.colours.current,
             )
         except (export.ExportError, models.ModelLoadError) as error:
             self.show_error(self.tr("The image cannot be exported"), str(error))
@@ -271,7 +282,7 @@ class LessonDocument(QObject):
                 size=(960, 600),
                 progress=progress,
                 mesh=self.library.original(lesson.model),
-                colours=colours.current(),
+                colours=self.colours.current,
             )
         except export.ExportCancelled:
             return False

@@ -16,7 +16,14 @@ import re
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QCoreApplication, QLibraryInfo, QLocale, QSettings, QTranslator
+from PySide6.QtCore import (
+    QCoreApplication,
+    QLibraryInfo,
+    QLocale,
+    QObject,
+    QSettings,
+    QTranslator,
+)
 from PySide6.QtGui import QAction, QActionGroup
 from PySide6.QtWidgets import QMenu, QMessageBox, QWidget
 
@@ -37,9 +44,6 @@ CJK_FONTS = (
     "C:/Windows/Fonts/msyh.ttc",
 )
 
-_installed: list[QTranslator] = []
-_language = "en"
-
 
 def system_language() -> str:
     """The offered language nearest to the system's locale."""
@@ -52,45 +56,70 @@ def saved_language(settings: QSettings) -> str:
     return name if name in LANGUAGES else system_language()
 
 
-def current_language() -> str:
-    """The language installed now."""
-    return _language
+class Translations(QObject):
+    """The language a window chose, and the translators it gave the application.
 
+    Qt keeps its translators on the QApplication, one per process: a language
+    installed here translates every window's text. What belongs to the window
+    is its choice, :attr:`language`, and its own translators, which it
+    removes when it installs another language or is closed (:meth:`remove`);
+    another window's stay.
 
-def install(language: str) -> bool:
-    """Load the translations of ``language`` into the application.
-
-    Returns
-    -------
-    bool
-        Whether freerot's own translation was found (English needs none).
-
-    Raises
-    ------
-    ValueError
-        When ``language`` is not one of :data:`LANGUAGES`.
+    Attributes
+    ----------
+    language : str
+        The language installed last through this object, ``"en"`` before any.
     """
-    global _language
-    if language not in LANGUAGES:
-        raise ValueError(f"language: expected one of {', '.join(LANGUAGES)}, got {language!r}")
-    application = QCoreApplication.instance()
-    if application is None:
-        return False
-    for translator in _installed:
-        application.removeTranslator(translator)
-    _installed.clear()
-    _language = language
-    if language == "en":
-        return True
-    found = False
-    qt_folder = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
-    for name, folder in ((f"freerot_{language}", str(FOLDER)), (f"qtbase_{language}", qt_folder)):
-        translator = QTranslator(application)
-        if translator.load(name, folder):
-            application.installTranslator(translator)
-            _installed.append(translator)
-            found = found or name.startswith("freerot")
-    return found
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.language = "en"
+        self._installed: list[QTranslator] = []
+
+    def install(self, language: str) -> bool:
+        """Load the translations of ``language`` into the application.
+
+        Returns
+        -------
+        bool
+            Whether freerot's own translation was found (English needs none).
+
+        Raises
+        ------
+        ValueError
+            When ``language`` is not one of :data:`LANGUAGES`.
+        """
+        if language not in LANGUAGES:
+            raise ValueError(f"language: expected one of {', '.join(LANGUAGES)}, got {language!r}")
+        application = QCoreApplication.instance()
+        if application is None:
+            return False
+        self.remove()
+        self.language = language
+        if language == "en":
+            return True
+        found = False
+        qt_folder = QLibraryInfo.path(QLibraryInfo.LibraryPath.TranslationsPath)
+        for name, folder in (
+            (f"freerot_{language}", str(FOLDER)),
+            (f"qtbase_{language}", qt_folder),
+        ):
+            translator = QTranslator(self)
+            if translator.load(name, folder):
+                application.installTranslator(translator)
+                self._installed.append(translator)
+                found = found or name.startswith("freerot")
+        return found
+
+    def remove(self) -> None:
+        """Take this object's translators out of the application; the text is English again."""
+        application = QCoreApplication.instance()
+        for translator in self._installed:
+            if application is not None:
+                application.removeTranslator(translator)
+            translator.deleteLater()
+        self._installed.clear()
+        self.language = "en"
 
 
 def tr_args(text: str, *values: object) -> str:
@@ -124,15 +153,18 @@ def library_text(text: str) -> str:
     """
     if not text:
         return text
-    if _language != "en":
-        shape, numbers = template(text)
-        text = tr_args(QCoreApplication.translate(LIBRARY, shape), *numbers)
+    # Translated by the application's translators, whichever window installed them: with
+    # none, or none for this text, Qt hands the template back and the text stays English.
+    shape, numbers = template(text)
+    translated = QCoreApplication.translate(LIBRARY, shape)
+    if translated != shape:
+        text = tr_args(translated, *numbers)
     return ASCII_MINUS.sub("−", text)
 
 
-def scene_font(default: str) -> str:
-    """The scene's font file: ``default``, or a CJK font where the language needs one."""
-    if _language.startswith("zh"):
+def scene_font(default: str, language: str) -> str:
+    """The scene's font file: ``default``, or a CJK font where ``language`` needs one."""
+    if language.startswith("zh"):
         for path in CJK_FONTS:
             if Path(path).is_file():
                 return path
@@ -145,16 +177,21 @@ class LanguageMenu(QMenu):
     Parameters
     ----------
     settings : QSettings
+    translations : Translations
+        The window's language, the one in use now.
     """
 
-    def __init__(self, settings: QSettings, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, settings: QSettings, translations: Translations, parent: QWidget | None = None
+    ) -> None:
         super().__init__(QCoreApplication.translate("LanguageMenu", "&Language"), parent)
         self.settings = settings
+        self.translations = translations
         group = QActionGroup(self)
         self.language_actions: dict[str, QAction] = {}
         for name, title in LANGUAGES.items():
             action = QAction(title, self, checkable=True)
-            action.setChecked(name == current_language())
+            action.setChecked(name == translations.language)
             action.triggered.connect(lambda _=False, n=name: self.choose(n))
             group.addAction(action)
             self.addAction(action)
@@ -164,7 +201,7 @@ class LanguageMenu(QMenu):
         """Remember ``name`` for the next start, and say so."""
         self.settings.setValue(SETTING, name)
         self.language_actions[name].setChecked(True)
-        if name == current_language():
+        if name == self.translations.language:
             return
         # Both languages at once, since the reader chose the one they read.
         message = (

@@ -34,10 +34,6 @@ INLINE_CHECK_BYTES = 1 << 20
 #: its start competes for the cores with the first frames of the model just opened.
 WARM_DELAY_MS = 3000
 
-#: Every waiting reader of the process, stopped at exit (they also end when their
-#: stdin closes, which is how they end if the app is killed).
-_WAITING: weakref.WeakSet[subprocess.Popen[bytes]] = weakref.WeakSet()
-
 
 def _stop_waiting_reader(child: subprocess.Popen[bytes]) -> None:
     # Killed before its stdin closes: seeing it close, the child would remove its folder.
@@ -45,20 +41,57 @@ def _stop_waiting_reader(child: subprocess.Popen[bytes]) -> None:
         mesh_files.stop_reader(child)
 
 
-@atexit.register
-def _stop_waiting_readers() -> None:
-    for child in list(_WAITING):
-        _stop_waiting_reader(child)
+class ReaderProcesses:
+    """The readers a window keeps waiting, and the thread that checks what they read.
 
+    The waiting readers are stopped by :meth:`close`, or at the interpreter's
+    exit if the window never closed (they also end when their stdin closes,
+    which is how they end if the app is killed). The checking thread is
+    started at the first check.
+    """
 
-_CHECKER: ThreadPoolExecutor | None = None
+    def __init__(self) -> None:
+        self._waiting: weakref.WeakSet[subprocess.Popen[bytes]] = weakref.WeakSet()
+        self._checker: ThreadPoolExecutor | None = None
+        self._stopped_at_exit = False
 
+    def add(self, child: subprocess.Popen[bytes]) -> None:
+        """Count ``child`` as waiting, to be stopped with the rest."""
+        if not self._stopped_at_exit:
+            atexit.register(self.stop_waiting)
+            self._stopped_at_exit = True
+        self._waiting.add(child)
 
-def _checker() -> ThreadPoolExecutor:
-    global _CHECKER
-    if _CHECKER is None:
-        _CHECKER = ThreadPoolExecutor(max_workers=1, thread_name_prefix="freerot-mesh-check")
-    return _CHECKER
+    def discard(self, child: subprocess.Popen[bytes]) -> None:
+        """``child`` waits no longer: it was handed a file, or stopped."""
+        self._waiting.discard(child)
+
+    def stop_waiting(self) -> None:
+        """Stop every waiting reader."""
+        for child in list(self._waiting):
+            _stop_waiting_reader(child)
+
+    @property
+    def checker(self) -> ThreadPoolExecutor:
+        """The one worker thread that checks the readers' results and removes their folders."""
+        if self._checker is None:
+            self._checker = ThreadPoolExecutor(
+                max_workers=1, thread_name_prefix="freerot-mesh-check"
+            )
+        return self._checker
+
+    def close(self) -> None:
+        """Stop the waiting readers and let the checking thread end after its last task.
+
+        A check asked for later (a read that was under way) starts a thread again.
+        """
+        self.stop_waiting()
+        if self._stopped_at_exit:
+            atexit.unregister(self.stop_waiting)
+            self._stopped_at_exit = False
+        checker, self._checker = self._checker, None
+        if checker is not None:
+            checker.shutdown(wait=False)
 
 
 class CheckedMesh(NamedTuple):
@@ -141,8 +174,12 @@ class ModelLoader(QObject):
     failed = Signal(object, str)
     finished = Signal()
 
-    def __init__(self, parent: QObject | None = None) -> None:
+    def __init__(
+        self, parent: QObject | None = None, processes: ReaderProcesses | None = None
+    ) -> None:
         super().__init__(parent)
+        # A loader on its own (in a test) keeps its own, and closes them when deleted.
+        self._processes = processes if processes is not None else ReaderProcesses()
         self._child: subprocess.Popen[bytes] | None = None
         self._folder: tempfile.TemporaryDirectory[str] | None = None
         self._path = ""
@@ -167,6 +204,8 @@ class ModelLoader(QObject):
         # The waiting reader, also where the loader's deletion can find it.
         self._waiting_box: list[subprocess.Popen[bytes]] = []
         self.destroyed.connect(functools.partial(_stop_all, self._waiting_box))
+        if processes is None:
+            self.destroyed.connect(self._processes.close)
         # What a reader killed with an earlier run of the app left behind.
         mesh_files.remove_stale_folders()
 
@@ -201,7 +240,7 @@ class ModelLoader(QObject):
         warm, self._warm = self._warm, None
         self._waiting_box.clear()
         if warm is not None:
-            _discard(warm)
+            _discard(warm, self._processes)
 
     def _start_waiting(self) -> None:
         if not self._keep_warm or self._warm is not None:
@@ -214,7 +253,7 @@ class ModelLoader(QObject):
         except OSError:
             folder.cleanup()
             return  # the next open starts its own child, and says why if it cannot
-        _WAITING.add(child)
+        self._processes.add(child)
         self._warm = (child, folder)
         self._waiting_box[:] = [child]
 
@@ -226,7 +265,7 @@ class ModelLoader(QObject):
         self._waiting_box.clear()
         if warm is None or self.start_reader is not mesh_files.start_reader:
             if warm is not None:
-                _discard(warm)
+                _discard(warm, self._processes)
             return None
         child, folder = warm
         target = Path(folder.name) / mesh_files.RESULT_FILE
@@ -235,7 +274,7 @@ class ModelLoader(QObject):
                 raise BrokenPipeError
             mesh_files.send_request(child, file, target, self.display_limit)
         except OSError:
-            _discard(warm)
+            _discard(warm, self._processes)
             return None
         return warm
 
@@ -281,7 +320,7 @@ class ModelLoader(QObject):
         self._timer.stop()
         self._timer.setInterval(POLL_MS)
         if self._child is not None:
-            _WAITING.discard(self._child)
+            self._processes.discard(self._child)
             mesh_files.release_reader(self._child)
         self._child = None
         if self._keep_warm:
@@ -296,7 +335,7 @@ class ModelLoader(QObject):
                 # A million triangles' arrays take a few milliseconds to remove: the
                 # worker thread removes them, after any check it still has to finish.
                 try:
-                    _checker().submit(folder.cleanup)
+                    self._processes.checker.submit(folder.cleanup)
                 except RuntimeError:  # the interpreter is shutting down
                     folder.cleanup()
 
@@ -320,7 +359,9 @@ class ModelLoader(QObject):
                 # Reading and checking a million triangles' arrays takes a few hundred
                 # milliseconds: a worker thread does it (numpy lets go of the GIL), and
                 # the timer picks up the result.
-                self._checking = _checker().submit(_checked_result, self._target, name, axis)
+                self._checking = self._processes.checker.submit(
+                    _checked_result, self._target, name, axis
+                )
                 self._timer.setInterval(CHECK_POLL_MS)
                 return
         if self._checking is not None and not self._checking.done():
@@ -358,9 +399,12 @@ def _checked_now(target: Path, name: str, axis: fr.Axis | None = None) -> Future
     return done
 
 
-def _discard(warm: tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]]) -> None:
+def _discard(
+    warm: tuple[subprocess.Popen[bytes], tempfile.TemporaryDirectory[str]],
+    processes: ReaderProcesses,
+) -> None:
     child, folder = warm
-    _WAITING.discard(child)
+    processes.discard(child)
     _stop_waiting_reader(child)
     with contextlib.suppress(OSError):
         folder.cleanup()

@@ -27,7 +27,7 @@ from app.io.models import ModelLoadError
 from app.qt import file_dialogs
 from app.qt.controls.common import plain_message
 from app.qt.i18n import tr_args
-from app.qt.loader import ModelLoader
+from app.qt.loader import ModelLoader, ReaderProcesses
 from app.qt.state import RotationState
 from app.qt.texts import model_title
 
@@ -51,13 +51,27 @@ class ModelLibrary(ModelLoader):
     recent_changed()
     opened(path)
         A file the user chose is read and is the lesson's model now.
+
+    Parameters
+    ----------
+    window : QWidget
+    state : RotationState
+    settings : QSettings
+    processes : ReaderProcesses, optional
+        The window's waiting readers and checking thread; by default the library's own.
     """
 
     recent_changed = Signal()
     opened = Signal(object)
 
-    def __init__(self, window: QWidget, state: RotationState, settings: QSettings) -> None:
-        super().__init__(window)
+    def __init__(
+        self,
+        window: QWidget,
+        state: RotationState,
+        settings: QSettings,
+        processes: ReaderProcesses | None = None,
+    ) -> None:
+        super().__init__(window, processes)
         self.window = window
         self.state = state
         self.settings = settings

@@ -25,8 +25,9 @@ SETTING = "view/theme"
 #: entered text and the fields' base, for the palette to count as high contrast.
 HIGH_CONTRAST = 15.0
 
-_system_palette: QPalette | None = None
-_system_style = ""
+#: The application's dynamic properties that keep the look the system gave it.
+SYSTEM_PALETTE_PROPERTY = "freerotSystemPalette"
+SYSTEM_STYLE_PROPERTY = "freerotSystemStyle"
 
 
 def _contrast(colours: QPalette, back: QPalette.ColorRole, front: QPalette.ColorRole) -> float:
@@ -157,31 +158,61 @@ def saved_theme(settings: QSettings) -> str:
     return name if name in THEMES else "system"
 
 
-def apply_theme(name: str) -> None:
-    """Give the application the palette of theme ``name``.
+def system_look(application: QApplication) -> tuple[QPalette, str]:
+    """The palette and style the system gave ``application``, before any theme changed them.
 
-    Raises
-    ------
-    ValueError
-        When ``name`` is not one of :data:`THEMES`.
+    They are recorded on the application itself, at the first call: like the
+    palette a theme sets, they belong to the one QApplication of the process,
+    not to a window, so every window's :class:`ThemeChoice` finds the same.
     """
-    global _system_palette, _system_style
-    if name not in THEMES:
-        raise ValueError(f"theme: expected one of {', '.join(THEMES)}, got {name!r}")
-    application = QApplication.instance()
-    if not isinstance(application, QApplication):
-        return
-    if _system_palette is None:
-        _system_palette = QPalette(application.palette())
-        _system_style = application.style().name()
-    if name == "system":
-        application.setStyle(_system_style)
-        application.setPalette(_system_palette)
-        return
-    # Fusion draws every control from the palette, so the colours hold on every platform.
-    application.setStyle("Fusion")
-    high = is_high_contrast(_system_palette)
-    application.setPalette(theme_palette(name, _system_palette, high))
+    kept = application.property(SYSTEM_PALETTE_PROPERTY)
+    if not isinstance(kept, QPalette):
+        kept = QPalette(application.palette())
+        application.setProperty(SYSTEM_PALETTE_PROPERTY, kept)
+        application.setProperty(SYSTEM_STYLE_PROPERTY, application.style().name())
+    return QPalette(kept), str(application.property(SYSTEM_STYLE_PROPERTY))
+
+
+class ThemeChoice:
+    """The theme a window chose, given to the application.
+
+    Qt has one palette and one style per process, the QApplication's: a theme
+    applied here is what every window shows. What belongs to the window is its
+    choice, :attr:`name`, so that a second window (or the next test) starts
+    from its own settings and not from the first one's.
+
+    Attributes
+    ----------
+    name : str
+        The theme applied last through this object, ``"system"`` before any.
+    """
+
+    def __init__(self) -> None:
+        self.name = "system"
+
+    def apply(self, name: str) -> None:
+        """Give the application the palette of theme ``name``.
+
+        Raises
+        ------
+        ValueError
+            When ``name`` is not one of :data:`THEMES`.
+        """
+        if name not in THEMES:
+            raise ValueError(f"theme: expected one of {', '.join(THEMES)}, got {name!r}")
+        self.name = name
+        application = QApplication.instance()
+        if not isinstance(application, QApplication):
+            return
+        system_palette, system_style = system_look(application)
+        if name == "system":
+            application.setStyle(system_style)
+            application.setPalette(system_palette)
+            return
+        # Fusion draws every control from the palette, so the colours hold on every platform.
+        application.setStyle("Fusion")
+        high = is_high_contrast(system_palette)
+        application.setPalette(theme_palette(name, system_palette, high))
 
 
 def text_colour(colours: QPalette | None = None) -> str:
@@ -238,15 +269,22 @@ class ThemeMenu(QMenu):
     Parameters
     ----------
     settings : QSettings
+    choice : ThemeChoice
+        The window's theme, which the menu applies.
     on_change : callable
         Called with no arguments after a new theme is applied.
     """
 
     def __init__(
-        self, settings: QSettings, on_change: Callable[[], None], parent: QWidget | None = None
+        self,
+        settings: QSettings,
+        choice: ThemeChoice,
+        on_change: Callable[[], None],
+        parent: QWidget | None = None,
     ) -> None:
         super().__init__(QCoreApplication.translate("ThemeMenu", "&Theme"), parent)
         self.settings = settings
+        self.choice = choice
         self.on_change = on_change
         group = QActionGroup(self)
         titles = {
@@ -277,7 +315,7 @@ class ThemeMenu(QMenu):
 
     def choose(self, name: str) -> None:
         """Apply theme ``name`` and remember it."""
-        apply_theme(name)
+        self.choice.apply(name)
         self.theme_actions[name].setChecked(True)
         self.settings.setValue(SETTING, name)
         self.on_change()

@@ -6,7 +6,6 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import QApplication
 
 from app.io import models, web_export
-from app.qt import colours
 from app.qt.documents import LessonDocument
 
 WEB_FILTER = QT_TRANSLATE_NOOP("WebPage", "Web page (*.html)")
@@ -41,7 +40,7 @@ def export_web_page(document: LessonDocument, path: str | None = None) -> bool:
     try:
         # The window holds the model's mesh; nothing is read again here.
         mesh = document.library.original(lesson.model)
-        web_export.export_html(lesson, chosen, mesh=mesh, colours=colours.current())
+        web_export.export_html(lesson, chosen, mesh=mesh, colours=document.colours.current)
     except (web_export.WebExportError, models.ModelLoadError) as error:
         QApplication.restoreOverrideCursor()
         document.show_error(

@@ -44,10 +44,11 @@ from app.core.camera_views import VIEWS
 from app.core.lesson import ANGLE_LIMIT, Lesson, load_lesson
 from app.core.safe_read import display_name
 from app.core.start_collector import collect_after_start
-from app.io import formula_cache, models
+from app.io import models
 from app.qt import colours, i18n, keyboard_access, theme
 from app.qt.about import add_about_action, formula_folder, set_up_application
 from app.qt.animation import Animator, StepPlayer
+from app.qt.context import AppContext
 from app.qt.controls.common import ElidedLabel, number, vector
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.controls.updates import ShownUpdates
@@ -124,15 +125,25 @@ class MainWindow(QMainWindow):
     settings : QSettings, optional
         Where the geometry and the dock layout are remembered; by default the
         user's freerot settings.
+    context : AppContext, optional
+        The window's palette, theme, language, readers and formula images; the
+        window keeps it as its child. By default a new one, with no formula folder.
     """
 
-    def __init__(self, state: RotationState, settings: QSettings | None = None) -> None:
+    def __init__(
+        self,
+        state: RotationState,
+        settings: QSettings | None = None,
+        context: AppContext | None = None,
+    ) -> None:
         super().__init__()
         self.state = state
         self.settings = settings if settings is not None else QSettings("freerot", "freerot")
-        theme.apply_theme(theme.saved_theme(self.settings))
-        colours.use(colours.saved_palette(self.settings))
-        i18n.install(i18n.saved_language(self.settings))
+        self.context = context if context is not None else AppContext()
+        self.context.setParent(self)
+        self.context.theme.apply(theme.saved_theme(self.settings))
+        self.context.colours.use(colours.saved_palette(self.settings))
+        self.context.translations.install(i18n.saved_language(self.settings))
         self.animator = Animator(state, self)
         self.step_player = StepPlayer(state, self)
         self.history = LessonHistory(state, self)
@@ -150,13 +161,15 @@ class MainWindow(QMainWindow):
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
         self.scene.set_colours(*theme.scene_colours())
-        self.scene.set_palette(colours.current(), render=False)
+        self.scene.set_palette(self.context.colours.current, render=False)
         self.scene.set_text_scale(theme.text_scale())
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
         self.scene.ghost_text = self.tr("start")
         self.scene.printed_ghost_text = self.tr("as printed")
-        self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
+        self.scene.caption_font = i18n.scene_font(
+            self.scene.caption_font, self.context.translations.language
+        )
         self.keyboard = KeyboardFocus(self, self.plotter, self.blank)
         self.detail = MotionDetail(
             self.scene, state, self, lambda: self.animator.playing or self.step_player.playing
@@ -172,7 +185,7 @@ class MainWindow(QMainWindow):
         self._axis_timer.timeout.connect(self.apply_pending_axis)
         self.setCentralWidget(self.plotter)
         self.renderer = "unknown"
-        self.library = ModelLibrary(self, state, self.settings)
+        self.library = ModelLibrary(self, state, self.settings, self.context.readers)
         self._shown_mesh: object = None
         self._frame_due = False
         #: The question asked when an opened model lies far from the axis, while it waits.
@@ -184,12 +197,12 @@ class MainWindow(QMainWindow):
         self.axis_editor = AxisEditor(state, self)
         self.angle_control = AngleControl(state, self.animator, self)
         self.matrix_panel = MatrixPanel(state, self)
-        self.frame_panel = FramePanel(state, parent=self)
+        self.frame_panel = FramePanel(state, parent=self, colours=self.context.colours)
         self.steps_panel = StepsPanel(state, self.step_player, self)
-        self.errata_panel = ErrataPanel(state, self)
+        self.errata_panel = ErrataPanel(state, self, colours=self.context.colours)
         self.compare_panel = ComparePanel(state, self.library.points, self)
-        self.practice_panel = PracticePanel(state, parent=self)
-        self.plane_panel = PlanePanel(state, parent=self)
+        self.practice_panel = PracticePanel(state, parent=self, colours=self.context.colours)
+        self.plane_panel = PlanePanel(state, parent=self, colours=self.context.colours)
         controls = QWidget()
         controls_layout = QVBoxLayout(controls)
         controls_layout.setSpacing(2 * controls.fontMetrics().height())
@@ -244,7 +257,9 @@ class MainWindow(QMainWindow):
             row.pick_requested.connect(functools.partial(self.picker.start, "probe"))
         self.frame_panel.refresh_point()
         self.plane_panel.refresh()
-        self.document = LessonDocument(self, state, self.scene, self.library)
+        self.document = LessonDocument(
+            self, state, self.scene, self.library, colours=self.context.colours
+        )
         self.document.modified_changed.connect(lambda _: self._update_title())
         self.presentation = Presentation(
             Stage(
@@ -463,13 +478,15 @@ class MainWindow(QMainWindow):
             "Panels", self.tr("Restore the default layout"), self.layout_policy.fit, "Ctrl+Shift+R"
         )
         view.addSeparator()
-        self.theme_menu = theme.ThemeMenu(self.settings, self._on_theme_change, self)
+        self.theme_menu = theme.ThemeMenu(
+            self.settings, self.context.theme, self._on_theme_change, self
+        )
         view.addMenu(self.theme_menu)
         self.classic_colours = colours.ClassicColoursAction(
-            self.settings, self.scene.set_palette, self
+            self.settings, self.context.colours, self.scene.set_palette, self
         )
         view.addAction(self.classic_colours)
-        self.language_menu = i18n.LanguageMenu(self.settings, self)
+        self.language_menu = i18n.LanguageMenu(self.settings, self.context.translations, self)
         view.addMenu(self.language_menu)
         view.addSeparator()
         self.view_actions: dict[str, QAction] = {}
@@ -577,7 +594,9 @@ class MainWindow(QMainWindow):
     def _on_theme_change(self) -> None:
         self.scene.set_colours(*theme.scene_colours())
         self.scene.caption_text = caption_text
-        self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
+        self.scene.caption_font = i18n.scene_font(
+            self.scene.caption_font, self.context.translations.language
+        )
         self.presentation.restyle()
         self.plotter.render()
 
@@ -874,15 +893,15 @@ class MainWindow(QMainWindow):
         self.settings.sync()
         self.plotter.close()
         self.library.stop_waiting()
+        self.context.close()
         super().closeEvent(event)
 
 
 def prepare_application() -> QApplication:
-    """The application as the window starts in it: named, with its formula folder and type."""
+    """The application as the window starts in it: named, and with its type."""
     application = QApplication.instance() or QApplication(sys.argv[:1])
     assert isinstance(application, QApplication)
     set_up_application(application)
-    formula_cache.keep_in(formula_folder())
     font = application.font()
     font.setPointSizeF(max(font.pointSizeF(), 11.0))
     application.setFont(font)
@@ -946,7 +965,7 @@ def run_app(lesson_path: str | None = None) -> int:
     # half-made plotter to fail again as the interpreter ended.
     interrupt = InterruptCloses(application)
     try:
-        window = MainWindow(RotationState())
+        window = MainWindow(RotationState(), context=AppContext(formula_folder()))
         window.show()
         QTimer.singleShot(0, collect_after_start)
         if lesson is not None and lesson_path is not None:

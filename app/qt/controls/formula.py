@@ -3,7 +3,7 @@
 Setting a formula costs milliseconds in mathtext, and a window holds dozens of
 them in panels that may never be opened; so a label draws its formula only when
 it is first painted, and the images are cached by text, size, colour and resolution
-(:func:`app.io.formula_cache.formula_png`), in memory and on disk.
+(:class:`app.io.formula_cache.FormulaCache`, the window's), in memory and on disk.
 """
 
 from __future__ import annotations
@@ -12,7 +12,8 @@ from PySide6.QtCore import QEvent, QSize, Qt
 from PySide6.QtGui import QPaintEvent, QPixmap, QResizeEvent
 from PySide6.QtWidgets import QLabel, QWidget
 
-from app.io.formula_cache import formula_png
+from app.io.formula_cache import FormulaCache
+from app.qt.context import AppContext
 from app.qt.controls.updates import on_screen
 from app.scene.formulas import FormulaError
 
@@ -157,7 +158,7 @@ class FormulaLabel(QLabel):
         points = self.font().pointSizeF() * self.scale
         colour = self.colour or self.palette().windowText().color().name()
         try:
-            png = formula_png(latex, points, colour, round(self.logicalDpiY() * ratio))
+            png = _formulas_of(self).png(latex, points, colour, round(self.logicalDpiY() * ratio))
         except FormulaError:
             self.setText(fallback or latex)
             return
@@ -168,3 +169,9 @@ class FormulaLabel(QLabel):
         self.setPixmap(pixmap)
         self.updateGeometry()
         self._fit()
+
+
+def _formulas_of(label: QWidget) -> FormulaCache:
+    """The formula images of the label's window; a label on its own keeps none on disk."""
+    context = AppContext.of(label)
+    return context.formulas if context is not None else FormulaCache()

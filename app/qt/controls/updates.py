@@ -15,11 +15,12 @@ the whole window again around the scene's OpenGL view. A panel whose redraw take
 longer than a fiftieth of a second waits five times its redraw instead. A change
 after a quiet moment (a click, a key) is drawn at the next turn of the event loop.
 
-The panels keep one clock (:class:`_Pacer`): the redraws that are due within
-:data:`ALIGNMENT` of one another come in the same turn, timed from the tick. A
-frame in which any widget beside the scene changes costs the main thread one to
-two milliseconds more on llvmpipe, however small the change; on clocks of their
-own, a slow panel pushed the panels drawn after it into other frames.
+The panels of a window keep one clock (:class:`_Pacer`, :func:`pacer_of`): the
+redraws that are due within :data:`ALIGNMENT` of one another come in the same turn,
+timed from the tick. A frame in which any widget beside the scene changes costs
+the main thread one to two milliseconds more on llvmpipe, however small the
+change; on clocks of their own, a slow panel pushed the panels drawn after it
+into other frames.
 
 A dock behind another's tab still reports ``isVisible()``, so being on screen
 is judged by the visible region, and the dock's ``visibilityChanged`` (emitted
@@ -33,7 +34,7 @@ import time
 from collections.abc import Callable
 
 import shiboken6
-from PySide6.QtCore import QEvent, QObject, QTimer
+from PySide6.QtCore import QEvent, QObject, Qt, QTimer
 from PySide6.QtWidgets import QDockWidget, QWidget
 
 from app.core.lesson import Lesson
@@ -84,9 +85,16 @@ class ShownUpdates(QObject):
         self.count = 0
         self._drawn_at = -math.inf
         self._cost = 0.0
+        self._pacer: _Pacer | None = None
         widget.installEventFilter(self)
         state.changed.connect(self.request)
         self.request(state.lesson)
+
+    def _clock(self) -> _Pacer:
+        # Found once, when first on screen, and kept: a redraw is due on one clock only.
+        if self._pacer is None or not shiboken6.isValid(self._pacer):
+            self._pacer = pacer_of(self._widget)
+        return self._pacer
 
     @property
     def pending(self) -> bool:
@@ -105,9 +113,9 @@ class ShownUpdates(QObject):
             # shown, and only if it can be seen. A tab behind another costs nothing at
             # start (the Compare tab's timings alone are a tenth of a second).
             return
-        elif not _pacer().is_waiting(self) and on_screen(self._widget):
+        elif not self._clock().is_waiting(self) and on_screen(self._widget):
             # A redraw that waits already will draw this lesson: it comes every frame of a play.
-            _pacer().wait_for(self, self._drawn_at + self.gap)
+            self._clock().wait_for(self, self._drawn_at + self.gap)
 
     @property
     def gap(self) -> float:
@@ -116,7 +124,7 @@ class ShownUpdates(QObject):
 
     def flush(self, now: float | None = None) -> None:
         """Draw the waiting lesson now, if the widget is shown; ``now`` is the clock's tick."""
-        _pacer().forget(self)
+        self._clock().forget(self)
         if self._pending is not None and on_screen(self._widget):
             self._draw(time.monotonic() if now is None else now)
 
@@ -141,7 +149,7 @@ class ShownUpdates(QObject):
     def _later(self) -> None:
         # The visible region is known only once the show has been laid out.
         if self._pending is not None:
-            _pacer().wait_for(self, time.monotonic())
+            self._clock().wait_for(self, time.monotonic())
 
     def _on_dock_visibility(self, visible: bool) -> None:
         if visible:
@@ -158,11 +166,16 @@ class ShownUpdates(QObject):
             parent.visibilityChanged.connect(self._on_dock_visibility)
 
 
+#: The object name of a window's :class:`_Pacer`.
+PACER_NAME = "freerot-redraw-clock"
+
+
 class _Pacer(QObject):
     """The clock of every panel's redraws: one timer, and the redraws due together in one turn."""
 
-    def __init__(self) -> None:
-        super().__init__()
+    def __init__(self, window: QWidget) -> None:
+        super().__init__(window)
+        self.setObjectName(PACER_NAME)
         self._due: dict[ShownUpdates, float] = {}
         self._timer = QTimer(self)
         self._timer.setSingleShot(True)
@@ -207,12 +220,17 @@ class _Pacer(QObject):
         self._schedule()
 
 
-_the_pacer: _Pacer | None = None
+def pacer_of(widget: QWidget) -> _Pacer:
+    """The clock of the window ``widget`` is in, made with its first redraw.
 
-
-def _pacer() -> _Pacer:
-    """The one clock, made with the first panel."""
-    global _the_pacer
-    if _the_pacer is None or not shiboken6.isValid(_the_pacer):
-        _the_pacer = _Pacer()
-    return _the_pacer
+    It is a child of the window's outermost widget (a floating dock's too is
+    the main window's), so that two windows, or a test's panels and the next
+    test's, keep to clocks of their own.
+    """
+    outermost = widget
+    while (parent := outermost.parentWidget()) is not None:
+        outermost = parent
+    found = outermost.findChild(_Pacer, PACER_NAME, Qt.FindChildOption.FindDirectChildrenOnly)
+    if found is None:
+        found = _Pacer(outermost)
+    return found

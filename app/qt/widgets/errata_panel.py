@@ -8,8 +8,10 @@ from PySide6.QtWidgets import QCheckBox, QFrame, QGridLayout, QLabel, QVBoxLayou
 
 import freerot as fr
 from app.core.lesson import Lesson
+from app.core.palette import Palette
 from app.core.placement import printed_matrix
-from app.qt import colours, theme
+from app.qt import theme
+from app.qt.colours import Colours
 from app.qt.controls.common import EPS, MatrixView, heading, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.updates import ShownUpdates
@@ -21,9 +23,9 @@ PRINTED_MARK = "✗"
 CORRECTED_MARK = "✓"
 
 
-def inks() -> tuple[str, str]:
-    """The printed and the corrected ink for the current theme and palette."""
-    return colours.current().inks(theme.is_dark())
+def inks(scheme: Palette) -> tuple[str, str]:
+    """The printed and the corrected ink for the current theme and the palette ``scheme``."""
+    return scheme.inks(theme.is_dark())
 
 
 def _rule() -> QFrame:
@@ -52,14 +54,17 @@ def _ink_formulas(box: QWidget, colour: str) -> None:
 class ErratumView(QWidget):
     """One erratum: where it is, the printed and the corrected formula, and why."""
 
-    def __init__(self, erratum: fr.Erratum, parent: QWidget | None = None) -> None:
+    def __init__(
+        self, erratum: fr.Erratum, colours: Colours, parent: QWidget | None = None
+    ) -> None:
         super().__init__(parent)
+        self.colours = colours
         layout = QGridLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
         title = QLabel(f"<b>{library_text(erratum.section)}</b>: {library_text(erratum.title)}")
         title.setWordWrap(True)
         layout.addWidget(title, 0, 0, 1, 2)
-        printed_ink, corrected_ink = inks()
+        printed_ink, corrected_ink = inks(colours.current)
         #: The word and mark before each formula: what tells them apart without colour.
         self.printed_word = QLabel()
         layout.addWidget(self.printed_word, 1, 0)
@@ -74,11 +79,11 @@ class ErratumView(QWidget):
         layout.addWidget(why, 3, 0, 1, 2)
         layout.setColumnStretch(1, 1)
         self.restyle()
-        colours.notifier().changed.connect(self.restyle)
+        colours.changed.connect(self.restyle)
 
     def restyle(self, *_: object) -> None:
         """Ink the words and formulas in the current theme's and palette's colours."""
-        printed_ink, corrected_ink = inks()
+        printed_ink, corrected_ink = inks(self.colours.current)
         printed, correct = self.tr("Printed"), self.tr("Correct")
         # The printed word is struck through as well as marked, as in a proof correction.
         self.printed_word.setText(
@@ -98,15 +103,30 @@ class ErratumView(QWidget):
 
 
 class ErrataPanel(QWidget):
-    """The three errata, each with what it does for the current axis and angle."""
+    """The three errata, each with what it does for the current axis and angle.
 
-    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
+    Parameters
+    ----------
+    state : RotationState
+    parent : QWidget, optional
+    colours : Colours, optional
+        The window's palette, which the panel follows; by default one of its own.
+    """
+
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QWidget | None = None,
+        *,
+        colours: Colours | None = None,
+    ) -> None:
         super().__init__(parent)
         self.state = state
+        self.colours = colours if colours is not None else Colours(parent=self)
         layout = QVBoxLayout(self)
         formula_3, composite_order, gram_schmidt = fr.ERRATA
 
-        layout.addWidget(ErratumView(formula_3))
+        layout.addWidget(ErratumView(formula_3, self.colours))
         layout.addWidget(
             heading(self.tr("Formula (3) as printed, for this axis and angle"), wrap=True)
         )
@@ -120,13 +140,13 @@ class ErrataPanel(QWidget):
         self.printed_checks.setTextFormat(Qt.TextFormat.RichText)
         layout.addWidget(self.printed_checks)
         self.wrong_ghost = QCheckBox(self.tr("Show the ghost of P: the model as P moves it"))
-        self.wrong_ghost.setStyleSheet(f"color: {inks()[0]};")
+        self.wrong_ghost.setStyleSheet(f"color: {inks(self.colours.current)[0]};")
         self.wrong_ghost.setAccessibleName(self.tr("Show the ghost moved by the printed P"))
         self.wrong_ghost.toggled.connect(lambda on: self.state.set_view(wrong_ghost=on))
         layout.addWidget(self.wrong_ghost)
 
         layout.addWidget(_rule())
-        layout.addWidget(ErratumView(composite_order))
+        layout.addWidget(ErratumView(composite_order, self.colours))
         layout.addWidget(heading(self.tr("X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis")))
         self.cancelled = MatrixView(3, 3, name=self.tr("The printed composite"))
         layout.addWidget(self.cancelled)
@@ -135,7 +155,7 @@ class ErrataPanel(QWidget):
         layout.addWidget(self.cancelled_check)
 
         layout.addWidget(_rule())
-        layout.addWidget(ErratumView(gram_schmidt))
+        layout.addWidget(ErratumView(gram_schmidt, self.colours))
         self.gram_schmidt = QLabel()
         self.gram_schmidt.setWordWrap(True)
         self.gram_schmidt.setTextFormat(Qt.TextFormat.RichText)
@@ -144,11 +164,11 @@ class ErrataPanel(QWidget):
 
         self._shown: tuple[object, ...] = ()
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
-        colours.notifier().changed.connect(self.restyle)
+        self.colours.changed.connect(self.restyle)
 
     def restyle(self, *_: object) -> None:
         """Mark again in the current theme's and palette's colours."""
-        self.wrong_ghost.setStyleSheet(f"color: {inks()[0]};")
+        self.wrong_ghost.setStyleSheet(f"color: {inks(self.colours.current)[0]};")
         self._shown = ()
         self.updates.request(self.state.lesson)
 
@@ -169,11 +189,11 @@ class ErrataPanel(QWidget):
         c = axis.direction
         printed = fr.paper_formula_as_printed(c, lesson.angle, degrees=True)
         self.printed.set_matrix(printed)
-        self.printed.highlight(set(fr.ERRATA[0].entries), colours.current().wrong_accent)
+        self.printed.highlight(set(fr.ERRATA[0].entries), self.colours.current.wrong_accent)
         gram = printed.T @ printed
         self.gram.set_matrix(gram)
         off_identity = {(int(i), int(j)) for i, j in np.argwhere(np.abs(gram - np.eye(3)) > 1e-9)}
-        self.gram.highlight(off_identity, colours.current().wrong_accent)
+        self.gram.highlight(off_identity, self.colours.current.wrong_accent)
         self.printed_checks.setText(self._printed_effect(lesson, printed, gram))
 
         cancelled = fr.printed_composite_product(c, lesson.angle, degrees=True)
@@ -201,10 +221,10 @@ class ErrataPanel(QWidget):
                     "v<sub>1</sub>·v<sub>2</sub>′ = %7</span>."
                 ),
                 vector(construction.helper, 0),
-                inks()[0],
+                inks(self.colours.current)[0],
                 vector(wrong),
                 number(float(c @ wrong)),
-                inks()[1],
+                inks(self.colours.current)[1],
                 vector(construction.projection),
                 number(float(c @ construction.projection)),
             )

@@ -12,7 +12,7 @@ from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
 import freerot as fr
 from app.core.lesson import Lesson
 from app.core.sections import frame_coordinates
-from app.qt import colours
+from app.qt.colours import Colours
 from app.qt.controls.common import MatrixView, heading, in_eps, number, vector
 from app.qt.controls.point_in_frame import PointInFrame
 from app.qt.controls.probe_row import default_point
@@ -22,23 +22,35 @@ from app.qt.state import RotationState
 
 
 class FramePanel(QWidget):
-    """How §3 builds the frame A = (a b c) from the axis, and the checks of §5."""
+    """How §3 builds the frame A = (a b c) from the axis, and the checks of §5.
+
+    Parameters
+    ----------
+    state : RotationState
+    point_of : callable, optional
+    parent : QWidget, optional
+    colours : Colours, optional
+        The window's palette, whose frame colours head the columns; by default one of its own.
+    """
 
     def __init__(
         self,
         state: RotationState,
         point_of: Callable[[Lesson], NDArray[np.float64]] | None = None,
         parent: QWidget | None = None,
+        *,
+        colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
         self.state = state
+        self.colours = colours if colours is not None else Colours(parent=self)
         #: The point p of §4 for a lesson; by default its own, the orbit point, or u + a.
         self.point_of = point_of if point_of is not None else default_point
         layout = QVBoxLayout(self)
         layout.addWidget(heading(self.tr("A = (a  b  c), the axis frame")))
         self.frame = MatrixView(3, 3, column_titles=self._titles(), name=self.tr("A"))
         layout.addWidget(self.frame)
-        colours.notifier().changed.connect(self._on_colours_change)
+        self.colours.changed.connect(self._on_colours_change)
         layout.addWidget(heading(self.tr("Helper vector v2")))
         self.helper = QLabel()
         self.helper.setWordWrap(True)
@@ -63,12 +75,11 @@ class FramePanel(QWidget):
         layout.addStretch(1)
         self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
-    @staticmethod
-    def _titles() -> tuple[str, ...]:
+    def _titles(self) -> tuple[str, ...]:
         """The columns' letters, each in its colour in the scene."""
         return tuple(
             f"<b style='color:{colour}'>{name}</b>"
-            for name, colour in zip("abc", colours.current().frame, strict=True)
+            for name, colour in zip("abc", self.colours.current.frame, strict=True)
         )
 
     def _on_colours_change(self, *_: object) -> None:

@@ -13,7 +13,7 @@ from PySide6.QtWidgets import QLabel, QSizePolicy, QVBoxLayout, QWidget
 
 from app.core.lesson import Lesson
 from app.core.sections import PlaneTurn, plane_turn
-from app.qt import colours
+from app.qt.colours import Colours
 from app.qt.controls.common import heading, in_eps, monospace, number, vector
 from app.qt.controls.formula import FormulaLabel
 from app.qt.controls.probe_row import ProbePointRow, default_point
@@ -29,16 +29,17 @@ class PlaneDrawing(QWidget):
     """The plane through p's foot perpendicular to c, as seen down the axis from c's tip.
 
     a points right and b up, as X and Y in §1; the circle is p's orbit, the
-    arc θ, and the two dots p before and after.
+    arc θ, and the two dots p before and after, in the colours of ``colours``.
     """
 
-    def __init__(self, parent: QWidget | None = None) -> None:
+    def __init__(self, colours: Colours, parent: QWidget | None = None) -> None:
         super().__init__(parent)
+        self.colours = colours
         self.turn: PlaneTurn | None = None
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.setMinimumHeight(220)
         # A bound slot, not a lambda: Qt disconnects it when the drawing is deleted.
-        colours.notifier().changed.connect(self._on_colours_change)
+        colours.changed.connect(self._on_colours_change)
 
     def _on_colours_change(self, _colours: object) -> None:
         self.update()
@@ -68,7 +69,7 @@ class PlaneDrawing(QWidget):
             return QPointF(centre.x() + scale * x, centre.y() - scale * y)
 
         ink = self.palette().windowText().color()
-        scheme = colours.current()
+        scheme = self.colours.current
         for index, (dx, dy, name) in enumerate(((1.0, 0.0, "a (X)"), (0.0, 1.0, "b (Y)"))):
             painter.setPen(QPen(QColor(scheme.frame[index]), 2))
             tip = QPointF(centre.x() + 1.15 * reach * dx, centre.y() - 1.15 * reach * dy)
@@ -113,6 +114,9 @@ class PlanePanel(QWidget):
     state : RotationState
     point_of : callable, optional
         The point p to follow for a lesson; by default its own, or its orbit point.
+    parent : QWidget, optional
+    colours : Colours, optional
+        The window's palette, which the drawing follows; by default one of its own.
     """
 
     def __init__(
@@ -120,9 +124,12 @@ class PlanePanel(QWidget):
         state: RotationState,
         point_of: PointOf = default_point,
         parent: QWidget | None = None,
+        *,
+        colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
         self.state = state
+        self.colours = colours if colours is not None else Colours(parent=self)
         self.point_of = point_of
         layout = QVBoxLayout(self)
         layout.addWidget(heading(self.tr("§1: the turn in the plane perpendicular to c")))
@@ -138,7 +145,7 @@ class PlanePanel(QWidget):
         layout.addWidget(intro)
         self.probe_row = ProbePointRow(state)
         layout.addWidget(self.probe_row)
-        self.drawing = PlaneDrawing()
+        self.drawing = PlaneDrawing(self.colours)
         layout.addWidget(self.drawing)
         self.point = QLabel()
         self.point.setWordWrap(True)

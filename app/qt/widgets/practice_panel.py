@@ -19,6 +19,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.core.formatting import number
+from app.core.palette import DEFAULT, Palette
 from app.core.practice import (
     ANSWER_LIMIT,
     ENTRY_DECIMALS,
@@ -29,7 +30,8 @@ from app.core.practice import (
     check_angles,
     check_matrix,
 )
-from app.qt import colours, theme
+from app.qt import theme
+from app.qt.colours import Colours
 from app.qt.controls import accessible
 from app.qt.controls.common import cut_titles, heading, monospace
 from app.qt.i18n import library_text, tr_args
@@ -37,13 +39,12 @@ from app.qt.state import RotationState
 from app.qt.texts import verdict_text
 
 
-def field_style(correct: bool) -> str:
+def field_style(correct: bool, palette: Palette = DEFAULT) -> str:
     """The style of a checked answer field: shaded, and framed solid (right) or dashed (wrong).
 
     The frame's line tells right from wrong where its colour cannot; the field's
     tooltip and the feedback say which in words.
     """
-    palette = colours.current()
     accent = palette.right_accent if correct else palette.wrong_accent
     background, text = theme.shade(accent)
     wrong_ink, right_ink = palette.inks(theme.is_dark())
@@ -94,6 +95,9 @@ class PracticePanel(QWidget):
     state : RotationState
     session : PracticeSession, optional
         The series of exercises; pass a seeded one for a repeatable series.
+    parent : QWidget, optional
+    colours : Colours, optional
+        The window's palette, which the panel follows; by default one of its own.
     """
 
     def __init__(
@@ -101,9 +105,12 @@ class PracticePanel(QWidget):
         state: RotationState,
         session: PracticeSession | None = None,
         parent: QWidget | None = None,
+        *,
+        colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
         self.state = state
+        self.colours = colours if colours is not None else Colours(parent=self)
         self.session = session if session is not None else PracticeSession()
         layout = QVBoxLayout(self)
         layout.addLayout(self._kind_row())
@@ -123,7 +130,7 @@ class PracticePanel(QWidget):
             field.installEventFilter(self)
         self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
         self.new_exercise()
-        colours.notifier().changed.connect(self.restyle)
+        self.colours.changed.connect(self.restyle)
 
     def _kind_row(self) -> QHBoxLayout:
         """What to find: the matrix R, or the composite's α and β."""
@@ -336,10 +343,10 @@ class PracticePanel(QWidget):
         """Mark the checked fields and the verdict in the current theme's and palette's colours."""
         checked = getattr(self, "_checked", [])
         for field, correct in checked:
-            field.setStyleSheet(field_style(correct))
+            field.setStyleSheet(field_style(correct, self.colours.current))
         if not checked:
             return
-        wrong_ink, right_ink = colours.current().inks(theme.is_dark())
+        wrong_ink, right_ink = self.colours.current.inks(theme.is_dark())
         if not self._wrong:
             self.feedback.setText(
                 tr_args(

@@ -14,31 +14,33 @@ OTHER = r"$\cos\theta$"
 
 @pytest.fixture
 def folder(tmp_path):
-    kept = tmp_path / "formulas"
-    formula_cache.keep_in(kept)
-    yield kept
-    formula_cache.keep_in(None)
+    return tmp_path / "formulas"
+
+
+@pytest.fixture
+def cache(folder):
+    return formula_cache.FormulaCache(folder)
 
 
 def kept_files(folder):
     return sorted(path for path in folder.iterdir() if path.suffix == ".png")
 
 
-def test_an_image_is_kept_and_read_back_instead_of_set_again(folder):
-    png = formula_cache.formula_png(LATEX, 14.0, "#000000", 96)
+def test_an_image_is_kept_and_read_back_instead_of_set_again(folder, cache):
+    png = cache.png(LATEX, 14.0, "#000000", 96)
     assert png == render_formula(LATEX, 14.0, "#000000", 96)
     (kept,) = kept_files(folder)
     assert kept.read_bytes() == png
     # Another whole PNG in its place is what comes back: the file is read, not mathtext.
     other = render_formula(OTHER, 14.0, "#000000", 96)
     kept.write_bytes(other)
-    assert formula_cache.formula_png(LATEX, 14.0, "#000000", 96) == other
+    assert cache.png(LATEX, 14.0, "#000000", 96) == other
 
 
-def test_each_size_colour_and_resolution_is_its_own_image(folder):
+def test_each_size_colour_and_resolution_is_its_own_image(folder, cache):
     shapes = ((14.0, "#000000", 96), (15.0, "#000000", 96), (14.0, "#fff", 96), (14.0, "#000", 192))
     for points, colour, dpi in shapes:
-        formula_cache.formula_png(LATEX, points, colour, dpi)
+        cache.png(LATEX, points, colour, dpi)
     assert len(kept_files(folder)) == 4
 
 
@@ -47,41 +49,38 @@ def test_each_size_colour_and_resolution_is_its_own_image(folder):
     [b"", b"\x89PNG\r\n\x1a\n" + b"\0" * 40, b"not a png at all", b"\x89PNG\r\n\x1a\ntruncated"],
     ids=["empty", "no end", "text", "cut short"],
 )
-def test_a_file_that_is_not_a_whole_png_is_set_again(folder, content):
-    png = formula_cache.formula_png(LATEX)
+def test_a_file_that_is_not_a_whole_png_is_set_again(folder, cache, content):
+    png = cache.png(LATEX)
     (kept,) = kept_files(folder)
     kept.write_bytes(content)
-    assert formula_cache.formula_png(LATEX) == png
+    assert cache.png(LATEX) == png
     assert kept.read_bytes() == png
 
 
-def test_a_fifo_or_a_folder_in_the_image_s_place_is_not_read(folder):
-    png = formula_cache.formula_png(LATEX)
+def test_a_fifo_or_a_folder_in_the_image_s_place_is_not_read(folder, cache):
+    png = cache.png(LATEX)
     (kept,) = kept_files(folder)
     kept.unlink()
     os.mkfifo(kept)
     # Reading a FIFO would wait for a writer for ever: the image is set again in its place.
-    assert formula_cache.formula_png(LATEX) == png
+    assert cache.png(LATEX) == png
     assert stat.S_ISREG(kept.stat().st_mode) and kept.read_bytes() == png
     kept.unlink()
     kept.mkdir()
-    assert formula_cache.formula_png(LATEX) == png
+    assert cache.png(LATEX) == png
 
 
 def test_a_folder_that_cannot_be_written_leaves_the_images_in_memory(tmp_path):
     blocked = tmp_path / "file"
     blocked.write_text("a file where the folder would go")
-    formula_cache.keep_in(blocked / "formulas")
-    try:
-        assert formula_cache.formula_png(LATEX) == render_formula(LATEX)
-    finally:
-        formula_cache.keep_in(None)
+    cache = formula_cache.FormulaCache(blocked / "formulas")
+    assert cache.png(LATEX) == render_formula(LATEX)
     assert blocked.read_text() == "a file where the folder would go"
 
 
-def test_bad_latex_is_refused_and_not_kept(folder):
+def test_bad_latex_is_refused_and_not_kept(folder, cache):
     with pytest.raises(FormulaError, match="expected mathtext LaTeX"):
-        formula_cache.formula_png(r"$\frac{1$")
+        cache.png(r"$\frac{1$")
     assert not folder.exists() or kept_files(folder) == []
 
 
@@ -99,8 +98,7 @@ def test_a_full_folder_is_pruned_to_three_quarters_oldest_first(tmp_path):
 
 def test_without_a_folder_nothing_is_written(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    formula_cache.keep_in(None)
-    assert formula_cache.formula_png(LATEX).startswith(b"\x89PNG")
+    assert formula_cache.FormulaCache(None).png(LATEX).startswith(b"\x89PNG")
     assert list(tmp_path.iterdir()) == []
 
 

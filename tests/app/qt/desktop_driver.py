@@ -32,6 +32,8 @@ from PySide6.QtWidgets import (
 )
 
 from app.core.start_collector import collect_after_start
+from app.qt.about import formula_folder
+from app.qt.context import AppContext
 from app.qt.focus_cycle import enclosing_dock
 from app.qt.presentation import filled_height
 from app.qt.state import RotationState
@@ -173,7 +175,8 @@ def main() -> int:
     """Open the window with the settings file given, and answer until stdin closes."""
     application = prepare_application()
     settings = QSettings(sys.argv[1], QSettings.Format.IniFormat)
-    window = MainWindow(RotationState(), settings)
+    # The formula folder the app keeps, as run_app gives it.
+    window = MainWindow(RotationState(), settings, AppContext(formula_folder()))
     window.show()
     QTimer.singleShot(0, collect_after_start)
     notifier = QSocketNotifier(sys.stdin.fileno(), QSocketNotifier.Type.Read)

@@ -51,11 +51,11 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
 ):
     action = window.classic_colours
     scene = window.scene
-    assert not action.isChecked() and colours.current() is DEFAULT
+    assert not action.isChecked() and window.context.colours.current is DEFAULT
     assert _colour(scene.actors["world_x"]) == DEFAULT.world[0]
     try:
         action.trigger()
-        assert action.isChecked() and colours.current() is CLASSIC
+        assert action.isChecked() and window.context.colours.current is CLASSIC
         assert colours.saved_palette(settings) is CLASSIC
         for index, name in enumerate("xyz"):
             assert _colour(scene.actors[f"world_{name}"]) == CLASSIC.world[index]
@@ -75,7 +75,7 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
         assert _pixels_near(out, DEFAULT.world[1]) == 0
     finally:
         action.trigger()
-    assert not action.isChecked() and colours.current() is DEFAULT
+    assert not action.isChecked() and window.context.colours.current is DEFAULT
     assert colours.saved_palette(settings) is DEFAULT
     assert _colour(scene.actors["world_y"]) == DEFAULT.world[1]
     errata = window.errata_panel.findChildren(ErratumView)
@@ -86,7 +86,8 @@ def test_the_practice_verdicts_are_marked_again_in_a_new_palette(qtbot, state):
     from app.core.practice import PracticeSession
     from app.qt.widgets.practice_panel import PracticePanel
 
-    panel = PracticePanel(state, PracticeSession(seed=11))
+    palette = colours.Colours()
+    panel = PracticePanel(state, PracticeSession(seed=11), colours=palette)
     qtbot.addWidget(panel)
     answer = panel.session.exercise.rotation
     for i, row in enumerate(panel.entries):
@@ -96,11 +97,9 @@ def test_the_practice_verdicts_are_marked_again_in_a_new_palette(qtbot, state):
     wrong, right = panel.entries[0][1], panel.entries[0][0]
     assert DEFAULT.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
     assert _plain(panel.feedback.text()).startswith("✗ 1 not right yet")
-    try:
-        colours.use(CLASSIC)
-        assert CLASSIC.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
-        assert CLASSIC.right_ink in right.styleSheet() and "solid" in right.styleSheet()
-        assert CLASSIC.wrong_ink in panel.feedback.text()
-    finally:
-        colours.use(DEFAULT)
+    palette.use(CLASSIC)
+    assert CLASSIC.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
+    assert CLASSIC.right_ink in right.styleSheet() and "solid" in right.styleSheet()
+    assert CLASSIC.wrong_ink in panel.feedback.text()
+    palette.use(DEFAULT)
     assert DEFAULT.right_ink in right.styleSheet()

@@ -72,12 +72,11 @@ def chinese_window(qtbot, tmp_path):
     yield window
     window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
     window.close()
-    i18n.install("en")
 
 
 def test_every_visible_string_is_chinese(chinese_window, qtbot):
     window = chinese_window
-    assert i18n.current_language() == "zh_CN"
+    assert window.context.translations.language == "zh_CN"
     found = []
     for step in (0, 3):
         window.state.set_step(step)
@@ -121,7 +120,7 @@ def test_library_text_writes_a_true_minus_but_leaves_exponents_and_words():
 
 def test_an_unknown_language_is_refused():
     with pytest.raises(ValueError, match="expected one of en, zh_CN, got 'fr'"):
-        i18n.install("fr")
+        i18n.Translations().install("fr")
 
 
 def _dialog_texts(dialog):

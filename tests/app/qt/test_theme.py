@@ -14,9 +14,11 @@ from app.qt.widgets.steps_panel import StepsPanel
 
 @pytest.fixture
 def dark(qapp):
-    theme.apply_theme("dark")
+    # The application's palette is one per process: a test's dark theme is undone after it.
+    choice = theme.ThemeChoice()
+    choice.apply("dark")
     yield
-    theme.apply_theme("system")
+    choice.apply("system")
 
 
 def _shaded_cells(view):
@@ -80,7 +82,7 @@ def test_the_errata_inks_read_on_the_dark_theme(dark):
     from app.qt.widgets.errata_panel import inks
 
     window = theme.base_colour()
-    for ink in inks():
+    for ink in inks(palette.DEFAULT):
         assert palette.contrast_ratio(ink, window) >= 4.5, ink
 
 
@@ -136,7 +138,7 @@ def test_a_change_of_the_systems_contrast_setting_applies_the_theme_again(qapp, 
     from PySide6.QtGui import QGuiApplication
 
     changes = []
-    menu = theme.ThemeMenu(settings, lambda: changes.append(True))
+    menu = theme.ThemeMenu(settings, theme.ThemeChoice(), lambda: changes.append(True))
     hints = QGuiApplication.styleHints()
     hints.accessibility().contrastPreferenceChanged.emit(Qt.ContrastPreference.HighContrast)
     assert changes == [True]
@@ -161,13 +163,14 @@ def test_a_refusal_reads_in_red_on_either_theme_and_follows_a_change(qtbot, stat
 
     from PySide6.QtWidgets import QApplication
 
+    choice = theme.ThemeChoice()
     try:
         for name, least in (("light", 4.5), ("dark", 4.5), ("light", 4.5), ("high", 7.0)):
             if name == "high":
                 # Windows' high-contrast black, whose own text is 21:1.
                 QApplication.setPalette(theme.high_contrast_palette(dark=True))
             else:
-                theme.apply_theme(name)
+                choice.apply(name)
             QApplication.processEvents()  # a new palette reaches the widgets a turn later
             ink, ground = ink_and_ground()
             # Red, however lifted: the hue says "refused" before the words do.
@@ -175,4 +178,4 @@ def test_a_refusal_reads_in_red_on_either_theme_and_follows_a_change(qtbot, stat
             assert (hue >= 330 or hue <= 15) and ink.hslSaturation() > 80, (name, ink.name())
             assert palette.contrast_ratio(ink.name(), ground) >= least, (name, ink.name(), ground)
     finally:
-        theme.apply_theme("system")
+        choice.apply("system")

@@ -39,9 +39,9 @@ def clock(monkeypatch):
     return manual
 
 
-def _turn(clock):
-    """The pacer's tick, if a redraw is due by ``clock``: the turn in which its timer fires."""
-    pacer = updates_module._pacer()
+def _turn(clock, window):
+    """The window's pacer's tick, if a redraw is due by ``clock``: the turn its timer fires in."""
+    pacer = updates_module.pacer_of(window)
     if pacer._due and min(pacer._due.values()) <= clock.now:
         pacer._tick()
 
@@ -175,7 +175,7 @@ def _play(window, clock, seconds, step=0.01):
         angle += 1.0
         counts = [view.count for view in views]
         window.state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, window)
         for view, count in zip(views, counts, strict=True):
             drawn_at[view] += [clock.now] * (view.count - count)
     return angle, drawn_at
@@ -244,7 +244,7 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
         clock.advance(0.01)
         angle += 1.0
         state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, updates.parent())
     ends = [at for at, _ in drawn[1:]]
     # Each redraw of 50 ms is followed by 200 ms without one: a redraw every 0.25 s.
     gaps = [later - earlier for earlier, later in itertools.pairwise(ends)]
@@ -302,7 +302,7 @@ def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot, cl
         angle += 1.0
         before = [view.count for view in views]
         state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, window)
         drawn = [view.count > count for view, count in zip(views, before, strict=True)]
         if any(drawn):
             turns.append(drawn)
