@@ -11,8 +11,10 @@ compiles them at install, and a source checkout writes them at its first run):
 the rounds run without PYTHONDONTWRITEBYTECODE, which some shells set, and
 which would have every start compile freerot's sources again (0.1 s). Memory:
 the resident set after each has loaded the same 1 M-triangle STL and drawn it.
-The bare window runs as a plain program does, with the collector on; a last
-comparison, not a goal, has it off too, to show what the rest of the start costs.
+The bare window runs as a plain program does, with the collector on; a
+comparison, not a goal, has it off too, to show what the rest of the start costs,
+and another has the app against itself with the collector on from its first line,
+to show what ``app.core.start_collector``'s switch buys.
 Run under scripts/headless (Xvfb, Mesa's llvmpipe here).
 """
 
@@ -128,6 +130,10 @@ def _run(script: str, *arguments: str) -> tuple[float, float]:
 #: The bare window with the collector off from its first line, as the app starts.
 BARE_UNCOLLECTED = "import gc\ngc.disable()\n" + BARE
 
+#: The app with the collector on from its first line: what app.core.start_collector buys.
+APP_COLLECTED = APP.replace("\ngc.disable()", "\n# the collector stays on", 1)
+assert APP_COLLECTED != APP
+
 
 def _compare(
     label: str,
@@ -136,6 +142,7 @@ def _compare(
     unit: str,
     first: bool = False,
     bare_script: str = BARE,
+    bare_name: str = "bare",
 ) -> list[float]:
     """App ÷ bare over the rounds; ``first``: each app round with an empty formula folder."""
     app: list[float] = []
@@ -155,10 +162,22 @@ def _compare(
                     values.append(_run(script, kept, *arguments)[use])
     ratios = [a / b for a, b in zip(app, bare, strict=True)]
     print(
-        f"  {label}: app {statistics.median(app):.2f} {unit}, bare "
-        f"{statistics.median(bare):.2f} {unit}, app ÷ bare {spread(ratios)}"
+        f"  {label}: app {statistics.median(app):.2f} {unit}, {bare_name} "
+        f"{statistics.median(bare):.2f} {unit}, app ÷ {bare_name} {spread(ratios)}"
     )
     return ratios
+
+
+def collector_gain() -> list[float]:
+    """The app's start with the collector off until its first frame, ÷ the same with it on."""
+    return _compare(
+        "start to first frame, the app's collector on instead",
+        (),
+        0,
+        "s",
+        bare_script=APP_COLLECTED,
+        bare_name="collector on",
+    )
 
 
 def main() -> None:
@@ -180,6 +199,12 @@ def main() -> None:
         bare_script=BARE_UNCOLLECTED,
     )
     summary.record("start to first frame ÷ bare, its collector off too", "", summary.ratio(ratios))
+    ratios = collector_gain()
+    summary.record(
+        "start to first frame, collector off until the first frame ÷ on",
+        "< 1",
+        summary.ratio(ratios),
+    )
     with tempfile.TemporaryDirectory() as folder:
         path = sphere_stl(Path(folder), 1_000_000)
         ratios = _compare("RSS with the 1 M model (goal ≤ 1.25)", (str(path),), 1, "MiB")
