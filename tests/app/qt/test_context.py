@@ -84,3 +84,36 @@ def test_a_formula_is_kept_in_its_own_windows_folder(qtbot, tmp_path):
     assert not folders[1].exists()
     # A label in no window keeps its formula in memory only.
     assert AppContext.of(FormulaLabel()) is None
+
+
+def test_two_windows_draw_in_their_own_palettes(qtbot, window, tmp_path):
+    from PySide6.QtCore import QSettings
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson
+    from app.qt import colours
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+
+    settings = QSettings(str(tmp_path / "other.ini"), QSettings.Format.IniFormat)
+    settings.setValue(colours.SETTING, True)
+    other = MainWindow(RotationState(Lesson()), settings)
+    try:
+
+        def printed_inks(main_window):
+            views = main_window.errata_panel.findChildren(ErratumView)
+            return {
+                palette.name
+                for view in views
+                for palette in (DEFAULT, CLASSIC)
+                if palette.wrong_ink in view.printed_word.text()
+            }
+
+        assert other.context.colours.current is CLASSIC and printed_inks(other) == {"classic"}
+        assert window.context.colours.current is DEFAULT and printed_inks(window) == {"default"}
+        window.classic_colours.trigger()
+        other.classic_colours.trigger()
+        assert printed_inks(window) == {"classic"} and printed_inks(other) == {"default"}
+    finally:
+        other.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+        other.close()
