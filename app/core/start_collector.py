@@ -2,12 +2,13 @@
 
 A start makes over 300,000 objects that live as long as the app, most of them VTK's
 and Qt's wrappers. The collector's full walks of them while the modules load and the
-window is built cost the start 0.2–0.3 s and freed under a megabyte
-(``benchmarks/app_start.py`` measures the start both ways). So ``freerot`` starts with
-the collector off, and the window turns it on at its first turn of events, having
-frozen what the start made out of later walks: otherwise each full walk would be a
-60 ms freeze of the window at a moment of its choosing (while a model opens, or in a
-play).
+window is built cost the start 0.1–0.3 s and freed under a megabyte: the app's start
+to its first frame took a tenth less with the collector off (median of 8 rounds, 1.30 s
+of CPU against 1.44 s; ``benchmarks/app_start.py`` measures the app both ways, taking
+turns). So ``freerot`` starts with the collector off, and the window turns it on at
+its first turn of events, having frozen what the start made out of later walks:
+otherwise each full walk would be a 60 ms freeze of the window at a moment of its
+choosing (while a model opens, or in a play).
 """
 
 from __future__ import annotations
