@@ -75,6 +75,8 @@ class ModelLibrary(ModelLoader):
         self.window = window
         self.state = state
         self.settings = settings
+        #: The gallery's pictures of the built-in models, drawn at its first opening.
+        self.pictures: dict[str, QPixmap] = {}
         self.axis_source = lambda: self.state.lesson.axis
         # One file at a time: a million-triangle model is held once, with its display copy.
         self._file: tuple[str, pv.PolyData, pv.PolyData] | None = None
@@ -318,13 +320,26 @@ def thumbnail(name: str, size: tuple[int, int] = (220, 165)) -> QPixmap:
 
 
 class Gallery(QDialog):
-    """The built-in models as pictures; choosing one sets the lesson's model."""
+    """The built-in models as pictures; choosing one sets the lesson's model.
 
-    _pictures: dict[str, QPixmap] = {}  # noqa: RUF012 - drawn once, for every gallery
+    Parameters
+    ----------
+    state : RotationState
+    parent : QWidget, optional
+    pictures : dict, optional
+        The pictures drawn so far, by model name, which the gallery adds to: the
+        window's library keeps them for its next gallery. By default none.
+    """
 
-    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QWidget | None = None,
+        pictures: dict[str, QPixmap] | None = None,
+    ) -> None:
         super().__init__(parent)
         self.state = state
+        pictures = pictures if pictures is not None else {}
         self.setWindowTitle(self.tr("Model gallery"))
         layout = QVBoxLayout(self)
         self.list = QListWidget()
@@ -335,9 +350,9 @@ class Gallery(QDialog):
         self.list.setSpacing(10)
         self.list.setMinimumSize(760, 420)
         for name in models.BUILTIN_TITLES:
-            if name not in Gallery._pictures:
-                Gallery._pictures[name] = thumbnail(name)
-            item = QListWidgetItem(QIcon(Gallery._pictures[name]), model_title(name))
+            if name not in pictures:
+                pictures[name] = thumbnail(name)
+            item = QListWidgetItem(QIcon(pictures[name]), model_title(name))
             item.setData(Qt.ItemDataRole.UserRole, name)
             self.list.addItem(item)
             if name == state.lesson.model:

@@ -660,7 +660,7 @@ class MainWindow(QMainWindow):
 
     def show_gallery(self) -> None:
         """Choose a built-in model by its picture."""
-        Gallery(self.state, self).exec()
+        Gallery(self.state, self, self.library.pictures).exec()
 
     def _fill_recent(self) -> None:
         self.recent_menu.clear()
