@@ -35,10 +35,9 @@ def _makes_container(value: ast.expr | None) -> bool:
     return False
 
 
-def module_containers(tree: ast.Module) -> set[str]:
-    """The names the module's own top level binds to a new list, dict, set or the like."""
+def _bound_containers(body: list[ast.stmt]) -> set[str]:
     names = set()
-    for statement in tree.body:
+    for statement in body:
         if isinstance(statement, ast.Assign) and _makes_container(statement.value):
             names |= {target.id for target in statement.targets if isinstance(target, ast.Name)}
         elif (
@@ -48,6 +47,39 @@ def module_containers(tree: ast.Module) -> set[str]:
         ):
             names.add(statement.target.id)
     return names
+
+
+def module_containers(tree: ast.Module) -> set[str]:
+    """The names the module's own top level binds to a new list, dict, set or the like."""
+    return _bound_containers(tree.body)
+
+
+def class_containers(tree: ast.Module) -> set[tuple[str, str]]:
+    """(class, attribute) for each container a class body binds: one for all its objects."""
+    return {
+        (node.name, name)
+        for node in ast.walk(tree)
+        if isinstance(node, ast.ClassDef)
+        for name in _bound_containers(node.body)
+    }
+
+
+def changed_attributes(tree: ast.Module) -> set[tuple[str, str]]:
+    """(owner, attribute) changed in place anywhere: ``Owner.x.append()``, ``cls.x[k] = v``."""
+    found = set()
+    for node in ast.walk(tree):
+        changed: ast.expr | None = None
+        if (
+            isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and node.func.attr in CHANGES
+        ):
+            changed = node.func.value
+        elif isinstance(node, ast.Subscript) and isinstance(node.ctx, (ast.Store, ast.Del)):
+            changed = node.value
+        if isinstance(changed, ast.Attribute) and isinstance(changed.value, ast.Name):
+            found.add((changed.value.id, changed.attr))
+    return found
 
 
 def changed_names(tree: ast.Module) -> set[str]:
@@ -87,11 +119,23 @@ def test_no_module_in_app_has_a_global_statement():
     assert sorted(found) == []
 
 
+def shared_containers(tree: ast.Module) -> set[str]:
+    """The module's containers, and its classes', that its code changes."""
+    shared = module_containers(tree) & changed_names(tree)
+    changed = changed_attributes(tree)
+    shared |= {
+        f"{owner}.{name}"
+        for owner, name in class_containers(tree)
+        if (owner, name) in changed or ("cls", name) in changed
+    }
+    return shared
+
+
 def test_no_module_in_app_changes_a_container_of_its_own():
     found = set()
     for module, path in _modules():
         tree = ast.parse(path.read_text(encoding="utf-8"))
-        for name in module_containers(tree) & changed_names(tree):
+        for name in shared_containers(tree):
             if (module, name) not in ALLOWED:
                 found.add(f"{module}.{name}")
     assert sorted(found) == []
@@ -102,7 +146,7 @@ def test_every_allowed_container_says_why_and_still_exists():
         assert why.strip(), f"{module}.{name}: say why it must be module state"
         path = APP.parent / (module.replace(".", "/") + ".py")
         tree = ast.parse(path.read_text(encoding="utf-8"))
-        assert name in module_containers(tree) & changed_names(tree), f"{module}.{name} is gone"
+        assert name in shared_containers(tree), f"{module}.{name} is gone"
 
 
 def test_the_checks_find_what_they_look_for():
@@ -112,7 +156,14 @@ def test_the_checks_find_what_they_look_for():
         "def note(x):\n    global _count\n    _count += 1\n    _seen.append(x)\n"
         "    _by_name[x] = 1\n    _kept.add(x)\n"
     )
-    assert module_containers(tree) & changed_names(tree) == {"_seen", "_by_name", "_kept"}
+    assert shared_containers(tree) == {"_seen", "_by_name", "_kept"}
     assert global_statements(tree) == [(6, ["_count"])]
     constants = ast.parse("NAMES = ['a', 'b']\nTABLE = {'a': 1}\ndef f():\n    return NAMES[0]\n")
-    assert module_containers(constants) & changed_names(constants) == set()
+    assert shared_containers(constants) == set()
+    classes = ast.parse(
+        "class Gallery:\n    _pictures: dict = {}\n    NAMES = ('a',)\n"
+        "    def draw(self, name):\n        Gallery._pictures[name] = 1\n"
+        "class Log:\n    lines = []\n    @classmethod\n    def note(cls, x):\n"
+        "        cls.lines.append(x)\n"
+    )
+    assert shared_containers(classes) == {"Gallery._pictures", "Log.lines"}
