@@ -117,3 +117,30 @@ def test_two_windows_draw_in_their_own_palettes(qtbot, window, tmp_path):
     finally:
         other.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         other.close()
+
+
+def test_a_closed_context_stops_its_own_waiting_reader_and_not_anothers(qtbot):
+    import psutil
+
+    from app.qt.loader import ModelLoader
+    from tests.app.qt.test_loader import _gone
+
+    contexts = [AppContext(), AppContext()]
+    loaders = [ModelLoader(processes=context.readers) for context in contexts]
+    for loader in loaders:
+        loader.warm_delay_ms = 0
+        loader.warm_up()
+    qtbot.waitUntil(
+        lambda: all(loader.waiting_pid is not None for loader in loaders), timeout=10000
+    )
+    mine, other = (loader.waiting_pid for loader in loaders)
+    try:
+        contexts[0].close()
+        assert _gone(mine), "the closed context's reader ends"
+        # Stopping a reader kills and waits for it: had it stopped, it would be gone by now.
+        assert psutil.pid_exists(other), "the other context's reader waits on"
+        assert psutil.Process(other).status() != psutil.STATUS_ZOMBIE
+    finally:
+        for loader in loaders:
+            loader.stop_waiting()
+        contexts[1].close()
