@@ -4,6 +4,8 @@ import numpy as np
 import pytest
 
 import freerot as fr
+from freerot import _closed_form
+from freerot._fast import numpy_only
 
 EPS = np.finfo(float).eps
 
@@ -137,3 +139,28 @@ def test_closed_form_terms_add_up_to_the_matrix():
     c = np.array([1, 2, 3]) / np.sqrt(14)
     assert terms[1, 2, 0] == pytest.approx((1 - math.cos(0.8)) * c[1] * c[2])
     assert terms[1, 2, 1] == pytest.approx(-math.sin(0.8) * c[0])
+
+
+@pytest.mark.parametrize("count", [1, 7, _closed_form._FEW - 1, _closed_form._FEW])
+def test_the_small_batch_loop_and_the_block_path_agree_within_4_eps(count, monkeypatch):
+    # Up to _FEW rows are done by a loop over floats, more by numpy blocks: the same rows
+    # must give the same matrices either way, at the threshold too.
+    rng = np.random.default_rng(count)
+    directions = rng.normal(size=(count + 40, 3)) * rng.choice([1e-3, 1.0, 1e3], (count + 40, 1))
+    angles = rng.uniform(-math.pi, math.pi, count + 40)
+    angles[: min(count, 4)] = (math.pi / 2, -math.pi, 0.0, math.pi)[: min(count, 4)]
+    loops = []
+    few = _closed_form._few_matrices
+    monkeypatch.setattr(
+        _closed_form, "_few_matrices", lambda *args: loops.append(len(args[1])) or few(*args)
+    )
+    with numpy_only():
+        small = fr.matrix_from_axis_angle(directions[:count], angles[:count])
+        large = fr.matrix_from_axis_angle(
+            directions[: _closed_form._FEW + 1], angles[: _closed_form._FEW + 1]
+        )
+        larger = fr.matrix_from_axis_angle(directions, angles)
+    assert loops == [count]  # the loop made the small batch and neither of the others
+    np.testing.assert_allclose(small, large[:count], rtol=0, atol=4 * EPS)
+    np.testing.assert_allclose(small, larger[:count], rtol=0, atol=4 * EPS)
+    np.testing.assert_array_equal(small[: min(count, 4)], large[: min(count, 4)])
