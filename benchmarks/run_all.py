@@ -28,6 +28,7 @@ from benchmarks import (
 #: The window's benchmarks' rounds (and frames) in a ``--quick`` run.
 QUICK = {
     "animation_fps": {"ROUNDS": 9, "FRAMES": 15},
+    "angle_change_parts": {"ROUNDS": 5, "FRAMES": 10},
     "big_model": {"ROUNDS": 2, "FRAMES": 20},
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
@@ -63,9 +64,24 @@ def main() -> None:
         print()
     windows = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
     if windows:
-        from benchmarks import animation_fps, app_start, big_model, gif_export, panel_pace
+        from benchmarks import (
+            angle_change_parts,
+            animation_fps,
+            app_start,
+            big_model,
+            gif_export,
+            panel_pace,
+        )
 
-        for window_module in (animation_fps, big_model, app_start, gif_export, panel_pace):
+        window_modules = (
+            animation_fps,
+            angle_change_parts,
+            big_model,
+            app_start,
+            gif_export,
+            panel_pace,
+        )
+        for window_module in window_modules:
             if options.quick:
                 for name, value in QUICK[window_module.__name__.rpartition(".")[2]].items():
                     setattr(window_module, name, value)
