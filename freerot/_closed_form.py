@@ -135,8 +135,9 @@ def _entries(
 
 
 #: Up to this many rows, without the compiled kernels, a loop over the rows in
-#: floats is faster than numpy's fixed cost of some thirty ufunc calls.
-_FEW = 24
+#: floats is faster than numpy's fixed cost of some forty ufunc calls (about
+#: 12 µs; the loop takes about 0.6 µs a row).
+_FEW = 20
 
 
 def _float64(value: Any, name: str) -> FloatArray:
@@ -193,20 +194,41 @@ def _batch(direction: Any, angle: Any, degrees: bool) -> FloatArray:
 
 
 def _few_matrices(directions: FloatArray, thetas: FloatArray) -> FloatArray | None:
-    """Formula (3) row by row in floats, or None if a row needs the careful path."""
+    """Formula (3) row by row in floats, or None if a row needs the careful path.
+
+    The entries are those of :func:`_entries`, written out here: a call per row
+    would cost a tenth of the loop's time.
+    """
     entries: list[float] = []
+    extend = entries.extend
     for (x, y, z), theta in zip(directions.tolist(), thetas.tolist(), strict=True):
         squares = x * x + y * y + z * z
         # Comparisons fail for NaN, so this also sends NaN and inf to the checks.
         if not (_SMALLEST_SQUARES < squares < _LARGEST_SQUARES and -_pi <= theta <= _pi):
             return None
         length = _sqrt(squares)
+        c1 = x / length
+        c2 = y / length
+        c3 = z / length
         if theta in _EXACT_TURNS:
             c, s = _EXACT_TURNS[theta]
         else:
             c = _cos(theta)
             s = _sin(theta)
-        entries.extend(_entries(x / length, y / length, z / length, c, s))
+        k = 1.0 - c
+        kc1 = k * c1
+        kc2 = k * c2
+        kc12 = kc1 * c2
+        kc13 = kc1 * c3
+        kc23 = kc2 * c3
+        sc1 = s * c1
+        sc2 = s * c2
+        sc3 = s * c3
+        extend((
+            kc1 * c1 + c, kc12 - sc3, kc13 + sc2,
+            kc12 + sc3, kc2 * c2 + c, kc23 - sc1,
+            kc13 - sc2, kc23 + sc1, k * c3 * c3 + c,
+        ))  # fmt: skip
     matrices = _array(entries)
     matrices.shape = (len(thetas), 3, 3)
     return matrices

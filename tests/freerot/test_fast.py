@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import freerot as fr
-from freerot import _fast
+from freerot import _closed_form, _fast
 from freerot._fast import numpy_only
 
 EPS = np.finfo(np.float64).eps
@@ -118,7 +118,7 @@ def test_a_bad_point_is_refused_when_writing_elsewhere_too():
         fr.rotate_points(points, fr.Axis((0, 0, 0), (1, 0, 0)), 1.0, out=out)
 
 
-@pytest.mark.parametrize("count", [1, 2, 24, 25, 100])
+@pytest.mark.parametrize("count", [1, 2, _closed_form._FEW, _closed_form._FEW + 1, 100])
 def test_small_batches_agree_with_single_matrices_on_both_paths(count):
     rng = np.random.default_rng(count)
     directions = rng.normal(size=(count, 3))
@@ -182,7 +182,7 @@ def test_large_batches_share_the_cores_and_still_reduce_and_refuse():
 
 _CALL_EVERY_KERNEL = """
 import numpy as np
-from freerot import _fast
+from freerot import _closed_form, _fast
 kernels = _fast.load()
 rows = np.ones((3, 3))
 kernels.rotate_rows(rows, np.eye(3), np.zeros(3), 1e150, np.empty((3, 3)))
