@@ -149,11 +149,14 @@ def test_the_small_batch_loop_and_the_block_path_agree_within_4_eps(count, monke
     directions = rng.normal(size=(count + 40, 3)) * rng.choice([1e-3, 1.0, 1e3], (count + 40, 1))
     angles = rng.uniform(-math.pi, math.pi, count + 40)
     angles[: min(count, 4)] = (math.pi / 2, -math.pi, 0.0, math.pi)[: min(count, 4)]
-    loops = []
+    loops: list[int] = []
     few = _closed_form._few_matrices
-    monkeypatch.setattr(
-        _closed_form, "_few_matrices", lambda *args: loops.append(len(args[1])) or few(*args)
-    )
+
+    def counted_few(directions: np.ndarray, angles: np.ndarray) -> np.ndarray | None:
+        loops.append(len(angles))
+        return few(directions, angles)
+
+    monkeypatch.setattr(_closed_form, "_few_matrices", counted_few)
     with numpy_only():
         small = fr.matrix_from_axis_angle(directions[:count], angles[:count])
         large = fr.matrix_from_axis_angle(
