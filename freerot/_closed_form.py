@@ -135,9 +135,9 @@ def _entries(
 
 
 #: Up to this many rows, without the compiled kernels, a loop over the rows in
-#: floats is faster than numpy's fixed cost of some forty ufunc calls (about
-#: 12 µs; the loop takes about 0.6 µs a row).
-_FEW = 20
+#: floats is faster than numpy's fixed cost of some forty ufunc calls: about
+#: 15 µs a call, where the loop takes about 0.6 µs a row.
+_FEW = 24
 
 
 def _float64(value: Any, name: str) -> FloatArray:
