@@ -7,8 +7,10 @@ the rotation by the whole angle, so nothing drifts however long it plays.
 from __future__ import annotations
 
 import math
+import time
+from collections.abc import Callable
 
-from PySide6.QtCore import QElapsedTimer, QObject, QTimer, Signal
+from PySide6.QtCore import QObject, Qt, QTimer, Signal
 
 import freerot as fr
 from app.core import timeline
@@ -21,6 +23,21 @@ FRAME_INTERVAL_MS = 16
 class _FramePlayer(QObject):
     """A timer at the frame rate and a clock: what both players share.
 
+    The timer only asks for frames; what a frame shows comes from the clock. A
+    frame that takes longer than the timer's interval delays the next tick, whose
+    frame then shows the time it is drawn at: frames are dropped, never slowed, so
+    a 10 s turn takes 10 s on a software renderer as on a fast graphics card.
+
+    Parameters
+    ----------
+    state : RotationState
+        The state whose lesson is played.
+    parent : QObject, optional
+        The Qt parent.
+    clock : callable, optional
+        Seconds on a monotonic clock (:func:`time.monotonic` by default); a test
+        hands in a clock of its own to play at the pace it chooses.
+
     Signals
     -------
     playing_changed(bool)
@@ -28,11 +45,19 @@ class _FramePlayer(QObject):
 
     playing_changed = Signal(bool)
 
-    def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QObject | None = None,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
         super().__init__(parent)
         self._state = state
-        self._clock = QElapsedTimer()
+        self.clock = clock
+        self._started = 0.0
         self._timer = QTimer(self)
+        # A precise timer: the coarse one may come 5 % late, a frame in twenty.
+        self._timer.setTimerType(Qt.TimerType.PreciseTimer)
         self._timer.setInterval(FRAME_INTERVAL_MS)
         self._timer.timeout.connect(self._on_timeout)
 
@@ -48,13 +73,18 @@ class _FramePlayer(QObject):
         self._timer.stop()
         self.playing_changed.emit(False)
 
+    @property
+    def elapsed(self) -> float:
+        """Seconds on the clock since the play began."""
+        return self.clock() - self._started
+
     def _begin(self) -> None:
-        self._clock.start()
+        self._started = self.clock()
         self._timer.start()
         self.playing_changed.emit(True)
 
     def _on_timeout(self) -> None:
-        self.show_time(self._clock.elapsed() / 1000.0)
+        self.show_time(self.elapsed)
 
     def show_time(self, seconds: float) -> None:
         """Show the scene ``seconds`` after the start."""
@@ -79,8 +109,13 @@ class Animator(_FramePlayer):
     playing_changed(bool)
     """
 
-    def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
-        super().__init__(state, parent)
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QObject | None = None,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        super().__init__(state, parent, clock)
         self.speed = 45.0
         self.loop = True
         self.mode = TURN
@@ -154,8 +189,13 @@ class StepPlayer(_FramePlayer):
     playing_changed(bool)
     """
 
-    def __init__(self, state: RotationState, parent: QObject | None = None) -> None:
-        super().__init__(state, parent)
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QObject | None = None,
+        clock: Callable[[], float] = time.monotonic,
+    ) -> None:
+        super().__init__(state, parent, clock)
         self.step_seconds = timeline.STEP_SECONDS
         self.pause_seconds = timeline.STEP_PAUSE_SECONDS
         self._segments: list[timeline.Segment] = []

@@ -1,4 +1,4 @@
-"""The step player: moves through the derivation, each frame from the elapsed time."""
+"""The players: each frame from the elapsed time, so a slow frame drops frames, never pace."""
 
 import itertools
 
@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import freerot as fr
+from app.core import timeline
 from app.core.lesson import Lesson
-from app.qt.animation import StepPlayer
+from app.qt.animation import Animator, StepPlayer
 from app.qt.state import RotationState
 
 
@@ -93,3 +94,74 @@ def test_the_step_and_its_fraction_are_checked(state):
     with pytest.raises(ValueError, match=r"step fraction: expected 0 to 1, got 1.5"):
         state.set_step(2, 1.5)
     assert RotationState().lesson.fraction == 1.0
+
+
+class JumpingClock:
+    """A monotonic clock on which every reading comes ``frame_seconds`` after the last.
+
+    The players read their clock once per frame, so this is a machine on which each
+    frame takes ``frame_seconds`` to draw, however fast the test runs.
+    """
+
+    def __init__(self, frame_seconds):
+        self.frame_seconds = frame_seconds
+        self.readings = []
+
+    def __call__(self):
+        now = len(self.readings) * self.frame_seconds
+        self.readings.append(now)
+        return now
+
+
+def _ten_second_turn(state, clock):
+    state.set_angle(90.0)
+    animator = Animator(state, clock=clock)
+    animator.speed = 9.0
+    return animator
+
+
+def test_a_turn_with_slow_frames_drops_frames_and_keeps_its_pace(qtbot, state):
+    clock = JumpingClock(0.12)
+    animator = _ten_second_turn(state, clock)
+    drawn = []
+    state.changed.connect(lambda lesson: drawn.append((clock.readings[-1], lesson.angle)))
+    ends = []
+    animator.playing_changed.connect(lambda playing: ends.append((playing, len(clock.readings))))
+    animator.start()
+    qtbot.waitUntil(lambda: not animator.playing, timeout=20000)
+    times = [seconds for seconds, _ in drawn]
+    angles = [angle for _, angle in drawn]
+    assert all(b > a for a, b in itertools.pairwise(times)), "one frame per reading"
+    assert all(b >= a for a, b in itertools.pairwise(angles)), "the angles drawn are monotone"
+    for seconds, angle in drawn:
+        assert angle == pytest.approx(min(9.0 * seconds, 90.0)), f"the angle at {seconds} s"
+    assert angles[-1] == 90.0 and times[-1] >= 10.0 > times[-2]
+    # 0 s, 0.12 s, ... 10.08 s: 85 frames, where frames at the timer's rate would be 625.
+    assert len(drawn) == 85
+    assert ends == [(True, 1), (False, 85)], "playing ends at the first frame past 10 s"
+    assert state.lesson.angle == 90.0
+
+
+def test_a_play_through_with_slow_frames_drops_frames_and_keeps_its_pace(qtbot, state):
+    clock = JumpingClock(0.12)
+    player = StepPlayer(state, clock=clock)
+    player.step_seconds, player.pause_seconds = 1.0, 0.5
+    segments = timeline.play_through(7)
+    assert timeline.duration(segments, 1.0, 0.5) == 10.0
+    drawn = []
+    state.changed.connect(
+        lambda lesson: drawn.append((clock.readings[-1], lesson.step, lesson.fraction))
+    )
+    ends = []
+    player.playing_changed.connect(lambda playing: ends.append((playing, len(clock.readings))))
+    player.play_through()
+    qtbot.waitUntil(lambda: not player.playing, timeout=20000)
+    positions = [(step, fraction) for _, step, fraction in drawn]
+    assert all(b > a for a, b in itertools.pairwise(positions)), "the steps drawn move on"
+    for seconds, step, fraction in drawn:
+        expected_step, expected_fraction, _ = timeline.position_at(segments, seconds, 1.0, 0.5)
+        assert (step, fraction) == (expected_step, pytest.approx(expected_fraction))
+    assert positions[-1] == (7, 1.0) and drawn[-1][0] >= 10.0
+    # The clock was read at the start and at each tick to 10.08 s, the first past the end.
+    assert ends == [(True, 1), (False, 85)]
+    assert len(drawn) < 85, "the pauses draw nothing new"
