@@ -1,4 +1,8 @@
-"""Hold a widget's painting while the window around it changes its layout.
+"""Draw the scene once per settled change: after its layout settles, and once per turn.
+
+:class:`LayoutHold` holds a widget's painting while the window around it changes its
+layout. :class:`DrawSoon` draws once per turn of the event loop however many changes
+came in that turn.
 
 Entering or leaving presentation hides and shows docks, the menu bar and the
 status bar, and the window goes full screen or back: the scene passes through
@@ -76,3 +80,55 @@ class LayoutHold(QObject):
         if watched is self.widget and event.type() == QEvent.Type.Resize:
             self._quiet.start()
         return False
+
+
+class DrawSoon(QObject):
+    """Calls ``draw`` once at the next turn of the event loop, however often it is asked.
+
+    A slider dragged, or an arrow key held on it or on a spin box, can change the
+    angle many times in one turn of the event loop: Qt delivers the queued key
+    repeats, or the mouse moves, one after another before it looks at its timers.
+    Rendering at each change drew frames no one would see, each as dear as the last
+    (a frame of the airplane on llvmpipe, 30 ms), and the scene lagged behind the
+    keys; asked here instead, the scene is drawn once, with the last of them. A
+    timer of no interval fires once the window system's queued events are served.
+
+    Parameters
+    ----------
+    parent : QObject
+        The object this lives as long as.
+    draw : callable
+        Draws the latest of what was asked for.
+
+    Attributes
+    ----------
+    count : int
+        How many times ``draw`` has run, for tests and benchmarks.
+    """
+
+    def __init__(self, parent: QObject, draw: Callable[[], None]) -> None:
+        super().__init__(parent)
+        self.draw = draw
+        self.count = 0
+        self._timer = QTimer(self, singleShot=True, interval=0)
+        self._timer.timeout.connect(self._draw)
+
+    @property
+    def pending(self) -> bool:
+        """Whether a draw waits for the next turn."""
+        return self._timer.isActive()
+
+    def request(self) -> None:
+        """Draw at the next turn of the event loop, once for all asked for until then."""
+        if not self._timer.isActive():
+            self._timer.start()
+
+    def flush(self) -> None:
+        """Draw now what waits, if anything does."""
+        if self.pending:
+            self._timer.stop()
+            self._draw()
+
+    def _draw(self) -> None:
+        self.count += 1
+        self.draw()

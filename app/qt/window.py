@@ -61,7 +61,7 @@ from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import LARGE_PANELS, Presentation, Stage
 from app.qt.probe import ProbePoint
-from app.qt.settle import QUIET_MS
+from app.qt.settle import QUIET_MS, DrawSoon
 from app.qt.state import RotationState
 from app.qt.texts import caption_text, model_title
 from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsPanel
@@ -149,6 +149,8 @@ class MainWindow(QMainWindow):
         # change the scene behind the lesson's back; the window's own keys stay.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
+        # The lessons of one turn of the event loop (a drag, held keys) make one frame.
+        self.render_soon = DrawSoon(self, self._render_scene)
         self.scene.set_colours(*theme.scene_colours())
         self.scene.set_palette(colours.current(), render=False)
         self.scene.set_text_scale(theme.text_scale())
@@ -773,7 +775,7 @@ class MainWindow(QMainWindow):
             QTimer.singleShot(FIRST_FRAME_DELAY_MS, self._draw_due_frame)
         else:
             self._frame_due = False
-            self.plotter.render()
+            self.render_soon.request()
         for name, action in self.view_actions.items():
             action.blockSignals(True)
             action.setChecked(getattr(lesson.view, name))
@@ -781,6 +783,10 @@ class MainWindow(QMainWindow):
         if lesson.model in self.model_actions:
             self.model_actions[lesson.model].setChecked(True)
         self._update_title()
+
+    def _render_scene(self) -> None:
+        if not getattr(self.plotter, "_closed", True):
+            self.plotter.render()
 
     def _draw_due_frame(self) -> None:
         if self._frame_due and not getattr(self.plotter, "_closed", True):

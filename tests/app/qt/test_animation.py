@@ -1,6 +1,7 @@
 """The players: each frame from the elapsed time, so a slow frame drops frames, never pace."""
 
 import itertools
+import time
 
 import numpy as np
 import pytest
@@ -8,7 +9,7 @@ import pytest
 import freerot as fr
 from app.core import timeline
 from app.core.lesson import Lesson
-from app.qt.animation import Animator, StepPlayer
+from app.qt.animation import TURN, Animator, StepPlayer
 from app.qt.state import RotationState
 
 
@@ -165,3 +166,37 @@ def test_a_play_through_with_slow_frames_drops_frames_and_keeps_its_pace(qtbot, 
     # The clock was read at the start and at each tick to 10.08 s, the first past the end.
     assert ends == [(True, 1), (False, 85)]
     assert len(drawn) < 85, "the pauses draw nothing new"
+
+
+def test_the_window_drops_frames_when_its_render_is_slow(qtbot, window):
+    readings = []
+
+    def clock():
+        readings.append(time.monotonic())
+        return readings[-1]
+
+    drawn = []
+
+    def slow_render(*_):
+        # The elapsed time of the frame being drawn: the clock's last reading.
+        drawn.append((readings[-1] - readings[0], window.state.lesson.angle))
+        time.sleep(0.12)
+
+    window.state.set_angle(90.0)
+    qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=5000)
+    animator = window.animator
+    animator.clock, animator.speed, animator.mode = clock, 90.0, TURN
+    observer = window.plotter.render_window.AddObserver("StartEvent", slow_render)
+    try:
+        animator.start()
+        qtbot.waitUntil(lambda: not animator.playing, timeout=20000)
+        qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=5000)
+    finally:
+        window.plotter.render_window.RemoveObserver(observer)
+    angles = [angle for _, angle in drawn]
+    assert all(b >= a for a, b in itertools.pairwise(angles)), "the angles drawn are monotone"
+    for seconds, angle in drawn:
+        assert angle == pytest.approx(min(90.0 * seconds, 90.0)), f"the angle at {seconds} s"
+    assert angles[-1] == 90.0 and drawn[-1][0] >= 1.0
+    # A second of 0.12 s frames holds at most nine after the first; the timer asks for 62.
+    assert len(drawn) <= 10

@@ -82,3 +82,23 @@ def test_each_panel_can_be_presented_large_and_the_steps_digits_read_from_the_ba
     assert state["cut"] == {"steps": [], "matrix": []}, state["cut"]
     desktop.key("Escape")
     desktop.wait_for(lambda state: not state["presenting"] and not state["holding"])
+
+
+def test_draw_soon_draws_once_at_the_next_turn_however_often_asked(qtbot):
+    from PySide6.QtCore import QObject
+
+    from app.qt.settle import DrawSoon
+
+    owner = QObject()
+    drawn = []
+    soon = DrawSoon(owner, lambda: drawn.append(len(drawn)))
+    for _ in range(50):
+        soon.request()
+    assert soon.pending and not drawn, "nothing is drawn in the turn that asks"
+    qtbot.waitUntil(lambda: not soon.pending, timeout=2000)
+    assert drawn == [0] and soon.count == 1
+    soon.request()
+    soon.flush()
+    assert drawn == [0, 1] and not soon.pending, "a flush draws at once what waits"
+    soon.flush()
+    assert drawn == [0, 1], "and nothing when nothing waits"

@@ -5,7 +5,8 @@ import time
 from contextlib import contextmanager
 
 import pytest
-from PySide6.QtCore import QEvent, QObject
+from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtGui import QKeyEvent
 from PySide6.QtWidgets import QApplication
 
 import freerot as fr
@@ -416,3 +417,36 @@ def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtb
     qtbot.waitUntil(lambda: label.width() < 200)
     qtbot.waitUntil(lambda: label.height() == label.heightForWidth(label.width()), timeout=2000)
     assert label.height() > 2 * one_line
+
+
+def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(qtbot, window):
+    """Queued arrow-key repeats: the scene draws their last, once, and so does the status line."""
+    _wait_until_quiet(window, qtbot)
+    _drawn(window, qtbot)
+    qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
+    slider = window.angle_control.slider
+    start = slider.value()
+    frames = []
+    render_window = window.plotter.render_window
+    observer = render_window.AddObserver(
+        "StartEvent", lambda *_: frames.append(window.state.lesson.angle)
+    )
+    shown_before = window.status_updates.count
+    try:
+        for _ in range(20):
+            QApplication.postEvent(
+                slider,
+                QKeyEvent(QEvent.Type.KeyPress, Qt.Key.Key_Right, Qt.KeyboardModifier.NoModifier),
+            )
+        # One turn's delivery of them all, as the event loop serves what is queued.
+        QApplication.sendPostedEvents(slider, QEvent.Type.KeyPress)
+        assert slider.value() > start, "the keys moved the slider"
+        _drawn(window, qtbot)
+        qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
+    finally:
+        render_window.RemoveObserver(observer)
+    final = slider.value() / 10
+    assert window.state.lesson.angle == pytest.approx(final)
+    assert frames == [pytest.approx(final)], "one frame, of the last angle"
+    assert window.status_updates.count == shown_before + 1
+    assert number(final, 1) in window.status.full_text()
