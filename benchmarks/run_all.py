@@ -32,6 +32,7 @@ QUICK = {
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
     "panel_pace": {"SECONDS": 1.0},
+    "play_pace": {"ROUNDS": 1, "BIG_ROUNDS": 2, "BIG_SECONDS": 2.0},
 }
 
 
@@ -63,9 +64,17 @@ def main() -> None:
         print()
     windows = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
     if windows:
-        from benchmarks import animation_fps, app_start, big_model, gif_export, panel_pace
+        from benchmarks import (
+            animation_fps,
+            app_start,
+            big_model,
+            gif_export,
+            panel_pace,
+            play_pace,
+        )
 
-        for window_module in (animation_fps, big_model, app_start, gif_export, panel_pace):
+        window_modules = (animation_fps, big_model, app_start, gif_export, panel_pace, play_pace)
+        for window_module in window_modules:
             if options.quick:
                 for name, value in QUICK[window_module.__name__.rpartition(".")[2]].items():
                     setattr(window_module, name, value)
