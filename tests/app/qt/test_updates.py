@@ -419,13 +419,20 @@ def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtb
     assert label.height() > 2 * one_line
 
 
-def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(qtbot, window):
+@pytest.mark.parametrize(
+    ("control", "key"),
+    [("slider", Qt.Key.Key_Right), ("spin", Qt.Key.Key_Up)],
+    ids=["slider", "spin"],
+)
+def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(
+    qtbot, window, control, key
+):
     """Queued arrow-key repeats: the scene draws their last, once, and so does the status line."""
     _wait_until_quiet(window, qtbot)
     _drawn(window, qtbot)
     qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
-    slider = window.angle_control.slider
-    start = slider.value()
+    widget = getattr(window.angle_control, control)
+    start = window.state.lesson.angle
     frames = []
     render_window = window.plotter.render_window
     observer = render_window.AddObserver(
@@ -435,18 +442,16 @@ def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(qtbo
     try:
         for _ in range(20):
             QApplication.postEvent(
-                slider,
-                QKeyEvent(QEvent.Type.KeyPress, Qt.Key.Key_Right, Qt.KeyboardModifier.NoModifier),
+                widget, QKeyEvent(QEvent.Type.KeyPress, key, Qt.KeyboardModifier.NoModifier)
             )
         # One turn's delivery of them all, as the event loop serves what is queued.
-        QApplication.sendPostedEvents(slider, QEvent.Type.KeyPress)
-        assert slider.value() > start, "the keys moved the slider"
+        QApplication.sendPostedEvents(widget, QEvent.Type.KeyPress)
+        final = window.state.lesson.angle
+        assert final > start, "the keys turned the angle"
         _drawn(window, qtbot)
         qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
     finally:
         render_window.RemoveObserver(observer)
-    final = slider.value() / 10
-    assert window.state.lesson.angle == pytest.approx(final)
-    assert frames == [pytest.approx(final)], "one frame, of the last angle"
+    assert frames == [final], "one frame, of the last angle"
     assert window.status_updates.count == shown_before + 1
     assert number(final, 1) in window.status.full_text()
