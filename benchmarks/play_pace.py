@@ -130,9 +130,15 @@ def bare_turning_fps(bare: QtInteractor, actor: pv.Actor, seconds: float) -> flo
     return frames[0] / (time.perf_counter() - start)
 
 
-def played_fps(window: MainWindow, seconds: float) -> float:
-    """Frames a second the window draws while Play spins its model for ``seconds``."""
+def played_fps(window: MainWindow, seconds: float, full: bool = False) -> float:
+    """Frames a second the window draws while Play spins its model for ``seconds``.
+
+    With ``full``, the model is drawn whole while it moves, as bare VTK draws it,
+    instead of its lighter copy: what the window costs beside the same triangles.
+    """
     window.animator.mode, window.animator.loop, window.animator.speed = SPIN, True, 45.0
+    if full:
+        window.detail.moved = lambda: None  # type: ignore[method-assign]
     frames, stop_counting = count_renders(window.plotter)
     loop = QEventLoop()
     QTimer.singleShot(round(seconds * 1000), loop.quit)
@@ -142,6 +148,8 @@ def played_fps(window: MainWindow, seconds: float) -> float:
     window.animator.stop()
     elapsed = time.perf_counter() - start
     stop_counting()
+    if full:
+        del window.detail.moved
     window.detail.settle()
     settle(5)
     return frames[0] / elapsed
@@ -162,10 +170,11 @@ def big_model() -> None:
             bare.show()
             settle()
             bare.render()
-            played, plain = [], []
+            played, whole, plain = [], [], []
             for index in range(BIG_ROUNDS):
                 runs: list[tuple[list[float], Callable[[], float]]] = [
                     (played, lambda: played_fps(window, BIG_SECONDS)),
+                    (whole, lambda: played_fps(window, BIG_SECONDS, full=True)),
                     (plain, lambda: bare_turning_fps(bare, actor, BIG_SECONDS)),
                 ]
                 for rates, run in runs if index % 2 == 0 else reversed(runs):
@@ -174,16 +183,22 @@ def big_model() -> None:
         finally:
             close_window(window)
     ratios = [a / b for a, b in zip(played, plain, strict=True)]
+    whole_ratios = [a / b for a, b in zip(whole, plain, strict=True)]
     print(
         f"  {mesh.n_cells:,} triangles at {window.plotter.width()}x{window.plotter.height()}:"
-        f" Play {spread(played)} fps, bare QtInteractor by user_matrix {spread(plain)} fps,"
-        f" ratio {spread(ratios)}"
+        f" Play {spread(played)} fps (drawn whole {spread(whole)} fps), bare QtInteractor by"
+        f" user_matrix {spread(plain)} fps; ratio {spread(ratios)} (whole {spread(whole_ratios)})"
     )
     summary.record(
         "Play's frame rate with the 1 M model ÷ a bare `QtInteractor` turning it by"
         f" `user_matrix`, {SIZE[0]}×{SIZE[1]}",
         "≥ 0.9",
         f"{summary.ratio(ratios)} ({spread(played)} fps ÷ {spread(plain)} fps)",
+    )
+    summary.record(
+        "the same, Play drawing the whole model instead of its lighter copy",
+        "",
+        f"{summary.ratio(whole_ratios)} ({spread(whole)} fps)",
     )
 
 
