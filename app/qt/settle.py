@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from PySide6.QtCore import QEvent, QObject, QTimer
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QTimer
 from PySide6.QtWidgets import QWidget
 
 #: How long the widget's size must stay the same before it is drawn again.
@@ -82,16 +82,24 @@ class LayoutHold(QObject):
         return False
 
 
+#: The event DrawSoon posts to itself to draw at the next turn of the event loop.
+DRAW_EVENT = QEvent.Type(QEvent.registerEventType())
+
+
 class DrawSoon(QObject):
     """Calls ``draw`` once at the next turn of the event loop, however often it is asked.
 
     A slider dragged, or an arrow key held on it or on a spin box, can change the
     angle many times in one turn of the event loop: Qt delivers the queued key
-    repeats, or the mouse moves, one after another before it looks at its timers.
-    Rendering at each change drew frames no one would see, each as dear as the last
-    (a frame of the airplane on llvmpipe, 30 ms), and the scene lagged behind the
-    keys; asked here instead, the scene is drawn once, with the last of them. A
-    timer of no interval fires once the window system's queued events are served.
+    repeats, or the mouse moves, one after another. Rendering at each change drew
+    frames no one would see, each as dear as the last (a frame of the airplane on
+    llvmpipe, 30 ms), and the scene lagged behind the keys; asked here instead, the
+    scene is drawn once, with the last of them, from an event posted to this object.
+
+    A play asks once per tick of its timer, so there is nothing to gather: while
+    ``at_once()`` is true, each request draws at once. A frame put off to the next
+    turn, even by a timer of no interval, lost a play 10-27 % of its frames on
+    llvmpipe, the timer's next tick coming in between.
 
     Parameters
     ----------
@@ -99,6 +107,8 @@ class DrawSoon(QObject):
         The object this lives as long as.
     draw : callable
         Draws the latest of what was asked for.
+    at_once : callable, optional
+        Whether to draw at each request (while a play runs); never by default.
 
     Attributes
     ----------
@@ -106,29 +116,44 @@ class DrawSoon(QObject):
         How many times ``draw`` has run, for tests and benchmarks.
     """
 
-    def __init__(self, parent: QObject, draw: Callable[[], None]) -> None:
+    def __init__(
+        self,
+        parent: QObject,
+        draw: Callable[[], None],
+        at_once: Callable[[], bool] = lambda: False,
+    ) -> None:
         super().__init__(parent)
         self.draw = draw
+        self.at_once = at_once
         self.count = 0
-        self._timer = QTimer(self, singleShot=True, interval=0)
-        self._timer.timeout.connect(self._draw)
+        self._wanted = False
+        self._posted = False
 
     @property
     def pending(self) -> bool:
         """Whether a draw waits for the next turn."""
-        return self._timer.isActive()
+        return self._wanted
 
     def request(self) -> None:
         """Draw at the next turn of the event loop, once for all asked for until then."""
-        if not self._timer.isActive():
-            self._timer.start()
+        self._wanted = True
+        if self.at_once():
+            self.flush()
+        elif not self._posted:
+            self._posted = True
+            QCoreApplication.postEvent(self, QEvent(DRAW_EVENT))
 
     def flush(self) -> None:
         """Draw now what waits, if anything does."""
-        if self.pending:
-            self._timer.stop()
-            self._draw()
+        if self._wanted:
+            self._wanted = False
+            self.count += 1
+            self.draw()
 
-    def _draw(self) -> None:
-        self.count += 1
-        self.draw()
+    def event(self, event: QEvent) -> bool:
+        """Draw when the posted event comes."""
+        if event.type() != DRAW_EVENT:
+            return super().event(event)
+        self._posted = False
+        self.flush()
+        return True

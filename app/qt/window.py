@@ -149,8 +149,11 @@ class MainWindow(QMainWindow):
         # change the scene behind the lesson's back; the window's own keys stay.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
-        # The lessons of one turn of the event loop (a drag, held keys) make one frame.
-        self.render_soon = DrawSoon(self, self._render_scene)
+        # The lessons of one turn of the event loop (a drag, held keys) make one frame;
+        # a play's, one a tick, are drawn at once.
+        self.render_soon = DrawSoon(
+            self, self._render_scene, lambda: self.animator.playing or self.step_player.playing
+        )
         self.scene.set_colours(*theme.scene_colours())
         self.scene.set_palette(colours.current(), render=False)
         self.scene.set_text_scale(theme.text_scale())

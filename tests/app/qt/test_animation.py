@@ -189,6 +189,8 @@ def test_the_window_drops_frames_when_its_render_is_slow(qtbot, window):
     observer = window.plotter.render_window.AddObserver("StartEvent", slow_render)
     try:
         animator.start()
+        # Nothing to gather in a play, one change a tick: its frame is drawn in the tick.
+        assert len(drawn) == 1 and not window.render_soon.pending
         qtbot.waitUntil(lambda: not animator.playing, timeout=20000)
         qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=5000)
     finally:

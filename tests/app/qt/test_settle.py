@@ -102,3 +102,23 @@ def test_draw_soon_draws_once_at_the_next_turn_however_often_asked(qtbot):
     assert drawn == [0, 1] and not soon.pending, "a flush draws at once what waits"
     soon.flush()
     assert drawn == [0, 1], "and nothing when nothing waits"
+
+
+def test_draw_soon_draws_at_each_request_while_asked_to_draw_at_once(qtbot):
+    from PySide6.QtCore import QObject
+
+    from app.qt.settle import DrawSoon
+
+    owner = QObject()
+    playing = [True]
+    drawn = []
+    soon = DrawSoon(owner, lambda: drawn.append(len(drawn)), lambda: playing[0])
+    soon.request()
+    soon.request()
+    assert drawn == [0, 1] and not soon.pending, "a play's ticks are drawn as they come"
+    playing[0] = False
+    soon.request()
+    soon.request()
+    assert drawn == [0, 1] and soon.pending
+    qtbot.waitUntil(lambda: not soon.pending, timeout=2000)
+    assert drawn == [0, 1, 2]
