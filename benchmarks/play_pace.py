@@ -1,10 +1,11 @@
 """Play's pace in the window: a 10 s turn lasts 10 s, and a big model plays as fast as bare VTK.
 
 Pace: the airplane's turn from 0 to 90° at 9°/s in a 1280×800 window, timed on
-the wall from Play to the end of playing, as it runs normally and with every
-render forced slow (a sleep in the render window's start), the two taking turns.
-Play computes each frame's angle from the elapsed time, so the slow renders drop
-frames and the turn still takes 10 s.
+the wall from its first frame drawn to its last (and from Play pressed, which adds
+the first frame's drawing), as it runs normally and with every render forced slow
+(a sleep in the render window's start), the two taking turns. Play computes each
+frame's angle from the elapsed time, so the slow renders drop frames and the turn
+still takes 10 s; it ends at the first tick past 10 s, up to a frame late.
 
 Big model: a million-triangle sphere spun by Play (which draws its lighter copy
 while it moves) against a bare QtInteractor of the scene's size turning the same
@@ -62,48 +63,56 @@ def count_renders(plotter: object, sleep: float = 0.0) -> tuple[list[int], Calla
     return count, lambda: render_window.RemoveObserver(observer)
 
 
-def timed_turn(window: MainWindow, slow: float) -> tuple[float, int]:
-    """Wall seconds of Play's turn from 0 to :data:`ANGLE`, and the frames it drew."""
+def timed_turn(window: MainWindow, slow: float) -> tuple[float, float, int]:
+    """Play's turn from 0 to :data:`ANGLE`: wall seconds, and the frames it drew.
+
+    The seconds are from the first frame drawn to the last, as a viewer sees the
+    turn, and from Play pressed to the last frame drawn, which adds a frame's
+    drawing: each frame of a play is drawn in its tick, the first in Play's.
+    """
     animator = window.animator
     animator.mode, animator.speed = TURN, ANGLE / SECONDS
     loop = QEventLoop()
     animator.playing_changed.connect(loop.quit)
     frames, stop_counting = count_renders(window.plotter, slow)
-    start = time.perf_counter()
+    pressed = time.perf_counter()
     animator.start()
+    first = time.perf_counter()
     if animator.playing:
         loop.exec()
-    seconds = time.perf_counter() - start
+    last = time.perf_counter()
     stop_counting()
     animator.playing_changed.disconnect(loop.quit)
     assert window.state.lesson.angle == ANGLE, "the turn ended at θ"
     settle(5)
-    return seconds, frames[0]
+    return last - first, last - pressed, frames[0]
 
 
 def pace() -> None:
     """Time the 10 s turn, normally and with slow renders, and record both."""
     window = open_window(SIZE, Lesson(angle=ANGLE))
+    runs: dict[float, list[tuple[float, float, int]]] = {0.0: [], SLOW_RENDER: []}
     try:
-        runs: dict[float, tuple[list[float], list[int]]] = {0.0: ([], []), SLOW_RENDER: ([], [])}
         for index in range(ROUNDS):
             for slow in runs if index % 2 == 0 else reversed(list(runs)):
-                seconds, frames = timed_turn(window, slow)
-                runs[slow][0].append(seconds)
-                runs[slow][1].append(frames)
+                runs[slow].append(timed_turn(window, slow))
     finally:
         close_window(window)
-    for slow, (durations, frames) in runs.items():
+    for slow, turns in runs.items():
         how = f"each render slowed by {slow * 1e3:.0f} ms" if slow else "as it renders"
-        fps = [f / d for f, d in zip(frames, durations, strict=True)]
+        shown, pressed, frames = ([turn[k] for turn in turns] for k in range(3))
+        fps = [f / d for f, d in zip(frames, shown, strict=True)]
         print(
-            f"  a {SECONDS:.0f} s turn, {how}: {spread(durations)} s,"
-            f" {statistics.median(frames):.0f} frames ({spread(fps)} fps)"
+            f"  a {SECONDS:.0f} s turn, {how}: {spread(shown)} s from the first frame to the"
+            f" last, {spread(pressed)} s from Play pressed, {statistics.median(frames):.0f}"
+            f" frames ({spread(fps)} fps)"
         )
         summary.record(
-            f"Play of a {SECONDS:.0f} s turn, airplane, {SIZE[0]}×{SIZE[1]}, {how}",
+            f"Play of a {SECONDS:.0f} s turn, airplane, {SIZE[0]}×{SIZE[1]}, {how}: first frame"
+            " to last (from Play pressed)",
             f"{SECONDS:.0f} s ± 2 %",
-            f"{summary.ratio(durations, 2)} s, {statistics.median(frames):.0f} frames",
+            f"{summary.ratio(shown, 2)} s ({summary.ratio(pressed, 2)} s),"
+            f" {statistics.median(frames):.0f} frames",
         )
 
 
