@@ -33,6 +33,7 @@ QUICK = {
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
     "panel_pace": {"SECONDS": 1.0},
+    "play_pace": {"ROUNDS": 1, "BIG_ROUNDS": 2, "BIG_SECONDS": 2.0},
 }
 
 
@@ -71,6 +72,7 @@ def main() -> None:
             big_model,
             gif_export,
             panel_pace,
+            play_pace,
         )
 
         window_modules = (
@@ -80,6 +82,7 @@ def main() -> None:
             app_start,
             gif_export,
             panel_pace,
+            play_pace,
         )
         for window_module in window_modules:
             if options.quick:
