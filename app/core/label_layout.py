@@ -1,36 +1,22 @@
 """Where labels go on the screen, after projection: never on one another, never off the scene.
 
 Pure numpy: the scene projects each label's 3D anchor to pixels and asks
-here for a place; the tests check the boxes it gives. Where there is room
-near its anchor, a label also keeps off the model, so that it reads on the
-background rather than on the surface.
+here for a place; the tests check the boxes it gives. Each label takes the
+free place nearest its anchor, searched outwards in screen space; where a
+place a little further is off the model, it takes that, so that it reads on
+the background rather than on the surface. A label that must sit further
+than a short distance away is drawn with a leader line to its anchor, and
+no leader crosses another label while a place is left where none would.
 """
 
 from __future__ import annotations
 
-import itertools
-from collections.abc import Callable, Iterator
+import functools
+import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-
-#: Offsets from the anchor tried in turn, in units of the label's height:
-#: beside it first, then further out all round.
-_DIRECTIONS = (
-    (0.35, 0.35),
-    (0.35, -1.35),
-    (-1.0, 0.35),
-    (-1.0, -1.35),
-    (0.35, -0.5),
-    (-1.0, -0.5),
-    (-0.5, 0.35),
-    (-0.5, -1.35),
-)
-_RINGS = (1.0, 1.8, 2.8, 4.2, 6.0, 8.5, 12.0)
-#: How far out (rings of _RINGS) a label may move to keep off the model: further
-#: than this, a label on the model beside its point reads better than one far away.
-_AVOID_RINGS = 3
 
 
 @dataclass(frozen=True)
@@ -81,6 +67,10 @@ class Occupancy:
     def __init__(self, cells: NDArray[np.bool_], size: float) -> None:
         self.cells = np.asarray(cells, dtype=bool)
         self.size = float(size)
+        rows, columns = self.cells.shape
+        # A summed-area table: :meth:`counts` answers each box in four look-ups, however large.
+        self._table = np.zeros((rows + 1, columns + 1), dtype=np.int64)
+        self._table[1:, 1:] = self.cells.cumsum(axis=0).cumsum(axis=1)
 
     @classmethod
     def from_points(
@@ -129,6 +119,35 @@ class Occupancy:
         column0 = max(int(box.x0 // self.size), 0)
         column1 = min(int(box.x1 // self.size) + 1, columns)
         return self.cells[row0 : max(row0, row1), column0 : max(column0, column1)]
+
+    def counts(self, boxes: NDArray[np.float64]) -> NDArray[np.int64]:
+        """How many cells under each box are taken, as :meth:`covers` counts them.
+
+        Parameters
+        ----------
+        boxes : ndarray, shape (N, 4)
+            (x0, y0, x1, y1) of each box, in pixels.
+
+        Returns
+        -------
+        counts : ndarray of int, shape (N,)
+        """
+        boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
+        rows, columns = self.cells.shape
+        table = self._table
+        cell = np.floor(boxes / self.size)
+        row0 = np.clip(cell[:, 1], 0, rows).astype(np.int64)
+        row1 = np.clip(cell[:, 3] + 1, 0, rows).astype(np.int64)
+        column0 = np.clip(cell[:, 0], 0, columns).astype(np.int64)
+        column1 = np.clip(cell[:, 2] + 1, 0, columns).astype(np.int64)
+        row1, column1 = np.maximum(row0, row1), np.maximum(column0, column1)
+        counts: NDArray[np.int64] = (
+            table[row1, column1]
+            - table[row0, column1]
+            - table[row1, column0]
+            + table[row0, column0]
+        )
+        return counts
 
     def covers(self, box: Box) -> bool:
         """Whether any cell under ``box`` is taken."""
@@ -220,12 +239,17 @@ def place_labels(
     avoid: Occupancy | None = None,
     lines: Occupancy | None = None,
 ) -> list[Box]:
-    """Boxes for labels near their anchors, apart from one another and inside the view.
+    """Boxes for labels as near their anchors as they can be, apart and inside the view.
 
     Labels are placed in the order given, so the first keep the places
-    nearest their anchors. A label is tried beside its anchor, then ever
-    further out; if no place is free it goes to the free place nearest its
-    anchor anywhere in the view.
+    nearest their anchors. For each label the places around its anchor are
+    tried nearest first, measured from the anchor to the box's nearest edge:
+    the first that covers no other label, no place kept clear and no line is
+    taken, unless one a little further (:data:`MODEL_COST` label heights at
+    most) is also off the model. Only where nothing within
+    :data:`NEAR_REACH` label heights is free does the search go over the whole
+    view, nearest first; a label so far away needs a leader line
+    (:func:`needs_leader`).
 
     Parameters
     ----------
@@ -241,13 +265,13 @@ def place_labels(
     keep_clear : list of Box, optional
         Places already taken, such as a caption, that no label may cover.
     avoid : Occupancy, optional
-        Where the model is on the screen. A label keeps off it if a place a few
-        label heights from its anchor is free; if none is, it is placed as if
-        the model were not there.
+        Where the model is on the screen: a label keeps off it where a place
+        off it is at most :data:`MODEL_COST` label heights further than the
+        nearest free one.
     lines : Occupancy, optional
-        Where thin lines are drawn (the angles' arcs, the axes): a label on a line
-        reads as crossed out. A label keeps off them wherever a place near its
-        anchor is free; a label on the model is worse, and is kept off first.
+        Where thin lines are drawn (the angles' arcs, the axes): a label on a
+        line reads as crossed out, so no label covers one while any place in
+        the view is free of them.
 
     Returns
     -------
@@ -256,17 +280,230 @@ def place_labels(
     """
     if len(anchors) != len(sizes):
         raise ValueError(f"sizes: expected one per anchor ({len(anchors)}), got {len(sizes)}")
-    taken = list(keep_clear or [])
-
-    def free(box: Box) -> bool:
-        return not any(box.overlaps(other, gap) for other in taken)
-
+    taken = _Taken(keep_clear or [], gap, lines)
     placed: list[Box] = []
     for anchor, size in zip(anchors, sizes, strict=True):
-        choice = _choose(_fitted(anchor, size, view, margin), free, avoid, lines)
-        taken.append(choice)
+        label = _fitted(anchor, size, view, margin)
+        choice = _nearest_free(label, taken, avoid)
+        taken.add(choice, label[:2])
         placed.append(choice)
     return placed
+
+
+class _Taken:
+    """What a label may not cover: the labels placed, their leader lines, the lines drawn.
+
+    Parameters
+    ----------
+    boxes : list of Box
+        Places kept clear from the start.
+    gap : float
+        Kept free about each label.
+    lines : Occupancy or None
+        The thin lines drawn.
+    """
+
+    def __init__(self, boxes: list[Box], gap: float, lines: Occupancy | None) -> None:
+        self.boxes = np.array([(b.x0, b.y0, b.x1, b.y1) for b in boxes], dtype=np.float64)
+        self.boxes = self.boxes.reshape(-1, 4)
+        #: Points along the leader lines drawn so far, shape (N, 2).
+        self.leaders = np.zeros((0, 2))
+        self.gap = gap
+        self.lines = lines
+
+    def add(self, box: Box, anchor: tuple[float, float]) -> None:
+        """Take ``box``, and its leader line to ``anchor`` if it needs one."""
+        self.boxes = np.vstack((self.boxes, (box.x0, box.y0, box.x1, box.y1)))
+        if needs_leader(box, anchor):
+            self.leaders = np.vstack(
+                (
+                    self.leaders,
+                    _leader_points(np.array([box.x0, box.y0, box.x1, box.y1])[None, :], anchor)[0],
+                )
+            )
+
+    def free(
+        self,
+        boxes: NDArray[np.float64],
+        anchor: tuple[float, float],
+        lines: bool = True,
+        crossing: bool = False,
+    ) -> NDArray[np.bool_]:
+        """Which of ``boxes`` (shape (N, 4)) cover nothing taken, nor would their leader lines.
+
+        With ``lines`` false, a box may cover the thin lines drawn; with ``crossing``
+        true, its leader line may cross other labels.
+        """
+        free = ~_overlapping(boxes, self.boxes, self.gap)
+        if len(self.leaders):
+            free &= ~_overlapping(boxes, np.hstack((self.leaders, self.leaders)), 1.0)
+        if lines and self.lines is not None:
+            free &= self.lines.counts(boxes) == 0
+        height = boxes[:, 3] - boxes[:, 1]
+        led = np.flatnonzero(free & (_distances(boxes, anchor) > LEADER_AT * height))
+        if len(led) and len(self.boxes) and not crossing:
+            # A leader line across another label would join the wrong words.
+            points = _leader_points(boxes[led], anchor).reshape(-1, 2)
+            crossed = _overlapping(np.hstack((points, points)), self.boxes, 0.0)
+            free[led[crossed.reshape(len(led), -1).any(axis=1)]] = False
+        return free
+
+
+def _overlapping(
+    boxes: NDArray[np.float64], others: NDArray[np.float64], gap: float
+) -> NDArray[np.bool_]:
+    """Which of ``boxes`` (N, 4) share area with any of ``others`` (K, 4) grown by ``gap``.
+
+    Returns
+    -------
+    overlapping : ndarray of bool, shape (N,)
+    """
+    hit = np.zeros(len(boxes), dtype=bool)
+    for x0, y0, x1, y1 in others:
+        hit |= (
+            (boxes[:, 0] - gap < x1)
+            & (x0 - gap < boxes[:, 2])
+            & (boxes[:, 1] - gap < y1)
+            & (y0 - gap < boxes[:, 3])
+        )
+    return hit
+
+
+def _distances(boxes: NDArray[np.float64], anchor: tuple[float, float]) -> NDArray[np.float64]:
+    """:func:`distance_to` for many boxes, shape (N, 4), at once."""
+    x, y = anchor
+    dx = np.maximum(np.maximum(boxes[:, 0] - x, x - boxes[:, 2]), 0.0)
+    dy = np.maximum(np.maximum(boxes[:, 1] - y, y - boxes[:, 3]), 0.0)
+    distances: NDArray[np.float64] = np.hypot(dx, dy)
+    return distances
+
+
+#: The most points along a leader line where it is checked for crossing labels.
+_LEADER_SAMPLES = 96
+
+
+def _leader_points(boxes: NDArray[np.float64], anchor: tuple[float, float]) -> NDArray[np.float64]:
+    """Points a few pixels apart along each leader from ``anchor`` to its box, (N, S, 2).
+
+    The ends are left out, as the leader drawn stops short of its point and of its letters.
+    """
+    x, y = anchor
+    ends = np.column_stack(
+        (np.clip(x, boxes[:, 0], boxes[:, 2]), np.clip(y, boxes[:, 1], boxes[:, 3]))
+    )
+    lengths = np.hypot(ends[:, 0] - x, ends[:, 1] - y)
+    count = int(min(max(np.ceil(lengths.max(initial=0.0) / 3.0), 2), _LEADER_SAMPLES))
+    # From 3 pixels after the point to 2 before the box, as the leader is drawn.
+    share = np.linspace(0.0, 1.0, count)[None, :]
+    first = np.minimum(3.0, lengths / 3)[:, None]
+    last = (lengths - np.minimum(2.0, lengths / 3))[:, None]
+    along = (first + share * (last - first)) / np.maximum(lengths, 1e-9)[:, None]
+    points: NDArray[np.float64] = (
+        np.array([x, y])[None, None, :] + along[:, :, None] * (ends - (x, y))[:, None, :]
+    )
+    return points
+
+
+def distance_to(box: Box, anchor: tuple[float, float]) -> float:
+    """How far ``anchor`` is from the nearest point of ``box``, in pixels (0 inside it)."""
+    x, y = anchor
+    dx = max(box.x0 - x, 0.0, x - box.x1)
+    dy = max(box.y0 - y, 0.0, y - box.y1)
+    return float(np.hypot(dx, dy))
+
+
+def needs_leader(box: Box, anchor: tuple[float, float]) -> bool:
+    """Whether a label at ``box`` is far enough from ``anchor`` to be joined to it by a line."""
+    return distance_to(box, anchor) > LEADER_AT * (box.y1 - box.y0)
+
+
+#: A label this many of its heights or more from its anchor is joined to it by a leader line.
+LEADER_AT = 0.75
+#: Kept between a label and its own anchor, in label heights: the point stays in sight.
+CLEARANCE = 0.15
+#: How far the search near an anchor reaches, in label heights, before it takes the whole view.
+NEAR_REACH = 4.0
+#: How much nearer, in label heights, a place on the model must be to win over one off it.
+MODEL_COST = 1.5
+
+
+@functools.lru_cache(maxsize=64)
+def _offsets(width: float, height: float) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Box corners about an anchor, nearest first, and their distances to it.
+
+    A grid of a sixth of the label's height out to :data:`NEAR_REACH` heights
+    on every side; among places equally far, those above and to the right of
+    the anchor (where a reader looks first) come first.
+
+    Returns
+    -------
+    corners : ndarray, shape (N, 2)
+        (x0, y0) of each box relative to the anchor.
+    distances : ndarray, shape (N,)
+        Rounded to the grid's step, with the small cost of leaning left or down.
+    """
+    step = max(1.0, height / 6)
+    reach = NEAR_REACH * height
+    xs = np.arange(-width - reach, reach + 1e-9, step)
+    ys = np.arange(-height - reach, reach + 1e-9, step)
+    x0, y0 = (grid.ravel() for grid in np.meshgrid(xs, ys))
+    dx = np.maximum.reduce([x0, np.zeros_like(x0), -(x0 + width)])
+    dy = np.maximum.reduce([y0, np.zeros_like(y0), -(y0 + height)])
+    distances = np.hypot(dx, dy)
+    keep = distances >= CLEARANCE * height
+    x0, y0, distances = x0[keep], y0[keep], distances[keep]
+    # Up and right of the anchor first: a small cost for the box's middle lying left or below.
+    lean = 0.02 * step * ((x0 + width / 2 < 0).astype(float) + (y0 + height / 2 < 0))
+    key = np.round(distances / step) * step + lean
+    order = np.argsort(key, kind="stable")
+    corners = np.column_stack((x0[order], y0[order]))
+    corners.setflags(write=False)
+    ordered = key[order]
+    ordered.setflags(write=False)
+    return corners, ordered
+
+
+def _nearest_free(label: _Label, taken: _Taken, avoid: Occupancy | None) -> Box:
+    """The place for ``label``: nearest its anchor and free, off the model if not much further."""
+    ax, ay, w, h, width, height, margin = label
+    corners, distances = _offsets(round(w, 1), round(h, 1))
+    best: tuple[float, NDArray[np.float64]] | None = None
+    # Nearest first, in growing slices: most labels find their place in the first.
+    start, length = 0, 256
+    while start < len(corners) and (best is None or distances[start] < best[0]):
+        part = slice(start, start + length)
+        start, length = start + length, 4 * length
+        boxes = np.column_stack((corners[part] + (ax, ay), corners[part] + (ax + w, ay + h)))
+        inside = (
+            (boxes[:, 0] >= margin)
+            & (boxes[:, 1] >= margin)
+            & (boxes[:, 2] <= width - margin)
+            & (boxes[:, 3] <= height - margin)
+        )
+        boxes, cost = boxes[inside], distances[part][inside]
+        free = taken.free(boxes, (ax, ay))
+        if not free.any():
+            continue
+        boxes, cost = boxes[free], cost[free].copy()
+        if avoid is not None:
+            cost += MODEL_COST * h * (avoid.counts(boxes) > 0)
+        index = int(np.argmin(cost))
+        if best is None or cost[index] < best[0]:
+            best = (float(cost[index]), boxes[index])
+    if best is not None:
+        x0, y0, x1, y1 = best[1]
+        return Box(float(x0), float(y0), float(x1), float(y1))
+    far = _everywhere(*label)
+    # Off the lines if it can be, and with a leader that crosses no label if it can be.
+    for lines, crossing in ((True, False), (False, False), (False, True)):
+        if not len(far):
+            break
+        chosen = np.flatnonzero(taken.free(far, (ax, ay), lines, crossing))
+        if len(chosen):
+            x0, y0, x1, y1 = far[chosen[0]]
+            return Box(float(x0), float(y0), float(x1), float(y1))
+    # A view too small for every label: the last one goes where it is nearest.
+    return _clamped(*label)
 
 
 #: A label to place, as :func:`_near`, :func:`_everywhere` and :func:`_clamped` take it:
@@ -282,42 +519,10 @@ def _fitted(
     (ax, ay), (w, h) = anchor, size
     w = min(float(w), width - 2 * margin)
     h = min(float(h), height - 2 * margin)
-    ax = float(np.clip(ax, margin, width - margin)) if np.isfinite(ax) else width / 2
-    ay = float(np.clip(ay, margin, height - margin)) if np.isfinite(ay) else height / 2
+    # Plain min and max: np.clip on a number costs 25 µs, a tenth of a label's layout.
+    ax = min(max(float(ax), margin), width - margin) if math.isfinite(ax) else width / 2
+    ay = min(max(float(ay), margin), height - margin) if math.isfinite(ay) else height / 2
     return ax, ay, w, h, width, height, margin
-
-
-def _choose(
-    label: _Label,
-    free: Callable[[Box], bool],
-    avoid: Occupancy | None,
-    lines: Occupancy | None,
-) -> Box:
-    """The best free place for ``label``: off the model, then off the lines, then any nearest."""
-    choice = _off_model(label, free, avoid, lines) if avoid is not None else None
-    if choice is None and lines is not None:
-        choice = next((b for b in _near(*label) if not lines.covers(b) and free(b)), None)
-    if choice is None:
-        choice = next((b for b in _near(*label) if free(b)), None)
-    if choice is None:
-        choice = next((b for b in _everywhere(*label) if free(b)), None)
-    if choice is None:
-        # A view too small for every label: the last one goes where it is nearest.
-        choice = _clamped(*label)
-    return choice
-
-
-def _off_model(
-    label: _Label, free: Callable[[Box], bool], avoid: Occupancy, lines: Occupancy | None
-) -> Box | None:
-    """A free place off the model a few label heights from the anchor, if there is one."""
-    reach = len(_DIRECTIONS) * (_AVOID_RINGS + 1)
-    nearest = list(itertools.islice(_near(*label), reach + len(_DIRECTIONS)))
-    off_model = [b for b in nearest if not avoid.covers(b) and free(b)]
-    # Off the lines and the model, a little further out if need be; else off the
-    # model near the anchor, over a thin line at worst.
-    choice = next((b for b in off_model if lines is None or not lines.covers(b)), None)
-    return choice or next((b for b in off_model if b in nearest[:reach]), None)
 
 
 def _clamped(
@@ -328,29 +533,21 @@ def _clamped(
     return Box(x0, y0, x0 + w, y0 + h)
 
 
-def _near(
-    ax: float, ay: float, w: float, h: float, width: float, height: float, margin: float
-) -> Iterator[Box]:
-    """The places beside the anchor, ring by ring outwards."""
-    for ring in (0.0, *_RINGS):
-        for dx, dy in _DIRECTIONS:
-            # dx, dy place the box's corner relative to the anchor; the ring pushes it out.
-            sx = dx * h * (1 + ring) if dx > 0 else dx * w - ring * h
-            sy = dy * h * (1 + ring) if dy > 0 else dy * h - ring * h
-            yield _clamped(ax + sx, ay + sy, w, h, width, height, margin)
-
-
 def _everywhere(
     ax: float, ay: float, w: float, h: float, width: float, height: float, margin: float
-) -> Iterator[Box]:
-    """Every place on a grid of half a label's height over the view, nearest the anchor first."""
+) -> NDArray[np.float64]:
+    """Every box on a grid of half a label's height over the view, nearest the anchor first.
+
+    Returns
+    -------
+    boxes : ndarray, shape (N, 4)
+        (x0, y0, x1, y1) of each.
+    """
     step = max(2.0, h / 2)
     xs = np.arange(margin, width - margin - w + 1e-9, step)
     ys = np.arange(margin, height - margin - h + 1e-9, step)
-    if not len(xs) or not len(ys):
-        return
     x0, y0 = (grid.ravel() for grid in np.meshgrid(xs, ys))
-    distance = (x0 + w / 2 - ax) ** 2 + (y0 + h / 2 - ay) ** 2
-    for index in np.argsort(distance, kind="stable"):
-        x, y = float(x0[index]), float(y0[index])
-        yield Box(x, y, x + w, y + h)
+    dx = np.maximum.reduce([x0 - ax, np.zeros_like(x0), ax - x0 - w])
+    dy = np.maximum.reduce([y0 - ay, np.zeros_like(y0), ay - y0 - h])
+    order = np.argsort(np.hypot(dx, dy), kind="stable")
+    return np.column_stack((x0[order], y0[order], x0[order] + w, y0[order] + h))

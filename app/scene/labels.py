@@ -2,11 +2,12 @@
 
 Each label belongs to a 3D point (an axis tip, an angle's arc). Before each
 frame the points are projected to pixels and :func:`app.core.label_layout.place_labels`
-finds each label a box near its point, apart from the others and inside the
-view: the c label no longer sits on the Y label, and "XZ plane" is never cut
-at the scene's edge. Where there is room, labels also keep off the model's
-footprint on the screen, found from sample points of its surface, and off the
-handles the user grabs.
+finds each label the free box nearest its point, apart from the others, off
+the lines and arcs drawn, off the caption and the handles the user grabs, and
+inside the view. Where a place a little further is off the model, found from
+sample points of its surface, the label takes that. A label that had to go
+further than a short distance is joined to its point by a thin leader line
+in its own colour.
 """
 
 from __future__ import annotations
@@ -20,10 +21,11 @@ import matplotlib
 import numpy as np
 import pyvista as pv
 from numpy.typing import NDArray
-from vtkmodules.vtkCommonCore import VTK_FONT_FILE
-from vtkmodules.vtkRenderingCore import vtkTextActor
+from vtkmodules.vtkCommonCore import VTK_FONT_FILE, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkTextActor
 
-from app.core.label_layout import Box, Occupancy, place_labels
+from app.core.label_layout import Box, Occupancy, distance_to, needs_leader, place_labels
 
 FloatArray = NDArray[np.float64]
 
@@ -43,6 +45,55 @@ class _Label:
     base: FloatArray
     matrix: FloatArray
     priority: int
+    leader: _Leader
+
+
+class _Leader:
+    """A thin line on the screen from a label's anchor to its box, hidden until needed."""
+
+    def __init__(self, renderer: Any) -> None:
+        self.points = vtkPoints()
+        self.points.SetNumberOfPoints(2)
+        lines = vtkCellArray()
+        lines.InsertNextCell(2, [0, 1])
+        data = vtkPolyData()
+        data.SetPoints(self.points)
+        data.SetLines(lines)
+        mapper = vtkPolyDataMapper2D()
+        mapper.SetInputData(data)
+        self.actor = vtkActor2D()
+        self.actor.SetMapper(mapper)
+        self.actor.GetPositionCoordinate().SetCoordinateSystemToViewport()
+        self.actor.SetVisibility(False)
+        renderer.AddActor(self.actor)
+        #: The line's ends in the renderer's pixels while shown, else None.
+        self.ends: tuple[tuple[float, float], tuple[float, float]] | None = None
+
+    def show(
+        self, anchor: tuple[float, float], box: Box, colour: tuple[float, ...], width: float
+    ) -> None:
+        """Join ``anchor`` to the nearest point of ``box``, a few pixels short of each."""
+        x, y = anchor
+        end = np.array([min(max(x, box.x0), box.x1), min(max(y, box.y0), box.y1)])
+        start = np.array([x, y], dtype=np.float64)
+        length = float(np.linalg.norm(end - start))
+        along = (end - start) / max(length, 1e-9)
+        # Short of the point, which stays in sight, and of the letters.
+        start, end = start + min(3.0, length / 3) * along, end - min(2.0, length / 3) * along
+        self.points.SetPoint(0, float(start[0]), float(start[1]), 0.0)
+        self.points.SetPoint(1, float(end[0]), float(end[1]), 0.0)
+        self.points.Modified()
+        prop = self.actor.GetProperty()
+        prop.SetColor(*colour[:3])
+        prop.SetLineWidth(width)
+        prop.SetOpacity(0.85)
+        self.actor.SetVisibility(True)
+        self.ends = ((float(start[0]), float(start[1])), (float(end[0]), float(end[1])))
+
+    def hide(self) -> None:
+        """Draw no line."""
+        self.actor.SetVisibility(False)
+        self.ends = None
 
 
 class ScreenLabels:
@@ -96,7 +147,7 @@ class ScreenLabels:
             prop.SetJustificationToLeft()
             prop.SetVerticalJustificationToBottom()
             self.plotter.renderer.AddActor(actor)
-            label = _Label(actor, np.zeros(3), np.eye(4), priority)
+            label = _Label(actor, np.zeros(3), np.eye(4), priority, _Leader(self.plotter.renderer))
             self._labels[key] = label
         # DejaVu has the Greek letters and primes but no Chinese: a word in a CJK
         # script is set in the font the interface's language chose.
@@ -144,6 +195,8 @@ class ScreenLabels:
         width, height = (int(v) for v in renderer.GetSize())
         if width <= 0 or height <= 0:
             return
+        for label in self._labels.values():
+            label.leader.hide()
         visible = sorted(
             (item for item in self._labels.items() if item[1].actor.GetVisibility()),
             key=lambda item: item[1].priority,
@@ -193,11 +246,36 @@ class ScreenLabels:
             lines=self.line_cells,
         )
         self._boxes = {}
-        for (key, label), box, (dx, dy) in zip(shown, boxes, offsets, strict=True):
+        for (key, label), box, (dx, dy), anchor in zip(shown, boxes, offsets, anchors, strict=True):
             label.actor.SetDisplayPosition(
                 round(box.x0 - dx + origin_x), round(box.y0 - dy + origin_y)
             )
             self._boxes[key] = box
+            # The anchor as the layout took it: moved inside the view.
+            point = (min(max(anchor[0], 0.0), width), min(max(anchor[1], 0.0), height))
+            if needs_leader(box, point):
+                colour = label.actor.GetTextProperty().GetColor()
+                label.leader.show(point, box, colour, max(1.0, self.font_size / 14))
+
+    def leaders(self) -> dict[str, tuple[tuple[float, float], tuple[float, float]]]:
+        """The leader lines drawn at the last render, by label key: their ends in pixels.
+
+        A label is joined to its point by a leader when the layout had to put it
+        further than :data:`app.core.label_layout.LEADER_AT` of its height away.
+        """
+        return {
+            key: label.leader.ends
+            for key, label in self._labels.items()
+            if label.leader.ends is not None
+        }
+
+    def distances(self) -> dict[str, float]:
+        """How far each label's box drawn at the last render is from its point, in pixels."""
+        points = self.project(np.array([self.anchor(key) for key in self._boxes]).reshape(-1, 3))
+        return {
+            key: distance_to(box, (float(x), float(y)))
+            for (key, box), (x, y) in zip(self._boxes.items(), points, strict=True)
+        }
 
     def grip_boxes(self) -> list[Box]:
         """The squares about the grips' footprints on the screen, in the renderer's pixels."""

@@ -5,7 +5,14 @@ import itertools
 import numpy as np
 import pytest
 
-from app.core.label_layout import Box, Occupancy, place_labels, surface_samples
+from app.core.label_layout import (
+    Box,
+    Occupancy,
+    distance_to,
+    needs_leader,
+    place_labels,
+    surface_samples,
+)
 
 
 def _check(boxes, view):
@@ -18,7 +25,25 @@ def _check(boxes, view):
 def test_labels_on_one_point_are_spread_apart():
     boxes = place_labels([(100, 100)] * 6, [(20, 16)] * 6, (400, 300))
     _check(boxes, (400, 300))
-    assert all(abs(b.x0 - 100) < 80 and abs(b.y0 - 100) < 80 for b in boxes)
+    # Four fit round the point; the others, shut out, take the nearest places with leaders.
+    assert all(distance_to(b, (100, 100)) < 16 for b in boxes[:4])
+    assert all(distance_to(b, (100, 100)) < 40 and needs_leader(b, (100, 100)) for b in boxes[4:])
+
+
+def _crossed(box, anchor, boxes):
+    """Whether the leader from ``anchor`` to ``box`` passes over any other of ``boxes``."""
+    end = np.array([min(max(anchor[0], box.x0), box.x1), min(max(anchor[1], box.y0), box.y1)])
+    points = np.array(anchor) + np.linspace(0.05, 0.95, 200)[:, None] * (end - anchor)
+    return any(
+        (
+            (points[:, 0] > o.x0)
+            & (points[:, 0] < o.x1)
+            & (points[:, 1] > o.y0)
+            & (points[:, 1] < o.y1)
+        ).any()
+        for o in boxes
+        if o != box
+    )
 
 
 def test_a_label_at_the_edge_or_beyond_it_is_brought_inside():
@@ -30,7 +55,8 @@ def test_a_label_at_the_edge_or_beyond_it_is_brought_inside():
 
 def test_a_lone_label_sits_beside_its_anchor():
     (box,) = place_labels([(200, 150)], [(30, 20)], (400, 300))
-    assert box.x0 > 200 and box.y0 > 150 and box.x0 - 200 < 10
+    assert 0 < distance_to(box, (200, 150)) <= 0.3 * 20, "beside it, not on it"
+    assert (box.x0 + box.x1) / 2 > 200 and (box.y0 + box.y1) / 2 >= 150, "right of it, or above"
 
 
 def test_many_random_labels_never_overlap():
@@ -115,3 +141,43 @@ def test_a_label_keeps_off_a_thin_line_through_its_first_place():
     )
     (box,) = place_labels([(200.0, 150.0)], [(60.0, 20.0)], view, avoid=model, lines=cells)
     assert not model.covers(box)
+
+
+def test_a_label_takes_the_nearest_free_place_on_any_side():
+    view = (400.0, 300.0)
+    anchor = (200.0, 150.0)
+    # Everything right of the anchor and above it is taken: the label goes below or left.
+    taken = [Box(196, 0, 400, 300), Box(0, 154, 400, 300)]
+    (box,) = place_labels([anchor], [(30.0, 20.0)], view, keep_clear=taken)
+    assert not any(box.overlaps(other) for other in taken)
+    assert distance_to(box, anchor) <= 0.3 * 20 + 2, "as near as the free side allows"
+    assert not needs_leader(box, anchor)
+
+
+def test_a_label_pushed_away_is_given_a_leader_that_crosses_no_other_label():
+    view = (400.0, 300.0)
+    anchor = (200.0, 150.0)
+    # Lines all round the anchor out to 50 pixels: no label may sit there, though a leader may
+    # cross them; another label stands over the lines below the anchor, where the nearest
+    # place beyond them lies.
+    xs, ys = np.meshgrid(np.arange(150.0, 251.0, 2.0), np.arange(100.0, 201.0, 2.0))
+    disc = np.hypot(xs - 200, ys - 150) <= 50
+    lines = Occupancy.from_points(np.column_stack((xs[disc], ys[disc])), view, 4.0, 4.0)
+    other = Box(204, 105, 250, 130)
+    (box,) = place_labels([anchor], [(30.0, 20.0)], view, keep_clear=[other], lines=lines)
+    assert lines.counts(np.array([[box.x0, box.y0, box.x1, box.y1]]))[0] == 0
+    assert needs_leader(box, anchor) and distance_to(box, anchor) < 70
+    assert not _crossed(box, anchor, [other]), "the leader would join the wrong words"
+    (alone,) = place_labels([anchor], [(30.0, 20.0)], view, lines=lines)
+    assert _crossed(alone, anchor, [other]), "without it the nearest place is behind it"
+
+
+def test_counts_are_the_cells_covers_sees():
+    view = (200.0, 100.0)
+    footprint = Occupancy.from_points(np.array([[50.0, 50.0], [150.0, 20.0]]), view, 6.0, 6.0)
+    rng = np.random.default_rng(3)
+    corners = rng.uniform(-20, 220, size=(300, 2))
+    boxes = np.column_stack((corners, corners + rng.uniform(1, 60, size=(300, 2))))
+    counts = footprint.counts(boxes)
+    assert (counts > 0).any() and (counts == 0).any()
+    np.testing.assert_array_equal(counts > 0, [footprint.covers(Box(*b)) for b in boxes])

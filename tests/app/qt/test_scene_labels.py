@@ -1,8 +1,9 @@
 """The scene's labels in the window, as drawn: apart, inside the scene, off the handles."""
 
 import numpy as np
+import pytest
 
-from tests.app.scene.label_boxes import assert_apart_and_inside, drawn_boxes
+from tests.app.scene.label_boxes import assert_apart_and_inside, assert_by_their_points, drawn_boxes
 
 
 def _handle_discs(window):
@@ -45,3 +46,18 @@ def test_labels_as_drawn_keep_apart_inside_the_scene_and_off_the_handles(window)
     window.scene.plotter.render()
     _check(window, "presentation, step 3")
     window.presentation.leave()
+
+
+@pytest.mark.parametrize("size", [(1024, 768), (1366, 768)])
+def test_in_the_window_every_label_is_by_its_point_or_led_to_it_at_every_step(window, qtbot, size):
+    window.resize(*size)
+    for point, degrees in (((0.2, 0.0, 0.0), 60.0), ((2.0, 1.0, 0.0), 90.0)):
+        window.state.set_turn(point, (1, 1, 1), degrees)
+        window.scene.fit_camera()
+        for step in range(8):
+            window.state.set_step(step)
+            qtbot.waitUntil(lambda: window.scene.lesson == window.state.lesson)
+            window.scene.plotter.render()
+            where = f"{size}, u = {point}, step {step}"
+            assert_by_their_points(window.scene, where)
+            _check(window, where)
