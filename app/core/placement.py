@@ -12,6 +12,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.camera_views import fit
 from app.core.formatting import number
 from app.core.lesson import Lesson
 
@@ -357,3 +358,113 @@ def step_corners(
     """``corners``, shape (N, 3), moved by each of :func:`step_poses`, stacked: shape (K·N, 3)."""
     poses = step_poses(lesson, centre, radius)
     return np.vstack([corners @ m[:3, :3].T + m[:3, 3] for m in poses] or [corners])
+
+
+#: How near the model as shown, in its radii, the model at rest, u and the orbit must be to
+#: be framed in a single picture: further, they would shrink the model.
+POSE_REACH = 3.0
+#: How much of the axis a single picture frames, in model radii each side of the model's foot.
+AXIS_REACH = 1.1
+
+
+def pose_points(lesson: Lesson, corners: FloatArray, place: Placement) -> FloatArray:
+    """What a single picture of ``lesson`` frames: the pose shown and the axis beside it.
+
+    A window's camera frames every step, so that it keeps the whole
+    decomposition in view as the steps play (:func:`step_corners`). One picture
+    shows one pose, and a frame of all of them would draw it small: with u
+    ten model sizes away, the steps carry the model ten sizes off and back. So
+    a picture frames the model as the lesson shows it and the axis as drawn
+    at that step, from :data:`AXIS_REACH` model radii before the foot of the
+    model's centre to as far after it (however far u is along the axis). The model at rest
+    (the ghost), u and the orbit are framed too when they lie within
+    :data:`POSE_REACH` radii of the model shown, so that a turn at step 0 shows
+    where it started; further, they are left to the picture's edge.
+
+    Parameters
+    ----------
+    lesson : Lesson
+    corners : ndarray, shape (8, 3)
+        The corners of the model's box at rest.
+    place : Placement
+
+    Returns
+    -------
+    points : ndarray, shape (N, 3)
+    """
+    moving = model_matrix(lesson)
+    carried = np.eye(4) if lesson.step == 0 else moving
+    shown = corners @ moving[:3, :3].T + moving[:3, 3]
+    centre = moving[:3, :3] @ place.centre + moving[:3, 3]
+    u = carried[:3, :3] @ np.asarray(lesson.axis.point, dtype=np.float64) + carried[:3, 3]
+    c = carried[:3, :3] @ place.frame[:, 2]
+    foot = u + float((centre - u) @ c) * c
+    parts = [shown, foot + np.outer((-AXIS_REACH * place.radius, AXIS_REACH * place.radius), c)]
+    near = POSE_REACH * place.radius
+    if np.linalg.norm(place.centre - centre) <= near:
+        parts.append(corners)
+    if np.linalg.norm(u - centre) <= near:
+        parts.append(u[None, :])
+    orbit_foot = carried[:3, :3] @ place.orbit_foot + carried[:3, 3]
+    if place.orbit_radius <= near and np.linalg.norm(orbit_foot - centre) <= near:
+        ring = place.orbit_radius * np.vstack((place.frame[:, 0], place.frame[:, 1]))
+        ring = ring @ carried[:3, :3].T
+        parts.append(orbit_foot + np.vstack((ring, -ring)))
+    return np.vstack(parts)
+
+
+def fit_below(
+    points: FloatArray,
+    towards: FloatArray,
+    up: FloatArray,
+    view_angle: float,
+    view: tuple[float, float],
+    top: float = 0.0,
+    parallel: bool = False,
+    margin: float = 1.1,
+) -> tuple[tuple[tuple[float, ...], ...], float]:
+    """A camera that shows ``points`` in the view below its top ``top`` pixels (a caption's).
+
+    The points are fitted, as :func:`app.core.camera_views.fit` does, into a
+    view as wide as the whole and ``top`` pixels less tall, and the camera is
+    moved up the screen by half of ``top``, so that they stand centred in the
+    band below the caption and none of them under it.
+
+    Parameters
+    ----------
+    points : ndarray, shape (N, 3)
+    towards, up : ndarray, shape (3,)
+        Unit vectors: from the focal point to the camera, and up on the screen.
+    view_angle : float
+        The perspective camera's vertical angle of view, in degrees.
+    view : (width, height)
+        The view's size in pixels.
+    top : float
+        How much of the view's top is taken, in pixels; at most two thirds are left out.
+    parallel : bool
+        Whether the camera projects in parallel, which moves by its scale, not its distance.
+    margin : float
+        How much larger than the points' extent the view is.
+
+    Returns
+    -------
+    camera : (position, focal point, view-up)
+    parallel_scale : float
+        Half the whole view's height for a parallel projection.
+    """
+    width, height = (max(float(v), 1.0) for v in view)
+    free = max(height - max(float(top), 0.0), height / 3)
+    share = free / height
+    slope = float(np.tan(np.radians(view_angle) / 2))
+    narrower = float(np.degrees(2 * np.arctan(share * slope)))
+    (position, focal, view_up), half = fit(points, towards, up, narrower, width / free, margin)
+    scale = half / share
+    distance = float(np.linalg.norm(np.subtract(position, focal)))
+    per_pixel = 2 * (scale if parallel else distance * slope) / height
+    shift = np.asarray(view_up, dtype=np.float64) * (height - free) / 2 * per_pixel
+    camera = (
+        tuple(float(v) for v in np.add(position, shift)),
+        tuple(float(v) for v in np.add(focal, shift)),
+        tuple(float(v) for v in view_up),
+    )
+    return camera, scale

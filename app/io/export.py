@@ -139,7 +139,7 @@ def render_image(
     target = _check_target(path, IMAGE_SUFFIXES) if path is not None else None
     with OffscreenScene(size, presentation, colours) as offscreen:
         image = offscreen.draw(
-            lesson, mesh if mesh is not None else models.model_mesh(lesson.model)
+            lesson, mesh if mesh is not None else models.model_mesh(lesson.model), alone=True
         )
     if target is not None:
         import imageio.v3 as iio

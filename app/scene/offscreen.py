@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 
 from app.core.lesson import Lesson
 from app.core.palette import DEFAULT, Palette
+from app.core.placement import GUIDES, POSE_REACH, fit_below, pose_points
 from app.scene.scene import Scene
 
 DEFAULT_SIZE = (1280, 800)
@@ -149,17 +150,71 @@ class OffscreenScene:
         self.scene.captions = True
         self.scene.set_presentation(presentation)
 
-    def draw(self, lesson: Lesson, mesh: pv.PolyData | None = None) -> Image:
+    def draw(
+        self, lesson: Lesson, mesh: pv.PolyData | None = None, *, alone: bool = False
+    ) -> Image:
         """Draw ``lesson`` and return the image, shape (height, width, 3).
 
-        ``mesh`` is the model's, needed for the first frame and whenever the
-        lesson's model changes.
+        Parameters
+        ----------
+        lesson : Lesson
+        mesh : pyvista.PolyData, optional
+            The model's, needed for the first frame and whenever the lesson's model changes.
+        alone : bool
+            Whether the image stands alone (``freerot render``) rather than as a
+            frame of a film. A film's camera, as the window's, frames every step so
+            that it stays put as they play; a picture alone frames the pose it
+            shows and the axis beside it (:func:`app.core.placement.pose_points`),
+            so that a far u does not draw the model small, unless the lesson keeps
+            a camera or a named view of its own.
         """
         self.scene.show(lesson, mesh, render=False)
+        if alone and lesson.camera is None and lesson.camera_view is None:
+            self._frame_pose(lesson)
         self.plotter.render()
         image = self.plotter.screenshot(return_img=True)
         assert image is not None
         return np.asarray(image, dtype=np.uint8)
+
+    def _frame_pose(self, lesson: Lesson) -> None:
+        """Look from the scene's usual side at the pose shown and the axis beside it.
+
+        Below the caption, if there is one, with the step's guides in view.
+        """
+        scene, camera = self.scene, self.plotter.camera
+        if scene.placement is None or scene.mesh is None:
+            return
+        x0, x1, y0, y1, z0, z1 = scene.mesh.bounds
+        corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
+        points = pose_points(lesson, corners, scene.placement)
+        if "guide_z" in GUIDES.get(lesson.method, {}).get(lesson.step, ()):
+            # The Z guide where it passes the model: drawn whole, a far u's would shrink it.
+            near = POSE_REACH * scene.placement.radius
+            low, high = scene.actors["guide_z"].GetBounds()[4:]
+            middle = float(np.mean(points[:8, 2]))
+            ends = np.clip((middle - near, middle + near), low, high)
+            points = np.vstack((points, [(0.0, 0.0, ends[0]), (0.0, 0.0, ends[1])]))
+        towards = np.subtract(camera.position, camera.focal_point)
+        towards /= np.linalg.norm(towards)
+        up = np.asarray(camera.up, dtype=np.float64)
+        up = up - (up @ towards) * towards
+        width, height = self.plotter.window_size
+        caption = scene.labels.keep_clear() if scene.labels.keep_clear is not None else []
+        top = max((height - box.y0 for box in caption), default=0.0)
+        position, scale = fit_below(
+            points,
+            towards,
+            up / np.linalg.norm(up),
+            camera.view_angle,
+            (width, height),
+            top,
+            camera.parallel_projection,
+            # A picture's edges hold nothing else: a narrow margin leaves the model larger.
+            margin=1.04,
+        )
+        self.plotter.camera_position = [tuple(v) for v in position]
+        camera.parallel_scale = scale
+        self.plotter.reset_camera_clipping_range()
 
     def close(self) -> None:
         """Free the render window."""

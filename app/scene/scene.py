@@ -40,6 +40,7 @@ from app.core.placement import (
     Placement,
     Vertices,
     caption,
+    fit_below,
     frame_matrix,
     model_matrix,
     placement,
@@ -303,6 +304,8 @@ class Scene:
         self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
         self._surface = np.zeros((0, 3))
         self._caption_rect: Box | None = None
+        #: The fitted camera a caption's refit replaced, restored when captions end.
+        self._camera_before_caption: Camera | None = None
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
         self._vertices: Vertices | None = None
@@ -531,6 +534,11 @@ class Scene:
                 self.plotter.remove_actor(self.actors.pop("caption"), render=False)
             self._caption_shown = None
             self._caption_rect = None
+            # The camera fitted below the caption goes back to the one it replaced.
+            before, self._camera_before_caption = self._camera_before_caption, None
+            if before is not None and self.camera() == self._fitted_camera:
+                self.set_camera(before)
+                self._fitted_camera = before
             return
         text = self.caption_text(lesson)
         width, height = self.plotter.window_size
@@ -558,6 +566,11 @@ class Scene:
         prop.SetBackgroundOpacity(0.7)
         self.caption_points = size
         self.caption_fits = self._caption_width(shown, size) <= width - 24
+        # A camera fitted before the caption came would show the scene under it: refitted.
+        if self._fitted_camera is not None and self.camera() == self._fitted_camera:
+            before = self._fitted_camera
+            self.fit_camera(render=False)
+            self._camera_before_caption = self._camera_before_caption or before
 
     def set_colours(self, background: str, text: str) -> None:
         """Draw on ``background`` with captions and the corner axes' letters in ``text``."""
@@ -740,6 +753,20 @@ class Scene:
         position, scale = fit(
             self.framed_points(), towards, up, float(camera.view_angle), min(max(aspect, 0.5), 3.0)
         )
+        if self._caption_rect is not None and "caption" in self.actors and min(width, height) >= 64:
+            # Below the caption, with the Z guide the steps aim at: it must not be covered.
+            z0, z1 = self.actors["guide_z"].GetBounds()[4:]
+            points = np.vstack((self.framed_points(), [(0.0, 0.0, z0), (0.0, 0.0, z1)]))
+            top = height - self._caption_rect.y0
+            position, scale = fit_below(  # type: ignore[assignment]
+                points,
+                towards,
+                up,
+                camera.view_angle,
+                (width, height),
+                top,
+                camera.parallel_projection,
+            )
         self.plotter.camera_position = [tuple(v) for v in position]
         camera.parallel_scale = scale
         self.plotter.reset_camera_clipping_range()
@@ -852,7 +879,9 @@ class Scene:
             return
         centre, radius = self._placement.centre, self._placement.radius
         bounds = self._scene_bounds()
-        if max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]) > 6 * radius:
+        spread = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+        # A caption takes the view's top: only _frame fits the scene below it.
+        if spread > 6 * radius or (self.captions and "caption" in self.actors):
             towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
             up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
             self._frame(towards, up / np.linalg.norm(up))

@@ -115,3 +115,35 @@ def test_the_kept_farthest_answer_serves_its_own_axis_alone():
     for u, c in axes + axes[::-1]:
         assert kept.farthest(u, c) == Vertices(points).farthest(u, c)
     assert Vertices(points).farthest(*axes[0]) != Vertices(points).farthest(*axes[1])
+
+
+def _screen(camera, view_angle, view, points):
+    """Where a perspective camera puts ``points`` on a view of ``view`` pixels, shape (N, 2)."""
+    position, focal, up = (np.asarray(v, dtype=float) for v in camera)
+    back = (position - focal) / np.linalg.norm(position - focal)
+    right = np.cross(up, back)
+    relative = points - position
+    depth = -(relative @ back)
+    slope = np.tan(np.radians(view_angle) / 2)
+    width, height = view
+    x = (relative @ right) / (depth * slope) * height / 2 + width / 2
+    y = (relative @ up) / (depth * slope) * height / 2 + height / 2
+    return np.column_stack((x, y))
+
+
+def test_a_fit_below_a_caption_keeps_every_point_under_it_and_in_view():
+    from app.core.placement import fit_below
+
+    points = np.random.default_rng(2).normal(size=(200, 3)) * (1.0, 1.0, 3.0)
+    towards = np.array([2.6, -3.4, 2.2]) / np.linalg.norm([2.6, -3.4, 2.2])
+    up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
+    up /= np.linalg.norm(up)
+    view, top = (1024.0, 768.0), 200.0
+    camera, _ = fit_below(points, towards, up, 30.0, view, top)
+    xy = _screen(camera, 30.0, view, points)
+    assert xy[:, 1].max() <= view[1] - top and xy[:, 1].min() >= 0
+    assert xy[:, 0].min() >= 0 and xy[:, 0].max() <= view[0]
+    # And it fills the band: the points reach within a tenth of its top or of its sides.
+    assert xy[:, 1].max() > 0.9 * (view[1] - top) or np.ptp(xy[:, 0]) > 0.8 * view[0]
+    plain, _ = fit_below(points, towards, up, 30.0, view, 0.0)
+    assert _screen(plain, 30.0, view, points)[:, 1].max() > view[1] - top, "without, it would"

@@ -202,6 +202,26 @@ def test_a_gif_has_one_palette_for_all_its_frames(tmp_path):
     images = iio.imread(out, index=None)
     assert len(images) == 6
     assert np.abs(images[0].astype(int) - images[-1].astype(int)).mean() > 1.0, "the model turns"
-    drawn = export.render_image(frames[-1], size=SMALL)
+    from app.io import models
+    from app.scene.offscreen import OffscreenScene
+
+    # The frame as a film draws it: a picture alone (render_image) frames its pose instead.
+    with OffscreenScene(SMALL) as offscreen:
+        drawn = offscreen.draw(frames[-1], models.model_mesh(frames[-1].model))
     # Mapped to the first frame's palette without dithering: near the rendered colours.
     assert np.abs(images[-1][..., :3].astype(int) - drawn.astype(int)).mean() < 6.0
+
+
+def test_a_rendered_picture_frames_the_pose_it_shows_not_the_whole_film():
+    from app.io import models
+    from app.scene.offscreen import OffscreenScene
+
+    lesson = Lesson(point=(6.0, 4.0, 0.0), direction=(1, 1, 1), angle=30.0, step=3)
+    mesh = models.model_mesh(lesson.model)
+    image = export.render_image(lesson, size=(320, 200), mesh=mesh)
+    with OffscreenScene((320, 200)) as offscreen:
+        alone = offscreen.draw(lesson, mesh, alone=True)
+    with OffscreenScene((320, 200)) as offscreen:
+        film = offscreen.draw(lesson, mesh)
+    np.testing.assert_array_equal(image, alone)
+    assert np.abs(image.astype(int) - film).max() > 0, "a film's frame is framed otherwise"
