@@ -1,4 +1,4 @@
-"""The thin lines the labels keep off: the arcs, the axis, the orbit, X, Y and Z. No Qt.
+"""The thin lines the labels keep off: the arcs, the axes, the orbit, X, Y and Z. No Qt.
 
 A label printed over a line reads as crossed out ("θ = 90.0°" on its own arc).
 The labels' layout asks, at each render, for points along every such line as
@@ -23,6 +23,8 @@ FloatArray = NDArray[np.float64]
 SAMPLES = 400
 #: The polylines drawn as they are, by role.
 POLYLINES = ("arc_theta", "arc_alpha", "arc_beta", "world_x", "world_y", "world_z")
+#: The straight tubes drawn about a line, by role: the step's Z guide, the screw's axes.
+TUBES = ("guide_z", "screw_axis", "second_axis")
 
 
 def resample(points: FloatArray, count: int = SAMPLES) -> FloatArray:
@@ -38,6 +40,17 @@ def resample(points: FloatArray, count: int = SAMPLES) -> FloatArray:
         return first
     wanted = np.linspace(0.0, along[-1], count)
     return np.column_stack([np.interp(wanted, along, points[:, k]) for k in range(3)])
+
+
+def _middle_line(points: Any) -> FloatArray:
+    """The ends of the line a straight tube is drawn about, shape (2, 3), from its points."""
+    points = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    middle = points.mean(axis=0)
+    # The tube's length is its points' widest spread: the first principal direction.
+    direction = np.linalg.svd(points - middle, full_matrices=False)[2][0]
+    along = (points - middle) @ direction
+    ends: FloatArray = middle + np.outer((along.min(), along.max()), direction)
+    return ends
 
 
 def _moved(points: FloatArray, actor: Any) -> FloatArray:
@@ -62,6 +75,10 @@ def drawn_lines(actors: Mapping[str, Any], place: Placement | None) -> FloatArra
         if actor is not None and actor.GetVisibility():
             points = np.asarray(actor.mapper.dataset.points, dtype=np.float64)
             parts.append(_moved(resample(points), actor))
+    for role in TUBES:
+        actor = actors.get(role)
+        if actor is not None and actor.GetVisibility():
+            parts.append(_moved(resample(_middle_line(actor.mapper.dataset.points)), actor))
     if place is not None:
         axis = actors.get("axis")
         if axis is not None and axis.GetVisibility():

@@ -32,6 +32,29 @@ def screw_colours(background: str) -> dict[str, str]:
     return {role: readable(colour, background) for role, colour in colours.items()}
 
 
+def label_point(axis: fr.Axis, centre: FloatArray, radius: float) -> FloatArray:
+    """Where the screw axis's label stands: on the axis, a little past the model.
+
+    The point of the axis nearest the model's centre, moved along it by 1.2
+    model radii, so that the label is by the part of the line in view. The
+    axis's own point (the nearest the origin) or its far end would leave the
+    label off the view, where it is not drawn, for a model far from O.
+
+    Parameters
+    ----------
+    axis : freerot.Axis
+    centre : ndarray, shape (3,)
+        The model's centre.
+    radius : float
+        The model's bounding radius.
+    """
+    point = np.asarray(axis.point, dtype=np.float64)
+    direction = np.asarray(axis.direction, dtype=np.float64)
+    nearest = point + float((np.asarray(centre) - point) @ direction) * direction
+    placed: FloatArray = nearest + 1.2 * radius * direction
+    return placed
+
+
 class ScrewDisplay:
     """Draws a screw axis and the model moved by a whole motion on a :class:`Scene`.
 
@@ -93,9 +116,12 @@ class ScrewDisplay:
             scene.actors["product_model"].mapper.dataset = scene.mesh
         scene.actors["product_model"].user_matrix = np.asarray(motion, dtype=np.float64)
         scene.actors["product_model"].SetVisibility(True)
-        tip = screw.axis.point + 0.9 * reach * screw.axis.direction
         scene.actors["label_screw_0"] = scene.labels.set(
-            "screw_0", tip, label, colours["screw_axis"], priority=0
+            "screw_0",
+            label_point(screw.axis, place.centre, place.radius),
+            label,
+            colours["screw_axis"],
+            priority=0,
         )
         scene.actors["label_screw_0"].SetVisibility(True)
         self.shown = True

@@ -32,3 +32,29 @@ def test_the_second_axis_is_drawn_lighter_on_the_dark_scene(scene):
     ScrewDisplay(scene).show(screw, quarter_turn, second_axis=second, render=False)
     drawn = pv.Color(scene.actors["second_axis"].prop.color).hex_rgb
     assert palette.contrast_ratio(drawn, palette.DARK_BACKGROUND) >= palette.LABEL_CONTRAST
+
+
+def test_the_screw_axis_is_labelled_by_the_model_even_far_from_the_origin(scene_of):
+    from app.core.lesson import Lesson
+    from app.io import models
+    from tests.app.scene.label_boxes import assert_by_their_points
+
+    scene = scene_of((731, 396))
+    # A part 30 units along X: the screw axis's own point is O, 30 units off the view.
+    mesh = models.builtin_model(Lesson().model).translate((30.0, 0.0, 0.0), inplace=False)
+    scene.show(Lesson(point=(30.0, 0.0, 0.0), direction=(0, 0, 1), angle=60.0), mesh)
+    scene.plotter.screenshot(return_img=True)
+    scene.fit_camera()
+    turn = np.eye(4)
+    screw = fr.Screw(fr.Axis([0.0, 0.0, 0.0], [-1.0, 0.0, 0.0]), np.pi / 2, 0.0)
+    ScrewDisplay(scene).show(screw, turn, label="screw axis")
+    assert "screw_0" in scene.labels.boxes(), "the label is drawn"
+    assert scene.labels.actor("screw_0").GetTextProperty().GetOpacity() == 1.0
+    assert scene.labels.actor("screw_0").GetInput() == "screw axis"
+    assert_by_their_points(scene, "screw")
+    # No label on the screw's line.
+    x = np.linspace(25.0, 35.0, 400)
+    line = scene.labels.project(np.column_stack((x, np.zeros_like(x), np.zeros_like(x))))
+    for key, box in scene.labels.boxes().items():
+        inside = (line[:, 0] > box.x0) & (line[:, 0] < box.x1)
+        assert not (inside & (line[:, 1] > box.y0) & (line[:, 1] < box.y1)).any(), key
