@@ -135,11 +135,11 @@ class Occupancy:
         boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
         rows, columns = self.cells.shape
         table = self._table
-        cell = np.floor(boxes / self.size)
-        row0 = np.clip(cell[:, 1], 0, rows).astype(np.int64)
-        row1 = np.clip(cell[:, 3] + 1, 0, rows).astype(np.int64)
-        column0 = np.clip(cell[:, 0], 0, columns).astype(np.int64)
-        column1 = np.clip(cell[:, 2] + 1, 0, columns).astype(np.int64)
+        # The four edges at once, clipped with one pair of ufuncs (np.clip costs more).
+        cell = np.floor(boxes / self.size) + (0, 0, 1, 1)
+        limits = np.array([columns, rows, columns, rows], dtype=np.float64)
+        edges = np.minimum(np.maximum(cell, 0.0), limits).astype(np.int64)
+        column0, row0, column1, row1 = edges.T
         row1, column1 = np.maximum(row0, row1), np.maximum(column0, column1)
         counts: NDArray[np.int64] = (
             table[row1, column1]
@@ -322,31 +322,42 @@ class _Taken:
                 )
             )
 
-    def free(
-        self,
-        boxes: NDArray[np.float64],
-        anchor: tuple[float, float],
-        lines: bool = True,
-        crossing: bool = False,
-    ) -> NDArray[np.bool_]:
-        """Which of ``boxes`` (shape (N, 4)) cover nothing taken, nor would their leader lines.
-
-        With ``lines`` false, a box may cover the thin lines drawn; with ``crossing``
-        true, its leader line may cross other labels.
-        """
+    def free(self, boxes: NDArray[np.float64], lines: bool = True) -> NDArray[np.bool_]:
+        """Which of ``boxes`` (N, 4) cover no label, no leader and, if ``lines``, no line."""
         free = ~_overlapping(boxes, self.boxes, self.gap)
         if len(self.leaders):
             free &= ~_overlapping(boxes, np.hstack((self.leaders, self.leaders)), 1.0)
         if lines and self.lines is not None:
             free &= self.lines.counts(boxes) == 0
-        height = boxes[:, 3] - boxes[:, 1]
-        led = np.flatnonzero(free & (_distances(boxes, anchor) > LEADER_AT * height))
-        if len(led) and len(self.boxes) and not crossing:
-            # A leader line across another label would join the wrong words.
-            points = _leader_points(boxes[led], anchor).reshape(-1, 2)
-            crossed = _overlapping(np.hstack((points, points)), self.boxes, 0.0)
-            free[led[crossed.reshape(len(led), -1).any(axis=1)]] = False
         return free
+
+    def first_uncrossed(self, boxes: NDArray[np.float64], anchor: tuple[float, float]) -> int:
+        """The first of ``boxes`` whose leader to ``anchor``, if it needs one, crosses no label.
+
+        A leader across another label would join the wrong words. The boxes are
+        checked in slices, in their order, since the first usually needs no leader.
+
+        Returns
+        -------
+        index : int
+            -1 if every one of them would cross.
+        """
+        start, length = 0, 16
+        while start < len(boxes):
+            part = boxes[start : start + length]
+            height = part[:, 3] - part[:, 1]
+            ok = _distances(part, anchor) <= LEADER_AT * height
+            led = np.flatnonzero(~ok)
+            if len(led) and len(self.boxes):
+                points = _leader_points(part[led], anchor).reshape(-1, 2)
+                crossed = _overlapping(np.hstack((points, points)), self.boxes, 0.0)
+                ok[led] = ~crossed.reshape(len(led), -1).any(axis=1)
+            elif len(led):
+                ok[led] = True
+            if ok.any():
+                return start + int(np.argmax(ok))
+            start, length = start + length, 4 * length
+        return -1
 
 
 def _overlapping(
@@ -358,15 +369,17 @@ def _overlapping(
     -------
     overlapping : ndarray of bool, shape (N,)
     """
-    hit = np.zeros(len(boxes), dtype=bool)
-    for x0, y0, x1, y1 in others:
-        hit |= (
-            (boxes[:, 0] - gap < x1)
-            & (x0 - gap < boxes[:, 2])
-            & (boxes[:, 1] - gap < y1)
-            & (y0 - gap < boxes[:, 3])
-        )
-    return hit
+    if not len(others) or not len(boxes):
+        return np.zeros(len(boxes), dtype=bool)
+    b, o = boxes[:, None, :], others[None, :, :]
+    hit = (
+        (b[..., 0] - gap < o[..., 2])
+        & (o[..., 0] - gap < b[..., 2])
+        & (b[..., 1] - gap < o[..., 3])
+        & (o[..., 1] - gap < b[..., 3])
+    )
+    overlapping: NDArray[np.bool_] = np.asarray(hit.any(axis=1), dtype=np.bool_)
+    return overlapping
 
 
 def _distances(boxes: NDArray[np.float64], anchor: tuple[float, float]) -> NDArray[np.float64]:
@@ -481,15 +494,16 @@ def _nearest_free(label: _Label, taken: _Taken, avoid: Occupancy | None) -> Box:
             & (boxes[:, 3] <= height - margin)
         )
         boxes, cost = boxes[inside], distances[part][inside]
-        free = taken.free(boxes, (ax, ay))
+        free = taken.free(boxes)
         if not free.any():
             continue
         boxes, cost = boxes[free], cost[free].copy()
         if avoid is not None:
             cost += MODEL_COST * h * (avoid.counts(boxes) > 0)
-        index = int(np.argmin(cost))
-        if best is None or cost[index] < best[0]:
-            best = (float(cost[index]), boxes[index])
+        order = np.argsort(cost, kind="stable")
+        index = taken.first_uncrossed(boxes[order], (ax, ay))
+        if index >= 0 and (best is None or cost[order[index]] < best[0]):
+            best = (float(cost[order[index]]), boxes[order[index]])
     if best is not None:
         x0, y0, x1, y1 = best[1]
         return Box(float(x0), float(y0), float(x1), float(y1))
@@ -498,9 +512,10 @@ def _nearest_free(label: _Label, taken: _Taken, avoid: Occupancy | None) -> Box:
     for lines, crossing in ((True, False), (False, False), (False, True)):
         if not len(far):
             break
-        chosen = np.flatnonzero(taken.free(far, (ax, ay), lines, crossing))
-        if len(chosen):
-            x0, y0, x1, y1 = far[chosen[0]]
+        places = far[taken.free(far, lines)]
+        index = (0 if len(places) else -1) if crossing else taken.first_uncrossed(places, (ax, ay))
+        if index >= 0:
+            x0, y0, x1, y1 = places[index]
             return Box(float(x0), float(y0), float(x1), float(y1))
     # A view too small for every label: the last one goes where it is nearest.
     return _clamped(*label)
