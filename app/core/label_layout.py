@@ -431,7 +431,7 @@ def needs_leader(box: Box, anchor: tuple[float, float]) -> bool:
 
 
 #: A label this many of its heights or more from its anchor is joined to it by a leader line.
-LEADER_AT = 0.75
+LEADER_AT = 1.0
 #: Kept between a label and its own anchor, in label heights: the point stays in sight.
 CLEARANCE = 0.15
 #: How far the search near an anchor reaches, in label heights, before it takes the whole view.
