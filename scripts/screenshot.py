@@ -7,7 +7,7 @@
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
-        [--tabs N]
+        [--tabs N] [--exact]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
@@ -65,6 +65,7 @@ def main() -> None:
     parser.add_argument("--classic-colours", action="store_true")
     parser.add_argument("--first-launch", action="store_true")
     parser.add_argument("--tabs", type=int, default=0, help="press Tab this many times")
+    parser.add_argument("--exact", action="store_true", help="tick Exact values in the panels")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -90,6 +91,9 @@ def main() -> None:
         state.set_view(wrong_ghost=True)
     window.docks[args.tab].raise_()
     window.docks[args.bottom].raise_()
+    if args.exact:
+        window.steps_panel.exact.setChecked(True)
+        window.matrix_panel.exact.setChecked(True)
     if args.practice_demo:
         panel = window.practice_panel
         panel.pose(Exercise((1, 2, 2), 90.0))

@@ -148,7 +148,13 @@ def _rotation(x: int, y: int, z: int, angle: int) -> list[list[Any]]:
 
 
 def _entry(value: Any) -> ExactEntry:
-    """One sympy value written out: whole terms first, then roots by their radicand."""
+    """One sympy value written out as :func:`_roots` does, or else in sympy's own spelling."""
+    entry = _roots(value)
+    return entry if entry is not None else _as_sympy_writes(value)
+
+
+def _roots(value: Any) -> ExactEntry | None:
+    """A sum of roots with fractions before them, whole terms first, then by radicand; or None."""
     import sympy
 
     terms = []
@@ -156,8 +162,7 @@ def _entry(value: Any) -> ExactEntry:
         coefficient, radical = term.as_coeff_Mul()
         radicand = _radicand(radical)
         if radicand is None or not coefficient.is_Rational:
-            # Not a sum of roots with fractions before them: sympy's own spelling.
-            return _as_sympy_writes(value)
+            return None
         if coefficient != 0:
             terms.append((radicand, coefficient))
     # Over one denominator, as a teacher writes (2 + √2)/4 rather than 1/2 + √2/4.
@@ -218,18 +223,32 @@ def _as_sympy_writes(value: Any) -> ExactEntry:
     return ExactEntry(text, text.replace("-", "−"), sympy.latex(value), float(value))
 
 
-def exact_steps(
-    point: Vector, direction: Vector, degrees: float
-) -> tuple[list[list[list[ExactEntry]]], list[list[list[ExactEntry]]]]:
-    """The composite's seven step matrices S1 … S7 and their products P1 … P7, exactly.
+#: Seven (or five) matrices of exact entries; None where an entry has no short exact form.
+ExactMatrices = list[list[list["ExactEntry | None"]]]
 
-    α and β come from c's components (cos α = c3/d, sin α = c2/d with
-    d = √(c2² + c3²); cos β = d, sin β = −c1), so they are exact wherever R is.
-    Each matrix is checked against freerot's own steps.
+
+def exact_steps(
+    point: Vector, direction: Vector, degrees: float, method: str = "composite"
+) -> tuple[ExactMatrices, ExactMatrices]:
+    """A derivation's step matrices and their products, exactly.
+
+    For the composite (§2), α and β come from c's components (cos α = c3/d,
+    sin α = c2/d with d = √(c2² + c3²); cos β = d, sin β = −c1). For the
+    change of frame (§5), A's columns are Gram–Schmidt's from the same helper
+    as freerot's, so each is a fraction times a root. Either way they are exact
+    wherever R is. Each entry is checked against freerot's own steps; one that
+    differs, or is not a sum of roots over a whole number, is None, for the
+    caller to show in decimals: an entry is never shown wrong.
+
+    Parameters
+    ----------
+    point, direction : 3 floats
+    degrees : float
+    method : {"composite", "frame"}
 
     Returns
     -------
-    steps, products : lists of 7 matrices of ExactEntry, 4x4 each
+    steps, products : lists of 7 (composite) or 5 (frame) 4x4 matrices of ExactEntry or None
 
     Raises
     ------
@@ -243,17 +262,79 @@ def exact_steps(
     if not (x or y or z):
         raise NotExactError("not exact: the direction is zero")
     u = sympy.Matrix([_short_decimal(value) for value in point])
-    matrices = _composite_matrices(x, y, z, angle, u)
+    build = _frame_matrices if method == "frame" else _composite_matrices
+    matrices = build(x, y, z, angle, u)
     products = []
     product = sympy.eye(4)
     for matrix in matrices:
         product = (matrix * product).applyfunc(sympy.expand)
         products.append(product)
-    numeric = fr.decompose(fr.Axis(point, direction), float(degrees), "composite", degrees=True)
-    for matrix, step in zip(matrices, numeric.steps, strict=True):
-        if not np.allclose(np.array(matrix.evalf(), dtype=float), step.matrix, atol=1e-9):
-            raise NotExactError(f"not exact: step {step.name!r} is not the one written out")
-    return [_entries(matrix) for matrix in matrices], [_entries(p) for p in products]
+    numeric = fr.decompose(fr.Axis(point, direction), float(degrees), method, degrees=True)
+    return (
+        [_checked(m, step.matrix) for m, step in zip(matrices, numeric.steps, strict=True)],
+        [_checked(p, numeric.product(k)) for k, p in enumerate(products, 1)],
+    )
+
+
+def _checked(matrix: Any, numeric: NDArray[np.float64]) -> list[list[ExactEntry | None]]:
+    """The entries of a sympy matrix written out, None where one is not freerot's or not roots."""
+    rows: list[list[ExactEntry | None]] = []
+    for i in range(matrix.rows):
+        row: list[ExactEntry | None] = []
+        for j in range(matrix.cols):
+            entry = _roots(matrix[i, j])
+            if entry is not None and abs(entry.value - float(numeric[i, j])) > 1e-9:
+                entry = None
+            row.append(entry)
+        rows.append(row)
+    return rows
+
+
+def _frame_matrices(x: int, y: int, z: int, angle: int, u: Any) -> list[Any]:
+    """T(−u), Aᵀ, Rz(θ), A, T(u) of §5, in sympy, with freerot's frame A.
+
+    The helper is the world axis most nearly perpendicular to c, the first of
+    equals, as :func:`freerot.frame_from_axis` chooses it; then a = v2′/|v2′|
+    with v2′ = v2 − (c·v2)·c, and b = c × a.
+    """
+    import sympy
+
+    components = (x, y, z)
+    helper_index = min(range(3), key=lambda i: abs(components[i]))
+    c = sympy.Matrix(components) / sympy.sqrt(x * x + y * y + z * z)
+    helper = sympy.Matrix([1 if i == helper_index else 0 for i in range(3)])
+    projection = helper - c[helper_index] * c
+    a = (projection / sympy.sqrt(projection.dot(projection))).applyfunc(sympy.radsimp)
+    b = c.cross(a).applyfunc(sympy.radsimp)
+    frame = sympy.Matrix.hstack(a, b, c)
+    theta = sympy.Rational(angle, 180) * sympy.pi
+    cos_t, sin_t = sympy.cos(theta), sympy.sin(theta)
+    turn = sympy.Matrix([[cos_t, -sin_t, 0], [sin_t, cos_t, 0], [0, 0, 1]])
+    return [
+        _shift(-u),
+        _block(frame.T),
+        _block(turn),
+        _block(frame),
+        _shift(u),
+    ]
+
+
+def _block(rotation: Any) -> Any:
+    """A 3x3 sympy rotation as a 4x4 motion."""
+    import sympy
+
+    matrix = sympy.eye(4)
+    matrix[:3, :3] = rotation
+    return matrix
+
+
+def _shift(offset: Any) -> Any:
+    """The 4x4 translation by a sympy column."""
+    import sympy
+
+    matrix = sympy.eye(4)
+    matrix[:3, 3] = offset
+    return matrix
 
 
 def _composite_matrices(x: int, y: int, z: int, angle: int, u: Any) -> list[Any]:
@@ -269,37 +350,19 @@ def _composite_matrices(x: int, y: int, z: int, angle: int, u: Any) -> list[Any]
     theta = sympy.Rational(angle, 180) * sympy.pi
     cos_t, sin_t = sympy.cos(theta), sympy.sin(theta)
 
-    def block(rotation: Any) -> Any:
-        matrix = sympy.eye(4)
-        matrix[:3, :3] = rotation
-        return matrix
-
-    def shift(offset: Any) -> Any:
-        matrix = sympy.eye(4)
-        matrix[:3, 3] = offset
-        return matrix
-
     def about_x(cos: Any, sin: Any) -> Any:
-        return block(sympy.Matrix([[1, 0, 0], [0, cos, -sin], [0, sin, cos]]))
+        return _block(sympy.Matrix([[1, 0, 0], [0, cos, -sin], [0, sin, cos]]))
 
     def about_y(cos: Any, sin: Any) -> Any:
-        return block(sympy.Matrix([[cos, 0, sin], [0, 1, 0], [-sin, 0, cos]]))
+        return _block(sympy.Matrix([[cos, 0, sin], [0, 1, 0], [-sin, 0, cos]]))
 
-    turn = block(sympy.Matrix([[cos_t, -sin_t, 0], [sin_t, cos_t, 0], [0, 0, 1]]))
+    turn = _block(sympy.Matrix([[cos_t, -sin_t, 0], [sin_t, cos_t, 0], [0, 0, 1]]))
     return [
-        shift(-u),
+        _shift(-u),
         about_x(cos_a, sin_a),
         about_y(cos_b, sin_b),
         turn,
         about_y(cos_b, -sin_b),
         about_x(cos_a, -sin_a),
-        shift(u),
-    ]
-
-
-def _entries(matrix: Any) -> list[list[ExactEntry]]:
-    import sympy
-
-    return [
-        [_entry(sympy.expand(matrix[i, j])) for j in range(matrix.cols)] for i in range(matrix.rows)
+        _shift(u),
     ]

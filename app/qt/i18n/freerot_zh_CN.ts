@@ -1603,13 +1603,13 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="183"/>
-        <source>Where c is whole numbers and θ a multiple of 15°, the composite&apos;s steps and their products show their entries exactly, once a step has run</source>
-        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，复合变换的各步及其乘积在该步完成后以精确值显示</translation>
+        <source>Where c is whole numbers and θ a multiple of 15°, the steps and their products show their entries exactly, once a step has run</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，各步及其乘积在该步完成后以精确值显示</translation>
     </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="265"/>
-        <source>Exact values are for the composite&apos;s steps.</source>
-        <translation>精确值只用于复合变换的各步。</translation>
+        <source>The entries in decimals have no short exact form; the others are exact.</source>
+        <translation>以小数显示的元素没有简短的精确形式；其余元素是精确的。</translation>
     </message>
     <message>
         <location filename="../widgets/steps_panel.py" line="268"/>

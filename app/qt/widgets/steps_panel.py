@@ -21,7 +21,7 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import palette
-from app.core.exact import ExactEntry, NotExactError, exact_steps
+from app.core.exact import ExactEntry, ExactMatrices, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
@@ -88,8 +88,21 @@ def step_title(index: int, step: fr.Step) -> str:
 
 #: How many lessons' exact steps the panel keeps.
 EXACT_CACHE = 64
-#: The seven exact step matrices and their seven products.
-ExactSteps = tuple[list[list[list[ExactEntry]]], list[list[list[ExactEntry]]]]
+#: The exact step matrices and their products, None where an entry has no short exact form.
+ExactSteps = tuple[ExactMatrices, ExactMatrices]
+
+
+def _exact_texts(
+    entries: list[list[ExactEntry | None]], values: NDArray[np.float64]
+) -> list[list[str]]:
+    """The exact entries as shown, and the decimals of those without a short exact form."""
+    return [
+        [
+            number(value) if entry is None else entry.display
+            for entry, value in zip(row, numbers, strict=True)
+        ]
+        for row, numbers in zip(entries, values, strict=True)
+    ]
 
 
 class StepsPanel(QWidget):
@@ -182,8 +195,8 @@ class StepsPanel(QWidget):
         self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
         self.exact.setToolTip(
             self.tr(
-                "Where c is whole numbers and θ a multiple of 15°, the composite's steps "
-                "and their products show their entries exactly, once a step has run"
+                "Where c is whole numbers and θ a multiple of 15°, the steps and their "
+                "products show their entries exactly, once a step has run"
             )
         )
         self.exact.toggled.connect(lambda _: self._on_lesson_change(self.state.lesson))
@@ -290,7 +303,7 @@ class StepsPanel(QWidget):
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
-            self._show_exact(lesson)
+            self._show_exact(lesson, decomposition)
             return
         step = decomposition.steps[lesson.step - 1]
         k = lesson.step
@@ -342,28 +355,26 @@ class StepsPanel(QWidget):
         else:
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
-        self._show_exact(lesson)
+        self._show_exact(lesson, decomposition)
 
-    def _show_exact(self, lesson: Lesson) -> None:
+    def _show_exact(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
         """The step's and the product's entries exactly, where asked for and they have them."""
         self.exact_note.setVisible(self.exact.isChecked() and not self.compact)
         if not self.exact.isChecked():
-            self._refit_for_exact(None)
-            return
-        if lesson.method != "composite":
-            self.exact_note.setText(self.tr("Exact values are for the composite's steps."))
             self._refit_for_exact(None)
             return
         if lesson.step > 0 and lesson.fraction != 1.0:
             self.exact_note.setText(self.tr("Exact values once the step has run."))
             self._refit_for_exact(None)
             return
-        key = (lesson.point, lesson.direction, lesson.angle)
+        key = (lesson.method, lesson.point, lesson.direction, lesson.angle)
         try:
             if key not in self._exact_found:
                 if len(self._exact_found) > EXACT_CACHE:
                     self._exact_found.clear()
-                self._exact_found[key] = exact_steps(lesson.point, lesson.direction, lesson.angle)
+                self._exact_found[key] = exact_steps(
+                    lesson.point, lesson.direction, lesson.angle, lesson.method
+                )
         except ImportError:
             self.exact.setChecked(False)
             self.exact.setEnabled(False)
@@ -375,11 +386,23 @@ class StepsPanel(QWidget):
             return
         steps, products = self._exact_found[key]
         k = lesson.step
-        if k > 0:
-            self.step_matrix.set_texts([[entry.display for entry in row] for row in steps[k - 1]])
+        # At step 0 the product shown is M, the last one.
         product = products[k - 1] if k > 0 else products[-1]
-        self.product_matrix.set_texts([[entry.display for entry in row] for row in product])
-        self.exact_note.setText(self.tr("The entries are exact."))
+        self.product_matrix.set_texts(
+            _exact_texts(product, decomposition.product(k or len(products)))
+        )
+        shown = [product]
+        if k > 0:
+            shown.append(steps[k - 1])
+            self.step_matrix.set_texts(
+                _exact_texts(steps[k - 1], decomposition.steps[k - 1].matrix)
+            )
+        if all(entry is not None for matrix in shown for row in matrix for entry in row):
+            self.exact_note.setText(self.tr("The entries are exact."))
+        else:
+            self.exact_note.setText(
+                self.tr("The entries in decimals have no short exact form; the others are exact.")
+            )
         self._refit_for_exact((key, k))
 
     def _name_matrices(self, step: str, product: str) -> None:

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 import freerot as fr
-from app.core.exact import NotExactError, exact_motion, exact_rotation
+from app.core.exact import NotExactError, exact_motion, exact_rotation, exact_steps
+from tests.app.core.exact_text import value_of
 
 
 @pytest.mark.parametrize(
@@ -54,3 +55,52 @@ def test_a_rotation_without_a_short_exact_form_says_why(direction, degrees, reas
         exact_rotation(direction, degrees)
     with pytest.raises(NotExactError, match=r"u has 0\.1234"):
         exact_motion((0.1234, 0, 0), (0, 0, 1), 30)
+
+
+#: The directions of the exact steps' test: along an axis, in a plane, and two of length 3.
+STEP_DIRECTIONS = [(1, 0, 0), (0, 0, 1), (1, 1, 0), (1, 1, 1), (1, 2, 2), (2, -1, 2)]
+
+
+@pytest.mark.parametrize("method", ["frame", "composite"])
+@pytest.mark.parametrize("direction", STEP_DIRECTIONS)
+def test_each_exact_step_entry_reads_back_as_freerots_own(method, direction):
+    point = (0.2, -1.5, 0)
+    for degrees in range(0, 360, 15):
+        steps, products = exact_steps(point, direction, degrees, method)
+        numeric = fr.decompose(fr.Axis(point, direction), degrees, method, degrees=True)
+        expected = [step.matrix for step in numeric.steps]
+        expected += [numeric.product(k) for k in range(1, len(numeric.steps) + 1)]
+        for matrix, values in zip(steps + products, expected, strict=True):
+            for row, value_row in zip(matrix, values, strict=True):
+                for entry, value in zip(row, value_row, strict=True):
+                    assert entry is not None, (method, direction, degrees, value)
+                    assert abs(value_of(entry.text) - value) < 1e-12, (entry.text, value)
+                    assert abs(value_of(entry.display) - value) < 1e-12, (entry.display, value)
+
+
+def test_the_frame_methods_first_step_into_the_frame_is_written_as_a_teacher_writes_it():
+    steps, _ = exact_steps((0, 0, 0), (1, 2, 2), 30, "frame")
+    # Aᵀ: a = (4, −1, −1)/(3√2), b = c × a = (0, 1, −1)/√2, c = (1, 2, 2)/3, on its rows.
+    assert [[entry.text for entry in row[:3]] for row in steps[1][:3]] == [
+        ["2√2/3", "-√2/6", "-√2/6"],
+        ["0", "√2/2", "-√2/2"],
+        ["1/3", "2/3", "2/3"],
+    ]
+
+
+def test_an_entry_that_differs_from_freerots_is_left_to_decimals(monkeypatch):
+    import app.core.exact as exact
+
+    # A frame other than freerot's, as a mistake in the written-out steps would give.
+    built = exact._frame_matrices
+
+    def other_frame(x, y, z, angle, u):
+        return built(y, x, z, angle, u)
+
+    monkeypatch.setattr(exact, "_frame_matrices", other_frame)
+    steps, _ = exact_steps((0, 0, 0), (1, 2, 2), 30, "frame")
+    numeric = fr.decompose(fr.Axis((0, 0, 0), (1, 2, 2)), 30, "frame", degrees=True)
+    for row, values in zip(steps[1], numeric.steps[1].matrix, strict=True):
+        for entry, value in zip(row, values, strict=True):
+            assert entry is None or abs(entry.value - value) < 1e-12
+    assert any(entry is None for row in steps[1] for entry in row)

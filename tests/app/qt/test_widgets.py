@@ -775,3 +775,34 @@ def test_matrix_panel_folds_exact_entries_no_further_than_its_dock_needs(qtbot, 
     QApplication.processEvents()
     assert panel.matrix.fold == 0, panel.folds.level
     assert panel.matrix.shown_at(0, 0) == "(1 + √3)/3"
+
+
+def test_steps_panel_shows_the_frame_methods_steps_exactly_and_right(qtbot, state):
+    from tests.app.core.exact_text import value_of
+
+    panel = steps_panel(qtbot, state)
+    panel.show()
+    state.set_method("frame")
+    panel.exact.setChecked(True)
+    point = (0.5, 0.0, -1.0)
+    for direction in [(1, 0, 0), (0, 0, 1), (1, 1, 0), (1, 1, 1), (1, 2, 2), (2, -1, 2)]:
+        state.set_axis(point, direction)
+        for degrees in range(0, 360, 15):
+            state.set_angle(float(degrees))
+            numeric = fr.decompose(fr.Axis(point, direction), degrees, "frame", degrees=True)
+            for k in range(1, 6):
+                state.set_step(k)
+                # Drawn now, not at the pace of a play: 720 lessons.
+                panel.updates.flush()
+                assert not panel.updates.pending
+                assert panel.exact_note.text() == "The entries are exact.", (direction, degrees)
+                expected = (
+                    (panel.step_matrix, numeric.steps[k - 1].matrix),
+                    (panel.product_matrix, numeric.product(k)),
+                )
+                for view, values in expected:
+                    for i in range(4):
+                        for j in range(4):
+                            text = view.text_at(i, j)
+                            assert "." not in text, (direction, degrees, k, text)
+                            assert abs(value_of(text) - values[i, j]) < 1e-12, (text, values[i, j])
