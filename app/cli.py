@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 import freerot as fr
-from app.core import report
+from app.core import formatting, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
@@ -583,7 +583,7 @@ def _run_export_html(args: argparse.Namespace) -> str:
     shown = f"{page.triangles:,} triangles"
     if page.decimated:
         shown += f", decimated from {page.model_triangles:,}"
-    return f"{page.path}: {page.size / 1e6:.2f} MB, {shown}"
+    return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
 
 
 class ProgressBar:

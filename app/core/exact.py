@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core import formatting
 
 #: Three numbers, as a tuple or an array.
 Vector = Sequence[float] | NDArray[np.float64]
@@ -126,7 +127,7 @@ def exact_motion(point: Vector, direction: Vector, degrees: float) -> list[list[
 def _short_decimal(value: float) -> Any:
     import sympy
 
-    text = f"{float(value):.{POINT_DECIMALS}f}"
+    text = formatting.number(value, POINT_DECIMALS)
     if abs(value) > POINT_LIMIT or float(text) != float(value):
         raise NotExactError(
             f"not exact: u has {float(value)!r}, not a number of at most {POINT_DECIMALS} decimals "

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from collections.abc import Sequence
 from typing import Any
 
@@ -51,11 +52,20 @@ def without_noise(
 TRUE_MINUS = "−"
 
 
-def number(value: float, decimals: int | None = None, *, minus: str = "-") -> str:
+def number(
+    value: float,
+    decimals: int | None = None,
+    *,
+    minus: str = "-",
+    significant: int | None = None,
+) -> str:
     """Format one number, without a negative zero.
 
-    This is the app's one number formatter: the reports, the command line
-    and the panels all call it, and differ only in the parameters they pass.
+    This is the app's one number formatter: the reports, the command line,
+    the fields and the panels all call it (or :func:`vector`, :func:`shortest`
+    and :func:`in_eps`, which call it), and differ only in the parameters they
+    pass. A value that rounds to zero at the shown precision is shown as 0,
+    never −0.
 
     Parameters
     ----------
@@ -66,19 +76,49 @@ def number(value: float, decimals: int | None = None, *, minus: str = "-") -> st
     minus : str
         The minus sign: ``"-"`` for text that is read back, :data:`TRUE_MINUS`
         for display.
+    significant : int, optional
+        Significant digits instead, as ``format(value, ".{significant}g")``:
+        for sizes and distances whose scale is not known, 0.0123 or 1.23e+04.
 
     Returns
     -------
     text : str
     """
     value = clean(value)
-    if decimals is None:
+    if significant is not None:
+        text = f"{value:.{significant}g}"
+    elif decimals is None:
         text = repr(value)
     else:
         text = f"{value:.{decimals}f}"
-        if text.startswith("-") and float(text) == 0.0:
-            text = text[1:]
+    if text.startswith("-") and float(text) == 0.0:
+        text = text[1:]
     return text if minus == "-" else text.replace("-", minus)
+
+
+def shortest(value: float, *, minus: str = TRUE_MINUS) -> str:
+    """The shortest text that reads back as exactly ``value``, as a field shows what was typed.
+
+    Examples: 1e-9, 0.1, 2, −0.30000000000000004; a negative zero is 0.
+    """
+    text = number(value)
+    text = re.sub(r"e([+-])0*(\d)", lambda m: "e" + m.group(1).replace("+", "") + m.group(2), text)
+    text = text.removesuffix(".0")
+    return text if minus == "-" else text.replace("-", minus)
+
+
+#: Machine epsilon of a double, the unit of the small errors shown: 2.2e-16.
+EPS = float(np.finfo(np.float64).eps)
+
+
+def in_eps(value: float, *, minus: str = TRUE_MINUS) -> str:
+    """A small error with its size in units of machine epsilon, such as ``2.2e-16 (1.0 ε)``."""
+    return f"{number(value, significant=2, minus=minus)} ({epsilons(value, minus=minus)})"
+
+
+def epsilons(value: float, *, minus: str = TRUE_MINUS) -> str:
+    """An error in units of machine epsilon, to a tenth: ``value`` 4.4e-16 is ``2.0 ε``."""
+    return f"{number(value / EPS, 1, minus=minus)} ε"
 
 
 def plain_matrix(

@@ -289,7 +289,7 @@ def frame_matrix(lesson: Lesson) -> FloatArray:
 def caption(lesson: Lesson) -> str:
     """One line on what the scene shows, for exported images and the presentation."""
     if lesson.step == 0:
-        return f"Rotation by θ = {lesson.angle:g}° about the axis"
+        return f"Rotation by θ = {number(lesson.angle, significant=6)}° about the axis"
     decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
     count = len(decomposition.steps)
     step = decomposition.steps[lesson.step - 1]

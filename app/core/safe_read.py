@@ -14,6 +14,8 @@ import os
 import stat
 from pathlib import Path
 
+from app.core.formatting import number
+
 #: Opening without blocking: a FIFO with no writer opens at once instead of waiting.
 _OPEN_FLAGS = (
     os.O_RDONLY
@@ -123,9 +125,9 @@ def _checked_descriptor(path: str | os.PathLike[str], limit: int) -> tuple[int, 
 
 def _size(count: int) -> str:
     if count >= 1 << 20:
-        return f"{count / (1 << 20):.4g} MiB"
+        return f"{number(count / (1 << 20), significant=4)} MiB"
     if count >= 1000:
-        return f"{count / 1024:.4g} KiB"
+        return f"{number(count / 1024, significant=4)} KiB"
     return f"{count} bytes"
 
 

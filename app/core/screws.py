@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core import formatting
 from app.core.practice import parse_number
 from app.core.safe_read import printable
 
@@ -341,11 +342,8 @@ def _latex_arithmetic(text: str) -> str:
 
 
 def _number(value: float, decimals: int = 4) -> str:
-    text = f"{float(value) + 0.0:.{decimals}f}"
-    if float(text) == 0.0:
-        text = text.lstrip("-")
-    return text.replace("-", "−")
+    return formatting.number(value, decimals, minus=formatting.TRUE_MINUS)
 
 
 def _vector(values: FloatArray) -> str:
-    return "(" + ", ".join(_number(v) for v in values) + ")"
+    return formatting.vector(values, 4, minus=formatting.TRUE_MINUS)

@@ -42,6 +42,7 @@ from typing import BinaryIO
 import numpy as np
 import pyvista as pv
 
+from app.core.formatting import number
 from app.core.lesson import MODEL_COORDINATE_LIMIT
 from app.core.safe_read import FileRefused, check_regular_file, display_name
 from app.io import mesh_reader
@@ -588,8 +589,9 @@ def _checked_mesh(points: np.ndarray, triangles: np.ndarray, name: str) -> pv.Po
     if far.any():
         row = int(np.flatnonzero(far.any(axis=1))[0])
         raise ModelLoadError(
-            f"{name}: point {row} has a coordinate of {points[row][far[row]][0]:.3g}; "
-            f"expected coordinates within ±{MODEL_COORDINATE_LIMIT:.0e}, which the scene can "
+            f"{name}: point {row} has a coordinate of "
+            f"{number(points[row][far[row]][0], significant=3)}; expected coordinates within "
+            f"±{number(MODEL_COORDINATE_LIMIT, significant=1)}, which the scene can "
             "draw: move or scale the model in the program that made it"
         )
     bad = (triangles < 0) | (triangles >= len(points))

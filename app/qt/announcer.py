@@ -20,7 +20,7 @@ from PySide6.QtWidgets import QWidget
 
 import freerot as fr
 from app.core.lesson import Lesson
-from app.qt.controls.common import number
+from app.qt.controls.numbers import number
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
 from app.qt.texts import step_name

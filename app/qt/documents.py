@@ -22,7 +22,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
 from app.qt import colours, file_dialogs
-from app.qt.controls.common import plain_message
+from app.qt.controls.messages import plain_message
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
 from app.qt.state import RotationState

@@ -25,7 +25,7 @@ from app.core.placement import Vertices, vertices_of
 from app.io import models
 from app.io.models import ModelLoadError
 from app.qt import file_dialogs
-from app.qt.controls.common import plain_message
+from app.qt.controls.messages import plain_message
 from app.qt.i18n import tr_args
 from app.qt.loader import ModelLoader
 from app.qt.state import RotationState

@@ -286,7 +286,7 @@ def caption_text(lesson: Lesson) -> str:
     if lesson.step == 0:
         return tr_args(
             QCoreApplication.translate("Caption", "Rotation by θ = %1° about the axis"),
-            f"{lesson.angle:g}",
+            number(lesson.angle, significant=6),
         )
     decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
     count = len(decomposition.steps)

@@ -31,13 +31,15 @@ from PySide6.QtWidgets import (
 )
 
 import freerot as fr
-from app.core.formatting import without_noise
+from app.core.formatting import shortest, without_noise
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
 from app.qt import focus_ring
 from app.qt.controls import accessible
-from app.qt.controls.common import ErrorLabel, MatrixView, heading, number, vector
 from app.qt.controls.exact import ExactSpinBox
+from app.qt.controls.labels import ErrorLabel, heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import number, vector
 from app.qt.controls.wheel import scroll_past_fields
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -524,7 +526,7 @@ class MatrixToAxisDialog(QDialog):
         """Fill in the lesson's 4x4 matrix, as a start."""
         matrix = fr.transform_about_axis(self.state.axis, self.state.lesson.angle, degrees=True)
         self.matrix.setPlainText(
-            "\n".join(" ".join(repr(float(v) + 0.0) for v in row) for row in matrix)
+            "\n".join(" ".join(shortest(v, minus="-") for v in row) for row in matrix)
         )
         self.translation.clear()
         self.read()

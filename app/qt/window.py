@@ -48,7 +48,8 @@ from app.io import formula_cache, models
 from app.qt import colours, i18n, keyboard_access, theme
 from app.qt.about import add_about_action, formula_folder, set_up_application
 from app.qt.animation import Animator, StepPlayer
-from app.qt.controls.common import ElidedLabel, number, vector
+from app.qt.controls.labels import ElidedLabel
+from app.qt.controls.numbers import number, vector
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.controls.updates import ShownUpdates
 from app.qt.controls.wheel import scroll_past_fields
@@ -711,8 +712,8 @@ class MainWindow(QMainWindow):
                     "Model > Put u at the model's centre does it later too."
                 ),
                 display_name(str(path)),
-                f"{place.distance:.4g}",
-                f"{2 * place.radius:.3g}",
+                number(place.distance, significant=4),
+                number(2 * place.radius, significant=3),
                 vector(place.centre, 3),
             ),
             parent=self,

@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import math
-import re
 from collections.abc import Callable
 
 from PySide6.QtGui import QFocusEvent, QResizeEvent, QValidator
 from PySide6.QtWidgets import QDoubleSpinBox, QWidget
+
+from app.core import formatting
 
 #: The largest coordinate a field accepts.
 COORDINATE_LIMIT = 1e6
@@ -22,11 +23,7 @@ def shortest_text(value: float) -> str:
 
     Examples: 1e-9, 0.1, 2, −0.30000000000000004.
     """
-    text = repr(float(value) + 0.0)
-    text = re.sub(r"e([+-])0*(\d)", lambda m: "e" + m.group(1).replace("+", "") + m.group(2), text)
-    if text.endswith(".0"):
-        text = text[:-2]
-    return text.replace("-", "−")
+    return formatting.shortest(value, minus=formatting.TRUE_MINUS)
 
 
 def fitted_text(value: float, fits: Callable[[str], bool]) -> str:
@@ -39,7 +36,7 @@ def fitted_text(value: float, fits: Callable[[str], bool]) -> str:
     for digits in range(16, 0, -1):
         if fits(text):
             return text
-        text = shortest_text(float(f"{value:.{digits}g}"))
+        text = shortest_text(float(formatting.number(value, significant=digits)))
     return text
 
 

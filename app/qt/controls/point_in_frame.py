@@ -8,8 +8,9 @@ from PySide6.QtWidgets import QCheckBox, QLabel, QVBoxLayout, QWidget
 from app.core.lesson import Lesson
 from app.core.sections import FrameCoordinates
 from app.qt.controls import accessible
-from app.qt.controls.common import heading, in_eps, number, vector
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.labels import heading
+from app.qt.controls.numbers import in_eps, number, vector
 from app.qt.controls.probe_row import ProbePointRow
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState

@@ -18,7 +18,7 @@ from PySide6.QtWidgets import (
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.qt.animation import MODES, SPIN, Animator
 from app.qt.controls import accessible
-from app.qt.controls.common import heading
+from app.qt.controls.labels import heading
 from app.qt.controls.updates import ShownUpdates
 from app.qt.state import RotationState
 

@@ -24,8 +24,10 @@ from PySide6.QtWidgets import (
 from app.core.lesson import Lesson
 from app.io.models import ModelLoadError
 from app.qt.controls import accessible
-from app.qt.controls.common import ErrorLabel, heading, snug, vector
 from app.qt.controls.exact import ExactSpinBox
+from app.qt.controls.labels import ErrorLabel, heading
+from app.qt.controls.narrow import snug
+from app.qt.controls.numbers import vector
 from app.qt.i18n import tr_args
 from app.qt.state import RotationState
 

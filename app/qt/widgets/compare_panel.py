@@ -10,8 +10,10 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
 
 from app.core.compare import TITLES, Comparison, compare_methods
-from app.qt.controls.common import MatrixView, heading
 from app.qt.controls.folding import WidthFolds
+from app.qt.controls.labels import heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import number
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -22,7 +24,7 @@ NO_POINTS = np.empty((0, 3))
 
 
 def _epsilons(value: float | None) -> str:
-    return "—" if value is None else f"{value:.1f} ε"
+    return "—" if value is None else f"{number(value, 1)} ε"
 
 
 class ComparePanel(QWidget):
@@ -134,7 +136,7 @@ class ComparePanel(QWidget):
                     "are counted by hand from each method's formulas: × multiplications, "
                     "+ additions."
                 ),
-                f"{worst:.1f}",
+                number(worst, 1),
             )
         )
         for row in self.comparisons:

@@ -10,8 +10,10 @@ import freerot as fr
 from app.core.lesson import Lesson
 from app.core.placement import printed_matrix
 from app.qt import colours, theme
-from app.qt.controls.common import EPS, MatrixView, heading, number, vector
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.labels import heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import EPS, number, vector
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -185,7 +187,7 @@ class ErrataPanel(QWidget):
                     "max |product − I| = %1 ε: every point stays where it is, "
                     "so the printed order rotates nothing, whatever θ."
                 ),
-                f"{residue / EPS:.1f}",
+                number(residue / EPS, 1),
             )
         )
 

@@ -13,7 +13,9 @@ import freerot as fr
 from app.core.lesson import Lesson
 from app.core.sections import frame_coordinates
 from app.qt import colours
-from app.qt.controls.common import MatrixView, heading, in_eps, number, vector
+from app.qt.controls.labels import heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import in_eps, number, vector
 from app.qt.controls.point_in_frame import PointInFrame
 from app.qt.controls.probe_row import default_point
 from app.qt.controls.updates import ShownUpdates
@@ -117,7 +119,8 @@ class FramePanel(QWidget):
             "<br>".join(
                 (
                     f"AᵀA = I: max |AᵀA − I| = {in_eps(orthogonality)}",
-                    f"det A = {determinant:.12f}: |det A − 1| = {in_eps(abs(determinant - 1.0))}",
+                    f"det A = {number(determinant, 12)}: "
+                    f"|det A − 1| = {in_eps(abs(determinant - 1.0))}",
                     tr_args(
                         self.tr("A·Rz(θ)·Aᵀ = formula (3): max difference %1"),
                         in_eps(difference),

@@ -26,8 +26,10 @@ from app.core.exact import ExactEntry, NotExactError, exact_motion, exact_rotati
 from app.core.lesson import Lesson
 from app.qt import theme
 from app.qt.controls import accessible
-from app.qt.controls.common import FixedLabel, MatrixView, heading, number, vector
 from app.qt.controls.folding import WidthFolds
+from app.qt.controls.labels import FixedLabel, heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import number, vector
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState

@@ -14,8 +14,9 @@ from PySide6.QtWidgets import QLabel, QSizePolicy, QVBoxLayout, QWidget
 from app.core.lesson import Lesson
 from app.core.sections import PlaneTurn, plane_turn
 from app.qt import colours
-from app.qt.controls.common import heading, in_eps, monospace, number, vector
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.labels import heading, monospace
+from app.qt.controls.numbers import in_eps, number, vector
 from app.qt.controls.probe_row import ProbePointRow, default_point
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args

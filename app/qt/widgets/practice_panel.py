@@ -31,7 +31,8 @@ from app.core.practice import (
 )
 from app.qt import colours, theme
 from app.qt.controls import accessible
-from app.qt.controls.common import cut_titles, heading, monospace
+from app.qt.controls.labels import heading, monospace
+from app.qt.controls.narrow import cut_titles
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
 from app.qt.texts import verdict_text

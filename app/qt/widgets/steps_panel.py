@@ -25,16 +25,12 @@ from app.core.exact import ExactEntry, ExactMatrices, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
-from app.qt.controls.common import (
-    EPS,
-    MatrixView,
-    WrappedLabel,
-    cut_titles,
-    heading,
-    number,
-)
 from app.qt.controls.folding import WidthFolds
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.labels import WrappedLabel, heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.narrow import cut_titles
+from app.qt.controls.numbers import EPS, number
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -349,7 +345,7 @@ class StepsPanel(QWidget):
                         "(max difference from formula (3): %2 ε)."
                     ),
                     count,
-                    f"{error / EPS:.1f}",
+                    number(error / EPS, 1),
                 )
             )
         else:

@@ -25,7 +25,8 @@ from PySide6.QtWidgets import (
 )
 
 from app.qt.announcer import Announcer
-from app.qt.controls.common import MatrixView, number
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import number
 from app.qt.controls.updates import on_screen
 from app.qt.focus_cycle import enclosing_dock
 

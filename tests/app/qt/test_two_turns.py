@@ -363,7 +363,7 @@ def test_at_1024_by_768_the_matrices_keep_the_usual_room_at_brackets_and_between
 ):
     from itertools import pairwise
 
-    from app.qt.controls.common import MatrixView
+    from app.qt.controls.matrix_view import MatrixView
 
     usual_view = MatrixView(4, 4)
     usual = usual_view.layout()

@@ -10,7 +10,8 @@ from PySide6.QtWidgets import QApplication
 
 import freerot as fr
 from app.qt.controls import updates as updates_module
-from app.qt.controls.common import FixedLabel, WrappedLabel, number
+from app.qt.controls.labels import FixedLabel, WrappedLabel
+from app.qt.controls.numbers import number
 from app.qt.controls.updates import READABLE_INTERVAL, on_screen
 
 

@@ -6,7 +6,7 @@ from PySide6.QtWidgets import QApplication, QLabel
 
 import freerot as fr
 from app.qt.animation import SPIN, Animator
-from app.qt.controls.common import number, vector
+from app.qt.controls.numbers import number, vector
 from app.qt.i18n import library_text
 from app.qt.widgets.angle_control import AngleControl
 from app.qt.widgets.axis_editor import AxisEditor
@@ -743,7 +743,7 @@ def test_matrix_panel_folds_wide_exact_entries_into_a_1024_side_dock(qtbot, stat
 
 
 def test_an_exact_entry_folds_tight_then_onto_two_lines():
-    from app.qt.controls.common import folded_entry
+    from app.qt.controls.numbers import folded_entry
 
     assert folded_entry("(1 + √3)/3", 0) == "(1 + √3)/3"
     assert folded_entry("(1 + √3)/3", 1) == "(1+√3)/3"

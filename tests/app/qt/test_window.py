@@ -12,7 +12,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QApplication, QTabWidget
 
 import freerot as fr
-from app.qt.controls.common import number
+from app.qt.controls.numbers import number
 
 
 def _rss_mib():
