@@ -320,10 +320,8 @@ class TwoTurnsPanel(QDockWidget):
             view = MatrixView(4, 4, decimals=3, name=title)
             matrices.addWidget(view, 2 * row + 1, 0)
             self.matrices[key] = view
-        grid = self.matrices["first"].layout()
-        assert isinstance(grid, QGridLayout)
         #: The usual panels' room between the columns and at the brackets, kept where it fits.
-        self._roomy = (grid.horizontalSpacing(), grid.contentsMargins().left())
+        self._roomy = self.matrices["first"].room()
         # Close until the panel's width is known, so that they never widen the side panel.
         for view in self.matrices.values():
             self._space_matrix(view, self._roomy[0] // 2, 4)
@@ -352,11 +350,7 @@ class TwoTurnsPanel(QDockWidget):
 
     @staticmethod
     def _space_matrix(view: MatrixView, spacing: int, margin: int) -> None:
-        grid = view.layout()
-        assert isinstance(grid, QGridLayout)
-        if grid.horizontalSpacing() != spacing or grid.contentsMargins().left() != margin:
-            grid.setHorizontalSpacing(spacing)
-            grid.setContentsMargins(margin, 4, margin, 4)
+        view.set_room(spacing, margin)
 
     def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
         """Opened, come in front of the panels it is tabbed with, not behind them."""

@@ -7,7 +7,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 import freerot as fr
 from app.core.lesson import Lesson
@@ -74,13 +74,7 @@ class FramePanel(QWidget):
         )
 
     def _on_colours_change(self, *_: object) -> None:
-        grid = self.frame.layout()
-        assert isinstance(grid, QGridLayout)
-        for column, title in enumerate(self._titles()):
-            item = grid.itemAtPosition(0, column)
-            header = item.widget() if item is not None else None
-            if isinstance(header, QLabel):
-                header.setText(title)
+        self.frame.set_column_titles(self._titles())
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         construction = fr.frame_construction(lesson.axis.direction)

@@ -143,7 +143,7 @@ def report(window: MainWindow) -> dict[str, object]:
         "type_offset": window.presentation.type_offset,
         # Fitting tries type sizes, and hands the event loop this question in between.
         "fitting": window.presentation.fitting,
-        "step_digit_points": window.steps_panel.step_matrix.cells[0][0].font().pointSizeF(),
+        "step_digit_points": window.steps_panel.step_matrix.font().pointSizeF(),
         "full_screen": window.isFullScreen(),
         "active": window.isActiveWindow(),
         "menu_open": isinstance(popup, QMenu),

@@ -6,8 +6,8 @@ import time
 import numpy as np
 import pytest
 import shiboken6
-from PySide6.QtCore import QEvent, QObject, QPoint, Qt
-from PySide6.QtGui import QAccessible, QCursor, QKeySequence
+from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtGui import QAccessible, QKeySequence
 from PySide6.QtWidgets import (
     QAbstractButton,
     QAbstractItemView,
@@ -26,7 +26,6 @@ from PySide6.QtWidgets import (
 
 from app.qt.announcer import Announcer
 from app.qt.controls.matrix_view import MatrixView
-from app.qt.controls.numbers import number
 from app.qt.controls.updates import on_screen
 from app.qt.focus_cycle import enclosing_dock
 
@@ -54,6 +53,16 @@ def active(request, activate):
 def spoken_name(widget):
     """The name a screen reader gets for ``widget``, from its accessible interface."""
     return QAccessible.queryAccessibleInterface(widget).text(QAccessible.Text.Name)
+
+
+def spoken_entry(cell):
+    """The name a screen reader gets for one entry of a matrix, from the matrix's table."""
+    from app.qt.controls import matrix_access
+
+    table = QAccessible.queryAccessibleInterface(cell.view)
+    index = cell.row * cell.view.columns + cell.column
+    assert table is matrix_access.interface(cell.view) and table.child(index).parent() is table
+    return table.child(index).text(QAccessible.Text.Name)
 
 
 def shown(widget, top):
@@ -132,7 +141,7 @@ def test_every_control_and_matrix_entry_has_a_spoken_name(window, qtbot):
     # r23 = −sin θ for a turn about X: the name follows the shown value.
     qtbot.waitUntil(lambda: entry.text() == "0.3660")
     assert entry.accessibleName() == "R, row 2, column 3, 0.3660"
-    assert spoken_name(entry) == "R, row 2, column 3, 0.3660"
+    assert spoken_entry(entry) == "R, row 2, column 3, 0.3660"
     window.state.set_angle(30.0)
     qtbot.waitUntil(lambda: entry.text() == "−0.5000")
     assert entry.accessibleName() == "R, row 2, column 3, −0.5000"
@@ -265,15 +274,16 @@ def test_f6_goes_scene_each_dock_scene_the_menus_have_keys_and_matrix_arrows_sta
     angle = window.state.lesson.angle
     for key in (Qt.Key.Key_Right, Qt.Key.Key_Down, Qt.Key.Key_Right):
         qtbot.keyClick(QApplication.focusWidget(), key)
-    assert QApplication.focusWidget() is rotation.cells[1][2]
+    assert QApplication.focusWidget() is rotation and rotation.cells[1][2].hasFocus()
     qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_Home)
-    assert QApplication.focusWidget() is rotation.cells[0][0]
+    assert QApplication.focusWidget() is rotation and rotation.cells[0][0].hasFocus()
     qtbot.keyClick(QApplication.focusWidget(), Qt.Key.Key_End)
-    assert QApplication.focusWidget() is rotation.cells[2][2]
+    assert QApplication.focusWidget() is rotation and rotation.cells[2][2].hasFocus()
     assert window.state.lesson.angle == angle, "the arrows in a matrix turned the model"
     # The Tab stop is now the last entry visited, so Tab comes back where the reader was.
-    assert rotation.cells[2][2].focusPolicy() & Qt.FocusPolicy.TabFocus
-    assert not rotation.cells[0][0].focusPolicy() & Qt.FocusPolicy.TabFocus
+    assert rotation.focusPolicy() & Qt.FocusPolicy.TabFocus
+    assert rotation.current_cell() is rotation.cells[2][2]
+    assert spoken_entry(rotation.cells[2][2]) == rotation.cells[2][2].accessibleName()
 
 
 def menu_actions(menu, found):
@@ -323,9 +333,11 @@ def test_a_matrix_is_one_tab_stop_whose_arrows_move_between_named_entries(qtbot)
     view = MatrixView(2, 3, name="S")
     qtbot.addWidget(view)
     view.set_matrix(np.arange(6.0).reshape(2, 3) / 4)
-    stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
-    assert stops == [view.cells[0][0]]
+    # One widget, one stop, at the first entry.
+    assert view.focusPolicy() & Qt.FocusPolicy.TabFocus and not view.findChildren(QWidget)
+    assert view.current_cell() is view.cells[0][0]
     assert view.cells[1][2].accessibleName() == "S, row 2, column 3, 1.2500"
+    assert spoken_entry(view.cells[1][2]) == "S, row 2, column 3, 1.2500"
     assert view.accessibleName() == "S, 2 by 3 matrix"
 
 
@@ -375,7 +387,7 @@ def test_the_axis_point_and_the_orbit_point_are_set_by_keys_alone(state, qtbot):
     assert state.lesson.orbit_point is None
 
 
-def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(qtbot):
+def test_a_click_makes_an_entry_current_and_ctrl_c_copies_the_rows(qtbot):
     view = MatrixView(2, 2, name="S")
     qtbot.addWidget(view)
     view.set_matrix(np.array([[0.25, -1.0], [0.5, 2.0]]))
@@ -383,30 +395,14 @@ def test_a_matrix_entry_can_be_selected_once_the_pointer_comes_over_the_matrix(q
     view.activateWindow()
     qtbot.waitActive(view)
     cell = view.cells[1][0]
-    qtbot.mouseMove(view, QPoint(2, 2))
-    qtbot.mouseMove(cell, cell.rect().center())
-    qtbot.waitUntil(
-        lambda: cell.textInteractionFlags() == Qt.TextInteractionFlag.TextSelectableByMouse
-    )
-    qtbot.mouseDClick(cell, Qt.MouseButton.LeftButton, pos=cell.rect().center())
-    assert cell.selectedText() == "5000", "a double click selects the word under it"
-    # Selecting takes no Tab stop: the matrix is still one, at its current entry.
-    stops = [c for row in view.cells for c in row if c.focusPolicy() & Qt.FocusPolicy.TabFocus]
-    assert stops == [view.current_cell()]
-    assert view.current_cell() is cell, "the entry clicked takes the focus"
-
-
-def test_an_entry_takes_a_click_only_while_the_pointer_is_over_its_matrix(qtbot):
-    view = _shown_matrix(qtbot)
-    _move_pointer_off(view)
-    others = [view.cells[0][1], view.cells[1][0], view.cells[1][1]]
-    qtbot.waitUntil(lambda: not view._pointer_over)
-    assert all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others)
-    QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
-    qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.ClickFocus for c in others))
-    _move_pointer_off(view)
-    qtbot.waitUntil(lambda: all(c.focusPolicy() == Qt.FocusPolicy.NoFocus for c in others))
-    assert view.current_cell().focusPolicy() == Qt.FocusPolicy.StrongFocus
+    qtbot.mouseMove(view, cell.geometry().center())
+    qtbot.mouseClick(view, Qt.MouseButton.LeftButton, pos=cell.geometry().center())
+    assert view.hasFocus() and view.current_cell() is cell, "the entry clicked takes the focus"
+    assert spoken_entry(cell) == "S, row 2, column 1, 0.5000"
+    qtbot.keyClick(view, Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
+    assert QApplication.clipboard().text() == "0.2500\t−1.0000\n0.5000\t2.0000"
+    # The click takes no Tab stop of its own: the matrix is still one, at its current entry.
+    assert view.focusPolicy() == Qt.FocusPolicy.StrongFocus and not view.findChildren(QWidget)
 
 
 def _shown_matrix(qtbot):
@@ -417,12 +413,8 @@ def _shown_matrix(qtbot):
     return view
 
 
-def _move_pointer_off(view):
-    QCursor.setPos(view.mapToGlobal(QPoint(view.width() + 100, view.height() + 100)))
-
-
 class _PaintCounter(QObject):
-    """Adds each widget it watches to ``paints`` when it is painted."""
+    """Adds the region of each paint of the widget it watches to ``paints``."""
 
     def __init__(self, paints):
         super().__init__()
@@ -430,48 +422,30 @@ class _PaintCounter(QObject):
 
     def eventFilter(self, watched, event):  # noqa: N802 - Qt's name
         if event.type() == QEvent.Type.Paint:
-            self.paints.append(watched)
+            self.paints.append(event.region())
         return False
 
 
-def test_a_new_value_paints_an_entry_once(qtbot):
-    """A label that can take the focus is painted a second time a turn after its new text."""
+def test_a_new_value_paints_only_the_entries_that_changed_once(qtbot):
+    """The matrix is one widget: a new value repaints its entry's box, not the matrix."""
     view = _shown_matrix(qtbot)
-    # The pointer off the matrix, where an earlier test may have left it.
-    _move_pointer_off(view)
-    qtbot.waitUntil(lambda: not view._pointer_over)
+    view.set_matrix(np.zeros((2, 2)))
+    for _ in range(5):
+        QApplication.processEvents()
     paints = []
     counter = _PaintCounter(paints)
-    entry = view.cells[1][1]
-    entry.installEventFilter(counter)
+    view.installEventFilter(counter)
     for value in (0.25, 0.5):
         paints.clear()
-        view.set_matrix(np.full((2, 2), value))
+        view.set_matrix(np.array([[0.0, 0.0], [0.0, value]]))
         for _ in range(5):
             QApplication.processEvents()
-        assert paints == [entry], f"painted {len(paints)} times for one new value"
-
-
-def test_an_entry_that_can_take_the_focus_is_painted_once_for_a_new_value(qtbot):
-    """Such a label lays its text out at its paint, which asks for a second paint a turn later."""
-    view = _shown_matrix(qtbot)
-    paints = []
-    counter = _PaintCounter(paints)
-    current, other = view.current_cell(), view.cells[1][1]
-    for entry in (current, other):
-        entry.installEventFilter(counter)
-    # The Tab stop with the pointer off the matrix; then every entry, with it over.
-    _move_pointer_off(view)
-    qtbot.waitUntil(lambda: not view._pointer_over)
-    QCursor.setPos(view.mapToGlobal(QPoint(2, 2)))
-    qtbot.waitUntil(lambda: other.focusPolicy() == Qt.FocusPolicy.ClickFocus)
-    assert current.focusPolicy() == Qt.FocusPolicy.StrongFocus
-    for value in (0.25, 0.5, -0.75):
-        paints.clear()
-        view.set_matrix(np.full((2, 2), value))
-        for _ in range(5):
-            QApplication.processEvents()
-        assert sorted(map(id, paints)) == sorted(map(id, (current, other))), (
-            f"{paints.count(current)} and {paints.count(other)} paints for one new value"
-        )
-    assert current.text() == other.text() == number(-0.75, 4)
+        assert len(paints) == 1, f"painted {len(paints)} times for one new value"
+        painted = paints[0].boundingRect()
+        assert painted.contains(view.cells[1][1].geometry())
+        assert not painted.intersects(view.cells[0][0].geometry()), "an entry that kept its value"
+    paints.clear()
+    view.set_matrix(np.array([[0.0, 0.0], [0.0, 0.5]]))
+    for _ in range(5):
+        QApplication.processEvents()
+    assert paints == [], "the same values again paint nothing"

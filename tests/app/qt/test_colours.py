@@ -30,8 +30,8 @@ def test_printed_and_corrected_errata_differ_by_more_than_colour(qtbot, state):
     gram_schmidt = _plain(panel.gram_schmidt.text())
     assert "✗ printed v2′" in gram_schmidt and "✓ correct v2′" in gram_schmidt
     # The printed matrix's wrong entries are underlined as well as shaded.
-    wrong = panel.printed.cells[1][2].styleSheet()
-    assert "underline" in wrong and "underline" not in panel.printed.cells[0][0].styleSheet()
+    wrong = panel.printed.cells[1][2].shading()
+    assert "underline" in wrong and "underline" not in panel.printed.cells[0][0].shading()
     assert "red" not in panel.wrong_ghost.text()
 
 
@@ -66,8 +66,7 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
         errata = window.errata_panel.findChildren(ErratumView)
         assert all(CLASSIC.wrong_ink in view.printed_word.text() for view in errata)
         assert all(CLASSIC.right_ink in view.corrected_word.text() for view in errata)
-        header = window.frame_panel.frame.layout().itemAtPosition(0, 0).widget()
-        assert CLASSIC.frame[0] in header.text()
+        assert CLASSIC.frame[0] in window.frame_panel.frame.column_titles()[0]
         # An image exported from the window is in the colours the window shows.
         out = tmp_path / "classic.png"
         assert window.document.export_image(str(out), size=(320, 200))

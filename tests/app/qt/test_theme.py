@@ -22,7 +22,7 @@ def dark(qapp):
 def _shaded_cells(view):
     for row in view.cells:
         for cell in row:
-            style = cell.styleSheet()
+            style = cell.shading()
             if style:
                 background = re.search(r"background: (#[0-9a-f]{6})", style).group(1)
                 text = re.search(r"color: (#[0-9a-f]{6})", style).group(1)

@@ -365,9 +365,7 @@ def test_at_1024_by_768_the_matrices_keep_the_usual_room_at_brackets_and_between
 
     from app.qt.controls.matrix_view import MatrixView
 
-    usual_view = MatrixView(4, 4)
-    usual = usual_view.layout()
-    spacing, margin = usual.horizontalSpacing(), usual.contentsMargins().left()
+    spacing, margin = MatrixView(4, 4).room()
     # As a first launch on a 1024×768 screen lays the window out: the compact arrangement.
     window.layout_policy.arrange(True)
     window.resize(1024, 768)

@@ -308,14 +308,10 @@ def test_steps_panel_shades_what_the_step_changed(qtbot, state):
     panel = steps_panel(qtbot, state)
     state.set_axis((1, 2, 3), (0, 1, 1))
     state.set_step(2)
-    shaded = {
-        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
-    }
+    shaded = {(i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].shading()}
     assert shaded == {(1, 1), (1, 2), (2, 1), (2, 2)}, "Rx(α) is made of the Y–Z block"
     state.set_step(1)
-    shaded = {
-        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
-    }
+    shaded = {(i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].shading()}
     assert shaded == {(0, 3), (1, 3), (2, 3)}, "a translation is its last column"
 
 
@@ -329,7 +325,7 @@ def test_errata_panel_shows_the_printed_matrix_and_toggles_the_wrong_ghost(qtbot
     printed = fr.paper_formula_as_printed(state.axis.direction, 70.0, degrees=True)
     np.testing.assert_allclose(shown(panel.printed, 3, 3), printed, atol=5e-5)
     np.testing.assert_allclose(shown(panel.gram, 3, 3), printed.T @ printed, atol=5e-5)
-    wrong = {(i, j) for i in range(3) for j in range(3) if panel.printed.cells[i][j].styleSheet()}
+    wrong = {(i, j) for i in range(3) for j in range(3) if panel.printed.cells[i][j].shading()}
     assert wrong == {(1, 2), (2, 1)}
     assert "P is not a rotation" in panel.printed_checks.text()
     assert f"det P = {number(np.linalg.det(printed))}" in panel.printed_checks.text()
@@ -665,7 +661,7 @@ def _last_columns_inside(scroll, views):
             continue
         right = view.mapTo(port, view.rect().topRight()).x()
         last = view.cells[0][-1]
-        cell_right = last.mapTo(port, last.rect().topRight()).x()
+        cell_right = view.mapTo(port, last.geometry().topRight()).x()
         if right > port.width() or cell_right > port.width():
             outside.append((view.name, right, port.width()))
     return outside
