@@ -18,8 +18,6 @@ APP = Path(app.__file__).parent
 KNOWN_LONG = {
     ("qt/window.py", "MainWindow.__init__"),
     ("qt/window.py", "MainWindow._build_menus"),
-    ("qt/widgets/matrix_panel.py", "MatrixPanel.__init__"),
-    ("qt/widgets/steps_panel.py", "StepsPanel.__init__"),
 }
 
 

@@ -115,6 +115,19 @@ class MatrixPanel(QWidget):
         #: Whether the parts stand one under another (:meth:`set_stacked`).
         self.stacked = False
 
+        outer.addLayout(self._numbers())
+        outer.addWidget(self._symbols(), 1)
+        outer.addWidget(self._readouts())
+
+        #: The exact entries shown, or None for decimals: the folds refit when they change.
+        self._exact_shown: tuple[object, ...] | None = None
+        #: Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too;
+        #: 3: exact entries tight, (1+√3)/3; 4: each exact entry on two lines.
+        self.folds = WidthFolds(self, 4, self._fold)
+        self.updates = ShownUpdates(self, state, self._on_lesson_change)
+
+    def _numbers(self) -> QBoxLayout:
+        """R with its note and Exact values, and M: the live numbers."""
         # R above M, or side by side in presentation mode, where height is short.
         self.numbers = QBoxLayout(QBoxLayout.Direction.TopToBottom)
         rotation_block = QVBoxLayout()
@@ -150,6 +163,11 @@ class MatrixPanel(QWidget):
         # its size hint's height, which is too short once the note wraps at another width.
         rotation_block.addStretch(1)
         self.numbers.addLayout(rotation_block)
+        self.numbers.addLayout(self._matrix_block())
+        return self.numbers
+
+    def _matrix_block(self) -> QVBoxLayout:
+        """M and its heading."""
         matrix_block = QVBoxLayout()
         matrix_block.setSpacing(6)
         self.matrix_heading = heading(self.tr("M = (R  t; 0  1), t = u − R·u"))
@@ -157,9 +175,10 @@ class MatrixPanel(QWidget):
         self.matrix = MatrixView(4, 4, name=self.tr("M"))
         matrix_block.addWidget(self.matrix)
         matrix_block.addStretch(1)
-        self.numbers.addLayout(matrix_block)
-        outer.addLayout(self.numbers)
+        return matrix_block
 
+    def _symbols(self) -> QWidget:
+        """Formula (3) in symbols, and the values of c and θ it takes."""
         self.symbols_column = QWidget()
         symbols = QVBoxLayout(self.symbols_column)
         symbols.setContentsMargins(0, 0, 0, 0)
@@ -182,8 +201,11 @@ class MatrixPanel(QWidget):
         self.values.setTextFormat(Qt.TextFormat.RichText)
         symbols.addWidget(self.values)
         symbols.addStretch(1)
-        outer.addWidget(self.symbols_column, 1)
 
+        return self.symbols_column
+
+    def _readouts(self) -> QWidget:
+        """The quaternion, rotation vector, axis and angle, Euler angles, and Copy as."""
         self.readouts_column = QWidget()
         readouts = QVBoxLayout(self.readouts_column)
         readouts.setContentsMargins(0, 0, 0, 0)
@@ -222,14 +244,8 @@ class MatrixPanel(QWidget):
         copy_row.addStretch(1)
         readouts.addLayout(copy_row)
         readouts.addStretch(1)
-        outer.addWidget(self.readouts_column)
 
-        #: The exact entries shown, or None for decimals: the folds refit when they change.
-        self._exact_shown: tuple[object, ...] | None = None
-        #: Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too;
-        #: 3: exact entries tight, (1+√3)/3; 4: each exact entry on two lines.
-        self.folds = WidthFolds(self, 4, self._fold)
-        self.updates = ShownUpdates(self, state, self._on_lesson_change)
+        return self.readouts_column
 
     @property
     def two_line_symbols(self) -> bool:

@@ -118,7 +118,33 @@ class StepsPanel(QWidget):
         self.state = state
         self.player = player
         layout = QVBoxLayout(self)
+        layout.addWidget(self._method_row())
+        self.list = QListWidget()
+        self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
+        self.list.currentRowChanged.connect(self._on_row_chosen)
+        accessible.name(
+            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
+        )
+        layout.addWidget(self.list)
+        layout.addWidget(self._buttons(player))
+        self._add_texts(layout)
+        self._add_matrices(layout)
+        #: Presentation mode's: the current step and its matrices only.
+        self.compact = False
+        layout.addStretch(1)
+        #: Exact steps found, by (method, point, direction, angle): sympy takes milliseconds each.
+        self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
 
+        self._listed: tuple[object, ...] = ()
+        #: The exact entries shown, or None for decimals: the folds refit when they change.
+        self._exact_shown: tuple[object, ...] | None = None
+        #: Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.
+        self.folds = WidthFolds(self, 2, self._fold)
+        player.playing_changed.connect(self._on_playing_changed)
+        self.updates = ShownUpdates(self, state, self._on_lesson_change)
+
+    def _method_row(self) -> QWidget:
+        """The choice of derivation: the composite or the change of frame."""
         self.method_row = QWidget()
         method_row = QHBoxLayout(self.method_row)
         method_row.setContentsMargins(0, 0, 0, 0)
@@ -131,16 +157,10 @@ class StepsPanel(QWidget):
         )
         method_row.addWidget(cut_titles(self.method), 1)
         accessible.name(self.method, self.tr("Derivation"))
-        layout.addWidget(self.method_row)
+        return self.method_row
 
-        self.list = QListWidget()
-        self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
-        self.list.currentRowChanged.connect(self._on_row_chosen)
-        accessible.name(
-            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
-        )
-        layout.addWidget(self.list)
-
+    def _buttons(self, player: StepPlayer) -> QWidget:
+        """Previous, Next and Play through, which ask the player."""
         self.buttons = QWidget()
         buttons = QHBoxLayout(self.buttons)
         buttons.setContentsMargins(0, 0, 0, 0)
@@ -160,8 +180,10 @@ class StepsPanel(QWidget):
         ):
             accessible.name(button, button_name, button.toolTip())
             buttons.addWidget(button)
-        layout.addWidget(self.buttons)
+        return self.buttons
 
+    def _add_texts(self, layout: QVBoxLayout) -> None:
+        """The step's title, its explanation and its formula."""
         # Its text changes at each redraw while the angle or a step plays.
         self.title = WrappedLabel()
         self.title.setTextFormat(Qt.TextFormat.RichText)
@@ -176,6 +198,8 @@ class StepsPanel(QWidget):
         self.formula = FormulaLabel(scale=1.4)
         layout.addWidget(self.formula)
 
+    def _add_matrices(self, layout: QVBoxLayout) -> None:
+        """The step's matrix and the product, the check, and Exact values with its note."""
         self.step_heading = heading("")
         layout.addWidget(self.step_heading)
         self.step_matrix = MatrixView(4, 4, name="S1")
@@ -201,19 +225,6 @@ class StepsPanel(QWidget):
         self.exact_note.setWordWrap(True)
         self.exact_note.hide()
         layout.addWidget(self.exact_note)
-        #: Presentation mode's: the current step and its matrices only.
-        self.compact = False
-        layout.addStretch(1)
-        #: Exact steps found, by (point, direction, angle): sympy takes milliseconds each.
-        self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
-
-        self._listed: tuple[object, ...] = ()
-        #: The exact entries shown, or None for decimals: the folds refit when they change.
-        self._exact_shown: tuple[object, ...] | None = None
-        #: Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.
-        self.folds = WidthFolds(self, 2, self._fold)
-        player.playing_changed.connect(self._on_playing_changed)
-        self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     def set_compact(self, compact: bool) -> None:
         """Only the current step and its matrices, as in presentation mode, or everything."""
