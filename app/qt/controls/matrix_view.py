@@ -77,6 +77,10 @@ class MatrixCell:
         """The width of the entry's column."""
         return self.geometry().width()
 
+    def font(self) -> QFont:
+        """The entry's type: the matrix's, larger in presentation mode."""
+        return self.view.font()
+
     def shading(self) -> str:
         """How the entry is marked, as CSS: background, text colour and underline; or ""."""
         return self.view.shading_at(self.row, self.column)
