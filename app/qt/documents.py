@@ -23,7 +23,7 @@ from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
 from app.qt import file_dialogs
 from app.qt.colours import Colours
-from app.qt.controls.common import plain_message
+from app.qt.controls.messages import plain_message
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
 from app.qt.state import RotationState

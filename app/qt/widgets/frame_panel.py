@@ -7,13 +7,15 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 import freerot as fr
 from app.core.lesson import Lesson
 from app.core.sections import frame_coordinates
 from app.qt.colours import Colours
-from app.qt.controls.common import MatrixView, heading, in_eps, number, vector
+from app.qt.controls.labels import heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import in_eps, number, vector
 from app.qt.controls.point_in_frame import PointInFrame
 from app.qt.controls.probe_row import default_point
 from app.qt.controls.updates import ShownUpdates
@@ -83,13 +85,7 @@ class FramePanel(QWidget):
         )
 
     def _on_colours_change(self, *_: object) -> None:
-        grid = self.frame.layout()
-        assert isinstance(grid, QGridLayout)
-        for column, title in enumerate(self._titles()):
-            item = grid.itemAtPosition(0, column)
-            header = item.widget() if item is not None else None
-            if isinstance(header, QLabel):
-                header.setText(title)
+        self.frame.set_column_titles(self._titles())
 
     def _on_lesson_change(self, lesson: Lesson) -> None:
         construction = fr.frame_construction(lesson.axis.direction)
@@ -128,7 +124,8 @@ class FramePanel(QWidget):
             "<br>".join(
                 (
                     f"AᵀA = I: max |AᵀA − I| = {in_eps(orthogonality)}",
-                    f"det A = {determinant:.12f}: |det A − 1| = {in_eps(abs(determinant - 1.0))}",
+                    f"det A = {number(determinant, 12)}: "
+                    f"|det A − 1| = {in_eps(abs(determinant - 1.0))}",
                     tr_args(
                         self.tr("A·Rz(θ)·Aᵀ = formula (3): max difference %1"),
                         in_eps(difference),
