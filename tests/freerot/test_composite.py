@@ -3,6 +3,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import freerot as fr
 from freerot import _fast
@@ -132,3 +134,73 @@ def test_axes_near_a_world_axis_agree_on_every_path(direction, backend):
                     np.tile(direction, (count, 1)), np.full(count, angle)
                 )
                 assert np.abs(batch - reference[:3, :3]).max() <= 4 * EPS
+
+
+# As c turns towards ±X, √(c2² + c3²) vanishes and α = atan(c2 / c3) is a ratio of
+# two vanishing numbers: the gimbal of the composite itself.
+TOWARDS_X = [
+    (1.0, 1e-12, 0.0),
+    (1.0, 0.0, 1e-300),
+    (1.0, 0.0, 0.0),
+    (-1.0, 0.0, 0.0),
+    (1.0, 1e-6, 1e-6),
+    (1.0, -1e-9, 3e-9),
+    (1.0, 1e-100, -1e-100),
+    (-1.0, 1e-200, 0.0),
+    (1.0, 5e-324, 0.0),
+    (1.0, 1e-170, 1e-170),
+]
+
+
+def _within_8_eps(product, reference):
+    """Each entry within 8 ε, relative to the entry where it is larger than 1."""
+    tolerance = 8 * EPS * np.maximum(1.0, np.abs(reference))
+    return bool(np.all(np.abs(product - reference) <= tolerance))
+
+
+def _seven_steps_match_formula_3(direction, angle):
+    """α finite and the 7 steps' product equal to formula (3), through O and off it."""
+    for point in ((0.0, 0.0, 0.0), (1.0, -2.0, 3.0)):
+        axis = fr.Axis(point, direction)
+        angles = fr.composite_angles(axis.direction)
+        assert math.isfinite(angles.alpha) and math.isfinite(angles.beta)
+        decomposition = fr.decompose(axis, angle)
+        assert all(np.isfinite(step.matrix).all() for step in decomposition.steps)
+        assert math.isfinite(decomposition.steps[1].angle)
+        product = decomposition.matrix
+        assert _within_8_eps(product[:3, :3], fr.matrix_from_axis_angle(direction, angle))
+        assert _within_8_eps(product, fr.transform_about_axis(axis, angle))
+
+
+@pytest.mark.parametrize("direction", TOWARDS_X)
+@pytest.mark.parametrize("angle", [0.7, -2.5, math.pi, 1e-9])
+def test_composite_stays_formula_3_as_c_turns_to_x(direction, angle):
+    _seven_steps_match_formula_3(direction, angle)
+
+
+def test_alpha_jumps_with_the_direction_of_c2_c3_not_its_size():
+    # Three axes within 1e-12 of X: α is whatever angle (c2, c3) makes, and on X itself 0.
+    alphas = {
+        direction: math.degrees(fr.composite_angles(fr.Axis((0, 0, 0), direction).direction).alpha)
+        for direction in [(1, 1e-12, 0), (1, 0, 1e-12), (1, 1e-12, 1e-12), (1, 0, 0)]
+    }
+    assert alphas == {
+        (1, 1e-12, 0): 90.0,
+        (1, 0, 1e-12): 0.0,
+        (1, 1e-12, 1e-12): pytest.approx(45.0, abs=1e-12),
+        (1, 0, 0): 0.0,
+    }
+    step = fr.decompose(fr.Axis((0, 0, 0), (1, 0, 0)), 0.5).steps[1]
+    assert step.degenerate and "undefined" in step.explanation
+
+
+@given(
+    sign=st.sampled_from([-1.0, 1.0]),
+    size=st.floats(0.0, 1e-6),
+    turn=st.floats(-math.pi, math.pi),
+    angle=st.floats(-math.pi, math.pi),
+)
+@settings(max_examples=60, deadline=None)
+def test_composite_stays_formula_3_anywhere_near_x(sign, size, turn, angle):
+    # c2 and c3 of every size below 1e-6, in every direction about X.
+    _seven_steps_match_formula_3((sign, size * math.cos(turn), size * math.sin(turn)), angle)
