@@ -6,6 +6,7 @@ move its points in place as the angle plays, without new meshes.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -22,6 +23,11 @@ FloatArray = NDArray[np.float64]
 ARC_POINTS = 65
 #: Below this sweep, in radians, an arc is not drawn: there is no angle to see.
 SMALLEST_SWEEP = 1e-6
+#: Below this :func:`x_axis_nearness` (the axis within 1e-6 rad, 0.00006°, of ±X) the
+#: Steps panel explains that α is undefined there: c2 and c3 are then 0.0000 in the
+#: panels' four decimals, so α swings by whole degrees for changes of c that
+#: neither the numbers nor the scene show.
+GIMBAL_NEARNESS = 1e-6
 
 
 @dataclass(frozen=True)
@@ -88,6 +94,52 @@ def arc(
         np.cos(angles)[:, None] * start + np.sin(angles)[:, None] * side
     )
     return points
+
+
+def shadow_direction(direction: FloatArray) -> FloatArray:
+    """The unit vector along c's shadow (0, c2, c3) on the YZ plane, where α's arc begins.
+
+    Taken from α's own cosine and sine rather than by dividing the shadow by its
+    length: near ±X that length is as small as 1e-300, squares to zero, or is
+    subnormal with a few bits, and (0, c2, c3)/|…| would be NaN or not of unit
+    length. On ±X itself, where there is no shadow, it is +Z, where α = 0 leaves it.
+
+    Parameters
+    ----------
+    direction : ndarray, shape (3,)
+        The unit axis direction c.
+
+    Returns
+    -------
+    start : ndarray, shape (3,)
+        Of unit length within rounding, in the YZ plane.
+    """
+    angles = fr.composite_angles(direction)
+    # cos α = |c3|/d and sin α = sgn(c3)·c2/d, so (c2, c3)/d = sgn(c3)·(sin α, cos α).
+    sign = -1.0 if direction[2] < 0.0 else 1.0
+    return np.array([0.0, sign * angles.sin_alpha, sign * angles.cos_alpha])
+
+
+def x_axis_nearness(direction: tuple[float, float, float] | FloatArray) -> float:
+    """√(c2² + c3²)/|c|: the sine of the angle between the axis and the X axis.
+
+    α = atan(c2 / c3) is the ratio of these two vanishing numbers as the axis
+    turns to ±X (the composite's own gimbal): below :data:`GIMBAL_NEARNESS` the
+    panel says so.
+
+    Parameters
+    ----------
+    direction : sequence of 3 float
+        c, of any nonzero length (as typed).
+
+    Returns
+    -------
+    nearness : float
+        In [0, 1]: 0 on ±X, 1 in the YZ plane.
+    """
+    c1, c2, c3 = (float(value) for value in direction)
+    # math.hypot scales: no overflow at 1e300 and no underflow at 1e-300.
+    return math.hypot(c2, c3) / math.hypot(c1, c2, c3)
 
 
 def _degrees(radians: float) -> str:
@@ -168,19 +220,18 @@ def angle_marks(lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
     if lesson.method == "composite":
         alpha_step, beta_step = decomposition.steps[1], decomposition.steps[2]
     # α turns c's shadow on the YZ plane about X; β turns the result about Y.
-    shadow = np.array([0.0, c[1], c[2]])
-    length = float(np.linalg.norm(shadow))
+    has_shadow = bool(c[1] != 0.0 or c[2] != 0.0)
     alpha = float(alpha_step.angle or 0.0) if alpha_step is not None else 0.0
     marks["alpha"] = _mark(
         "alpha",
         "α",
         origin,
         x_axis,
-        shadow / length if length > 0 else np.array([0.0, 0.0, 1.0]),
+        shadow_direction(c),
         alpha * (lesson.fraction if lesson.step == 2 else 1.0),
         size,
         alpha,
-        alpha_step is not None and lesson.step == 2 and length > 0,
+        alpha_step is not None and lesson.step == 2 and has_shadow,
     )
     in_xz = decomposition.steps[1].matrix[:3, :3] @ c if alpha_step is not None else c
     beta = float(beta_step.angle or 0.0) if beta_step is not None else 0.0
