@@ -23,11 +23,11 @@ FloatArray = NDArray[np.float64]
 ARC_POINTS = 65
 #: Below this sweep, in radians, an arc is not drawn: there is no angle to see.
 SMALLEST_SWEEP = 1e-6
-#: Below this :func:`x_axis_nearness` (the axis within 1e-6 rad, 0.00006°, of ±X) the
-#: Steps panel explains that α is undefined there: c2 and c3 are then 0.0000 in the
-#: panels' four decimals, so α swings by whole degrees for changes of c that
-#: neither the numbers nor the scene show.
-GIMBAL_NEARNESS = 1e-6
+#: Below this :func:`x_axis_nearness` (the axis within 0.57° of ±X) the Steps panel
+#: explains that α is undefined at X. There, one unit of the panels' fourth decimal
+#: in c2 or c3 turns α by more than 0.57° (dα ≈ dc/√(c2² + c3²)), and by whole
+#: degrees nearer X, while R moves by no more than that unit.
+GIMBAL_NEARNESS = 0.01
 
 
 @dataclass(frozen=True)

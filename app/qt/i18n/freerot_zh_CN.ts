@@ -1597,6 +1597,11 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepsPanel</name>
     <message>
+        <location filename="../widgets/steps_panel.py" line="392"/>
+        <source>&lt;b&gt;α is undefined at the X axis.&lt;/b&gt; Here √(c₂² + c₃²) is only %1 of |c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for (1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 is the identity. R stays smooth: formula (3) needs only c and θ, and the 7 steps give the same M whatever α is.</source>
+        <translation>&lt;b&gt;在 X 轴上 α 没有定义。&lt;/b&gt;这里 √(c₂² + c₃²) 只有 |c| 的 %1。α = atan(c₂ / c₃) 是很小的 (c₂, c₃) 绕 X 轴的方向，所以 c 转向 X 轴时 α 会跳变：c = (1, 10⁻¹², 0) 时为 90°，(1, 0, 10⁻¹²) 时为 0°；此处 α = %2°。在 X 轴上 freerot 取 α = 0，第 2 步就是单位变换。R 仍然是平滑的：公式 (3) 只用到 c 和 θ，无论 α 取什么，7 个步骤都得到同一个 M。</translation>
+    </message>
+    <message>
         <location filename="../widgets/steps_panel.py" line="180"/>
         <source>Exact values (√3/2, 1/3)</source>
         <translation>精确值（√3/2、1/3）</translation>

@@ -21,6 +21,7 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import palette
+from app.core.angles import GIMBAL_NEARNESS, x_axis_nearness
 from app.core.exact import ExactEntry, ExactMatrices, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
@@ -197,6 +198,13 @@ class StepsPanel(QWidget):
         layout.addWidget(self.explanation)
         self.formula = FormulaLabel(scale=1.4)
         layout.addWidget(self.formula)
+        #: Why α jumps near ±X; shown only there, for the composite.
+        self.gimbal_note = QLabel()
+        self.gimbal_note.setWordWrap(True)
+        self.gimbal_note.setTextFormat(Qt.TextFormat.RichText)
+        self.gimbal_note.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.gimbal_note.hide()
+        layout.addWidget(self.gimbal_note)
 
     def _add_matrices(self, layout: QVBoxLayout) -> None:
         """The step's matrix and the product, the check, and Exact values with its note."""
@@ -308,6 +316,7 @@ class StepsPanel(QWidget):
         self.previous_button.setEnabled(lesson.step > 0)
         self.next_button.setEnabled(lesson.step < count or lesson.fraction < 1.0)
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
+        self._show_gimbal(lesson, decomposition)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
             self._show_exact(lesson, decomposition)
@@ -363,6 +372,34 @@ class StepsPanel(QWidget):
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
         self._show_exact(lesson, decomposition)
+
+    def _show_gimbal(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
+        """Say why α is undefined, and what is taken, while the axis is near ±X.
+
+        Near X, α = atan(c2 / c3) is the direction of (c2, c3) about X however
+        small that pair is, and swings by degrees for a change of c in the panels'
+        last decimal; R, from c and θ alone, does not.
+        """
+        nearness = x_axis_nearness(lesson.direction)
+        shown = lesson.method == "composite" and nearness < GIMBAL_NEARNESS
+        self.gimbal_note.setVisible(shown)
+        if not shown:
+            return
+        alpha = decomposition.steps[1].angle or 0.0
+        self.gimbal_note.setText(
+            tr_args(
+                self.tr(
+                    "<b>α is undefined at the X axis.</b> Here √(c₂² + c₃²) is only %1 of "
+                    "|c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so "
+                    "it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for "
+                    "(1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 "
+                    "is the identity. R stays smooth: formula (3) needs only c and θ, and the "
+                    "7 steps give the same M whatever α is."
+                ),
+                number(nearness, significant=2),
+                number(math.degrees(alpha), 2),
+            )
+        )
 
     def _show_exact(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
         """The step's and the product's entries exactly, where asked for and they have them."""
