@@ -166,7 +166,8 @@ def _seven_steps_match_formula_3(direction, angle):
         assert math.isfinite(angles.alpha) and math.isfinite(angles.beta)
         decomposition = fr.decompose(axis, angle)
         assert all(np.isfinite(step.matrix).all() for step in decomposition.steps)
-        assert math.isfinite(decomposition.steps[1].angle)
+        alpha = decomposition.steps[1].angle
+        assert alpha is not None and math.isfinite(alpha)
         product = decomposition.matrix
         assert _within_8_eps(product[:3, :3], fr.matrix_from_axis_angle(direction, angle))
         assert _within_8_eps(product, fr.transform_about_axis(axis, angle))
