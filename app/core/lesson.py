@@ -103,6 +103,9 @@ class Lesson:
         How many of its steps have been applied; 0 shows the rotation whole.
     fraction : float
         How far step ``step`` has run, in [0, 1]: below 1 while it is animated.
+    swapped : int
+        k when steps k and k + 1 of the derivation act in each other's place,
+        to see that order matters; 0 for the paper's order.
     orbit_point : tuple of 3 float or None
         The point whose orbit is drawn; None for the model's point farthest
         from the axis.
@@ -127,6 +130,7 @@ class Lesson:
     method: str = "composite"
     step: int = 0
     fraction: float = 1.0
+    swapped: int = 0
     orbit_point: Vector | None = None
     view: ViewOptions = field(default_factory=ViewOptions)
     title: str = "Untitled lesson"
@@ -152,7 +156,9 @@ class Lesson:
             "axis": {"point": list(self.point), "direction": list(self.direction)},
             "angle_degrees": self.angle,
             "model": self.model,
-            "derivation": {"method": self.method, "step": self.step, "fraction": self.fraction},
+            "derivation": {"method": self.method, "step": self.step, "fraction": self.fraction}
+            # Only a lesson with swapped steps says so: others are written as before.
+            | ({"swapped": self.swapped} if self.swapped else {}),
             "orbit_point": None if self.orbit_point is None else list(self.orbit_point),
             "view": dataclasses.asdict(self.view),
             "camera": None
@@ -212,6 +218,7 @@ class Lesson:
         if not 0 <= step <= steps:
             raise LessonError(f"derivation.step: expected 0 to {steps}, got {_shown(step)}")
         fraction = _number(derivation.get("fraction", 1.0), "derivation.fraction", 0.0, 1.0)
+        swapped = _swapped(derivation.get("swapped", 0), steps)
         direction = _vector(axis.get("direction"), "axis.direction", COORDINATE_LIMIT)
         if direction == (0.0, 0.0, 0.0):
             raise LessonError("axis.direction: expected a nonzero vector, got [0, 0, 0]")
@@ -223,6 +230,7 @@ class Lesson:
             method=method,
             step=step,
             fraction=fraction,
+            swapped=swapped,
             orbit_point=None if orbit is None else _vector(orbit, "orbit_point", COORDINATE_LIMIT),
             view=ViewOptions(
                 **{
@@ -258,7 +266,18 @@ _TOP_KEYS = (
     "probe_point",
 )
 _AXIS_KEYS = ("point", "direction")
-_DERIVATION_KEYS = ("method", "step", "fraction")
+_DERIVATION_KEYS = ("method", "step", "fraction", "swapped")
+
+
+def _swapped(value: Any, steps: int) -> int:
+    """``derivation.swapped``: 0, or a step from 1 to ``steps`` − 1 that has a next to swap with."""
+    if type(value) is not int or not 0 <= value < steps:
+        raise LessonError(
+            f"derivation.swapped: expected 0 or a step from 1 to {steps - 1}, got {_shown(value)}"
+        )
+    return value
+
+
 _VIEW_KEYS = tuple(_VIEW_DEFAULTS)
 _CAMERA_KEYS = ("position", "focal_point", "view_up")
 

@@ -140,7 +140,20 @@ class RotationState(QObject):
         """Choose the derivation shown step by step; the step goes back to 0."""
         if method not in fr.DECOMPOSITIONS:
             raise ValueError(f"method: expected one of {fr.DECOMPOSITIONS}, got {method!r}")
-        self._store(self._lesson.replace(method=method, step=0, fraction=1.0))
+        self._store(self._lesson.replace(method=method, step=0, fraction=1.0, swapped=0))
+
+    def set_swapped(self, first: int) -> None:
+        """Let steps ``first`` and ``first + 1`` act in each other's place; 0 for the paper's order.
+
+        Raises
+        ------
+        ValueError
+            For a step that has no next one in the lesson's derivation.
+        """
+        count = fr.STEP_COUNTS[self._lesson.method]
+        if isinstance(first, bool) or not isinstance(first, int) or not 0 <= first < count:
+            raise ValueError(f"swapped: expected 0 or a step from 1 to {count - 1}, got {first!r}")
+        self._store(self._lesson.replace(swapped=first))
 
     def set_step(self, step: int, fraction: float = 1.0) -> None:
         """Show the scene after ``step`` steps of the derivation; 0 is the whole rotation.

@@ -28,6 +28,11 @@ KINDS: tuple[tuple[str, tuple[str, ...], object], ...] = (
     ("model", ("model",), QT_TRANSLATE_NOOP("LessonHistory", "change of the model")),
     ("method", ("method",), QT_TRANSLATE_NOOP("LessonHistory", "change of the derivation")),
     ("step", ("step", "fraction"), QT_TRANSLATE_NOOP("LessonHistory", "change of the step")),
+    (
+        "order",
+        ("swapped",),
+        QT_TRANSLATE_NOOP("LessonHistory", "change of the order of the steps"),
+    ),
     ("orbit", ("orbit_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the orbit point")),
     ("probe", ("probe_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the point p")),
     ("view", ("view",), QT_TRANSLATE_NOOP("LessonHistory", "change of what the scene shows")),
@@ -50,8 +55,10 @@ def change_kind(before: Lesson, after: Lesson) -> str | None:
     ]
     if not kinds:
         return None
-    # Choosing a model forgets its orbit point and p; a derivation restarts at step 0.
-    for main, implied in (("model", "orbit"), ("model", "probe"), ("method", "step")):
+    # Choosing a model forgets its orbit point and p; a derivation restarts at step 0,
+    # in the paper's order.
+    implications = (("model", "orbit"), ("model", "probe"), ("method", "step"), ("method", "order"))
+    for main, implied in implications:
         if main in kinds and implied in kinds:
             kinds.remove(implied)
     return kinds[0] if len(kinds) == 1 else "lesson"

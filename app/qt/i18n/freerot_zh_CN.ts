@@ -637,6 +637,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>更改步骤</translation>
     </message>
     <message>
+        <location filename="../undo.py" line="34"/>
+        <source>change of the order of the steps</source>
+        <translation>更改步骤的顺序</translation>
+    </message>
+    <message>
         <location filename="../undo.py" line="31"/>
         <source>change of the orbit point</source>
         <translation>更改轨迹点</translation>

@@ -192,3 +192,31 @@ def test_a_model_file_whose_name_is_not_utf8_is_saved_and_opened_again(tmp_path)
     assert load_lesson(tmp_path / "lesson.json") == lesson
     with pytest.raises(LessonError, match="title: expected text that can be saved"):
         save_lesson(lesson.replace(title="bad \udce9 title"), tmp_path / "lesson.json")
+
+
+def test_swapped_steps_round_trip_and_a_lesson_in_order_is_written_as_before(tmp_path):
+    path = tmp_path / "swapped.freerot"
+    save_lesson(Lesson(swapped=3), path)
+    assert load_lesson(path) == Lesson(swapped=3)
+    assert json.loads(path.read_text())["derivation"]["swapped"] == 3
+    assert "swapped" not in Lesson().to_dict()["derivation"]
+    assert Lesson.from_dict(Lesson().to_dict()).swapped == 0
+
+
+@pytest.mark.parametrize(
+    ("method", "swapped", "expected"),
+    [
+        ("composite", 7, "1 to 6, got 7"),
+        ("frame", 5, "1 to 4, got 5"),
+        ("composite", -1, "got -1"),
+        ("composite", 2.0, "got 2.0"),
+        ("composite", True, "got True"),
+        ("composite", "2", "got '2'"),
+    ],
+)
+def test_a_swap_with_no_next_step_is_refused_naming_the_field(method, swapped, expected):
+    data = Lesson(method=method).to_dict()
+    data["derivation"]["swapped"] = swapped
+    with pytest.raises(LessonError, match=r"derivation\.swapped: expected 0 or a step from") as e:
+        Lesson.from_dict(data)
+    assert expected in str(e.value)

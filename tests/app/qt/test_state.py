@@ -136,3 +136,21 @@ def test_every_lesson_the_state_can_hold_survives_save_and_load_unchanged(
             continue
         save_lesson(state.lesson, path)
         assert load_lesson(path) == state.lesson
+
+
+def test_steps_swap_and_a_new_derivation_puts_them_back_in_order():
+    state = RotationState(Lesson())
+    seen = []
+    state.changed.connect(seen.append)
+    state.set_swapped(6)
+    assert state.lesson.swapped == 6 and len(seen) == 1
+    for bad in (7, -1, True, 2.5):
+        with pytest.raises(ValueError, match="swapped: expected 0 or a step from 1 to 6"):
+            state.set_swapped(bad)
+    assert state.lesson.swapped == 6
+    state.set_method("frame")
+    assert state.lesson.swapped == 0
+    with pytest.raises(ValueError, match="from 1 to 4, got 5"):
+        state.set_swapped(5)
+    state.set_swapped(0)
+    assert len(seen) == 2

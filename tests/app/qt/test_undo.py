@@ -160,3 +160,18 @@ def test_a_probe_point_that_no_lesson_could_save_is_refused(state, point):
     with pytest.raises(ValueError, match="probe point: expected three finite numbers"):
         state.set_probe_point(point)
     assert state.lesson.probe_point is None
+
+
+def test_a_swap_of_steps_is_undone_and_redone(state, history, clock):
+    state.set_swapped(2)
+    assert history.stack.count() == 1
+    assert "order of the steps" in history.stack.undoText()
+    history.stack.undo()
+    assert state.lesson.swapped == 0
+    history.stack.redo()
+    assert state.lesson.swapped == 2
+    clock.now += 10
+    state.set_method("frame")
+    assert change_kind(Lesson(swapped=2), Lesson(method="frame")) == "method"
+    history.stack.undo()
+    assert state.lesson.swapped == 2 and state.lesson.method == "composite"
