@@ -7,7 +7,7 @@
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
-        [--tabs N] [--exact]
+        [--tabs N] [--exact] [--swap K]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
@@ -66,6 +66,7 @@ def main() -> None:
     parser.add_argument("--first-launch", action="store_true")
     parser.add_argument("--tabs", type=int, default=0, help="press Tab this many times")
     parser.add_argument("--exact", action="store_true", help="tick Exact values in the panels")
+    parser.add_argument("--swap", type=int, default=0, help="swap this step with the next")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -87,6 +88,8 @@ def main() -> None:
         window.resize(width, height)
     window.show()
     state.set_step(args.step)
+    if args.swap:
+        state.set_swapped(args.swap)
     if args.wrong_ghost:
         state.set_view(wrong_ghost=True)
     window.docks[args.tab].raise_()

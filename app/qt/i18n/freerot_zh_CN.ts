@@ -1602,6 +1602,31 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepsPanel</name>
     <message>
+        <location filename="../widgets/steps_panel.py" line="202"/>
+        <source>⇅ Back to the paper's order</source>
+        <translation>⇅ 恢复论文中的顺序</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="204"/>
+        <source>Steps %1 and %2 are swapped: put them back</source>
+        <translation>第 %1 步和第 %2 步已交换：把它们换回来</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="210"/>
+        <source>⇅ Swap with next</source>
+        <translation>⇅ 与下一步交换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="214"/>
+        <source>Let step %1 act after step %2, to see where the model ends up</source>
+        <translation>让第 %1 步在第 %2 步之后作用，看看模型最后落在哪里</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="219"/>
+        <source>Choose a step with a next one to swap it with</source>
+        <translation>请选择一个后面还有下一步的步骤来交换</translation>
+    </message>
+    <message>
         <location filename="../widgets/steps_panel.py" line="392"/>
         <source>&lt;b&gt;α is undefined at the X axis.&lt;/b&gt; Here √(c₂² + c₃²) is only %1 of |c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for (1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 is the identity. R stays smooth: formula (3) needs only c and θ, and the 7 steps give the same M whatever α is.</source>
         <translation>&lt;b&gt;在 X 轴上 α 没有定义。&lt;/b&gt;这里 √(c₂² + c₃²) 只有 |c| 的 %1。α = atan(c₂ / c₃) 是很小的 (c₂, c₃) 绕 X 轴的方向，所以 c 转向 X 轴时 α 会跳变：c = (1, 10⁻¹², 0) 时为 90°，(1, 0, 10⁻¹²) 时为 0°；此处 α = %2°。在 X 轴上 freerot 取 α = 0，第 2 步就是单位变换。R 仍然是平滑的：公式 (3) 只用到 c 和 θ，无论 α 取什么，7 个步骤都得到同一个 M。</translation>
@@ -2373,6 +2398,82 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../texts.py" line="189"/>
         <source>Z was chosen: of the world axes it is the most nearly perpendicular to c (|c3| = %1 is the smallest component)</source>
         <translation>选取 Z：在世界坐标轴中它最接近垂直于 c（|c3| = %1 是最小的分量）</translation>
+    </message>
+</context>
+<context>
+    <name>StepSwap</name>
+    <message>
+        <location filename="../controls/step_swap.py" line="22"/>
+        <source>one of them is the identity for this axis, and commutes with any step</source>
+        <translation>其中一步对这条轴是单位变换，与任何一步都可交换</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="25"/>
+        <source>both are translations, which commute</source>
+        <translation>两步都是平移，平移可以交换</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="26"/>
+        <source>the translation runs along the turn's own axis (u lies on it), so the turn leaves it be</source>
+        <translation>平移沿着这次转动自身的轴（u 在这条轴上），转动不改变它</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="30"/>
+        <source>both turn about the same line through O</source>
+        <translation>两步都绕过 O 的同一条直线转动</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="31"/>
+        <source>both are half turns about perpendicular lines through O, which commute</source>
+        <translation>两步都是绕过 O 的两条互相垂直直线的半周转动，这样的半周转动可以交换</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="42"/>
+        <source>&lt;b&gt;Still the rotation&lt;/b&gt; by θ about the axis: steps %1 and %2 commute here, because %3.</source>
+        <translation>&lt;b&gt;仍然是&lt;/b&gt;绕旋转轴转 θ 的旋转：第 %1 步和第 %2 步在这里可以交换，因为%3。</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="52"/>
+        <source>&lt;b&gt;Not the rotation by θ about the axis&lt;/b&gt;: with step %2 acting before step %1, the steps make %3. S&lt;sub&gt;%1&lt;/sub&gt;·S&lt;sub&gt;%2&lt;/sub&gt; ≠ S&lt;sub&gt;%2&lt;/sub&gt;·S&lt;sub&gt;%1&lt;/sub&gt;: order matters.</source>
+        <translation>&lt;b&gt;不再是绕旋转轴转 θ 的旋转&lt;/b&gt;：第 %2 步先于第 %1 步作用时，这些步骤得到的是%3。S&lt;sub&gt;%1&lt;/sub&gt;·S&lt;sub&gt;%2&lt;/sub&gt; ≠ S&lt;sub&gt;%2&lt;/sub&gt;·S&lt;sub&gt;%1&lt;/sub&gt;：顺序很重要。</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="70"/>
+        <source>a turn about the axis, but by %1° instead of θ = %2°</source>
+        <translation>绕旋转轴的转动，但转了 %1° 而不是 θ = %2°</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="78"/>
+        <source>a turn by %1° about another line, through %2 along %3</source>
+        <translation>绕另一条直线（经过 %2，方向 %3）转 %1°</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="87"/>
+        <source>a screw: a turn by %1° about the line through %2 along %3 and a slide of %4</source>
+        <translation>螺旋运动：绕经过 %2、方向 %3 的直线转 %1°，并沿它滑动 %4</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="98"/>
+        <source>a translation by %1, with no turn</source>
+        <translation>平移 %1，没有转动</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="102"/>
+        <source>no motion at all</source>
+        <translation>完全没有运动</translation>
+    </message>
+</context>
+<context>
+    <name>StepSwapView</name>
+    <message>
+        <location filename="../controls/step_swap.py" line="127"/>
+        <source>Swapped steps give the same rotation only in special cases: a step that is the identity for this axis, two translations, a translation along a turn's own axis, turns about one line, or half turns about perpendicular lines.</source>
+        <translation>交换后的步骤只有在特殊情况下才给出同一个旋转：某一步对这条轴是单位变换、两步都是平移、平移沿着转动自身的轴、绕同一条直线的转动，或绕互相垂直直线的半周转动。</translation>
+    </message>
+    <message>
+        <location filename="../controls/step_swap.py" line="145"/>
+        <source>&lt;b&gt;M′, steps %1 and %2 swapped&lt;/b&gt;: the steps act in the order %3; the entries that differ from M are shaded</source>
+        <translation>&lt;b&gt;M′，第 %1 步和第 %2 步已交换&lt;/b&gt;：各步骤按 %3 的顺序作用；与 M 不同的元素已加底色</translation>
     </message>
 </context>
 </TS>

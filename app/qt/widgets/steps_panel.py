@@ -32,6 +32,7 @@ from app.qt.controls.labels import WrappedLabel, heading
 from app.qt.controls.matrix_view import MatrixView
 from app.qt.controls.narrow import cut_titles
 from app.qt.controls.numbers import EPS, number
+from app.qt.controls.step_swap import StepSwapView
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -128,6 +129,7 @@ class StepsPanel(QWidget):
         )
         layout.addWidget(self.list)
         layout.addWidget(self._buttons(player))
+        layout.addWidget(self._swap_button())
         self._add_texts(layout)
         self._add_matrices(layout)
         #: Presentation mode's: the current step and its matrices only.
@@ -183,6 +185,45 @@ class StepsPanel(QWidget):
             buttons.addWidget(button)
         return self.buttons
 
+    def _swap_button(self) -> QPushButton:
+        """Swap the chosen step with the next, or put the steps back in the paper's order."""
+        self.swap_button = QPushButton()
+        self.swap_button.clicked.connect(self._swap_or_restore)
+        return self.swap_button
+
+    def _swap_or_restore(self) -> None:
+        lesson = self.state.lesson
+        self.player.stop()
+        self.state.set_swapped(0 if lesson.swapped else lesson.step)
+
+    def _show_swap_button(self, lesson: Lesson, count: int) -> None:
+        """The button's words and whether it can act, for the step chosen."""
+        if lesson.swapped:
+            text = self.tr("⇅ Back to the paper's order")
+            tip = tr_args(
+                self.tr("Steps %1 and %2 are swapped: put them back"),
+                lesson.swapped,
+                lesson.swapped + 1,
+            )
+            enabled = True
+        else:
+            text = self.tr("⇅ Swap with next")
+            enabled = 1 <= lesson.step < count
+            tip = (
+                tr_args(
+                    self.tr("Let step %1 act after step %2, to see where the model ends up"),
+                    lesson.step,
+                    lesson.step + 1,
+                )
+                if enabled
+                else self.tr("Choose a step with a next one to swap it with")
+            )
+        if self.swap_button.text() != text:
+            self.swap_button.setText(text)
+        self.swap_button.setToolTip(tip)
+        self.swap_button.setEnabled(enabled)
+        accessible.name(self.swap_button, text.removeprefix("⇅ "), tip)
+
     def _add_texts(self, layout: QVBoxLayout) -> None:
         """The step's title, its explanation and its formula."""
         # Its text changes at each redraw while the angle or a step plays.
@@ -220,6 +261,8 @@ class StepsPanel(QWidget):
         self.check = QLabel()
         self.check.setWordWrap(True)
         layout.addWidget(self.check)
+        self.swap_view = StepSwapView()
+        layout.addWidget(self.swap_view)
         self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
         self.exact.setToolTip(
             self.tr(
@@ -236,7 +279,7 @@ class StepsPanel(QWidget):
 
     def set_compact(self, compact: bool) -> None:
         """Only the current step and its matrices, as in presentation mode, or everything."""
-        for widget in (self.method_row, self.list, self.buttons, self.exact):
+        for widget in (self.method_row, self.list, self.buttons, self.swap_button, self.exact):
             widget.setVisible(not compact)
         self.compact = compact
         self.exact_note.setVisible(not compact and self.exact.isChecked())
@@ -281,6 +324,7 @@ class StepsPanel(QWidget):
             lesson.point,
             lesson.direction,
             tuple(step.degenerate for step in decomposition.steps),
+            lesson.swapped,
         )
         if key == self._listed:
             return
@@ -288,6 +332,8 @@ class StepsPanel(QWidget):
         blocker = QSignalBlocker(self.list)
         titles = [self.tr("0.  The whole rotation: θ at once")]
         titles += [step_title(index, step) for index, step in enumerate(decomposition.steps, 1)]
+        for row in (lesson.swapped, lesson.swapped + 1) if lesson.swapped else ():
+            titles[row] += "  ⇅"
         tips = [""] + [
             step_explanation(step) if step.degenerate else "" for step in decomposition.steps
         ]
@@ -317,6 +363,8 @@ class StepsPanel(QWidget):
         self.next_button.setEnabled(lesson.step < count or lesson.fraction < 1.0)
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
         self._show_gimbal(lesson, decomposition)
+        self._show_swap_button(lesson, count)
+        self.swap_view.show_lesson(lesson, decomposition)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
             self._show_exact(lesson, decomposition)

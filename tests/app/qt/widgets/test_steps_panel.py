@@ -42,3 +42,60 @@ def test_steps_panel_gimbal_note_follows_alpha_and_the_derivation(qtbot, state):
     # Past the threshold, 0.01 of |c| from X, the steps are explained as ever.
     state.set_axis((0, 0, 0), (1, 0, 0.02))
     assert not panel.gimbal_note.isVisibleTo(panel)
+
+
+def _shown_matrix(view):
+    return [[float(view.text_at(i, j).replace("−", "-")) for j in range(4)] for i in range(4)]
+
+
+def test_swap_with_next_shows_where_the_model_ends_up_and_that_it_is_not_the_rotation(qtbot, state):
+    import math
+
+    import numpy as np
+
+    panel = steps_panel(qtbot, state)
+    state.set_axis((1, -2, 3), (1, 2, 2))
+    state.set_angle(50.0)
+    assert not panel.swap_view.isVisibleTo(panel)
+    state.set_step(0)
+    assert not panel.swap_button.isEnabled()
+    state.set_step(3)
+    assert panel.swap_button.isEnabled() and "Swap with next" in panel.swap_button.text()
+    panel.swap_button.click()
+    assert state.lesson.swapped == 3
+    assert panel.swap_view.isVisibleTo(panel)
+    # θ about Z before β about Y: T(u)·Rx(−α)·Rz(θ)·Rx(α)·T(−u), written out.
+    alpha, theta = math.atan(2 / 2), math.radians(50.0)
+    ca, sa, ct, st = math.cos(alpha), math.sin(alpha), math.cos(theta), math.sin(theta)
+    rx = np.array([[1, 0, 0, 0], [0, ca, -sa, 0], [0, sa, ca, 0], [0, 0, 0, 1]])
+    rz = np.array([[ct, -st, 0, 0], [st, ct, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    shift = np.eye(4)
+    shift[:3, 3] = (1, -2, 3)
+    expected = shift @ rx.T @ rz @ rx @ np.linalg.inv(shift)
+    np.testing.assert_allclose(_shown_matrix(panel.swap_view.matrix), expected, atol=5e-5)
+    assert panel.swap_view.matrix.shaded()
+    verdict = panel.swap_view.verdict.text()
+    assert "Not the rotation by θ about the axis" in verdict and "another line" in verdict
+    assert "order matters" in verdict
+    assert "special cases" in panel.swap_view.cases.text()
+    assert panel.list.item(3).text().endswith("⇅") and panel.list.item(4).text().endswith("⇅")
+    assert not panel.list.item(5).text().endswith("⇅")
+    state.set_step(7)
+    assert panel.swap_button.isEnabled() and "paper's order" in panel.swap_button.text()
+    panel.swap_button.click()
+    assert state.lesson.swapped == 0 and not panel.swap_view.isVisibleTo(panel)
+    assert not panel.swap_button.isEnabled()
+    assert not panel.list.item(3).text().endswith("⇅")
+
+
+def test_a_swap_that_commutes_names_why_it_is_still_the_rotation(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    state.set_axis((2, 0, 0), (1, 2, 2))
+    state.set_swapped(1)
+    verdict = panel.swap_view.verdict.text()
+    assert "Still the rotation" in verdict and "steps 1 and 2 commute" in verdict
+    assert "along the turn's own axis" in verdict
+    assert not panel.swap_view.matrix.shaded()
+    state.set_axis((1, 1, 1), (3, 0, 4))
+    state.set_swapped(2)
+    assert "identity for this axis" in panel.swap_view.verdict.text()
