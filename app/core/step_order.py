@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+from app.core.lesson import Lesson
 from app.core.screws import ScrewReading, read_motion
 
 FloatArray = NDArray[np.float64]
@@ -192,3 +193,22 @@ def commuting_case(first: FloatArray, second: FloatArray) -> str:
     if abs(abs(float(axes[0] @ axes[1])) - 1.0) <= TOLERANCE:
         return "same axis"
     return "half turns"
+
+
+def swapped_matrix(lesson: Lesson) -> FloatArray:
+    """Where the lesson's model ends up with its swapped steps; the identity with none swapped.
+
+    Parameters
+    ----------
+    lesson : Lesson
+
+    Returns
+    -------
+    M : ndarray, shape (4, 4)
+        The product of all the steps in the swapped order, as the scene's ghost of
+        the swapped steps is drawn.
+    """
+    if not lesson.swapped:
+        return np.eye(4)
+    decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    return swapped_product(decomposition, lesson.swapped)

@@ -173,3 +173,16 @@ def test_the_check_reads_the_angle_about_the_axis_and_its_fixed_points():
 def test_a_step_with_no_next_is_refused(first):
     with pytest.raises(ValueError, match="first: expected"):
         swapped_numbers(7, first)
+
+
+def test_the_ghost_of_swapped_steps_stands_where_the_swapped_product_puts_the_model():
+    from app.core.lesson import Lesson
+    from app.core.step_order import swapped_matrix
+
+    np.testing.assert_array_equal(swapped_matrix(Lesson()), np.eye(4))
+    lesson = Lesson(point=U, direction=(1.0, 2.0, 2.0), angle=50.0, swapped=3, step=5)
+    factors = paper_factors(U, C, THETA)
+    expected = product(factors, (1, 2, 4, 3, 5, 6, 7))
+    np.testing.assert_allclose(swapped_matrix(lesson), expected, atol=1e-13)
+    frame = Lesson(point=U, direction=(1.0, 2.0, 2.0), angle=50.0, method="frame", swapped=4)
+    assert not np.allclose(swapped_matrix(frame), swapped_matrix(frame.replace(swapped=3)))
