@@ -324,3 +324,19 @@ def test_on_the_dark_background_the_ghost_stands_out_at_least_as_on_the_light_on
     dark = ghost_levels(DARK_BACKGROUND, DARK_TEXT_COLOUR)
     # A projector lifts a dark scene's blacks: its ghost wants at least the light one's step.
     assert dark >= max(30.0, light), (light, dark)
+
+
+@pytest.mark.parametrize(
+    "direction", [(1.0, 1e-12, 0.0), (1.0, 0.0, 1e-300), (1.0, 0.0, 0.0), (1.0, 1e-160, 0.0)]
+)
+def test_the_alpha_arc_stays_finite_and_round_as_the_axis_turns_to_x(scene, direction):
+    for fraction in (0.5, 1.0):
+        lesson = Lesson(direction=direction, angle=40.0, step=2, fraction=fraction)
+        scene.show(lesson, render=False)
+        for role in ("arc_alpha", "sector_alpha"):
+            points = pv.wrap(scene.actors[role].GetMapper().GetInput()).points
+            assert np.isfinite(points).all()
+            radius = 0.8 * scene.placement.radius
+            assert np.linalg.norm(points, axis=1).max() <= radius * (1 + 1e-12)
+        arc = pv.wrap(scene.actors["arc_alpha"].GetMapper().GetInput()).points
+        np.testing.assert_allclose(np.linalg.norm(arc, axis=1), radius, rtol=1e-6)
