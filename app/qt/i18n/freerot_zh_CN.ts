@@ -1602,6 +1602,16 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepsPanel</name>
     <message>
+        <location filename="../widgets/steps_panel.py" line="211"/>
+        <source>Back to the paper's order</source>
+        <translation>恢复论文中的顺序</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="213"/>
+        <source>Swap with next</source>
+        <translation>与下一步交换</translation>
+    </message>
+    <message>
         <location filename="../widgets/steps_panel.py" line="202"/>
         <source>⇅ Back to the paper's order</source>
         <translation>⇅ 恢复论文中的顺序</translation>

@@ -13,6 +13,7 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
     QListWidget,
+    QMenu,
     QPushButton,
     QSizePolicy,
     QVBoxLayout,
@@ -124,6 +125,12 @@ class StepsPanel(QWidget):
         self.list = QListWidget()
         self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.list.currentRowChanged.connect(self._on_row_chosen)
+        self.list.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.list.customContextMenuRequested.connect(
+            lambda at: self.step_menu(self.list.indexAt(at).row()).exec(
+                self.list.viewport().mapToGlobal(at)
+            )
+        )
         accessible.name(
             self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
         )
@@ -195,6 +202,21 @@ class StepsPanel(QWidget):
         lesson = self.state.lesson
         self.player.stop()
         self.state.set_swapped(0 if lesson.swapped else lesson.step)
+
+    def step_menu(self, row: int) -> QMenu:
+        """The context menu of the list's step ``row``: swap it with the next, or restore."""
+        menu = QMenu(self)
+        lesson = self.state.lesson
+        if lesson.swapped:
+            menu.addAction(self.tr("Back to the paper's order"), lambda: self.state.set_swapped(0))
+            return menu
+        swap = menu.addAction(self.tr("Swap with next"), lambda: self._swap(row))
+        swap.setEnabled(1 <= row < fr.STEP_COUNTS[lesson.method])
+        return menu
+
+    def _swap(self, row: int) -> None:
+        self.player.stop()
+        self.state.set_swapped(row)
 
     def _show_swap_button(self, lesson: Lesson, count: int) -> None:
         """The button's words and whether it can act, for the step chosen."""

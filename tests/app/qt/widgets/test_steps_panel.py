@@ -99,3 +99,17 @@ def test_a_swap_that_commutes_names_why_it_is_still_the_rotation(qtbot, state):
     state.set_axis((1, 1, 1), (3, 0, 4))
     state.set_swapped(2)
     assert "identity for this axis" in panel.swap_view.verdict.text()
+
+
+def test_a_steps_context_menu_swaps_it_with_the_next_and_then_restores(qtbot, state):
+    panel = steps_panel(qtbot, state)
+    for row in (0, 7):
+        assert not panel.step_menu(row).actions()[0].isEnabled()
+    (swap,) = panel.step_menu(5).actions()
+    assert swap.text() == "Swap with next" and swap.isEnabled()
+    swap.trigger()
+    assert state.lesson.swapped == 5 and panel.swap_view.isVisibleTo(panel)
+    (restore,) = panel.step_menu(2).actions()
+    assert "paper's order" in restore.text()
+    restore.trigger()
+    assert state.lesson.swapped == 0
