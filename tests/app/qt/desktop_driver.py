@@ -34,6 +34,7 @@ from PySide6.QtWidgets import (
 from app.core.start_collector import collect_after_start
 from app.qt.about import formula_folder
 from app.qt.context import AppContext
+from app.qt.controls.matrix_view import MatrixView
 from app.qt.focus_cycle import enclosing_dock
 from app.qt.presentation import filled_height
 from app.qt.state import RotationState
@@ -84,14 +85,19 @@ def scene_colours(window: MainWindow) -> int:
 
 
 def _digit_widgets(panel: QWidget) -> list[QWidget]:
-    """The panel's shown labels, fields and buttons that hold a digit."""
+    """The panel's shown matrices, labels, fields and buttons that hold a digit."""
     found: list[QWidget] = []
     for child in panel.findChildren(QWidget):
         if not child.isVisibleTo(panel):
             continue
-        if not isinstance(child, QLabel | QAbstractButton | QAbstractSpinBox):
+        if isinstance(child, MatrixView):
+            # One painted widget per matrix: its entries are its own, not child labels.
+            text = child.copy_text()
+        elif isinstance(child, QLabel | QAbstractButton | QAbstractSpinBox):
+            text = child.text()
+        else:
             continue
-        if any(character.isdigit() for character in child.text()):
+        if any(character.isdigit() for character in text):
             found.append(child)
     return found
 
