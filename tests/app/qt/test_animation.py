@@ -9,7 +9,7 @@ import pytest
 import freerot as fr
 from app.core import timeline
 from app.core.lesson import Lesson
-from app.qt.animation import TURN, Animator, StepPlayer
+from app.qt.animation import SPIN, TURN, Animator, StepPlayer
 from app.qt.state import RotationState
 
 
@@ -202,3 +202,55 @@ def test_the_window_drops_frames_when_its_render_is_slow(qtbot, window):
     assert angles[-1] == 90.0 and drawn[-1][0] >= 1.0
     # A second of 0.12 s frames holds at most nine after the first; the timer asks for 62.
     assert len(drawn) <= 10
+
+
+def test_animation_uses_the_total_angle(qtbot, state):
+    animator = Animator(state)
+    animator.mode = SPIN
+    animator.speed = 90.0
+    animator.loop = False
+    state.set_angle(10.0)
+    animator.start()
+    animator.show_time(2.0)
+    assert state.lesson.angle == 190.0
+    animator.show_time(10.0)
+    assert state.lesson.angle == 360.0
+    assert not animator.playing
+
+
+def test_animation_loops(qtbot, state):
+    animator = Animator(state)
+    animator.mode = SPIN
+    animator.speed = 100.0
+    state.set_angle(0.0)
+    animator.start()
+    animator.show_time(4.5)
+    assert state.lesson.angle == pytest.approx(90.0)
+    assert animator.playing
+    animator.stop()
+
+
+def test_turn_from_zero_shows_the_turn_and_ends_at_theta_with_the_lesson_unchanged(qtbot, state):
+    state.set_angle(-75.0)
+    before = state.lesson
+    animator = Animator(state)
+    animator.speed = 50.0
+    seen = []
+    state.changed.connect(lambda lesson: seen.append(lesson.angle))
+    animator.start()
+    assert state.lesson.angle == 0.0
+    animator.show_time(1.0)
+    assert state.lesson.angle == -50.0
+    animator.show_time(1.5)
+    assert not animator.playing
+    assert state.lesson == before
+    assert seen == [0.0, -50.0, -75.0]
+
+
+def test_a_turn_stopped_part_way_goes_back_to_theta(qtbot, state):
+    animator = Animator(state)
+    animator.start()
+    animator.show_time(0.2)
+    assert 0 < state.lesson.angle < 30
+    animator.stop()
+    assert state.lesson.angle == 30.0

@@ -15,3 +15,13 @@ def test_an_exact_entry_is_told_from_a_decimal():
     assert is_decimal("−0.5000") and is_decimal("1")
     assert not is_decimal("−√3/2") and not is_decimal("1/3")
     assert folded_entry("(1 + √3)/3", 2) == "(1+√3)\n/3"
+
+
+def test_an_exact_entry_folds_tight_then_onto_two_lines():
+    from app.qt.controls.numbers import folded_entry
+
+    assert folded_entry("(1 + √3)/3", 0) == "(1 + √3)/3"
+    assert folded_entry("(1 + √3)/3", 1) == "(1+√3)/3"
+    assert folded_entry("(3 − 2√3)/3", 2) == "(3−2√3)\n/3"
+    assert folded_entry("−√3/2", 2) == "−√3/2", "a short entry keeps its one line"
+    assert folded_entry("−0.5000", 2) == "−0.5000"

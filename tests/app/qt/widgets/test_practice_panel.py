@@ -1,5 +1,6 @@
 """The practice panel shows what a student typed as text, never as markup."""
 
+import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtGui import QTextDocument
 
@@ -94,3 +95,52 @@ def test_the_degree_button_types_into_the_field_in_use_and_a_radian_slip_is_hint
     assert not panel.tolerance.isVisible() and "±0.5°" in panel.statement.text()
     qtbot.mouseClick(panel.degree_button, Qt.MouseButton.LeftButton)
     assert panel.alpha.text() == "°", "the angle field in use"
+
+
+def practice_panel(qtbot, state):
+    from app.core.practice import PracticeSession
+    from app.qt.widgets.practice_panel import PracticePanel
+
+    panel = PracticePanel(state, PracticeSession(seed=11))
+    qtbot.addWidget(panel)
+    return panel
+
+
+def test_practice_accepts_a_correct_matrix_and_names_a_wrong_entry(qtbot, state):
+    from app.qt.widgets.practice_panel import field_style
+
+    panel = practice_panel(qtbot, state)
+    before = state.lesson
+    answer = panel.session.exercise.rotation
+    for i, row in enumerate(panel.entries):
+        for j, field in enumerate(row):
+            field.setText(f"{answer[i, j]:.4f}")
+    panel.entries[2][0].setText(f"{answer[2, 0] + 0.3:.4f}")
+    panel.check()
+    assert panel.entries[2][0].styleSheet() == field_style(False)
+    assert panel.entries[0][0].styleSheet() == field_style(True)
+    # Told apart by the frame's line and in words, not by the shade alone.
+    assert "dashed" in field_style(False) and "solid" in field_style(True)
+    assert "✗ 1 not right yet" in panel.feedback.text()
+    assert "r31 is not right: it comes from (1−cos θ)·c1·c3 − sin θ·c2" in panel.feedback.text()
+    assert "Score: 0 of 1 solved" in panel.score.text()
+    panel.entries[2][0].setText(f"{answer[2, 0]:.4f}")
+    panel.check()
+    assert "All right" in panel.feedback.text()
+    assert panel.score.text() == "Score: 1 of 1 solved, 0 at the first check."
+    assert state.lesson == before, "practice does not show the answer in the other panels"
+
+
+def test_practice_angles_reveal_and_show_in_the_scene(qtbot, state):
+    panel = practice_panel(qtbot, state)
+    panel.kind.setCurrentIndex(panel.kind.findData("angles"))
+    exercise = panel.session.exercise
+    assert exercise.kind == "angles" and not panel.matrix_box.isVisibleTo(panel)
+    panel.reveal()
+    alpha, _beta = exercise.alignment_angles
+    assert float(panel.alpha.text()) == pytest.approx(alpha, abs=0.01)
+    panel.check()
+    assert "Score: 0 of 1 solved" in panel.score.text(), "a revealed answer does not score"
+    panel.show_in_scene()
+    assert state.lesson.direction == tuple(float(v) for v in exercise.direction)
+    assert state.lesson.angle == exercise.angle and state.lesson.point == (0.0, 0.0, 0.0)
