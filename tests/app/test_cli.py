@@ -9,14 +9,9 @@ import pytest
 
 import freerot as fr
 from app.cli import main
+from tests.app.cli_run import run
 
 AXIS_ARGS = ["--point", "1,2,3", "--direction", "0,1,1", "--angle", "30"]
-
-
-def run(capsys, *args):
-    status = main(list(args))
-    captured = capsys.readouterr()
-    return status, captured.out, captured.err
 
 
 def test_matrix_json_has_the_documented_keys(capsys):

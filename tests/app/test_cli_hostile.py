@@ -8,12 +8,7 @@ import pytest
 
 from app.cli import build_parser, lesson_from_arguments, main
 from app.core.lesson import Lesson, save_lesson
-
-
-def run(capsys, *args):
-    status = main(list(args))
-    captured = capsys.readouterr()
-    return status, captured.out, captured.err
+from tests.app.cli_run import run
 
 
 def one_line(err: str) -> str:
