@@ -1,4 +1,8 @@
-"""The command line with hostile arguments: exit 0, or exit 2 with one short line on stderr."""
+"""The command line with hostile arguments: exit 0, or exit 2 with one short line on stderr.
+
+Across modules: ``app.cli``'s arguments down to ``app.core.lesson`` and the
+library's refusals.
+"""
 
 import os
 import random

@@ -1,4 +1,8 @@
-"""The desktop entry and the AppStream metainfo under share/ agree with the app, and validate."""
+"""The desktop entry and the AppStream metainfo under share/ agree with the app, and validate.
+
+Across modules: the files under ``share/`` against ``app.qt.about`` and the
+version of ``freerot``.
+"""
 
 import configparser
 import shutil

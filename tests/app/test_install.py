@@ -3,6 +3,8 @@
 The wheels of the dependencies are kept in ``.venv/wheelhouse`` (filled from
 pip's cache the first time), so each run installs with ``--no-index`` and takes
 about a minute, most of it unpacking PySide6 and VTK.
+
+Across modules: the whole package, as built into a wheel, with ``app.cli``.
 """
 
 import os

@@ -1,4 +1,8 @@
-"""The command line reads a model file once: one reader child per render or animation."""
+"""The command line reads a model file once: one reader child per render or animation.
+
+Across modules: ``app.cli``'s render and animate commands and the reader child of
+``app.io.mesh_files``.
+"""
 
 import os
 import signal

@@ -1,4 +1,7 @@
-"""Every function in the library stays short enough to read at once (at most 80 lines)."""
+"""Every function in the library stays short enough to read at once (at most 80 lines).
+
+Across modules: every module of ``freerot``.
+"""
 
 import ast
 from pathlib import Path

@@ -1,5 +1,9 @@
 """Exact numbers: NaN refused on every path, angles reduced modulo the exact 2π,
-quarter turns in degrees bit-exact, and object arrays refused everywhere."""
+quarter turns in degrees bit-exact, and object arrays refused everywhere.
+
+Across modules: ``freerot._validation`` and ``freerot._fast`` behind every public
+function.
+"""
 
 import contextlib
 import math

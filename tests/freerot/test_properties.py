@@ -1,4 +1,7 @@
-"""Properties every rotation about an axis has, over random axes and angles."""
+"""Properties every rotation about an axis has, over random axes and angles.
+
+Across modules: the public functions of ``freerot``, checked against each other.
+"""
 
 import numpy as np
 from hypothesis import example, given, settings

@@ -1,4 +1,8 @@
-"""scipy's Rotation as an independent reference, in the tests only."""
+"""scipy's Rotation as an independent reference, in the tests only.
+
+Across modules: the public functions of ``freerot`` against
+``scipy.spatial.transform.Rotation``.
+"""
 
 import numpy as np
 from hypothesis import given

@@ -1,4 +1,8 @@
-"""Lessons from strangers: each hostile file is refused at once naming the field, or opens whole."""
+"""Lessons from strangers: each hostile file is refused at once naming the field, or opens whole.
+
+Across modules: ``app.core.lesson`` reading through ``app.core.safe_read`` and
+saving through ``app.core.atomic``.
+"""
 
 import copy
 import json

@@ -1,4 +1,8 @@
-"""Model files from strangers: refused at once with a reason that says what to do, or loaded."""
+"""Model files from strangers: refused at once with a reason that says what to do, or loaded.
+
+Across modules: ``app.io.mesh_files``' checks, ``app.io.gltf_check`` and the
+reader child of ``app.io.mesh_reader``.
+"""
 
 import json
 import os

@@ -5,6 +5,9 @@ as win32 or darwin before the project is imported, so every branch the project
 takes on the platform runs for real: the child is started, watched, killed and
 read back. The third-party packages are imported first, as they would be on
 that system, since only the project's own branches are under test.
+
+Across modules: ``app.io.mesh_files`` and ``app.io.mesh_reader`` on each platform,
+and ``app.cli`` running the reader as a frozen bundle does.
 """
 
 import json

@@ -1,4 +1,8 @@
-"""VTK XML files that name other files: the multi-file kinds and entities never reach VTK."""
+"""VTK XML files that name other files: the multi-file kinds and entities never reach VTK.
+
+Across modules: ``app.io.mesh_headers``' check before parsing and
+``app.io.mesh_files``' reads.
+"""
 
 import os
 from pathlib import Path

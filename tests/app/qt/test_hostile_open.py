@@ -1,4 +1,8 @@
-"""File > Open with a hostile lesson: a dialog says why, the open lesson stays, nothing blocks."""
+"""File > Open with a hostile lesson: a dialog says why, the open lesson stays, nothing blocks.
+
+Across modules: ``app.core.lesson``'s refusals shown by ``app.qt.documents`` in
+the window, with ``app.qt.state`` left as it was.
+"""
 
 import json
 import os

@@ -1,4 +1,8 @@
-"""One road for a model: every file the window shows is read once, by the loader, never waiting."""
+"""One road for a model: every file the window shows is read once, by the loader, never waiting.
+
+Across modules: ``app.qt.loader``, ``app.io.mesh_files`` and ``app.io.mesh_reader``,
+seen from the window's views.
+"""
 
 import os
 import subprocess

@@ -1,4 +1,8 @@
-"""The scene's labels in the window, as drawn: apart, inside the scene, off the handles."""
+"""The scene's labels in the window, as drawn: apart, inside the scene, off the handles.
+
+Across modules: ``app.scene.labels`` and ``app.core.label_layout`` as the window
+shows them, with the handles of ``app.scene.handles``.
+"""
 
 import numpy as np
 import pytest
