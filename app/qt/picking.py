@@ -13,6 +13,7 @@ from PySide6.QtWidgets import QWidget
 # every VTK module, a quarter of a second at start.
 from vtkmodules.vtkRenderingCore import vtkCellPicker
 
+from app.core.placement import model_matrix
 from app.scene.scene import Scene
 
 MODES = {
@@ -113,7 +114,9 @@ class SurfacePicker:
         if world is None:
             return False
         self.scene.mark(world)
-        matrix = np.asarray(self.scene.actors["model"].user_matrix, dtype=np.float64)
+        lesson = self.scene.lesson
+        # The lesson's own matrix, not one read back from the actor.
+        matrix = np.eye(4) if lesson is None else model_matrix(lesson)
         rest = np.linalg.solve(matrix, np.append(world, 1.0))[:3]
         point = (float(rest[0]), float(rest[1]), float(rest[2]))
         if self.mode == "two" and self._first is None:

@@ -157,7 +157,7 @@ def test_a_new_model_without_its_mesh_is_refused_and_the_scene_stays(scene):
 
 
 def test_the_scenes_balls_are_pv_spheres_scaled_and_moved():
-    from app.scene.scene import _spheres
+    from app.scene.geometry import spheres as _spheres
 
     centres = np.array([[1.0, 2.0, 3.0], [-4.0, 0.5, 0.0]])
     balls = _spheres(centres, 0.25)
@@ -180,7 +180,7 @@ def test_the_scenes_balls_are_pv_spheres_scaled_and_moved():
 
 @pytest.mark.parametrize("size", [0.7, 6.2, 2469.0])
 def test_the_scenes_guide_plane_is_pv_plane_scaled(size):
-    from app.scene.scene import _xz_square
+    from app.scene.geometry import xz_square as _xz_square
 
     square = _xz_square(size)
     reference = pv.Plane(center=(0, 0, 0), direction=(0, 1, 0), i_size=size, j_size=size)
@@ -199,7 +199,7 @@ def test_the_scenes_guide_plane_is_pv_plane_scaled(size):
     ],
 )
 def test_the_scenes_arrows_are_pv_arrows(start, end, shaft, tip):
-    from app.scene.scene import _arrow
+    from app.scene.geometry import arrow as _arrow
 
     start, end = np.array(start), np.array(end)
     vector = end - start
@@ -228,7 +228,7 @@ def test_the_scenes_arrows_are_pv_arrows(start, end, shaft, tip):
     ],
 )
 def test_the_scenes_segments_are_closed_tubes_as_vtks(start, end):
-    from app.scene.scene import _segment
+    from app.scene.geometry import segment as _segment
 
     start, end = np.array(start, dtype=float), np.array(end, dtype=float)
     tube = _segment(start, end, 0.05)
@@ -255,7 +255,7 @@ def test_the_scenes_segments_are_closed_tubes_as_vtks(start, end):
 
 def test_the_orbit_is_a_tube_about_a_circle_in_the_frames_plane():
     import freerot as fr
-    from app.scene.scene import _circle
+    from app.scene.geometry import circle as _circle
 
     frame = fr.frame_from_axis(np.array([1.0, 1.0, 1.0]) / np.sqrt(3))
     centre = np.array([0.5, -1.0, 2.0])

@@ -1,0 +1,1 @@
+"""The things the scene draws, one module each, each owning its VTK actors. No Qt."""
