@@ -58,4 +58,3 @@ def test_a_group_shares_one_matrix_which_frames_update_in_place(scene):
             scene.set_motion(lesson.replace(angle=angle, step=step))
     for group, roles in GROUPS.items():
         assert {_address(scene.actors[role]) for role in roles} == {before[group]}, group
-
