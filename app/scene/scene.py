@@ -71,18 +71,19 @@ class Scene(Framing):
         plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
         #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
-        self._stage = Stage(plotter, self.labels, Motion(), background=BACKGROUND)
-        self._stage.text_colour = TEXT_COLOUR
-        self.actors: dict[str, Any] = self._stage.actors
-        self._model = ModelPart(self._stage)
-        self._caption = CaptionPart(self._stage)
-        self._world = WorldAxesPart(self._stage)
-        self._axis = AxisPart(self._stage)
-        self._orbit = OrbitPart(self._stage)
-        self._triad = TriadPart(self._stage)
-        self._guides = GuidesPart(self._stage)
-        self._arcs = ArcsPart(self._stage)
-        self._marks = Part(self._stage)
+        #: What the parts share: the plotter, the labels, the motion groups, the actors.
+        self.stage = Stage(plotter, self.labels, Motion(), background=BACKGROUND)
+        self.stage.text_colour = TEXT_COLOUR
+        self.actors: dict[str, Any] = self.stage.actors
+        self._model = ModelPart(self.stage)
+        self._caption = CaptionPart(self.stage)
+        self._world = WorldAxesPart(self.stage)
+        self._axis = AxisPart(self.stage)
+        self._orbit = OrbitPart(self.stage)
+        self._triad = TriadPart(self.stage)
+        self._guides = GuidesPart(self.stage)
+        self._arcs = ArcsPart(self.stage)
+        self._marks = Part(self.stage)
         self._parts = (
             self._model,
             self._world,
@@ -218,7 +219,7 @@ class Scene(Framing):
 
     def set_motion(self, lesson: Lesson) -> None:
         """Move the actors for the lesson's angle and step; the meshes stay."""
-        motion = self._stage.motion
+        motion = self.stage.motion
         # One copy into each group's shared matrix moves every actor of the group.
         motion.update(lesson)
         self.labels.move("frame_", motion.array("triad"))
@@ -270,8 +271,8 @@ class Scene(Framing):
 
     def set_colours(self, background: str, text: str) -> None:
         """Draw on ``background`` with captions and the corner axes' letters in ``text``."""
-        self.text_colour = self._stage.text_colour = text
-        self.background_colour = self._stage.background = background
+        self.text_colour = self.stage.text_colour = text
+        self.background_colour = self.stage.background = background
         if self._blanked is None:
             self.plotter.set_background(background)  # type: ignore[arg-type]
         letter_corner_axes(self._orientation, text)
@@ -317,7 +318,7 @@ class Scene(Framing):
         model.add_ghost("ghost", self.colours.ghost, 0.22, None, faint)
         model.add_ghost("wrong_ghost", self.colours.wrong_ghost, 0.35, "printed", faint)
         model.set_moving(model.moving)
-        self._stage.font = self.caption_font
+        self.stage.font = self.caption_font
         reach = 1.25 * self._vertices.reach if self._vertices is not None else 1.0
         self._world.build(reach, self.colours)
 
@@ -326,7 +327,7 @@ class Scene(Framing):
         points = self._vertices if self._vertices is not None else self._mesh.points
         place = placement(points, lesson)
         self._placement = place
-        self._stage.font = self.caption_font
+        self.stage.font = self.caption_font
         # In the order they were always made, so that the renderer draws them in the same order.
         self._axis.build(lesson, place, self.colours)
         self._orbit.build(place, self.colours)

@@ -12,6 +12,8 @@ from numpy.typing import NDArray
 
 import freerot as fr
 from app.core.palette import readable
+from app.scene.actors import matrix_of
+from app.scene.parts.base import Part
 from app.scene.scene import Scene
 
 FloatArray = NDArray[np.float64]
@@ -33,7 +35,7 @@ def screw_colours(background: str) -> dict[str, str]:
 
 
 class ScrewDisplay:
-    """Draws a screw axis and the model moved by a whole motion on a :class:`Scene`.
+    """Draws a screw axis and the model moved by a whole motion on a :class:`Scene`, as a part.
 
     Parameters
     ----------
@@ -43,6 +45,7 @@ class ScrewDisplay:
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
         self.shown = False
+        self._part = Part(scene.stage)
 
     def show(
         self,
@@ -79,20 +82,17 @@ class ScrewDisplay:
             )
         elif "second_axis" in scene.actors:
             scene.actors["second_axis"].SetVisibility(False)
-        if "product_model" not in scene.actors:
-            scene.actors["product_model"] = scene.plotter.add_mesh(
-                scene.mesh,
-                name="product_model",
-                color=colours["product_model"],
-                opacity=0.45,
-                reset_camera=False,
-                render=False,
-            )
-        scene.actors["product_model"].prop.color = colours["product_model"]
-        if scene.actors["product_model"].mapper.dataset is not scene.mesh:
-            scene.actors["product_model"].mapper.dataset = scene.mesh
-        scene.actors["product_model"].user_matrix = np.asarray(motion, dtype=np.float64)
-        scene.actors["product_model"].SetVisibility(True)
+        self._part.add("product_model", scene.mesh, colours["product_model"], opacity=0.45)
+        product = scene.actors["product_model"]
+        product.GetProperty().SetColor(*pv.Color(colours["product_model"]).float_rgb)
+        # Its own matrix, set on the actor once; a new motion is copied into it.
+        moved = np.array(motion, dtype=np.float64)
+        if product.GetUserMatrix() is None:
+            product.SetUserMatrix(matrix_of(moved))
+        else:
+            matrix_of(moved, product.GetUserMatrix())
+        product.source = lambda: moved
+        product.SetVisibility(True)
         tip = screw.axis.point + 0.9 * reach * screw.axis.direction
         scene.actors["label_screw_0"] = scene.labels.set(
             "screw_0", tip, label, colours["screw_axis"], priority=0
@@ -117,13 +117,7 @@ class ScrewDisplay:
         start = axis.point - reach * axis.direction
         end = axis.point + reach * axis.direction
         mesh = pv.Line(start, end).tube(radius=radius, n_sides=12)
-        scene = self.scene
-        if role in scene.actors:
-            scene.actors[role].mapper.dataset = mesh
-            # The theme may have changed since it was drawn.
-            scene.actors[role].prop.color = colour
-        else:
-            scene.actors[role] = scene.plotter.add_mesh(
-                mesh, name=role, color=colour, opacity=opacity, reset_camera=False, render=False
-            )
-        scene.actors[role].SetVisibility(True)
+        # The theme may have changed since it was drawn.
+        actor = self._part.add(role, mesh, colour, opacity=opacity)
+        actor.GetProperty().SetColor(*pv.Color(colour).float_rgb)
+        actor.SetVisibility(True)
