@@ -30,6 +30,7 @@ from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.base import Part, Stage, colour_labels, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, caption_lines
+from app.scene.parts.ghosts import GhostPart
 from app.scene.parts.guides import GuidesPart
 from app.scene.parts.model import ModelPart
 from app.scene.parts.orbit import OrbitPart
@@ -77,6 +78,8 @@ class Scene(Framing):
         self.actors: dict[str, Any] = self.stage.actors
         self._model = ModelPart(self.stage)
         self._caption = CaptionPart(self.stage)
+        self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
+        self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -86,6 +89,8 @@ class Scene(Framing):
         self._marks = Part(self.stage)
         self._parts = (
             self._model,
+            self._ghost,
+            self._wrong_ghost,
             self._world,
             self._axis,
             self._orbit,
@@ -248,6 +253,8 @@ class Scene(Framing):
         no upload: only which one is drawn changes. Nothing is rendered here.
         """
         self._model.set_moving(moving)
+        self._ghost.set_moving(moving)
+        self._wrong_ghost.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -315,8 +322,10 @@ class Scene(Framing):
         faint = None
         if light is not None and self.faint_source is not None:
             faint = self.faint_source(light)
-        model.add_ghost("ghost", self.colours.ghost, 0.22, None, faint)
-        model.add_ghost("wrong_ghost", self.colours.wrong_ghost, 0.35, "printed", faint)
+        assert model.shadow is not None
+        for ghost in (self._ghost, self._wrong_ghost):
+            ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
+            ghost.set_moving(model.moving)
         model.set_moving(model.moving)
         self.stage.font = self.caption_font
         reach = 1.25 * self._vertices.reach if self._vertices is not None else 1.0
@@ -335,10 +344,8 @@ class Scene(Framing):
         self._axis.build_fixed(place, self.colours, self.fixed_text)
         # A ghost is told from the model by a word as well as by being faint: at the
         # model's point farthest from the axis, where the poses lie farthest apart.
-        far = place.farthest[None, :]
-        model = self._model
-        model.set_labels("ghost", far, [self.ghost_text], (self.text_colour,))
-        model.set_labels("wrong", far, [self.printed_ghost_text], (self.text_colour,))
+        self._ghost.set_words(place.farthest, self.ghost_text)
+        self._wrong_ghost.set_words(place.farthest, self.printed_ghost_text)
         veil_labels(self.labels, ("ghost_0", "wrong_0"), self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)
 

@@ -1,15 +1,13 @@
-"""The model, its lighter copy for motion, and the ghost of its start pose. No Qt."""
+"""The model and its lighter copy for motion (its ghosts are :mod:`app.scene.parts.ghosts`)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 import pyvista as pv
 from numpy.typing import NDArray
 from vtkmodules.vtkCommonCore import vtkLookupTable
-from vtkmodules.vtkRenderingCore import vtkPolyDataMapper
 
 from app.core.label_layout import surface_samples
 from app.core.palette import Palette
@@ -47,22 +45,20 @@ def _two_part_colours(actor: PartActor, first: str, second: str) -> None:
 
 
 class ModelPart(Part):
-    """The model (turned by θ and the steps), its lighter copy and the start pose's ghost.
+    """The model (turned by θ and the steps) and its lighter copy.
 
-    While the scene moves the lighter copy is drawn instead of the model and the
-    ghosts draw a fainter copy still, through a mapper of their own: each keeps
-    its buffers, so a switch uploads nothing.
+    While the scene moves the lighter copy is drawn instead of the model: each
+    keeps its buffers, so a switch uploads nothing.
     """
 
-    roles = ("model", "model_light", "ghost", "wrong_ghost")
+    roles = ("model", "model_light")
 
     def __init__(self, stage: Stage) -> None:
         super().__init__(stage)
         self.mesh: pv.PolyData | None = None
-        #: The copy the ghosts and the labels' footprint are made from.
+        #: The copy the ghosts and the labels' footprint are made from: the lighter, if any.
         self.shadow: pv.PolyData | None = None
         self._surface = np.zeros((0, 3))
-        self._ghost_mappers: dict[str, tuple[Any, Any]] = {}
         self.moving = False
 
     @property
@@ -75,7 +71,6 @@ class ModelPart(Part):
     ) -> pv.PolyData | None:
         """Make the model's actors for ``mesh``; the lighter copy made, or None."""
         self.mesh = mesh
-        self._ghost_mappers = {}
         for role in self.roles:
             self.remove(role)
         light = light_source(mesh) if light_source is not None else None
@@ -100,22 +95,6 @@ class ModelPart(Part):
         self._surface = surface_samples(np.asarray(self.shadow.points), triangles, SURFACE_SAMPLES)
         return light
 
-    def add_ghost(
-        self, role: str, colour: str, opacity: float, group: str | None, faint: pv.PolyData | None
-    ) -> None:
-        """A faint, translucent copy of the shadow in ``group``; ``faint`` drawn while moving.
-
-        The lighter copy looks the same in a ghost, and a translucent million
-        triangles would cost as much as the model again.
-        """
-        assert self.shadow is not None
-        actor = self.add(role, self.shadow, colour, group, opacity=opacity)
-        if faint is not None:
-            mapper = vtkPolyDataMapper()
-            mapper.SetInputData(faint)
-            mapper.ScalarVisibilityOff()
-            self._ghost_mappers[role] = (actor.GetMapper(), mapper)
-
     def set_moving(self, moving: bool) -> None:
         """Draw the lighter copies (while moving) or the model itself (at rest)."""
         self.moving = moving
@@ -123,8 +102,6 @@ class ModelPart(Part):
         if "model_light" in actors:
             actors["model"].SetVisibility(not moving)
             actors["model_light"].SetVisibility(moving)
-        for role, (rest, faint) in self._ghost_mappers.items():
-            actors[role].SetMapper(faint if moving else rest)
 
     def surface(self) -> FloatArray | None:
         """Sample points of the model's surface where it is drawn now, for the labels."""
@@ -137,11 +114,8 @@ class ModelPart(Part):
         return result
 
     def colours(self, palette: Palette) -> dict[str, str]:
-        """The ghosts' colours, and the model's when it is of one colour."""
-        roles = {"ghost": palette.ghost, "wrong_ghost": palette.wrong_ghost}
-        if not self.detailed:
-            roles |= dict.fromkeys(("model", "model_light"), palette.model)
-        return roles
+        """The model's colour, when it is of one colour."""
+        return {} if self.detailed else dict.fromkeys(self.roles, palette.model)
 
     def recolour(self, palette: Palette) -> None:
         """Draw the model and its ghosts in ``palette``."""
