@@ -28,7 +28,7 @@ from app.scene.labels import ScreenLabels
 from app.scene.motion import Motion
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
-from app.scene.parts.base import Part, Stage, colour_labels, veil_labels
+from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, caption_lines
 from app.scene.parts.ghosts import GhostPart
 from app.scene.parts.guides import GuidesPart
@@ -299,13 +299,7 @@ class Scene(Framing):
             part.recolour(colours)
         if "picked" in self.actors:
             self.actors["picked"].GetProperty().SetColor(pv.Color(colours.mark).float_rgb)
-        labels = {f"frame_{i}": colours.frame[i] for i in range(3)}
-        labels |= {f"world_{i}": colours.world[i] for i in range(3)}
-        labels |= {"guide_0": colours.guide}
-        labels |= {
-            f"angle_{i}": colours.angles[n] for i, n in enumerate(("theta", "alpha", "beta"))
-        }
-        colour_labels(self.labels, labels)
+        colour_labels(self.labels, label_colours(colours))
         # The corner axes too, so that X, Y and Z are one colour each wherever they are drawn.
         colour_corner_axes(self._orientation, colours.world)
         if render:

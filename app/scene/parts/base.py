@@ -123,6 +123,15 @@ class Part:
             stage.actors[f"label_{key}"] = actor
 
 
+def label_colours(palette: Palette) -> dict[str, str]:
+    """The colour of each label drawn in its thing's colour, by key, in ``palette``."""
+    colours = {f"frame_{i}": palette.frame[i] for i in range(3)}
+    colours |= {f"world_{i}": palette.world[i] for i in range(3)}
+    colours |= {"guide_0": palette.guide}
+    angles = ("theta", "alpha", "beta")
+    return colours | {f"angle_{i}": palette.angles[name] for i, name in enumerate(angles)}
+
+
 def colour_labels(labels: ScreenLabels, colours: dict[str, str]) -> None:
     """Set each label's letters, by key, in its colour; labels not drawn yet are left."""
     for key, colour in colours.items():
