@@ -46,6 +46,27 @@ __all__ = ["CAPTION_FONT", "Scene", "caption_lines"]
 NEAR_PLANE_TOLERANCE = 1e-5
 
 
+def _prepare(plotter: pv.BasePlotter) -> Any:
+    """Light ``plotter`` and set its background and clipping; its corner axes are returned."""
+    # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
+    # keeps the near plane at least a thousandth of the far one, which then lies
+    # between the camera and the model, and the model is not drawn. A hundred
+    # thousandth keeps such a model in view; the usual scene's near plane comes from
+    # its bounds, not from this.
+    plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
+    plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
+    plotter.enable_lightkit()
+    # VTK's order-independent translucency adds passes over the whole view to every
+    # frame (8 ms of a 1 M-triangle model's 90 ms on llvmpipe, for any model). The
+    # translucent parts here are one-colour ghosts, planes and sectors, which plain
+    # blending draws alike within a few levels of grey.
+    plotter.renderer.SetUseOIT(False)
+    # pyvista's decorator hides add_axes's signature from mypy.
+    return plotter.add_axes(  # type: ignore[call-arg]
+        color="black", line_width=3, labels_off=False, interactive=False
+    )
+
+
 class Scene(Framing):
     """The 3D view of a lesson on a pyvista plotter.
 
@@ -64,12 +85,6 @@ class Scene(Framing):
 
     def __init__(self, plotter: pv.BasePlotter) -> None:
         self.plotter = plotter
-        # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
-        # keeps the near plane at least a thousandth of the far one, which then lies
-        # between the camera and the model, and the model is not drawn. A hundred
-        # thousandth keeps such a model in view; the usual scene's near plane comes from
-        # its bounds, not from this.
-        plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
         #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
         #: What the parts share: the plotter, the labels, the motion groups, the actors.
@@ -137,17 +152,7 @@ class Scene(Framing):
         #: The named view the camera keeps (along the axis it follows the axis), or None.
         self.view_name: str | None = None
         self._fitted_camera: Camera | None = None
-        plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
-        plotter.enable_lightkit()
-        # VTK's order-independent translucency adds passes over the whole view to every
-        # frame (8 ms of a 1 M-triangle model's 90 ms on llvmpipe, for any model). The
-        # translucent parts here are one-colour ghosts, planes and sectors, which plain
-        # blending draws alike within a few levels of grey.
-        plotter.renderer.SetUseOIT(False)
-        # pyvista's decorator hides add_axes's signature from mypy.
-        self._orientation = plotter.add_axes(  # type: ignore[call-arg]
-            color="black", line_width=3, labels_off=False, interactive=False
-        )
+        self._orientation = _prepare(plotter)
         self.set_palette(self.colours, render=False)
 
     @property
