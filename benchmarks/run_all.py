@@ -28,10 +28,12 @@ from benchmarks import (
 #: The window's benchmarks' rounds (and frames) in a ``--quick`` run.
 QUICK = {
     "animation_fps": {"ROUNDS": 9, "FRAMES": 15},
+    "angle_change_parts": {"ROUNDS": 5, "FRAMES": 10},
     "big_model": {"ROUNDS": 2, "FRAMES": 20},
     "app_start": {"ROUNDS": 3},
     "gif_export": {"ROUNDS": 3},
     "panel_pace": {"SECONDS": 1.0},
+    "play_pace": {"ROUNDS": 1, "BIG_ROUNDS": 2, "BIG_SECONDS": 2.0},
 }
 
 
@@ -63,9 +65,26 @@ def main() -> None:
         print()
     windows = bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
     if windows:
-        from benchmarks import animation_fps, app_start, big_model, gif_export, panel_pace
+        from benchmarks import (
+            angle_change_parts,
+            animation_fps,
+            app_start,
+            big_model,
+            gif_export,
+            panel_pace,
+            play_pace,
+        )
 
-        for window_module in (animation_fps, big_model, app_start, gif_export, panel_pace):
+        window_modules = (
+            animation_fps,
+            angle_change_parts,
+            big_model,
+            app_start,
+            gif_export,
+            panel_pace,
+            play_pace,
+        )
+        for window_module in window_modules:
             if options.quick:
                 for name, value in QUICK[window_module.__name__.rpartition(".")[2]].items():
                     setattr(window_module, name, value)

@@ -15,8 +15,9 @@ from numpy.typing import NDArray
 
 from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.lesson import Camera, Lesson
-from app.core.placement import Placement, model_matrix, step_corners
+from app.core.placement import Placement, fit_below, model_matrix, step_corners
 from app.scene.labels import ScreenLabels
+from app.scene.parts.caption import CaptionPart
 
 FloatArray = NDArray[np.float64]
 
@@ -52,6 +53,8 @@ class Framing:
 
     plotter: pv.BasePlotter
     labels: ScreenLabels
+    actors: dict[str, Any]
+    captions: bool
     view_name: str | None
     #: Where the last fit put the camera, so that a change that takes the model out of view
     #: fits it again; a hand on the camera since then keeps it where the hand left it.
@@ -59,6 +62,9 @@ class Framing:
     _lesson: Lesson | None
     _placement: Placement | None
     _mesh: pv.PolyData | None
+    _caption: CaptionPart
+    #: The fitted camera a caption's refit replaced, restored when captions end.
+    _camera_before_caption: Camera | None
 
     def _steps_leave_the_view(self, previous: Lesson, lesson: Lesson) -> bool:
         """Whether a new axis, angle, step or method takes what a fit frames out of the view.
@@ -137,6 +143,21 @@ class Framing:
         position, scale = fit(
             self.framed_points(), towards, up, float(camera.view_angle), min(max(aspect, 0.5), 3.0)
         )
+        caption = self._caption.boxes()
+        if caption and min(width, height) >= 64:
+            # Below the caption, with the Z guide the steps aim at: it must not be covered.
+            z0, z1 = self.actors["guide_z"].GetBounds()[4:]
+            points = np.vstack((self.framed_points(), [(0.0, 0.0, z0), (0.0, 0.0, z1)]))
+            top = height - caption[0].y0
+            position, scale = fit_below(  # type: ignore[assignment]
+                points,
+                towards,
+                up,
+                camera.view_angle,
+                (width, height),
+                top,
+                camera.parallel_projection,
+            )
         self.plotter.camera_position = [tuple(v) for v in position]
         camera.parallel_scale = scale
         self.plotter.reset_camera_clipping_range()
@@ -193,7 +214,9 @@ class Framing:
             return
         centre, radius = self._placement.centre, self._placement.radius
         bounds = self._scene_bounds()
-        if max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4]) > 6 * radius:
+        spread = max(bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4])
+        # A caption takes the view's top: only _frame fits the scene below it.
+        if spread > 6 * radius or (self.captions and "caption" in self.actors):
             towards = _OBLIQUE / np.linalg.norm(_OBLIQUE)
             up = np.array([0.0, 0.0, 1.0]) - towards[2] * towards
             self._frame(towards, up / np.linalg.norm(up))
@@ -213,6 +236,20 @@ class Framing:
         self._fitted_camera = self.camera()
         if render:
             self.plotter.render()
+
+    def _fit_below_caption(self) -> None:
+        """Refit a camera fitted before the caption came, which would show the scene under it."""
+        if self._fitted_camera is not None and self.camera() == self._fitted_camera:
+            before = self._fitted_camera
+            self.fit_camera(render=False)
+            self._camera_before_caption = self._camera_before_caption or before
+
+    def _camera_back_from_caption(self) -> None:
+        """The camera fitted below the caption, once the caption is gone, back as it was."""
+        before, self._camera_before_caption = self._camera_before_caption, None
+        if before is not None and self.camera() == self._fitted_camera:
+            self.set_camera(before)
+            self._fitted_camera = before
 
     def _scene_bounds(self) -> tuple[float, ...]:
         assert self._placement is not None

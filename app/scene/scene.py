@@ -29,7 +29,7 @@ from app.scene.motion import Motion
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
-from app.scene.parts.caption import CAPTION_FONT, CaptionPart, caption_lines
+from app.scene.parts.caption import CAPTION_FONT, CaptionPart, CaptionStyle, caption_lines
 from app.scene.parts.ghosts import GhostPart
 from app.scene.parts.guides import GuidesPart
 from app.scene.parts.model import ModelPart
@@ -116,6 +116,7 @@ class Scene(Framing):
         self.labels.keep_clear = self._caption.boxes
         self.labels.avoid = self._model.surface
         self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
+        self._camera_before_caption: Camera | None = None
         self._lesson: Lesson | None = None
         self._mesh: pv.PolyData | None = None
         self._vertices: Vertices | None = None
@@ -270,14 +271,11 @@ class Scene(Framing):
         """Write the caption for ``lesson``, or remove it when captions are off."""
         if not self.captions:
             self._caption.clear()
+            self._camera_back_from_caption()
             return
-        style = self._caption.style
-        style.font, style.presentation, style.text_scale = (
-            self.caption_font,
-            self.presentation,
-            self.text_scale,
-        )
-        self._caption.refresh(lesson, self.caption_text)
+        self._caption.style = CaptionStyle(self.caption_font, self.presentation, self.text_scale)
+        if self._caption.refresh(lesson, self.caption_text):
+            self._fit_below_caption()
         self.caption_points = self._caption.points
         self.caption_fits = self._caption.fits
 

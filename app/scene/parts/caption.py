@@ -84,14 +84,20 @@ class CaptionPart(Part):
             return []
         return [self._rect]
 
-    def refresh(self, lesson: Lesson, text_of: Callable[[Lesson], str]) -> None:
-        """Write ``text_of(lesson)`` as the caption, laid out for the scene's size now."""
+    def refresh(self, lesson: Lesson, text_of: Callable[[Lesson], str]) -> bool:
+        """Write ``text_of(lesson)`` as the caption, laid out for the scene's size now.
+
+        Returns
+        -------
+        bool
+            Whether the caption was set anew; False when it was already shown as it is.
+        """
         stage, style = self.stage, self.style
         text = text_of(lesson)
         width, height = stage.plotter.window_size
         key = (text, width, height, style.presentation, style.font, stage.text_colour)
         if self._shown == key:
-            return
+            return False
         self._shown = key
         size, lines = self._layout(lesson, text_of, width)
         shown = caption_lines(text, lines)
@@ -110,6 +116,7 @@ class CaptionPart(Part):
             actor.SetInput(shown)
         self.points = size
         self.fits = self.width_of(shown, size) <= width - 24
+        return True
 
     def _actor(self) -> vtkTextActor:
         actor = self.stage.actors.get("caption")

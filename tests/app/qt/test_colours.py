@@ -30,8 +30,8 @@ def test_printed_and_corrected_errata_differ_by_more_than_colour(qtbot, state):
     gram_schmidt = _plain(panel.gram_schmidt.text())
     assert "✗ printed v2′" in gram_schmidt and "✓ correct v2′" in gram_schmidt
     # The printed matrix's wrong entries are underlined as well as shaded.
-    wrong = panel.printed.cells[1][2].styleSheet()
-    assert "underline" in wrong and "underline" not in panel.printed.cells[0][0].styleSheet()
+    wrong = panel.printed.cells[1][2].shading()
+    assert "underline" in wrong and "underline" not in panel.printed.cells[0][0].shading()
     assert "red" not in panel.wrong_ghost.text()
 
 
@@ -51,11 +51,11 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
 ):
     action = window.classic_colours
     scene = window.scene
-    assert not action.isChecked() and colours.current() is DEFAULT
+    assert not action.isChecked() and window.context.colours.current is DEFAULT
     assert _colour(scene.actors["world_x"]) == DEFAULT.world[0]
     try:
         action.trigger()
-        assert action.isChecked() and colours.current() is CLASSIC
+        assert action.isChecked() and window.context.colours.current is CLASSIC
         assert colours.saved_palette(settings) is CLASSIC
         for index, name in enumerate("xyz"):
             assert _colour(scene.actors[f"world_{name}"]) == CLASSIC.world[index]
@@ -66,8 +66,7 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
         errata = window.errata_panel.findChildren(ErratumView)
         assert all(CLASSIC.wrong_ink in view.printed_word.text() for view in errata)
         assert all(CLASSIC.right_ink in view.corrected_word.text() for view in errata)
-        header = window.frame_panel.frame.layout().itemAtPosition(0, 0).widget()
-        assert CLASSIC.frame[0] in header.text()
+        assert CLASSIC.frame[0] in window.frame_panel.frame.column_titles()[0]
         # An image exported from the window is in the colours the window shows.
         out = tmp_path / "classic.png"
         assert window.document.export_image(str(out), size=(320, 200))
@@ -75,7 +74,7 @@ def test_classic_colours_switch_the_scene_and_panels_live_and_are_remembered(
         assert _pixels_near(out, DEFAULT.world[1]) == 0
     finally:
         action.trigger()
-    assert not action.isChecked() and colours.current() is DEFAULT
+    assert not action.isChecked() and window.context.colours.current is DEFAULT
     assert colours.saved_palette(settings) is DEFAULT
     assert _colour(scene.actors["world_y"]) == DEFAULT.world[1]
     errata = window.errata_panel.findChildren(ErratumView)
@@ -86,7 +85,8 @@ def test_the_practice_verdicts_are_marked_again_in_a_new_palette(qtbot, state):
     from app.core.practice import PracticeSession
     from app.qt.widgets.practice_panel import PracticePanel
 
-    panel = PracticePanel(state, PracticeSession(seed=11))
+    palette = colours.Colours()
+    panel = PracticePanel(state, PracticeSession(seed=11), colours=palette)
     qtbot.addWidget(panel)
     answer = panel.session.exercise.rotation
     for i, row in enumerate(panel.entries):
@@ -96,11 +96,9 @@ def test_the_practice_verdicts_are_marked_again_in_a_new_palette(qtbot, state):
     wrong, right = panel.entries[0][1], panel.entries[0][0]
     assert DEFAULT.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
     assert _plain(panel.feedback.text()).startswith("✗ 1 not right yet")
-    try:
-        colours.use(CLASSIC)
-        assert CLASSIC.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
-        assert CLASSIC.right_ink in right.styleSheet() and "solid" in right.styleSheet()
-        assert CLASSIC.wrong_ink in panel.feedback.text()
-    finally:
-        colours.use(DEFAULT)
+    palette.use(CLASSIC)
+    assert CLASSIC.wrong_ink in wrong.styleSheet() and "dashed" in wrong.styleSheet()
+    assert CLASSIC.right_ink in right.styleSheet() and "solid" in right.styleSheet()
+    assert CLASSIC.wrong_ink in panel.feedback.text()
+    palette.use(DEFAULT)
     assert DEFAULT.right_ink in right.styleSheet()

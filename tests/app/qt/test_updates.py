@@ -5,12 +5,14 @@ import time
 from contextlib import contextmanager
 
 import pytest
-from PySide6.QtCore import QEvent, QObject
+from PySide6.QtCore import QEvent, QObject, Qt
+from PySide6.QtGui import QKeyEvent
 from PySide6.QtWidgets import QApplication
 
 import freerot as fr
 from app.qt.controls import updates as updates_module
-from app.qt.controls.common import FixedLabel, WrappedLabel, number
+from app.qt.controls.labels import FixedLabel, WrappedLabel
+from app.qt.controls.numbers import number
 from app.qt.controls.updates import READABLE_INTERVAL, on_screen
 
 
@@ -39,9 +41,9 @@ def clock(monkeypatch):
     return manual
 
 
-def _turn(clock):
-    """The pacer's tick, if a redraw is due by ``clock``: the turn in which its timer fires."""
-    pacer = updates_module._pacer()
+def _turn(clock, window):
+    """The window's pacer's tick, if a redraw is due by ``clock``: the turn its timer fires in."""
+    pacer = updates_module.pacer_of(window)
     if pacer._due and min(pacer._due.values()) <= clock.now:
         pacer._tick()
 
@@ -175,7 +177,7 @@ def _play(window, clock, seconds, step=0.01):
         angle += 1.0
         counts = [view.count for view in views]
         window.state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, window)
         for view, count in zip(views, counts, strict=True):
             drawn_at[view] += [clock.now] * (view.count - count)
     return angle, drawn_at
@@ -244,7 +246,7 @@ def test_a_slow_panel_takes_at_most_a_fifth_of_the_time_while_lessons_keep_comin
         clock.advance(0.01)
         angle += 1.0
         state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, updates.parent())
     ends = [at for at, _ in drawn[1:]]
     # Each redraw of 50 ms is followed by 200 ms without one: a redraw every 0.25 s.
     gaps = [later - earlier for earlier, later in itertools.pairwise(ends)]
@@ -302,7 +304,7 @@ def test_panels_are_redrawn_in_the_same_turns_though_one_takes_a_while(qtbot, cl
         angle += 1.0
         before = [view.count for view in views]
         state.set_angle(angle)
-        _turn(clock)
+        _turn(clock, window)
         drawn = [view.count > count for view, count in zip(views, before, strict=True)]
         if any(drawn):
             turns.append(drawn)
@@ -416,3 +418,41 @@ def test_a_wrapped_label_back_at_an_earlier_width_takes_its_new_texts_height(qtb
     qtbot.waitUntil(lambda: label.width() < 200)
     qtbot.waitUntil(lambda: label.height() == label.heightForWidth(label.width()), timeout=2000)
     assert label.height() > 2 * one_line
+
+
+@pytest.mark.parametrize(
+    ("control", "key"),
+    [("slider", Qt.Key.Key_Right), ("spin", Qt.Key.Key_Up)],
+    ids=["slider", "spin"],
+)
+def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(
+    qtbot, window, control, key
+):
+    """Queued arrow-key repeats: the scene draws their last, once, and so does the status line."""
+    _wait_until_quiet(window, qtbot)
+    _drawn(window, qtbot)
+    qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
+    widget = getattr(window.angle_control, control)
+    start = window.state.lesson.angle
+    frames = []
+    render_window = window.plotter.render_window
+    observer = render_window.AddObserver(
+        "StartEvent", lambda *_: frames.append(window.state.lesson.angle)
+    )
+    shown_before = window.status_updates.count
+    try:
+        for _ in range(20):
+            QApplication.postEvent(
+                widget, QKeyEvent(QEvent.Type.KeyPress, key, Qt.KeyboardModifier.NoModifier)
+            )
+        # One turn's delivery of them all, as the event loop serves what is queued.
+        QApplication.sendPostedEvents(widget, QEvent.Type.KeyPress)
+        final = window.state.lesson.angle
+        assert final > start, "the keys turned the angle"
+        _drawn(window, qtbot)
+        qtbot.waitUntil(lambda: not window.render_soon.pending, timeout=2000)
+    finally:
+        render_window.RemoveObserver(observer)
+    assert frames == [final], "one frame, of the last angle"
+    assert window.status_updates.count == shown_before + 1
+    assert number(final, 1) in window.status.full_text()

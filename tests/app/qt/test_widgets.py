@@ -6,7 +6,7 @@ from PySide6.QtWidgets import QApplication, QLabel
 
 import freerot as fr
 from app.qt.animation import SPIN, Animator
-from app.qt.controls.common import number, vector
+from app.qt.controls.numbers import number, vector
 from app.qt.i18n import library_text
 from app.qt.widgets.angle_control import AngleControl
 from app.qt.widgets.axis_editor import AxisEditor
@@ -308,14 +308,10 @@ def test_steps_panel_shades_what_the_step_changed(qtbot, state):
     panel = steps_panel(qtbot, state)
     state.set_axis((1, 2, 3), (0, 1, 1))
     state.set_step(2)
-    shaded = {
-        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
-    }
+    shaded = {(i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].shading()}
     assert shaded == {(1, 1), (1, 2), (2, 1), (2, 2)}, "Rx(α) is made of the Y–Z block"
     state.set_step(1)
-    shaded = {
-        (i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].styleSheet()
-    }
+    shaded = {(i, j) for i in range(4) for j in range(4) if panel.step_matrix.cells[i][j].shading()}
     assert shaded == {(0, 3), (1, 3), (2, 3)}, "a translation is its last column"
 
 
@@ -329,7 +325,7 @@ def test_errata_panel_shows_the_printed_matrix_and_toggles_the_wrong_ghost(qtbot
     printed = fr.paper_formula_as_printed(state.axis.direction, 70.0, degrees=True)
     np.testing.assert_allclose(shown(panel.printed, 3, 3), printed, atol=5e-5)
     np.testing.assert_allclose(shown(panel.gram, 3, 3), printed.T @ printed, atol=5e-5)
-    wrong = {(i, j) for i in range(3) for j in range(3) if panel.printed.cells[i][j].styleSheet()}
+    wrong = {(i, j) for i in range(3) for j in range(3) if panel.printed.cells[i][j].shading()}
     assert wrong == {(1, 2), (2, 1)}
     assert "P is not a rotation" in panel.printed_checks.text()
     assert f"det P = {number(np.linalg.det(printed))}" in panel.printed_checks.text()
@@ -665,7 +661,7 @@ def _last_columns_inside(scroll, views):
             continue
         right = view.mapTo(port, view.rect().topRight()).x()
         last = view.cells[0][-1]
-        cell_right = last.mapTo(port, last.rect().topRight()).x()
+        cell_right = view.mapTo(port, last.geometry().topRight()).x()
         if right > port.width() or cell_right > port.width():
             outside.append((view.name, right, port.width()))
     return outside
@@ -743,7 +739,7 @@ def test_matrix_panel_folds_wide_exact_entries_into_a_1024_side_dock(qtbot, stat
 
 
 def test_an_exact_entry_folds_tight_then_onto_two_lines():
-    from app.qt.controls.common import folded_entry
+    from app.qt.controls.numbers import folded_entry
 
     assert folded_entry("(1 + √3)/3", 0) == "(1 + √3)/3"
     assert folded_entry("(1 + √3)/3", 1) == "(1+√3)/3"
@@ -775,3 +771,34 @@ def test_matrix_panel_folds_exact_entries_no_further_than_its_dock_needs(qtbot, 
     QApplication.processEvents()
     assert panel.matrix.fold == 0, panel.folds.level
     assert panel.matrix.shown_at(0, 0) == "(1 + √3)/3"
+
+
+def test_steps_panel_shows_the_frame_methods_steps_exactly_and_right(qtbot, state):
+    from tests.app.core.exact_text import value_of
+
+    panel = steps_panel(qtbot, state)
+    panel.show()
+    state.set_method("frame")
+    panel.exact.setChecked(True)
+    point = (0.5, 0.0, -1.0)
+    for direction in [(1, 0, 0), (0, 0, 1), (1, 1, 0), (1, 1, 1), (1, 2, 2), (2, -1, 2)]:
+        state.set_axis(point, direction)
+        for degrees in range(0, 360, 15):
+            state.set_angle(float(degrees))
+            numeric = fr.decompose(fr.Axis(point, direction), degrees, "frame", degrees=True)
+            for k in range(1, 6):
+                state.set_step(k)
+                # Drawn now, not at the pace of a play: 720 lessons.
+                panel.updates.flush()
+                assert not panel.updates.pending
+                assert panel.exact_note.text() == "The entries are exact.", (direction, degrees)
+                expected = (
+                    (panel.step_matrix, numeric.steps[k - 1].matrix),
+                    (panel.product_matrix, numeric.product(k)),
+                )
+                for view, values in expected:
+                    for i in range(4):
+                        for j in range(4):
+                            text = view.text_at(i, j)
+                            assert "." not in text, (direction, degrees, k, text)
+                            assert abs(value_of(text) - values[i, j]) < 1e-12, (text, values[i, j])
