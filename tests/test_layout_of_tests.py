@@ -31,7 +31,7 @@ CROSS_MODULE = {
     "app/qt/test_scene_labels.py": "the scene's labels as drawn in the window",
     "app/scene/test_angles_and_labels.py": "angles drawn by the scene and labels laid out after it",
     "app/scene/test_colour_blind_safe.py": "the scene's colours as rendered, through colour_vision",
-    "app/scene/test_framing.py": "the camera's framing by scene and offscreen together",
+    "app/scene/test_scene_size.py": "every module and class of app/scene/ within its size",
     "app/scene/test_images.py": "image regression of whole rendered scenes",
     "freerot/test_function_lengths.py": "every function of the library stays short",
     "freerot/test_numbers.py": "exact numbers (NaN, 2π, quarter turns) on every path",
