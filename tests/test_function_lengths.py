@@ -16,8 +16,6 @@ APP = Path(app.__file__).parent
 #: split and then taken off this list; the list only shrinks, since a function that becomes
 #: short while still listed fails the test below, as does any other long function.
 KNOWN_LONG = {
-    ("qt/window.py", "MainWindow.__init__"),
-    ("qt/window.py", "MainWindow._build_menus"),
     ("qt/widgets/matrix_panel.py", "MatrixPanel.__init__"),
     ("qt/widgets/steps_panel.py", "StepsPanel.__init__"),
 }

@@ -82,6 +82,7 @@ class LessonDocument(QObject):
         self.choose_animation_kind: Callable[[], str | None] = self._choose_animation_kind
         self.ask_to_save: Callable[[], QMessageBox.StandardButton] = self._ask_to_save
         self.show_error: Callable[[str, str], None] = self._show_error
+        self._discarding = False
         state.changed.connect(self._on_lesson_change)
 
     @property
@@ -202,12 +203,16 @@ class LessonDocument(QObject):
 
     def maybe_save(self) -> bool:
         """Before the lesson is replaced or the window closes: save, discard or cancel."""
-        if not self.modified:
+        if not self.modified or self._discarding:
             return True
         answer = self.ask_to_save()
         if answer == QMessageBox.StandardButton.Save:
             return self.save()
         return answer == QMessageBox.StandardButton.Discard
+
+    def discard_changes(self) -> None:
+        """From now on let the lesson go without asking to save it: the app is being ended."""
+        self._discarding = True
 
     # Exporting
 

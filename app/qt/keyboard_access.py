@@ -1,7 +1,7 @@
 """The window for a student with a screen reader or without a mouse, set up in one place.
 
-The window calls :func:`install` once its menus are built, with the :class:`Parts`
-it is set up on (not the window itself, which imports this module). It gives the
+The window builds :class:`KeyboardAccess` once its menus are built, handing it the
+:class:`Parts` it is set up on (not the window itself, which imports this module). It gives the
 scene and the status line their accessible names, draws a visible focus ring,
 puts F6 and Shift+F6 in View ▸ Panels, gives the menu actions that had no key
 one (:mod:`app.qt.keys`), lets the orbit point be typed, and announces the
@@ -64,7 +64,12 @@ class Parts:
 
 
 class KeyboardAccess(QObject):
-    """What :func:`install` sets up, kept so that the window can close it.
+    """The screen reader's names, the focus ring, F6, the keys and the announcements.
+
+    Parameters
+    ----------
+    parts : Parts
+        What it is set up on.
 
     Attributes
     ----------
@@ -125,8 +130,3 @@ class KeyboardAccess(QObject):
         """Stop following the focus and the keys, as the window closes."""
         self.cycle.detach()
         self.ring.detach()
-
-
-def install(parts: Parts) -> KeyboardAccess:
-    """Set up the screen reader's names, the focus ring, F6, the keys and the announcements."""
-    return KeyboardAccess(parts)

@@ -9,7 +9,7 @@ the scene stays the largest thing on the screen.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 
 from PySide6.QtCore import QByteArray, QEvent, QObject, QRect, Qt, QTimer
 from PySide6.QtGui import QFont
@@ -157,13 +157,26 @@ class LayoutPolicy:
     Parameters
     ----------
     window : QMainWindow
-        The window; it must have ``docks`` (names to docks, as in
-        :data:`SIDE_DOCKS`, :data:`BOTTOM_DOCKS` and ``"controls"``) and
-        ``controls_layout``, the box layout of the axis and angle controls.
+        The window.
+    docks : mapping of str to QDockWidget
+        Its docks by name, as in :data:`SIDE_DOCKS`, :data:`BOTTOM_DOCKS` and ``"controls"``.
+    controls_layout : QBoxLayout, optional
+        The box layout of the axis and angle controls, which runs left to right when compact.
+    axis_editor : QWidget, optional
+        The axis's fields, told by ``set_compact`` whether the layout is compact.
     """
 
-    def __init__(self, window: QMainWindow) -> None:
+    def __init__(
+        self,
+        window: QMainWindow,
+        docks: Mapping[str, QDockWidget],
+        controls_layout: QBoxLayout | None = None,
+        axis_editor: QWidget | None = None,
+    ) -> None:
         self.window = window
+        self._dock_map = dict(docks)
+        self._controls_layout = controls_layout
+        self._axis_editor = axis_editor
         self.compact = False
         self._default_state = QByteArray()
         self._bare_title: QWidget | None = None
@@ -183,8 +196,7 @@ class LayoutPolicy:
         window.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
 
     def _docks(self) -> dict[str, QDockWidget]:
-        docks: dict[str, QDockWidget] = getattr(self.window, "docks", {})
-        return docks
+        return self._dock_map
 
     def available(self) -> QRect:
         """The screen area the window may use, in logical pixels."""
@@ -295,12 +307,11 @@ class LayoutPolicy:
             if compact and self._bare_title is None:
                 self._bare_title = QWidget(docks["controls"])
             docks["controls"].setTitleBarWidget(self._bare_title if compact else None)  # type: ignore[arg-type]
-        editor = getattr(self.window, "axis_editor", None)
+        editor = self._axis_editor
         if editor is not None and hasattr(editor, "set_compact"):
             editor.set_compact(compact)
-        layout = getattr(self.window, "controls_layout", None)
-        if isinstance(layout, QBoxLayout):
-            layout.setDirection(QBoxLayout.Direction.LeftToRight)
+        if self._controls_layout is not None:
+            self._controls_layout.setDirection(QBoxLayout.Direction.LeftToRight)
 
     def size_docks(self, width: int, height: int) -> None:
         """Give the docks their share of a window of this size; the scene keeps the rest."""

@@ -143,13 +143,26 @@ class AxisEditor(QWidget):
 
     A direction that cannot be an axis (all zeros) is refused with a message,
     and the last good axis stays in the state.
+
+    Parameters
+    ----------
+    state : RotationState
+    orbit_of : callable, optional
+        The orbit point the scene draws for a lesson, offered when the orbit point is
+        typed; the window's, which knows the model.
+    parent : QWidget, optional
     """
 
     def set_compact(self, compact: bool) -> None:
         """Leave out the unit direction, which the status bar also shows, to save a row."""
         self.unit.setVisible(not compact)
 
-    def __init__(self, state: RotationState, parent: QWidget | None = None) -> None:
+    def __init__(
+        self,
+        state: RotationState,
+        parent: QWidget | None = None,
+        orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None,
+    ) -> None:
         super().__init__(parent)
         self.state = state
         layout = QVBoxLayout(self)
@@ -174,8 +187,7 @@ class AxisEditor(QWidget):
             self.tr("Direction c"),
             self.tr("The axis direction; any length but zero"),
         )
-        #: The orbit point the scene draws for a lesson; set by the window, which knows the model.
-        self.orbit_of: Callable[[Lesson], NDArray[np.float64]] | None = None
+        self.orbit_of = orbit_of
         layout.addLayout(grid)
         self.unit = QLabel()
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)

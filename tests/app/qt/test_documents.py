@@ -169,3 +169,19 @@ def test_saving_over_a_fifo_says_why_and_keeps_the_lesson_modified(window, tmp_p
             "lesson.json: cannot be written (it is a FIFO, expected a regular file or a new name)",
         )
     ]
+
+
+def test_a_document_told_to_discard_lets_the_window_close_without_asking(qtbot, settings):
+    # As SIGINT ends the app: the unsaved lesson goes, and no question holds the close up.
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+
+    window = MainWindow(RotationState(Lesson()), settings)
+    window.show()
+    qtbot.waitExposed(window)
+    window.state.set_angle(33.0)
+    asked = []
+    window.document.ask_to_save = lambda: asked.append(True) or QMessageBox.StandardButton.Cancel
+    window.document.discard_changes()
+    window.close()
+    assert not window.isVisible() and not asked

@@ -53,14 +53,13 @@ def test_drags_are_applied_once_per_frame(window, qtbot):
     u = np.array(window.state.lesson.point)
     for z in np.linspace(0.5, 2.0, 20):
         window.handles._moved_tip(tuple(u + (0.0, 0.3, z)))
-    qtbot.waitUntil(lambda: window._pending_axis is None, timeout=1000)
+    qtbot.waitUntil(lambda: window.scene_input.pending_axis is None, timeout=1000)
     assert len(changes) == 1
     np.testing.assert_allclose(window.state.lesson.direction, (0.0, 0.3, 2.0))
 
 
 def test_shift_snaps_to_15_degree_steps_and_onto_world_axes(window, monkeypatch):
-    monkeypatch.setattr(window, "_shift_pressed", lambda: True)
-    window.handles.shift_pressed = window._shift_pressed
+    monkeypatch.setattr(window.handles, "shift_pressed", lambda: True)
     u = np.array(window.state.lesson.point)
     drag(window, 1, u + (0.05, -0.02, 1.0))
     assert window.state.lesson.direction == (0.0, 0.0, 1.0), "exactly +Z"
@@ -122,7 +121,7 @@ def test_a_click_beside_the_model_changes_nothing(window):
     window.picker.start("orbit")
     assert not window.picker.click(2.0, 2.0)
     assert window.state.lesson == before and window.picker.mode == "orbit"
-    window._escape()
+    window.menu_bar.escape()
     assert window.picker.mode == ""
 
 

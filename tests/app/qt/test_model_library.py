@@ -12,6 +12,7 @@ from PySide6.QtGui import QDropEvent
 from app.core.placement import Vertices
 from app.io import models
 from app.io.mesh_reader import FAINT_SHARE
+from app.qt.drops import dropped_path
 from app.qt.loader import INLINE_CHECK_BYTES
 from tests.app.io.fuzz_cases import write_valid
 from tests.app.io.test_mesh_files import reader_children
@@ -87,7 +88,7 @@ def test_dropping_a_file_opens_it(window, qtbot, tmp_path, messages):
     assert window.state.lesson.model == str(path)
     other = QMimeData()
     other.setUrls([QUrl.fromLocalFile(str(tmp_path / "notes.txt"))])
-    assert window._dropped_path(other) is None
+    assert dropped_path(other) is None
 
 
 def test_a_large_model_is_drawn_whole_at_rest_and_lighter_while_it_moves(

@@ -1,10 +1,12 @@
 """The whole window, headless under Xvfb."""
 
+import ast
 import ctypes
 import ctypes.util
 import resource
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -505,3 +507,48 @@ def test_ctrl_c_in_the_terminal_closes_the_window_with_one_line(tmp_path, moment
     assert app.returncode == 128 + signal.SIGINT, err.decode()
     assert err.decode().splitlines()[-1:] == ["freerot: interrupted"], err.decode()
     assert b"Traceback" not in err and b"Exception ignored" not in err, err.decode()
+
+
+def _window_class() -> ast.ClassDef:
+    import app.qt.window
+
+    tree = ast.parse(Path(app.qt.window.__file__).read_text(encoding="utf-8"))
+    return next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "MainWindow")
+
+
+def test_the_window_builds_parts_and_stays_short():
+    window = _window_class()
+    methods = [n for n in window.body if isinstance(n, ast.FunctionDef)]
+    assert window.end_lineno is not None
+    lines = window.end_lineno - window.lineno + 1
+    assert lines <= 300 and len(methods) <= 25, (
+        f"expected MainWindow in at most 300 lines and 25 methods, got {lines} and {len(methods)}"
+    )
+
+
+#: The collaborators the window still hands over by setting their attributes: the scene's,
+#: whose constructor takes neither its words nor the library's meshes.
+SCENE_ATTRIBUTES = {
+    "light_source",
+    "faint_source",
+    "vertices_source",
+    "caption_text",
+    "fixed_text",
+    "ghost_text",
+    "printed_ghost_text",
+    "caption_font",
+}
+
+
+def test_the_window_sets_no_attribute_of_another_object_but_the_scenes():
+    assigned = []
+    for node in ast.walk(_window_class()):
+        targets = node.targets if isinstance(node, ast.Assign) else []
+        for target in targets:
+            for element in target.elts if isinstance(target, ast.Tuple) else [target]:
+                # self.x = … is the window's own; self.a.b = … or a.b = … is another's.
+                if isinstance(element, ast.Attribute) and ast.unparse(element.value) != "self":
+                    assigned.append(ast.unparse(element))
+    others = [name for name in assigned if name.split(".")[-1] not in SCENE_ATTRIBUTES]
+    assert not others, f"expected collaborators handed over when built, got {others} set after"
+    assert {name.split(".")[0] + "." + name.split(".")[1] for name in assigned} <= {"self.scene"}

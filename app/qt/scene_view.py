@@ -1,0 +1,112 @@
+"""The scene kept showing the lesson: its model's mesh, the handles, and the frame."""
+
+from __future__ import annotations
+
+import functools
+
+from PySide6.QtCore import QObject, QTimer, Signal
+from pyvistaqt import QtInteractor
+
+from app.core.lesson import Lesson
+from app.io import models
+from app.qt.detail import MotionDetail
+from app.qt.documents import FALLBACK_MODEL
+from app.qt.model_library import ModelLibrary
+from app.qt.state import RotationState
+from app.scene.handles import AxisHandles
+from app.scene.scene import Scene
+
+#: How long after a big model is set up its first frame is drawn: time for the turn in
+#: which the panels show the new model (about 20 ms with llvmpipe), which would
+#: otherwise run in the same turn as the frame, since Qt fires every due timer at once.
+FIRST_FRAME_DELAY_MS = 30
+
+
+class SceneView(QObject):
+    """Shows each lesson in the scene, with the mesh of its model once it is read.
+
+    Parameters
+    ----------
+    state : RotationState
+    scene : Scene
+    view : QtInteractor
+        The scene's widget, which draws the frames.
+    library : ModelLibrary
+        Where the meshes come from.
+    handles : AxisHandles
+        Placed on the axis of each lesson shown.
+    detail : MotionDetail
+        Told when a model read later arrives, to show it light first.
+
+    Signals
+    -------
+    model_arrived()
+        A model file named by the lesson was read after the lesson came: the lesson is to
+        be shown again, now with it.
+    """
+
+    model_arrived = Signal()
+
+    def __init__(
+        self,
+        state: RotationState,
+        scene: Scene,
+        view: QtInteractor,
+        library: ModelLibrary,
+        handles: AxisHandles,
+        detail: MotionDetail,
+    ) -> None:
+        super().__init__(view)
+        self.state = state
+        self.scene = scene
+        self.view = view
+        self.library = library
+        self.handles = handles
+        self.detail = detail
+        self._shown_mesh: object = None
+        self._frame_due = False
+        library.loaded.connect(self._on_file_read)
+
+    def _show_model(self, lesson: Lesson) -> bool:
+        """Hand the scene the lesson's mesh when it is not the one drawn; False if unread."""
+        try:
+            mesh = self.library.mesh_for(lesson.model)
+        except models.ModelLoadError:
+            # Only the library reads files: read this one, and show it once read.
+            fallback = functools.partial(self.state.set_model, FALLBACK_MODEL)
+            self.library.read(lesson.model, lambda _: None, lambda message: fallback())
+            return False
+        if mesh is not self._shown_mesh:
+            self.scene.show(lesson, mesh, render=False)
+            self._shown_mesh = mesh
+        else:
+            self.scene.show(lesson, render=False)
+        return True
+
+    def _on_file_read(self, _: str, mesh: object) -> None:
+        # A file named by the lesson, read after the lesson came: shown now, light first.
+        if mesh is not self._shown_mesh:
+            self.detail.arrive()
+            self.model_arrived.emit()
+
+    def show(self, lesson: Lesson) -> bool:
+        """Show ``lesson`` and draw it; False while its model is still to be read."""
+        shown = self._shown_mesh
+        if not self._show_model(lesson):
+            return False
+        self.handles.show(lesson, self.scene.placement)
+        if self._shown_mesh is not shown and self.scene.has_light_copy:
+            # A big model's set-up and its first frame each hold the window for tens of
+            # milliseconds: the frame comes in a later turn, so that input and timers
+            # are served between the two.
+            self._frame_due = True
+            QTimer.singleShot(FIRST_FRAME_DELAY_MS, self._draw_due_frame)
+        else:
+            self._frame_due = False
+            self.view.render()
+        return True
+
+    def _draw_due_frame(self) -> None:
+        if self._frame_due and not getattr(self.view, "_closed", True):
+            self._frame_due = False
+            self.view.render()
