@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSettings, Qt, Signal
 from PySide6.QtWidgets import (
     QApplication,
     QInputDialog,
@@ -58,6 +58,8 @@ class LessonDocument(QObject):
         Where the camera is read from when saving and exporting.
     library : ModelLibrary
         Where the model's mesh comes from, and through which a lesson's model file is read.
+    settings : QSettings
+        Where the dialogs remember the folders they were last in.
 
     Signals
     -------
@@ -67,10 +69,16 @@ class LessonDocument(QObject):
     modified_changed = Signal(bool)
 
     def __init__(
-        self, parent: QWidget, state: RotationState, scene: Scene, library: ModelLibrary
+        self,
+        parent: QWidget,
+        state: RotationState,
+        scene: Scene,
+        library: ModelLibrary,
+        settings: QSettings,
     ) -> None:
         super().__init__(parent)
         self.window = parent
+        self.settings = settings
         self.state = state
         self.scene = scene
         self.library = library
@@ -291,13 +299,13 @@ class LessonDocument(QObject):
 
     def _choose_open_path(self) -> str | None:
         return file_dialogs.open_file(
-            self.window, self.tr("Open a lesson"), "lesson", self.tr(LESSON_FILTER)
+            self.window, self.tr("Open a lesson"), "lesson", self.tr(LESSON_FILTER), self.settings
         )
 
     def _choose_save_path(self, suggested: str, file_filter: str) -> str | None:
         kind = "lesson" if file_filter == LESSON_FILTER else "export"
         return file_dialogs.save_file(
-            self.window, self.tr("Save as"), kind, suggested, self.tr(file_filter)
+            self.window, self.tr("Save as"), kind, suggested, self.tr(file_filter), self.settings
         )
 
     def _choose_animation_kind(self) -> str | None:

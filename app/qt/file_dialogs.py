@@ -3,7 +3,7 @@
 A teacher opens lessons from one folder, models from another and exports to a
 third; starting each dialog in the app's working folder (often the install
 folder, or the system folder on Windows) would send them hunting every time.
-The folders are kept in the window's settings, by kind.
+The folders are kept in the settings the caller hands over (the window's), by kind.
 """
 
 from __future__ import annotations
@@ -14,13 +14,6 @@ from PySide6.QtCore import QSettings, QStandardPaths
 from PySide6.QtWidgets import QFileDialog, QWidget
 
 KEY = "dialogs/last-folder/{kind}"
-
-
-def settings_for(parent: QWidget | None) -> QSettings:
-    """The settings of the window that ``parent`` is in, or the user's freerot settings."""
-    window = parent.window() if parent is not None else None
-    settings = getattr(window, "settings", None)
-    return settings if isinstance(settings, QSettings) else QSettings()
 
 
 def default_folder() -> str:
@@ -48,9 +41,10 @@ def remember_folder(kind: str, path: str, settings: QSettings) -> None:
     settings.setValue(KEY.format(kind=kind), str(Path(path).parent))
 
 
-def open_file(parent: QWidget | None, caption: str, kind: str, file_filter: str) -> str | None:
+def open_file(
+    parent: QWidget | None, caption: str, kind: str, file_filter: str, settings: QSettings
+) -> str | None:
     """Ask for a file to open, starting where the last one of ``kind`` was; None if cancelled."""
-    settings = settings_for(parent)
     path, _ = QFileDialog.getOpenFileName(parent, caption, last_folder(kind, settings), file_filter)
     if not path:
         return None
@@ -59,10 +53,14 @@ def open_file(parent: QWidget | None, caption: str, kind: str, file_filter: str)
 
 
 def save_file(
-    parent: QWidget | None, caption: str, kind: str, suggested: str, file_filter: str
+    parent: QWidget | None,
+    caption: str,
+    kind: str,
+    suggested: str,
+    file_filter: str,
+    settings: QSettings,
 ) -> str | None:
     """Ask where to save; a bare ``suggested`` name starts in the last folder of ``kind``."""
-    settings = settings_for(parent)
     start = Path(suggested)
     if not start.is_absolute():
         start = Path(last_folder(kind, settings)) / start.name

@@ -278,6 +278,7 @@ class ModelLibrary(ModelLoader):
             self.tr("Open a model"),
             "model",
             tr_args(self.tr("Meshes (%1)"), MODEL_PATTERNS),
+            self.settings,
         )
 
     def _show_error(self, message: str) -> None:

@@ -107,7 +107,7 @@ class MainWindow(QMainWindow):
         self.layout_policy = LayoutPolicy(self, self.docks, controls.layout, self.axis_editor)
         self.far_model = FarModelQuestion(self.scene, self.commands.put_u_at_model, self)
         self.library.opened.connect(self.far_model.offer)
-        self.document = LessonDocument(self, state, self.scene, self.library)
+        self.document = LessonDocument(self, state, self.scene, self.library, self.settings)
         self.document.modified_changed.connect(lambda _: self._update_title())
         self.drops = FileDrops(self.document, self.library)
         self.presentation = Presentation(

@@ -90,7 +90,7 @@ class Asked:
 def test_dialogs_start_where_the_last_file_of_their_kind_was(tmp_path, monkeypatch, qtbot):
     widget = QWidget()
     qtbot.addWidget(widget)
-    widget.settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
     lessons = tmp_path / "lessons"
     lessons.mkdir()
     exports = tmp_path / "exports"
@@ -99,24 +99,30 @@ def test_dialogs_start_where_the_last_file_of_their_kind_was(tmp_path, monkeypat
 
     opened = Asked(str(lessons / "week1.json"))
     monkeypatch.setattr(QFileDialog, "getOpenFileName", opened)
-    assert file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json") == opened.answer
-    assert file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json") == opened.answer
+    assert (
+        file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json", settings)
+        == opened.answer
+    )
+    assert (
+        file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json", settings)
+        == opened.answer
+    )
     assert opened.started[0] != str(tmp_path), "not the working folder"
     assert opened.started[1] == str(lessons)
 
     saved = Asked(str(exports / "scene.png"))
     monkeypatch.setattr(QFileDialog, "getSaveFileName", saved)
-    file_dialogs.save_file(widget, "Save as", "export", "scene.png", "*.png")
-    file_dialogs.save_file(widget, "Save as", "export", "scene.png", "*.png")
+    file_dialogs.save_file(widget, "Save as", "export", "scene.png", "*.png", settings)
+    file_dialogs.save_file(widget, "Save as", "export", "scene.png", "*.png", settings)
     assert saved.started[1] == str(exports / "scene.png")
     # A document saved before is offered where it is.
-    file_dialogs.save_file(widget, "Save as", "export", str(lessons / "a.png"), "*.png")
+    file_dialogs.save_file(widget, "Save as", "export", str(lessons / "a.png"), "*.png", settings)
     assert saved.started[2] == str(lessons / "a.png")
 
     cancelled = Asked("")
     monkeypatch.setattr(QFileDialog, "getOpenFileName", cancelled)
-    assert file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json") is None
-    assert file_dialogs.last_folder("lesson", widget.settings) == str(lessons)
+    assert file_dialogs.open_file(widget, "Open a lesson", "lesson", "*.json", settings) is None
+    assert file_dialogs.last_folder("lesson", settings) == str(lessons)
 
 
 def test_a_folder_that_is_gone_is_not_offered(tmp_path):

@@ -185,3 +185,24 @@ def test_a_document_told_to_discard_lets_the_window_close_without_asking(qtbot, 
     window.document.discard_changes()
     window.close()
     assert not window.isVisible() and not asked
+
+
+def test_the_lesson_dialogs_remember_their_folder_in_the_windows_settings(
+    window, settings, tmp_path, monkeypatch
+):
+    from PySide6.QtWidgets import QFileDialog
+
+    lessons = tmp_path / "lessons"
+    lessons.mkdir()
+    started = []
+
+    def ask(parent, caption, folder, file_filter):
+        started.append(folder)
+        return str(lessons / "week1.json"), file_filter
+
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", ask)
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", ask)
+    assert window.document.choose_open_path() == str(lessons / "week1.json")
+    assert settings.value("dialogs/last-folder/lesson") == str(lessons)
+    window.document.choose_save_path("lesson.json", "freerot lessons (*.json)")
+    assert started[-1] == str(lessons / "lesson.json"), "the save starts where the open was"
