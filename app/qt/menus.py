@@ -8,7 +8,7 @@ built-in models, the presented panel) checked as it changes, through :meth:`foll
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSettings, Signal
@@ -18,7 +18,7 @@ from PySide6.QtWidgets import QDockWidget, QMainWindow, QMenu
 from app.core.camera_views import VIEWS
 from app.core.lesson import Lesson
 from app.io import models
-from app.qt import colours, i18n, theme
+from app.qt import colours, i18n, keys, theme
 from app.qt.about import add_about_action
 from app.qt.actions import SEPARATOR, ActionSpec, add_actions, translated
 from app.qt.animation import Animator, StepPlayer
@@ -99,6 +99,10 @@ class MenuParts:
         Open the Beyond dialogs.
     renderer : callable
         The OpenGL renderer's description, for Help ▸ About.
+    panes : sequence of QAction
+        F6 and Shift+F6, listed at the end of View ▸ Panels.
+    type_orbit : QAction
+        Model ▸ Type the orbit point, listed after the picks.
     """
 
     window: QMainWindow
@@ -119,6 +123,8 @@ class MenuParts:
     show_two_turns: Callable[[], None]
     show_matrix_to_axis: Callable[[], None]
     renderer: Callable[[], str]
+    panes: Sequence[QAction]
+    type_orbit: QAction
 
 
 class WindowMenus(QObject):
@@ -316,6 +322,8 @@ class WindowMenus(QObject):
             )
         )
         self._add("Model", picks)
+        # Typed, beside picked, for the keyboard and small screens.
+        menu.addAction(parts.type_orbit)
         menu.addSeparator()
         menu.addAction(
             translated(QT_TRANSLATE_NOOP("MainWindow", "Open a model file…")),
@@ -357,19 +365,21 @@ class WindowMenus(QObject):
         # column: the docks and the camera's views are a submenu each.
         panels = view.addMenu(translated(QT_TRANSLATE_NOOP("MainWindow", "&Panels")))
         self.menus["Panels"] = panels
-        for dock in parts.docks.values():
-            panels.addAction(dock.toggleViewAction())
+        for name, dock in parts.docks.items():
+            panels.addAction(self._with_key(dock.toggleViewAction(), keys.DOCK_KEYS[name]))
         restore = QT_TRANSLATE_NOOP("MainWindow", "Restore the default layout")
         self._add(
             "Panels", [SEPARATOR, ActionSpec(restore, parts.layout_policy.fit, ("Ctrl+Shift+R",))]
         )
+        panels.addSeparator()
+        panels.addActions(list(parts.panes))
         view.addSeparator()
         self.theme_menu = theme.ThemeMenu(parts.settings, self.theme_changed.emit, parts.window)
         view.addMenu(self.theme_menu)
         self.classic_colours = colours.ClassicColoursAction(
             parts.settings, parts.scene.set_palette, parts.window
         )
-        view.addAction(self.classic_colours)
+        view.addAction(self._with_key(self.classic_colours, keys.CLASSIC_COLOURS_KEY))
         self.language_menu = i18n.LanguageMenu(parts.settings, parts.window)
         view.addMenu(self.language_menu)
         view.addSeparator()
@@ -377,6 +387,7 @@ class WindowMenus(QObject):
             ActionSpec(
                 text,
                 functools.partial(self._set_view, name),
+                (keys.VIEW_KEYS[name],),
                 name=name,
                 checkable=True,
                 follows="toggled",
@@ -391,6 +402,7 @@ class WindowMenus(QObject):
                 ActionSpec(
                     handles,
                     self.handles_toggled.emit,
+                    (keys.HANDLES_KEY,),
                     name="handles",
                     checkable=True,
                     follows="toggled",
@@ -406,6 +418,12 @@ class WindowMenus(QObject):
         self._build_presented_menu(
             view.addMenu(translated(QT_TRANSLATE_NOOP("MainWindow", "Presented &panel")))
         )
+
+    def _with_key(self, action: QAction, key: str) -> QAction:
+        """``action`` with ``key``, held by the window so that the key works with menus closed."""
+        action.setShortcut(QKeySequence(key))
+        self.parts.window.addAction(action)
+        return action
 
     def _set_view(self, name: str, checked: bool) -> None:
         self.parts.state.set_view(**{name: checked})

@@ -123,8 +123,8 @@ class MainWindow(QMainWindow):
         )
         self.status_line = StatusLine(self.statusBar(), state, self.library)
         self.status, self.status_updates = self.status_line.label, self.status_line.updates
-        self._build_menus()
         self._build_access()
+        self._build_menus()
         self._restore_settings()
         state.changed.connect(self._on_lesson_change)
         self._on_lesson_change(state.lesson)
@@ -204,6 +204,19 @@ class MainWindow(QMainWindow):
             "compare": self.compare_panel,
         }
 
+    def _build_access(self) -> None:
+        self.access = KeyboardAccess(
+            Parts(
+                window=self,
+                scene=self.plotter,
+                status=self.status,
+                docks=list(self.docks.values()),
+                state=self.state,
+                players=(self.animator.playing_changed, self.step_player.playing_changed),
+                ask_orbit_point=self.axis_editor.ask_orbit_point,
+            )
+        )
+
     def _build_menus(self) -> None:
         self.beyond = BeyondDialogs(
             self.state, self.scene, self, self.docks["steps"], self.layout_policy
@@ -228,6 +241,8 @@ class MainWindow(QMainWindow):
                 show_two_turns=self.beyond.show_two_turns,
                 show_matrix_to_axis=self.beyond.show_matrix_to_axis,
                 renderer=lambda: self.renderer,
+                panes=(self.access.cycle.next_action, self.access.cycle.previous_action),
+                type_orbit=self.access.type_orbit_action,
             )
         )
         menus = self.menu_bar
@@ -240,24 +255,6 @@ class MainWindow(QMainWindow):
         self.handles_action, self.classic_colours = menus.handles_action, menus.classic_colours
         self.theme_menu, self.language_menu = menus.theme_menu, menus.language_menu
         self.recent_menu, self.show_about = menus.recent_menu, menus.show_about
-
-    def _build_access(self) -> None:
-        self.access = KeyboardAccess(
-            Parts(
-                window=self,
-                scene=self.plotter,
-                status=self.status,
-                docks=self.docks,
-                panels_menu=self.menus["Panels"],
-                model_menu=self.menus["Model"],
-                view_actions=self.view_actions,
-                handles_action=self.handles_action,
-                classic_colours=self.classic_colours,
-                state=self.state,
-                players=(self.animator.playing_changed, self.step_player.playing_changed),
-                ask_orbit_point=self.axis_editor.ask_orbit_point,
-            )
-        )
 
     @property
     def two_turns(self) -> TwoTurnsPanel:

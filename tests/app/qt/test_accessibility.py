@@ -474,3 +474,41 @@ def test_an_entry_that_can_take_the_focus_is_painted_once_for_a_new_value(qtbot)
             f"{paints.count(current)} and {paints.count(other)} paints for one new value"
         )
     assert current.text() == other.text() == number(-0.75, 4)
+
+
+def test_keyboard_access_is_built_from_the_parts_it_is_handed_and_touches_no_menu(qtbot):
+    from PySide6.QtWidgets import QDockWidget, QLabel, QMainWindow
+
+    from app.qt.keyboard_access import KeyboardAccess, Parts
+    from app.qt.state import RotationState
+
+    window = QMainWindow()
+    qtbot.addWidget(window)
+    scene, status = QWidget(), QLabel()
+    window.setCentralWidget(scene)
+    window.statusBar().addWidget(status)
+    docks = [QDockWidget(title, window) for title in ("Steps", "Matrix")]
+    for dock in docks:
+        dock.setWidget(QWidget())
+    asked = []
+    access = KeyboardAccess(
+        Parts(
+            window=window,
+            scene=scene,
+            status=status,
+            docks=docks,
+            state=RotationState(),
+            players=(),
+            ask_orbit_point=lambda: asked.append(True),
+        )
+    )
+    assert window.menuBar().actions() == [], "the menus list its actions, it adds none"
+    assert scene.accessibleName() == "3D scene" and status.accessibleName() == "Status"
+    held = {action.shortcut().toString(): action for action in window.actions()}
+    assert (
+        held["F6"] is access.cycle.next_action and held["Shift+F6"] is access.cycle.previous_action
+    )
+    assert held["Shift+O"] is access.type_orbit_action
+    access.type_orbit_action.trigger()
+    assert asked == [True]
+    access.detach()
