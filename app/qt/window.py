@@ -102,7 +102,6 @@ class MainWindow(QMainWindow):
         self.scene_view.model_arrived.connect(self._on_model_arrived)
         self._build_panels()
         controls = controls_box(self.axis_editor, self.angle_control)
-        self.controls_layout = controls.layout
         self.docks = build_docks(self, {"controls": controls.widget, **self._panels()})
         self.layout_policy = LayoutPolicy(self, self.docks, controls.layout, self.axis_editor)
         self.far_model = FarModelQuestion(self.scene, self.commands.put_u_at_model, self)
