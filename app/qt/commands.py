@@ -7,7 +7,6 @@ from PySide6.QtWidgets import QMessageBox, QWidget
 from pyvistaqt import QtInteractor
 
 from app.core.lesson import ANGLE_LIMIT
-from app.qt.model_library import Gallery
 from app.qt.state import RotationState
 from app.scene.scene import Scene
 
@@ -80,10 +79,6 @@ class LessonCommands(QObject):
     def blank(self, colour: str) -> None:
         """Blank the scene to ``colour``, or show it again if it is blanked."""
         self.scene.blank(None if self.scene.blanked else colour)
-
-    def show_gallery(self) -> None:
-        """Choose a built-in model by its picture."""
-        Gallery(self.state, self.window).exec()
 
     def show_conventions(self) -> None:
         """Explain right-handedness, active rotation and the positive sense."""

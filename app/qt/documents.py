@@ -21,8 +21,9 @@ from PySide6.QtWidgets import (
 
 from app.core.lesson import Lesson, LessonError, load_lesson, save_lesson
 from app.io import export, models
-from app.qt import colours, file_dialogs
-from app.qt.controls.common import plain_message
+from app.qt import file_dialogs
+from app.qt.colours import Colours
+from app.qt.controls.messages import plain_message
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
 from app.qt.state import RotationState
@@ -60,6 +61,9 @@ class LessonDocument(QObject):
         Where the model's mesh comes from, and through which a lesson's model file is read.
     settings : QSettings
         Where the dialogs remember the folders they were last in.
+    colours : Colours, optional
+        The window's palette, in which images, animations and web pages are exported;
+        by default the default palette.
 
     Signals
     -------
@@ -75,8 +79,11 @@ class LessonDocument(QObject):
         scene: Scene,
         library: ModelLibrary,
         settings: QSettings,
+        *,
+        colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
+        self.colours = colours if colours is not None else Colours(parent=self)
         self.window = parent
         self.settings = settings
         self.state = state
@@ -240,7 +247,7 @@ class LessonDocument(QObject):
                 chosen,
                 size,
                 mesh=self.library.original(lesson.model),
-                colours=colours.current(),
+                colours=self.colours.current,
             )
         except (export.ExportError, models.ModelLoadError) as error:
             self.show_error(self.tr("The image cannot be exported"), str(error))
@@ -284,7 +291,7 @@ class LessonDocument(QObject):
                 size=(960, 600),
                 progress=progress,
                 mesh=self.library.original(lesson.model),
-                colours=colours.current(),
+                colours=self.colours.current,
             )
         except export.ExportCancelled:
             return False

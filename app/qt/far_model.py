@@ -8,7 +8,7 @@ from PySide6.QtCore import QCoreApplication, QObject, Qt
 from PySide6.QtWidgets import QMessageBox, QWidget
 
 from app.core.safe_read import display_name
-from app.qt.controls.common import vector
+from app.qt.controls.numbers import number, vector
 from app.qt.i18n import tr_args
 from app.scene.scene import Scene
 
@@ -59,8 +59,8 @@ class FarModelQuestion(QObject):
                     "Model > Put u at the model's centre does it later too.",
                 ),
                 display_name(str(path)),
-                f"{place.distance:.4g}",
-                f"{2 * place.radius:.3g}",
+                number(place.distance, significant=4),
+                number(2 * place.radius, significant=3),
                 vector(place.centre, 3),
             ),
             parent=self.window,

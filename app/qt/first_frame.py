@@ -9,7 +9,6 @@ from pyvistaqt import QtInteractor
 from app.qt.model_library import ModelLibrary
 from app.qt.presentation import Presentation
 from app.qt.settle import QUIET_MS
-from app.qt.state import RotationState
 from app.qt.status import StatusLine
 from app.scene.handles import AxisHandles
 from app.scene.renderer import is_software_renderer, renderer_description
@@ -33,7 +32,6 @@ class FirstFrame(QObject):
     window : QMainWindow
         Whose update requests are watched.
     view : QtInteractor
-    state : RotationState
     presentation : Presentation
         A toggle under way holds the rest up until it settles.
     handles : AxisHandles
@@ -45,7 +43,6 @@ class FirstFrame(QObject):
         self,
         window: QMainWindow,
         view: QtInteractor,
-        state: RotationState,
         presentation: Presentation,
         handles: AxisHandles,
         status: StatusLine,
@@ -54,7 +51,6 @@ class FirstFrame(QObject):
         super().__init__(window)
         self.window = window
         self.view = view
-        self.state = state
         self.presentation = presentation
         self.handles = handles
         self.status = status
@@ -99,6 +95,5 @@ class FirstFrame(QObject):
         if not is_software_renderer(self.status.renderer):
             self.view.enable_anti_aliasing("fxaa")
             self.view.render()
-        self.status.updates.request(self.state.lesson)
         # From now on a reader waits, started at idle, so that an open need not start one.
         self.library.warm_up()

@@ -23,10 +23,11 @@ from app.qt.about import add_about_action
 from app.qt.actions import SEPARATOR, ActionSpec, add_actions, translated
 from app.qt.animation import Animator, StepPlayer
 from app.qt.commands import ANGLE_BIG_STEP, ANGLE_STEP, LessonCommands
+from app.qt.context import AppContext
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.documents import LessonDocument
 from app.qt.layout import LayoutPolicy
-from app.qt.model_library import ModelLibrary
+from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import LARGE_PANELS, Presentation
 from app.qt.state import RotationState
@@ -95,6 +96,8 @@ class MenuParts:
     commands : LessonCommands
     settings : QSettings
         Where the theme, the colours and the language are remembered.
+    context : AppContext
+        The window's theme, palette and language, which their menus switch.
     show_two_turns, show_matrix_to_axis : callable
         Open the Beyond dialogs.
     renderer : callable
@@ -120,6 +123,7 @@ class MenuParts:
     docks: Mapping[str, QDockWidget]
     commands: LessonCommands
     settings: QSettings
+    context: AppContext
     show_two_turns: Callable[[], None]
     show_matrix_to_axis: Callable[[], None]
     renderer: Callable[[], str]
@@ -305,7 +309,7 @@ class WindowMenus(QObject):
         picks: list[ActionSpec | None] = [
             ActionSpec(
                 QT_TRANSLATE_NOOP("MainWindow", "&Gallery…"),
-                parts.commands.show_gallery,
+                self._show_gallery,
                 ("Ctrl+G",),
             ),
             SEPARATOR,
@@ -344,6 +348,11 @@ class WindowMenus(QObject):
             menu.addAction(action)
             self.model_actions[name] = action
 
+    def _show_gallery(self) -> None:
+        # The library keeps the pictures, so that only the first opening draws them.
+        parts = self.parts
+        Gallery(parts.state, parts.window, parts.library.pictures).exec()
+
     def _fill_recent(self) -> None:
         self.recent_menu.clear()
         paths = self.parts.library.recent()
@@ -374,13 +383,16 @@ class WindowMenus(QObject):
         panels.addSeparator()
         panels.addActions(list(parts.panes))
         view.addSeparator()
-        self.theme_menu = theme.ThemeMenu(parts.settings, self.theme_changed.emit, parts.window)
+        context = parts.context
+        self.theme_menu = theme.ThemeMenu(
+            parts.settings, context.theme, self.theme_changed.emit, parts.window
+        )
         view.addMenu(self.theme_menu)
         self.classic_colours = colours.ClassicColoursAction(
-            parts.settings, parts.scene.set_palette, parts.window
+            parts.settings, context.colours, parts.scene.set_palette, parts.window
         )
         view.addAction(self._with_key(self.classic_colours, keys.CLASSIC_COLOURS_KEY))
-        self.language_menu = i18n.LanguageMenu(parts.settings, parts.window)
+        self.language_menu = i18n.LanguageMenu(parts.settings, context.translations, parts.window)
         view.addMenu(self.language_menu)
         view.addSeparator()
         toggles: list[ActionSpec | None] = [

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 
 from PySide6.QtCore import QObject, QTimer, Signal
 from pyvistaqt import QtInteractor
@@ -12,6 +13,7 @@ from app.io import models
 from app.qt.detail import MotionDetail
 from app.qt.documents import FALLBACK_MODEL
 from app.qt.model_library import ModelLibrary
+from app.qt.settle import DrawSoon
 from app.qt.state import RotationState
 from app.scene.handles import AxisHandles
 from app.scene.scene import Scene
@@ -37,6 +39,13 @@ class SceneView(QObject):
         Placed on the axis of each lesson shown.
     detail : MotionDetail
         Told when a model read later arrives, to show it light first.
+    playing : callable
+        Whether a play runs, whose frames, one a tick, are drawn at once.
+
+    Attributes
+    ----------
+    render_soon : DrawSoon
+        Draws the scene once for all the lessons of one turn of the event loop.
 
     Signals
     -------
@@ -55,6 +64,7 @@ class SceneView(QObject):
         library: ModelLibrary,
         handles: AxisHandles,
         detail: MotionDetail,
+        playing: Callable[[], bool],
     ) -> None:
         super().__init__(view)
         self.state = state
@@ -65,6 +75,9 @@ class SceneView(QObject):
         self.detail = detail
         self._shown_mesh: object = None
         self._frame_due = False
+        # The lessons of one turn of the event loop (a drag, held keys) make one frame;
+        # a play's, one a tick, are drawn at once.
+        self.render_soon = DrawSoon(self, self._render, playing)
         library.loaded.connect(self._on_file_read)
 
     def _show_model(self, lesson: Lesson) -> bool:
@@ -103,8 +116,12 @@ class SceneView(QObject):
             QTimer.singleShot(FIRST_FRAME_DELAY_MS, self._draw_due_frame)
         else:
             self._frame_due = False
-            self.view.render()
+            self.render_soon.request()
         return True
+
+    def _render(self) -> None:
+        if not getattr(self.view, "_closed", True):
+            self.view.render()
 
     def _draw_due_frame(self) -> None:
         if self._frame_due and not getattr(self.view, "_closed", True):

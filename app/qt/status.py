@@ -6,7 +6,8 @@ from PySide6.QtCore import QCoreApplication, QObject
 from PySide6.QtWidgets import QStatusBar
 
 from app.core.lesson import Lesson
-from app.qt.controls.common import ElidedLabel, number, vector
+from app.qt.controls.labels import ElidedLabel
+from app.qt.controls.numbers import number, vector
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import tr_args
 from app.qt.model_library import ModelLibrary
@@ -32,6 +33,7 @@ class StatusLine(QObject):
 
     def __init__(self, status_bar: QStatusBar, state: RotationState, library: ModelLibrary) -> None:
         super().__init__(status_bar)
+        self.state = state
         self.library = library
         self._renderer = "unknown"
         self.label = ElidedLabel()
@@ -44,8 +46,9 @@ class StatusLine(QObject):
         return self._renderer
 
     def set_renderer(self, description: str) -> None:
-        """Name the OpenGL renderer, once the first frame has found it."""
+        """Name the OpenGL renderer, once the first frame has found it, in the line."""
         self._renderer = description
+        self.updates.request(self.state.lesson)
 
     def _show(self, lesson: Lesson) -> None:
         axis = lesson.axis

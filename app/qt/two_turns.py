@@ -31,13 +31,15 @@ from PySide6.QtWidgets import (
 )
 
 import freerot as fr
-from app.core.formatting import without_noise
+from app.core.formatting import shortest, without_noise
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
 from app.qt import focus_ring
 from app.qt.controls import accessible
-from app.qt.controls.common import ErrorLabel, MatrixView, heading, number, vector
 from app.qt.controls.exact import ExactSpinBox
+from app.qt.controls.labels import ErrorLabel, heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.numbers import number, vector
 from app.qt.controls.wheel import scroll_past_fields
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -318,10 +320,8 @@ class TwoTurnsPanel(QDockWidget):
             view = MatrixView(4, 4, decimals=3, name=title)
             matrices.addWidget(view, 2 * row + 1, 0)
             self.matrices[key] = view
-        grid = self.matrices["first"].layout()
-        assert isinstance(grid, QGridLayout)
         #: The usual panels' room between the columns and at the brackets, kept where it fits.
-        self._roomy = (grid.horizontalSpacing(), grid.contentsMargins().left())
+        self._roomy = self.matrices["first"].room()
         # Close until the panel's width is known, so that they never widen the side panel.
         for view in self.matrices.values():
             self._space_matrix(view, self._roomy[0] // 2, 4)
@@ -350,11 +350,7 @@ class TwoTurnsPanel(QDockWidget):
 
     @staticmethod
     def _space_matrix(view: MatrixView, spacing: int, margin: int) -> None:
-        grid = view.layout()
-        assert isinstance(grid, QGridLayout)
-        if grid.horizontalSpacing() != spacing or grid.contentsMargins().left() != margin:
-            grid.setHorizontalSpacing(spacing)
-            grid.setContentsMargins(margin, 4, margin, 4)
+        view.set_room(spacing, margin)
 
     def setVisible(self, visible: bool) -> None:  # noqa: N802 - Qt's name
         """Opened, come in front of the panels it is tabbed with, not behind them."""
@@ -524,7 +520,7 @@ class MatrixToAxisDialog(QDialog):
         """Fill in the lesson's 4x4 matrix, as a start."""
         matrix = fr.transform_about_axis(self.state.axis, self.state.lesson.angle, degrees=True)
         self.matrix.setPlainText(
-            "\n".join(" ".join(repr(float(v) + 0.0) for v in row) for row in matrix)
+            "\n".join(" ".join(shortest(v, minus="-") for v in row) for row in matrix)
         )
         self.translation.clear()
         self.read()

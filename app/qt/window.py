@@ -22,12 +22,12 @@ from pyvistaqt import QtInteractor
 
 from app.core.lesson import Lesson, load_lesson
 from app.core.start_collector import collect_after_start
-from app.io import formula_cache
 from app.qt import colours, i18n, theme
 from app.qt.about import formula_folder, set_up_application
 from app.qt.animation import Animator, StepPlayer
 from app.qt.beyond import BeyondDialogs
 from app.qt.commands import LessonCommands
+from app.qt.context import AppContext
 from app.qt.detail import MotionDetail
 from app.qt.docks import build_docks, controls_box
 from app.qt.documents import LessonDocument
@@ -61,6 +61,21 @@ from app.qt.widgets.steps_panel import StepsPanel
 from app.scene.scene import Scene
 
 
+def window_context(
+    window: QMainWindow, context: AppContext | None, settings: QSettings
+) -> AppContext:
+    """``context``, or a new one, as the window's child, in the choices saved in ``settings``.
+
+    The saved choices are the theme, the palette and the language.
+    """
+    context = context if context is not None else AppContext()
+    context.setParent(window)
+    context.theme.apply(theme.saved_theme(settings))
+    context.colours.use(colours.saved_palette(settings))
+    context.translations.install(i18n.saved_language(settings))
+    return context
+
+
 class MainWindow(QMainWindow):
     """The freerot window: the scene in the centre, the panels as docks.
 
@@ -71,15 +86,21 @@ class MainWindow(QMainWindow):
     settings : QSettings, optional
         Where the geometry and the dock layout are remembered; by default the
         user's freerot settings.
+    context : AppContext, optional
+        The window's palette, theme, language, readers and formula images, kept as its
+        child; by default a new one, with no formula folder.
     """
 
-    def __init__(self, state: RotationState, settings: QSettings | None = None) -> None:
+    def __init__(
+        self,
+        state: RotationState,
+        settings: QSettings | None = None,
+        context: AppContext | None = None,
+    ) -> None:
         super().__init__()
         self.state = state
         self.settings = settings if settings is not None else QSettings("freerot", "freerot")
-        theme.apply_theme(theme.saved_theme(self.settings))
-        colours.use(colours.saved_palette(self.settings))
-        i18n.install(i18n.saved_language(self.settings))
+        self.context = window_context(self, context, self.settings)
         self.animator = Animator(state, self)
         self.step_player = StepPlayer(state, self)
         self.history = LessonHistory(state, self)
@@ -87,8 +108,7 @@ class MainWindow(QMainWindow):
         self.animator.playing_changed.connect(self.history.set_held)
         self.step_player.playing_changed.connect(self.history.set_held)
         self._build_scene()
-        self.setCentralWidget(self.plotter)
-        self.library = ModelLibrary(self, state, self.settings)
+        self.library = ModelLibrary(self, state, self.settings, self.context.readers)
         # The scene's own attributes, through which it asks for what only the library has.
         self.scene.light_source = self.library.light_for
         self.scene.faint_source = self.library.faint_for
@@ -97,16 +117,19 @@ class MainWindow(QMainWindow):
             lambda name: self.library.vertices_for(self.library.mesh_for(name))
         )
         self.scene_view = SceneView(
-            state, self.scene, self.plotter, self.library, self.handles, self.detail
+            state, self.scene, self.plotter, self.library, self.handles, self.detail, self._playing
         )
         self.scene_view.model_arrived.connect(self._on_model_arrived)
+        self.render_soon = self.scene_view.render_soon
         self._build_panels()
         controls = controls_box(self.axis_editor, self.angle_control)
         self.docks = build_docks(self, {"controls": controls.widget, **self._panels()})
         self.layout_policy = LayoutPolicy(self, self.docks, controls.layout, self.axis_editor)
         self.far_model = FarModelQuestion(self.scene, self.commands.put_u_at_model, self)
         self.library.opened.connect(self.far_model.offer)
-        self.document = LessonDocument(self, state, self.scene, self.library, self.settings)
+        self.document = LessonDocument(
+            self, state, self.scene, self.library, self.settings, colours=self.context.colours
+        )
         self.document.modified_changed.connect(lambda _: self._update_title())
         self.drops = FileDrops(self.document, self.library)
         self.presentation = Presentation(
@@ -134,13 +157,7 @@ class MainWindow(QMainWindow):
         # drawn at the size they would leave.
         QTimer.singleShot(0, self.layout_policy.settle)
         self.first_frame = FirstFrame(
-            self,
-            self.plotter,
-            state,
-            self.presentation,
-            self.handles,
-            self.status_line,
-            self.library,
+            self, self.plotter, self.presentation, self.handles, self.status_line, self.library
         )
 
     def _build_scene(self) -> None:
@@ -148,6 +165,7 @@ class MainWindow(QMainWindow):
         # MSAA is off: on software OpenGL (llvmpipe, common on classroom VMs and CI)
         # it costs most of the frame; FXAA is switched on instead where the GPU is real.
         self.plotter = QtInteractor(self, multi_samples=0, auto_update=False)
+        self.setCentralWidget(self.plotter)
         # Files are dropped on the window, which tells models from lessons.
         self.plotter.setAcceptDrops(False)
         self.setAcceptDrops(True)
@@ -156,19 +174,19 @@ class MainWindow(QMainWindow):
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(self.plotter)
         self.scene.set_colours(*theme.scene_colours())
-        self.scene.set_palette(colours.current(), render=False)
+        self.scene.set_palette(self.context.colours.current, render=False)
         self.scene.set_text_scale(theme.text_scale())
         # The scene's texts are its attributes: its constructor takes no words.
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
         self.scene.ghost_text = self.tr("start")
         self.scene.printed_ghost_text = self.tr("as printed")
-        self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
+        self.scene.caption_font = i18n.scene_font(
+            self.scene.caption_font, self.context.translations.language
+        )
         self.commands = LessonCommands(self.state, self.scene, self.plotter, self)
         self.keyboard = KeyboardFocus(self, self.plotter, self.commands.blank)
-        self.detail = MotionDetail(
-            self.scene, self.state, self, lambda: self.animator.playing or self.step_player.playing
-        )
+        self.detail = MotionDetail(self.scene, self.state, self, self._playing)
         self.scene_input = SceneInput(self.state, self.scene, self.plotter, self.statusBar())
         self.handles, self.picker = self.scene_input.handles, self.scene_input.picker
 
@@ -181,12 +199,13 @@ class MainWindow(QMainWindow):
         self.axis_editor = AxisEditor(state, self, orbit_of=self.probe_point.orbit)
         self.angle_control = AngleControl(state, self.animator, self)
         self.matrix_panel = MatrixPanel(state, self)
-        self.frame_panel = FramePanel(state, point_of=self.probe_point, parent=self)
+        point, palette = self.probe_point, self.context.colours
+        self.frame_panel = FramePanel(state, point_of=point, parent=self, colours=palette)
         self.steps_panel = StepsPanel(state, self.step_player, self)
-        self.errata_panel = ErrataPanel(state, self)
+        self.errata_panel = ErrataPanel(state, self, colours=palette)
         self.compare_panel = ComparePanel(state, self.library.points, self)
-        self.practice_panel = PracticePanel(state, parent=self)
-        self.plane_panel = PlanePanel(state, point_of=self.probe_point, parent=self)
+        self.practice_panel = PracticePanel(state, parent=self, colours=palette)
+        self.plane_panel = PlanePanel(state, point_of=point, parent=self, colours=palette)
         for row in (self.frame_panel.probe_row, self.plane_panel.probe_row):
             row.pick_requested.connect(functools.partial(self.picker.start, "probe"))
         self.frame_panel.refresh_point()
@@ -237,6 +256,7 @@ class MainWindow(QMainWindow):
                 docks=self.docks,
                 commands=self.commands,
                 settings=self.settings,
+                context=self.context,
                 show_two_turns=self.beyond.show_two_turns,
                 show_matrix_to_axis=self.beyond.show_matrix_to_axis,
                 renderer=lambda: self.renderer,
@@ -280,6 +300,9 @@ class MainWindow(QMainWindow):
         """Whether the window has put its first frame on the screen and done what waited for it."""
         return self.first_frame.done
 
+    def _playing(self) -> bool:
+        return self.animator.playing or self.step_player.playing
+
     def look(self, name: str) -> None:
         """Turn the camera to a named view; along the axis, also in parallel projection."""
         self.commands.look(name)
@@ -291,7 +314,9 @@ class MainWindow(QMainWindow):
     def _on_theme_change(self) -> None:
         self.scene.set_colours(*theme.scene_colours())
         self.scene.caption_text = caption_text
-        self.scene.caption_font = i18n.scene_font(self.scene.caption_font)
+        self.scene.caption_font = i18n.scene_font(
+            self.scene.caption_font, self.context.translations.language
+        )
         self.presentation.restyle()
         self.plotter.render()
 
@@ -349,15 +374,15 @@ class MainWindow(QMainWindow):
         self.settings.sync()
         self.plotter.close()
         self.library.stop_waiting()
+        self.context.close()
         super().closeEvent(event)
 
 
 def prepare_application() -> QApplication:
-    """The application as the window starts in it: named, with its formula folder and type."""
+    """The application as the window starts in it: named, and with its type."""
     application = QApplication.instance() or QApplication(sys.argv[:1])
     assert isinstance(application, QApplication)
     set_up_application(application)
-    formula_cache.keep_in(formula_folder())
     font = application.font()
     font.setPointSizeF(max(font.pointSizeF(), 11.0))
     application.setFont(font)
@@ -421,7 +446,7 @@ def run_app(lesson_path: str | None = None) -> int:
     # half-made plotter to fail again as the interpreter ended.
     interrupt = InterruptCloses(application)
     try:
-        window = MainWindow(RotationState())
+        window = MainWindow(RotationState(), context=AppContext(formula_folder()))
         window.show()
         QTimer.singleShot(0, collect_after_start)
         if lesson is not None and lesson_path is not None:

@@ -21,20 +21,16 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import palette
-from app.core.exact import ExactEntry, NotExactError, exact_steps
+from app.core.exact import ExactEntry, ExactMatrices, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
 from app.qt.controls import accessible
-from app.qt.controls.common import (
-    EPS,
-    MatrixView,
-    WrappedLabel,
-    cut_titles,
-    heading,
-    number,
-)
 from app.qt.controls.folding import WidthFolds
 from app.qt.controls.formula import FormulaLabel
+from app.qt.controls.labels import WrappedLabel, heading
+from app.qt.controls.matrix_view import MatrixView
+from app.qt.controls.narrow import cut_titles
+from app.qt.controls.numbers import EPS, number
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -88,8 +84,21 @@ def step_title(index: int, step: fr.Step) -> str:
 
 #: How many lessons' exact steps the panel keeps.
 EXACT_CACHE = 64
-#: The seven exact step matrices and their seven products.
-ExactSteps = tuple[list[list[list[ExactEntry]]], list[list[list[ExactEntry]]]]
+#: The exact step matrices and their products, None where an entry has no short exact form.
+ExactSteps = tuple[ExactMatrices, ExactMatrices]
+
+
+def _exact_texts(
+    entries: list[list[ExactEntry | None]], values: NDArray[np.float64]
+) -> list[list[str]]:
+    """The exact entries as shown, and the decimals of those without a short exact form."""
+    return [
+        [
+            number(value) if entry is None else entry.display
+            for entry, value in zip(row, numbers, strict=True)
+        ]
+        for row, numbers in zip(entries, values, strict=True)
+    ]
 
 
 class StepsPanel(QWidget):
@@ -109,7 +118,33 @@ class StepsPanel(QWidget):
         self.state = state
         self.player = player
         layout = QVBoxLayout(self)
+        layout.addWidget(self._method_row())
+        self.list = QListWidget()
+        self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
+        self.list.currentRowChanged.connect(self._on_row_chosen)
+        accessible.name(
+            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
+        )
+        layout.addWidget(self.list)
+        layout.addWidget(self._buttons(player))
+        self._add_texts(layout)
+        self._add_matrices(layout)
+        #: Presentation mode's: the current step and its matrices only.
+        self.compact = False
+        layout.addStretch(1)
+        #: Exact steps found, by (method, point, direction, angle): sympy takes milliseconds each.
+        self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
 
+        self._listed: tuple[object, ...] = ()
+        #: The exact entries shown, or None for decimals: the folds refit when they change.
+        self._exact_shown: tuple[object, ...] | None = None
+        #: Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.
+        self.folds = WidthFolds(self, 2, self._fold)
+        player.playing_changed.connect(self._on_playing_changed)
+        self.updates = ShownUpdates(self, state, self._on_lesson_change)
+
+    def _method_row(self) -> QWidget:
+        """The choice of derivation: the composite or the change of frame."""
         self.method_row = QWidget()
         method_row = QHBoxLayout(self.method_row)
         method_row.setContentsMargins(0, 0, 0, 0)
@@ -122,16 +157,10 @@ class StepsPanel(QWidget):
         )
         method_row.addWidget(cut_titles(self.method), 1)
         accessible.name(self.method, self.tr("Derivation"))
-        layout.addWidget(self.method_row)
+        return self.method_row
 
-        self.list = QListWidget()
-        self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
-        self.list.currentRowChanged.connect(self._on_row_chosen)
-        accessible.name(
-            self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
-        )
-        layout.addWidget(self.list)
-
+    def _buttons(self, player: StepPlayer) -> QWidget:
+        """Previous, Next and Play through, which ask the player."""
         self.buttons = QWidget()
         buttons = QHBoxLayout(self.buttons)
         buttons.setContentsMargins(0, 0, 0, 0)
@@ -151,8 +180,10 @@ class StepsPanel(QWidget):
         ):
             accessible.name(button, button_name, button.toolTip())
             buttons.addWidget(button)
-        layout.addWidget(self.buttons)
+        return self.buttons
 
+    def _add_texts(self, layout: QVBoxLayout) -> None:
+        """The step's title, its explanation and its formula."""
         # Its text changes at each redraw while the angle or a step plays.
         self.title = WrappedLabel()
         self.title.setTextFormat(Qt.TextFormat.RichText)
@@ -167,6 +198,8 @@ class StepsPanel(QWidget):
         self.formula = FormulaLabel(scale=1.4)
         layout.addWidget(self.formula)
 
+    def _add_matrices(self, layout: QVBoxLayout) -> None:
+        """The step's matrix and the product, the check, and Exact values with its note."""
         self.step_heading = heading("")
         layout.addWidget(self.step_heading)
         self.step_matrix = MatrixView(4, 4, name="S1")
@@ -182,8 +215,8 @@ class StepsPanel(QWidget):
         self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
         self.exact.setToolTip(
             self.tr(
-                "Where c is whole numbers and θ a multiple of 15°, the composite's steps "
-                "and their products show their entries exactly, once a step has run"
+                "Where c is whole numbers and θ a multiple of 15°, the steps and their "
+                "products show their entries exactly, once a step has run"
             )
         )
         self.exact.toggled.connect(lambda _: self._on_lesson_change(self.state.lesson))
@@ -192,19 +225,6 @@ class StepsPanel(QWidget):
         self.exact_note.setWordWrap(True)
         self.exact_note.hide()
         layout.addWidget(self.exact_note)
-        #: Presentation mode's: the current step and its matrices only.
-        self.compact = False
-        layout.addStretch(1)
-        #: Exact steps found, by (point, direction, angle): sympy takes milliseconds each.
-        self._exact_found: dict[tuple[object, ...], ExactSteps] = {}
-
-        self._listed: tuple[object, ...] = ()
-        #: The exact entries shown, or None for decimals: the folds refit when they change.
-        self._exact_shown: tuple[object, ...] | None = None
-        #: Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.
-        self.folds = WidthFolds(self, 2, self._fold)
-        player.playing_changed.connect(self._on_playing_changed)
-        self.updates = ShownUpdates(self, state, self._on_lesson_change)
 
     def set_compact(self, compact: bool) -> None:
         """Only the current step and its matrices, as in presentation mode, or everything."""
@@ -290,7 +310,7 @@ class StepsPanel(QWidget):
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
-            self._show_exact(lesson)
+            self._show_exact(lesson, decomposition)
             return
         step = decomposition.steps[lesson.step - 1]
         k = lesson.step
@@ -336,34 +356,32 @@ class StepsPanel(QWidget):
                         "(max difference from formula (3): %2 ε)."
                     ),
                     count,
-                    f"{error / EPS:.1f}",
+                    number(error / EPS, 1),
                 )
             )
         else:
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
-        self._show_exact(lesson)
+        self._show_exact(lesson, decomposition)
 
-    def _show_exact(self, lesson: Lesson) -> None:
+    def _show_exact(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
         """The step's and the product's entries exactly, where asked for and they have them."""
         self.exact_note.setVisible(self.exact.isChecked() and not self.compact)
         if not self.exact.isChecked():
-            self._refit_for_exact(None)
-            return
-        if lesson.method != "composite":
-            self.exact_note.setText(self.tr("Exact values are for the composite's steps."))
             self._refit_for_exact(None)
             return
         if lesson.step > 0 and lesson.fraction != 1.0:
             self.exact_note.setText(self.tr("Exact values once the step has run."))
             self._refit_for_exact(None)
             return
-        key = (lesson.point, lesson.direction, lesson.angle)
+        key = (lesson.method, lesson.point, lesson.direction, lesson.angle)
         try:
             if key not in self._exact_found:
                 if len(self._exact_found) > EXACT_CACHE:
                     self._exact_found.clear()
-                self._exact_found[key] = exact_steps(lesson.point, lesson.direction, lesson.angle)
+                self._exact_found[key] = exact_steps(
+                    lesson.point, lesson.direction, lesson.angle, lesson.method
+                )
         except ImportError:
             self.exact.setChecked(False)
             self.exact.setEnabled(False)
@@ -375,11 +393,23 @@ class StepsPanel(QWidget):
             return
         steps, products = self._exact_found[key]
         k = lesson.step
-        if k > 0:
-            self.step_matrix.set_texts([[entry.display for entry in row] for row in steps[k - 1]])
+        # At step 0 the product shown is M, the last one.
         product = products[k - 1] if k > 0 else products[-1]
-        self.product_matrix.set_texts([[entry.display for entry in row] for row in product])
-        self.exact_note.setText(self.tr("The entries are exact."))
+        self.product_matrix.set_texts(
+            _exact_texts(product, decomposition.product(k or len(products)))
+        )
+        shown = [product]
+        if k > 0:
+            shown.append(steps[k - 1])
+            self.step_matrix.set_texts(
+                _exact_texts(steps[k - 1], decomposition.steps[k - 1].matrix)
+            )
+        if all(entry is not None for matrix in shown for row in matrix for entry in row):
+            self.exact_note.setText(self.tr("The entries are exact."))
+        else:
+            self.exact_note.setText(
+                self.tr("The entries in decimals have no short exact form; the others are exact.")
+            )
         self._refit_for_exact((key, k))
 
     def _name_matrices(self, step: str, product: str) -> None:
