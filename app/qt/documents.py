@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSettings, Qt, Signal
 from PySide6.QtWidgets import (
     QApplication,
     QInputDialog,
@@ -59,6 +59,8 @@ class LessonDocument(QObject):
         Where the camera is read from when saving and exporting.
     library : ModelLibrary
         Where the model's mesh comes from, and through which a lesson's model file is read.
+    settings : QSettings
+        Where the dialogs remember the folders they were last in.
     colours : Colours, optional
         The window's palette, in which images, animations and web pages are exported;
         by default the default palette.
@@ -76,12 +78,14 @@ class LessonDocument(QObject):
         state: RotationState,
         scene: Scene,
         library: ModelLibrary,
+        settings: QSettings,
         *,
         colours: Colours | None = None,
     ) -> None:
         super().__init__(parent)
         self.colours = colours if colours is not None else Colours(parent=self)
         self.window = parent
+        self.settings = settings
         self.state = state
         self.scene = scene
         self.library = library
@@ -93,6 +97,7 @@ class LessonDocument(QObject):
         self.choose_animation_kind: Callable[[], str | None] = self._choose_animation_kind
         self.ask_to_save: Callable[[], QMessageBox.StandardButton] = self._ask_to_save
         self.show_error: Callable[[str, str], None] = self._show_error
+        self._discarding = False
         state.changed.connect(self._on_lesson_change)
 
     @property
@@ -213,12 +218,16 @@ class LessonDocument(QObject):
 
     def maybe_save(self) -> bool:
         """Before the lesson is replaced or the window closes: save, discard or cancel."""
-        if not self.modified:
+        if not self.modified or self._discarding:
             return True
         answer = self.ask_to_save()
         if answer == QMessageBox.StandardButton.Save:
             return self.save()
         return answer == QMessageBox.StandardButton.Discard
+
+    def discard_changes(self) -> None:
+        """From now on let the lesson go without asking to save it: the app is being ended."""
+        self._discarding = True
 
     # Exporting
 
@@ -297,13 +306,13 @@ class LessonDocument(QObject):
 
     def _choose_open_path(self) -> str | None:
         return file_dialogs.open_file(
-            self.window, self.tr("Open a lesson"), "lesson", self.tr(LESSON_FILTER)
+            self.window, self.tr("Open a lesson"), "lesson", self.tr(LESSON_FILTER), self.settings
         )
 
     def _choose_save_path(self, suggested: str, file_filter: str) -> str | None:
         kind = "lesson" if file_filter == LESSON_FILTER else "export"
         return file_dialogs.save_file(
-            self.window, self.tr("Save as"), kind, suggested, self.tr(file_filter)
+            self.window, self.tr("Save as"), kind, suggested, self.tr(file_filter), self.settings
         )
 
     def _choose_animation_kind(self) -> str | None:
