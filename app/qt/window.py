@@ -181,6 +181,7 @@ class MainWindow(QMainWindow):
         self.scene.fixed_text = self.tr("fixed")
         self.scene.ghost_text = self.tr("start")
         self.scene.printed_ghost_text = self.tr("as printed")
+        self.scene.swapped_ghost_text = self.tr("steps swapped")
         self.scene.caption_font = i18n.scene_font(
             self.scene.caption_font, self.context.translations.language
         )

@@ -15,13 +15,15 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
 from app.core.lesson import Lesson
 from app.core.placement import frame_matrix, model_matrix, printed_matrix
+from app.core.step_order import swapped_matrix
 from app.scene.actors import matrix_of
 
 FloatArray = NDArray[np.float64]
 
 #: The groups: the model turned by θ and the steps; the axis, carried by the steps
-#: but not by θ; the triad a, b, c, carried by the steps; the printed formula's pose.
-GROUPS = ("moving", "carried", "triad", "printed")
+#: but not by θ; the triad a, b, c, carried by the steps; the printed formula's pose;
+#: where the steps put the model with two of them swapped.
+GROUPS = ("moving", "carried", "triad", "printed", "swapped")
 
 
 class Motion:
@@ -39,6 +41,8 @@ class Motion:
         self._set("triad", frame_matrix(lesson))
         if lesson.view.wrong_ghost:
             self._set("printed", printed_matrix(lesson))
+        if lesson.swapped:
+            self._set("swapped", swapped_matrix(lesson))
 
     def _set(self, group: str, array: FloatArray) -> None:
         if np.array_equal(array, self._arrays[group]):

@@ -44,6 +44,8 @@ __all__ = ["CAPTION_FONT", "Scene", "caption_lines"]
 
 #: The least ratio of the near clipping plane to the far one.
 NEAR_PLANE_TOLERANCE = 1e-5
+#: The ghosts' words, veiled in the background's colour: they lie over the model.
+GHOST_WORDS = ("ghost_0", "wrong_0", "swapped_0")
 
 
 def _prepare(plotter: pv.BasePlotter) -> Any:
@@ -95,6 +97,7 @@ class Scene(Framing):
         self._caption = CaptionPart(self.stage)
         self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
         self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
+        self._swapped_ghost = GhostPart(self.stage, "swapped_ghost", "swapped", 0.35, "swapped")
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -106,6 +109,7 @@ class Scene(Framing):
             self._model,
             self._ghost,
             self._wrong_ghost,
+            self._swapped_ghost,
             self._world,
             self._axis,
             self._orbit,
@@ -138,6 +142,8 @@ class Scene(Framing):
         #: The words beside the ghost of the start pose and beside the printed formula's ghost.
         self.ghost_text = "start"
         self.printed_ghost_text = "as printed"
+        #: The word beside the ghost of where the steps put the model with two swapped.
+        self.swapped_ghost_text = "steps swapped"
         #: A font with the caption's and labels' letters: Greek, and CJK where needed.
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
@@ -209,7 +215,11 @@ class Scene(Framing):
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
-        if previous is None or axis_changed or previous.view != lesson.view:
+        if (
+            previous is None
+            or axis_changed
+            or (previous.view, previous.swapped) != (lesson.view, lesson.swapped)
+        ):
             apply_view(self.actors, lesson, self._orbit, self._world)
         if previous is None or previous.view.parallel != lesson.view.parallel:
             self.set_parallel(lesson.view.parallel)
@@ -240,6 +250,8 @@ class Scene(Framing):
         self._arcs.update(lesson, self._placement, self.colours)
         if lesson.view.wrong_ghost:
             self.labels.move("wrong_", motion.array("printed"))
+        if lesson.swapped:
+            self.labels.move("swapped_", motion.array("swapped"))
         self._guides.update(lesson)
 
     @property
@@ -261,6 +273,7 @@ class Scene(Framing):
         self._model.set_moving(moving)
         self._ghost.set_moving(moving)
         self._wrong_ghost.set_moving(moving)
+        self._swapped_ghost.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -286,8 +299,10 @@ class Scene(Framing):
         if self._blanked is None:
             self.plotter.set_background(background)  # type: ignore[arg-type]
         letter_corner_axes(self._orientation, text)
-        colour_labels(self.labels, dict.fromkeys(("fixed_0", "ghost_0", "wrong_0"), text))
-        veil_labels(self.labels, ("ghost_0", "wrong_0"), self.background_colour)
+        colour_labels(
+            self.labels, dict.fromkeys(("fixed_0", "ghost_0", "wrong_0", "swapped_0"), text)
+        )
+        veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         if on_background(self.chosen_colours, background) != self.colours:
             self.set_palette(self.chosen_colours, render=False)
         if self.captions and self._lesson is not None:
@@ -320,7 +335,7 @@ class Scene(Framing):
         if light is not None and self.faint_source is not None:
             faint = self.faint_source(light)
         assert model.shadow is not None
-        for ghost in (self._ghost, self._wrong_ghost):
+        for ghost in (self._ghost, self._wrong_ghost, self._swapped_ghost):
             ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
             ghost.set_moving(model.moving)
         model.set_moving(model.moving)
@@ -343,7 +358,8 @@ class Scene(Framing):
         # model's point farthest from the axis, where the poses lie farthest apart.
         self._ghost.set_words(place.farthest, self.ghost_text)
         self._wrong_ghost.set_words(place.farthest, self.printed_ghost_text)
-        veil_labels(self.labels, ("ghost_0", "wrong_0"), self.background_colour)
+        self._swapped_ghost.set_words(place.farthest, self.swapped_ghost_text)
+        veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)
 
     def blank(self, colour: str | None, *, render: bool = True) -> None:

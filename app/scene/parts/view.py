@@ -14,6 +14,7 @@ def apply_view(actors: dict[str, Any], lesson: Lesson, orbit: Part, world: Part)
     shown = {
         "ghost": (view.ghost, ("ghost", "label_ghost_0")),
         "wrong_ghost": (view.wrong_ghost, ("wrong_ghost", "label_wrong_0")),
+        "swapped_ghost": (lesson.swapped != 0, ("swapped_ghost", "label_swapped_0")),
         "probe": (lesson.probe_point is not None, ("probe", "label_probe_0")),
     }
     for visible, roles in shown.values():

@@ -340,3 +340,25 @@ def test_the_alpha_arc_stays_finite_and_round_as_the_axis_turns_to_x(scene, dire
             assert np.linalg.norm(points, axis=1).max() <= radius * (1 + 1e-12)
         arc = pv.wrap(scene.actors["arc_alpha"].GetMapper().GetInput()).points
         np.testing.assert_allclose(np.linalg.norm(arc, axis=1), radius, rtol=1e-6)
+
+
+def test_the_ghost_of_swapped_steps_stands_where_the_swapped_product_puts_the_model(scene):
+    from app.core.step_order import swapped_order
+
+    lesson = Lesson(point=(0.5, 0.0, 0.0), direction=(1.0, 2.0, 3.0), angle=60.0, step=2)
+    scene.show(lesson, render=False)
+    assert not scene.actors["swapped_ghost"].GetVisibility()
+    assert not scene.actors["label_swapped_0"].GetVisibility()
+    scene.show(lesson.replace(swapped=3), render=False)
+    assert scene.actors["swapped_ghost"].GetVisibility()
+    assert scene.actors["label_swapped_0"].GetVisibility()
+    decomposition = fr.decompose(lesson.axis, 60.0, degrees=True)
+    expected = swapped_order(decomposition, 3).matrix
+    np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
+    # Not where the model ends up in the paper's order.
+    assert np.abs(expected - decomposition.matrix).max() > 0.1
+    scene.show(lesson.replace(swapped=1), render=False)
+    expected = swapped_order(decomposition, 1).matrix
+    np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
+    scene.show(lesson, render=False)
+    assert not scene.actors["swapped_ghost"].GetVisibility()
