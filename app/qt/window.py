@@ -15,7 +15,14 @@ import socket
 import sys
 from types import FrameType
 
-from PySide6.QtCore import QByteArray, QObject, QSettings, QSocketNotifier, QTimer
+from PySide6.QtCore import (
+    QByteArray,
+    QCoreApplication,
+    QObject,
+    QSettings,
+    QSocketNotifier,
+    QTimer,
+)
 from PySide6.QtGui import QCloseEvent, QDragEnterEvent, QDropEvent
 from PySide6.QtWidgets import QApplication, QMainWindow, QMessageBox, QWidget
 from pyvistaqt import QtInteractor
@@ -74,6 +81,13 @@ def window_context(
     context.colours.use(colours.saved_palette(settings))
     context.translations.install(i18n.saved_language(settings))
     return context
+
+
+def _name_the_ghosts(scene: Scene) -> None:
+    """The words beside the scene's ghosts, in the interface's language, as the window's."""
+    scene.ghost_text = QCoreApplication.translate("MainWindow", "start")
+    scene.printed_ghost_text = QCoreApplication.translate("MainWindow", "as printed")
+    scene.swapped_ghost_text = QCoreApplication.translate("MainWindow", "steps swapped")
 
 
 class MainWindow(QMainWindow):
@@ -179,9 +193,7 @@ class MainWindow(QMainWindow):
         # The scene's texts are its attributes: its constructor takes no words.
         self.scene.caption_text = caption_text
         self.scene.fixed_text = self.tr("fixed")
-        self.scene.ghost_text = self.tr("start")
-        self.scene.printed_ghost_text = self.tr("as printed")
-        self.scene.swapped_ghost_text = self.tr("steps swapped")
+        _name_the_ghosts(self.scene)
         self.scene.caption_font = i18n.scene_font(
             self.scene.caption_font, self.context.translations.language
         )
