@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 
 from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.lesson import Camera, Lesson
+from app.core.palette import BACKGROUND
 from app.core.placement import Placement, fit_below, model_matrix, step_corners
 from app.scene.labels import ScreenLabels
 from app.scene.parts.caption import CaptionPart
@@ -23,6 +24,31 @@ FloatArray = NDArray[np.float64]
 
 #: The usual view's direction from the model towards the camera.
 _OBLIQUE = np.array([2.6, -3.4, 2.2])
+
+
+#: The least ratio of the near clipping plane to the far one.
+NEAR_PLANE_TOLERANCE = 1e-5
+
+
+def prepare_plotter(plotter: pv.BasePlotter) -> Any:
+    """Light ``plotter`` and set its background and clipping; its corner axes are returned."""
+    # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
+    # keeps the near plane at least a thousandth of the far one, which then lies
+    # between the camera and the model, and the model is not drawn. A hundred
+    # thousandth keeps such a model in view; the usual scene's near plane comes from
+    # its bounds, not from this.
+    plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
+    plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
+    plotter.enable_lightkit()
+    # VTK's order-independent translucency adds passes over the whole view to every
+    # frame (8 ms of a 1 M-triangle model's 90 ms on llvmpipe, for any model). The
+    # translucent parts here are one-colour ghosts, planes and sectors, which plain
+    # blending draws alike within a few levels of grey.
+    plotter.renderer.SetUseOIT(False)
+    # pyvista's decorator hides add_axes's signature from mypy.
+    return plotter.add_axes(  # type: ignore[call-arg]
+        color="black", line_width=3, labels_off=False, interactive=False
+    )
 
 
 def letter_corner_axes(axes: Any, colour: str) -> None:

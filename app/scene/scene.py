@@ -21,7 +21,7 @@ from app.core.camera_views import keeps_view
 from app.core.lesson import Camera, Lesson
 from app.core.palette import BACKGROUND, DEFAULT, TEXT_COLOUR, Palette, on_background
 from app.core.placement import Placement, Vertices, caption, placement, vertices_of
-from app.scene.framing import Framing, colour_corner_axes, letter_corner_axes
+from app.scene.framing import Framing, colour_corner_axes, letter_corner_axes, prepare_plotter
 from app.scene.geometry import spheres
 from app.scene.label_lines import drawn_lines
 from app.scene.labels import ScreenLabels
@@ -42,30 +42,6 @@ FloatArray = NDArray[np.float64]
 
 __all__ = ["CAPTION_FONT", "Scene", "caption_lines"]
 
-#: The least ratio of the near clipping plane to the far one.
-NEAR_PLANE_TOLERANCE = 1e-5
-
-
-def _prepare(plotter: pv.BasePlotter) -> Any:
-    """Light ``plotter`` and set its background and clipping; its corner axes are returned."""
-    # The axis may stand far from a small model (u at the origin, a part at 3000): VTK
-    # keeps the near plane at least a thousandth of the far one, which then lies
-    # between the camera and the model, and the model is not drawn. A hundred
-    # thousandth keeps such a model in view; the usual scene's near plane comes from
-    # its bounds, not from this.
-    plotter.renderer.SetNearClippingPlaneTolerance(NEAR_PLANE_TOLERANCE)
-    plotter.set_background(BACKGROUND)  # type: ignore[arg-type]
-    plotter.enable_lightkit()
-    # VTK's order-independent translucency adds passes over the whole view to every
-    # frame (8 ms of a 1 M-triangle model's 90 ms on llvmpipe, for any model). The
-    # translucent parts here are one-colour ghosts, planes and sectors, which plain
-    # blending draws alike within a few levels of grey.
-    plotter.renderer.SetUseOIT(False)
-    # pyvista's decorator hides add_axes's signature from mypy.
-    return plotter.add_axes(  # type: ignore[call-arg]
-        color="black", line_width=3, labels_off=False, interactive=False
-    )
-
 
 class Scene(Framing):
     """The 3D view of a lesson on a pyvista plotter.
@@ -74,6 +50,24 @@ class Scene(Framing):
     ----------
     plotter : pyvista.Plotter or pyvistaqt.QtInteractor
         Anything with pyvista's plotter API.
+    light_source, faint_source : callable, optional
+        ``source(mesh)`` gives the lighter copy of a mesh drawn while the scene
+        moves, and a still lighter copy of that for the ghosts; None for none.
+    vertices_source : callable, optional
+        ``vertices_source(mesh)`` gives its Vertices made ahead of time (or None);
+        without it the scene makes them.
+    caption_text : callable
+        What the caption says for a lesson, in the user's language.
+    fixed_text, ghost_text, printed_ghost_text : str
+        The words beside the axis's fixed points, the start pose's ghost and the
+        printed formula's ghost, in the interface's language.
+    caption_font : str
+        A font file with the caption's and labels' letters: Greek, and CJK where needed.
+    grips : callable, optional
+        ``grips()`` gives the handles' footprints, which the labels keep off.
+
+    Each is also an attribute of the same name (``grips`` as ``labels.grips``),
+    which may be set later.
 
     Attributes
     ----------
@@ -83,10 +77,24 @@ class Scene(Framing):
         ``"frame_a"``, ``"frame_b"``, ``"frame_c"``, ``"world_x"`` …
     """
 
-    def __init__(self, plotter: pv.BasePlotter) -> None:
+    def __init__(
+        self,
+        plotter: pv.BasePlotter,
+        *,
+        light_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None,
+        faint_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None,
+        vertices_source: Callable[[pv.PolyData], Vertices | None] | None = None,
+        caption_text: Callable[[Lesson], str] = caption,
+        fixed_text: str = "fixed",
+        ghost_text: str = "start",
+        printed_ghost_text: str = "as printed",
+        caption_font: str = CAPTION_FONT,
+        grips: Callable[[], list[tuple[FloatArray, float]]] | None = None,
+    ) -> None:
         self.plotter = plotter
         #: Every label, placed on the screen after projection at each render.
         self.labels = ScreenLabels(plotter)
+        self.labels.grips = grips
         #: What the parts share: the plotter, the labels, the motion groups, the actors.
         self.stage = Stage(plotter, self.labels, Motion(), background=BACKGROUND)
         self.stage.text_colour = TEXT_COLOUR
@@ -122,24 +130,15 @@ class Scene(Framing):
         self._vertices: Vertices | None = None
         self._placement: Placement | None = None
         self.presentation = False
-        #: The lighter copy of a mesh to draw while the scene moves, or None for none.
-        self.light_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
-        #: A still lighter copy of that copy for the ghosts while the scene moves, or None.
-        self.faint_source: Callable[[pv.PolyData], pv.PolyData | None] | None = None
-        #: ``vertices_source(mesh)`` gives its Vertices (None without any), made ahead
-        #: of time; without it the scene makes them.
-        self.vertices_source: Callable[[pv.PolyData], Vertices | None] | None = None
+        self.light_source = light_source
+        self.faint_source = faint_source
+        self.vertices_source = vertices_source
         self.captions = False
         self._blanked: dict[str, bool] | None = None
-        #: What the caption says for a lesson; the window passes one in the user's language.
-        self.caption_text: Callable[[Lesson], str] = caption
-        #: The word beside the axis's fixed points, in the interface's language.
-        self.fixed_text = "fixed"
-        #: The words beside the ghost of the start pose and beside the printed formula's ghost.
-        self.ghost_text = "start"
-        self.printed_ghost_text = "as printed"
-        #: A font with the caption's and labels' letters: Greek, and CJK where needed.
-        self.caption_font = CAPTION_FONT
+        self.caption_text = caption_text
+        self.fixed_text, self.ghost_text = fixed_text, ghost_text
+        self.printed_ghost_text = printed_ghost_text
+        self.caption_font = caption_font
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
         #: The palette chosen in the settings, and the colours of the axes, the triad, the
@@ -153,7 +152,7 @@ class Scene(Framing):
         #: The named view the camera keeps (along the axis it follows the axis), or None.
         self.view_name: str | None = None
         self._fitted_camera: Camera | None = None
-        self._orientation = _prepare(plotter)
+        self._orientation = prepare_plotter(plotter)
         self.set_palette(self.colours, render=False)
 
     @property

@@ -324,3 +324,56 @@ def test_on_the_dark_background_the_ghost_stands_out_at_least_as_on_the_light_on
     dark = ghost_levels(DARK_BACKGROUND, DARK_TEXT_COLOUR)
     # A projector lifts a dark scene's blacks: its ghost wants at least the light one's step.
     assert dark >= max(30.0, light), (light, dark)
+
+
+def test_what_the_window_hands_the_scene_is_taken_by_its_constructor():
+    from pathlib import Path
+
+    import matplotlib
+
+    from app.core.placement import vertices_of
+    from app.io import models
+
+    asked = []
+
+    def light(mesh):
+        asked.append("light")
+        return mesh.decimate(0.5)
+
+    def faint(mesh):
+        asked.append("faint")
+        return mesh
+
+    def vertices(mesh):
+        asked.append("vertices")
+        return vertices_of(mesh.points)
+
+    font = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSerif.ttf")
+    plotter = pv.Plotter(off_screen=True, window_size=(400, 300))
+    try:
+        scene = Scene(
+            plotter,
+            light_source=light,
+            faint_source=faint,
+            vertices_source=vertices,
+            caption_text=lambda lesson: f"Schritt {lesson.step}",
+            fixed_text="fest",
+            ghost_text="Anfang",
+            printed_ghost_text="wie gedruckt",
+            caption_font=font,
+            grips=lambda: [(np.zeros(3), 0.1)],
+        )
+        assert scene.caption_font == font and scene.labels.grips is not None
+        scene.captions = True
+        lesson = Lesson(step=2, view=ViewOptions(wrong_ghost=True))
+        scene.show(lesson, models.builtin_model(lesson.model), render=False)
+        assert asked == ["vertices", "light", "faint"]
+        assert scene.actors["caption"].GetInput() == "Schritt 2"
+        assert scene.actors["caption"].GetTextProperty().GetFontFile() == font
+        words = {
+            key: scene.labels.actor(key).GetInput() for key in ("fixed_0", "ghost_0", "wrong_0")
+        }
+        assert words == {"fixed_0": "fest", "ghost_0": "Anfang", "wrong_0": "wie gedruckt"}
+        assert len(scene.labels.grip_boxes()) == 1
+    finally:
+        plotter.close()
