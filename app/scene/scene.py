@@ -30,7 +30,7 @@ from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, CaptionStyle, caption_lines
-from app.scene.parts.ghosts import GhostPart
+from app.scene.parts.ghosts import GHOST_WORDS, GhostPart
 from app.scene.parts.guides import GuidesPart
 from app.scene.parts.model import ModelPart
 from app.scene.parts.orbit import OrbitPart
@@ -41,9 +41,6 @@ from app.scene.parts.world_axes import WorldAxesPart
 FloatArray = NDArray[np.float64]
 
 __all__ = ["CAPTION_FONT", "Scene", "caption_lines"]
-
-#: The ghosts' words, veiled in the background's colour: they lie over the model.
-GHOST_WORDS = ("ghost_0", "wrong_0", "swapped_0")
 
 
 class Scene(Framing):
@@ -62,9 +59,7 @@ class Scene(Framing):
     caption_text : callable
         What the caption says for a lesson, in the user's language.
     fixed_text, ghost_text, printed_ghost_text, swapped_ghost_text : str
-        The words beside the axis's fixed points, the start pose's ghost, the
-        printed formula's ghost and the ghost of two steps swapped, in the
-        interface's language.
+        The words beside the fixed points and the three ghosts, in the interface's language.
     caption_font : str
         A font file with the caption's and labels' letters: Greek, and CJK where needed.
     grips : callable, optional
@@ -109,6 +104,7 @@ class Scene(Framing):
         self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
         self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
         self._swapped_ghost = GhostPart(self.stage, "swapped_ghost", "swapped", 0.35, "swapped")
+        self._ghosts = (self._ghost, self._wrong_ghost, self._swapped_ghost)
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -118,9 +114,7 @@ class Scene(Framing):
         self._marks = Part(self.stage)
         self._parts = (
             self._model,
-            self._ghost,
-            self._wrong_ghost,
-            self._swapped_ghost,
+            *self._ghosts,
             self._world,
             self._axis,
             self._orbit,
@@ -144,9 +138,8 @@ class Scene(Framing):
         self._blanked: dict[str, bool] | None = None
         self.caption_text = caption_text
         self.fixed_text, self.ghost_text = fixed_text, ghost_text
-        self.printed_ghost_text = printed_ghost_text
+        self.printed_ghost_text, self.swapped_ghost_text = printed_ghost_text, swapped_ghost_text
         self.caption_font = caption_font
-        self.swapped_ghost_text = swapped_ghost_text
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
         #: The palette chosen in the settings, and the colours of the axes, the triad, the
@@ -216,11 +209,8 @@ class Scene(Framing):
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
-        if (
-            previous is None
-            or axis_changed
-            or (previous.view, previous.swapped) != (lesson.view, lesson.swapped)
-        ):
+        shown = None if previous is None else (previous.view, previous.swapped)
+        if axis_changed or shown != (lesson.view, lesson.swapped):
             apply_view(self.actors, lesson, self._orbit, self._world)
         if previous is None or previous.view.parallel != lesson.view.parallel:
             self.set_parallel(lesson.view.parallel)
@@ -251,8 +241,7 @@ class Scene(Framing):
         self._arcs.update(lesson, self._placement, self.colours)
         if lesson.view.wrong_ghost:
             self.labels.move("wrong_", motion.array("printed"))
-        if lesson.swapped:
-            self.labels.move("swapped_", motion.array("swapped"))
+        self.labels.move("swapped_", motion.array("swapped"))
         self._guides.update(lesson)
 
     @property
@@ -272,9 +261,8 @@ class Scene(Framing):
         no upload: only which one is drawn changes. Nothing is rendered here.
         """
         self._model.set_moving(moving)
-        self._ghost.set_moving(moving)
-        self._wrong_ghost.set_moving(moving)
-        self._swapped_ghost.set_moving(moving)
+        for ghost in self._ghosts:
+            ghost.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -300,9 +288,7 @@ class Scene(Framing):
         if self._blanked is None:
             self.plotter.set_background(background)  # type: ignore[arg-type]
         letter_corner_axes(self._orientation, text)
-        colour_labels(
-            self.labels, dict.fromkeys(("fixed_0", "ghost_0", "wrong_0", "swapped_0"), text)
-        )
+        colour_labels(self.labels, dict.fromkeys(("fixed_0", *GHOST_WORDS), text))
         veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         if on_background(self.chosen_colours, background) != self.colours:
             self.set_palette(self.chosen_colours, render=False)
@@ -336,7 +322,7 @@ class Scene(Framing):
         if light is not None and self.faint_source is not None:
             faint = self.faint_source(light)
         assert model.shadow is not None
-        for ghost in (self._ghost, self._wrong_ghost, self._swapped_ghost):
+        for ghost in self._ghosts:
             ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
             ghost.set_moving(model.moving)
         model.set_moving(model.moving)
@@ -357,9 +343,9 @@ class Scene(Framing):
         self._axis.build_fixed(place, self.colours, self.fixed_text)
         # A ghost is told from the model by a word as well as by being faint: at the
         # model's point farthest from the axis, where the poses lie farthest apart.
-        self._ghost.set_words(place.farthest, self.ghost_text)
-        self._wrong_ghost.set_words(place.farthest, self.printed_ghost_text)
-        self._swapped_ghost.set_words(place.farthest, self.swapped_ghost_text)
+        words = (self.ghost_text, self.printed_ghost_text, self.swapped_ghost_text)
+        for ghost, text in zip(self._ghosts, words, strict=True):
+            ghost.set_words(place.farthest, text)
         veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)
 

@@ -21,6 +21,9 @@ from app.scene.parts.base import Part, Stage
 
 FloatArray = NDArray[np.float64]
 
+#: The ghosts' words, veiled in the background's colour: they lie over the model.
+GHOST_WORDS = ("ghost_0", "wrong_0", "swapped_0")
+
 
 class GhostPart(Part):
     """One ghost of the model and its word.
