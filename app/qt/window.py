@@ -58,7 +58,7 @@ from app.qt.widgets.matrix_panel import MatrixPanel
 from app.qt.widgets.plane_panel import PlanePanel
 from app.qt.widgets.practice_panel import PracticePanel
 from app.qt.widgets.steps_panel import StepsPanel
-from app.scene.scene import Scene
+from app.scene.scene import CAPTION_FONT, Scene
 
 
 def window_context(
@@ -107,12 +107,8 @@ class MainWindow(QMainWindow):
         # A play is one change: undo goes back to before it, not one frame back.
         self.animator.playing_changed.connect(self.history.set_held)
         self.step_player.playing_changed.connect(self.history.set_held)
-        self._build_scene()
         self.library = ModelLibrary(self, state, self.settings, self.context.readers)
-        # The scene's own attributes, through which it asks for what only the library has.
-        self.scene.light_source = self.library.light_for
-        self.scene.faint_source = self.library.faint_for
-        self.scene.vertices_source = self.library.vertices_for
+        self._build_scene()
         self.probe_point = ProbePoint(
             lambda name: self.library.vertices_for(self.library.mesh_for(name))
         )
@@ -172,18 +168,20 @@ class MainWindow(QMainWindow):
         # VTK's one-letter keys (w: wireframe, s: surface, 3: stereo, e/q: quit) would
         # change the scene behind the lesson's back; the window's own keys stay.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
-        self.scene = Scene(self.plotter)
+        self.scene = Scene(
+            self.plotter,
+            light_source=self.library.light_for,
+            faint_source=self.library.faint_for,
+            vertices_source=self.library.vertices_for,
+            caption_text=caption_text,
+            fixed_text=self.tr("fixed"),
+            ghost_text=self.tr("start"),
+            printed_ghost_text=self.tr("as printed"),
+            caption_font=i18n.scene_font(CAPTION_FONT, self.context.translations.language),
+        )
         self.scene.set_colours(*theme.scene_colours())
         self.scene.set_palette(self.context.colours.current, render=False)
         self.scene.set_text_scale(theme.text_scale())
-        # The scene's texts are its attributes: its constructor takes no words.
-        self.scene.caption_text = caption_text
-        self.scene.fixed_text = self.tr("fixed")
-        self.scene.ghost_text = self.tr("start")
-        self.scene.printed_ghost_text = self.tr("as printed")
-        self.scene.caption_font = i18n.scene_font(
-            self.scene.caption_font, self.context.translations.language
-        )
         self.commands = LessonCommands(self.state, self.scene, self.plotter, self)
         self.keyboard = KeyboardFocus(self, self.plotter, self.commands.blank)
         self.detail = MotionDetail(self.scene, self.state, self, self._playing)

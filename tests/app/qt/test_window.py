@@ -526,18 +526,10 @@ def test_the_window_builds_parts_and_stays_short():
     )
 
 
-#: The collaborators the window still hands over by setting their attributes: the scene's,
-#: whose constructor takes neither its words nor the library's meshes.
-SCENE_ATTRIBUTES = {
-    "light_source",
-    "faint_source",
-    "vertices_source",
-    "caption_text",
-    "fixed_text",
-    "ghost_text",
-    "printed_ghost_text",
-    "caption_font",
-}
+#: What the window still sets on the scene after building it: its caption's words and font,
+#: which change while it runs, when the language or the theme does. Everything else the
+#: scene is handed in its constructor.
+SCENE_ATTRIBUTES = {"caption_text", "caption_font"}
 
 
 def test_the_window_sets_no_attribute_of_another_object_but_the_scenes():
