@@ -397,7 +397,10 @@ def test_a_click_makes_an_entry_current_and_ctrl_c_copies_the_rows(qtbot):
     cell = view.cells[1][0]
     qtbot.mouseMove(view, cell.geometry().center())
     qtbot.mouseClick(view, Qt.MouseButton.LeftButton, pos=cell.geometry().center())
-    assert view.hasFocus() and view.current_cell() is cell, "the entry clicked takes the focus"
+    # The focus arrives once the window manager has made the window active, which a busy
+    # machine may do after the click.
+    qtbot.waitUntil(view.hasFocus)
+    assert view.current_cell() is cell, "the entry clicked becomes the current one"
     assert spoken_entry(cell) == "S, row 2, column 1, 0.5000"
     qtbot.keyClick(view, Qt.Key.Key_C, Qt.KeyboardModifier.ControlModifier)
     assert QApplication.clipboard().text() == "0.2500\t−1.0000\n0.5000\t2.0000"
