@@ -30,8 +30,9 @@ FloatArray = NDArray[np.float64]
 #: third decimal, so that 0.866 is right for √3/2 = 0.86603 and 0.87 is not.
 ENTRY_DECIMALS = 4
 ENTRY_TOLERANCE = 0.0005
-#: How close an angle must be, in degrees.
+#: How close an angle must be, in degrees, and the decimals an answer key gives it to.
 ANGLE_TOLERANCE = 0.5
+ANGLE_DECIMALS = 2
 
 KINDS = ("matrix", "angles")
 
@@ -50,6 +51,31 @@ PRESETS: tuple[tuple[tuple[int, int, int], float], ...] = (
 )
 
 RANDOM_ANGLES = (30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0, 180.0, -30.0, -60.0, -90.0)
+
+
+@dataclass(frozen=True)
+class Blank:
+    """One number an exercise asks for, and how close an answer must be.
+
+    Attributes
+    ----------
+    name : str
+        Such as ``"r23"`` or ``"α"``.
+    value : float
+        The answer.
+    tolerance : float
+        An answer within ±``tolerance`` of ``value`` is right.
+    decimals : int
+        The decimals an answer key shows: enough that the shown value is well within the tolerance.
+    unit : str
+        ``"°"`` for an angle, else empty.
+    """
+
+    name: str
+    value: float
+    tolerance: float
+    decimals: int
+    unit: str = ""
 
 
 @dataclass(frozen=True)
@@ -87,6 +113,29 @@ class Exercise:
         """α and β in degrees, the answer for ``"angles"``."""
         angles = fr.composite_angles(self.unit)
         return math.degrees(angles.alpha), math.degrees(angles.beta)
+
+    def blanks(self) -> tuple[tuple[Blank, ...], ...]:
+        """The numbers the exercise asks for, in rows as a sheet lays them out.
+
+        What a writer of exercise sets needs of any kind: a new kind gives its
+        own blanks (a point's three coordinates, say) and every writer follows.
+        """
+        if self.kind == "angles":
+            alpha, beta = self.alignment_angles
+            return (
+                (
+                    Blank("α", alpha, ANGLE_TOLERANCE, ANGLE_DECIMALS, "°"),
+                    Blank("β", beta, ANGLE_TOLERANCE, ANGLE_DECIMALS, "°"),
+                ),
+            )
+        rotation = self.rotation
+        return tuple(
+            tuple(
+                Blank(f"r{i + 1}{j + 1}", float(rotation[i, j]), ENTRY_TOLERANCE, ENTRY_DECIMALS)
+                for j in range(3)
+            )
+            for i in range(3)
+        )
 
     def statement(self) -> str:
         """The exercise in words."""
@@ -131,6 +180,60 @@ def new_exercise(kind: str, rng: random.Random, from_presets: bool = False) -> E
         x, y, z = (rng.randint(-2, 2) for _ in range(3))
         if _usable((x, y, z), kind):
             return Exercise((x, y, z), rng.choice(RANDOM_ANGLES), kind)
+
+
+#: The most exercises in one set: a term's worth of homework, and a file a learning system takes.
+SET_LIMIT = 200
+#: How many draws a set makes to find an exercise not already in it, before it takes a repeat.
+_FRESH_TRIES = 50
+
+
+def _same_question(exercise: Exercise) -> tuple[object, ...]:
+    # The angles ask nothing of θ, so two of them about one axis are the same question.
+    if exercise.kind == "angles":
+        return (exercise.kind, exercise.direction)
+    return (exercise.kind, exercise.direction, exercise.angle)
+
+
+def exercise_set(kind: str, count: int, seed: int) -> tuple[Exercise, ...]:
+    """``count`` exercises of ``kind``, the same for the same seed on every machine.
+
+    Only :class:`random.Random` seeded with the integer draws them, through
+    :func:`new_exercise`, whose calls (``randint`` and ``choice``) give the same
+    series on every platform and Python 3 version; nothing depends on the order
+    of a set or a hash. An exercise already in the set is drawn again, a bounded
+    number of times, so a short set does not ask one question twice.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`KINDS`.
+    count : int
+        1 to :data:`SET_LIMIT`.
+    seed : int
+
+    Raises
+    ------
+    ValueError
+        For an unknown kind, a count out of range or a seed that is not an integer.
+    """
+    if kind not in KINDS:
+        raise ValueError(f"kind: expected one of {', '.join(KINDS)}, got {printable(repr(kind))}")
+    if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= SET_LIMIT:
+        raise ValueError(f"count: expected a whole number 1 to {SET_LIMIT}, got {count!r}")
+    if isinstance(seed, bool) or not isinstance(seed, int):
+        raise ValueError(f"seed: expected an integer, got {printable(repr(seed))}")
+    rng = random.Random(seed)
+    exercises: list[Exercise] = []
+    seen: set[tuple[object, ...]] = set()
+    for _ in range(count):
+        for _ in range(_FRESH_TRIES):
+            exercise = new_exercise(kind, rng)
+            if _same_question(exercise) not in seen:
+                break
+        seen.add(_same_question(exercise))
+        exercises.append(exercise)
+    return tuple(exercises)
 
 
 _OPERATORS: dict[type, Callable[..., float]] = {

@@ -2,6 +2,7 @@
 
 import math
 import random
+import re
 
 import numpy as np
 import pytest
@@ -300,3 +301,78 @@ def test_a_sine_of_degrees_typed_as_radians_is_told_so():
     assert parse_number("45deg", "α", degrees=True) == 45.0
     with pytest.raises(ValueError, match="expected a number"):
         parse_number("30degrees", "r11")
+
+
+def test_an_exercise_set_is_the_same_for_the_same_seed_and_another_for_another():
+    from app.core.practice import exercise_set
+
+    assert exercise_set("matrix", 20, 7) == exercise_set("matrix", 20, 7)
+    assert exercise_set("matrix", 20, 7) != exercise_set("matrix", 20, 8)
+    assert exercise_set("angles", 20, 7) == exercise_set("angles", 20, 7)
+
+
+def test_an_exercise_set_is_pinned_so_that_every_machine_draws_the_same():
+    # random.Random(int) with randint and choice is the same series on every platform and
+    # Python 3 version; a change to how a set is drawn shows here, not in a teacher's class.
+    from app.core.practice import exercise_set
+
+    drawn = [(e.direction, e.angle) for e in exercise_set("matrix", 5, 7)]
+    assert drawn == [
+        ((0, -1, 1), -90.0),
+        ((-2, -2, 2), 45.0),
+        ((0, 2, -2), -30.0),
+        ((-1, -2, -2), 150.0),
+        ((1, -2, -1), 45.0),
+    ]
+
+
+def test_an_exercise_set_asks_no_question_twice_while_there_are_others():
+    from app.core.practice import exercise_set
+
+    for kind, key in (
+        ("matrix", lambda e: (e.direction, e.angle)),
+        ("angles", lambda e: e.direction),
+    ):
+        exercises = exercise_set(kind, 60, 3)
+        assert len({key(e) for e in exercises}) == 60
+        assert all(e.kind == kind for e in exercises)
+
+
+def test_a_set_of_the_angles_never_asks_for_an_axis_along_x():
+    from app.core.practice import exercise_set
+
+    assert all(e.direction[1] or e.direction[2] for e in exercise_set("angles", 200, 0))
+
+
+@pytest.mark.parametrize(
+    ("kind", "count", "seed", "expected"),
+    [
+        ("steps", 5, 1, "kind: expected one of matrix, angles, got 'steps'"),
+        ("matrix", 0, 1, "count: expected a whole number 1 to 200, got 0"),
+        ("matrix", 201, 1, "count: expected a whole number 1 to 200, got 201"),
+        ("matrix", True, 1, "count: expected a whole number 1 to 200, got True"),
+        ("matrix", 5, 1.5, "seed: expected an integer, got 1.5"),
+        ("matrix", 5, "7", "seed: expected an integer, got '7'"),
+    ],
+)
+def test_a_bad_exercise_set_is_refused_naming_what_was_expected(kind, count, seed, expected):
+    from app.core.practice import exercise_set
+
+    with pytest.raises(ValueError, match="^" + re.escape(expected) + "$"):
+        exercise_set(kind, count, seed)
+
+
+def test_the_blanks_of_an_exercise_are_its_answers_with_their_tolerances():
+    from app.core.practice import ANGLE_TOLERANCE, ENTRY_TOLERANCE
+
+    exercise = Exercise((1, 2, 2), 90.0)
+    rows = exercise.blanks()
+    assert [[b.name for b in row] for row in rows] == [
+        [f"r{i}{j}" for j in (1, 2, 3)] for i in (1, 2, 3)
+    ]
+    assert np.allclose([[b.value for b in row] for row in rows], exercise.rotation, atol=0)
+    assert {(b.tolerance, b.unit) for row in rows for b in row} == {(ENTRY_TOLERANCE, "")}
+    ((alpha, beta),) = Exercise((1, 2, 2), 90.0, "angles").blanks()
+    assert (alpha.name, beta.name) == ("α", "β")
+    assert (alpha.value, beta.value) == Exercise((1, 2, 2), 90.0, "angles").alignment_angles
+    assert alpha.tolerance == beta.tolerance == ANGLE_TOLERANCE and alpha.unit == "°"
