@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 
 import freerot as fr
-from app.core import formatting, report
+from app.core import formatting, practice, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
@@ -158,6 +158,27 @@ def _ranged_number(what: str, low: float, high: float) -> Callable[[str], float]
     return parse
 
 
+def _whole_number(low: int, high: int) -> Callable[[str], int]:
+    """A parser of a whole number from ``low`` to ``high``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text.strip()) if len(text) <= 20 else None
+        except ValueError:
+            value = None
+        if value is None or not low <= value <= high:
+            raise argparse.ArgumentTypeError(
+                f"expected a whole number {low} to {high}, got {shown(text)}"
+            )
+        return value
+
+    return parse
+
+
+#: The largest seed: what a spin box holds, so that the window's dialog takes every seed.
+SEED_LIMIT = 2**31 - 1
+count_argument = _whole_number(1, practice.SET_LIMIT)
+seed_argument = _whole_number(0, SEED_LIMIT)
 fps_argument = _ranged_number("frames a second", 1.0, 60.0)
 seconds_argument = _ranged_number("seconds", 0.1, 600.0)
 
@@ -227,6 +248,7 @@ def build_parser() -> _Parser:
     _add_render_command(commands, [loose_axis, scene])
     _add_animate_command(commands, [loose_axis, scene])
     _add_export_html_command(commands, loose_axis)
+    _add_quiz_command(commands)
     return parser
 
 
@@ -357,6 +379,54 @@ def _add_export_html_command(
     )
     web.add_argument("-o", "--output", required=True, metavar="OUT.html", help="the file to write")
     web.set_defaults(run=_run_export_html)
+
+
+#: The formats of ``freerot quiz``, as app.io.quiz writes them; named here so that --help
+#: needs no import of the writers.
+QUIZ_FORMATS = ("moodle", "html")
+
+
+def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
+    """``freerot quiz``: a set of exercises for a class, for Moodle or for paper."""
+    quiz = commands.add_parser(
+        "quiz",
+        help="write a set of exercises from a seed: Moodle XML, or a sheet and its answer key",
+        description="Write N exercises drawn from a seed, each with its figure: Moodle XML "
+        "(one numerical question per answer, with its tolerance), or a printable HTML sheet "
+        "and, beside it as OUT-answers.html, its answer key. The same seed gives the same "
+        "exercises.",
+        epilog="Example: freerot quiz --count 10 --seed 7 --kind matrix --format moodle "
+        "-o week3.xml. " + CONVENTIONS,
+    )
+    quiz.add_argument(
+        "--count",
+        type=count_argument,
+        default=10,
+        metavar="N",
+        help=f"how many exercises, 1 to {practice.SET_LIMIT} (default: 10)",
+    )
+    quiz.add_argument(
+        "--seed",
+        type=seed_argument,
+        default=1,
+        metavar="S",
+        help=f"a whole number 0 to {SEED_LIMIT}; the same seed gives the same set (default: 1)",
+    )
+    quiz.add_argument(
+        "--kind",
+        choices=practice.KINDS,
+        default="matrix",
+        help="matrix: the nine entries of R; angles: the composite's α and β (default: matrix)",
+    )
+    quiz.add_argument(
+        "--format",
+        choices=QUIZ_FORMATS,
+        help="moodle (.xml) or html (.html, with OUT-answers.html); default: by OUT's suffix",
+    )
+    quiz.add_argument(
+        "-o", "--output", required=True, metavar="OUT", help="the file to write (.xml or .html)"
+    )
+    quiz.set_defaults(run=_run_quiz)
 
 
 def _joined_values(argv: Sequence[str]) -> list[str]:
@@ -586,11 +656,46 @@ def _run_export_html(args: argparse.Namespace) -> str:
     return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
 
 
+def _quiz_format(args: argparse.Namespace) -> str:
+    """The format asked for, or the one the output's suffix names."""
+    if args.format is not None:
+        return str(args.format)
+    suffix = os.path.splitext(args.output)[1].lower()
+    by_suffix = {".xml": "moodle", ".html": "html", ".htm": "html"}
+    if suffix not in by_suffix:
+        raise UsageError(
+            f"--format: expected moodle or html, or -o ending in .xml or .html, got "
+            f"{shown(suffix or 'no suffix')}"
+        )
+    return by_suffix[suffix]
+
+
+def _run_quiz(args: argparse.Namespace) -> str:
+    from app.io import quiz
+
+    format_name = _quiz_format(args)
+    bar = ProgressBar(sys.stderr, args.output, unit="figures")
+    try:
+        written = quiz.write_quiz(
+            args.kind, args.count, args.seed, format_name, args.output, progress=bar.update
+        )
+    except quiz.QuizError as error:
+        raise UsageError(f"-o: {error}") from None
+    finally:
+        bar.close()
+    names = " and ".join(str(path) for path in written.paths)
+    return (
+        f"{names}: {written.exercises} exercises, {written.questions} answers, "
+        f"{formatting.number(written.size / 1e6, 2)} MB"
+    )
+
+
 class ProgressBar:
     """A one-line progress bar on a terminal; on anything else, one line at the end."""
 
-    def __init__(self, stream: TextIO, label: str, width: int = 30) -> None:
+    def __init__(self, stream: TextIO, label: str, width: int = 30, unit: str = "frames") -> None:
         self.stream = stream
+        self.unit = unit
         self.label = label
         self.width = width
         self.live = stream.isatty()
@@ -603,7 +708,7 @@ class ProgressBar:
         if self.live:
             filled = round(self.width * done / total)
             bar = "#" * filled + "-" * (self.width - filled)
-            self.stream.write(f"\r{self.label} [{bar}] {done}/{total} frames")
+            self.stream.write(f"\r{self.label} [{bar}] {done}/{total} {self.unit}")
             self.stream.flush()
         return True
 
@@ -613,7 +718,7 @@ class ProgressBar:
             if self.live:
                 self.stream.write("\n")
             else:
-                self.stream.write(f"{self.label}: {self.done}/{self.total} frames\n")
+                self.stream.write(f"{self.label}: {self.done}/{self.total} {self.unit}\n")
             self.stream.flush()
 
 
@@ -677,7 +782,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return mesh_reader.main(arguments[1:])
     command = f"freerot {_command(arguments)}" if arguments else "freerot"
     parser = build_parser()
-    subcommands = {"matrix", "steps", "render", "animate", "export-html"}
+    subcommands = {"matrix", "steps", "render", "animate", "export-html", "quiz"}
     try:
         if not arguments or (
             arguments[0] not in subcommands and arguments[0] not in ("-h", "--help", "--version")

@@ -143,7 +143,7 @@ def freerot_problem(words: list[str]) -> str | None:
     """Whether ``freerot WORDS`` is a subcommand with its flags, or the app with a lesson."""
     if not words or words == ["--version"]:
         return None
-    if words[0] in {"matrix", "steps", "render", "animate", "export-html", "-h", "--help"}:
+    if words[0] in {"matrix", "steps", "render", "animate", "export-html", "quiz", "-h", "--help"}:
         return parse_problem(cli.build_parser(), cli._joined_values(words))
     if len(words) == 1 and words[0].endswith(".json"):
         return None

@@ -371,3 +371,99 @@ def test_a_reader_that_closes_the_pipe_early_gets_no_error_line():
         os.close(write_end)
     assert finished.stderr == ""
     assert finished.returncode == 0
+
+
+def test_quiz_writes_a_moodle_file_whose_answers_are_freerots(capsys, tmp_path):
+    import xml.etree.ElementTree as ET
+
+    out = tmp_path / "week3.xml"
+    status, printed, err = run(
+        capsys, "quiz", "--count", "2", "--seed", "7", "--kind", "matrix", "--format", "moodle",
+        "-o", str(out),
+    )  # fmt: skip
+    assert status == 0 and re.fullmatch(
+        rf"{re.escape(str(out))}: 2 exercises, 18 answers, 0\.\d\d MB\n", printed
+    )
+    assert err == f"{out}: 2/2 figures\n"
+    questions = ET.parse(out).getroot().findall("question[@type='numerical']")
+    first = questions[0].findtext("questiontext/text")
+    assert "along (0, -1, 1)" in first and "θ = -90°" in first
+    expected = fr.matrix_from_axis_angle((0, -1, 1), -90, degrees=True)
+    for question, value in zip(questions[:9], expected.ravel(), strict=True):
+        assert abs(float(question.findtext("answer/text")) - value) <= float(
+            question.findtext("answer/tolerance")
+        )
+
+
+def test_quiz_takes_its_format_from_the_suffix_and_writes_the_key_beside_the_sheet(
+    capsys, tmp_path
+):
+    status, printed, _ = run(
+        capsys, "quiz", "--count", "1", "--kind", "angles", "-o", str(tmp_path / "s.html")
+    )
+    assert status == 0 and printed.startswith(
+        f"{tmp_path / 's.html'} and {tmp_path / 's-answers.html'}: "
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s-answers.html", "s.html"]
+    assert "β =" in (tmp_path / "s-answers.html").read_text(encoding="utf-8")
+
+
+@pytest.mark.parametrize(
+    ("arguments", "expected"),
+    [
+        (
+            ["--kind", "steps"],
+            "argument --kind: invalid choice: steps (choose from matrix, angles)",
+        ),
+        (
+            ["--format", "pdf"],
+            "argument --format: invalid choice: pdf (choose from moodle, html)",
+        ),
+        (["--count", "0"], "argument --count: expected a whole number 1 to 200, got '0'"),
+        (["--count", "201"], "argument --count: expected a whole number 1 to 200, got '201'"),
+        (["--count", "-3"], "argument --count: expected a whole number 1 to 200, got '-3'"),
+        (["--count", "9" * 5000], "argument --count: expected a whole number 1 to 200, got '9999"),
+        (["--seed", "1.5"], "argument --seed: expected a whole number 0 to 2147483647, got '1.5'"),
+        (
+            ["--seed", "seven"],
+            "argument --seed: expected a whole number 0 to 2147483647, got 'seven'",
+        ),
+        (["--seed", "-1"], "argument --seed: expected a whole number 0 to 2147483647, got '-1'"),
+    ],
+)
+def test_quiz_refuses_bad_options_in_one_line_naming_the_option(
+    capsys, tmp_path, arguments, expected
+):
+    out = tmp_path / "q.xml"
+    status, printed, err = run(capsys, "quiz", *arguments, "-o", str(out))
+    assert status == 2 and not printed and err.count("\n") == 1
+    # Python 3.12.8 and later list the choices without quotes; compare without them.
+    assert expected.replace("'", "") in err.replace("'", ""), err
+    assert len(err) < 400 and not out.exists()
+
+
+def test_quiz_refuses_an_output_it_cannot_write_in_one_line(capsys, tmp_path):
+    folder = tmp_path / "folder.xml"
+    folder.mkdir()
+    missing = tmp_path / "missing"
+    cases = [
+        (folder, "-o: folder.xml: cannot be written (it is a folder, expected a regular file"),
+        (missing / "q.xml", f"-o: q.xml: the folder {missing} does not exist"),
+        (tmp_path / "q.pdf", "--format: expected moodle or html, or -o ending in .xml or .html"),
+    ]
+    if hasattr(os, "mkfifo"):
+        os.mkfifo(tmp_path / "fifo.html")
+        cases.append((tmp_path / "fifo.html", "-o: fifo.html: cannot be written (it is a FIFO"))
+    before = sorted(tmp_path.iterdir())
+    for output, expected in cases:
+        status, printed, err = run(capsys, "quiz", "--count", "1", "-o", str(output))
+        assert status == 2 and not printed and err.count("\n") == 1, output
+        assert err.startswith("freerot quiz: error: ") and expected in err, err
+    assert sorted(tmp_path.iterdir()) == before, "nothing written, the FIFO still a FIFO"
+    assert all(not path.is_file() for path in before)
+
+
+def test_help_lists_the_quiz_command(capsys):
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    assert "quiz" in capsys.readouterr().out

@@ -1,0 +1,374 @@
+"""Exercise sets a teacher hands out: Moodle XML, or a printable sheet and its answer key. No Qt.
+
+The exercises come from :func:`app.core.practice.exercise_set`, so a seed
+gives the same questions on every machine; each one's figure is drawn
+off-screen by the window's own scene, as ``freerot render`` draws. The
+writers ask an exercise only for its statement and its blanks
+(:meth:`~app.core.practice.Exercise.blanks`), so a new kind of exercise needs
+no new writer.
+
+Moodle XML follows Moodle's documented import format: a ``category``
+question before each exercise's questions, then one ``numerical`` question
+per blank, with the figure in the question text as a base64 ``<file>`` that
+``@@PLUGINFILE@@`` names.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import io
+import os
+import xml.etree.ElementTree as ET
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from app.core import formatting
+from app.core.atomic import resolve_target, write_atomically
+from app.core.lesson import Lesson, ViewOptions
+from app.core.practice import Blank, Exercise, exercise_set
+
+#: The formats ``freerot quiz`` writes, and the suffix each file must end in.
+FORMAT_SUFFIXES = {"moodle": (".xml",), "html": (".html", ".htm")}
+FORMATS = tuple(FORMAT_SUFFIXES)
+#: A figure's size in pixels: small enough that nine copies per exercise stay a light import.
+FIGURE_SIZE = (480, 360)
+#: The colours a figure keeps: a palette PNG is a quarter of a full-colour one.
+FIGURE_COLOURS = 64
+#: What comes between a sheet's name and its suffix in the answer key's.
+KEY_MARK = "-answers"
+
+#: Called after each figure with (figures done, figures in all); return False to cancel.
+Progress = Callable[[int, int], bool]
+
+
+class QuizError(ValueError):
+    """An exercise set that cannot be written, with the reason."""
+
+
+class QuizCancelled(Exception):
+    """The figures were cancelled; no file was written."""
+
+
+@dataclass(frozen=True)
+class QuizFiles:
+    """What :func:`write_quiz` wrote.
+
+    Attributes
+    ----------
+    paths : tuple of Path
+        The Moodle file, or the sheet and then its answer key.
+    exercises : int
+    questions : int
+        The blanks in all, one Moodle question each.
+    size : int
+        Bytes written in all.
+    """
+
+    paths: tuple[Path, ...]
+    exercises: int
+    questions: int
+    size: int
+
+
+def key_path(path: str | os.PathLike[str]) -> Path:
+    """The answer key beside a sheet: ``sheet.html`` has ``sheet-answers.html``."""
+    sheet = Path(path)
+    return sheet.with_name(f"{sheet.stem}{KEY_MARK}{sheet.suffix}")
+
+
+def output_paths(format_name: str, path: str | os.PathLike[str]) -> tuple[Path, ...]:
+    """The files a set in ``format_name`` writes to ``path``, each checked to be writable.
+
+    Raises
+    ------
+    QuizError
+        For an unknown format, a suffix that is not the format's, a folder
+        that does not exist, or a target that is a folder, a FIFO or a device.
+    """
+    if format_name not in FORMAT_SUFFIXES:
+        raise QuizError(f"format: expected one of {', '.join(FORMATS)}, got {format_name!r}")
+    target = Path(path)
+    suffixes = FORMAT_SUFFIXES[format_name]
+    if target.suffix.lower() not in suffixes:
+        raise QuizError(
+            f"{target.name}: expected a file ending in {' or '.join(suffixes)} for "
+            f"{format_name}, got {target.suffix or 'no suffix'}"
+        )
+    paths = (target,) if format_name == "moodle" else (target, key_path(target))
+    for each in paths:
+        if not each.parent.is_dir():
+            raise QuizError(f"{each.name}: the folder {each.parent} does not exist")
+        try:
+            resolve_target(each)
+        except OSError as error:
+            raise QuizError(f"{each.name}: cannot be written ({error.strerror})") from None
+    return paths
+
+
+def figure_lesson(exercise: Exercise) -> Lesson:
+    """The lesson an exercise's figure shows: the axis through the origin, and the turn.
+
+    The angles do not depend on θ, so their figure shows the model unturned.
+    """
+    x, y, z = (float(v) for v in exercise.direction)
+    angle = 0.0 if exercise.kind == "angles" else exercise.angle
+    return Lesson(
+        direction=(x, y, z),
+        angle=angle,
+        view=ViewOptions(orbit=False, frame=False, ghost=angle != 0.0),
+    )
+
+
+def png_bytes(image: NDArray[np.uint8]) -> bytes:
+    """A figure as a small PNG: a palette of :data:`FIGURE_COLOURS`, no dithering, no date."""
+    from PIL import Image as PILImage
+
+    picture = PILImage.fromarray(np.ascontiguousarray(image[..., :3]), "RGB")
+    indexed = picture.quantize(
+        colors=FIGURE_COLOURS, method=PILImage.Quantize.FASTOCTREE, dither=PILImage.Dither.NONE
+    )
+    buffer = io.BytesIO()
+    indexed.save(buffer, format="PNG", optimize=True)
+    return buffer.getvalue()
+
+
+def draw_figures(
+    exercises: Sequence[Exercise],
+    size: tuple[int, int] = FIGURE_SIZE,
+    progress: Progress | None = None,
+) -> tuple[bytes, ...]:
+    """Each exercise's figure as PNG bytes, drawn on one off-screen scene.
+
+    Raises
+    ------
+    QuizCancelled
+        When ``progress`` returned False.
+    """
+    from app.io import models
+    from app.scene.offscreen import OffscreenScene
+
+    figures = []
+    with OffscreenScene(size) as offscreen:
+        # The statement beside the figure says what a caption would, and the model is larger.
+        offscreen.scene.captions = False
+        mesh = None
+        for index, exercise in enumerate(exercises, start=1):
+            lesson = figure_lesson(exercise)
+            if mesh is None:
+                mesh = models.model_mesh(lesson.model)
+            figures.append(png_bytes(offscreen.draw(lesson, mesh, alone=True)))
+            if progress is not None and progress(index, len(exercises)) is False:
+                raise QuizCancelled(f"cancelled after {index} of {len(exercises)} figures")
+    return tuple(figures)
+
+
+def _figure_name(index: int) -> str:
+    return f"exercise-{index:03d}.png"
+
+
+def _answer_text(value: float) -> str:
+    # Six decimals: far inside every tolerance, and the same digits on every machine.
+    return formatting.number(value, 6)
+
+
+def _text_element(parent: ET.Element, tag: str, text: str, **attributes: str) -> ET.Element:
+    element = ET.SubElement(parent, tag, attributes)
+    ET.SubElement(element, "text").text = text
+    return element
+
+
+def _category(quiz: ET.Element, seed: int, index: int, exercise: Exercise) -> None:
+    question = ET.SubElement(quiz, "question", {"type": "category"})
+    _text_element(question, "category", f"$course$/top/freerot seed {seed}/Exercise {index:03d}")
+    _text_element(question, "info", html.escape(exercise.statement()), format="html")
+
+
+def _question_html(index: int, exercise: Exercise, blank: Blank) -> str:
+    unit = " in degrees" if blank.unit == "°" else ""
+    return (
+        f"<p><b>Exercise {index}</b></p><p>{html.escape(exercise.statement())}</p>"
+        f'<p><img src="@@PLUGINFILE@@/{_figure_name(index)}" alt="The axis and the model of '
+        f'exercise {index}" width="{FIGURE_SIZE[0]}" height="{FIGURE_SIZE[1]}"></p>'
+        f"<p>Type {blank.name}{unit} as a decimal number: it is right within "
+        f"±{blank.tolerance:g}.</p>"
+    )
+
+
+def _numerical(
+    quiz: ET.Element, index: int, exercise: Exercise, blank: Blank, figure: bytes
+) -> None:
+    question = ET.SubElement(quiz, "question", {"type": "numerical"})
+    _text_element(question, "name", f"Exercise {index:03d}: {blank.name}")
+    text = _text_element(
+        question, "questiontext", _question_html(index, exercise, blank), format="html"
+    )
+    file = ET.SubElement(
+        text, "file", {"name": _figure_name(index), "path": "/", "encoding": "base64"}
+    )
+    file.text = base64.b64encode(figure).decode("ascii")
+    _text_element(question, "generalfeedback", "", format="html")
+    ET.SubElement(question, "defaultgrade").text = "1"
+    ET.SubElement(question, "penalty").text = "0.3333333"
+    ET.SubElement(question, "hidden").text = "0"
+    answer = _text_element(
+        question, "answer", _answer_text(blank.value), fraction="100", format="moodle_auto_format"
+    )
+    _text_element(answer, "feedback", "", format="html")
+    ET.SubElement(answer, "tolerance").text = f"{blank.tolerance:g}"
+    ET.SubElement(question, "unitgradingtype").text = "0"
+    ET.SubElement(question, "unitpenalty").text = "0.1000000"
+    ET.SubElement(question, "showunits").text = "3"
+    ET.SubElement(question, "unitsleft").text = "0"
+
+
+def moodle_xml(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: int) -> bytes:
+    """The set as Moodle XML: per exercise a category, then a numerical question per blank.
+
+    Parameters
+    ----------
+    exercises : sequence of Exercise
+    figures : sequence of bytes
+        One PNG per exercise.
+    seed : int
+        Named in the categories, so that two sets import side by side.
+    """
+    quiz = ET.Element("quiz")
+    for index, (exercise, figure) in enumerate(zip(exercises, figures, strict=True), start=1):
+        _category(quiz, seed, index, exercise)
+        for row in exercise.blanks():
+            for blank in row:
+                _numerical(quiz, index, exercise, blank, figure)
+    ET.indent(quiz)
+    # The declaration written out, not ElementTree's, whose quotes differ between versions.
+    body = ET.tostring(quiz, encoding="unicode")
+    return f'<?xml version="1.0" encoding="UTF-8"?>\n{body}\n'.encode()
+
+
+_PAGE_STYLE = """
+body { font-family: "Helvetica Neue", Arial, sans-serif; color: #000; background: #fff;
+       max-width: 52em; margin: 1.5em auto; padding: 0 1em; line-height: 1.4; }
+h1 { font-size: 1.5em; margin-bottom: 0.2em; }
+.name { margin: 0.5em 0 1.5em; }
+.exercise { border-top: 1px solid #777; padding-top: 0.5em; margin-top: 1em; }
+.exercise img { display: block; max-width: 100%; height: auto; border: 1px solid #ccc; }
+table.blanks { border-collapse: collapse; margin-top: 0.8em; }
+table.blanks th { font-weight: normal; text-align: right; padding: 0 0.4em 0 1em; }
+table.blanks td { border: 1px solid #000; min-width: 7em; height: 2.4em; padding: 0 0.4em;
+                  font-variant-numeric: tabular-nums; }
+@media print {
+  body { max-width: none; margin: 0; font-size: 12pt; }
+  .exercise { border-top: none; break-inside: avoid; page-break-inside: avoid; }
+  .exercise + .exercise { break-before: page; page-break-before: always; }
+}
+"""
+
+
+def _page(title: str, body: str) -> bytes:
+    return (
+        '<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
+        f"<title>{html.escape(title)}</title>\n<style>{_PAGE_STYLE}</style>\n</head>\n"
+        f"<body>\n<h1>{html.escape(title)}</h1>\n{body}</body>\n</html>\n"
+    ).encode()
+
+
+def _blank_rows(exercise: Exercise, answers: bool) -> str:
+    rows = []
+    for row in exercise.blanks():
+        cells = []
+        for blank in row:
+            cell = ""
+            if answers:
+                shown = formatting.number(blank.value, blank.decimals, minus=formatting.TRUE_MINUS)
+                value = _answer_text(blank.value)
+                cell = f'<span class="value" data-value="{value}">{shown}{blank.unit}</span>'
+            cells.append(f"<th>{html.escape(blank.name)} =</th><td>{cell}</td>")
+        rows.append(f"<tr>{''.join(cells)}</tr>")
+    return "".join(rows)
+
+
+def _exercise_block(index: int, exercise: Exercise, figure: bytes | None) -> str:
+    picture = ""
+    if figure is not None:
+        data = base64.b64encode(figure).decode("ascii")
+        picture = (
+            f'<img src="data:image/png;base64,{data}" alt="The axis and the model of exercise '
+            f'{index}" width="{FIGURE_SIZE[0]}" height="{FIGURE_SIZE[1]}">'
+        )
+    answers = figure is None
+    blanks = [blank for row in exercise.blanks() for blank in row]
+    tolerances = sorted({f"±{blank.tolerance:g}{blank.unit}" for blank in blanks})
+    within = f"<p>Right within {', '.join(tolerances)}.</p>" if answers else ""
+    return (
+        f'<section class="exercise" id="exercise-{index}">\n<h2>Exercise {index}</h2>\n'
+        f"<p>{html.escape(exercise.statement())}</p>\n{picture}\n"
+        f'<table class="blanks">{_blank_rows(exercise, answers)}</table>\n{within}</section>\n'
+    )
+
+
+def html_sheet(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: int) -> bytes:
+    """A printable sheet: each exercise's statement, its figure inline and a table of blanks."""
+    body = '<p class="name">Name: ________________________________</p>\n'
+    body += "".join(
+        _exercise_block(index, exercise, figure)
+        for index, (exercise, figure) in enumerate(zip(exercises, figures, strict=True), start=1)
+    )
+    return _page(f"Rotation about an axis: exercises (set {seed})", body)
+
+
+def html_key(exercises: Sequence[Exercise], seed: int) -> bytes:
+    """The sheet's answer key: each exercise's statement and its answers, with the tolerances."""
+    body = "".join(
+        _exercise_block(index, exercise, None) for index, exercise in enumerate(exercises, start=1)
+    )
+    return _page(f"Rotation about an axis: answers (set {seed})", body)
+
+
+def _writer_of(content: bytes) -> Callable[[Path], None]:
+    def write(temporary: Path) -> None:
+        temporary.write_bytes(content)
+
+    return write
+
+
+def write_quiz(
+    kind: str,
+    count: int,
+    seed: int,
+    format_name: str,
+    path: str | os.PathLike[str],
+    progress: Progress | None = None,
+) -> QuizFiles:
+    """Write ``count`` exercises of ``kind`` from ``seed`` as Moodle XML, or a sheet and its key.
+
+    Every target is checked before any figure is drawn, and each file is
+    written atomically (:func:`app.core.atomic.write_atomically`).
+
+    Raises
+    ------
+    QuizError
+        For a bad kind, count, seed, format or target.
+    QuizCancelled
+        When ``progress`` returned False; nothing was written.
+    """
+    paths = output_paths(format_name, path)
+    try:
+        exercises = exercise_set(kind, count, seed)
+    except ValueError as error:
+        raise QuizError(str(error)) from None
+    figures = draw_figures(exercises, progress=progress)
+    if format_name == "moodle":
+        contents = [moodle_xml(exercises, figures, seed)]
+    else:
+        contents = [html_sheet(exercises, figures, seed), html_key(exercises, seed)]
+    for target, content in zip(paths, contents, strict=True):
+        try:
+            write_atomically(target, _writer_of(content))
+        except OSError as error:
+            raise QuizError(f"{target.name}: cannot be written ({error.strerror})") from None
+    questions = sum(len(row) for exercise in exercises for row in exercise.blanks())
+    return QuizFiles(paths, len(exercises), questions, sum(map(len, contents)))

@@ -1,0 +1,268 @@
+"""Exercise sets for a class: Moodle XML and a printable sheet with its key, checked from outside.
+
+Each answer is computed again here from the statement's own words, the direction
+and θ it names, with freerot's public functions, not with the exercise's.
+"""
+
+import base64
+import os
+import re
+import stat
+import xml.etree.ElementTree as ET
+from html.parser import HTMLParser
+
+import numpy as np
+import pytest
+
+import freerot as fr
+from app.core.practice import ANGLE_TOLERANCE, ENTRY_TOLERANCE, exercise_set
+from app.io import quiz
+
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+STATED = re.compile(r"along \((-?\d+), (-?\d+), (-?\d+)\)")
+ANGLE = re.compile(r"θ = (-?[\d.]+)°")
+
+
+def stated_axis(statement):
+    """The direction and θ a statement names, as a student reads them."""
+    direction = tuple(int(v) for v in STATED.search(statement).groups())
+    angle = ANGLE.search(statement)
+    return direction, None if angle is None else float(angle.group(1))
+
+
+def expected_value(statement, name):
+    """The answer for entry ``name`` of R, such as ``"r12"``, from the statement alone."""
+    direction, angle = stated_axis(statement)
+    rotation = fr.matrix_from_axis_angle(direction, angle, degrees=True)
+    return rotation[int(name[1]) - 1, int(name[2]) - 1]
+
+
+def brings_onto_z(direction, alpha, beta, atol=1e-5):
+    """Whether Rx(α) then Ry(β) turn the direction onto +Z: what α and β are for (§2)."""
+    c = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    turned = fr.matrix_from_axis_angle((0, 1, 0), beta, degrees=True) @ (
+        fr.matrix_from_axis_angle((1, 0, 0), alpha, degrees=True) @ c
+    )
+    return np.allclose(turned, (0, 0, 1), atol=atol)
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    """A matrix set and an angles set for Moodle, and a matrix sheet with its key."""
+    folder = tmp_path_factory.mktemp("quiz")
+    files = {
+        "matrix": quiz.write_quiz("matrix", 3, 7, "moodle", folder / "matrix.xml"),
+        "angles": quiz.write_quiz("angles", 3, 7, "moodle", folder / "angles.xml"),
+        "html": quiz.write_quiz("matrix", 3, 7, "html", folder / "sheet.html"),
+    }
+    return folder, files
+
+
+def numerical_questions(path):
+    root = ET.parse(path).getroot()
+    assert root.tag == "quiz"
+    return root, root.findall("question[@type='numerical']")
+
+
+def test_moodle_xml_parses_and_every_matrix_answer_is_freerots_value_within_its_tolerance(
+    written,
+):
+    folder, files = written
+    _, questions = numerical_questions(folder / "matrix.xml")
+    assert len(questions) == 27 and files["matrix"].questions == 27
+    for question in questions:
+        name = question.findtext("name/text")
+        entry = name.rpartition(": ")[2]
+        text = question.findtext("questiontext/text")
+        assert question.find("questiontext").get("format") == "html"
+        (answer,) = question.findall("answer")
+        assert answer.get("fraction") == "100"
+        tolerance = float(answer.findtext("tolerance"))
+        assert tolerance == ENTRY_TOLERANCE
+        value = float(answer.findtext("text"))
+        assert abs(value - expected_value(text, entry)) <= tolerance, (name, value)
+
+
+def test_moodle_angles_turn_the_stated_axis_onto_z_within_the_stated_tolerance(written):
+    folder, _ = written
+    _, questions = numerical_questions(folder / "angles.xml")
+    assert len(questions) == 6
+    answers = {}
+    for question in questions:
+        exercise, _, name = question.findtext("name/text").partition(": ")
+        answer = question.find("answer")
+        assert float(answer.findtext("tolerance")) == ANGLE_TOLERANCE
+        answers.setdefault(exercise, {})[name] = float(answer.findtext("text"))
+        answers[exercise]["statement"] = question.findtext("questiontext/text")
+    assert len(answers) == 3
+    for found in answers.values():
+        direction, _ = stated_axis(found["statement"])
+        assert brings_onto_z(direction, found["α"], found["β"])
+        # Half a tolerance off either way still brings it near, a whole degree does not.
+        assert not brings_onto_z(direction, found["α"] + 2 * ANGLE_TOLERANCE, found["β"])
+
+
+def test_each_exercise_is_a_category_and_its_figure_an_embedded_png(written):
+    folder, _ = written
+    root = ET.parse(folder / "matrix.xml").getroot()
+    category = None
+    seen = {}
+    for question in root.findall("question"):
+        if question.get("type") == "category":
+            category = question.findtext("category/text")
+            assert category.startswith("$course$/top/")
+            continue
+        exercise = question.findtext("name/text").partition(":")[0]
+        assert category.endswith(exercise), "each exercise's questions follow its category"
+        text = question.find("questiontext")
+        (file,) = text.findall("file")
+        assert file.get("encoding") == "base64" and file.get("path") == "/"
+        assert f'src="@@PLUGINFILE@@/{file.get("name")}"' in text.findtext("text")
+        picture = base64.b64decode(file.text)
+        assert picture.startswith(PNG_SIGNATURE)
+        width, height = int.from_bytes(picture[16:20], "big"), int.from_bytes(picture[20:24], "big")
+        assert (width, height) == quiz.FIGURE_SIZE
+        seen[exercise] = picture
+    assert len(seen) == 3 and len(set(seen.values())) == 3, "a figure of its own per exercise"
+
+
+def test_the_same_seed_writes_byte_identical_files_and_another_seed_another(written, tmp_path):
+    folder, _ = written
+    again = quiz.write_quiz("matrix", 3, 7, "moodle", tmp_path / "again.xml")
+    assert again.paths[0].read_bytes() == (folder / "matrix.xml").read_bytes()
+    quiz.write_quiz("matrix", 3, 7, "html", tmp_path / "sheet.html")
+    for name in ("sheet.html", "sheet-answers.html"):
+        assert (tmp_path / name).read_bytes() == (folder / name).read_bytes()
+    other = quiz.write_quiz("matrix", 3, 8, "moodle", tmp_path / "other.xml")
+    assert other.paths[0].read_bytes() != (folder / "matrix.xml").read_bytes()
+
+
+class Page(HTMLParser):
+    """The parts of a sheet or a key that the tests read: sections, images, cells, style."""
+
+    def __init__(self):
+        super().__init__()
+        self.sections = []
+        self.style = ""
+        self._in = []
+
+    def handle_starttag(self, tag, attrs):
+        attributes = dict(attrs)
+        self._in.append(tag)
+        if tag == "section":
+            self.sections.append({"text": "", "images": [], "cells": [], "values": []})
+        elif self.sections and tag == "img":
+            self.sections[-1]["images"].append(attributes["src"])
+        elif self.sections and tag == "td":
+            self.sections[-1]["cells"].append("")
+        elif self.sections and tag == "span" and "data-value" in attributes:
+            self.sections[-1]["values"].append(float(attributes["data-value"]))
+
+    def handle_endtag(self, tag):
+        while self._in and self._in.pop() != tag:
+            pass
+
+    def handle_data(self, data):
+        if "style" in self._in:
+            self.style += data
+        elif self.sections:
+            self.sections[-1]["text"] += data
+            if "td" in self._in:
+                self.sections[-1]["cells"][-1] += data
+
+
+def parsed(path):
+    page = Page()
+    page.feed(path.read_text(encoding="utf-8"))
+    page.close()
+    return page
+
+
+def test_the_sheet_has_each_exercise_with_its_picture_and_empty_blanks(written):
+    folder, files = written
+    assert files["html"].paths == (folder / "sheet.html", folder / "sheet-answers.html")
+    sheet = parsed(folder / "sheet.html")
+    assert len(sheet.sections) == 3
+    for section in sheet.sections:
+        (image,) = section["images"]
+        assert image.startswith("data:image/png;base64,")
+        assert base64.b64decode(image.partition(",")[2]).startswith(PNG_SIGNATURE)
+        assert section["cells"] == [""] * 9 and not section["values"]
+    assert "@media print" in sheet.style
+    assert re.search(r"\.exercise \+ \.exercise \{[^}]*break-before: page", sheet.style)
+
+
+def test_the_answer_key_gives_freerots_values_to_its_decimals_with_the_tolerance(written):
+    folder, _ = written
+    key = parsed(folder / "sheet-answers.html")
+    assert len(key.sections) == 3
+    sheet = parsed(folder / "sheet.html")
+    for section, asked in zip(key.sections, sheet.sections, strict=True):
+        assert not section["images"]
+        direction, angle = stated_axis(asked["text"])
+        assert stated_axis(section["text"]) == (direction, angle)
+        expected = fr.matrix_from_axis_angle(direction, angle, degrees=True).ravel()
+        shown = [float(cell.replace("−", "-")) for cell in section["cells"]]
+        assert len(shown) == 9 and all(re.fullmatch(r"−?\d\.\d{4}", c) for c in section["cells"])
+        assert np.all(np.abs(np.subtract(shown, expected)) <= ENTRY_TOLERANCE / 5)
+        assert np.all(np.abs(np.subtract(section["values"], expected)) <= 1e-6)
+        assert f"±{ENTRY_TOLERANCE:g}" in section["text"]
+
+
+def test_an_angles_key_shows_degrees_that_turn_the_axis_onto_z(tmp_path):
+    exercises = exercise_set("angles", 4, 11)
+    path = tmp_path / "key.html"
+    path.write_bytes(quiz.html_key(exercises, 11))
+    for section in parsed(path).sections:
+        alpha, beta = (float(c.replace("−", "-").rstrip("°")) for c in section["cells"])
+        # Two decimals of a degree: off by at most 0.005°, under 1e-4 of a radian each.
+        assert brings_onto_z(stated_axis(section["text"])[0], alpha, beta, atol=1e-3)
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="this system cannot make a FIFO")
+def test_a_fifo_as_the_target_is_refused_and_stays_a_fifo(tmp_path):
+    fifo = tmp_path / "quiz.xml"
+    os.mkfifo(fifo)
+    with pytest.raises(quiz.QuizError, match=r"quiz\.xml: cannot be written \(it is a FIFO"):
+        quiz.write_quiz("matrix", 2, 1, "moodle", fifo)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
+
+
+def test_a_folder_where_the_key_goes_refuses_the_sheet_too(tmp_path):
+    (tmp_path / "sheet-answers.html").mkdir()
+    with pytest.raises(quiz.QuizError, match=r"sheet-answers\.html: cannot be written"):
+        quiz.write_quiz("matrix", 2, 1, "html", tmp_path / "sheet.html")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sheet-answers.html"]
+
+
+@pytest.mark.parametrize(
+    ("format_name", "name", "expected"),
+    [
+        ("moodle", "missing/quiz.xml", r"quiz\.xml: the folder .*missing does not exist"),
+        ("moodle", "quiz.html", r"quiz\.html: expected a file ending in \.xml for moodle"),
+        ("html", "sheet.xml", r"sheet\.xml: expected a file ending in \.html or \.htm for html"),
+        ("pdf", "quiz.pdf", r"format: expected one of moodle, html, got 'pdf'"),
+    ],
+)
+def test_a_bad_target_is_refused_before_any_figure_is_drawn(
+    tmp_path, monkeypatch, format_name, name, expected
+):
+    def no_figures(*args, **kwargs):
+        raise AssertionError("drew figures for a target that cannot be written")
+
+    monkeypatch.setattr(quiz, "draw_figures", no_figures)
+    with pytest.raises(quiz.QuizError, match=expected):
+        quiz.write_quiz("matrix", 2, 1, format_name, tmp_path / name)
+
+
+def test_cancelling_the_figures_writes_nothing(tmp_path):
+    calls = []
+
+    def cancel_at_the_second(done, total):
+        calls.append((done, total))
+        return done < 2
+
+    with pytest.raises(quiz.QuizCancelled):
+        quiz.write_quiz("matrix", 4, 1, "moodle", tmp_path / "quiz.xml", cancel_at_the_second)
+    assert calls == [(1, 4), (2, 4)]
+    assert list(tmp_path.iterdir()) == []
