@@ -175,10 +175,8 @@ def _whole_number(low: int, high: int) -> Callable[[str], int]:
     return parse
 
 
-#: The largest seed: what a spin box holds, so that the window's dialog takes every seed.
-SEED_LIMIT = 2**31 - 1
 count_argument = _whole_number(1, practice.SET_LIMIT)
-seed_argument = _whole_number(0, SEED_LIMIT)
+seed_argument = _whole_number(0, practice.SEED_LIMIT)
 fps_argument = _ranged_number("frames a second", 1.0, 60.0)
 seconds_argument = _ranged_number("seconds", 0.1, 600.0)
 
@@ -410,7 +408,7 @@ def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
         type=seed_argument,
         default=1,
         metavar="S",
-        help=f"a whole number 0 to {SEED_LIMIT}; the same seed gives the same set (default: 1)",
+        help=f"0 to {practice.SEED_LIMIT}; the same seed gives the same set (default: 1)",
     )
     quiz.add_argument(
         "--kind",

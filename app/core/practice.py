@@ -184,6 +184,9 @@ def new_exercise(kind: str, rng: random.Random, from_presets: bool = False) -> E
 
 #: The most exercises in one set: a term's worth of homework, and a file a learning system takes.
 SET_LIMIT = 200
+#: The largest seed a set is asked for by name: what a spin box holds, so that the window's
+#: dialog and ``freerot quiz --seed`` take the same seeds.
+SEED_LIMIT = 2**31 - 1
 #: How many draws a set makes to find an exercise not already in it, before it takes a repeat.
 _FRESH_TRIES = 50
 

@@ -42,7 +42,8 @@ FIGURE_COLOURS = 64
 #: What comes between a sheet's name and its suffix in the answer key's.
 KEY_MARK = "-answers"
 
-#: Called after each figure with (figures done, figures in all); return False to cancel.
+#: Called before each figure and after the last with (figures done, figures in all);
+#: return False to cancel.
 Progress = Callable[[int, int], bool]
 
 
@@ -157,13 +158,17 @@ def draw_figures(
         # The statement beside the figure says what a caption would, and the model is larger.
         offscreen.scene.captions = False
         mesh = None
-        for index, exercise in enumerate(exercises, start=1):
+        # Reported once before the first figure too: making the scene and its first drawing
+        # are the two longest waits, and the window answers between them.
+        for index, exercise in enumerate(exercises):
+            if progress is not None and progress(index, len(exercises)) is False:
+                raise QuizCancelled(f"cancelled after {index} of {len(exercises)} figures")
             lesson = figure_lesson(exercise)
             if mesh is None:
                 mesh = models.model_mesh(lesson.model)
             figures.append(png_bytes(offscreen.draw(lesson, mesh, alone=True)))
-            if progress is not None and progress(index, len(exercises)) is False:
-                raise QuizCancelled(f"cancelled after {index} of {len(exercises)} figures")
+    if progress is not None and progress(len(exercises), len(exercises)) is False:
+        raise QuizCancelled(f"cancelled after {len(exercises)} of {len(exercises)} figures")
     return tuple(figures)
 
 

@@ -407,6 +407,107 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
 </context>
 <context>
+    <name>ExerciseSetDialog</name>
+    <message>
+        <location filename="../quiz_dialog.py" line="40"/>
+        <source>The nine entries of R</source>
+        <extracomment>What each kind asks for, as the dialog lists it.</extracomment>
+        <translation>R 的九个元素</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="41"/>
+        <source>The composite&apos;s angles α and β</source>
+        <translation>复合变换的角 α 和 β</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="45"/>
+        <source>Moodle XML: a numerical question per answer</source>
+        <translation>Moodle XML：每个答案一道数值题</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="48"/>
+        <source>Printable sheet, and its answer key beside it</source>
+        <translation>可打印的练习纸，另附答案</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="52"/>
+        <source>Moodle XML (*.xml)</source>
+        <translation>Moodle XML (*.xml)</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="53"/>
+        <source>Web pages (*.html *.htm)</source>
+        <translation>网页 (*.html *.htm)</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="81"/>
+        <location filename="../quiz_dialog.py" line="147"/>
+        <location filename="../quiz_dialog.py" line="166"/>
+        <source>Export exercises</source>
+        <translation>导出练习</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="94"/>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="109"/>
+        <source>The same seed gives the same exercises, on any machine</source>
+        <translation>同一个种子在任何机器上都给出同样的练习</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="119"/>
+        <source>Choose…</source>
+        <translation>选择…</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="125"/>
+        <source>Exercises:</source>
+        <translation>练习数：</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="126"/>
+        <source>Seed:</source>
+        <translation>种子：</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="127"/>
+        <source>Find:</source>
+        <translation>求：</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="128"/>
+        <source>Format:</source>
+        <translation>格式：</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="129"/>
+        <source>File:</source>
+        <translation>文件：</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="164"/>
+        <source>Drawing the figures…</source>
+        <translation>正在绘制插图…</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="164"/>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="179"/>
+        <source>Cancelled: nothing was written.</source>
+        <translation>已取消：未写入任何文件。</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="181"/>
+        <source>The exercises cannot be exported: %1</source>
+        <translation>无法导出练习：%1</translation>
+    </message>
+</context>
+<context>
     <name>FocusCycle</name>
     <message>
         <location filename="../focus_cycle.py" line="88"/>

@@ -264,5 +264,5 @@ def test_cancelling_the_figures_writes_nothing(tmp_path):
 
     with pytest.raises(quiz.QuizCancelled):
         quiz.write_quiz("matrix", 4, 1, "moodle", tmp_path / "quiz.xml", cancel_at_the_second)
-    assert calls == [(1, 4), (2, 4)]
+    assert calls == [(0, 4), (1, 4), (2, 4)]
     assert list(tmp_path.iterdir()) == []
