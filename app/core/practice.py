@@ -69,6 +69,10 @@ class Blank:
         The decimals an answer key shows: enough that the shown value is well within the tolerance.
     unit : str
         ``"°"`` for an angle, else empty.
+    source : str
+        The formula the value comes from, such as formula (3)'s term for an entry of R.
+    slips : tuple of (float, str)
+        The values common slips give, each with what to say of it.
     """
 
     name: str
@@ -76,6 +80,8 @@ class Blank:
     tolerance: float
     decimals: int
     unit: str = ""
+    source: str = ""
+    slips: tuple[Slip, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -121,17 +127,24 @@ class Exercise:
         own blanks (a point's three coordinates, say) and every writer follows.
         """
         if self.kind == "angles":
-            alpha, beta = self.alignment_angles
             return (
-                (
-                    Blank("α", alpha, ANGLE_TOLERANCE, ANGLE_DECIMALS, "°"),
-                    Blank("β", beta, ANGLE_TOLERANCE, ANGLE_DECIMALS, "°"),
+                tuple(
+                    Blank(name, value, ANGLE_TOLERANCE, ANGLE_DECIMALS, "°", formula, slips)
+                    for name, value, formula, slips in angle_slips(self)
                 ),
             )
         rotation = self.rotation
+        slips = matrix_slips(self)
         return tuple(
             tuple(
-                Blank(f"r{i + 1}{j + 1}", float(rotation[i, j]), ENTRY_TOLERANCE, ENTRY_DECIMALS)
+                Blank(
+                    f"r{i + 1}{j + 1}",
+                    float(rotation[i, j]),
+                    ENTRY_TOLERANCE,
+                    ENTRY_DECIMALS,
+                    source=formula_3_entry(i, j),
+                    slips=slips[i][j],
+                )
                 for j in range(3)
             )
             for i in range(3)
@@ -540,6 +553,42 @@ def _close(a: float, b: float, tolerance: float) -> bool:
     return abs(a - b) <= tolerance
 
 
+#: A common slip: the value it gives, and what to say of it.
+Slip = tuple[float, str]
+
+
+def matrix_slips(exercise: Exercise) -> tuple[tuple[tuple[Slip, ...], ...], ...]:
+    """For each entry of R, the values the common slips give, first the likelier.
+
+    The sign of the sine term flipped (R's transpose, off the diagonal) and
+    c not made unit length.
+
+    Returns
+    -------
+    slips : 3 tuples of 3 tuples of Slip
+        ``slips[i][j]`` for r(i+1)(j+1).
+    """
+    raw = np.array(exercise.direction, dtype=np.float64)
+    terms = fr.closed_form_terms(exercise.unit, exercise.angle, degrees=True)
+    # R built from the direction as typed, without making it unit.
+    unnormalised = _formula_3(raw, exercise.angle)
+    not_unit = f"It looks as if c was not made unit length: |c| = {np.linalg.norm(raw):g}."
+    rows = []
+    for i in range(3):
+        row = []
+        for j in range(3):
+            rank_one, rest = terms[i, j]
+            slips: list[Slip] = []
+            if i != j:
+                # R's transpose differs from R just in the sign of the sine terms.
+                flipped = f"The sign of the sin θ term is flipped: that is r{j + 1}{i + 1}'s value."
+                slips.append((float(rank_one - rest), flipped))
+            slips.append((float(unnormalised[i, j]), not_unit))
+            row.append(tuple(slips))
+        rows.append(tuple(row))
+    return tuple(rows)
+
+
 def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Verdict, ...]:
     """Check the nine typed entries of R, row by row.
 
@@ -554,11 +603,7 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
     verdicts : tuple of 9 Verdict
     """
     answer = exercise.rotation
-    c = exercise.unit
-    raw = np.array(exercise.direction, dtype=np.float64)
-    terms = fr.closed_form_terms(c, exercise.angle, degrees=True)
-    # R built from the direction as typed, without making it unit: a common slip.
-    unnormalised = _formula_3(raw, exercise.angle)
+    slips = matrix_slips(exercise)
     verdicts = []
     for i in range(3):
         for j in range(3):
@@ -572,7 +617,6 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
                 verdicts.append(Verdict(name, True, given))
                 continue
             hint = ""
-            rank_one, rest = terms[i, j]
             meant = degrees_meant(texts[i][j])
             if meant is not None and _close(meant[0], answer[i, j], ENTRY_TOLERANCE):
                 number = meant[1]
@@ -580,11 +624,15 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
                     f" Did you mean {number}°? sin, cos and tan read {number} as radians; "
                     f"type {number}° or {number}deg."
                 )
-            elif i != j and _close(given, rank_one - rest, ENTRY_TOLERANCE):
-                # R's transpose differs from R just in the sign of the sine terms.
-                hint = f" The sign of the sin θ term is flipped: that is r{j + 1}{i + 1}'s value."
-            elif _close(given, unnormalised[i, j], ENTRY_TOLERANCE):
-                hint = f" It looks as if c was not made unit length: |c| = {np.linalg.norm(raw):g}."
+            else:
+                hint = next(
+                    (
+                        f" {words}"
+                        for value, words in slips[i][j]
+                        if _close(given, value, ENTRY_TOLERANCE)
+                    ),
+                    "",
+                )
             verdicts.append(
                 Verdict(
                     name,
@@ -615,32 +663,27 @@ def _angle_close(a: float, b: float) -> bool:
     return abs(math.remainder(a - b, 360.0)) <= ANGLE_TOLERANCE
 
 
-def check_angles(exercise: Exercise, alpha_text: str, beta_text: str) -> tuple[Verdict, Verdict]:
-    """Check typed α and β, in degrees, against the composite's (§2).
+def angle_slips(exercise: Exercise) -> tuple[tuple[str, float, str, tuple[Slip, ...]], ...]:
+    """α and β: for each its name, its value, the formula it comes from and its common slips.
 
     Returns
     -------
-    verdicts : tuple of 2 Verdict
-        For α, then β.
+    angles : 2 tuples (name, degrees, formula, slips)
     """
     alpha, beta = exercise.alignment_angles
     c1, c2, c3 = exercise.unit
     steps = fr.decompose(fr.Axis((0, 0, 0), exercise.direction), 0.0).steps
-    alpha_formula, beta_formula = steps[1].formula, steps[2].formula
-    results = []
-    for name, text, answer, formula, slips in (
+    return (
         (
             "α",
-            alpha_text,
             alpha,
-            alpha_formula,
+            steps[1].formula,
             ((-alpha, "The sign is flipped."), (90.0 - alpha, "That is atan(c3 / c2).")),
         ),
         (
             "β",
-            beta_text,
             beta,
-            beta_formula,
+            steps[2].formula,
             (
                 (-beta, "The sign is flipped: β turns +Z's way, so sin β = −c1."),
                 (
@@ -649,6 +692,20 @@ def check_angles(exercise: Exercise, alpha_text: str, beta_text: str) -> tuple[V
                 ),
             ),
         ),
+    )
+
+
+def check_angles(exercise: Exercise, alpha_text: str, beta_text: str) -> tuple[Verdict, Verdict]:
+    """Check typed α and β, in degrees, against the composite's (§2).
+
+    Returns
+    -------
+    verdicts : tuple of 2 Verdict
+        For α, then β.
+    """
+    results = []
+    for (name, answer, formula, slips), text in zip(
+        angle_slips(exercise), (alpha_text, beta_text), strict=True
     ):
         try:
             given = parse_number(text, name, "45, −30 or 35.26 (degrees)", degrees=True)

@@ -204,6 +204,31 @@ def _question_html(index: int, exercise: Exercise, blank: Blank) -> str:
     )
 
 
+def wrong_answers(blank: Blank) -> list[tuple[float, str]]:
+    """The blank's common slips that a learning system can tell from the answer, and each other.
+
+    Moodle takes the first answer an entry is within the tolerance of, so a
+    slip nearer than twice the tolerance to the answer, or to a slip before it,
+    is left out: it would take answers that are right, or say the wrong slip.
+    """
+    kept: list[tuple[float, str]] = []
+    for value, words in blank.slips:
+        taken = [blank.value, *(other for other, _ in kept)]
+        if all(abs(value - other) > 2 * blank.tolerance for other in taken):
+            kept.append((value, words))
+    return kept
+
+
+def _answer(question: ET.Element, value: float, tolerance: float, grade: int, words: str) -> None:
+    answer = _text_element(
+        question, "answer", _answer_text(value), fraction=str(grade), format="moodle_auto_format"
+    )
+    _text_element(
+        answer, "feedback", f"<p>{html.escape(words)}</p>" if words else "", format="html"
+    )
+    ET.SubElement(answer, "tolerance").text = f"{tolerance:g}"
+
+
 def _numerical(
     quiz: ET.Element, index: int, exercise: Exercise, blank: Blank, figure: bytes
 ) -> None:
@@ -216,15 +241,14 @@ def _numerical(
         text, "file", {"name": _figure_name(index), "path": "/", "encoding": "base64"}
     )
     file.text = base64.b64encode(figure).decode("ascii")
-    _text_element(question, "generalfeedback", "", format="html")
+    source = f"<p>{html.escape(blank.name)} comes from {html.escape(blank.source)}.</p>"
+    _text_element(question, "generalfeedback", source if blank.source else "", format="html")
     ET.SubElement(question, "defaultgrade").text = "1"
     ET.SubElement(question, "penalty").text = "0.3333333"
     ET.SubElement(question, "hidden").text = "0"
-    answer = _text_element(
-        question, "answer", _answer_text(blank.value), fraction="100", format="moodle_auto_format"
-    )
-    _text_element(answer, "feedback", "", format="html")
-    ET.SubElement(answer, "tolerance").text = f"{blank.tolerance:g}"
+    _answer(question, blank.value, blank.tolerance, 100, "")
+    for value, words in wrong_answers(blank):
+        _answer(question, value, blank.tolerance, 0, words)
     ET.SubElement(question, "unitgradingtype").text = "0"
     ET.SubElement(question, "unitpenalty").text = "0.1000000"
     ET.SubElement(question, "showunits").text = "3"

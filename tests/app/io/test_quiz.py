@@ -75,12 +75,35 @@ def test_moodle_xml_parses_and_every_matrix_answer_is_freerots_value_within_its_
         entry = name.rpartition(": ")[2]
         text = question.findtext("questiontext/text")
         assert question.find("questiontext").get("format") == "html"
-        (answer,) = question.findall("answer")
-        assert answer.get("fraction") == "100"
+        (answer,) = question.findall("answer[@fraction='100']")
         tolerance = float(answer.findtext("tolerance"))
         assert tolerance == ENTRY_TOLERANCE
         value = float(answer.findtext("text"))
         assert abs(value - expected_value(text, entry)) <= tolerance, (name, value)
+        # A slip's answer, worth nothing, never takes a right answer: Moodle takes the first
+        # answer within its tolerance, and the slips are kept more than two tolerances away.
+        for wrong in question.findall("answer[@fraction='0']"):
+            assert abs(float(wrong.findtext("text")) - value) > 2 * tolerance
+            assert wrong.findtext("feedback/text").startswith("<p>")
+        assert f"{entry} comes from (1−cos θ)" in question.findtext("generalfeedback/text")
+
+
+def test_a_flipped_sine_in_moodle_is_told_so_and_is_the_transposes_entry(written):
+    folder, _ = written
+    _, questions = numerical_questions(folder / "matrix.xml")
+    told = 0
+    for question in questions:
+        entry = question.findtext("name/text").rpartition(": ")[2]
+        row, column = int(entry[1]), int(entry[2])
+        for wrong in question.findall("answer[@fraction='0']"):
+            if "sin θ term is flipped" in wrong.findtext("feedback/text"):
+                assert row != column
+                transposed = expected_value(
+                    question.findtext("questiontext/text"), f"r{column}{row}"
+                )
+                assert abs(float(wrong.findtext("text")) - transposed) <= 1e-6
+                told += 1
+    assert told >= 6, "most off-diagonal entries of three exercises can be told apart"
 
 
 def test_moodle_angles_turn_the_stated_axis_onto_z_within_the_stated_tolerance(written):
@@ -90,7 +113,7 @@ def test_moodle_angles_turn_the_stated_axis_onto_z_within_the_stated_tolerance(w
     answers = {}
     for question in questions:
         exercise, _, name = question.findtext("name/text").partition(": ")
-        answer = question.find("answer")
+        answer = question.find("answer[@fraction='100']")
         assert float(answer.findtext("tolerance")) == ANGLE_TOLERANCE
         answers.setdefault(exercise, {})[name] = float(answer.findtext("text"))
         answers[exercise]["statement"] = question.findtext("questiontext/text")
