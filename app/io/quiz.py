@@ -293,15 +293,17 @@ table.blanks td { border: 1px solid #000; min-width: 7em; height: 2.4em; padding
   body { max-width: none; margin: 0; font-size: 12pt; }
   .exercise { border-top: none; break-inside: avoid; page-break-inside: avoid; }
   .exercise + .exercise { break-before: page; page-break-before: always; }
+  /* A key is read beside the sheets: its short blocks follow one another. */
+  .key .exercise + .exercise { break-before: auto; page-break-before: auto; }
 }
 """
 
 
-def _page(title: str, body: str) -> bytes:
+def _page(title: str, body: str, kind: str) -> bytes:
     return (
         '<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
         f"<title>{html.escape(title)}</title>\n<style>{_PAGE_STYLE}</style>\n</head>\n"
-        f"<body>\n<h1>{html.escape(title)}</h1>\n{body}</body>\n</html>\n"
+        f'<body class="{kind}">\n<h1>{html.escape(title)}</h1>\n{body}</body>\n</html>\n'
     ).encode()
 
 
@@ -346,7 +348,7 @@ def html_sheet(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: in
         _exercise_block(index, exercise, figure)
         for index, (exercise, figure) in enumerate(zip(exercises, figures, strict=True), start=1)
     )
-    return _page(f"Rotation about an axis: exercises (set {seed})", body)
+    return _page(f"Rotation about an axis: exercises (set {seed})", body, "sheet")
 
 
 def html_key(exercises: Sequence[Exercise], seed: int) -> bytes:
@@ -354,7 +356,7 @@ def html_key(exercises: Sequence[Exercise], seed: int) -> bytes:
     body = "".join(
         _exercise_block(index, exercise, None) for index, exercise in enumerate(exercises, start=1)
     )
-    return _page(f"Rotation about an axis: answers (set {seed})", body)
+    return _page(f"Rotation about an axis: answers (set {seed})", body, "key")
 
 
 def _writer_of(content: bytes) -> Callable[[Path], None]:
