@@ -230,6 +230,9 @@ def test_the_answer_key_gives_freerots_values_to_its_decimals_with_the_tolerance
         assert np.all(np.abs(np.subtract(shown, expected)) <= ENTRY_TOLERANCE / 5)
         assert np.all(np.abs(np.subtract(section["values"], expected)) <= 1e-6)
         assert f"±{ENTRY_TOLERANCE:g}" in section["text"]
+    # On paper the key's short blocks follow one another, where the sheet turns the page.
+    assert '<body class="key">' in (folder / "sheet-answers.html").read_text(encoding="utf-8")
+    assert re.search(r"\.key \.exercise \+ \.exercise \{[^}]*break-before: auto", key.style)
 
 
 def test_an_angles_key_shows_degrees_that_turn_the_axis_onto_z(tmp_path):
