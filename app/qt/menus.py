@@ -30,6 +30,7 @@ from app.qt.layout import LayoutPolicy
 from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import LARGE_PANELS, Presentation
+from app.qt.quiz_dialog import export_exercises
 from app.qt.state import RotationState
 from app.qt.texts import model_title
 from app.qt.undo import LessonHistory
@@ -225,6 +226,10 @@ class WindowMenus(QObject):
                 QT_TRANSLATE_NOOP("MainWindow", "Export a&nimation…"),
                 lambda: document.export_animation(),
                 ("Ctrl+Shift+E",),
+            ),
+            ActionSpec(
+                QT_TRANSLATE_NOOP("MainWindow", "Export e&xercises…"),
+                lambda: export_exercises(window, document.settings),
             ),
             SEPARATOR,
             ActionSpec(QT_TRANSLATE_NOOP("MainWindow", "&Quit"), window.close, ("Ctrl+Q",)),

@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QSettings, Qt
 from PySide6.QtWidgets import (
     QApplication,
     QComboBox,
@@ -64,9 +64,11 @@ class ExerciseSetDialog(QDialog):
 
     Parameters
     ----------
-    parent : QWidget, optional
-    folder : str
-        Where the file is first proposed.
+    parent : QWidget or None
+    settings : QSettings
+        Where the folder last exported to is kept.
+    folder : str, optional
+        Where the file is first proposed; by default that last folder.
 
     Attributes
     ----------
@@ -76,14 +78,15 @@ class ExerciseSetDialog(QDialog):
         Asks for the file (a save dialog); tests replace it.
     """
 
-    def __init__(self, parent: QWidget | None = None, folder: str = "") -> None:
+    def __init__(self, parent: QWidget | None, settings: QSettings, folder: str = "") -> None:
         super().__init__(parent)
+        self.settings = settings
         self.setWindowTitle(self.tr("Export exercises"))
         self.files: quiz.QuizFiles | None = None
         self.progress: QProgressDialog | None = None
         self.choose_path: Callable[[], str | None] = self._choose_path
         self._build_fields()
-        start = Path(folder or file_dialogs.default_folder()) / f"{DEFAULT_NAME}.xml"
+        start = Path(folder or file_dialogs.last_folder("export", settings)) / f"{DEFAULT_NAME}.xml"
         self.path.setText(str(start))
         self.message = QLabel()
         self.message.setWordWrap(True)
@@ -150,6 +153,7 @@ class ExerciseSetDialog(QDialog):
             "export",
             suggested,
             self.tr(FORMAT_FILTERS[self.chosen_format()]),
+            self.settings,
         )
 
     def _on_choose(self) -> None:
@@ -198,4 +202,17 @@ class ExerciseSetDialog(QDialog):
         files = self.export()
         if files is not None:
             self.files = files
+            # Where the next export, of any kind, starts.
+            file_dialogs.remember_folder("export", str(files.paths[0]), self.settings)
             super().accept()
+
+
+def export_exercises(parent: QWidget, settings: QSettings) -> ExerciseSetDialog:
+    """File ▸ Export exercises…: open the dialog over ``parent``, and return it.
+
+    It is window-modal (``open``) and deletes itself when closed.
+    """
+    dialog = ExerciseSetDialog(parent, settings)
+    dialog.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+    dialog.open()
+    return dialog

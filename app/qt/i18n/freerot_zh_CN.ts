@@ -894,6 +894,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="231"/>
+        <source>Export e&amp;xercises…</source>
+        <translation>导出练习(&amp;X)…</translation>
+    </message>
+    <message>
         <location filename="../window.py" line="318"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>

@@ -9,8 +9,8 @@ from app.qt.quiz_dialog import ExerciseSetDialog
 
 
 @pytest.fixture
-def dialog(qtbot, tmp_path):
-    shown = ExerciseSetDialog(folder=str(tmp_path))
+def dialog(qtbot, tmp_path, settings):
+    shown = ExerciseSetDialog(None, settings, folder=str(tmp_path))
     qtbot.addWidget(shown)
     shown.show()
     qtbot.waitExposed(shown)
@@ -95,3 +95,25 @@ def test_the_fields_hold_what_the_command_takes(dialog):
     kinds = [dialog.kind.itemData(i) for i in range(dialog.kind.count())]
     formats = [dialog.format.itemData(i) for i in range(dialog.format.count())]
     assert kinds == ["matrix", "angles"] and formats == ["moodle", "html"]
+
+
+def _file_action(window, text):
+    (file_menu,) = [a.menu() for a in window.menuBar().actions() if a.text() == "&File"]
+    (action,) = [a for a in file_menu.actions() if a.text() == text]
+    return action
+
+
+def test_file_export_exercises_opens_the_dialog_over_the_window(qtbot, window, settings, tmp_path):
+    from app.qt import file_dialogs
+
+    file_dialogs.remember_folder("export", str(tmp_path / "last.png"), settings)
+    _file_action(window, "Export e&xercises…").trigger()
+    (dialog,) = [d for d in window.findChildren(ExerciseSetDialog) if d.isVisible()]
+    assert dialog.isModal() and dialog.path.text() == str(tmp_path / "exercises.xml")
+    choose(dialog, count=1, path=tmp_path / "sets" / "week3.xml")
+    (tmp_path / "sets").mkdir()
+    lesson = window.state.lesson
+    dialog.accept()
+    assert (tmp_path / "sets" / "week3.xml").is_file() and window.state.lesson == lesson
+    assert file_dialogs.last_folder("export", settings) == str(tmp_path / "sets")
+    qtbot.waitUntil(lambda: not window.findChildren(ExerciseSetDialog))
