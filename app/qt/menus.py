@@ -230,6 +230,7 @@ class WindowMenus(QObject):
             ActionSpec(
                 QT_TRANSLATE_NOOP("MainWindow", "Export e&xercises…"),
                 lambda: export_exercises(window, document.settings),
+                ("Ctrl+Shift+X",),
             ),
             SEPARATOR,
             ActionSpec(QT_TRANSLATE_NOOP("MainWindow", "&Quit"), window.close, ("Ctrl+Q",)),

@@ -107,7 +107,9 @@ def test_file_export_exercises_opens_the_dialog_over_the_window(qtbot, window, s
     from app.qt import file_dialogs
 
     file_dialogs.remember_folder("export", str(tmp_path / "last.png"), settings)
-    _file_action(window, "Export e&xercises…").trigger()
+    action = _file_action(window, "Export e&xercises…")
+    assert action.shortcut().toString() == "Ctrl+Shift+X"
+    action.trigger()
     (dialog,) = [d for d in window.findChildren(ExerciseSetDialog) if d.isVisible()]
     assert dialog.isModal() and dialog.path.text() == str(tmp_path / "exercises.xml")
     choose(dialog, count=1, path=tmp_path / "sets" / "week3.xml")
