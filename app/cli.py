@@ -654,6 +654,10 @@ def _run_export_html(args: argparse.Namespace) -> str:
     return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
 
 
+#: The longest file name a summary line shows whole.
+PATH_LIMIT = 4096
+
+
 def _quiz_format(args: argparse.Namespace) -> str:
     """The format asked for, or the one the output's suffix names."""
     if args.format is not None:
@@ -672,7 +676,8 @@ def _run_quiz(args: argparse.Namespace) -> str:
     from app.io import quiz
 
     format_name = _quiz_format(args)
-    bar = ProgressBar(sys.stderr, args.output, unit="figures")
+    # The names as a terminal can show them: a control character in a name stays escaped.
+    bar = ProgressBar(sys.stderr, printable(args.output, PATH_LIMIT), unit="figures")
     try:
         written = quiz.write_quiz(
             args.kind, args.count, args.seed, format_name, args.output, progress=bar.update
@@ -681,9 +686,10 @@ def _run_quiz(args: argparse.Namespace) -> str:
         raise UsageError(f"-o: {error}") from None
     finally:
         bar.close()
-    names = " and ".join(str(path) for path in written.paths)
+    names = " and ".join(printable(str(path), PATH_LIMIT) for path in written.paths)
+    exercises = "1 exercise" if written.exercises == 1 else f"{written.exercises} exercises"
     return (
-        f"{names}: {written.exercises} exercises, {written.questions} answers, "
+        f"{names}: {exercises}, {written.questions} answers, "
         f"{formatting.number(written.size / 1e6, 2)} MB"
     )
 

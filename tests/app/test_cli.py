@@ -462,3 +462,10 @@ def test_help_lists_the_quiz_command(capsys):
     with pytest.raises(SystemExit):
         main(["--help"])
     assert "quiz" in capsys.readouterr().out
+
+
+def test_quiz_names_what_it_wrote_with_control_characters_escaped(capsys, tmp_path):
+    out = tmp_path / "week\x1b[31m3.xml"
+    status, printed, err = run(capsys, "quiz", "--count", "1", "-o", str(out))
+    assert status == 0 and out.is_file()
+    assert "\x1b" not in printed + err and "week\\x1b[31m3.xml: 1 exercise, 9 answers, " in printed
