@@ -1,0 +1,183 @@
+"""The gallery of common mistakes: each wrong matrix rebuilt here from the paper's factors."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from app.core import mistakes as m
+
+
+def translation(v):
+    matrix = np.eye(4)
+    matrix[:3, 3] = v
+    return matrix
+
+
+def rx(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
+
+
+def ry(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def ry_flipped(angle):
+    """R_y as the classic slip writes it: −sin above the diagonal, like R_x and R_z."""
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, 0, -s, 0], [0, 1, 0, 0], [s, 0, c, 0], [0, 0, 0, 1.0]])
+
+
+def rz(angle):
+    c, s = math.cos(angle), math.sin(angle)
+    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+
+
+def alpha_beta(direction):
+    """§2's α (about X into the XZ plane) and β (about Y onto +Z), for c3 > 0."""
+    c1, c2, c3 = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
+    d = math.hypot(c2, c3)
+    return math.atan2(c2, c3), math.atan2(-c1, d)
+
+
+def right(u, c, degrees):
+    alpha, beta = alpha_beta(c)
+    theta = math.radians(degrees)
+    u = np.asarray(u, dtype=float)
+    return (
+        translation(u) @ rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha) @ translation(-u)
+    )
+
+
+U = (1.0, -2.0, 0.5)
+C = (1.0, 2.0, 3.0)
+DEGREES = 50.0
+TURN = m.Turn(U, C, DEGREES)
+
+
+def independent_wrong(name, u, c, degrees):
+    """Each mistake's product written out from the paper's factors."""
+    alpha, beta = alpha_beta(c)
+    theta = math.radians(degrees)
+    u = np.asarray(u, dtype=float)
+    t, t_inv = translation(-u), translation(u)
+    if name == "origin":
+        return rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha)
+    if name == "swapped-translations":
+        return t @ rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha) @ t_inv
+    if name == "inverse":
+        return t_inv @ rx(-alpha) @ ry(-beta) @ rz(-theta) @ ry(beta) @ rx(alpha) @ t
+    if name == "ry-sign":
+        return t_inv @ rx(-alpha) @ ry_flipped(-beta) @ rz(theta) @ ry_flipped(beta) @ rx(alpha) @ t
+    if name == "degrees-as-radians":
+        return t_inv @ rx(-alpha) @ ry(-beta) @ rz(degrees) @ ry(beta) @ rx(alpha) @ t
+    if name == "not-unit":
+        c1, c2, c3 = c
+        k, cos, sin = 1 - math.cos(theta), math.cos(theta), math.sin(theta)
+        r = np.eye(4)
+        # Formula (3) entry by entry, with c as typed.
+        r[:3, :3] = [
+            [k * c1 * c1 + cos, k * c1 * c2 - sin * c3, k * c1 * c3 + sin * c2],
+            [k * c1 * c2 + sin * c3, k * c2 * c2 + cos, k * c2 * c3 - sin * c1],
+            [k * c1 * c3 - sin * c2, k * c2 * c3 + sin * c1, k * c3 * c3 + cos],
+        ]
+        return t_inv @ r @ t
+    if name == "undo-order":
+        return t_inv @ ry(-beta) @ rx(-alpha) @ rz(theta) @ ry(beta) @ rx(alpha) @ t
+    raise AssertionError(name)
+
+
+ONE_TURN = [name for name in m.MISTAKE_NAMES if name != "turn-order"]
+
+
+@pytest.mark.parametrize("name", ONE_TURN)
+def test_each_wrong_matrix_is_the_papers_factors_composed_the_wrong_way(name):
+    expected = independent_wrong(name, U, C, DEGREES)
+    np.testing.assert_allclose(m.wrong_matrix(name, TURN), expected, atol=1e-12)
+    reading = m.read_mistake(name, TURN)
+    np.testing.assert_allclose(reading.right, right(U, C, DEGREES), atol=1e-12)
+    assert not reading.same_as_right
+    assert reading.differing
+
+
+def test_turn_order_is_first_times_second_instead_of_second_times_first():
+    second = m.Turn((0.0, 1.0, 1.0), (0.0, 0.0, 1.0), 70.0)
+    first_matrix = right(U, C, DEGREES)
+    second_matrix = right(second.point, second.direction, second.degrees)
+    reading = m.read_mistake("turn-order", TURN, second)
+    np.testing.assert_allclose(reading.wrong, first_matrix @ second_matrix, atol=1e-12)
+    np.testing.assert_allclose(reading.right, second_matrix @ first_matrix, atol=1e-12)
+    assert not reading.same_as_right
+
+
+def test_turn_order_without_a_second_turn_is_refused_naming_it():
+    with pytest.raises(ValueError, match="turn-order: expected a second turn"):
+        m.wrong_matrix("turn-order", TURN)
+
+
+def test_differing_entries_are_exactly_those_off_beyond_the_tolerance():
+    # Turning about the origin keeps R and gets only the translation column wrong.
+    reading = m.read_mistake("origin", TURN)
+    assert reading.differing == ((0, 3), (1, 3), (2, 3))
+    # Read as radians, θ turns by another angle about the same axis: R's diagonal is off.
+    degrees = m.read_mistake("degrees-as-radians", TURN)
+    assert (3, 3) not in degrees.differing
+    assert {(0, 0), (1, 1), (2, 2)} <= set(degrees.differing)
+
+
+@pytest.mark.parametrize(
+    ("name", "turn"),
+    [
+        ("origin", m.Turn((0.0, 0.0, 0.0), C, DEGREES)),
+        ("origin", m.Turn((2.0, 4.0, 6.0), C, DEGREES)),
+        ("origin", m.Turn((-3e5, -6e5, -9e5), C, DEGREES)),
+        ("swapped-translations", m.Turn((0.5, 1.0, 1.5), C, DEGREES)),
+        ("inverse", m.Turn(U, C, 180.0)),
+        ("inverse", m.Turn(U, C, 0.0)),
+        ("ry-sign", m.Turn(U, (0.0, 1.0, 2.0), DEGREES)),
+        ("ry-sign", m.Turn(U, (0.0, 0.0, -1.0), DEGREES)),
+        ("degrees-as-radians", m.Turn(U, C, 0.0)),
+        ("not-unit", m.Turn(U, (0.0, 0.6, 0.8), DEGREES)),
+        ("undo-order", m.Turn(U, (0.0, 1.0, 1.0), DEGREES)),
+        ("undo-order", m.Turn(U, (1.0, 0.0, 1.0), DEGREES)),
+    ],
+)
+def test_a_mistake_that_gives_the_right_matrix_for_this_axis_says_so(name, turn):
+    assert m.same_as_right(name, turn)
+    assert m.read_mistake(name, turn).differing == ()
+
+
+def test_turn_order_is_the_same_for_turns_about_one_line():
+    first = m.Turn(U, C, 30.0)
+    second = m.Turn(np.add(U, C).tolist(), [2 * v for v in C], -75.0)
+    assert m.same_as_right("turn-order", first, second)
+
+
+def test_ry_sign_is_wrong_as_soon_as_c1_is_not_zero():
+    assert not m.same_as_right("ry-sign", m.Turn(U, (1e-3, 1.0, 2.0), DEGREES))
+
+
+def test_an_unknown_mistake_is_refused_with_the_names_expected():
+    expected = "mistake: expected one of origin, swapped-translations, inverse, ry-sign, "
+    with pytest.raises(ValueError, match=f"^{expected}.*, got 'bogus'$"):
+        m.mistake("bogus")
+    with pytest.raises(ValueError, match="got 'bogus'"):
+        m.wrong_matrix("bogus", TURN)
+
+
+def test_an_unknown_name_of_40000_characters_is_shown_cut_short():
+    with pytest.raises(ValueError, match=r"^mistake: expected one of ") as raised:
+        m.mistake("x" * 40_000)
+    assert len(str(raised.value)) < 300
+
+
+def test_every_mistake_has_a_title_a_formula_and_sentences():
+    assert len(m.MISTAKES) == 8
+    assert len(set(m.MISTAKE_NAMES)) == 8
+    for each in m.MISTAKES:
+        assert each.title and each.formula and each.same_when
+        assert each.explanation.endswith(".") and len(each.explanation) < 400
