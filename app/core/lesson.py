@@ -17,6 +17,7 @@ from typing import Any
 
 import freerot as fr
 from app.core.atomic import write_atomically
+from app.core.mistakes import MISTAKE_NAMES
 from app.core.safe_read import FileRefused, display_name, printable, read_capped
 
 FORMAT = "freerot-lesson"
@@ -118,6 +119,9 @@ class Lesson:
     probe_point : tuple of 3 float or None
         The point p that §4 takes into the frame A and §1 turns in its plane;
         None for the orbit point.
+    mistake : str or None
+        The common mistake whose wrong pose is drawn as a second ghost, one
+        of :data:`app.core.mistakes.MISTAKE_NAMES`; None for none.
     """
 
     point: Vector = (0.0, 0.0, 0.0)
@@ -133,6 +137,7 @@ class Lesson:
     camera: Camera | None = None
     camera_view: str | None = None
     probe_point: Vector | None = None
+    mistake: str | None = None
 
     @property
     def axis(self) -> fr.Axis:
@@ -160,6 +165,7 @@ class Lesson:
             else dict(zip(_CAMERA_KEYS, (list(v) for v in self.camera), strict=True)),
             "camera_view": self.camera_view,
             "probe_point": None if self.probe_point is None else list(self.probe_point),
+            "mistake": self.mistake,
         }
 
     @classmethod
@@ -234,6 +240,7 @@ class Lesson:
             camera=_camera(data.get("camera")),
             camera_view=camera_view,
             probe_point=None if probe is None else _vector(probe, "probe_point", COORDINATE_LIMIT),
+            mistake=_mistake(data.get("mistake")),
         )
         try:
             lesson.axis  # noqa: B018 - the axis must be valid, and this checks it
@@ -256,6 +263,7 @@ _TOP_KEYS = (
     "camera",
     "camera_view",
     "probe_point",
+    "mistake",
 )
 _AXIS_KEYS = ("point", "direction")
 _DERIVATION_KEYS = ("method", "step", "fraction")
@@ -432,6 +440,14 @@ def _text(value: Any, name: str, limit: int, one_line: bool = False, path: bool 
     if bad is not None:
         raise LessonError(
             f"{name}: expected one line without control characters, got {_shown(value)}"
+        )
+    return value
+
+
+def _mistake(value: Any) -> str | None:
+    if value is not None and (not isinstance(value, str) or value not in MISTAKE_NAMES):
+        raise LessonError(
+            f"mistake: expected one of {', '.join(MISTAKE_NAMES)} or null, got {_shown(value)}"
         )
     return value
 

@@ -179,6 +179,17 @@ class RotationState(QObject):
             return
         self._store(self._lesson.replace(probe_point=_checked_point(point, "probe point")))
 
+    def set_mistake(self, name: str | None) -> None:
+        """Draw the common mistake ``name``'s wrong pose beside the right one, or with None none.
+
+        Raises
+        ------
+        ValueError
+            For a name not in :data:`app.core.mistakes.MISTAKE_NAMES`, listing them (the
+            lesson's own check, as a file would be refused).
+        """
+        self._store(self._lesson.replace(mistake=name))
+
     def set_view(self, **options: bool) -> None:
         """Show or hide parts of the scene: the fields of :class:`ViewOptions`."""
         current = self._lesson.view

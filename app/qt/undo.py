@@ -31,6 +31,7 @@ KINDS: tuple[tuple[str, tuple[str, ...], object], ...] = (
     ("orbit", ("orbit_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the orbit point")),
     ("probe", ("probe_point",), QT_TRANSLATE_NOOP("LessonHistory", "change of the point p")),
     ("view", ("view",), QT_TRANSLATE_NOOP("LessonHistory", "change of what the scene shows")),
+    ("mistake", ("mistake",), QT_TRANSLATE_NOOP("LessonHistory", "change of the mistake")),
     ("title", ("title",), QT_TRANSLATE_NOOP("LessonHistory", "change of the title")),
 )
 #: The words for a change of several kinds at once.

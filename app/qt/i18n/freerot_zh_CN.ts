@@ -662,6 +662,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <extracomment>The words for a change of several kinds at once.</extracomment>
         <translation>更改课件</translation>
     </message>
+    <message>
+        <location filename="../undo.py" line="34"/>
+        <source>change of the mistake</source>
+        <translation>更改所示的错误</translation>
+    </message>
 </context>
 <context>
     <name>MainWindow</name>

@@ -180,7 +180,7 @@ def test_stale_temporaries_of_an_interrupted_save_are_removed_by_the_next_save(t
 
 _FIELD = re.compile(
     r"^(hostile\.json|lesson|format|version|title|model|angle_degrees|orbit_point(\[\d\])?|"
-    r"camera_view|probe_point(\[\d\])?|"
+    r"camera_view|mistake|probe_point(\[\d\])?|"
     r"axis(\.\w+(\[\d\])?)?|derivation(\.\w+)?|view(\.\w+)?|camera(\.\w+(\[\d\])?)?|(\w+\.)?(extra|Title|\w+_)):"
 )
 _VALUES = [

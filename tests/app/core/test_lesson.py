@@ -192,3 +192,40 @@ def test_a_model_file_whose_name_is_not_utf8_is_saved_and_opened_again(tmp_path)
     assert load_lesson(tmp_path / "lesson.json") == lesson
     with pytest.raises(LessonError, match="title: expected text that can be saved"):
         save_lesson(lesson.replace(title="bad \udce9 title"), tmp_path / "lesson.json")
+
+
+def test_the_mistake_shown_is_saved_and_opened_again(tmp_path):
+    lesson = Lesson(mistake="ry-sign")
+    path = tmp_path / "mistake.json"
+    save_lesson(lesson, path)
+    assert json.loads(path.read_text(encoding="utf-8"))["mistake"] == "ry-sign"
+    assert load_lesson(path) == lesson
+
+
+def test_a_lesson_file_from_before_the_mistakes_opens_with_none(tmp_path):
+    data = Lesson().to_dict()
+    del data["mistake"]
+    path = tmp_path / "old.json"
+    path.write_text(json.dumps(data), encoding="utf-8")
+    assert load_lesson(path).mistake is None
+
+
+@pytest.mark.parametrize("bad", ["bogus", "", 3, ["origin"], "x" * 40_000])
+def test_an_unknown_mistake_is_refused_naming_the_names_expected(tmp_path, bad):
+    data = Lesson().to_dict()
+    data["mistake"] = bad
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(data), encoding="utf-8")
+    with pytest.raises(LessonError) as raised:
+        load_lesson(path)
+    message = str(raised.value)
+    assert message.startswith("mistake: expected one of origin, swapped-translations, inverse")
+    assert "turn-order or null, got " in message
+    assert len(message) < 400
+
+
+def test_a_lesson_with_an_unknown_mistake_cannot_be_saved(tmp_path):
+    path = tmp_path / "never.json"
+    with pytest.raises(LessonError, match="cannot be saved \\(mistake: expected one of"):
+        save_lesson(Lesson(mistake="bogus"), path)
+    assert not path.exists()

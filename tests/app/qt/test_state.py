@@ -136,3 +136,21 @@ def test_every_lesson_the_state_can_hold_survives_save_and_load_unchanged(
             continue
         save_lesson(state.lesson, path)
         assert load_lesson(path) == state.lesson
+
+
+def test_a_mistake_is_chosen_and_cleared_through_the_state(qtbot, state):
+    with qtbot.waitSignal(state.changed) as blocker:
+        state.set_mistake("origin")
+    assert blocker.args[0].mistake == "origin"
+    state.set_mistake(None)
+    assert state.lesson.mistake is None
+
+
+def test_an_unknown_mistake_is_refused_by_the_state_and_nothing_changes(qtbot, state):
+    before = state.lesson
+    with (
+        qtbot.assertNotEmitted(state.changed),
+        pytest.raises(ValueError, match=r"mistake: expected one of origin, .*got 'bogus'"),
+    ):
+        state.set_mistake("bogus")
+    assert state.lesson is before

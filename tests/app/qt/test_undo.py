@@ -160,3 +160,15 @@ def test_a_probe_point_that_no_lesson_could_save_is_refused(state, point):
     with pytest.raises(ValueError, match="probe point: expected three finite numbers"):
         state.set_probe_point(point)
     assert state.lesson.probe_point is None
+
+
+def test_choosing_a_mistake_is_one_undo_step_of_its_own_kind(state, history):
+    before = state.lesson
+    state.set_mistake("undo-order")
+    after = state.lesson
+    assert change_kind(before, after) == "mistake"
+    assert history.stack.count() == 1
+    history.stack.undo()
+    assert state.lesson == before
+    history.stack.redo()
+    assert state.lesson.mistake == "undo-order"
