@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 import freerot as fr
 from app.core import formatting, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
+from app.core.mistakes import MISTAKE_NAMES, mistake
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
 
@@ -202,8 +203,45 @@ def _scene_parent() -> _Parser:
     group.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     group.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation for --step")
     group.add_argument("--presentation", action="store_true", help="thick lines and large labels")
+    _add_mistake_option(group)
     group.add_argument("-o", "--output", required=True, metavar="OUT", help="the file to write")
     return parent
+
+
+#: What --mistake takes besides a mistake's name: the lesson's mistake cleared.
+NO_MISTAKE = "none"
+
+
+def _add_mistake_option(group: argparse._ActionsContainer) -> None:
+    group.add_argument(
+        "--mistake",
+        metavar="NAME",
+        help="also draw a common mistake's wrong pose, as a second ghost: one of "
+        f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs the window's "
+        "second turn)",
+    )
+
+
+def mistake_from_arguments(args: argparse.Namespace, lesson: Lesson) -> str | None:
+    """The mistake to draw: --mistake's, checked, else the lesson's."""
+    given = getattr(args, "mistake", None)
+    if given is None:
+        chosen = lesson.mistake
+    elif given == NO_MISTAKE:
+        return None
+    elif given in MISTAKE_NAMES:
+        chosen = given
+    else:
+        raise UsageError(
+            f"--mistake: expected one of {', '.join(MISTAKE_NAMES)} or {NO_MISTAKE}, "
+            f"got {shown(given)}"
+        )
+    if chosen is not None and mistake(chosen).second_turn:
+        raise UsageError(
+            f"--mistake {chosen}: expected a mistake of one turn; this one needs a second "
+            "turn, which only the window's Two turns panel has"
+        )
+    return chosen
 
 
 def build_parser() -> _Parser:
@@ -349,6 +387,7 @@ def _add_export_html_command(
     web.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     web.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation first shown")
     web.add_argument("--step", type=int, metavar="K", help="open the page after step K")
+    _add_mistake_option(web)
     web.add_argument(
         "--max-triangles",
         type=int,
@@ -480,6 +519,7 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
         if not 0 <= step <= count:
             raise UsageError(f"--step: expected 0 to {count}, got {step}")
         changes["step"] = step
+    changes["mistake"] = mistake_from_arguments(args, lesson)
     return _within_lesson_limits(lesson.replace(**changes, fraction=1.0), args)
 
 

@@ -371,3 +371,57 @@ def test_a_reader_that_closes_the_pipe_early_gets_no_error_line():
         os.close(write_end)
     assert finished.stderr == ""
     assert finished.returncode == 0
+
+
+@pytest.mark.parametrize("command", ["render", "animate", "export-html"])
+def test_an_unknown_mistake_is_one_line_naming_the_mistakes_and_status_2(
+    capsys, tmp_path, monkeypatch, command
+):
+    monkeypatch.chdir(tmp_path)
+    status, _, err = run(capsys, command, "--mistake", "bogus", "-o", "x.png")
+    assert status == 2
+    assert err.count("\n") == 1
+    assert (
+        "--mistake: expected one of origin, swapped-translations, inverse, ry-sign, "
+        "degrees-as-radians, not-unit, undo-order, turn-order or none, got 'bogus'"
+    ) in err
+    assert not list(tmp_path.iterdir()), "nothing is written"
+
+
+def test_a_mistake_of_40000_characters_is_echoed_short(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    status, _, err = run(capsys, "render", "--mistake", "é" * 40_000, "-o", "x.png")
+    assert status == 2 and err.count("\n") == 1 and len(err) < 400
+
+
+def test_the_turn_order_mistake_needs_the_windows_second_turn(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    status, _, err = run(capsys, "render", "--mistake", "turn-order", "-o", "x.png")
+    assert status == 2 and err.count("\n") == 1
+    assert "--mistake turn-order: expected a mistake of one turn" in err
+
+
+def test_the_mistake_comes_from_the_option_or_the_lesson_and_none_clears_it(tmp_path):
+    from app.cli import build_parser, lesson_from_arguments
+    from app.core.lesson import Lesson, save_lesson
+
+    saved = tmp_path / "lesson.json"
+    save_lesson(Lesson(mistake="inverse"), saved)
+    parser = build_parser()
+
+    def mistake_of(*words):
+        args = parser.parse_args(["render", "--lesson", str(saved), *words, "-o", "x.png"])
+        return lesson_from_arguments(args).mistake
+
+    assert mistake_of() == "inverse"
+    assert mistake_of("--mistake", "ry-sign") == "ry-sign"
+    assert mistake_of("--mistake", "none") is None
+
+
+def test_help_names_the_mistake_option_and_every_mistake(capsys):
+    with pytest.raises(SystemExit):
+        main(["render", "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    assert "--mistake NAME" in out
+    for name in ("origin", "swapped-translations", "not-unit", "undo-order", "turn-order"):
+        assert name in out
