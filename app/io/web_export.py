@@ -29,7 +29,7 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-from app.core import palette
+from app.core import mistakes, palette
 from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
@@ -200,6 +200,29 @@ def steps_data(lesson: Lesson, method: str) -> list[dict[str, Any]]:
     return result
 
 
+def mistake_data(lesson: Lesson) -> dict[str, Any] | None:
+    """The lesson's common mistake as the page draws it, or None for none.
+
+    The page rebuilds the wrong matrix at whatever θ its slider gives, as
+    :mod:`app.core.mistakes` does, from u, the typed c and the composite's α
+    and β given here. A mistake of two turns is not drawn: the page has one turn.
+    """
+    if lesson.mistake is None or mistakes.mistake(lesson.mistake).second_turn:
+        return None
+    chosen = mistakes.mistake(lesson.mistake)
+    angles = fr.composite_angles(lesson.axis.direction)
+    return {
+        "name": chosen.name,
+        "title": chosen.title,
+        "formula": chosen.formula,
+        "explanation": chosen.explanation,
+        "same_when": chosen.same_when,
+        "alpha": angles.alpha,
+        "beta": angles.beta,
+        "tolerance": mistakes.RELATIVE_TOLERANCE,
+    }
+
+
 def page_data(
     lesson: Lesson,
     mesh: pv.PolyData,
@@ -253,6 +276,7 @@ def page_data(
             "frame": _matrix(place.frame),
         },
         "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
+        "mistake": mistake_data(lesson),
         "guides": {
             method: {str(k): list(v) for k, v in guides.items()}
             for method, guides in GUIDES.items()
@@ -264,6 +288,7 @@ def page_data(
             "model": colours.model,
             "detail": colours.model_detail,
             "ghost": colours.ghost,
+            "mistake": colours.wrong_ghost,
             "axis": colours.axis,
             "point": colours.point,
             "orbit": colours.orbit,

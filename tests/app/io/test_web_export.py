@@ -407,3 +407,70 @@ def test_the_page_draws_every_step_with_the_apps_matrices_the_triad_not_turned_b
     for name, matrix in expected.items():
         np.testing.assert_allclose(np.reshape(drawn[name], (4, 4)), matrix, atol=1e-6)
     page.js("window.freerot.set({method: 'composite', step: 0, fraction: 1})")
+
+
+# The common mistakes on the page: the same wrong matrices as the app, at the slider's θ.
+
+from app.core import mistakes  # noqa: E402
+from tests.app.core.test_mistakes import independent_wrong  # noqa: E402
+
+MISTAKE_LESSON = Lesson(point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=50.0)
+ONE_TURN_MISTAKES = [m.name for m in mistakes.MISTAKES if not m.second_turn]
+
+
+@pytest.fixture(scope="module")
+def mistake_page(browser, tmp_path_factory):
+    path = tmp_path_factory.mktemp("web") / "mistake.html"
+    export_html(MISTAKE_LESSON.replace(mistake="ry-sign"), path)
+    opened = Page(browser, path)
+    yield opened
+    opened.context.close()
+
+
+def test_the_page_builds_every_mistake_as_the_app_and_the_papers_factors(mistake_page):
+    lesson = MISTAKE_LESSON
+    for degrees in (-200.0, -37.3, 50.0, 90.0, 300.0):
+        turn = mistakes.Turn(lesson.point, lesson.direction, degrees)
+        for name in ONE_TURN_MISTAKES:
+            got = mistake_page.js("([n, d]) => window.freerot.mistakeMatrix(n, d)", [name, degrees])
+            expected = independent_wrong(name, lesson.point, lesson.direction, degrees)
+            np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9, err_msg=name)
+            np.testing.assert_allclose(
+                got, mistakes.wrong_matrix(name, turn), rtol=0, atol=1e-9, err_msg=name
+            )
+
+
+def test_the_mistakes_ghost_is_drawn_with_its_matrix_and_its_entries_marked(mistake_page):
+    mistake_page.set_slider(50.0)
+    assert [m for m in mistake_page.messages if m[0] in ("error", "pageerror")] == []
+    reading = mistakes.read_mistake("ry-sign", mistakes.Turn((0.4, -0.2, 0.3), (1, 2, 3), 50.0))
+    drawn = mistake_page.js("window.freerot.transforms()")["mistake"]
+    np.testing.assert_allclose(np.reshape(drawn, (4, 4)), reading.wrong, rtol=0, atol=1e-6)
+    assert mistake_page.js("window.freerot.mistakeGhostShown()") is True
+    shown = mistake_page.js("window.freerot.shown")
+    assert [tuple(entry) for entry in shown["mistake_differing"]] == list(reading.differing)
+    marked = mistake_page.js("document.querySelectorAll('#mistake-wrong td.differs').length")
+    assert marked == len(reading.differing) > 0
+    text = mistake_page.js("document.getElementById('mistake').innerText")
+    assert "the sine signs in R_y flipped" in text and "wrong W =" in text
+
+
+def test_a_mistake_that_is_right_for_this_axis_says_so_and_draws_no_ghost(browser, tmp_path):
+    path = tmp_path / "same.html"
+    # u on the line through the origin along c: leaving T out changes nothing.
+    export_html(Lesson(point=(2.0, 4.0, 6.0), direction=(1, 2, 3), mistake="origin"), path)
+    opened = Page(browser, path)
+    try:
+        assert opened.js("window.freerot.mistakeGhostShown()") is False
+        text = opened.js("document.getElementById('mistake-same').textContent")
+        assert text.startswith("For this axis this mistake gives the right matrix: u lies on")
+        assert opened.js("document.getElementById('mistake-matrices').hidden") is True
+    finally:
+        opened.context.close()
+
+
+def test_a_page_without_a_mistake_or_with_two_turns_shows_none():
+    assert web_export.mistake_data(Lesson()) is None
+    assert web_export.mistake_data(Lesson(mistake="turn-order")) is None
+    data = web_export.mistake_data(Lesson(mistake="inverse"))
+    assert data is not None and data["name"] == "inverse"
