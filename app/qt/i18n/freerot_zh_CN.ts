@@ -2369,5 +2369,216 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>Z was chosen: of the world axes it is the most nearly perpendicular to c (|c3| = %1 is the smallest component)</source>
         <translation>选取 Z：在世界坐标轴中它最接近垂直于 c（|c3| = %1 是最小的分量）</translation>
     </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="28"/>
+        <source>rotating about the origin instead of about the axis through u</source>
+        <extracomment>The mistakes&apos; English texts with their numbers taken out, for the translation.</extracomment>
+        <translation>绕原点旋转，而不是绕经过 u 的轴旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="29"/>
+        <source>Without T(−u) first and T(u) last the model turns about the parallel line through the origin. In the picture the ghost has the right attitude but stands shifted sideways, off the orbit circle around the drawn axis.</source>
+        <translation>没有先做 T(−u)、最后做 T(u)，模型就绕经过原点的平行直线旋转。图中虚影的朝向正确，但整体向旁边平移，离开了绕所画轴的轨迹圆。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="33"/>
+        <source>u lies on the line through the origin along c (u is %1 or parallel to c).</source>
+        <translation>u 位于经过原点、沿 c 方向的直线上（u 为 %1 或与 c 平行）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="36"/>
+        <source>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   (T(u) and T(−u) left out)</source>
+        <translation>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   （漏掉了 T(u) 和 T(−u)）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="37"/>
+        <source>T and T⁻¹ swapped</source>
+        <translation>T 与 T⁻¹ 互换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="38"/>
+        <source>Moving by +u first carries the axis to %1u instead of to the origin, so the turn is about the parallel line through −u. The ghost has the right attitude but is shifted twice as far as in the origin mistake, to the other side of the origin.</source>
+        <translation>先平移 +u 会把轴移到 %1u 而不是原点，于是旋转是绕经过 −u 的平行直线进行的。虚影的朝向正确，但平移距离是“绕原点”错误的两倍，并且在原点的另一侧。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="42"/>
+        <source>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</source>
+        <translation>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="43"/>
+        <source>the inverse rotation (Rᵀ, or θ&apos;s sign flipped)</source>
+        <translation>逆旋转（用了 Rᵀ，或 θ 的符号反了）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="44"/>
+        <source>Rz(−θ), or R transposed, turns the other way round the same axis: by the left-hand rule instead of the right-hand rule. The ghost lies on the orbit circle, as far from the start as the model but on the other side.</source>
+        <translation>Rz(−θ) 或 R 的转置绕同一条轴朝相反方向旋转：按左手定则而不是右手定则。虚影位于轨迹圆上，离起始位置与模型一样远，但在另一侧。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="48"/>
+        <source>θ is %1° or a half turn (±%2°), where a turn and its inverse agree.</source>
+        <translation>θ 为 %1° 或半圈（±%2°），此时旋转与其逆相同。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="51"/>
+        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</source>
+        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="52"/>
+        <source>the sine signs in R_y flipped</source>
+        <translation>R_y 中正弦项的符号写反</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="53"/>
+        <source>R_y is the one elementary rotation with +sin above the diagonal; written like R_x and R_z it turns the other way, so Ry does not bring c onto Z and the turn is about another line. The ghost is turned about an axis tilted away from the drawn one.</source>
+        <translation>R_y 是唯一一个对角线上方为 +sin 的基本旋转；若照 R_x 和 R_z 的样子写，它就朝相反方向转，Ry 不能把 c 转到 Z 上，旋转便绕另一条直线进行。虚影绕一条偏离所画轴的倾斜轴旋转。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="57"/>
+        <source>β is %1 (c1 = %2: c already lies in the YZ plane), so that R_y is the identity.</source>
+        <translation>β 为 %1（c1 = %2：c 已在 YZ 平面内），因此 R_y 是单位矩阵。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="60"/>
+        <source>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   (Ry written as Ry(−β))</source>
+        <translation>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   （把 Ry 写成了 Ry(−β)）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="63"/>
+        <source>degrees passed where radians are meant</source>
+        <translation>该用弧度的地方用了角度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="64"/>
+        <source>cos and sin take radians: %1 read as radians is about %2°, i.e. %3° after whole turns. The ghost turns about the right axis but by an angle that looks unrelated to θ, often far round the orbit circle.</source>
+        <translation>cos 和 sin 接受的是弧度：%1 当作弧度约为 %2°，去掉整圈后为 %3°。虚影绕正确的轴旋转，但转过的角度看上去与 θ 毫无关系，常常沿轨迹圆转出很远。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="68"/>
+        <source>θ in degrees, read as radians, is the same turn (as for θ = %1).</source>
+        <translation>以度为单位的 θ 当作弧度读时恰好是同一个旋转（例如 θ = %1）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="71"/>
+        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(θ° read as radians)·Ry(β)·Rx(α)·T(−u)</source>
+        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(把 θ° 当作弧度)·Ry(β)·Rx(α)·T(−u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="72"/>
+        <source>c not made a unit vector before formula (%1)</source>
+        <translation>使用公式 (%1) 前没有把 c 化为单位向量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="73"/>
+        <source>Formula (%1) holds only for |c| = %2; with a longer c the matrix stretches along the axis and is not a rotation. The ghost is scaled, larger or smaller than the model, and no longer a rigid copy of it.</source>
+        <translation>公式 (%1) 只在 |c| = %2 时成立；c 更长时矩阵会沿轴方向拉伸，不再是旋转。虚影被缩放，比模型大或小，不再是模型的刚体副本。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="77"/>
+        <source>the typed c already has length %1 (or θ is %2).</source>
+        <translation>输入的 c 长度已经是 %1（或 θ 为 %2）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="78"/>
+        <source>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u) with the typed, non-unit c</source>
+        <translation>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u)，其中 c 为输入的非单位向量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="81"/>
+        <source>α and β undone in the wrong order (Rx⁻¹ before Ry⁻¹)</source>
+        <translation>撤销 α 和 β 的顺序错误（先 Rx⁻¹ 后 Ry⁻¹）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="82"/>
+        <source>The alignments must be undone last-in first-out: Ry⁻¹ then Rx⁻¹. In the other order the model is not brought back to the axis&apos;s own frame, so the ghost is turned and tipped away from both the start and the right pose.</source>
+        <translation>对齐旋转必须按后进先出的顺序撤销：先 Ry⁻¹，再 Rx⁻¹。顺序反了，模型就回不到轴自身的坐标系，虚影既偏离起始姿态，也偏离正确姿态。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="86"/>
+        <source>α or β is %1, so that the two undoing turns commute.</source>
+        <translation>α 或 β 为 %1，因此两个撤销旋转可以交换。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="87"/>
+        <source>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</source>
+        <translation>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="88"/>
+        <source>two turns composed in the wrong order (M₁·M₂ for “first M₁, then M₂”)</source>
+        <translation>两次旋转的复合顺序错误（“先 M₁ 后 M₂”写成了 M₁·M₂）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="91"/>
+        <source>With column vectors the matrix nearest the point acts first, so M₁·M₂ does the second turn first. Turns about different axes do not commute: the ghost ends in another pose than the model after both turns.</source>
+        <translation>使用列向量时，离点最近的矩阵最先作用，所以 M₁·M₂ 先做的是第二次旋转。绕不同轴的旋转不可交换：虚影最终的姿态与两次旋转后的模型不同。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="95"/>
+        <source>the two turns commute (the same axis line, or either angle %1).</source>
+        <translation>两次旋转可以交换（同一条轴线，或任一角度为 %1）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="96"/>
+        <source>W = M₁·M₂ instead of M₂·M₁   (column vectors: the first turn stands rightmost)</source>
+        <translation>W = M₁·M₂ 而不是 M₂·M₁   （列向量：第一次旋转写在最右边）</translation>
+    </message>
+</context>
+<context>
+    <name>MistakePanel</name>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="158"/>
+        <source>Mistake:</source>
+        <extracomment>The reading shown now, or None without a mistake (or without its second turn).</extracomment>
+        <translation>错误：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="160"/>
+        <source>The common mistake shown</source>
+        <translation>所示的常见错误</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="161"/>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="183"/>
+        <source>W, the mistake&apos;s matrix (marked where it differs)</source>
+        <translation>W，错误给出的矩阵（不同之处已标出）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="185"/>
+        <source>W, the mistake&apos;s matrix</source>
+        <translation>W，错误给出的矩阵</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="187"/>
+        <location filename="../widgets/mistake_panel.py" line="188"/>
+        <source>M, the right matrix</source>
+        <translation>M，正确的矩阵</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="221"/>
+        <source>This mistake needs a second turn: open Beyond the paper ▸ Two turns make one, whose M₂ follows the lesson&apos;s turn M₁.</source>
+        <translation>这个错误需要第二次旋转：请打开“论文之外 ▸ 两次旋转合为一次”，其中 M₂ 接在课件的旋转 M₁ 之后。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="235"/>
+        <source>For this axis this mistake gives the right matrix: %1</source>
+        <translation>对这条轴，这个错误恰好给出正确的矩阵：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="249"/>
+        <source>%1 of the 16 entries differ: the ghost in the scene is where W puts the model.</source>
+        <translation>16 个元素中有 %1 个不同：场景中的虚影就是 W 把模型移到的位置。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="260"/>
+        <source>Choose a common mistake to see its wrong matrix beside the right one, and its pose as a second ghost in the scene.</source>
+        <translation>选择一个常见错误，即可看到它的错误矩阵与正确矩阵并列，并在场景中以第二个虚影显示它给出的姿态。</translation>
+    </message>
 </context>
 </TS>
