@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 import freerot as fr
 from app.core import formatting, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
-from app.core.mistakes import MISTAKE_NAMES, mistake
+from app.core.mistakes import MISTAKE_NAMES, Turn, mistake, read_mistake
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
 
@@ -561,12 +561,27 @@ def _run_render(args: argparse.Namespace) -> None:
 
     lesson = lesson_from_arguments(args)
     mesh = _read_model(lesson)
+    _say_if_mistake_is_right(lesson)
     try:
         export.render_image(
             lesson, args.output, args.size, presentation=args.presentation, mesh=mesh
         )
     except export.ExportError as error:
         raise UsageError(f"-o: {error}") from None
+
+
+def _say_if_mistake_is_right(lesson: Lesson) -> None:
+    """One line on stderr where the mistake asked for draws no ghost: it is right here."""
+    if lesson.mistake is None:
+        return
+    turn = Turn(lesson.point, lesson.direction, lesson.angle)
+    if read_mistake(lesson.mistake, turn).same_as_right:
+        reason = mistake(lesson.mistake).same_when
+        print(
+            f"freerot: --mistake {lesson.mistake}: no ghost drawn, for this axis this mistake "
+            f"gives the right matrix: {reason}",
+            file=sys.stderr,
+        )
 
 
 def _run_animate(args: argparse.Namespace) -> None:

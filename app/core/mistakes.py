@@ -497,3 +497,26 @@ def same_as_right(name: str, turn: Turn, second: Turn | None = None) -> bool:
         for ``"ry-sign"`` when β = 0.
     """
     return read_mistake(name, turn, second).same_as_right
+
+
+def ghost_matrix(name: str | None, turn: Turn, second: Turn | None = None) -> FloatArray | None:
+    """The matrix that carries the mistake's ghost, or None when no ghost is drawn.
+
+    No ghost for no mistake, for a mistake that gives the right matrix for this
+    turn (it would hide inside the model), and for ``"turn-order"`` without its
+    second turn.
+
+    Parameters
+    ----------
+    name : str or None
+    turn : Turn
+    second : Turn or None
+
+    Returns
+    -------
+    W : ndarray, shape (4, 4), or None
+    """
+    if name is None or (mistake(name).second_turn and second is None):
+        return None
+    reading = read_mistake(name, turn, second)
+    return None if reading.same_as_right else reading.wrong

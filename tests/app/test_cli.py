@@ -425,3 +425,14 @@ def test_help_names_the_mistake_option_and_every_mistake(capsys):
     assert "--mistake NAME" in out
     for name in ("origin", "swapped-translations", "not-unit", "undo-order", "turn-order"):
         assert name in out
+
+
+def test_a_render_whose_mistake_is_right_for_this_axis_says_so_in_one_line(capsys, tmp_path):
+    out = tmp_path / "same.png"
+    status, _, err = run(
+        capsys, "render", "--point", "2,4,6", "--direction", "1,2,3", "--angle", "40",
+        "--mistake", "origin", "--size", "64x48", "-o", str(out),
+    )  # fmt: skip
+    assert status == 0 and out.exists()
+    assert err.count("\n") == 1
+    assert "--mistake origin: no ghost drawn, for this axis this mistake gives the right" in err

@@ -181,3 +181,10 @@ def test_every_mistake_has_a_title_a_formula_and_sentences():
     for each in m.MISTAKES:
         assert each.title and each.formula and each.same_when
         assert each.explanation.endswith(".") and len(each.explanation) < 400
+
+
+def test_the_ghost_is_the_wrong_matrix_and_none_where_no_ghost_is_drawn():
+    np.testing.assert_array_equal(m.ghost_matrix("inverse", TURN), m.wrong_matrix("inverse", TURN))
+    assert m.ghost_matrix(None, TURN) is None
+    assert m.ghost_matrix("inverse", m.Turn(U, C, 180.0)) is None
+    assert m.ghost_matrix("turn-order", TURN) is None
