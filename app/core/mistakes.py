@@ -15,12 +15,15 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
+
+if TYPE_CHECKING:
+    from app.core.lesson import Lesson
 
 FloatArray = NDArray[np.float64]
 
@@ -520,3 +523,24 @@ def ghost_matrix(name: str | None, turn: Turn, second: Turn | None = None) -> Fl
         return None
     reading = read_mistake(name, turn, second)
     return None if reading.same_as_right else reading.wrong
+
+
+def lesson_turn(lesson: Lesson) -> Turn:
+    """The lesson's own turn: its u, its c as typed and its θ."""
+    return Turn(lesson.point, lesson.direction, lesson.angle)
+
+
+def lesson_ghost(lesson: Lesson, second: Turn | None = None) -> FloatArray | None:
+    """The matrix of the lesson's mistake ghost, or None where the scene draws none.
+
+    Parameters
+    ----------
+    lesson : Lesson
+    second : Turn or None
+        The two-turns view's M₂, which only ``"turn-order"`` needs.
+
+    Returns
+    -------
+    W : ndarray, shape (4, 4), or None
+    """
+    return ghost_matrix(lesson.mistake, lesson_turn(lesson), second)

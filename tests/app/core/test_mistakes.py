@@ -188,3 +188,13 @@ def test_the_ghost_is_the_wrong_matrix_and_none_where_no_ghost_is_drawn():
     assert m.ghost_matrix(None, TURN) is None
     assert m.ghost_matrix("inverse", m.Turn(U, C, 180.0)) is None
     assert m.ghost_matrix("turn-order", TURN) is None
+
+
+def test_a_lessons_ghost_is_its_mistakes_wrong_matrix_for_its_own_turn():
+    from app.core.lesson import Lesson
+
+    lesson = Lesson(point=U, direction=C, angle=DEGREES, mistake="not-unit")
+    np.testing.assert_allclose(
+        m.lesson_ghost(lesson), independent_wrong("not-unit", U, C, DEGREES), atol=1e-12
+    )
+    assert m.lesson_ghost(lesson.replace(mistake=None)) is None
