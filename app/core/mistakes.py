@@ -15,17 +15,31 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
 
 import freerot as fr
 
-if TYPE_CHECKING:
-    from app.core.lesson import Lesson
-
 FloatArray = NDArray[np.float64]
+
+
+class LessonLike(Protocol):
+    """What this module reads of an :class:`app.core.lesson.Lesson`, which imports it."""
+
+    @property
+    def point(self) -> tuple[float, float, float]: ...
+
+    @property
+    def direction(self) -> tuple[float, float, float]: ...
+
+    @property
+    def angle(self) -> float: ...
+
+    @property
+    def mistake(self) -> str | None: ...
+
 
 #: Entries closer than this, relative to the larger matrix's largest entry, count as equal:
 #: rounding in a 4x4 product of unit rotations and a translation stays far below it.
@@ -525,12 +539,12 @@ def ghost_matrix(name: str | None, turn: Turn, second: Turn | None = None) -> Fl
     return None if reading.same_as_right else reading.wrong
 
 
-def lesson_turn(lesson: Lesson) -> Turn:
+def lesson_turn(lesson: LessonLike) -> Turn:
     """The lesson's own turn: its u, its c as typed and its θ."""
     return Turn(lesson.point, lesson.direction, lesson.angle)
 
 
-def lesson_ghost(lesson: Lesson, second: Turn | None = None) -> FloatArray | None:
+def lesson_ghost(lesson: LessonLike, second: Turn | None = None) -> FloatArray | None:
     """The matrix of the lesson's mistake ghost, or None where the scene draws none.
 
     Parameters
