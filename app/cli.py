@@ -334,7 +334,8 @@ def _add_render_command(
         parents=parents,
         help="draw the scene off-screen to a PNG",
         description="Draw the scene off-screen, with no window and no display needed.",
-        epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png",
+        epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png; "
+        "with --mistake ry-sign the pose that slip gives is drawn too, as a second ghost.",
     )
     render.add_argument("--size", type=size_argument, default=(1280, 800), metavar="WxH")
     render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")
