@@ -1,4 +1,8 @@
-"""The command line with hostile arguments: exit 0, or exit 2 with one short line on stderr."""
+"""The command line with hostile arguments: exit 0, or exit 2 with one short line on stderr.
+
+Across modules: ``app.cli``'s arguments down to ``app.core.lesson`` and the
+library's refusals.
+"""
 
 import os
 import random
@@ -8,12 +12,7 @@ import pytest
 
 from app.cli import build_parser, lesson_from_arguments, main
 from app.core.lesson import Lesson, save_lesson
-
-
-def run(capsys, *args):
-    status = main(list(args))
-    captured = capsys.readouterr()
-    return status, captured.out, captured.err
+from tests.app.cli_run import run
 
 
 def one_line(err: str) -> str:
