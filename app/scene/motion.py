@@ -14,14 +14,16 @@ from numpy.typing import NDArray
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
 from app.core.lesson import Lesson
+from app.core.mistakes import lesson_ghost
 from app.core.placement import frame_matrix, model_matrix, printed_matrix
 from app.scene.actors import matrix_of
 
 FloatArray = NDArray[np.float64]
 
 #: The groups: the model turned by θ and the steps; the axis, carried by the steps
-#: but not by θ; the triad a, b, c, carried by the steps; the printed formula's pose.
-GROUPS = ("moving", "carried", "triad", "printed")
+#: but not by θ; the triad a, b, c, carried by the steps; the printed formula's pose;
+#: the pose a common mistake gives.
+GROUPS = ("moving", "carried", "triad", "printed", "mistake")
 
 
 class Motion:
@@ -30,6 +32,8 @@ class Motion:
     def __init__(self) -> None:
         self._arrays: dict[str, FloatArray] = {group: np.eye(4) for group in GROUPS}
         self._matrices = {group: matrix_of(np.eye(4)) for group in GROUPS}
+        #: Whether the lesson's mistake has a ghost to draw: none where it is right.
+        self.mistake_shown = False
 
     def update(self, lesson: Lesson) -> None:
         """Set every group's matrix for the lesson's angle and step."""
@@ -39,6 +43,10 @@ class Motion:
         self._set("triad", frame_matrix(lesson))
         if lesson.view.wrong_ghost:
             self._set("printed", printed_matrix(lesson))
+        mistake = lesson_ghost(lesson)
+        self.mistake_shown = mistake is not None
+        if mistake is not None:
+            self._set("mistake", mistake)
 
     def _set(self, group: str, array: FloatArray) -> None:
         if np.array_equal(array, self._arrays[group]):

@@ -30,7 +30,7 @@ from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, CaptionStyle, caption_lines
-from app.scene.parts.ghosts import GhostPart
+from app.scene.parts.ghosts import GHOST_WORDS, GhostPart
 from app.scene.parts.guides import GuidesPart
 from app.scene.parts.model import ModelPart
 from app.scene.parts.orbit import OrbitPart
@@ -95,6 +95,7 @@ class Scene(Framing):
         self._caption = CaptionPart(self.stage)
         self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
         self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
+        self._mistake_ghost = GhostPart(self.stage, "mistake_ghost", "mistake", 0.35, "mistake")
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -106,6 +107,7 @@ class Scene(Framing):
             self._model,
             self._ghost,
             self._wrong_ghost,
+            self._mistake_ghost,
             self._world,
             self._axis,
             self._orbit,
@@ -135,9 +137,10 @@ class Scene(Framing):
         self.caption_text: Callable[[Lesson], str] = caption
         #: The word beside the axis's fixed points, in the interface's language.
         self.fixed_text = "fixed"
-        #: The words beside the ghost of the start pose and beside the printed formula's ghost.
+        #: The words beside the ghosts of the start pose, the printed formula and a mistake.
         self.ghost_text = "start"
         self.printed_ghost_text = "as printed"
+        self.mistake_ghost_text = "mistake"
         #: A font with the caption's and labels' letters: Greek, and CJK where needed.
         self.caption_font = CAPTION_FONT
         self.text_colour = TEXT_COLOUR
@@ -238,8 +241,8 @@ class Scene(Framing):
         self.labels.move("fixed_", motion.array("carried"))
         assert self._placement is not None
         self._arcs.update(lesson, self._placement, self.colours)
-        if lesson.view.wrong_ghost:
-            self.labels.move("wrong_", motion.array("printed"))
+        self._wrong_ghost.follow(lesson.view.wrong_ghost, motion.array("printed"))
+        self._mistake_ghost.follow(motion.mistake_shown, motion.array("mistake"))
         self._guides.update(lesson)
 
     @property
@@ -258,9 +261,8 @@ class Scene(Framing):
         Both stay on the plotter, each with its own buffers, so a switch costs
         no upload: only which one is drawn changes. Nothing is rendered here.
         """
-        self._model.set_moving(moving)
-        self._ghost.set_moving(moving)
-        self._wrong_ghost.set_moving(moving)
+        for part in (self._model, self._ghost, self._wrong_ghost, self._mistake_ghost):
+            part.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -286,8 +288,8 @@ class Scene(Framing):
         if self._blanked is None:
             self.plotter.set_background(background)  # type: ignore[arg-type]
         letter_corner_axes(self._orientation, text)
-        colour_labels(self.labels, dict.fromkeys(("fixed_0", "ghost_0", "wrong_0"), text))
-        veil_labels(self.labels, ("ghost_0", "wrong_0"), self.background_colour)
+        colour_labels(self.labels, dict.fromkeys(("fixed_0", *GHOST_WORDS), text))
+        veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         if on_background(self.chosen_colours, background) != self.colours:
             self.set_palette(self.chosen_colours, render=False)
         if self.captions and self._lesson is not None:
@@ -320,7 +322,7 @@ class Scene(Framing):
         if light is not None and self.faint_source is not None:
             faint = self.faint_source(light)
         assert model.shadow is not None
-        for ghost in (self._ghost, self._wrong_ghost):
+        for ghost in (self._ghost, self._wrong_ghost, self._mistake_ghost):
             ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
             ghost.set_moving(model.moving)
         model.set_moving(model.moving)
@@ -343,7 +345,8 @@ class Scene(Framing):
         # model's point farthest from the axis, where the poses lie farthest apart.
         self._ghost.set_words(place.farthest, self.ghost_text)
         self._wrong_ghost.set_words(place.farthest, self.printed_ghost_text)
-        veil_labels(self.labels, ("ghost_0", "wrong_0"), self.background_colour)
+        self._mistake_ghost.set_words(place.farthest, self.mistake_ghost_text)
+        veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)
 
     def blank(self, colour: str | None, *, render: bool = True) -> None:

@@ -1,4 +1,4 @@
-"""The ghosts: the start pose, and the pose the errata's printed formula gives. No Qt.
+"""The ghosts: the start pose, the errata's printed formula's and a mistake's. No Qt.
 
 A ghost is faint and translucent, and told from the model by a word as well.
 Its lighter copy looks the same as the model, and a translucent million
@@ -21,6 +21,9 @@ from app.scene.parts.base import Part, Stage
 
 FloatArray = NDArray[np.float64]
 
+#: The labels of the ghosts' words: the start pose, the printed formula, a mistake.
+GHOST_WORDS = ("ghost_0", "wrong_0", "mistake_0")
+
 
 class GhostPart(Part):
     """One ghost of the model and its word.
@@ -29,9 +32,10 @@ class GhostPart(Part):
     ----------
     stage : Stage
     role : str
-        ``"ghost"`` (the start pose) or ``"wrong_ghost"`` (the printed formula's pose).
+        ``"ghost"`` (the start pose), ``"wrong_ghost"`` (the printed formula's pose) or
+        ``"mistake_ghost"`` (a common mistake's pose, in the errata ghost's colour).
     words : str
-        The key of its word among the labels: ``"ghost"`` or ``"wrong"``.
+        The key of its word among the labels: ``"ghost"``, ``"wrong"`` or ``"mistake"``.
     opacity : float
     group : str or None
         Its motion group: None for one that stays at rest.
@@ -70,3 +74,12 @@ class GhostPart(Part):
         """The ghost in its colour in ``palette``."""
         colour = palette.ghost if self.role == "ghost" else palette.wrong_ghost
         return {self.role: colour}
+
+    def follow(self, shown: bool, matrix: FloatArray) -> None:
+        """Show the ghost and its word where ``matrix`` puts them, or hide both."""
+        self.show(shown)
+        label = self.stage.actors.get(f"label_{self.words}_0")
+        if label is not None:
+            label.SetVisibility(shown)
+        if shown:
+            self.stage.labels.move(f"{self.words}_", matrix)
