@@ -14,9 +14,7 @@ ONE_TURN = [m.name for m in mistakes.MISTAKES if not m.second_turn]
 
 
 @pytest.mark.parametrize("name", ONE_TURN)
-def test_the_mistakes_ghost_stands_where_the_independent_wrong_matrix_puts_the_model(
-    scene, name
-):
+def test_the_mistakes_ghost_stands_where_the_independent_wrong_matrix_puts_the_model(scene, name):
     scene.show(LESSON.replace(mistake=name), render=False)
     actor = scene.actors["mistake_ghost"]
     assert actor.GetVisibility()
