@@ -15,10 +15,7 @@ APP = Path(app.__file__).parent
 #: Functions still longer than LIMIT, as (module under app/, qualified name). Each is to be
 #: split and then taken off this list; the list only shrinks, since a function that becomes
 #: short while still listed fails the test below, as does any other long function.
-KNOWN_LONG = {
-    ("qt/window.py", "MainWindow.__init__"),
-    ("qt/window.py", "MainWindow._build_menus"),
-}
+KNOWN_LONG: set[tuple[str, str]] = set()
 
 
 def _functions(path: Path) -> Iterator[tuple[str, int, int]]:
