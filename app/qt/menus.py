@@ -27,6 +27,7 @@ from app.qt.context import AppContext
 from app.qt.controls.probe_row import PICK_KEY
 from app.qt.documents import LessonDocument
 from app.qt.layout import LayoutPolicy
+from app.qt.mistakes_menu import MistakesMenu
 from app.qt.model_library import Gallery, ModelLibrary
 from app.qt.picking import SurfacePicker
 from app.qt.presentation import LARGE_PANELS, Presentation
@@ -141,6 +142,8 @@ class WindowMenus(QObject):
     view_actions : dict of str to QAction
         The toggles of the lesson's view options, ``parallel`` among them.
     model_actions : dict of str to QAction
+    mistakes : MistakesMenu
+        Beyond ▸ Common mistakes and the panel it opens.
         The built-in models.
     large_actions : dict of str or None to QAction
         Which panel a presentation shows large; None for the steps and the matrix.
@@ -175,6 +178,14 @@ class WindowMenus(QObject):
         self._build_model_menu()
         self.play_action = self._add("Animation", self._animation_specs())["play"]
         self._add("Beyond", self._beyond_specs())
+        self.mistakes = MistakesMenu(
+            parts.window,
+            self.menus["Beyond"],
+            parts.state,
+            parts.context.colours,
+            parts.docks["steps"],
+            parts.layout_policy,
+        )
         self._add(
             "Help",
             [
@@ -547,3 +558,4 @@ class WindowMenus(QObject):
             action.blockSignals(False)
         if lesson.model in self.model_actions:
             self.model_actions[lesson.model].setChecked(True)
+        self.mistakes.follow(lesson.mistake)

@@ -172,7 +172,7 @@ class MainWindow(QMainWindow):
         # VTK's one-letter keys (w: wireframe, s: surface, 3: stereo, e/q: quit) would
         # change the scene behind the lesson's back; the window's own keys stay.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
-        self.scene = Scene(self.plotter)
+        self.scene = Scene(self.plotter, mistake_ghost_text=self.tr("mistake"))
         self.scene.set_colours(*theme.scene_colours())
         self.scene.set_palette(self.context.colours.current, render=False)
         self.scene.set_text_scale(theme.text_scale())

@@ -1069,6 +1069,27 @@ fingers curling the way the object turns.&lt;/li&gt;
         <source>Smaller type</source>
         <translation>缩小字号</translation>
     </message>
+    <message>
+        <location filename="../window.py" line="184"/>
+        <source>mistake</source>
+        <translation>错误</translation>
+    </message>
+    <message>
+        <location filename="../beyond.py" line="72"/>
+        <source>Mistakes</source>
+        <translation>常见错误</translation>
+    </message>
+    <message>
+        <location filename="../mistakes_menu.py" line="21"/>
+        <source>Common &amp;mistakes</source>
+        <extracomment>The submenu&apos;s title and its first entry, in the window&apos;s context of the translation.</extracomment>
+        <translation>常见错误(&amp;M)</translation>
+    </message>
+    <message>
+        <location filename="../mistakes_menu.py" line="22"/>
+        <source>&amp;None</source>
+        <translation>无(&amp;N)</translation>
+    </message>
 </context>
 <context>
     <name>MatrixPanel</name>

@@ -12,7 +12,15 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QEvent, QSignalBlocker, Qt
-from PySide6.QtWidgets import QComboBox, QGridLayout, QLabel, QVBoxLayout, QWidget
+from PySide6.QtWidgets import (
+    QComboBox,
+    QDockWidget,
+    QGridLayout,
+    QLabel,
+    QMainWindow,
+    QVBoxLayout,
+    QWidget,
+)
 
 from app.core import mistakes
 from app.core.lesson import Lesson
@@ -22,6 +30,7 @@ from app.qt.controls.matrix_view import MatrixView
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
+from app.qt.two_turns import ScrollingBody
 
 #: The mistakes' English texts with their numbers taken out, for the translation.
 MISTAKE_STRINGS = (
@@ -263,3 +272,16 @@ class MistakePanel(QWidget):
         )
         self.matrices.hide()
         self.verdict.setText("")
+
+
+def mistake_dock(
+    panel: MistakePanel, window: QMainWindow, beside: QDockWidget, title: str
+) -> QDockWidget:
+    """``panel`` in a dock of ``window`` called ``title``, tabbed with ``beside`` and hidden."""
+    dock = QDockWidget(title, window)
+    dock.setObjectName("dock_mistakes")
+    dock.setWidget(ScrollingBody(panel))
+    window.addDockWidget(window.dockWidgetArea(beside), dock)
+    window.tabifyDockWidget(beside, dock)
+    dock.hide()
+    return dock
