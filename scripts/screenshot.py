@@ -7,7 +7,7 @@
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
-        [--tabs N] [--exact]
+        [--tabs N] [--exact] [--mistake NAME]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
@@ -59,6 +59,7 @@ def main() -> None:
     parser.add_argument("--probe", type=_triple, help="the point p of §1 and §4")
     parser.add_argument("--coordinates", action="store_true", help="draw p's coordinates")
     parser.add_argument("--two-turns", help="a second turn, POINT:DIRECTION:DEGREES")
+    parser.add_argument("--mistake", help="a common mistake, drawn and shown in its panel")
     parser.add_argument("--scroll", action="store_true", help="scroll the tab to its end")
     parser.add_argument("--theme", default="system")
     parser.add_argument("--language", default="")
@@ -128,6 +129,8 @@ def main() -> None:
                 box.setValue(value)
         dialog.angle.setValue(float(degrees))
         dialog.show()
+    if args.mistake:
+        window.menu_bar.mistakes.actions[args.mistake].trigger()
     if args.presentation:
         if args.large:
             window.presentation.show_large(args.large)
