@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 import freerot as fr
 from app.core import formatting, practice, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
+from app.core.mistakes import MISTAKE_NAMES, Turn, mistake, read_mistake
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
 
@@ -221,8 +222,45 @@ def _scene_parent() -> _Parser:
     group.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     group.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation for --step")
     group.add_argument("--presentation", action="store_true", help="thick lines and large labels")
+    _add_mistake_option(group)
     group.add_argument("-o", "--output", required=True, metavar="OUT", help="the file to write")
     return parent
+
+
+#: What --mistake takes besides a mistake's name: the lesson's mistake cleared.
+NO_MISTAKE = "none"
+
+
+def _add_mistake_option(group: argparse._ActionsContainer) -> None:
+    group.add_argument(
+        "--mistake",
+        metavar="NAME",
+        help="also draw a common mistake's wrong pose, as a second ghost: one of "
+        f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs the window's "
+        "second turn)",
+    )
+
+
+def mistake_from_arguments(args: argparse.Namespace, lesson: Lesson) -> str | None:
+    """The mistake to draw: --mistake's, checked, else the lesson's."""
+    given = getattr(args, "mistake", None)
+    if given is None:
+        chosen = lesson.mistake
+    elif given == NO_MISTAKE:
+        return None
+    elif given in MISTAKE_NAMES:
+        chosen = given
+    else:
+        raise UsageError(
+            f"--mistake: expected one of {', '.join(MISTAKE_NAMES)} or {NO_MISTAKE}, "
+            f"got {shown(given)}"
+        )
+    if chosen is not None and mistake(chosen).second_turn:
+        raise UsageError(
+            f"--mistake {chosen}: expected a mistake of one turn; this one needs a second "
+            "turn, which only the window's Two turns panel has"
+        )
+    return chosen
 
 
 def build_parser() -> _Parser:
@@ -316,7 +354,8 @@ def _add_render_command(
         parents=parents,
         help="draw the scene off-screen to a PNG",
         description="Draw the scene off-screen, with no window and no display needed.",
-        epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png",
+        epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png; "
+        "with --mistake ry-sign the pose that slip gives is drawn too, as a second ghost.",
     )
     render.add_argument("--size", type=size_argument, default=(1280, 800), metavar="WxH")
     render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")
@@ -369,6 +408,7 @@ def _add_export_html_command(
     web.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     web.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation first shown")
     web.add_argument("--step", type=int, metavar="K", help="open the page after step K")
+    _add_mistake_option(web)
     web.add_argument(
         "--max-triangles",
         type=int,
@@ -548,6 +588,7 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
         if not 0 <= step <= count:
             raise UsageError(f"--step: expected 0 to {count}, got {step}")
         changes["step"] = step
+    changes["mistake"] = mistake_from_arguments(args, lesson)
     return _within_lesson_limits(lesson.replace(**changes, fraction=1.0), args)
 
 
@@ -589,12 +630,27 @@ def _run_render(args: argparse.Namespace) -> None:
 
     lesson = lesson_from_arguments(args)
     mesh = _read_model(lesson)
+    _say_if_mistake_is_right(lesson)
     try:
         export.render_image(
             lesson, args.output, args.size, presentation=args.presentation, mesh=mesh
         )
     except export.ExportError as error:
         raise UsageError(f"-o: {error}") from None
+
+
+def _say_if_mistake_is_right(lesson: Lesson) -> None:
+    """One line on stderr where the mistake asked for draws no ghost: it is right here."""
+    if lesson.mistake is None:
+        return
+    turn = Turn(lesson.point, lesson.direction, lesson.angle)
+    if read_mistake(lesson.mistake, turn).same_as_right:
+        reason = mistake(lesson.mistake).same_when
+        print(
+            f"freerot: --mistake {lesson.mistake}: no ghost drawn, for this axis this mistake "
+            f"gives the right matrix: {reason}",
+            file=sys.stderr,
+        )
 
 
 def _run_animate(args: argparse.Namespace) -> None:

@@ -177,6 +177,7 @@ class MainWindow(QMainWindow):
             fixed_text=self.tr("fixed"),
             ghost_text=self.tr("start"),
             printed_ghost_text=self.tr("as printed"),
+            mistake_ghost_text=self.tr("mistake"),
             caption_font=i18n.scene_font(CAPTION_FONT, self.context.translations.language),
         )
         self.scene.set_colours(*theme.scene_colours())
