@@ -58,8 +58,8 @@ class Scene(Framing):
         without it the scene makes them.
     caption_text : callable
         What the caption says for a lesson, in the user's language.
-    fixed_text, ghost_text, printed_ghost_text, swapped_ghost_text : str
-        The words beside the fixed points and the three ghosts, in the interface's language.
+    fixed_text, ghost_text, printed_ghost_text, mistake_ghost_text, swapped_ghost_text : str
+        The words beside the fixed points and each ghost, in the interface's language.
     caption_font : str
         A font file with the caption's and labels' letters: Greek, and CJK where needed.
     grips : callable, optional
@@ -87,6 +87,7 @@ class Scene(Framing):
         fixed_text: str = "fixed",
         ghost_text: str = "start",
         printed_ghost_text: str = "as printed",
+        mistake_ghost_text: str = "mistake",
         swapped_ghost_text: str = "steps swapped",
         caption_font: str = CAPTION_FONT,
         grips: Callable[[], list[tuple[FloatArray, float]]] | None = None,
@@ -103,8 +104,9 @@ class Scene(Framing):
         self._caption = CaptionPart(self.stage)
         self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
         self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
+        self._mistake_ghost = GhostPart(self.stage, "mistake_ghost", "mistake", 0.35, "mistake")
         self._swapped_ghost = GhostPart(self.stage, "swapped_ghost", "swapped", 0.35, "swapped")
-        self._ghosts = (self._ghost, self._wrong_ghost, self._swapped_ghost)
+        self._ghosts = (self._ghost, self._wrong_ghost, self._mistake_ghost, self._swapped_ghost)
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -138,8 +140,8 @@ class Scene(Framing):
         self._blanked: dict[str, bool] | None = None
         self.caption_text = caption_text
         self.fixed_text, self.ghost_text = fixed_text, ghost_text
-        self.printed_ghost_text, self.swapped_ghost_text = printed_ghost_text, swapped_ghost_text
-        self.caption_font = caption_font
+        self.printed_ghost_text, self.mistake_ghost_text = printed_ghost_text, mistake_ghost_text
+        self.swapped_ghost_text, self.caption_font = swapped_ghost_text, caption_font
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
         #: The palette chosen in the settings, and the colours of the axes, the triad, the
@@ -209,8 +211,7 @@ class Scene(Framing):
         self._lesson = lesson
         if axis_changed:
             self._set_axis(lesson)
-        shown = None if previous is None else (previous.view, previous.swapped)
-        if axis_changed or shown != (lesson.view, lesson.swapped):
+        if previous is None or axis_changed or previous.view != lesson.view:
             apply_view(self.actors, lesson, self._orbit, self._world)
         if previous is None or previous.view.parallel != lesson.view.parallel:
             self.set_parallel(lesson.view.parallel)
@@ -239,9 +240,9 @@ class Scene(Framing):
         self.labels.move("fixed_", motion.array("carried"))
         assert self._placement is not None
         self._arcs.update(lesson, self._placement, self.colours)
-        if lesson.view.wrong_ghost:
-            self.labels.move("wrong_", motion.array("printed"))
-        self.labels.move("swapped_", motion.array("swapped"))
+        self._wrong_ghost.follow(lesson.view.wrong_ghost, motion.array("printed"))
+        self._mistake_ghost.follow(motion.mistake_shown, motion.array("mistake"))
+        self._swapped_ghost.follow(bool(lesson.swapped), motion.array("swapped"))
         self._guides.update(lesson)
 
     @property
@@ -260,9 +261,8 @@ class Scene(Framing):
         Both stay on the plotter, each with its own buffers, so a switch costs
         no upload: only which one is drawn changes. Nothing is rendered here.
         """
-        self._model.set_moving(moving)
-        for ghost in self._ghosts:
-            ghost.set_moving(moving)
+        for part in (self._model, *self._ghosts):
+            part.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
         """Mark a picked point in the scene."""
@@ -343,8 +343,8 @@ class Scene(Framing):
         self._axis.build_fixed(place, self.colours, self.fixed_text)
         # A ghost is told from the model by a word as well as by being faint: at the
         # model's point farthest from the axis, where the poses lie farthest apart.
-        words = (self.ghost_text, self.printed_ghost_text, self.swapped_ghost_text)
-        for ghost, text in zip(self._ghosts, words, strict=True):
+        words = (self.ghost_text, self.printed_ghost_text, self.mistake_ghost_text)
+        for ghost, text in zip(self._ghosts, (*words, self.swapped_ghost_text), strict=True):
             ghost.set_words(place.farthest, text)
         veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)

@@ -162,6 +162,18 @@ def test_a_probe_point_that_no_lesson_could_save_is_refused(state, point):
     assert state.lesson.probe_point is None
 
 
+def test_choosing_a_mistake_is_one_undo_step_of_its_own_kind(state, history):
+    before = state.lesson
+    state.set_mistake("undo-order")
+    after = state.lesson
+    assert change_kind(before, after) == "mistake"
+    assert history.stack.count() == 1
+    history.stack.undo()
+    assert state.lesson == before
+    history.stack.redo()
+    assert state.lesson.mistake == "undo-order"
+
+
 def test_a_swap_of_steps_is_undone_and_redone(state, history, clock):
     state.set_swapped(2)
     assert history.stack.count() == 1
