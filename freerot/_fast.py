@@ -15,6 +15,7 @@ refused, so that the caller can raise the same ValueError as the numpy path
 from __future__ import annotations
 
 import contextlib
+import contextvars
 import functools
 import os
 from collections.abc import Iterator
@@ -28,7 +29,9 @@ THRESHOLD = 2048
 #: core does not reach the memory's bandwidth, and threads pay off above this.
 PARALLEL_THRESHOLD = 200_000
 
-_numpy_only = False
+#: Set inside :func:`numpy_only`. A context variable, as numpy's own ``errstate`` is: the
+#: switch holds for the block that set it, in its thread or task, and for no one else.
+_NUMPY_ONLY: contextvars.ContextVar[bool] = contextvars.ContextVar("numpy_only", default=False)
 
 
 def backend() -> str:
@@ -39,7 +42,7 @@ def backend() -> str:
 
 def kernels() -> Any:
     """The compiled kernels to use now, or None for the numpy code."""
-    if _numpy_only or os.environ.get("FREEROT_BACKEND", "").lower() == "numpy":
+    if _NUMPY_ONLY.get() or os.environ.get("FREEROT_BACKEND", "").lower() == "numpy":
         return None
     return load()
 
@@ -47,12 +50,11 @@ def kernels() -> Any:
 @contextlib.contextmanager
 def numpy_only() -> Iterator[None]:
     """Use the numpy code inside the block, as without numba; for tests and benchmarks."""
-    global _numpy_only
-    previous, _numpy_only = _numpy_only, True
+    token = _NUMPY_ONLY.set(True)
     try:
         yield
     finally:
-        _numpy_only = previous
+        _NUMPY_ONLY.reset(token)
 
 
 @functools.cache

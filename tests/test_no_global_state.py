@@ -1,4 +1,4 @@
-"""No process-global mutable state in the app: no ``global`` statement, no module list or dict
+"""No process-global mutable state in the app or the library: no ``global`` statement, no module list or dict
 that the module changes. What a window shares lives on its application context
 (``app.qt.context.AppContext``), so that two windows, or one test and the next, never
 see each other's."""
@@ -7,6 +7,7 @@ import ast
 from pathlib import Path
 
 APP = Path(__file__).resolve().parent.parent / "app"
+LIBRARY = APP.parent / "freerot"
 
 #: The calls that make a container a module could change.
 CONTAINERS = {"list", "dict", "set", "defaultdict", "OrderedDict", "deque", "Counter"}
@@ -21,7 +22,7 @@ ALLOWED: dict[tuple[str, str], str] = {}
 
 
 def _modules():
-    for path in sorted(APP.rglob("*.py")):
+    for path in sorted([*APP.rglob("*.py"), *LIBRARY.rglob("*.py")]):
         yield path.relative_to(APP.parent).with_suffix("").as_posix().replace("/", "."), path
 
 
