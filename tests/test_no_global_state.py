@@ -1,5 +1,5 @@
-"""No process-global mutable state in the app or the library: no ``global`` statement, no module list or dict
-that the module changes. What a window shares lives on its application context
+"""No process-global mutable state in the app or the library: no ``global`` statement, no
+module list or dict that the module changes. What a window shares lives on its application context
 (``app.qt.context.AppContext``), so that two windows, or one test and the next, never
 see each other's."""
 
