@@ -178,6 +178,7 @@ class MainWindow(QMainWindow):
             ghost_text=self.tr("start"),
             printed_ghost_text=self.tr("as printed"),
             mistake_ghost_text=self.tr("mistake"),
+            swapped_ghost_text=self.tr("steps swapped"),
             caption_font=i18n.scene_font(CAPTION_FONT, self.context.translations.language),
         )
         self.scene.set_colours(*theme.scene_colours())

@@ -16,14 +16,15 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from app.core.lesson import Lesson
 from app.core.mistakes import lesson_ghost
 from app.core.placement import frame_matrix, model_matrix, printed_matrix
+from app.core.step_order import swapped_matrix
 from app.scene.actors import matrix_of
 
 FloatArray = NDArray[np.float64]
 
 #: The groups: the model turned by θ and the steps; the axis, carried by the steps
 #: but not by θ; the triad a, b, c, carried by the steps; the printed formula's pose;
-#: the pose a common mistake gives.
-GROUPS = ("moving", "carried", "triad", "printed", "mistake")
+#: the pose a common mistake gives; where the steps put the model with two of them swapped.
+GROUPS = ("moving", "carried", "triad", "printed", "mistake", "swapped")
 
 
 class Motion:
@@ -47,6 +48,8 @@ class Motion:
         self.mistake_shown = mistake is not None
         if mistake is not None:
             self._set("mistake", mistake)
+        if lesson.swapped:
+            self._set("swapped", swapped_matrix(lesson))
 
     def _set(self, group: str, array: FloatArray) -> None:
         if np.array_equal(array, self._arrays[group]):

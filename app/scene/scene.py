@@ -58,9 +58,8 @@ class Scene(Framing):
         without it the scene makes them.
     caption_text : callable
         What the caption says for a lesson, in the user's language.
-    fixed_text, ghost_text, printed_ghost_text, mistake_ghost_text : str
-        The words beside the axis's fixed points, the start pose's ghost, the
-        printed formula's ghost and a mistake's ghost, in the interface's language.
+    fixed_text, ghost_text, printed_ghost_text, mistake_ghost_text, swapped_ghost_text : str
+        The words beside the fixed points and each ghost, in the interface's language.
     caption_font : str
         A font file with the caption's and labels' letters: Greek, and CJK where needed.
     grips : callable, optional
@@ -89,6 +88,7 @@ class Scene(Framing):
         ghost_text: str = "start",
         printed_ghost_text: str = "as printed",
         mistake_ghost_text: str = "mistake",
+        swapped_ghost_text: str = "steps swapped",
         caption_font: str = CAPTION_FONT,
         grips: Callable[[], list[tuple[FloatArray, float]]] | None = None,
     ) -> None:
@@ -105,6 +105,8 @@ class Scene(Framing):
         self._ghost = GhostPart(self.stage, "ghost", "ghost", 0.22, None)
         self._wrong_ghost = GhostPart(self.stage, "wrong_ghost", "wrong", 0.35, "printed")
         self._mistake_ghost = GhostPart(self.stage, "mistake_ghost", "mistake", 0.35, "mistake")
+        self._swapped_ghost = GhostPart(self.stage, "swapped_ghost", "swapped", 0.35, "swapped")
+        self._ghosts = (self._ghost, self._wrong_ghost, self._mistake_ghost, self._swapped_ghost)
         self._world = WorldAxesPart(self.stage)
         self._axis = AxisPart(self.stage)
         self._orbit = OrbitPart(self.stage)
@@ -114,9 +116,7 @@ class Scene(Framing):
         self._marks = Part(self.stage)
         self._parts = (
             self._model,
-            self._ghost,
-            self._wrong_ghost,
-            self._mistake_ghost,
+            *self._ghosts,
             self._world,
             self._axis,
             self._orbit,
@@ -141,7 +141,7 @@ class Scene(Framing):
         self.caption_text = caption_text
         self.fixed_text, self.ghost_text = fixed_text, ghost_text
         self.printed_ghost_text, self.mistake_ghost_text = printed_ghost_text, mistake_ghost_text
-        self.caption_font = caption_font
+        self.swapped_ghost_text, self.caption_font = swapped_ghost_text, caption_font
         self.text_colour = TEXT_COLOUR
         self.background_colour = BACKGROUND
         #: The palette chosen in the settings, and the colours of the axes, the triad, the
@@ -242,6 +242,7 @@ class Scene(Framing):
         self._arcs.update(lesson, self._placement, self.colours)
         self._wrong_ghost.follow(lesson.view.wrong_ghost, motion.array("printed"))
         self._mistake_ghost.follow(motion.mistake_shown, motion.array("mistake"))
+        self._swapped_ghost.follow(bool(lesson.swapped), motion.array("swapped"))
         self._guides.update(lesson)
 
     @property
@@ -260,7 +261,7 @@ class Scene(Framing):
         Both stay on the plotter, each with its own buffers, so a switch costs
         no upload: only which one is drawn changes. Nothing is rendered here.
         """
-        for part in (self._model, self._ghost, self._wrong_ghost, self._mistake_ghost):
+        for part in (self._model, *self._ghosts):
             part.set_moving(moving)
 
     def mark(self, point: FloatArray) -> None:
@@ -321,7 +322,7 @@ class Scene(Framing):
         if light is not None and self.faint_source is not None:
             faint = self.faint_source(light)
         assert model.shadow is not None
-        for ghost in (self._ghost, self._wrong_ghost, self._mistake_ghost):
+        for ghost in self._ghosts:
             ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
             ghost.set_moving(model.moving)
         model.set_moving(model.moving)
@@ -342,9 +343,9 @@ class Scene(Framing):
         self._axis.build_fixed(place, self.colours, self.fixed_text)
         # A ghost is told from the model by a word as well as by being faint: at the
         # model's point farthest from the axis, where the poses lie farthest apart.
-        self._ghost.set_words(place.farthest, self.ghost_text)
-        self._wrong_ghost.set_words(place.farthest, self.printed_ghost_text)
-        self._mistake_ghost.set_words(place.farthest, self.mistake_ghost_text)
+        words = (self.ghost_text, self.printed_ghost_text, self.mistake_ghost_text)
+        for ghost, text in zip(self._ghosts, (*words, self.swapped_ghost_text), strict=True):
+            ghost.set_words(place.farthest, text)
         veil_labels(self.labels, GHOST_WORDS, self.background_colour)
         self._guides.build(place, lesson.axis.point, self.colours)
 

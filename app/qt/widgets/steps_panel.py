@@ -13,6 +13,7 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QLabel,
     QListWidget,
+    QMenu,
     QPushButton,
     QSizePolicy,
     QVBoxLayout,
@@ -21,6 +22,7 @@ from PySide6.QtWidgets import (
 
 import freerot as fr
 from app.core import palette
+from app.core.angles import GIMBAL_NEARNESS, x_axis_nearness
 from app.core.exact import ExactEntry, ExactMatrices, NotExactError, exact_steps
 from app.core.lesson import Lesson
 from app.qt.animation import StepPlayer
@@ -31,6 +33,7 @@ from app.qt.controls.labels import WrappedLabel, heading
 from app.qt.controls.matrix_view import MatrixView
 from app.qt.controls.narrow import cut_titles
 from app.qt.controls.numbers import EPS, number
+from app.qt.controls.step_swap import StepSwapView
 from app.qt.controls.updates import ShownUpdates
 from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
@@ -122,11 +125,18 @@ class StepsPanel(QWidget):
         self.list = QListWidget()
         self.list.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
         self.list.currentRowChanged.connect(self._on_row_chosen)
+        self.list.setContextMenuPolicy(Qt.ContextMenuPolicy.CustomContextMenu)
+        self.list.customContextMenuRequested.connect(
+            lambda at: self.step_menu(self.list.indexAt(at).row()).exec(
+                self.list.viewport().mapToGlobal(at)
+            )
+        )
         accessible.name(
             self.list, self.tr("Steps"), self.tr("Choose a step to show the scene at its end")
         )
         layout.addWidget(self.list)
         layout.addWidget(self._buttons(player))
+        layout.addWidget(self._swap_button())
         self._add_texts(layout)
         self._add_matrices(layout)
         #: Presentation mode's: the current step and its matrices only.
@@ -182,6 +192,60 @@ class StepsPanel(QWidget):
             buttons.addWidget(button)
         return self.buttons
 
+    def _swap_button(self) -> QPushButton:
+        """Swap the chosen step with the next, or put the steps back in the paper's order."""
+        self.swap_button = QPushButton()
+        self.swap_button.clicked.connect(self._swap_or_restore)
+        return self.swap_button
+
+    def _swap_or_restore(self) -> None:
+        lesson = self.state.lesson
+        self.player.stop()
+        self.state.set_swapped(0 if lesson.swapped else lesson.step)
+
+    def step_menu(self, row: int) -> QMenu:
+        """The context menu of the list's step ``row``: swap it with the next, or restore."""
+        menu = QMenu(self)
+        lesson = self.state.lesson
+        if lesson.swapped:
+            menu.addAction(self.tr("Back to the paper's order"), lambda: self.state.set_swapped(0))
+            return menu
+        swap = menu.addAction(self.tr("Swap with next"), lambda: self._swap(row))
+        swap.setEnabled(1 <= row < fr.STEP_COUNTS[lesson.method])
+        return menu
+
+    def _swap(self, row: int) -> None:
+        self.player.stop()
+        self.state.set_swapped(row)
+
+    def _show_swap_button(self, lesson: Lesson, count: int) -> None:
+        """The button's words and whether it can act, for the step chosen."""
+        if lesson.swapped:
+            text = self.tr("⇅ Back to the paper's order")
+            tip = tr_args(
+                self.tr("Steps %1 and %2 are swapped: put them back"),
+                lesson.swapped,
+                lesson.swapped + 1,
+            )
+            enabled = True
+        else:
+            text = self.tr("⇅ Swap with next")
+            enabled = 1 <= lesson.step < count
+            tip = (
+                tr_args(
+                    self.tr("Let step %1 act after step %2, to see where the model ends up"),
+                    lesson.step,
+                    lesson.step + 1,
+                )
+                if enabled
+                else self.tr("Choose a step with a next one to swap it with")
+            )
+        if self.swap_button.text() != text:
+            self.swap_button.setText(text)
+        self.swap_button.setToolTip(tip)
+        self.swap_button.setEnabled(enabled)
+        accessible.name(self.swap_button, text.removeprefix("⇅ "), tip)
+
     def _add_texts(self, layout: QVBoxLayout) -> None:
         """The step's title, its explanation and its formula."""
         # Its text changes at each redraw while the angle or a step plays.
@@ -197,6 +261,13 @@ class StepsPanel(QWidget):
         layout.addWidget(self.explanation)
         self.formula = FormulaLabel(scale=1.4)
         layout.addWidget(self.formula)
+        #: Why α jumps near ±X; shown only there, for the composite.
+        self.gimbal_note = QLabel()
+        self.gimbal_note.setWordWrap(True)
+        self.gimbal_note.setTextFormat(Qt.TextFormat.RichText)
+        self.gimbal_note.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.gimbal_note.hide()
+        layout.addWidget(self.gimbal_note)
 
     def _add_matrices(self, layout: QVBoxLayout) -> None:
         """The step's matrix and the product, the check, and Exact values with its note."""
@@ -212,6 +283,8 @@ class StepsPanel(QWidget):
         self.check = QLabel()
         self.check.setWordWrap(True)
         layout.addWidget(self.check)
+        self.swap_view = StepSwapView()
+        layout.addWidget(self.swap_view)
         self.exact = QCheckBox(self.tr("Exact values (√3/2, 1/3)"))
         self.exact.setToolTip(
             self.tr(
@@ -228,7 +301,7 @@ class StepsPanel(QWidget):
 
     def set_compact(self, compact: bool) -> None:
         """Only the current step and its matrices, as in presentation mode, or everything."""
-        for widget in (self.method_row, self.list, self.buttons, self.exact):
+        for widget in (self.method_row, self.list, self.buttons, self.swap_button, self.exact):
             widget.setVisible(not compact)
         self.compact = compact
         self.exact_note.setVisible(not compact and self.exact.isChecked())
@@ -273,6 +346,7 @@ class StepsPanel(QWidget):
             lesson.point,
             lesson.direction,
             tuple(step.degenerate for step in decomposition.steps),
+            lesson.swapped,
         )
         if key == self._listed:
             return
@@ -280,6 +354,8 @@ class StepsPanel(QWidget):
         blocker = QSignalBlocker(self.list)
         titles = [self.tr("0.  The whole rotation: θ at once")]
         titles += [step_title(index, step) for index, step in enumerate(decomposition.steps, 1)]
+        for row in (lesson.swapped, lesson.swapped + 1) if lesson.swapped else ():
+            titles[row] += "  ⇅"
         tips = [""] + [
             step_explanation(step) if step.degenerate else "" for step in decomposition.steps
         ]
@@ -308,6 +384,9 @@ class StepsPanel(QWidget):
         self.previous_button.setEnabled(lesson.step > 0)
         self.next_button.setEnabled(lesson.step < count or lesson.fraction < 1.0)
         whole = fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)
+        self._show_gimbal(lesson, decomposition)
+        self._show_swap_button(lesson, count)
+        self.swap_view.show_lesson(lesson, decomposition)
         if lesson.step == 0:
             self._show_whole(lesson, count, whole)
             self._show_exact(lesson, decomposition)
@@ -363,6 +442,34 @@ class StepsPanel(QWidget):
             self.check.setText("")
         self.check.setTextFormat(Qt.TextFormat.RichText)
         self._show_exact(lesson, decomposition)
+
+    def _show_gimbal(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
+        """Say why α is undefined, and what is taken, while the axis is near ±X.
+
+        Near X, α = atan(c2 / c3) is the direction of (c2, c3) about X however
+        small that pair is, and swings by degrees for a change of c in the panels'
+        last decimal; R, from c and θ alone, does not.
+        """
+        nearness = x_axis_nearness(lesson.direction)
+        shown = lesson.method == "composite" and nearness < GIMBAL_NEARNESS
+        self.gimbal_note.setVisible(shown)
+        if not shown:
+            return
+        alpha = decomposition.steps[1].angle or 0.0
+        self.gimbal_note.setText(
+            tr_args(
+                self.tr(
+                    "<b>α is undefined at the X axis.</b> Here √(c₂² + c₃²) is only %1 of "
+                    "|c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so "
+                    "it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for "
+                    "(1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 "
+                    "is the identity. R stays smooth: formula (3) needs only c and θ, and the "
+                    "7 steps give the same M whatever α is."
+                ),
+                number(nearness, significant=2),
+                number(math.degrees(alpha), 2),
+            )
+        )
 
     def _show_exact(self, lesson: Lesson, decomposition: fr.Decomposition) -> None:
         """The step's and the product's entries exactly, where asked for and they have them."""

@@ -21,8 +21,9 @@ from app.scene.parts.base import Part, Stage
 
 FloatArray = NDArray[np.float64]
 
-#: The labels of the ghosts' words: the start pose, the printed formula, a mistake.
-GHOST_WORDS = ("ghost_0", "wrong_0", "mistake_0")
+#: The labels of the ghosts' words: the start pose, the printed formula, a mistake, and
+#: two steps swapped.
+GHOST_WORDS = ("ghost_0", "wrong_0", "mistake_0", "swapped_0")
 
 
 class GhostPart(Part):

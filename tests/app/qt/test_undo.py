@@ -172,3 +172,18 @@ def test_choosing_a_mistake_is_one_undo_step_of_its_own_kind(state, history):
     assert state.lesson == before
     history.stack.redo()
     assert state.lesson.mistake == "undo-order"
+
+
+def test_a_swap_of_steps_is_undone_and_redone(state, history, clock):
+    state.set_swapped(2)
+    assert history.stack.count() == 1
+    assert "order of the steps" in history.stack.undoText()
+    history.stack.undo()
+    assert state.lesson.swapped == 0
+    history.stack.redo()
+    assert state.lesson.swapped == 2
+    clock.now += 10
+    state.set_method("frame")
+    assert change_kind(Lesson(swapped=2), Lesson(method="frame")) == "method"
+    history.stack.undo()
+    assert state.lesson.swapped == 2 and state.lesson.method == "composite"

@@ -377,3 +377,41 @@ def test_what_the_window_hands_the_scene_is_taken_by_its_constructor():
         assert len(scene.labels.grip_boxes()) == 1
     finally:
         plotter.close()
+
+
+@pytest.mark.parametrize(
+    "direction", [(1.0, 1e-12, 0.0), (1.0, 0.0, 1e-300), (1.0, 0.0, 0.0), (1.0, 1e-160, 0.0)]
+)
+def test_the_alpha_arc_stays_finite_and_round_as_the_axis_turns_to_x(scene, direction):
+    for fraction in (0.5, 1.0):
+        lesson = Lesson(direction=direction, angle=40.0, step=2, fraction=fraction)
+        scene.show(lesson, render=False)
+        for role in ("arc_alpha", "sector_alpha"):
+            points = pv.wrap(scene.actors[role].GetMapper().GetInput()).points
+            assert np.isfinite(points).all()
+            radius = 0.8 * scene.placement.radius
+            assert np.linalg.norm(points, axis=1).max() <= radius * (1 + 1e-12)
+        arc = pv.wrap(scene.actors["arc_alpha"].GetMapper().GetInput()).points
+        np.testing.assert_allclose(np.linalg.norm(arc, axis=1), radius, rtol=1e-6)
+
+
+def test_the_ghost_of_swapped_steps_stands_where_the_swapped_product_puts_the_model(scene):
+    from app.core.step_order import swapped_order
+
+    lesson = Lesson(point=(0.5, 0.0, 0.0), direction=(1.0, 2.0, 3.0), angle=60.0, step=2)
+    scene.show(lesson, render=False)
+    assert not scene.actors["swapped_ghost"].GetVisibility()
+    assert not scene.actors["label_swapped_0"].GetVisibility()
+    scene.show(lesson.replace(swapped=3), render=False)
+    assert scene.actors["swapped_ghost"].GetVisibility()
+    assert scene.actors["label_swapped_0"].GetVisibility()
+    decomposition = fr.decompose(lesson.axis, 60.0, degrees=True)
+    expected = swapped_order(decomposition, 3).matrix
+    np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
+    # Not where the model ends up in the paper's order.
+    assert np.abs(expected - decomposition.matrix).max() > 0.1
+    scene.show(lesson.replace(swapped=1), render=False)
+    expected = swapped_order(decomposition, 1).matrix
+    np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
+    scene.show(lesson, render=False)
+    assert not scene.actors["swapped_ghost"].GetVisibility()
