@@ -114,16 +114,8 @@ class Scene(Framing):
         self._guides = GuidesPart(self.stage)
         self._arcs = ArcsPart(self.stage)
         self._marks = Part(self.stage)
-        self._parts = (
-            self._model,
-            *self._ghosts,
-            self._world,
-            self._axis,
-            self._orbit,
-            self._triad,
-            self._guides,
-            self._arcs,
-        )
+        self._parts: tuple[Part, ...] = (self._model, *self._ghosts, self._world, self._axis)
+        self._parts += (self._orbit, self._triad, self._guides, self._arcs)
         self.labels.keep_clear = self._caption.boxes
         self.labels.avoid = self._model.surface
         self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
