@@ -165,8 +165,7 @@ class MainWindow(QMainWindow):
         # Files are dropped on the window, which tells models from lessons.
         self.plotter.setAcceptDrops(False)
         self.setAcceptDrops(True)
-        # VTK's one-letter keys (w: wireframe, s: surface, 3: stereo, e/q: quit) would
-        # change the scene behind the lesson's back; the window's own keys stay.
+        # VTK's one-letter keys (w, s, 3, e, q) would change the scene behind the lesson's back.
         self.plotter.iren.interactor.RemoveObservers("CharEvent")
         self.scene = Scene(
             self.plotter,
@@ -179,6 +178,7 @@ class MainWindow(QMainWindow):
             printed_ghost_text=self.tr("as printed"),
             mistake_ghost_text=self.tr("mistake"),
             swapped_ghost_text=self.tr("steps swapped"),
+            plane_text=self.tr("XZ plane"),
             caption_font=i18n.scene_font(CAPTION_FONT, self.context.translations.language),
         )
         self.scene.set_colours(*theme.scene_colours())

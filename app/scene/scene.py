@@ -60,6 +60,8 @@ class Scene(Framing):
         What the caption says for a lesson, in the user's language.
     fixed_text, ghost_text, printed_ghost_text, mistake_ghost_text, swapped_ghost_text : str
         The words beside the fixed points and each ghost, in the interface's language.
+    plane_text : str
+        The XZ plane's name beside its guide.
     caption_font : str
         A font file with the caption's and labels' letters: Greek, and CJK where needed.
     grips : callable, optional
@@ -89,6 +91,7 @@ class Scene(Framing):
         printed_ghost_text: str = "as printed",
         mistake_ghost_text: str = "mistake",
         swapped_ghost_text: str = "steps swapped",
+        plane_text: str = "XZ plane",
         caption_font: str = CAPTION_FONT,
         grips: Callable[[], list[tuple[FloatArray, float]]] | None = None,
     ) -> None:
@@ -131,11 +134,10 @@ class Scene(Framing):
         self.captions = False
         self._blanked: dict[str, bool] | None = None
         self.caption_text = caption_text
-        self.fixed_text, self.ghost_text = fixed_text, ghost_text
+        self.fixed_text, self.ghost_text, self.plane_text = fixed_text, ghost_text, plane_text
         self.printed_ghost_text, self.mistake_ghost_text = printed_ghost_text, mistake_ghost_text
         self.swapped_ghost_text, self.caption_font = swapped_ghost_text, caption_font
-        self.text_colour = TEXT_COLOUR
-        self.background_colour = BACKGROUND
+        self.text_colour, self.background_colour = TEXT_COLOUR, BACKGROUND
         #: The palette chosen in the settings, and the colours of the axes, the triad, the
         #: ghosts and the arcs drawn from it on the background (lighter on a dark one).
         self.chosen_colours: Palette = DEFAULT
@@ -339,7 +341,7 @@ class Scene(Framing):
         for ghost, text in zip(self._ghosts, (*words, self.swapped_ghost_text), strict=True):
             ghost.set_words(place.farthest, text)
         veil_labels(self.labels, GHOST_WORDS, self.background_colour)
-        self._guides.build(place, lesson.axis.point, self.colours)
+        self._guides.build(place, lesson.axis.point, self.colours, self.plane_text)
 
     def blank(self, colour: str | None, *, render: bool = True) -> None:
         """Blank the scene to one colour ("black", "white"), or with None show it again."""

@@ -782,6 +782,11 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>步骤已交换</translation>
     </message>
     <message>
+        <location filename="../window.py" line="184"/>
+        <source>XZ plane</source>
+        <translation>XZ 平面</translation>
+    </message>
+    <message>
         <location filename="../window.py" line="142"/>
         <source>fixed</source>
         <extracomment>How long after a big model is set up its first frame is drawn: time for the turn in which the panels show the new model (about 20 ms with llvmpipe), which would otherwise run in the same turn as the frame, since Qt fires every due timer at once.</extracomment>

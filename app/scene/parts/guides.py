@@ -19,8 +19,8 @@ class GuidesPart(Part):
 
     roles = ("guide_xz", "guide_z", "label_guide_0")
 
-    def build(self, place: Placement, u: FloatArray, palette: Palette) -> None:
-        """Make the guides for an axis through ``u`` where ``place`` puts it."""
+    def build(self, place: Placement, u: FloatArray, palette: Palette, word: str) -> None:
+        """Make the guides for an axis through ``u`` where ``place`` puts it; ``word`` names XZ."""
         reach = 1.15 * max(
             float(np.linalg.norm(place.arrow_start - u)),
             float(np.linalg.norm(place.arrow_end - u)),
@@ -32,7 +32,7 @@ class GuidesPart(Part):
         line = segment(ends[0], ends[1], 0.03 * place.radius)
         self.add("guide_z", line, palette.guide, opacity=0.15)
         corner = np.array([[0.92 * reach, 0.0, 0.92 * reach]])
-        self.set_labels("guide", corner, ["XZ plane"], (palette.guide,))
+        self.set_labels("guide", corner, [word], (palette.guide,))
 
     def update(self, lesson: Lesson) -> None:
         """Show the guides the lesson's step uses, and only those."""

@@ -157,3 +157,12 @@ def test_the_screw_dialogs_about_and_undo_are_chinese(chinese_window, qtbot):
     found += [("undo", window.history.stack.undoText())]
     found = [(w, t) for w, t in found if untranslated(t)]
     assert sorted(set(found)) == [], "\n".join(f"{w}: {t!r}" for w, t in sorted(set(found)))
+
+
+def test_the_scenes_own_words_are_chinese(chinese_window):
+    window = chinese_window
+    window.state.set_step(2)
+    QApplication.processEvents()
+    words = {key: window.scene.labels.actor(key).GetInput() for key in ("fixed_0", "ghost_0")}
+    words["guide_0"] = window.scene.labels.actor("guide_0").GetInput()
+    assert words == {"fixed_0": "不动点", "ghost_0": "起始", "guide_0": "XZ 平面"}
