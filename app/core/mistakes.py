@@ -352,14 +352,36 @@ def not_unit_matrix(turn: Turn) -> FloatArray:
     -------
     W : ndarray, shape (4, 4)
     """
-    c = np.asarray(turn.direction, dtype=np.float64)
-    theta = math.radians(turn.degrees)
-    cos, sin = math.cos(theta), math.sin(theta)
-    cross = np.array(((0.0, -c[2], c[1]), (c[2], 0.0, -c[0]), (-c[1], c[0], 0.0)))
-    rotation = (1.0 - cos) * np.outer(c, c) + cos * np.eye(3) + sin * cross
+    rotation = formula_3_with(np.asarray(turn.direction, dtype=np.float64), turn.degrees)
     u = turn.axis.point
     result: FloatArray = fr.translation(u) @ _homogeneous(rotation) @ fr.translation(-u)
     return result
+
+
+def formula_3_with(direction: FloatArray, degrees: float) -> FloatArray:
+    """Formula (3) with c as typed, not made unit: (1−C)·ccᵀ + C·I + S·[c]ₓ.
+
+    Built from freerot's two parts for the unit ĉ, scaled by |c|: with c = |c|·ĉ
+    the rank-one part grows by |c|² and the sine part by |c|, while C·I stays.
+
+    Parameters
+    ----------
+    direction : ndarray, shape (3,)
+        c, of any non-zero length.
+    degrees : float
+        θ in degrees.
+
+    Returns
+    -------
+    W : ndarray, shape (3, 3)
+    """
+    length = float(np.linalg.norm(direction))
+    terms = fr.closed_form_terms(direction, degrees, degrees=True)
+    diagonal = terms[0, 0, 1] * np.eye(3)  # cos θ·I
+    unnormalised: FloatArray = (
+        length**2 * terms[:, :, 0] + length * (terms[:, :, 1] - diagonal) + diagonal
+    )
+    return unnormalised
 
 
 def undo_order_matrix(turn: Turn) -> FloatArray:

@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 
 import freerot as fr
 from app.core.formatting import formula_3_entry
+from app.core.mistakes import formula_3_with
 from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
@@ -571,7 +572,7 @@ def matrix_slips(exercise: Exercise) -> tuple[tuple[tuple[Slip, ...], ...], ...]
     raw = np.array(exercise.direction, dtype=np.float64)
     terms = fr.closed_form_terms(exercise.unit, exercise.angle, degrees=True)
     # R built from the direction as typed, without making it unit.
-    unnormalised = _formula_3(raw, exercise.angle)
+    unnormalised = formula_3_with(raw, exercise.angle)
     not_unit = f"It looks as if c was not made unit length: |c| = {np.linalg.norm(raw):g}."
     rows = []
     for i in range(3):
@@ -642,21 +643,6 @@ def check_matrix(exercise: Exercise, texts: Sequence[Sequence[str]]) -> tuple[Ve
                 )
             )
     return tuple(verdicts)
-
-
-def _formula_3(direction: FloatArray, degrees: float) -> FloatArray:
-    """Formula (3) with a direction that is not unit: freerot's two parts, scaled by |c|.
-
-    With c = |c|·ĉ, the rank-one part grows by |c|² and the sine part by |c|,
-    while cos θ·I stays.
-    """
-    length = float(np.linalg.norm(direction))
-    terms = fr.closed_form_terms(direction, degrees, degrees=True)
-    diagonal = terms[0, 0, 1] * np.eye(3)  # cos θ·I
-    unnormalised: FloatArray = (
-        length**2 * terms[:, :, 0] + length * (terms[:, :, 1] - diagonal) + diagonal
-    )
-    return unnormalised
 
 
 def _angle_close(a: float, b: float) -> bool:
