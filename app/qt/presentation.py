@@ -330,11 +330,6 @@ class Presentation:
             view.set_compact(view is not whole)  # type: ignore[comparison-overlap]
         for name, dock in stage.docks.items():
             dock.setVisible(name in shown)
-        # Docks made on first use (Mistakes, Two turns) are not among the stage's; they
-        # leave the projector too, and the window's saved state brings them back.
-        for dock in window.findChildren(QDockWidget):
-            if dock not in stage.docks.values():
-                dock.hide()
         self._unstyle(self._styled - set(shown))
         # Only the docks that stay take the style: restyling every hidden panel as well
         # cost most of a toggle's time, and memory that Qt's style caches kept.

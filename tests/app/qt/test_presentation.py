@@ -194,16 +194,3 @@ def test_the_presented_panel_menu_chooses_the_large_panel_and_the_type_is_rememb
             window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
             window.close()
     assert offsets == [0, 2]
-
-
-def test_a_panel_made_on_first_use_leaves_the_projector_and_comes_back_after(window, qtbot):
-    window.state.set_mistake("inverse")
-    window.menu_bar.mistakes.show_panel()
-    dock = window.menu_bar.mistakes.dock
-    qtbot.waitUntil(dock.isVisible)
-    window.presentation.enter()
-    qtbot.waitUntil(lambda: not window.presentation.hold.holding, timeout=5000)
-    # Beside the presented steps and R it was a strip too narrow to read.
-    assert not dock.isVisible()
-    window.presentation.leave()
-    qtbot.waitUntil(dock.isVisible)
