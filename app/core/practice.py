@@ -16,6 +16,7 @@ import re
 import unicodedata
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -24,6 +25,9 @@ import freerot as fr
 from app.core.formatting import formula_3_entry
 from app.core.mistakes import formula_3_with
 from app.core.safe_read import printable
+
+if TYPE_CHECKING:
+    from app.core.backwards import BackwardsExercise
 
 FloatArray = NDArray[np.float64]
 
@@ -35,7 +39,10 @@ ENTRY_TOLERANCE = 0.0005
 ANGLE_TOLERANCE = 0.5
 ANGLE_DECIMALS = 2
 
-KINDS = ("matrix", "angles")
+#: Every kind of exercise: typing R or α and β, then the paper run backwards, whose last
+#: three are :data:`app.core.backwards.BACKWARDS_KINDS` (that module builds on this one).
+KINDS = ("matrix", "angles", "land", "turn", "step")
+FORWARDS_KINDS = KINDS[:2]
 
 #: Exercises with round numbers: axes of integer length such as (1, 2, 2)/3 and (2, 3, 6)/7.
 PRESETS: tuple[tuple[tuple[int, int, int], float], ...] = (
@@ -179,13 +186,14 @@ def new_exercise(kind: str, rng: random.Random, from_presets: bool = False) -> E
     Parameters
     ----------
     kind : {"matrix", "angles"}
+        The paper run backwards comes from :func:`app.core.backwards.new_backwards_exercise`.
     rng : random.Random
         The source of choices; seed it for a repeatable series.
     from_presets : bool
         Whether to pick one of :data:`PRESETS` instead.
     """
-    if kind not in KINDS:
-        raise ValueError(f"kind: expected one of {KINDS}, got {kind!r}")
+    if kind not in FORWARDS_KINDS:
+        raise ValueError(f"kind: expected one of {FORWARDS_KINDS}, got {kind!r}")
     if from_presets:
         choices = [preset for preset in PRESETS if _usable(preset[0], kind)]
         direction, angle = rng.choice(choices)
@@ -205,19 +213,32 @@ SEED_LIMIT = 2**31 - 1
 _FRESH_TRIES = 50
 
 
-def _same_question(exercise: Exercise) -> tuple[object, ...]:
+def _same_question(exercise: Exercise | BackwardsExercise) -> object:
+    if not isinstance(exercise, Exercise):
+        return exercise  # frozen, and every field is part of the question
     # The angles ask nothing of θ, so two of them about one axis are the same question.
     if exercise.kind == "angles":
         return (exercise.kind, exercise.direction)
     return (exercise.kind, exercise.direction, exercise.angle)
 
 
-def exercise_set(kind: str, count: int, seed: int) -> tuple[Exercise, ...]:
+def _drawer(kind: str) -> Callable[[random.Random], Exercise | BackwardsExercise]:
+    """How a set draws one exercise of ``kind`` from its random series."""
+    if kind in FORWARDS_KINDS:
+        return lambda rng: new_exercise(kind, rng)
+    # Imported here: app.core.backwards builds on this module's Blank and parse_number.
+    from app.core.backwards import new_backwards_exercise
+
+    return lambda rng: new_backwards_exercise(kind, rng)
+
+
+def exercise_set(kind: str, count: int, seed: int) -> tuple[Exercise | BackwardsExercise, ...]:
     """``count`` exercises of ``kind``, the same for the same seed on every machine.
 
     Only :class:`random.Random` seeded with the integer draws them, through
-    :func:`new_exercise`, whose calls (``randint`` and ``choice``) give the same
-    series on every platform and Python 3 version; nothing depends on the order
+    :func:`new_exercise` or :func:`app.core.backwards.new_backwards_exercise`,
+    whose calls (``randint`` and ``choice``) give the same series on every
+    platform and Python 3 version; nothing depends on the order
     of a set or a hash. An exercise already in the set is drawn again, a bounded
     number of times, so a short set does not ask one question twice.
 
@@ -241,11 +262,12 @@ def exercise_set(kind: str, count: int, seed: int) -> tuple[Exercise, ...]:
     if isinstance(seed, bool) or not isinstance(seed, int):
         raise ValueError(f"seed: expected an integer, got {printable(repr(seed))}")
     rng = random.Random(seed)
-    exercises: list[Exercise] = []
-    seen: set[tuple[object, ...]] = set()
+    draw = _drawer(kind)
+    exercises: list[Exercise | BackwardsExercise] = []
+    seen: set[object] = set()
     for _ in range(count):
         for _ in range(_FRESH_TRIES):
-            exercise = new_exercise(kind, rng)
+            exercise = draw(rng)
             if _same_question(exercise) not in seen:
                 break
         seen.add(_same_question(exercise))

@@ -347,7 +347,7 @@ def test_a_set_of_the_angles_never_asks_for_an_axis_along_x():
 @pytest.mark.parametrize(
     ("kind", "count", "seed", "expected"),
     [
-        ("steps", 5, 1, "kind: expected one of matrix, angles, got 'steps'"),
+        ("steps", 5, 1, "kind: expected one of matrix, angles, land, turn, step, got 'steps'"),
         ("matrix", 0, 1, "count: expected a whole number 1 to 200, got 0"),
         ("matrix", 201, 1, "count: expected a whole number 1 to 200, got 201"),
         ("matrix", True, 1, "count: expected a whole number 1 to 200, got True"),
