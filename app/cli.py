@@ -454,7 +454,10 @@ def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
         "--kind",
         choices=practice.KINDS,
         default="matrix",
-        help="matrix: the nine entries of R; angles: the composite's α and β (default: matrix)",
+        help="matrix: the nine entries of R; angles: the composite's α and β; land: where a "
+        "marked point lands, about an axis off the origin as well as through it; step: which "
+        "of the seven step matrices is wrong; turn (the turn from two poses) is set with the "
+        "window's controls and cannot be written (default: matrix)",
     )
     quiz.add_argument(
         "--format",
@@ -732,6 +735,10 @@ def _run_quiz(args: argparse.Namespace) -> str:
     from app.io import quiz
 
     format_name = _quiz_format(args)
+    try:
+        quiz.check_kind(args.kind)
+    except quiz.QuizError as error:
+        raise UsageError(f"--{error}") from None
     # The names as a terminal can show them: a control character in a name stays escaped.
     bar = ProgressBar(sys.stderr, printable(args.output, PATH_LIMIT), unit="figures")
     try:

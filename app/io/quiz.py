@@ -5,7 +5,10 @@ gives the same questions on every machine; each one's figure is drawn
 off-screen by the window's own scene, as ``freerot render`` draws. The
 writers ask an exercise only for its statement and its blanks
 (:meth:`~app.core.practice.Exercise.blanks`), so a new kind of exercise needs
-no new writer.
+no new writer. Of the paper run backwards (:mod:`app.core.backwards`) the
+sheet takes "where does it land" (the figure marks p) and "which step is
+wrong" (the question prints the seven step matrices); "find the turn" is
+answered with the window's own controls and is not written.
 
 Moodle XML follows Moodle's documented import format: a ``category``
 question before each exercise's questions, then one ``numerical`` question
@@ -23,14 +26,25 @@ import xml.etree.ElementTree as ET
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from app.core import formatting
 from app.core.atomic import resolve_target, write_atomically
+from app.core.backwards import STEP_NAMES, TYPED_KINDS, BackwardsExercise
 from app.core.lesson import Lesson, ViewOptions
-from app.core.practice import Blank, Exercise, exercise_set
+from app.core.practice import FORWARDS_KINDS, Blank, Exercise, exercise_set
+from app.core.safe_read import printable
+
+if TYPE_CHECKING:
+    import pyvista as pv
+
+    from app.scene.offscreen import OffscreenScene
+
+#: An exercise of any kind the writers take.
+Question = Exercise | BackwardsExercise
 
 #: The formats ``freerot quiz`` writes, and the suffix each file must end in.
 FORMAT_SUFFIXES = {"moodle": (".xml",), "html": (".html", ".htm")}
@@ -41,6 +55,12 @@ FIGURE_SIZE = (480, 360)
 FIGURE_COLOURS = 64
 #: What comes between a sheet's name and its suffix in the answer key's.
 KEY_MARK = "-answers"
+#: The kinds a set can be written of: those whose answers are typed.
+KINDS = (*FORWARDS_KINDS, *TYPED_KINDS)
+#: The marked point's ball, as a fraction of the model's bounding radius.
+MARK_RADIUS = 0.07
+#: The decimals a step's matrix entries are printed to: enough to tell the changed one.
+STEP_DECIMALS = 3
 
 #: Called before each figure and after the last with (figures done, figures in all);
 #: return False to cancel.
@@ -111,14 +131,36 @@ def output_paths(format_name: str, path: str | os.PathLike[str]) -> tuple[Path, 
     return paths
 
 
-def figure_lesson(exercise: Exercise) -> Lesson:
-    """The lesson an exercise's figure shows: the axis through the origin, and the turn.
+def check_kind(kind: str) -> str:
+    """``kind`` if a set can be written of it.
 
-    The angles do not depend on θ, so their figure shows the model unturned.
+    Raises
+    ------
+    QuizError
+        For "find the turn", whose answer is set with the window's controls, or an unknown kind.
+    """
+    if kind not in KINDS:
+        why = ": a turn is found with the window's own axis and angle controls"
+        raise QuizError(
+            f"kind: expected one that can be typed ({', '.join(KINDS)}), got "
+            f"{printable(repr(kind))}{why if kind == 'turn' else ''}"
+        )
+    return kind
+
+
+def figure_lesson(exercise: Question) -> Lesson:
+    """The lesson an exercise's figure shows: the axis and the turn.
+
+    The angles do not depend on θ, so their figure shows the model unturned;
+    nor does "where does it land", whose figure would otherwise show the answer.
     """
     x, y, z = (float(v) for v in exercise.direction)
-    angle = 0.0 if exercise.kind == "angles" else exercise.angle
+    point = (0.0, 0.0, 0.0)
+    if isinstance(exercise, BackwardsExercise):
+        point = (float(exercise.point[0]), float(exercise.point[1]), float(exercise.point[2]))
+    angle = 0.0 if exercise.kind in ("angles", "land") else exercise.angle
     return Lesson(
+        point=point,
         direction=(x, y, z),
         angle=angle,
         view=ViewOptions(orbit=False, frame=False, ghost=angle != 0.0),
@@ -138,8 +180,25 @@ def png_bytes(image: NDArray[np.uint8]) -> bytes:
     return buffer.getvalue()
 
 
+def _mark_point(offscreen: OffscreenScene, mesh: pv.PolyData, point: Sequence[float]) -> None:
+    """Mark p: a ball on the model with its name beside it, in the scene's colour for a mark."""
+    import pyvista as pv
+
+    centre = np.asarray(point, dtype=np.float64)
+    radius = MARK_RADIUS * float(mesh.length) / 2
+    colour = offscreen.scene.colours.mark
+    offscreen.plotter.add_mesh(
+        pv.Sphere(radius=radius, center=centre),
+        color=colour,
+        name="marked-point",
+        reset_camera=False,
+    )
+    # The label's priority is the highest, so that it stays nearest the ball.
+    offscreen.scene.labels.set("marked_p", centre, "p", offscreen.scene.text_colour, priority=0)
+
+
 def draw_figures(
-    exercises: Sequence[Exercise],
+    exercises: Sequence[Question],
     size: tuple[int, int] = FIGURE_SIZE,
     progress: Progress | None = None,
 ) -> tuple[bytes, ...]:
@@ -166,6 +225,8 @@ def draw_figures(
             lesson = figure_lesson(exercise)
             if mesh is None:
                 mesh = models.model_mesh(lesson.model)
+            if isinstance(exercise, BackwardsExercise) and exercise.kind == "land":
+                _mark_point(offscreen, mesh, exercise.marked)
             figures.append(png_bytes(offscreen.draw(lesson, mesh, alone=True)))
     if progress is not None and progress(len(exercises), len(exercises)) is False:
         raise QuizCancelled(f"cancelled after {len(exercises)} of {len(exercises)} figures")
@@ -187,20 +248,63 @@ def _text_element(parent: ET.Element, tag: str, text: str, **attributes: str) ->
     return element
 
 
-def _category(quiz: ET.Element, seed: int, index: int, exercise: Exercise) -> None:
+def _category(quiz: ET.Element, seed: int, index: int, exercise: Question) -> None:
     question = ET.SubElement(quiz, "question", {"type": "category"})
     _text_element(question, "category", f"$course$/top/freerot seed {seed}/Exercise {index:03d}")
     _text_element(question, "info", html.escape(exercise.statement()), format="html")
 
 
-def _question_html(index: int, exercise: Exercise, blank: Blank) -> str:
+#: Inline styles, not a style sheet: a learning system keeps the attributes of a question's
+#: text but not a <style> of its own.
+_STEP_STYLE = "display: inline-block; vertical-align: top; margin: 0 1.2em 0.8em 0"
+_MATRIX_STYLE = (
+    "border-collapse: collapse; border-left: 2px solid #000; border-right: 2px solid #000; "
+    "font-variant-numeric: tabular-nums"
+)
+_ENTRY_STYLE = "text-align: right; padding: 0.1em 0.4em"
+
+
+def _matrix_html(matrix: NDArray[np.float64]) -> str:
+    rows = "".join(
+        "<tr>"
+        + "".join(
+            f'<td style="{_ENTRY_STYLE}">'
+            f"{formatting.number(v, STEP_DECIMALS, minus=formatting.TRUE_MINUS)}</td>"
+            for v in row
+        )
+        + "</tr>"
+        for row in matrix
+    )
+    return f'<table class="matrix" style="{_MATRIX_STYLE}">{rows}</table>'
+
+
+def steps_html(exercise: Question) -> str:
+    """For "which step is wrong": the seven step matrices as shown, one changed; else empty."""
+    if not isinstance(exercise, BackwardsExercise) or exercise.kind != "step":
+        return ""
+    blocks = "".join(
+        f'<div class="step" style="{_STEP_STYLE}"><p><b>Step {number}: {html.escape(name)}'
+        f"</b></p>{_matrix_html(matrix)}</div>"
+        for number, (name, matrix) in enumerate(
+            zip(STEP_NAMES, exercise.factors(), strict=True), start=1
+        )
+    )
+    return f'<div class="steps">{blocks}</div>'
+
+
+def _asked(blank: Blank) -> str:
+    if blank.tolerance == 0:
+        return f"Type {blank.name} as a whole number."
     unit = " in degrees" if blank.unit == "°" else ""
+    return f"Type {blank.name}{unit} as a decimal number: it is right within ±{blank.tolerance:g}."
+
+
+def _question_html(index: int, exercise: Question, blank: Blank) -> str:
     return (
         f"<p><b>Exercise {index}</b></p><p>{html.escape(exercise.statement())}</p>"
         f'<p><img src="@@PLUGINFILE@@/{_figure_name(index)}" alt="The axis and the model of '
         f'exercise {index}" width="{FIGURE_SIZE[0]}" height="{FIGURE_SIZE[1]}"></p>'
-        f"<p>Type {blank.name}{unit} as a decimal number: it is right within "
-        f"±{blank.tolerance:g}.</p>"
+        f"{steps_html(exercise)}<p>{_asked(blank)}</p>"
     )
 
 
@@ -230,7 +334,7 @@ def _answer(question: ET.Element, value: float, tolerance: float, grade: int, wo
 
 
 def _numerical(
-    quiz: ET.Element, index: int, exercise: Exercise, blank: Blank, figure: bytes
+    quiz: ET.Element, index: int, exercise: Question, blank: Blank, figure: bytes
 ) -> None:
     question = ET.SubElement(quiz, "question", {"type": "numerical"})
     _text_element(question, "name", f"Exercise {index:03d}: {blank.name}")
@@ -255,7 +359,7 @@ def _numerical(
     ET.SubElement(question, "unitsleft").text = "0"
 
 
-def moodle_xml(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: int) -> bytes:
+def moodle_xml(exercises: Sequence[Question], figures: Sequence[bytes], seed: int) -> bytes:
     """The set as Moodle XML: per exercise a category, then a numerical question per blank.
 
     Parameters
@@ -307,7 +411,7 @@ def _page(title: str, body: str, kind: str) -> bytes:
     ).encode()
 
 
-def _blank_rows(exercise: Exercise, answers: bool) -> str:
+def _blank_rows(exercise: Question, answers: bool) -> str:
     rows = []
     for row in exercise.blanks():
         cells = []
@@ -322,7 +426,7 @@ def _blank_rows(exercise: Exercise, answers: bool) -> str:
     return "".join(rows)
 
 
-def _exercise_block(index: int, exercise: Exercise, figure: bytes | None) -> str:
+def _exercise_block(index: int, exercise: Question, figure: bytes | None) -> str:
     picture = ""
     if figure is not None:
         data = base64.b64encode(figure).decode("ascii")
@@ -332,16 +436,16 @@ def _exercise_block(index: int, exercise: Exercise, figure: bytes | None) -> str
         )
     answers = figure is None
     blanks = [blank for row in exercise.blanks() for blank in row]
-    tolerances = sorted({f"±{blank.tolerance:g}{blank.unit}" for blank in blanks})
-    within = f"<p>Right within {', '.join(tolerances)}.</p>" if answers else ""
+    tolerances = sorted({f"±{b.tolerance:g}{b.unit}" for b in blanks if b.tolerance > 0})
+    within = f"<p>Right within {', '.join(tolerances)}.</p>" if answers and tolerances else ""
     return (
         f'<section class="exercise" id="exercise-{index}">\n<h2>Exercise {index}</h2>\n'
-        f"<p>{html.escape(exercise.statement())}</p>\n{picture}\n"
+        f"<p>{html.escape(exercise.statement())}</p>\n{picture}\n{steps_html(exercise)}"
         f'<table class="blanks">{_blank_rows(exercise, answers)}</table>\n{within}</section>\n'
     )
 
 
-def html_sheet(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: int) -> bytes:
+def html_sheet(exercises: Sequence[Question], figures: Sequence[bytes], seed: int) -> bytes:
     """A printable sheet: each exercise's statement, its figure inline and a table of blanks."""
     body = '<p class="name">Name: ________________________________</p>\n'
     body += "".join(
@@ -351,7 +455,7 @@ def html_sheet(exercises: Sequence[Exercise], figures: Sequence[bytes], seed: in
     return _page(f"Rotation about an axis: exercises (set {seed})", body, "sheet")
 
 
-def html_key(exercises: Sequence[Exercise], seed: int) -> bytes:
+def html_key(exercises: Sequence[Question], seed: int) -> bytes:
     """The sheet's answer key: each exercise's statement and its answers, with the tolerances."""
     body = "".join(
         _exercise_block(index, exercise, None) for index, exercise in enumerate(exercises, start=1)
@@ -382,11 +486,12 @@ def write_quiz(
     Raises
     ------
     QuizError
-        For a bad kind, count, seed, format or target.
+        For a bad kind (or "turn", which cannot be typed), count, seed, format or target.
     QuizCancelled
         When ``progress`` returned False; nothing was written.
     """
     paths = output_paths(format_name, path)
+    check_kind(kind)
     try:
         exercises = exercise_set(kind, count, seed)
     except ValueError as error:

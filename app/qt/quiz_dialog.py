@@ -30,7 +30,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.core.practice import KINDS, SEED_LIMIT, SET_LIMIT
+from app.core.practice import SEED_LIMIT, SET_LIMIT
 from app.io import quiz
 from app.qt import file_dialogs
 from app.qt.i18n import tr_args
@@ -39,6 +39,8 @@ from app.qt.i18n import tr_args
 KIND_TITLES: dict[str, str] = {
     "matrix": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "The nine entries of R")),
     "angles": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "The composite's angles α and β")),
+    "land": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "Where a marked point lands")),
+    "step": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "Which of the seven steps is wrong")),
 }
 FORMAT_TITLES: dict[str, str] = {
     "moodle": str(
@@ -111,7 +113,8 @@ class ExerciseSetDialog(QDialog):
         self.seed.setValue(1)
         self.seed.setToolTip(self.tr("The same seed gives the same exercises, on any machine"))
         self.kind = QComboBox()
-        for kind in KINDS:
+        # The kinds a set can be written of: finding the turn is done in the window.
+        for kind in quiz.KINDS:
             self.kind.addItem(self.tr(KIND_TITLES[kind]), kind)
         self.format = QComboBox()
         for name in quiz.FORMATS:

@@ -408,7 +408,7 @@ def test_quiz_takes_its_format_from_the_suffix_and_writes_the_key_beside_the_she
     [
         (
             ["--kind", "steps"],
-            "argument --kind: invalid choice: steps (choose from matrix, angles)",
+            "argument --kind: invalid choice: steps (choose from matrix, angles, land, turn, step)",
         ),
         (
             ["--format", "pdf"],
@@ -534,3 +534,25 @@ def test_a_render_whose_mistake_is_right_for_this_axis_says_so_in_one_line(capsy
     assert status == 0 and out.exists()
     assert err.count("\n") == 1
     assert "--mistake origin: no ghost drawn, for this axis this mistake gives the right" in err
+
+
+@pytest.mark.parametrize("format_name", ["moodle", "html"])
+def test_quiz_refuses_find_the_turn_in_one_line_naming_the_kinds_that_can_be_typed(
+    capsys, tmp_path, format_name
+):
+    out = tmp_path / ("turn.xml" if format_name == "moodle" else "turn.html")
+    status, printed, err = run(
+        capsys, "quiz", "--kind", "turn", "--format", format_name, "-o", str(out)
+    )
+    assert status == 2 and not printed and err.count("\n") == 1
+    assert err.startswith(
+        "freerot quiz: error: --kind: expected one that can be typed "
+        "(matrix, angles, land, step), got 'turn'"
+    )
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_quiz_writes_landings_three_answers_each(capsys, tmp_path):
+    out = tmp_path / "land.xml"
+    status, printed, _ = run(capsys, "quiz", "--count", "2", "--kind", "land", "-o", str(out))
+    assert status == 0 and f"{out}: 2 exercises, 6 answers, " in printed

@@ -420,6 +420,16 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>复合变换的角 α 和 β</translation>
     </message>
     <message>
+        <location filename="../quiz_dialog.py" line="42"/>
+        <source>Where a marked point lands</source>
+        <translation>标记点落在何处</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="43"/>
+        <source>Which of the seven steps is wrong</source>
+        <translation>七个步骤中哪一步是错的</translation>
+    </message>
+    <message>
         <location filename="../quiz_dialog.py" line="45"/>
         <source>Moodle XML: a numerical question per answer</source>
         <translation>Moodle XML：每个答案一道数值题</translation>

@@ -292,3 +292,172 @@ def test_cancelling_the_figures_writes_nothing(tmp_path):
         quiz.write_quiz("matrix", 4, 1, "moodle", tmp_path / "quiz.xml", cancel_at_the_second)
     assert calls == [(0, 4), (1, 4), (2, 4)]
     assert list(tmp_path.iterdir()) == []
+
+
+# The paper run backwards: where does it land, and which step is wrong.
+
+BACKWARDS_STATED = {
+    name: re.compile(rf"{name} = \((-?[\d.]+), (-?[\d.]+), (-?[\d.]+)\)") for name in "ucp"
+}
+
+
+def stated_turn(statement):
+    """u, c, θ and (for a landing) p, as the statement gives them to a student."""
+    found = {
+        name: tuple(float(v) for v in pattern.search(statement).groups())
+        for name, pattern in BACKWARDS_STATED.items()
+        if pattern.search(statement)
+    }
+    return found["u"], found["c"], float(ANGLE.search(statement).group(1)), found.get("p")
+
+
+def scipy_pose(u, c, degrees):
+    """M from scipy: p goes to R·(p − u) + u."""
+    from scipy.spatial.transform import Rotation
+
+    unit = np.asarray(c, dtype=float) / np.linalg.norm(c)
+    rotation = Rotation.from_rotvec(np.radians(degrees) * unit).as_matrix()
+    matrix = np.eye(4)
+    matrix[:3, :3] = rotation
+    matrix[:3, 3] = np.asarray(u) - rotation @ np.asarray(u)
+    return matrix
+
+
+def paper_factors(u, c, degrees):
+    """§2's seven steps, written out: T(−u), Rx(α), Ry(β), Rz(θ), Ry(−β), Rx(−α), T(u)."""
+
+    def turn(axis, angle):
+        matrix = np.eye(4)
+        matrix[:3, :3] = fr.matrix_from_axis_angle(axis, angle)
+        return matrix
+
+    c1, c2, c3 = np.asarray(c, dtype=float) / np.linalg.norm(c)
+    sign = -1.0 if c3 < 0 else 1.0
+    alpha = np.arctan2(sign * c2, abs(c3)) if np.hypot(c2, c3) else 0.0
+    beta = np.arctan2(-c1, sign * np.hypot(c2, c3))
+    move = np.eye(4)
+    move[:3, 3] = u
+    back = np.eye(4)
+    back[:3, 3] = np.negative(u)
+    x, y, z = (1, 0, 0), (0, 1, 0), (0, 0, 1)
+    return [
+        back,
+        turn(x, alpha),
+        turn(y, beta),
+        turn(z, np.radians(degrees)),
+        turn(y, -beta),
+        turn(x, -alpha),
+        move,
+    ]
+
+
+def printed_matrices(text):
+    """The seven step matrices as a question prints them."""
+    tables = re.findall(r'<table class="matrix"[^>]*>(.*?)</table>', text)
+    return [
+        np.array(
+            [float(v.replace("−", "-")) for v in re.findall(r"<td[^>]*>([^<]*)</td>", t)]
+        ).reshape(4, 4)
+        for t in tables
+    ]
+
+
+@pytest.fixture(scope="module")
+def backwards_written(tmp_path_factory):
+    """A landing set and a step set for Moodle, and a landing sheet with its key."""
+    folder = tmp_path_factory.mktemp("backwards")
+    for kind in ("land", "step"):
+        quiz.write_quiz(kind, 4, 7, "moodle", folder / f"{kind}.xml")
+    quiz.write_quiz("land", 3, 7, "html", folder / "land.html")
+    return folder
+
+
+def test_moodle_landings_are_three_questions_each_equal_to_m_p_within_the_tolerance(
+    backwards_written,
+):
+    from app.core.backwards import LAND_TOLERANCE
+
+    _, questions = numerical_questions(backwards_written / "land.xml")
+    assert len(questions) == 12
+    off_origin = 0
+    for question in questions:
+        exercise, _, coordinate = question.findtext("name/text").partition(": ")
+        u, c, degrees, p = stated_turn(question.findtext("questiontext/text"))
+        off_origin += bool(np.any(np.cross(u, c)))
+        expected = (scipy_pose(u, c, degrees) @ np.append(p, 1.0))["xyz".index(coordinate)]
+        (answer,) = question.findall("answer[@fraction='100']")
+        tolerance = float(answer.findtext("tolerance"))
+        assert tolerance == LAND_TOLERANCE
+        assert abs(float(answer.findtext("text")) - expected) <= tolerance, exercise
+        for wrong in question.findall("answer[@fraction='0']"):
+            assert abs(float(wrong.findtext("text")) - expected) > 2 * tolerance
+            assert "common mistake" in wrong.findtext("feedback/text")
+    assert off_origin >= 6, "most of the axes miss the origin"
+
+
+def test_moodle_step_answer_is_the_one_printed_matrix_that_is_not_the_papers(
+    backwards_written,
+):
+    _, questions = numerical_questions(backwards_written / "step.xml")
+    assert len(questions) == 4
+    for question in questions:
+        text = question.findtext("questiontext/text")
+        u, c, degrees, _ = stated_turn(text)
+        printed = printed_matrices(text)
+        right = paper_factors(u, c, degrees)
+        assert len(printed) == 7
+        differing = [
+            number
+            for number, (shown, factor) in enumerate(zip(printed, right, strict=True), start=1)
+            if np.max(np.abs(shown - factor)) > 1e-3
+        ]
+        (answer,) = question.findall("answer[@fraction='100']")
+        assert float(answer.findtext("tolerance")) == 0
+        assert differing == [float(answer.findtext("text"))]
+        # The printed product is not M: the changed step shows in the turn as a whole.
+        product = np.eye(4)
+        for shown in printed:
+            product = shown @ product
+        assert np.max(np.abs(product - scipy_pose(u, c, degrees))) > 1e-2
+        assert "Type step as a whole number." in text
+
+
+def test_the_landing_sheet_marks_p_in_each_figure_and_its_key_gives_m_p(backwards_written):
+    from io import BytesIO
+
+    from PIL import Image
+
+    from app.core.palette import DEFAULT
+
+    sheet = parsed(backwards_written / "land.html")
+    key = parsed(backwards_written / "land-answers.html")
+    mark = np.array([int(DEFAULT.mark[i : i + 2], 16) for i in (1, 3, 5)])
+    for asked, answered in zip(sheet.sections, key.sections, strict=True):
+        assert asked["cells"] == [""] * 3
+        u, c, degrees, p = stated_turn(answered["text"])
+        expected = (scipy_pose(u, c, degrees) @ np.append(p, 1.0))[:3]
+        np.testing.assert_allclose(answered["values"], expected, atol=1e-6)
+        (image,) = asked["images"]
+        picture = Image.open(BytesIO(base64.b64decode(image.partition(",")[2]))).convert("RGB")
+        near_mark = np.abs(np.asarray(picture, dtype=int) - mark).max(axis=2) < 40
+        assert near_mark.sum() >= 12, "p is drawn as a ball in the mark's colour"
+
+
+def test_a_backwards_set_is_byte_identical_for_the_same_seed(backwards_written, tmp_path):
+    for kind in ("land", "step"):
+        again = quiz.write_quiz(kind, 4, 7, "moodle", tmp_path / f"{kind}.xml")
+        assert again.paths[0].read_bytes() == (backwards_written / f"{kind}.xml").read_bytes()
+    quiz.write_quiz("land", 3, 7, "html", tmp_path / "land.html")
+    for name in ("land.html", "land-answers.html"):
+        assert (tmp_path / name).read_bytes() == (backwards_written / name).read_bytes()
+
+
+def test_find_the_turn_cannot_be_written_and_draws_nothing(tmp_path, monkeypatch):
+    def no_figures(*args, **kwargs):
+        raise AssertionError("drew figures for a kind that cannot be written")
+
+    monkeypatch.setattr(quiz, "draw_figures", no_figures)
+    expected = "kind: expected one that can be typed (matrix, angles, land, step), got 'turn'"
+    with pytest.raises(quiz.QuizError, match="^" + re.escape(expected)):
+        quiz.write_quiz("turn", 2, 1, "moodle", tmp_path / "turn.xml")
+    assert list(tmp_path.iterdir()) == []

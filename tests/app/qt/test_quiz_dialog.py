@@ -94,7 +94,7 @@ def test_the_fields_hold_what_the_command_takes(dialog):
     assert (dialog.seed.minimum(), dialog.seed.maximum()) == (0, 2**31 - 1)
     kinds = [dialog.kind.itemData(i) for i in range(dialog.kind.count())]
     formats = [dialog.format.itemData(i) for i in range(dialog.format.count())]
-    assert kinds == ["matrix", "angles"] and formats == ["moodle", "html"]
+    assert kinds == ["matrix", "angles", "land", "step"] and formats == ["moodle", "html"]
 
 
 def _file_action(window, text):
@@ -119,3 +119,9 @@ def test_file_export_exercises_opens_the_dialog_over_the_window(qtbot, window, s
     assert (tmp_path / "sets" / "week3.xml").is_file() and window.state.lesson == lesson
     assert file_dialogs.last_folder("export", settings) == str(tmp_path / "sets")
     qtbot.waitUntil(lambda: not window.findChildren(ExerciseSetDialog))
+
+
+def test_a_set_of_landings_is_written_with_three_answers_each(dialog, tmp_path):
+    choose(dialog, kind="land", path=tmp_path / "land.xml")
+    dialog.accept()
+    assert dialog.files is not None and dialog.files.questions == 2 * 3
