@@ -27,8 +27,8 @@ from numpy.typing import NDArray
 
 import freerot as fr
 from app.core import mistakes
+from app.core.answers import Blank, parse_number
 from app.core.formatting import TRUE_MINUS, number, shortest
-from app.core.practice import RANDOM_ANGLES, Blank, parse_number
 from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]
@@ -37,6 +37,8 @@ FloatArray = NDArray[np.float64]
 BACKWARDS_KINDS: tuple[str, ...] = ("land", "turn", "step")
 #: The kinds whose answers are numbers a sheet or a learning system can take.
 TYPED_KINDS: tuple[str, ...] = ("land", "step")
+#: The angles exercises turn by, as practice's own: each a whole number of 15°.
+ANGLES = (30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0, 180.0, -30.0, -60.0, -90.0)
 #: How far, in the scene's units, a landing may be from M·p and still be right.
 LAND_TOLERANCE = 0.01
 #: The decimals an answer key gives a landing's coordinates to: far inside the tolerance.
@@ -268,7 +270,7 @@ def _draw_turn(rng: random.Random) -> tuple[tuple[int, int, int], tuple[int, int
             # Off the origin means the line misses it: u not along c.
             if np.any(np.cross(point, direction)):
                 break
-    return point, direction, rng.choice(RANDOM_ANGLES)
+    return point, direction, rng.choice(ANGLES)
 
 
 def _checked_marked(marked: Sequence[float]) -> tuple[float, float, float]:
@@ -400,7 +402,7 @@ def _mistake_words(name: str) -> str:
 
 
 def check_landing(exercise: BackwardsExercise, texts: Sequence[str]) -> Judgement:
-    """Check three typed coordinates of where p lands, read as :func:`practice.parse_number` reads.
+    """Check three typed coordinates of where p lands, read as the practice's answers are.
 
     Parameters
     ----------

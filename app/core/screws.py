@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 
 import freerot as fr
 from app.core import formatting
-from app.core.practice import parse_number
+from app.core.answers import parse_number
 from app.core.safe_read import printable
 
 FloatArray = NDArray[np.float64]

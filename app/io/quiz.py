@@ -32,10 +32,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from app.core import formatting
+from app.core.answers import Blank
 from app.core.atomic import resolve_target, write_atomically
 from app.core.backwards import STEP_NAMES, TYPED_KINDS, BackwardsExercise
 from app.core.lesson import Lesson, ViewOptions
-from app.core.practice import FORWARDS_KINDS, Blank, Exercise, exercise_set
+from app.core.practice import FORWARDS_KINDS, Exercise, exercise_set
 from app.core.safe_read import printable
 
 if TYPE_CHECKING:

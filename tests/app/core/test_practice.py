@@ -265,9 +265,10 @@ def _repeats(pattern):
 
 
 def test_every_pattern_of_the_answer_reader_is_linear_by_construction():
-    from app.core import practice
+    # The reader lives in app.core.answers, on which practice builds.
+    from app.core import answers
 
-    patterns = _patterns_in(practice)
+    patterns = _patterns_in(answers)
     assert patterns, "the reader compiles its patterns"
     for call, text in patterns:
         assert call == "compile" and text is not None, f"re.{call} with a pattern built at run time"
