@@ -18,6 +18,7 @@ is told which one, so that its ghost can be shown at once.
 from __future__ import annotations
 
 import math
+import numbers
 import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -174,7 +175,7 @@ class BackwardsExercise:
             return (
                 f"Turn by θ = {self.angle:g}° about {axis}. Where does the marked point "
                 f"p = {_vector_text(self.marked)} land? Give x, y and z of M·p to "
-                f"{LAND_DECIMALS} decimals: each is right within ±{LAND_TOLERANCE:g}."
+                f"{LAND_DECIMALS} decimals: a point within {LAND_TOLERANCE:g} of it is right."
             )
         if self.kind == "turn":
             return (
@@ -624,8 +625,8 @@ def check_step(exercise: BackwardsExercise, step: int | str) -> Judgement:
 def _step_number(step: object) -> int | None:
     if isinstance(step, bool):
         return None
-    if isinstance(step, int):
-        value = step
+    if isinstance(step, numbers.Integral):
+        value = int(step)
     elif isinstance(step, str) and len(step) <= 20 and step.strip().isdecimal():
         value = int(step.strip())
     else:

@@ -308,6 +308,7 @@ def test_the_blanks_of_a_landing_are_its_three_coordinates_with_the_tolerance():
     np.testing.assert_allclose([x.value, y.value, z.value], right, atol=1e-12)
     assert {blank.tolerance for blank in (x, y, z)} == {b.LAND_TOLERANCE}
     assert "p = (1, 0, 0)" in exercise.statement() and "u = (1, -2, 1)" in exercise.statement()
+    assert "a point within 0.01 of it is right" in exercise.statement()
 
 
 def test_a_turn_has_no_blanks_and_says_which_kinds_can_be_typed():
@@ -381,6 +382,7 @@ def test_a_changed_step_is_the_change_named_and_its_product_is_not_m(key, step):
     assert np.max(np.abs(product(shown) - scipy_pose(U, C, DEGREES))) > 1e-3
     assert b.check_step(exercise, step) == b.Judgement(True, "")
     assert b.check_step(exercise, f" {step} ").correct
+    assert b.check_step(exercise, np.int64(step)).correct, "a number from numpy or Qt is a step"
     other = 4 if step != 4 else 3
     judgement = b.check_step(exercise, other)
     assert not judgement.correct and judgement.message.startswith(f"Step {other} is right: it is ")
