@@ -34,7 +34,7 @@ from numpy.typing import NDArray
 from app.core import formatting
 from app.core.answers import Blank
 from app.core.atomic import resolve_target, write_atomically
-from app.core.backwards import STEP_NAMES, TYPED_KINDS, BackwardsExercise
+from app.core.backwards import STEP_NAMES, TYPED_KINDS, BackwardsExercise, step_changes
 from app.core.lesson import Lesson, ViewOptions
 from app.core.practice import FORWARDS_KINDS, Exercise, exercise_set
 from app.core.safe_read import printable
@@ -439,6 +439,9 @@ def _exercise_block(index: int, exercise: Question, figure: bytes | None) -> str
     blanks = [blank for row in exercise.blanks() for blank in row]
     tolerances = sorted({f"±{b.tolerance:g}{b.unit}" for b in blanks if b.tolerance > 0})
     within = f"<p>Right within {', '.join(tolerances)}.</p>" if answers and tolerances else ""
+    if answers and isinstance(exercise, BackwardsExercise) and exercise.kind == "step":
+        change = step_changes()[exercise.wrong_change]
+        within = f"<p>Step {exercise.wrong_step} shows {html.escape(change)}.</p>"
     return (
         f'<section class="exercise" id="exercise-{index}">\n<h2>Exercise {index}</h2>\n'
         f"<p>{html.escape(exercise.statement())}</p>\n{picture}\n{steps_html(exercise)}"

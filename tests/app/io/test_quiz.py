@@ -461,3 +461,15 @@ def test_find_the_turn_cannot_be_written_and_draws_nothing(tmp_path, monkeypatch
     with pytest.raises(quiz.QuizError, match="^" + re.escape(expected)):
         quiz.write_quiz("turn", 2, 1, "moodle", tmp_path / "turn.xml")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_step_key_says_which_step_is_changed_and_how(tmp_path):
+    from app.core.backwards import step_changes
+
+    exercises = exercise_set("step", 3, 5)
+    path = tmp_path / "key.html"
+    path.write_bytes(quiz.html_key(exercises, 5))
+    for exercise, section in zip(exercises, parsed(path).sections, strict=True):
+        assert section["values"] == [exercise.wrong_step]
+        told = f"Step {exercise.wrong_step} shows {step_changes()[exercise.wrong_change]}."
+        assert told in section["text"] and "Right within" not in section["text"]
