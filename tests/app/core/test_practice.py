@@ -265,9 +265,10 @@ def _repeats(pattern):
 
 
 def test_every_pattern_of_the_answer_reader_is_linear_by_construction():
-    from app.core import practice
+    # The reader lives in app.core.answers, on which practice builds.
+    from app.core import answers
 
-    patterns = _patterns_in(practice)
+    patterns = _patterns_in(answers)
     assert patterns, "the reader compiles its patterns"
     for call, text in patterns:
         assert call == "compile" and text is not None, f"re.{call} with a pattern built at run time"
@@ -347,7 +348,7 @@ def test_a_set_of_the_angles_never_asks_for_an_axis_along_x():
 @pytest.mark.parametrize(
     ("kind", "count", "seed", "expected"),
     [
-        ("steps", 5, 1, "kind: expected one of matrix, angles, got 'steps'"),
+        ("steps", 5, 1, "kind: expected one of matrix, angles, land, turn, step, got 'steps'"),
         ("matrix", 0, 1, "count: expected a whole number 1 to 200, got 0"),
         ("matrix", 201, 1, "count: expected a whole number 1 to 200, got 201"),
         ("matrix", True, 1, "count: expected a whole number 1 to 200, got True"),
