@@ -476,6 +476,81 @@ def right_matrix(name: str, turn: Turn, second: Turn | None = None) -> FloatArra
     return turn.matrix
 
 
+#: Why two turns commute, so that composing them the wrong way round gives the right
+#: matrix after all, by the names :func:`turn_order_case` gives.
+TURN_ORDER_CASES: dict[str, str] = {
+    "identity": (
+        "the two turns commute: one of them is by 0° (or whole turns) and leaves every "
+        "point where it is."
+    ),
+    "same axis": (
+        "the two turns commute: they are about the same line, and turns about one line "
+        "add up in either order."
+    ),
+    "half turns": (
+        "the two turns commute: both are half turns (180°) about lines that meet at right "
+        "angles, and each carries the other's line onto itself."
+    ),
+}
+
+
+def turn_order_case(first: Turn, second: Turn) -> str:
+    """Why ``first`` and ``second`` commute, or "" when M₁·M₂ and M₂·M₁ differ.
+
+    Two turns commute only when one of them is the identity, when both are about
+    the same line, or when both are half turns about lines that meet at right
+    angles; the two products are compared as :func:`read_mistake` compares them.
+
+    Parameters
+    ----------
+    first, second : Turn
+        M₁ and M₂.
+
+    Returns
+    -------
+    case : str
+        A key of :data:`TURN_ORDER_CASES`, or "".
+    """
+    m1, m2 = first.matrix, second.matrix
+    if differing_entries(m1 @ m2, m2 @ m1):
+        return ""
+    identity = np.eye(4)
+    if any(not differing_entries(matrix, identity) for matrix in (m1, m2)):
+        return "identity"
+    a, b = first.axis, second.axis
+    along = abs(abs(float(a.direction @ b.direction)) - 1.0) <= RELATIVE_TOLERANCE
+    apart = np.asarray(b.point) - np.asarray(a.point)
+    off_line = apart - float(apart @ a.direction) * a.direction
+    scale = max(1.0, float(np.max(np.abs(a.point))), float(np.max(np.abs(b.point))))
+    if along and float(np.max(np.abs(off_line))) <= RELATIVE_TOLERANCE * scale:
+        return "same axis"
+    return "half turns"
+
+
+def same_when_text(name: str, turn: Turn, second: Turn | None = None) -> str:
+    """Why mistake ``name`` gives the right matrix here: for two turns, the case named.
+
+    Parameters
+    ----------
+    name : str
+    turn : Turn
+    second : Turn or None
+        The second turn, for ``"turn-order"``.
+
+    Returns
+    -------
+    text : str
+        :attr:`Mistake.same_when`, or for ``"turn-order"`` the sentence of
+        :data:`TURN_ORDER_CASES` that names why the two turns commute.
+    """
+    chosen = mistake(name)
+    if chosen.second_turn and second is not None:
+        case = turn_order_case(turn, second)
+        if case:
+            return TURN_ORDER_CASES[case]
+    return chosen.same_when
+
+
 def _second(second: Turn | None) -> Turn:
     if second is None:
         raise ValueError("turn-order: expected a second turn (the two-turns view's M₂), got none")

@@ -7,6 +7,7 @@ import functools
 from PySide6.QtWidgets import QDockWidget, QMainWindow
 
 from app.qt.layout import LayoutPolicy
+from app.qt.mistakes_menu import MistakesMenu
 from app.qt.state import RotationState
 from app.qt.two_turns import MatrixToAxisDialog, TwoTurnsPanel
 from app.scene.scene import Scene
@@ -48,7 +49,12 @@ class BeyondDialogs:
     @functools.cached_property
     def two_turns(self) -> TwoTurnsPanel:
         """The "Two turns make one" panel, tabbed with the steps beside the scene."""
-        return TwoTurnsPanel(self.state, self.screw_display, self.window, beside=self.beside)
+        panel = TwoTurnsPanel(self.state, self.screw_display, self.window, beside=self.beside)
+        menu = self.window.findChild(MistakesMenu)
+        if menu is not None:
+            # The Mistakes panel's turn-order mistake follows the M₂ typed here.
+            menu.follow_second_turn(panel)
+        return panel
 
     @functools.cached_property
     def matrix_to_axis(self) -> MatrixToAxisDialog:

@@ -78,6 +78,7 @@ class MistakesMenu(QObject):
             submenu.addAction(action)
             self.actions[name] = action
         self.actions[None].setChecked(True)
+        self._following_second_turn = False
 
     @functools.cached_property
     def dock(self) -> QDockWidget:
@@ -92,12 +93,25 @@ class MistakesMenu(QObject):
         panel = self.window.findChild(TwoTurnsPanel)
         if panel is None:
             return None
+        self.follow_second_turn(panel)
         try:
             axis = panel.second_axis()
         except ValueError:
             return None
         point, direction = axis.point.tolist(), axis.direction.tolist()
         return mistakes.Turn(tuple(point), tuple(direction), panel.angle.value())
+
+    def follow_second_turn(self, panel: TwoTurnsPanel) -> None:
+        """Redraw the turn-order mistake whenever ``panel``'s M₂ is typed anew."""
+        if not self._following_second_turn:
+            self._following_second_turn = True
+            panel.second_turn_changed.connect(self._on_second_turn_changed)
+
+    def _on_second_turn_changed(self) -> None:
+        if "dock" in self.__dict__:  # the panel is made: it redraws when shown
+            panel = self.dock.widget().widget()
+            assert isinstance(panel, MistakePanel)
+            panel.updates.request(self.state.lesson)
 
     def show_panel(self) -> None:
         """Show the panel, in front of the panels it is tabbed with."""

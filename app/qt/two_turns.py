@@ -8,7 +8,7 @@ changes only when asked ("Use as the lesson's axis").
 from __future__ import annotations
 
 import numpy as np
-from PySide6.QtCore import QCoreApplication, QEvent, QObject, QSize, Qt
+from PySide6.QtCore import QCoreApplication, QEvent, QObject, QSignalBlocker, QSize, Qt, Signal
 from PySide6.QtGui import QHideEvent, QShowEvent
 from PySide6.QtWidgets import (
     QApplication,
@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
 )
 
 import freerot as fr
+from app.core import mistakes
 from app.core.formatting import shortest, without_noise
 from app.core.lesson import ANGLE_LIMIT, Lesson
 from app.core.screws import ScrewReading, TwoTurns, parse_motion, read_motion, two_turns
@@ -222,7 +223,14 @@ class TwoTurnsPanel(QDockWidget):
         Whose dock area the panel joins, closed until shown.
     beside : QDockWidget
         The dock whose tabs the panel joins.
+
+    Signals
+    -------
+    second_turn_changed
+        The second turn was typed anew, so that the Mistakes panel's M₂ follows it.
     """
+
+    second_turn_changed = Signal()
 
     def __init__(
         self,
@@ -236,6 +244,8 @@ class TwoTurnsPanel(QDockWidget):
         self.state = state
         self.display = display
         self.turns: TwoTurns | None = None
+        #: The turn-order mistake for these two turns while the lesson shows it, else None.
+        self.reading: mistakes.MistakeReading | None = None
         body = QWidget()
         layout = QVBoxLayout(body)
         # Room inside the scrolled area for the focus ring, drawn around a field.
@@ -261,6 +271,7 @@ class TwoTurnsPanel(QDockWidget):
         self.product = ReadingView(state)
         self.summary, self.use = self.product.summary, self.product.use
         layout.addWidget(self.product)
+        layout.addWidget(self._wrong_order_section())
         self.keep = QCheckBox(self.tr("Keep the screw after closing"))
         self.keep.toggled.connect(self._on_keep_toggled)
         layout.addWidget(self.keep)
@@ -327,6 +338,73 @@ class TwoTurnsPanel(QDockWidget):
             self._space_matrix(view, self._roomy[0] // 2, 4)
         return matrices
 
+    def _wrong_order_section(self) -> QWidget:
+        """The turns composed the wrong way round: a box to show it, W = M₁·M₂, and a verdict."""
+        section = QWidget()
+        column = QVBoxLayout(section)
+        column.setContentsMargins(0, 0, 0, 0)
+        self.wrong_order = QCheckBox(self.tr("Show the wrong order, M₁·M₂"))
+        self.wrong_order.setToolTip(
+            self.tr(
+                "M₁·M₂ for “first M₁, then M₂”: its pose is drawn as the mistake ghost, and "
+                "chosen like any mistake, it is kept with the lesson."
+            )
+        )
+        self.wrong_order.toggled.connect(
+            lambda shown: self.state.set_mistake("turn-order" if shown else None)
+        )
+        column.addWidget(self.wrong_order)
+        self.wrong_heading = heading(
+            self.tr("W = M₁·M₂, the wrong order (marked where it differs)"), wrap=True
+        )
+        column.addWidget(self.wrong_heading)
+        # Not among the matrices, which are always shown; spaced as they are.
+        self.wrong_view = MatrixView(4, 4, decimals=3, name="W = M₁·M₂")
+        self._space_matrix(self.wrong_view, self._roomy[0] // 2, 4)
+        column.addWidget(self.wrong_view)
+        self.wrong_verdict = QLabel()
+        self.wrong_verdict.setWordWrap(True)
+        column.addWidget(self.wrong_verdict)
+        return section
+
+    def _show_wrong_order(self, lesson: Lesson, second: fr.Axis) -> None:
+        """W = M₁·M₂ marked where it differs from M = M₂·M₁, while the lesson shows the mistake."""
+        shown = lesson.mistake == "turn-order"
+        with QSignalBlocker(self.wrong_order):
+            self.wrong_order.setChecked(shown)
+        accent = self.display.scene.chosen_colours.wrong_accent
+        self.reading = None
+        first = mistakes.lesson_turn(lesson)
+        turn = mistakes.Turn(second.point, second.direction, self.angle.value())
+        reading = mistakes.read_mistake("turn-order", first, turn) if shown else None
+        drawn = reading is not None and not reading.same_as_right
+        for widget in (self.wrong_heading, self.wrong_view):
+            widget.setVisible(drawn)
+        self.wrong_verdict.setVisible(reading is not None)
+        self.matrices["product"].highlight(set(reading.differing) if drawn else set(), accent)
+        if reading is None:
+            return
+        if not drawn:
+            self.wrong_verdict.setText(
+                tr_args(
+                    self.tr("For these two turns this mistake gives the right matrix: %1"),
+                    library_text(mistakes.same_when_text("turn-order", first, turn)),
+                )
+            )
+            return
+        self.reading = reading
+        self.wrong_view.set_matrix(reading.wrong)
+        self.wrong_view.highlight(set(reading.differing), accent)
+        self.wrong_verdict.setText(
+            tr_args(
+                self.tr(
+                    "%1 of the 16 entries differ: the ghost marked “mistake” in the scene is "
+                    "where W puts the model, beside M₂·M₁'s in green."
+                ),
+                str(len(reading.differing)),
+            )
+        )
+
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
         """Give the matrices the room the panel's new width allows."""
         if event.type() == QEvent.Type.Resize and watched is self._viewport:
@@ -341,11 +419,12 @@ class TwoTurnsPanel(QDockWidget):
         """
         room = width - 2 * focus_ring.ROOM  # the body's margins, kept for the focus ring
         spacing, margin = self._roomy
-        for view in self.matrices.values():
+        views = (*self.matrices.values(), self.wrong_view)
+        for view in views:
             self._space_matrix(view, spacing, margin)
-        widest = max(view.sizeHint().width() for view in self.matrices.values())
+        widest = max(view.sizeHint().width() for view in views)
         if widest > room:
-            for view in self.matrices.values():
+            for view in views:
                 self._space_matrix(view, spacing // 2, 4)
 
     @staticmethod
@@ -394,6 +473,8 @@ class TwoTurnsPanel(QDockWidget):
         self.matrices["second"].set_matrix(result.second)
         self.matrices["product"].set_matrix(result.product.matrix)
         self.product.show_reading(result.product)
+        self._show_wrong_order(lesson, second)
+        self.second_turn_changed.emit()
         if self.screw_shown:
             self._draw()
 
@@ -405,7 +486,10 @@ class TwoTurnsPanel(QDockWidget):
             self.display.hide()
             return
         label = _screw_label(reading.kind)
-        self.display.show(reading.screw, reading.matrix, self.second_axis(), label=label)
+        ghost = self.reading.wrong if self.reading is not None else None
+        self.display.show(
+            reading.screw, reading.matrix, self.second_axis(), label=label, ghost=ghost
+        )
 
     def showEvent(self, event: QShowEvent) -> None:  # noqa: N802 - Qt's name
         """Catch up with the lesson, and draw the screw in the scene while shown."""

@@ -1,7 +1,9 @@
 """A rigid motion's screw in the scene: its axis, the second axis, the model moved. No Qt.
 
 Shown while the "two turns" or "matrix to axis" views are open; it is not
-part of the lesson, so it draws over the scene and leaves it as it was.
+part of the lesson, so it draws over the scene and leaves it as it was. With
+the two turns composed the wrong way round (the "turn-order" mistake) it
+draws that product's pose too, as the mistake ghost is drawn.
 """
 
 from __future__ import annotations
@@ -13,15 +15,19 @@ from numpy.typing import NDArray
 import freerot as fr
 from app.core.palette import readable
 from app.scene.actors import matrix_of
-from app.scene.parts.base import Part
+from app.scene.parts.base import Part, veil_labels
 from app.scene.scene import Scene
 
 FloatArray = NDArray[np.float64]
 
+#: The key of the turn-order ghost's word among the labels.
+GHOST_WORD = "turn_order_0"
 SCREW_COLOUR = "#c2185b"
 SECOND_AXIS_COLOUR = "#6d4c41"
 PRODUCT_COLOUR = "#2e7d32"
-ROLES = ("screw_axis", "second_axis", "product_model")
+ROLES = ("screw_axis", "second_axis", "product_model", "turn_order_ghost")
+#: The turn-order ghost's opacity: the scene's mistake ghost's.
+GHOST_OPACITY = 0.35
 
 
 def screw_colours(background: str) -> dict[str, str]:
@@ -77,6 +83,7 @@ class ScrewDisplay:
         second_axis: fr.Axis | None = None,
         *,
         label: str = "screw axis",
+        ghost: FloatArray | None = None,
         render: bool = True,
     ) -> None:
         """Draw the screw axis of ``motion``, and the model moved by it.
@@ -89,6 +96,9 @@ class ScrewDisplay:
             The second turn's axis, drawn thin, when the motion is a product.
         label : str
             The words beside the screw axis.
+        ghost : ndarray, shape (4, 4), optional
+            Where the two turns composed the wrong way round put the model: drawn
+            as the scene's mistake ghost, in its colour and with its word.
         """
         scene = self.scene
         place = scene.placement
@@ -116,6 +126,7 @@ class ScrewDisplay:
             matrix_of(moved, product.GetUserMatrix())
         product.source = lambda: moved
         product.SetVisibility(True)
+        self._ghost(ghost)
         scene.actors["label_screw_0"] = scene.labels.set(
             "screw_0",
             label_point(screw.axis, place.centre, place.radius),
@@ -130,12 +141,38 @@ class ScrewDisplay:
 
     def hide(self, *, render: bool = True) -> None:
         """Remove the screw from the scene."""
-        for role in (*ROLES, "label_screw_0"):
+        for role in (*ROLES, "label_screw_0", f"label_{GHOST_WORD}"):
             if role in self.scene.actors:
                 self.scene.actors[role].SetVisibility(False)
         self.shown = False
         if render:
             self.scene.plotter.render()
+
+    def _ghost(self, matrix: FloatArray | None) -> None:
+        """The wrong product's pose, faint in the mistake ghost's colour, with its word."""
+        scene = self.scene
+        word = f"label_{GHOST_WORD}"
+        if matrix is None or scene.placement is None or scene.mesh is None:
+            for role in ("turn_order_ghost", word):
+                if role in scene.actors:
+                    scene.actors[role].SetVisibility(False)
+            return
+        colour = scene.colours.wrong_ghost
+        actor = self._part.add("turn_order_ghost", scene.mesh, colour, opacity=GHOST_OPACITY)
+        actor.GetProperty().SetColor(*pv.Color(colour).float_rgb)
+        moved = np.array(matrix, dtype=np.float64)
+        if actor.GetUserMatrix() is None:
+            actor.SetUserMatrix(matrix_of(moved))
+        else:
+            matrix_of(moved, actor.GetUserMatrix())
+        actor.source = lambda: moved
+        actor.SetVisibility(True)
+        # Its word where the poses part most, as the scene's own ghosts have theirs.
+        farthest = moved[:3, :3] @ scene.placement.farthest + moved[:3, 3]
+        text = scene.mistake_ghost_text
+        scene.actors[word] = scene.labels.set(GHOST_WORD, farthest, text, scene.text_colour)
+        veil_labels(scene.labels, (GHOST_WORD,), scene.background_colour)
+        scene.actors[word].SetVisibility(True)
 
     def _line(
         self, role: str, axis: fr.Axis, reach: float, radius: float, colour: str, opacity: float

@@ -105,6 +105,18 @@ MISTAKE_STRINGS = (
     QT_TRANSLATE_NOOP(
         "freerot", "W = M₁·M₂ instead of M₂·M₁   (column vectors: the first turn stands rightmost)"
     ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "the two turns commute: one of them is by %1° (or whole turns) and leaves every point where it is.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "the two turns commute: they are about the same line, and turns about one line add up in either order.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "the two turns commute: both are half turns (%1°) about lines that meet at right angles, and each carries the other's line onto itself.",
+    ),
 )
 
 
@@ -234,15 +246,15 @@ class MistakePanel(QWidget):
             return
         turn = mistakes.Turn(lesson.point, lesson.direction, lesson.angle)
         self.reading = mistakes.read_mistake(chosen.name, turn, second)
-        self._show_reading(self.reading)
+        self._show_reading(self.reading, mistakes.same_when_text(chosen.name, turn, second))
 
-    def _show_reading(self, reading: mistakes.MistakeReading) -> None:
+    def _show_reading(self, reading: mistakes.MistakeReading, same_when: str) -> None:
         if reading.same_as_right:
             self.matrices.hide()
             self.verdict.setText(
                 tr_args(
                     self.tr("For this axis this mistake gives the right matrix: %1"),
-                    library_text(reading.mistake.same_when),
+                    library_text(same_when),
                 )
             )
             return

@@ -198,3 +198,30 @@ def test_a_lessons_ghost_is_its_mistakes_wrong_matrix_for_its_own_turn():
         m.lesson_ghost(lesson), independent_wrong("not-unit", U, C, DEGREES), atol=1e-12
     )
     assert m.lesson_ghost(lesson.replace(mistake=None)) is None
+
+
+@pytest.mark.parametrize(
+    ("second", "case"),
+    [
+        (m.Turn(np.add(U, C).tolist(), [-v for v in C], 75.0), "same axis"),
+        (m.Turn((5.0, 5.0, 5.0), (0.0, 1.0, 0.0), 360.0), "identity"),
+        (m.Turn((0.0, 1.0, 1.0), (0.0, 0.0, 1.0), 70.0), ""),
+        # Parallel but another line: the turns do not commute.
+        (m.Turn(np.add(U, (1.0, 0.0, 0.0)).tolist(), C, 75.0), ""),
+    ],
+)
+def test_the_case_in_which_two_turns_commute_is_named(second, case):
+    assert m.turn_order_case(TURN, second) == case
+    assert m.same_as_right("turn-order", TURN, second) == bool(case)
+    expected = m.TURN_ORDER_CASES[case] if case else m.mistake("turn-order").same_when
+    assert m.same_when_text("turn-order", TURN, second) == expected
+
+
+def test_half_turns_about_lines_meeting_at_right_angles_commute_and_say_so():
+    first = m.Turn((1.0, 2.0, 3.0), (1.0, 0.0, 0.0), 180.0)
+    second = m.Turn((1.0, 2.0, 3.0), (0.0, 1.0, 1.0), -180.0)
+    assert m.turn_order_case(first, second) == "half turns"
+    assert "half turns" in m.same_when_text("turn-order", first, second)
+    # Half turns about perpendicular lines that miss each other do not commute.
+    apart = m.Turn((1.0, 2.0, 4.0), (0.0, 1.0, 0.0), 180.0)
+    assert m.turn_order_case(first, apart) == ""

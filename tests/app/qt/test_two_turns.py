@@ -385,3 +385,72 @@ def test_at_1024_by_768_the_matrices_keep_the_usual_room_at_brackets_and_between
                 assert right.left() - left.right() - 1 >= spacing, (name, left, right)
     assert panel.widget().viewport().width() >= view.width(), "the matrices fit the panel"
     panel.close()
+
+
+def _marked(view):
+    return {(i, j) for i in range(4) for j in range(4) if view.cells[i][j].shading()}
+
+
+def _shown(view):
+    return np.array(
+        [[float(view.text_at(i, j).replace("−", "-")) for j in range(4)] for i in range(4)]
+    )
+
+
+def test_the_turns_in_the_wrong_order_are_drawn_as_the_mistake_ghost_beside_the_product(
+    window, qtbot
+):
+    from tests.app.core.test_mistakes import right
+
+    window.state.set_axis((1.0, -2.0, 0.5), (1.0, 2.0, 3.0))
+    window.state.set_angle(50.0)
+    panel = window.two_turns
+    panel.show()
+    _set(panel.point, (0.0, 1.0, 1.0))
+    _set(panel.direction, (0.0, 0.0, 1.0))
+    panel.angle.setValue(70.0)
+    ghost = window.scene.actors.get("turn_order_ghost")
+    assert ghost is None or not ghost.GetVisibility(), "no ghost before the mistake is chosen"
+    panel.wrong_order.setChecked(True)
+    assert window.state.lesson.mistake == "turn-order"
+    # M₁ and M₂ from the paper's factors, T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u).
+    first = right((1.0, -2.0, 0.5), (1.0, 2.0, 3.0), 50.0)
+    second = right((0.0, 1.0, 1.0), (0.0, 0.0, 1.0), 70.0)
+    ghost = window.scene.actors["turn_order_ghost"]
+    assert ghost.GetVisibility() and window.scene.actors["product_model"].GetVisibility()
+    np.testing.assert_allclose(ghost.user_matrix, first @ second, atol=1e-12)
+    np.testing.assert_allclose(
+        window.scene.actors["product_model"].user_matrix, second @ first, atol=1e-12
+    )
+    assert window.scene.actors["label_turn_order_0"].GetVisibility()
+    np.testing.assert_allclose(_shown(panel.wrong_view), first @ second, atol=5e-4)
+    differing = set(panel.reading.differing)
+    assert differing and _marked(panel.wrong_view) == _marked(panel.matrices["product"]) == differing
+    assert "of the 16 entries differ" in panel.wrong_verdict.text()
+    panel.wrong_order.setChecked(False)
+    assert window.state.lesson.mistake is None
+    assert not ghost.GetVisibility() and not _marked(panel.matrices["product"])
+
+
+def test_two_turns_about_one_line_commute_so_the_panels_say_so_and_draw_no_ghost(
+    window, qtbot
+):
+    window.state.set_axis((1.0, 2.0, 0.0), (0.0, 0.0, 1.0))
+    window.state.set_angle(50.0)
+    panel = window.two_turns
+    panel.show()
+    _set(panel.point, (1.0, 2.0, 5.0))
+    _set(panel.direction, (0.0, 0.0, 2.0))
+    panel.angle.setValue(70.0)
+    window.menu_bar.mistakes.actions["turn-order"].trigger()
+    assert panel.wrong_order.isChecked()
+    assert "they are about the same line" in panel.wrong_verdict.text()
+    assert panel.wrong_view.isHidden() and panel.reading is None
+    ghost = window.scene.actors.get("turn_order_ghost")
+    assert ghost is None or not ghost.GetVisibility()
+    mistakes_panel = window.menu_bar.mistakes.dock.widget().widget()
+    qtbot.waitUntil(lambda: "they are about the same line" in mistakes_panel.verdict.text())
+    # M₂ typed anew about another line: the Mistakes panel follows it.
+    window.menu_bar.mistakes.dock.show()
+    _set(panel.point, (0.0, 0.0, 0.0))
+    qtbot.waitUntil(lambda: "of the 16 entries differ" in mistakes_panel.verdict.text())

@@ -58,3 +58,25 @@ def test_the_screw_axis_is_labelled_by_the_model_even_far_from_the_origin(scene_
     for key, box in scene.labels.boxes().items():
         inside = (line[:, 0] > box.x0) & (line[:, 0] < box.x1)
         assert not (inside & (line[:, 1] > box.y0) & (line[:, 1] < box.y1)).any(), key
+
+
+def test_the_turn_order_ghost_is_drawn_where_its_matrix_puts_the_model_and_goes_with_the_screw(
+    scene,
+):
+    quarter_turn = np.array([[0.0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    wrong = np.array([[1.0, 0, 0, 2], [0, 0, -1, 0], [0, 1, 0, 0], [0, 0, 0, 1]])
+    screw = fr.screw_from_matrix(quarter_turn)
+    display = ScrewDisplay(scene)
+    display.show(screw, quarter_turn, ghost=wrong, render=False)
+    ghost = scene.actors["turn_order_ghost"]
+    assert ghost.GetVisibility()
+    np.testing.assert_array_equal(ghost.user_matrix, wrong)
+    assert ghost.prop.opacity == screw_display.GHOST_OPACITY
+    assert pv.Color(ghost.prop.color).hex_rgb == pv.Color(scene.colours.wrong_ghost).hex_rgb
+    word = scene.actors["label_turn_order_0"]
+    assert word.GetVisibility() and word.GetInput() == scene.mistake_ghost_text
+    display.show(screw, quarter_turn, render=False)
+    assert not ghost.GetVisibility() and not word.GetVisibility(), "no mistake, no ghost"
+    display.show(screw, quarter_turn, ghost=wrong, render=False)
+    display.hide(render=False)
+    assert not ghost.GetVisibility() and not word.GetVisibility()
