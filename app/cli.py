@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, NoReturn, TextIO
 import freerot as fr
 from app.core import formatting, practice, report
 from app.core.lesson import ANGLE_LIMIT, Lesson, LessonError, check_lesson, load_lesson
-from app.core.mistakes import MISTAKE_NAMES, Turn, mistake, read_mistake
+from app.core.mistakes import MISTAKE_NAMES, Turn, mistake, read_mistake, same_when_text
 from app.core.safe_read import os_reason, printable
 from app.core.start_collector import paused_until_start
 
@@ -38,6 +38,7 @@ CONVENTIONS = (
 
 #: Options whose value may start with a minus sign, such as --point -1,0,2.
 _VALUE_OPTIONS = ("--point", "--direction", "--angle", "--axis-from", "--axis-to", "--from", "--to")
+_VALUE_OPTIONS += ("--second-point", "--second-direction", "--second-angle", "--swap")
 
 
 class UsageError(Exception):
@@ -236,8 +237,8 @@ def _add_mistake_option(group: argparse._ActionsContainer) -> None:
         "--mistake",
         metavar="NAME",
         help="also draw a common mistake's wrong pose, as a second ghost: one of "
-        f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs the window's "
-        "second turn)",
+        f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs a second turn: "
+        "render's --second-direction and --second-angle, or the window's Two turns panel)",
     )
 
 
@@ -256,11 +257,75 @@ def mistake_from_arguments(args: argparse.Namespace, lesson: Lesson) -> str | No
             f"got {shown(given)}"
         )
     if chosen is not None and mistake(chosen).second_turn:
-        raise UsageError(
-            f"--mistake {chosen}: expected a mistake of one turn; this one needs a second "
-            "turn, which only the window's Two turns panel has"
-        )
+        if not hasattr(args, "second_direction"):
+            raise UsageError(
+                f"--mistake {chosen}: expected a mistake of one turn; this one needs a second "
+                "turn, which only render (--second-direction, --second-angle) and the window's "
+                "Two turns panel have"
+            )
+        if args.second_direction is None:
+            raise UsageError(
+                f"--mistake {chosen}: expected a second turn, got none: give "
+                f"{SECOND_TURN_FLAGS}"
+            )
     return chosen
+
+
+#: The options of render's second turn, as a refusal names them.
+SECOND_TURN_FLAGS = (
+    "--second-direction X,Y,Z and --second-angle DEGREES (and --second-point X,Y,Z, default 0,0,0)"
+)
+
+
+def _add_second_turn_options(render: argparse.ArgumentParser) -> None:
+    """The Two turns panel's M₂, for the composite and the turn-order mistake."""
+    group = render.add_argument_group(
+        "a second turn (as the window's Two turns panel)",
+        "After the lesson's turn M₁, a turn M₂: the picture shows the model as M = M₂·M₁ "
+        "leaves it, in green, and M's screw axis; with --mistake turn-order also M₁·M₂'s "
+        "pose, the turns composed the wrong way round, as the mistake ghost.",
+    )
+    group.add_argument(
+        "--second-point", type=vector_argument, metavar="X,Y,Z", help="a point on M₂'s axis"
+    )
+    group.add_argument(
+        "--second-direction", type=vector_argument, metavar="X,Y,Z", help="M₂'s axis direction"
+    )
+    group.add_argument(
+        "--second-angle", type=angle_argument, metavar="DEGREES", help="M₂'s angle in degrees"
+    )
+
+
+def second_turn_from_arguments(args: argparse.Namespace) -> Turn | None:
+    """render's second turn, checked, or None when none is given."""
+    given = (args.second_point, args.second_direction, args.second_angle)
+    if all(value is None for value in given):
+        return None
+    if args.second_direction is None or args.second_angle is None:
+        raise UsageError(f"a second turn: expected {SECOND_TURN_FLAGS}, got only part of it")
+    if not -ANGLE_LIMIT <= args.second_angle <= ANGLE_LIMIT:
+        raise UsageError(
+            f"--second-angle: expected {-ANGLE_LIMIT:g} to {ANGLE_LIMIT:g} degrees, "
+            f"got {args.second_angle:g}"
+        )
+    point = args.second_point if args.second_point is not None else (0.0, 0.0, 0.0)
+    turn = Turn(point, args.second_direction, args.second_angle)
+    try:
+        turn.axis  # noqa: B018 - checked here, so that a zero direction is refused by name
+    except ValueError as error:
+        names = {"point": "--second-point", "direction": "--second-direction"}
+        raise UsageError(_option_message(error, names)) from None
+    return turn
+
+
+def swap_argument(text: str) -> int:
+    """Parse --swap's K, a whole step number; the method's range is checked later."""
+    number = text.strip()
+    if len(number) > 20 or not number.lstrip("+-").isdigit():
+        raise argparse.ArgumentTypeError(
+            f"expected a whole step number K, swapped with step K + 1, got {shown(text)}"
+        )
+    return int(number)
 
 
 def build_parser() -> _Parser:
@@ -359,6 +424,14 @@ def _add_render_command(
     )
     render.add_argument("--size", type=size_argument, default=(1280, 800), metavar="WxH")
     render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")
+    render.add_argument(
+        "--swap",
+        type=swap_argument,
+        metavar="K",
+        help="swap steps K and K + 1 of the derivation, as the Steps panel's Swap with next "
+        "does: a ghost shows where the model ends then",
+    )
+    _add_second_turn_options(render)
     render.set_defaults(run=_run_render)
 
 
@@ -588,6 +661,16 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
         if not 0 <= step <= count:
             raise UsageError(f"--step: expected 0 to {count}, got {step}")
         changes["step"] = step
+    swap = getattr(args, "swap", None)
+    if swap is not None:
+        count = fr.STEP_COUNTS[changes.get("method", lesson.method)]
+        if not 1 <= swap < count:
+            raise UsageError(
+                f"--swap: expected a step from 1 to {count - 1}, swapped with the next, got {swap}"
+            )
+        changes["swapped"] = swap
+    elif "method" in changes:
+        changes["swapped"] = 0  # the saved swap belongs to the saved method's steps
     changes["mistake"] = mistake_from_arguments(args, lesson)
     return _within_lesson_limits(lesson.replace(**changes, fraction=1.0), args)
 
@@ -629,23 +712,29 @@ def _run_render(args: argparse.Namespace) -> None:
     from app.io import export
 
     lesson = lesson_from_arguments(args)
+    second = second_turn_from_arguments(args)
     mesh = _read_model(lesson)
-    _say_if_mistake_is_right(lesson)
+    _say_if_mistake_is_right(lesson, second)
     try:
         export.render_image(
-            lesson, args.output, args.size, presentation=args.presentation, mesh=mesh
+            lesson,
+            args.output,
+            args.size,
+            presentation=args.presentation,
+            mesh=mesh,
+            second_turn=second,
         )
     except export.ExportError as error:
         raise UsageError(f"-o: {error}") from None
 
 
-def _say_if_mistake_is_right(lesson: Lesson) -> None:
+def _say_if_mistake_is_right(lesson: Lesson, second: Turn | None = None) -> None:
     """One line on stderr where the mistake asked for draws no ghost: it is right here."""
     if lesson.mistake is None:
         return
     turn = Turn(lesson.point, lesson.direction, lesson.angle)
-    if read_mistake(lesson.mistake, turn).same_as_right:
-        reason = mistake(lesson.mistake).same_when
+    if read_mistake(lesson.mistake, turn, second).same_as_right:
+        reason = same_when_text(lesson.mistake, turn, second)
         print(
             f"freerot: --mistake {lesson.mistake}: no ghost drawn, for this axis this mistake "
             f"gives the right matrix: {reason}",

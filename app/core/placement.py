@@ -288,16 +288,24 @@ def frame_matrix(lesson: Lesson) -> FloatArray:
 
 
 def caption(lesson: Lesson) -> str:
-    """One line on what the scene shows, for exported images and the presentation."""
+    """One line on what the scene shows, for exported images and the presentation.
+
+    With two steps swapped it says so, as the ghost that shows where they leave the model.
+    """
+    swapped = (
+        f" · steps {lesson.swapped} and {lesson.swapped + 1} swapped, see the ghost"
+        if lesson.swapped
+        else ""
+    )
     if lesson.step == 0:
-        return f"Rotation by θ = {number(lesson.angle, significant=6)}° about the axis"
+        return f"Rotation by θ = {number(lesson.angle, significant=6)}° about the axis{swapped}"
     decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
     count = len(decomposition.steps)
     step = decomposition.steps[lesson.step - 1]
     text = f"Step {lesson.step} of {count}: {step.name}"
     if step.angle is not None:
         text += f" ({number(float(np.degrees(step.angle)), 1)}°)"
-    return text.replace("-", "−")
+    return text.replace("-", "−") + swapped
 
 
 def printed_matrix(lesson: Lesson) -> FloatArray:

@@ -25,6 +25,7 @@ import freerot as fr
 from app.core import timeline
 from app.core.atomic import resolve_target, write_atomically
 from app.core.lesson import Lesson
+from app.core.mistakes import Turn
 from app.core.palette import DEFAULT, Palette
 from app.io import models
 from app.scene.offscreen import DEFAULT_SIZE, Image, OffscreenScene, check_size
@@ -117,6 +118,7 @@ def render_image(
     presentation: bool = False,
     mesh: pv.PolyData | None = None,
     colours: Palette = DEFAULT,
+    second_turn: Turn | None = None,
 ) -> Image:
     """Draw a lesson off-screen, and write it as a PNG if ``path`` is given.
 
@@ -131,6 +133,10 @@ def render_image(
         The model's mesh, as the window holds it; read from ``lesson.model`` if not given.
     colours : Palette
         The scene's colours.
+    second_turn : Turn, optional
+        A second turn after the lesson's, as the window's Two turns panel has:
+        the model as both leave it is drawn too, and for the lesson's
+        ``"turn-order"`` mistake the pose of the two composed the wrong way round.
 
     Returns
     -------
@@ -139,7 +145,10 @@ def render_image(
     target = _check_target(path, IMAGE_SUFFIXES) if path is not None else None
     with OffscreenScene(size, presentation, colours) as offscreen:
         image = offscreen.draw(
-            lesson, mesh if mesh is not None else models.model_mesh(lesson.model), alone=True
+            lesson,
+            mesh if mesh is not None else models.model_mesh(lesson.model),
+            alone=True,
+            second_turn=second_turn,
         )
     if target is not None:
         import imageio.v3 as iio

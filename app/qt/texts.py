@@ -283,6 +283,20 @@ def caption_text(lesson: Lesson) -> str:
 
     The same words as :func:`app.core.placement.caption`, which exports use.
     """
+    return _step_caption(lesson) + _swapped_caption(lesson)
+
+
+def _swapped_caption(lesson: Lesson) -> str:
+    if not lesson.swapped:
+        return ""
+    return tr_args(
+        QCoreApplication.translate("Caption", " · steps %1 and %2 swapped, see the ghost"),
+        lesson.swapped,
+        lesson.swapped + 1,
+    )
+
+
+def _step_caption(lesson: Lesson) -> str:
     if lesson.step == 0:
         return tr_args(
             QCoreApplication.translate("Caption", "Rotation by θ = %1° about the axis"),

@@ -13,10 +13,14 @@ import numpy as np
 import pyvista as pv
 from numpy.typing import NDArray
 
+from app.core import mistakes
 from app.core.lesson import Lesson
 from app.core.palette import DEFAULT, Palette
-from app.core.placement import GUIDES, POSE_REACH, fit_below, pose_points
+from app.core.formatting import number
+from app.core.placement import GUIDES, POSE_REACH, caption, fit_below, pose_points
+from app.core.screws import two_turns
 from app.scene.scene import Scene
+from app.scene.screw_display import ScrewDisplay
 
 DEFAULT_SIZE = (1280, 800)
 MAX_SIDE = 8192
@@ -117,6 +121,17 @@ def check_size(size: tuple[int, int]) -> tuple[int, int]:
     return width, height
 
 
+def two_turns_caption(second: mistakes.Turn, lesson: Lesson) -> str:
+    """The caption of a picture of two turns: the lesson's, then the second, and the ghost's."""
+    text = (
+        f"{caption(lesson)}, then θ₂ = {number(second.degrees, significant=6)}° about "
+        "a second axis: M₂·M₁ in green"
+    )
+    if lesson.mistake == "turn-order":
+        text += ", M₁·M₂ the mistake"
+    return text.replace("-", "−")
+
+
 class OffscreenScene:
     """A lesson's scene on an off-screen plotter of a fixed size, for many frames.
 
@@ -149,9 +164,15 @@ class OffscreenScene:
         self.scene.set_palette(colours, render=False)
         self.scene.captions = True
         self.scene.set_presentation(presentation)
+        self.screw = ScrewDisplay(self.scene)
 
     def draw(
-        self, lesson: Lesson, mesh: pv.PolyData | None = None, *, alone: bool = False
+        self,
+        lesson: Lesson,
+        mesh: pv.PolyData | None = None,
+        *,
+        alone: bool = False,
+        second_turn: mistakes.Turn | None = None,
     ) -> Image:
         """Draw ``lesson`` and return the image, shape (height, width, 3).
 
@@ -167,19 +188,48 @@ class OffscreenScene:
             shows and the axis beside it (:func:`app.core.placement.pose_points`),
             so that a far u does not draw the model small, unless the lesson keeps
             a camera or a named view of its own.
+        second_turn : Turn, optional
+            A turn M₂ after the lesson's M₁, as in the window's Two turns panel:
+            M₂·M₁'s screw axis and pose are drawn, and for the lesson's
+            ``"turn-order"`` mistake M₁·M₂'s pose as its ghost.
         """
+        self.scene.caption_text = (
+            caption if second_turn is None else functools.partial(two_turns_caption, second_turn)
+        )
         self.scene.show(lesson, mesh, render=False)
+        poses = self._show_two_turns(lesson, second_turn)
         if alone and lesson.camera is None and lesson.camera_view is None:
-            self._frame_pose(lesson)
+            self._frame_pose(lesson, poses)
         self.plotter.render()
         image = self.plotter.screenshot(return_img=True)
         assert image is not None
         return np.asarray(image, dtype=np.uint8)
 
-    def _frame_pose(self, lesson: Lesson) -> None:
+    def _show_two_turns(
+        self, lesson: Lesson, second: mistakes.Turn | None
+    ) -> list[NDArray[np.float64]]:
+        """Draw M₂·M₁'s screw and pose (and M₁·M₂'s ghost); their matrices, to be framed."""
+        if second is None:
+            self.screw.hide(render=False)
+            return []
+        product = two_turns(lesson.axis, lesson.angle, second.axis, second.degrees).product
+        ghost = None
+        if lesson.mistake is not None and mistakes.mistake(lesson.mistake).second_turn:
+            ghost = mistakes.ghost_matrix(lesson.mistake, mistakes.lesson_turn(lesson), second)
+        if product.kind == "identity":
+            self.screw.hide(render=False)
+            return []
+        label = "slide direction" if product.kind == "translation" else "screw axis"
+        self.screw.show(
+            product.screw, product.matrix, second.axis, label=label, ghost=ghost, render=False
+        )
+        return [product.matrix] if ghost is None else [product.matrix, ghost]
+
+    def _frame_pose(self, lesson: Lesson, poses: list[NDArray[np.float64]]) -> None:
         """Look from the scene's usual side at the pose shown and the axis beside it.
 
-        Below the caption, if there is one, with the step's guides in view.
+        Below the caption, if there is one, with the step's guides in view, and
+        the model where each of ``poses`` (4x4 matrices) puts it.
         """
         scene, camera = self.scene, self.plotter.camera
         if scene.placement is None or scene.mesh is None:
@@ -187,6 +237,8 @@ class OffscreenScene:
         x0, x1, y0, y1, z0, z1 = scene.mesh.bounds
         corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
         points = pose_points(lesson, corners, scene.placement)
+        for pose in poses:
+            points = np.vstack((points, corners @ pose[:3, :3].T + pose[:3, 3]))
         if "guide_z" in GUIDES.get(lesson.method, {}).get(lesson.step, ()):
             # The Z guide where it passes the model: drawn whole, a far u's would shrink it.
             near = POSE_REACH * scene.placement.radius

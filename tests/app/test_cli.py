@@ -492,9 +492,9 @@ def test_a_mistake_of_40000_characters_is_echoed_short(capsys, tmp_path, monkeyp
     assert status == 2 and err.count("\n") == 1 and len(err) < 400
 
 
-def test_the_turn_order_mistake_needs_the_windows_second_turn(capsys, tmp_path, monkeypatch):
+def test_the_turn_order_mistake_needs_a_second_turn(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
-    status, _, err = run(capsys, "render", "--mistake", "turn-order", "-o", "x.png")
+    status, _, err = run(capsys, "animate", "--mistake", "turn-order", "-o", "x.gif")
     assert status == 2 and err.count("\n") == 1
     assert "--mistake turn-order: expected a mistake of one turn" in err
 
@@ -534,3 +534,142 @@ def test_a_render_whose_mistake_is_right_for_this_axis_says_so_in_one_line(capsy
     assert status == 0 and out.exists()
     assert err.count("\n") == 1
     assert "--mistake origin: no ghost drawn, for this axis this mistake gives the right" in err
+
+
+SECOND_TURN = ["--second-point", "0,1,1", "--second-direction", "0,0,1", "--second-angle", "70"]
+FIRST_TURN = ["--point", "1,-2,0.5", "--direction", "1,2,3", "--angle", "50"]
+PICTURE = (320, 240)
+
+
+def _picture(capsys, tmp_path, name, *words):
+    import imageio.v3 as iio
+
+    out = tmp_path / name
+    size = f"{PICTURE[0]}x{PICTURE[1]}"
+    status, _, err = run(capsys, "render", *FIRST_TURN, *words, "--size", size, "-o", str(out))
+    assert status == 0, err
+    return np.asarray(iio.imread(out), dtype=np.int16)[..., :3]
+
+
+def _where_the_model_is(lesson, matrix, second=None):
+    """The image's pixels where ``matrix`` puts the model, as a mask, from the scene's camera."""
+    return _drawn_and_without(lesson, second, (matrix,), ())[2][0]
+
+
+def _differing(first, second, mask):
+    return int(((first != second).any(axis=-1) & mask).sum())
+
+
+def test_render_swap_draws_where_the_model_ends_with_the_steps_swapped(capsys, tmp_path):
+    from app.core.lesson import Lesson, save_lesson
+    from app.core.step_order import swapped_matrix
+
+    plain = _picture(capsys, tmp_path, "plain.png")
+    swapped = _picture(capsys, tmp_path, "swapped.png", "--swap", "2")
+    lesson = Lesson(point=(1.0, -2.0, 0.5), direction=(1.0, 2.0, 3.0), angle=50.0, swapped=2)
+    ghost = _where_the_model_is(lesson, swapped_matrix(lesson))
+    elsewhere = _where_the_model_is(lesson, np.eye(4)) & ~ghost  # the start pose, which stays
+    assert ghost.sum() > 100
+    assert _differing(plain, swapped, ghost) > 0.3 * ghost.sum(), "the ghost is drawn"
+    assert _differing(plain, swapped, elsewhere) < 0.05 * elsewhere.sum()
+    saved = tmp_path / "swapped.json"
+    save_lesson(lesson, saved)
+    from_lesson = _picture(capsys, tmp_path, "saved.png", "--lesson", str(saved))
+    np.testing.assert_array_equal(from_lesson, swapped)
+
+
+def test_a_swapped_render_says_so_in_its_caption():
+    from app.core.lesson import Lesson
+    from app.core.placement import caption
+
+    assert caption(Lesson(swapped=2)).endswith(" · steps 2 and 3 swapped, see the ghost")
+    assert "swapped" not in caption(Lesson())
+
+
+@pytest.mark.parametrize(
+    ("swap", "expected"),
+    [
+        ("0", "--swap: expected a step from 1 to 6, swapped with the next, got 0"),
+        ("7", "--swap: expected a step from 1 to 6, swapped with the next, got 7"),
+        ("x", "--swap: expected a whole step number K, swapped with step K + 1, got 'x'"),
+        ("-1", "--swap: expected a step from 1 to 6, swapped with the next, got -1"),
+    ],
+)
+def test_a_swap_with_no_next_step_is_one_line_and_status_2(
+    capsys, tmp_path, monkeypatch, swap, expected
+):
+    monkeypatch.chdir(tmp_path)
+    status, _, err = run(capsys, "render", "--swap", swap, "-o", "x.png")
+    assert status == 2 and err.count("\n") == 1
+    assert expected in err
+    assert not list(tmp_path.iterdir())
+
+
+def _drawn_and_without(lesson, second, matrices, hidden):
+    """The picture, the same with the ``hidden`` actors taken out, and the masks of ``matrices``."""
+    from app.io import models
+    from app.scene.offscreen import OffscreenScene
+
+    mesh = models.model_mesh(lesson.model)
+    with OffscreenScene(PICTURE) as offscreen:
+        image = offscreen.draw(lesson, mesh, alone=True, second_turn=second)[..., :3]
+        masks = []
+        for matrix in matrices:
+            points = np.asarray(mesh.points) @ matrix[:3, :3].T + matrix[:3, 3]
+            x, y = offscreen.scene.labels.project(points).T
+            columns, rows = np.round(x).astype(int), PICTURE[1] - 1 - np.round(y).astype(int)
+            inside = (columns >= 0) & (columns < PICTURE[0]) & (rows >= 0) & (rows < PICTURE[1])
+            mask = np.zeros((PICTURE[1], PICTURE[0]), dtype=bool)
+            mask[rows[inside], columns[inside]] = True
+            masks.append(mask)
+        for role in hidden:
+            offscreen.scene.actors[role].SetVisibility(False)
+        offscreen.plotter.render()
+        without = offscreen.plotter.screenshot(return_img=True)[..., :3]
+    return np.asarray(image, np.int16), np.asarray(without, np.int16), masks
+
+
+def test_render_turn_order_draws_the_two_turns_and_the_wrong_order_as_the_mistake_ghost(
+    capsys, tmp_path
+):
+    from app.core import mistakes
+    from app.core.lesson import Lesson
+    from tests.app.core.test_mistakes import right
+
+    written = _picture(capsys, tmp_path, "wrong.png", *SECOND_TURN, "--mistake", "turn-order")
+    lesson = Lesson(point=(1.0, -2.0, 0.5), direction=(1.0, 2.0, 3.0), angle=50.0)
+    lesson = lesson.replace(mistake="turn-order")
+    second = mistakes.Turn((0.0, 1.0, 1.0), (0.0, 0.0, 1.0), 70.0)
+    # M₁ and M₂ from the paper's factors: the ghost is M₁·M₂'s pose, the green model M₂·M₁'s.
+    m1, m2 = right(lesson.point, lesson.direction, 50.0), right((0, 1, 1), (0, 0, 1), 70.0)
+    image, without, (ghost, product) = _drawn_and_without(
+        lesson, second, (m1 @ m2, m2 @ m1), ("turn_order_ghost", "label_turn_order_0")
+    )
+    np.testing.assert_array_equal(written, image)
+    product &= ~ghost
+    assert ghost.sum() > 100 and product.sum() > 100
+    assert _differing(image, without, ghost) > 0.3 * ghost.sum(), "M₁·M₂'s ghost is drawn"
+    assert _differing(image, without, product) < 0.05 * product.sum(), "nothing of it elsewhere"
+    _, without_product, _ = _drawn_and_without(lesson, second, (), ("product_model",))
+    assert _differing(image, without_product, product) > 0.3 * product.sum(), "M₂·M₁ is drawn"
+
+
+def test_turn_order_without_a_second_turn_names_the_options_it_needs(capsys, tmp_path):
+    status, _, err = run(
+        capsys, "render", "--mistake", "turn-order", "-o", str(tmp_path / "x.png")
+    )
+    assert status == 2 and err.count("\n") == 1
+    assert "--mistake turn-order: expected a second turn, got none: give --second-direction" in err
+    assert "--second-angle DEGREES" in err and "--second-point" in err
+    status, _, err = run(capsys, "render", "--second-angle", "30", "-o", str(tmp_path / "x.png"))
+    assert status == 2 and err.count("\n") == 1 and "got only part of it" in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_help_documents_the_second_turn_and_the_swap(capsys):
+    with pytest.raises(SystemExit):
+        main(["render", "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    for option in ("--second-point X,Y,Z", "--second-direction X,Y,Z", "--second-angle DEGREES"):
+        assert option in out
+    assert "--swap K" in out and "swap steps K and K + 1" in out
