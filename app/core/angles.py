@@ -28,6 +28,14 @@ SMALLEST_SWEEP = 1e-6
 #: in c2 or c3 turns α by more than 0.57° (dα ≈ dc/√(c2² + c3²)), and by whole
 #: degrees nearer X, while R moves by no more than that unit.
 GIMBAL_NEARNESS = 0.01
+#: Below this :func:`x_axis_nearness` (the axis within 3° of ±X) the scene's α arc says
+#: that α is undefined on X, and that it jumps: a few degrees of c turn α by tens.
+SCENE_GIMBAL_NEARNESS = math.sin(math.radians(3.0))
+#: α changing by more than this, in radians, from one lesson to the next is a jump, which
+#: the scene's arc sweeps through rather than snapping to.
+ALPHA_JUMP = math.radians(20.0)
+#: How long the α arc takes to sweep through a jump, in seconds.
+SWEEP_SECONDS = 0.4
 
 
 @dataclass(frozen=True)
@@ -48,6 +56,9 @@ class AngleMark:
         The angle's name and value, such as "θ = 30.0°".
     visible : bool
         Whether it is drawn for this lesson.
+    label_alone : bool
+        Whether its value is written though no arc is drawn: α with c on ±X,
+        where the label says that α is undefined.
     """
 
     name: str
@@ -56,6 +67,7 @@ class AngleMark:
     label_point: FloatArray
     text: str
     visible: bool
+    label_alone: bool = False
 
 
 def arc(
@@ -247,3 +259,43 @@ def angle_marks(lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
         beta_step is not None and lesson.step == 3,
     )
     return marks
+
+
+def alpha_mark(
+    direction: FloatArray, alpha: float, fraction: float, size: float, visible: bool
+) -> AngleMark:
+    """α's arc for an α that need not be c's own: the arc sweeping through a jump.
+
+    The arc ends where c's own α arc ends, on +Z (−Z for c3 < 0), and begins α
+    before it, so that an α between the old and the new one is drawn as an arc
+    between theirs.
+
+    Parameters
+    ----------
+    direction : ndarray, shape (3,)
+        The unit c, whose c3's sign says where the arc ends.
+    alpha : float
+        The α drawn, in radians.
+    fraction : float
+        How much of it is drawn, as the step plays.
+    size : float
+        The arc's radius.
+    visible : bool
+        Whether α's step is shown.
+    """
+    sign = -1.0 if direction[2] < 0.0 else 1.0
+    start = np.array([0.0, sign * math.sin(alpha), sign * math.cos(alpha)])
+    x_axis = np.array([1.0, 0.0, 0.0])
+    return _mark("alpha", "α", np.zeros(3), x_axis, start, alpha * fraction, size, alpha, visible)
+
+
+def eased(start: float, end: float, progress: float) -> float:
+    """From ``start`` to ``end`` as ``progress`` goes from 0 to 1, slow at both ends.
+
+    ``end`` itself from ``progress`` 1 on, so that a sweep ends exactly on it.
+    """
+    if progress >= 1.0:
+        return end
+    progress = max(0.0, progress)
+    smooth = progress * progress * (3.0 - 2.0 * progress)
+    return start + (end - start) * smooth

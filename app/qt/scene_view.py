@@ -22,6 +22,9 @@ from app.scene.scene import Scene
 #: which the panels show the new model (about 20 ms with llvmpipe), which would
 #: otherwise run in the same turn as the frame, since Qt fires every due timer at once.
 FIRST_FRAME_DELAY_MS = 30
+#: How long after a frame of α's sweep through a jump the next is asked for: about the
+#: frame interval of a play, which the frame's own time on a slow renderer lengthens.
+SWEEP_FRAME_MS = 16
 
 
 class SceneView(QObject):
@@ -78,6 +81,12 @@ class SceneView(QObject):
         # The lessons of one turn of the event loop (a drag, held keys) make one frame;
         # a play's, one a tick, are drawn at once.
         self.render_soon = DrawSoon(self, self._render, playing)
+        self._sweep_frame_due = False
+        scene.alpha_sweep.words = {
+            "undefined": self.tr("α undefined here (c on X: 0° taken)"),
+            "near": self.tr("α = %1, undefined on X"),
+            "jumped": self.tr("α jumped %1 (c near X)"),
+        }
         library.loaded.connect(self._on_file_read)
 
     def _show_model(self, lesson: Lesson) -> bool:
@@ -120,8 +129,18 @@ class SceneView(QObject):
         return True
 
     def _render(self) -> None:
-        if not getattr(self.view, "_closed", True):
-            self.view.render()
+        if getattr(self.view, "_closed", True):
+            return
+        # α sweeping through a jump: each frame shows it where the clock has it, and asks
+        # for the next until it arrives, when the arc stands as the lesson's own α.
+        if self.scene.alpha_sweep.advance() and not self._sweep_frame_due:
+            self._sweep_frame_due = True
+            QTimer.singleShot(SWEEP_FRAME_MS, self._next_sweep_frame)
+        self.view.render()
+
+    def _next_sweep_frame(self) -> None:
+        self._sweep_frame_due = False
+        self.render_soon.request()
 
     def _draw_due_frame(self) -> None:
         if self._frame_due and not getattr(self.view, "_closed", True):

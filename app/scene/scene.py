@@ -116,6 +116,8 @@ class Scene(Framing):
         self._triad = TriadPart(self.stage)
         self._guides = GuidesPart(self.stage)
         self._arcs = ArcsPart(self.stage)
+        #: α's arc sweeping through a jump near ±X, whose frames the window draws.
+        self.alpha_sweep = self._arcs.sweep
         self._marks = Part(self.stage)
         self._parts: tuple[Part, ...] = (self._model, *self._ghosts, self._world, self._axis)
         self._parts += (self._orbit, self._triad, self._guides, self._arcs)

@@ -1,22 +1,141 @@
 """The arcs of θ, α and β, a faint sector under each, and their values. No Qt.
 
 An angle change moves the arcs' points in place: the meshes stay, and only
-their points are uploaded again.
+their points are uploaded again. Near ±X, where α is undefined (c2 = c3 = 0),
+α's label says so, and a jump of α is swept through over
+:data:`~app.core.angles.SWEEP_SECONDS` rather than snapped to: the window
+draws the frames between (:class:`AlphaSweep` has the clock).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import math
+import time
+from collections.abc import Callable
+
 import numpy as np
 import pyvista as pv
+from numpy.typing import NDArray
 
-from app.core.angles import ARC_POINTS, angle_marks
+import freerot as fr
+from app.core.angles import (
+    ALPHA_JUMP,
+    ARC_POINTS,
+    SCENE_GIMBAL_NEARNESS,
+    SWEEP_SECONDS,
+    AngleMark,
+    alpha_mark,
+    angle_marks,
+    eased,
+    x_axis_nearness,
+)
+from app.core.formatting import TRUE_MINUS, number
 from app.core.lesson import Lesson
 from app.core.palette import Palette
 from app.core.placement import Placement
 from app.scene.parts.base import Part, Stage
 
+FloatArray = NDArray[np.float64]
+
 #: The angles in the order of their labels' keys, ``angle_0`` … ``angle_2``.
 ANGLES = ("theta", "alpha", "beta")
+
+#: What α's label says near ±X, in English; the window hands in its own language's. %1 is
+#: an angle in degrees.
+GIMBAL_WORDS = {
+    "undefined": "α undefined here (c on X: 0° taken)",
+    "near": "α = %1, undefined on X",
+    "jumped": "α jumped %1 (c near X)",
+}
+#: Two directions closer than this, in degrees, are nearby: α jumping between them is the gimbal.
+NEARBY_DEGREES = 10.0
+#: α's arc near ±X is drawn this faint: the angle it shows is about to be undefined.
+FAINT_ARC = 0.45
+
+
+def _degrees(radians: float) -> str:
+    return number(math.degrees(radians), 1, minus=TRUE_MINUS) + "°"
+
+
+class AlphaSweep:
+    """α as the scene draws it: swept through a jump, and said undefined near ±X. No Qt.
+
+    Parameters
+    ----------
+    clock : callable
+        Seconds on a monotonic clock (:func:`time.monotonic`); a test hands in its own.
+
+    Attributes
+    ----------
+    words : dict of str to str
+        The label's words near X, as :data:`GIMBAL_WORDS`.
+    jump : float or None
+        The last change of α, in radians, when it was a jump between two nearby c.
+    """
+
+    def __init__(self, clock: Callable[[], float] = time.monotonic) -> None:
+        self.clock = clock
+        self.words = dict(GIMBAL_WORDS)
+        self.jump: float | None = None
+        self._target: float | None = None
+        self._direction: FloatArray | None = None
+        self._from = 0.0
+        self._started = -math.inf
+        #: Draws the arcs again, as they stand now: set by the arcs' part.
+        self.redraw: Callable[[], None] = lambda: None
+
+    @property
+    def sweeping(self) -> bool:
+        """Whether the arc is still on its way from the old α to the new."""
+        return self.clock() - self._started < SWEEP_SECONDS
+
+    def shown(self) -> float:
+        """The α, in radians, that the arc shows now."""
+        if self._target is None:
+            return 0.0
+        return eased(self._from, self._target, (self.clock() - self._started) / SWEEP_SECONDS)
+
+    def follow(self, direction: FloatArray) -> None:
+        """Make c's α the arc's; a jump of it starts a sweep from the α shown now."""
+        alpha = float(fr.composite_angles(direction).alpha)
+        previous, before = self._target, self._direction
+        if previous is not None and alpha != previous:
+            assert before is not None
+            # Only between nearby c is a jump the gimbal's: a new c typed or loaded moves
+            # α as far, and its arc is drawn at once, as every other item's is.
+            nearby = float(before @ direction) > math.cos(math.radians(NEARBY_DEGREES))
+            self.jump = alpha - previous if nearby and abs(alpha - previous) > ALPHA_JUMP else None
+            if self.jump is not None:
+                self._from, self._started = self.shown(), self.clock()
+        self._target, self._direction = alpha, np.array(direction, dtype=np.float64)
+
+    def mark(self, lesson: Lesson, size: float) -> AngleMark:
+        """α's arc and label for ``lesson`` (of the composite method) at the clock's time."""
+        direction = lesson.axis.direction
+        self.follow(direction)
+        shown = self.shown()
+        visible = lesson.step == 2
+        mark = alpha_mark(direction, shown, lesson.fraction if visible else 1.0, size, visible)
+        near = x_axis_nearness(direction) < SCENE_GIMBAL_NEARNESS
+        if self.jump is not None:
+            text = self.words["jumped"].replace("%1", _degrees(self.jump))
+        elif direction[1] == 0.0 and direction[2] == 0.0:
+            text = self.words["undefined"]
+        elif near:
+            text = self.words["near"].replace("%1", _degrees(shown))
+        else:
+            text = mark.text
+        return dataclasses.replace(mark, text=text, label_alone=visible and near)
+
+    def advance(self) -> bool:
+        """Draw the arc where the sweep is now, if one runs; whether it sweeps on."""
+        if self._started == -math.inf:
+            return False  # nothing moves: a frame of the scene costs the arcs nothing
+        self.redraw()
+        if not self.sweeping:
+            self._started = -math.inf  # arrived: the arc is drawn at the new α
+        return self.sweeping
 
 
 class ArcsPart(Part):
@@ -32,14 +151,26 @@ class ArcsPart(Part):
         super().__init__(stage)
         #: Each arc's and sector's mesh, whose points an angle change moves.
         self._meshes: dict[str, pv.PolyData] = {}
+        self.sweep = AlphaSweep()
+        self._drawn: tuple[Lesson, Placement, Palette] | None = None
+        self.sweep.redraw = self._draw_again
+
+    def _draw_again(self) -> None:
+        if self._drawn is not None:
+            self.update(*self._drawn)
 
     def update(self, lesson: Lesson, place: Placement, palette: Palette) -> None:
         """Draw the arcs for the lesson's angle and step."""
+        self._drawn = (lesson, place, palette)
         actors = self.stage.actors
         labels = self.stage.labels
-        for index, (name, mark) in enumerate(angle_marks(lesson, place).items()):
+        marks = angle_marks(lesson, place)
+        if lesson.method == "composite":
+            marks["alpha"] = self.sweep.mark(lesson, 0.8 * place.radius)
+        for index, (name, mark) in enumerate(marks.items()):
             role, key = f"arc_{name}", f"angle_{index}"
-            if not mark.visible and role in actors:
+            labelled = mark.visible or mark.label_alone
+            if not labelled and role in actors:
                 # α and β are hidden but in their own steps: a play moves nothing of theirs.
                 for hidden in (role, f"sector_{name}", f"label_{key}"):
                     actors[hidden].SetVisibility(False)
@@ -58,11 +189,12 @@ class ArcsPart(Part):
                     mesh.Modified()
             for part in (role, f"sector_{name}"):
                 actors[part].SetVisibility(mark.visible)
+            actors[role].GetProperty().SetOpacity(FAINT_ARC if mark.label_alone else 1.0)
             label = labels.set(key, mark.label_point, mark.text, palette.angles[name], 0)
             actors[f"label_{key}"] = label
             group = "triad" if name == "theta" else None
             labels.move(key, np.eye(4) if group is None else self.stage.motion.array(group))
-            label.SetVisibility(mark.visible)
+            label.SetVisibility(labelled)
 
     def _build(self, name: str, points: np.ndarray, sector_points: np.ndarray, colour: str) -> None:
         group = "triad" if name == "theta" else None
