@@ -37,8 +37,9 @@ CONVENTIONS = (
 )
 
 #: Options whose value may start with a minus sign, such as --point -1,0,2.
-_VALUE_OPTIONS = ("--point", "--direction", "--angle", "--axis-from", "--axis-to", "--from", "--to")
-_VALUE_OPTIONS += ("--second-point", "--second-direction", "--second-angle", "--swap")
+_VALUE_OPTIONS: tuple[str, ...] = ("--point", "--direction", "--angle", "--axis-from", "--axis-to")
+_VALUE_OPTIONS += ("--from", "--to", "--second-point", "--second-direction", "--second-angle")
+_VALUE_OPTIONS += ("--swap",)
 
 
 class UsageError(Exception):
@@ -265,8 +266,7 @@ def mistake_from_arguments(args: argparse.Namespace, lesson: Lesson) -> str | No
             )
         if args.second_direction is None:
             raise UsageError(
-                f"--mistake {chosen}: expected a second turn, got none: give "
-                f"{SECOND_TURN_FLAGS}"
+                f"--mistake {chosen}: expected a second turn, got none: give {SECOND_TURN_FLAGS}"
             )
     return chosen
 
@@ -297,7 +297,7 @@ def _add_second_turn_options(render: argparse.ArgumentParser) -> None:
 
 
 def second_turn_from_arguments(args: argparse.Namespace) -> Turn | None:
-    """render's second turn, checked, or None when none is given."""
+    """Render's second turn, checked, or None when none is given."""
     given = (args.second_point, args.second_direction, args.second_angle)
     if all(value is None for value in given):
         return None

@@ -109,8 +109,8 @@ class MistakesMenu(QObject):
 
     def _on_second_turn_changed(self) -> None:
         if "dock" in self.__dict__:  # the panel is made: it redraws when shown
-            panel = self.dock.widget().widget()
-            assert isinstance(panel, MistakePanel)
+            panel = self.dock.findChild(MistakePanel)
+            assert panel is not None
             panel.updates.request(self.state.lesson)
 
     def show_panel(self) -> None:

@@ -381,7 +381,8 @@ class TwoTurnsPanel(QDockWidget):
         for widget in (self.wrong_heading, self.wrong_view):
             widget.setVisible(drawn)
         self.wrong_verdict.setVisible(reading is not None)
-        self.matrices["product"].highlight(set(reading.differing) if drawn else set(), accent)
+        differing = set(reading.differing) if reading is not None else set()
+        self.matrices["product"].highlight(differing, accent)
         if reading is None:
             return
         if not drawn:

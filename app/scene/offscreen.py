@@ -14,9 +14,9 @@ import pyvista as pv
 from numpy.typing import NDArray
 
 from app.core import mistakes
+from app.core.formatting import number
 from app.core.lesson import Lesson
 from app.core.palette import DEFAULT, Palette
-from app.core.formatting import number
 from app.core.placement import GUIDES, POSE_REACH, caption, fit_below, pose_points
 from app.core.screws import two_turns
 from app.scene.scene import Scene

@@ -655,9 +655,7 @@ def test_render_turn_order_draws_the_two_turns_and_the_wrong_order_as_the_mistak
 
 
 def test_turn_order_without_a_second_turn_names_the_options_it_needs(capsys, tmp_path):
-    status, _, err = run(
-        capsys, "render", "--mistake", "turn-order", "-o", str(tmp_path / "x.png")
-    )
+    status, _, err = run(capsys, "render", "--mistake", "turn-order", "-o", str(tmp_path / "x.png"))
     assert status == 2 and err.count("\n") == 1
     assert "--mistake turn-order: expected a second turn, got none: give --second-direction" in err
     assert "--second-angle DEGREES" in err and "--second-point" in err

@@ -425,16 +425,15 @@ def test_the_turns_in_the_wrong_order_are_drawn_as_the_mistake_ghost_beside_the_
     assert window.scene.actors["label_turn_order_0"].GetVisibility()
     np.testing.assert_allclose(_shown(panel.wrong_view), first @ second, atol=5e-4)
     differing = set(panel.reading.differing)
-    assert differing and _marked(panel.wrong_view) == _marked(panel.matrices["product"]) == differing
+    assert differing
+    assert _marked(panel.wrong_view) == _marked(panel.matrices["product"]) == differing
     assert "of the 16 entries differ" in panel.wrong_verdict.text()
     panel.wrong_order.setChecked(False)
     assert window.state.lesson.mistake is None
     assert not ghost.GetVisibility() and not _marked(panel.matrices["product"])
 
 
-def test_two_turns_about_one_line_commute_so_the_panels_say_so_and_draw_no_ghost(
-    window, qtbot
-):
+def test_two_turns_about_one_line_commute_so_the_panels_say_so_and_draw_no_ghost(window, qtbot):
     window.state.set_axis((1.0, 2.0, 0.0), (0.0, 0.0, 1.0))
     window.state.set_angle(50.0)
     panel = window.two_turns
