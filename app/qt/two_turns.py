@@ -267,11 +267,12 @@ class TwoTurnsPanel(QDockWidget):
         self.message.setWordWrap(True)
         layout.addWidget(self.message)
         layout.addLayout(self._matrix_views())
+        # Beside M = M₂·M₁, so that the marked entries are compared at a glance.
+        layout.addWidget(self._wrong_order_section())
         layout.addWidget(heading(self.tr("As one motion")))
         self.product = ReadingView(state)
         self.summary, self.use = self.product.summary, self.product.use
         layout.addWidget(self.product)
-        layout.addWidget(self._wrong_order_section())
         self.keep = QCheckBox(self.tr("Keep the screw after closing"))
         self.keep.toggled.connect(self._on_keep_toggled)
         layout.addWidget(self.keep)

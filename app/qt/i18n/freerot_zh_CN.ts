@@ -1350,53 +1350,53 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="536"/>
+        <location filename="../two_turns.py" line="538"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="543"/>
+        <location filename="../two_turns.py" line="545"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="551"/>
-        <location filename="../two_turns.py" line="557"/>
+        <location filename="../two_turns.py" line="553"/>
+        <location filename="../two_turns.py" line="559"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="559"/>
+        <location filename="../two_turns.py" line="561"/>
         <source>Rows on lines, numbers apart by spaces or commas, or what freerot matrix, numpy or MATLAB print</source>
         <translation>每行一行矩阵，数字之间用空格或逗号分隔；也可粘贴 freerot matrix、numpy 或 MATLAB 的输出</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="568"/>
+        <location filename="../two_turns.py" line="570"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="571"/>
+        <location filename="../two_turns.py" line="573"/>
         <source>t, with a 3×3 R</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="574"/>
+        <location filename="../two_turns.py" line="576"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="578"/>
+        <location filename="../two_turns.py" line="580"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="618"/>
+        <location filename="../two_turns.py" line="620"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="621"/>
+        <location filename="../two_turns.py" line="623"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
@@ -1827,8 +1827,8 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../scene_view.py" line="87"/>
-        <source>α = %1, undefined on X</source>
-        <translation>α = %1，在 X 轴上无定义</translation>
+        <source>α = %1 (c %2 from X, where α is undefined)</source>
+        <translation>α = %1（c 离 X 轴 %2，α 在 X 轴上无定义）</translation>
     </message>
     <message>
         <location filename="../scene_view.py" line="88"/>
@@ -2259,7 +2259,7 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>两次旋转合为一次</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="275"/>
+        <location filename="../two_turns.py" line="276"/>
         <source>Keep the screw after closing</source>
         <translation>关闭后保留螺旋轴</translation>
     </message>
@@ -2270,79 +2270,79 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="300"/>
+        <location filename="../two_turns.py" line="301"/>
         <source>Second turn: point</source>
         <extracomment>Whether the lesson changed while nothing of the panel was shown.</extracomment>
         <translation>第二次旋转：点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="303"/>
+        <location filename="../two_turns.py" line="304"/>
         <source>direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="306"/>
+        <location filename="../two_turns.py" line="307"/>
         <source>Second turn, point</source>
         <translation>第二次旋转，点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="307"/>
+        <location filename="../two_turns.py" line="308"/>
         <source>Second turn, direction</source>
         <translation>第二次旋转，方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="308"/>
+        <location filename="../two_turns.py" line="309"/>
         <source>angle</source>
         <translation>角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="315"/>
+        <location filename="../two_turns.py" line="316"/>
         <source>Second turn, angle in degrees</source>
         <translation>第二次旋转，角度（度）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="324"/>
+        <location filename="../two_turns.py" line="325"/>
         <source>M₁: the lesson&apos;s turn</source>
         <translation>M₁：课件的旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="325"/>
+        <location filename="../two_turns.py" line="326"/>
         <source>M₂: the second turn</source>
         <translation>M₂：第二次旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="270"/>
+        <location filename="../two_turns.py" line="272"/>
         <source>As one motion</source>
         <translation>合为一个运动</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="346"/>
+        <location filename="../two_turns.py" line="347"/>
         <source>Show the wrong order, M₁·M₂</source>
         <extracomment>The usual panels&apos; room between the columns and at the brackets, kept where it fits.</extracomment>
         <translation>显示错误的顺序 M₁·M₂</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="349"/>
+        <location filename="../two_turns.py" line="350"/>
         <source>M₁·M₂ for “first M₁, then M₂”: its pose is drawn as the mistake ghost, and chosen like any mistake, it is kept with the lesson.</source>
         <translation>把“先 M₁ 后 M₂”写成 M₁·M₂：它的姿态画作错误虚影；与其他错误一样选中后随课程保存。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="358"/>
+        <location filename="../two_turns.py" line="359"/>
         <source>W = M₁·M₂, the wrong order (marked where it differs)</source>
         <translation>W = M₁·M₂，错误的顺序（不同的元素已标出）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="390"/>
+        <location filename="../two_turns.py" line="392"/>
         <source>For these two turns this mistake gives the right matrix: %1</source>
         <translation>对这两次旋转，这个错误恰好给出正确的矩阵：%1</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="401"/>
+        <location filename="../two_turns.py" line="403"/>
         <source>%1 of the 16 entries differ: the ghost marked “mistake” in the scene is where W puts the model, beside M₂·M₁&apos;s in green.</source>
         <translation>16 个元素中有 %1 个不同：场景中标着“错误”的虚影是 W 把模型放到的位置，旁边绿色的是 M₂·M₁ 的。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="464"/>
+        <location filename="../two_turns.py" line="466"/>
         <source>Second turn: %1. The last product is kept.</source>
         <translation>第二次旋转：%1。保留上一次的乘积。</translation>
     </message>

@@ -45,7 +45,7 @@ ANGLES = ("theta", "alpha", "beta")
 #: an angle in degrees.
 GIMBAL_WORDS = {
     "undefined": "α undefined here (c on X: 0° taken)",
-    "near": "α = %1, undefined on X",
+    "near": "α = %1 (c %2 from X, where α is undefined)",
     "jumped": "α jumped %1 (c near X)",
 }
 #: Two directions closer than this, in degrees, are nearby: α jumping between them is the gimbal.
@@ -123,7 +123,8 @@ class AlphaSweep:
         elif direction[1] == 0.0 and direction[2] == 0.0:
             text = self.words["undefined"]
         elif near:
-            text = self.words["near"].replace("%1", _degrees(shown))
+            off = math.asin(min(1.0, x_axis_nearness(direction)))
+            text = self.words["near"].replace("%1", _degrees(shown)).replace("%2", _degrees(off))
         else:
             text = mark.text
         return dataclasses.replace(mark, text=text, label_alone=visible and near)

@@ -87,3 +87,13 @@ def test_a_new_c_far_from_the_last_draws_its_alpha_at_once(scene):
     scene.show(Lesson(direction=(0.0, -1.0, 1.0), step=2), render=False)
     assert not scene.alpha_sweep.sweeping
     assert _arc_sweep_degrees(scene) == pytest.approx(-45.0)
+
+
+def test_within_three_degrees_of_x_alpha_s_label_says_how_near_and_its_arc_is_faint(scene):
+    scene.show(Lesson(direction=(1.0, 0.02, 0.001), step=2), render=False)
+    text = _alpha_label(scene).GetInput()
+    assert text == "α = 87.1° (c 1.1° from X, where α is undefined)"
+    assert scene.actors["arc_alpha"].prop.opacity < 1.0
+    scene.show(Lesson(direction=(1.0, 0.1, 0.0), step=2), render=False)
+    assert _alpha_label(scene).GetInput() == "α = 90.0°", "5.7° from X is not near"
+    assert scene.actors["arc_alpha"].prop.opacity == 1.0
