@@ -83,9 +83,9 @@ class SceneView(QObject):
         self.render_soon = DrawSoon(self, self._render, playing)
         self._sweep_frame_due = False
         scene.alpha_sweep.words = {
-            "undefined": self.tr("α undefined here (c on X: 0° taken)"),
-            "near": self.tr("α = %1 (c %2 from X, where α is undefined)"),
-            "jumped": self.tr("α jumped %1 (c near X)"),
+            "undefined": self.tr("α undefined here\n(c on X: 0° taken)"),
+            "near": self.tr("α = %1\n(c %2 from X, where α is undefined)"),
+            "jumped": self.tr("α jumped %1\n(c near X)"),
         }
         library.loaded.connect(self._on_file_read)
 

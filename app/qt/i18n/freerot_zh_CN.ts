@@ -1821,19 +1821,25 @@ fingers curling the way the object turns.&lt;/li&gt;
     <name>SceneView</name>
     <message>
         <location filename="../scene_view.py" line="86"/>
-        <source>α undefined here (c on X: 0° taken)</source>
+        <source>α undefined here
+(c on X: 0° taken)</source>
         <extracomment>How long after a big model is set up its first frame is drawn: time for the turn in which the panels show the new model (about 20 ms with llvmpipe), which would otherwise run in the same turn as the frame, since Qt fires every due timer at once. How long after a frame of α&apos;s sweep through a jump the next is asked for: about the frame interval of a play, which the frame&apos;s own time on a slow renderer lengthens.</extracomment>
-        <translation>此处 α 无定义（c 在 X 轴上：取 0°）</translation>
+        <translation>此处 α 无定义
+（c 在 X 轴上：取 0°）</translation>
     </message>
     <message>
         <location filename="../scene_view.py" line="87"/>
-        <source>α = %1 (c %2 from X, where α is undefined)</source>
-        <translation>α = %1（c 离 X 轴 %2，α 在 X 轴上无定义）</translation>
+        <source>α = %1
+(c %2 from X, where α is undefined)</source>
+        <translation>α = %1
+（c 离 X 轴 %2，α 在 X 轴上无定义）</translation>
     </message>
     <message>
         <location filename="../scene_view.py" line="88"/>
-        <source>α jumped %1 (c near X)</source>
-        <translation>α 跳变了 %1（c 靠近 X 轴）</translation>
+        <source>α jumped %1
+(c near X)</source>
+        <translation>α 跳变了 %1
+（c 靠近 X 轴）</translation>
     </message>
 </context>
 <context>

@@ -44,9 +44,9 @@ ANGLES = ("theta", "alpha", "beta")
 #: What α's label says near ±X, in English; the window hands in its own language's. %1 is
 #: an angle in degrees.
 GIMBAL_WORDS = {
-    "undefined": "α undefined here (c on X: 0° taken)",
-    "near": "α = %1 (c %2 from X, where α is undefined)",
-    "jumped": "α jumped %1 (c near X)",
+    "undefined": "α undefined here\n(c on X: 0° taken)",
+    "near": "α = %1\n(c %2 from X, where α is undefined)",
+    "jumped": "α jumped %1\n(c near X)",
 }
 #: Two directions closer than this, in degrees, are nearby: α jumping between them is the gimbal.
 NEARBY_DEGREES = 10.0

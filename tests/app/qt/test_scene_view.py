@@ -19,7 +19,7 @@ def test_the_window_draws_alpha_s_sweep_until_the_arc_stands_at_the_new_alpha(wi
     drawn = window.render_soon.count
     window.state.set_axis((0.0, 0.0, 0.0), (1.0, 0.02, -0.02))
     label = window.scene.labels.actor("angle_1")
-    assert label.GetInput() == "α jumped −90.0° (c near X)"
+    assert label.GetInput() == "α jumped −90.0°\n(c near X)"
     # The arc stands at 45° still, and the frames that follow carry it to −45°.
     qtbot.waitUntil(lambda: abs(_arc_degrees(window) + 45.0) < 1e-6, timeout=10_000)
     assert window.render_soon.count >= drawn + 2, "frames on the way, not one snap"

@@ -47,7 +47,7 @@ def test_near_x_alpha_is_shown_finite_said_undefined_and_the_model_still_turns_b
 
 def test_on_x_itself_alpha_s_label_says_it_is_undefined_with_no_arc_drawn(scene):
     scene.show(Lesson(direction=(1.0, 0.0, 0.0), step=2), render=False)
-    assert _alpha_label(scene).GetInput() == "α undefined here (c on X: 0° taken)"
+    assert _alpha_label(scene).GetInput() == "α undefined here\n(c on X: 0° taken)"
     assert _alpha_label(scene).GetVisibility()
     assert not scene.actors["arc_alpha"].GetVisibility()
 
@@ -68,7 +68,7 @@ def test_a_jump_of_alpha_near_x_is_swept_through_and_the_arc_reaches_the_new_alp
     # c turned by 2.3°, α by 90°: the arc starts from where it stood, not at the new α.
     assert scene.alpha_sweep.sweeping
     assert _arc_sweep_degrees(scene) == pytest.approx(45.0)
-    assert _alpha_label(scene).GetInput() == "α jumped −90.0° (c near X)"
+    assert _alpha_label(scene).GetInput() == "α jumped −90.0°\n(c near X)"
     now[0] += SWEEP_SECONDS / 2
     assert scene.alpha_sweep.advance(), "half way, it sweeps on"
     assert _arc_sweep_degrees(scene) == pytest.approx(0.0, abs=1e-9)
@@ -92,7 +92,7 @@ def test_a_new_c_far_from_the_last_draws_its_alpha_at_once(scene):
 def test_within_three_degrees_of_x_alpha_s_label_says_how_near_and_its_arc_is_faint(scene):
     scene.show(Lesson(direction=(1.0, 0.02, 0.001), step=2), render=False)
     text = _alpha_label(scene).GetInput()
-    assert text == "α = 87.1° (c 1.1° from X, where α is undefined)"
+    assert text == "α = 87.1°\n(c 1.1° from X, where α is undefined)"
     assert scene.actors["arc_alpha"].prop.opacity < 1.0
     scene.show(Lesson(direction=(1.0, 0.1, 0.0), step=2), render=False)
     assert _alpha_label(scene).GetInput() == "α = 90.0°", "5.7° from X is not near"
