@@ -286,7 +286,10 @@ def _add_second_turn_options(render: argparse.ArgumentParser) -> None:
         "pose, the turns composed the wrong way round, as the mistake ghost.",
     )
     group.add_argument(
-        "--second-point", type=vector_argument, metavar="X,Y,Z", help="a point on M₂'s axis"
+        "--second-point",
+        type=vector_argument,
+        metavar="X,Y,Z",
+        help="a point on M₂'s axis (default 0,0,0)",
     )
     group.add_argument(
         "--second-direction", type=vector_argument, metavar="X,Y,Z", help="M₂'s axis direction"
@@ -420,7 +423,10 @@ def _add_render_command(
         help="draw the scene off-screen to a PNG",
         description="Draw the scene off-screen, with no window and no display needed.",
         epilog="Example: freerot render --point 0,0,0 --direction 1,1,1 --angle 60 -o a.png; "
-        "with --mistake ry-sign the pose that slip gives is drawn too, as a second ghost.",
+        "with --mistake ry-sign the pose that slip gives is drawn too, as a second ghost; "
+        "with --second-direction 0,0,1 --second-angle 90 --mistake turn-order the two turns "
+        "and their product composed the wrong way round; with --swap 2 where the model ends "
+        "with steps 2 and 3 swapped.",
     )
     render.add_argument("--size", type=size_argument, default=(1280, 800), metavar="WxH")
     render.add_argument("--step", type=int, metavar="K", help="show the scene after step K")

@@ -671,3 +671,16 @@ def test_help_documents_the_second_turn_and_the_swap(capsys):
     for option in ("--second-point X,Y,Z", "--second-direction X,Y,Z", "--second-angle DEGREES"):
         assert option in out
     assert "--swap K" in out and "swap steps K and K + 1" in out
+
+
+def test_turn_order_for_two_turns_about_one_line_says_why_no_ghost_is_drawn(capsys, tmp_path):
+    out = tmp_path / "same.png"
+    status, _, err = run(
+        capsys, "render", "--point", "1,2,0", "--direction", "0,0,1", "--angle", "40",
+        "--second-point", "1,2,5", "--second-direction", "0,0,2", "--second-angle", "70",
+        "--mistake", "turn-order", "--size", "64x48", "-o", str(out),
+    )  # fmt: skip
+    assert status == 0 and out.exists()
+    assert err.count("\n") == 1
+    assert "--mistake turn-order: no ghost drawn" in err
+    assert "the two turns commute: they are about the same line" in err
