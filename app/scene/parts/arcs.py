@@ -96,8 +96,8 @@ class AlphaSweep:
             return 0.0
         return eased(self._from, self._target, (self.clock() - self._started) / SWEEP_SECONDS)
 
-    def follow(self, direction: FloatArray) -> None:
-        """Make c's α the arc's; a jump of it starts a sweep from the α shown now."""
+    def follow(self, direction: FloatArray, shown: bool = True) -> None:
+        """Make c's α the arc's; a jump of it starts a sweep from the α shown now, if ``shown``."""
         alpha = float(fr.composite_angles(direction).alpha)
         previous, before = self._target, self._direction
         if previous is not None and alpha != previous:
@@ -105,8 +105,9 @@ class AlphaSweep:
             # Only between nearby c is a jump the gimbal's: a new c typed or loaded moves
             # α as far, and its arc is drawn at once, as every other item's is.
             nearby = float(before @ direction) > math.cos(math.radians(NEARBY_DEGREES))
-            self.jump = alpha - previous if nearby and abs(alpha - previous) > ALPHA_JUMP else None
-            if self.jump is not None:
+            jumped = shown and nearby and abs(alpha - previous) > ALPHA_JUMP
+            self.jump = alpha - previous if jumped else None
+            if jumped:
                 self._from, self._started = self.shown(), self.clock()
         self._target, self._direction = alpha, np.array(direction, dtype=np.float64)
 
@@ -166,8 +167,12 @@ class ArcsPart(Part):
         actors = self.stage.actors
         labels = self.stage.labels
         marks = angle_marks(lesson, place)
-        if lesson.method == "composite":
+        if lesson.method == "composite" and lesson.step == 2:
             marks["alpha"] = self.sweep.mark(lesson, 0.8 * place.radius)
+        elif lesson.method == "composite":
+            # α hidden: only followed, so that a jump is known when its step comes (60 µs less
+            # a frame of a play).
+            self.sweep.follow(lesson.axis.direction, shown=False)
         for index, (name, mark) in enumerate(marks.items()):
             role, key = f"arc_{name}", f"angle_{index}"
             labelled = mark.visible or mark.label_alone

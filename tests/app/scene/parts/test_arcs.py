@@ -97,3 +97,12 @@ def test_within_three_degrees_of_x_alpha_s_label_says_how_near_and_its_arc_is_fa
     scene.show(Lesson(direction=(1.0, 0.1, 0.0), step=2), render=False)
     assert _alpha_label(scene).GetInput() == "α = 90.0°", "5.7° from X is not near"
     assert scene.actors["arc_alpha"].prop.opacity == 1.0
+
+
+def test_a_jump_while_alpha_s_step_is_not_shown_asks_for_no_frames(scene):
+    scene.show(Lesson(direction=(1.0, 0.02, 0.02), step=0), render=False)
+    scene.show(Lesson(direction=(1.0, 0.02, -0.02), step=0), render=False)
+    assert not scene.alpha_sweep.sweeping and not scene.alpha_sweep.advance()
+    scene.show(Lesson(direction=(1.0, 0.02, -0.02), step=2), render=False)
+    assert _arc_sweep_degrees(scene) == pytest.approx(-45.0)
+    assert _alpha_label(scene).GetInput().startswith("α = −45.0°\n(c ")
