@@ -223,6 +223,33 @@ def mistake_data(lesson: Lesson) -> dict[str, Any] | None:
     }
 
 
+def gallery_data(lesson: Lesson) -> dict[str, Any]:
+    """Every one-turn common mistake, so that the page can show any of them for its axis.
+
+    The page rebuilds each wrong matrix as :func:`mistake_data` says, from the
+    composite's α and β given here; ``entries`` holds each one's words, by name,
+    in the gallery's order.
+    """
+    angles = fr.composite_angles(lesson.axis.direction)
+    return {
+        "alpha": angles.alpha,
+        "beta": angles.beta,
+        "tolerance": mistakes.RELATIVE_TOLERANCE,
+        "names": [m.name for m in mistakes.MISTAKES if not m.second_turn],
+        "entries": {
+            m.name: {
+                "name": m.name,
+                "title": m.title,
+                "formula": m.formula,
+                "explanation": m.explanation,
+                "same_when": m.same_when,
+            }
+            for m in mistakes.MISTAKES
+            if not m.second_turn
+        },
+    }
+
+
 def page_data(
     lesson: Lesson,
     mesh: pv.PolyData,
@@ -277,6 +304,7 @@ def page_data(
         },
         "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
         "mistake": mistake_data(lesson),
+        "gallery": gallery_data(lesson),
         "guides": {
             method: {str(k): list(v) for k, v in guides.items()}
             for method, guides in GUIDES.items()

@@ -474,3 +474,114 @@ def test_a_page_without_a_mistake_or_with_two_turns_shows_none():
     assert web_export.mistake_data(Lesson(mistake="turn-order")) is None
     data = web_export.mistake_data(Lesson(mistake="inverse"))
     assert data is not None and data["name"] == "inverse"
+
+
+# The view in the URL's fragment: a copied link reopens it, and a hostile one changes nothing.
+
+from types import SimpleNamespace  # noqa: E402
+
+LINK_LESSON = Lesson(point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=60.0, mistake="ry-sign")
+# What the page shows of its state: its own numbers and what its controls display.
+SHOWN_STATE = """() => ({
+    angle: window.freerot.state.angle, method: window.freerot.state.method,
+    step: window.freerot.state.step, fraction: window.freerot.state.fraction,
+    mistake: window.freerot.state.mistake,
+    slider: Number(document.getElementById('angle').value),
+    methodShown: document.getElementById('method').value,
+    mistakeShown: document.getElementById('mistake-choice').value,
+    mistakeTitle: document.getElementById('mistake-details').hidden
+        ? null : document.getElementById('mistake-title').textContent,
+    currentStep: [...document.querySelectorAll('#steps button')].findIndex(
+        (b) => b.classList.contains('current')),
+    u: window.freerot.data.point, c: window.freerot.data.direction_given,
+    ghost: window.freerot.mistakeGhostShown(),
+})"""
+
+
+@pytest.fixture(scope="module")
+def link_path(tmp_path_factory):
+    path = tmp_path_factory.mktemp("web") / "link.html"
+    export_html(LINK_LESSON, path)
+    return path
+
+
+def open_link(browser, url):
+    return Page(browser, SimpleNamespace(as_uri=lambda: url))
+
+
+def test_a_link_reopens_the_view_set_with_the_pages_controls(browser, link_path):
+    first = Page(browser, link_path)
+    try:
+        entries = first.js("history.length")
+        first.set_slider(-37.25)
+        first.js("""() => { const m = document.getElementById('method');
+                   m.value = 'frame'; m.dispatchEvent(new Event('change')); }""")
+        first.page.locator("#steps button").nth(3).click()
+        first.page.select_option("#mistake-choice", "inverse")
+        first.wait_until("window.freerot.fragmentWritten()")
+        url = first.js("location.href")
+        # Replaced, not pushed: a slider's ticks are not a trail of back-button stops.
+        assert first.js("history.length") == entries
+        before = first.js(SHOWN_STATE)
+    finally:
+        first.context.close()
+    fragment = url.partition("#")[2]
+    assert "theta=-37.25" in fragment and "mistake=inverse" in fragment
+    assert before["angle"] == -37.25 and before["method"] == "frame" and before["step"] == 3
+    assert before["mistake"] == "inverse"
+    second = open_link(browser, url)
+    try:
+        after = second.js(SHOWN_STATE)
+        assert after == before
+        assert after["u"] == [0.4, -0.2, 0.3] and after["c"] == [1.0, 2.0, 3.0]
+        assert after["mistakeTitle"] == mistakes.mistake("inverse").title
+        assert second.js("document.getElementById('notice').hidden") is True
+    finally:
+        second.context.close()
+
+
+HOSTILE_FRAGMENTS = (
+    "theta=1e400",
+    "u=nan,0,0",
+    "c=0,0,0",
+    "theta=" + "9" * 40_000,
+    "mistake=<script>window.hacked=1</script>",
+    "mistake=%3Cimg%20src%3Dx%20onerror%3D%22window.hacked%3D2%22%3E",
+    "method=constructor",
+    "method=__proto__",
+    "step=99",
+    "u=1,2,3",
+)
+
+
+@pytest.mark.parametrize("fragment", HOSTILE_FRAGMENTS, ids=lambda f: f[:24])
+def test_a_malformed_or_hostile_fragment_loads_the_pages_own_view_with_a_notice(
+    browser, link_path, fragment
+):
+    opened = open_link(browser, link_path.as_uri() + "#" + fragment)
+    try:
+        state = opened.js(SHOWN_STATE)
+        assert state["angle"] == 60.0 and state["slider"] == 60.0
+        assert state["step"] == 0 and state["method"] == "composite"
+        assert state["mistake"] == "ry-sign" and state["ghost"] is True
+        notice = opened.js("document.getElementById('notice')")
+        assert notice is not None
+        assert opened.js("document.getElementById('notice').hidden") is False
+        text = opened.js("document.getElementById('notice').textContent")
+        assert "were not used" in text and len(text) < 600
+        # Shown as text: nothing the fragment holds becomes an element or runs.
+        assert opened.js("window.hacked") is None
+        assert opened.js("document.querySelectorAll('#notice *').length") == 0
+        assert [m for m in opened.messages if m[0] in ("error", "pageerror")] == []
+    finally:
+        opened.context.close()
+
+
+def test_a_fragment_field_the_page_can_use_is_used_beside_one_it_cannot(browser, link_path):
+    opened = open_link(browser, link_path.as_uri() + "#theta=nan&step=4&mistake=origin")
+    try:
+        state = opened.js(SHOWN_STATE)
+        assert state["angle"] == 60.0 and state["step"] == 4 and state["mistake"] == "origin"
+        assert "“theta”" in opened.js("document.getElementById('notice').textContent")
+    finally:
+        opened.context.close()
