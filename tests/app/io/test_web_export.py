@@ -480,7 +480,9 @@ def test_a_page_without_a_mistake_or_with_two_turns_shows_none():
 
 from types import SimpleNamespace  # noqa: E402
 
-LINK_LESSON = Lesson(point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=60.0, mistake="ry-sign")
+LINK_LESSON = Lesson(
+    point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=60.0, mistake="ry-sign"
+)
 # What the page shows of its state: its own numbers and what its controls display.
 SHOWN_STATE = """() => ({
     angle: window.freerot.state.angle, method: window.freerot.state.method,
