@@ -421,7 +421,7 @@ def _add_export_html_command(
 
 #: The formats of ``freerot quiz``, as app.io.quiz writes them; named here so that --help
 #: needs no import of the writers.
-QUIZ_FORMATS = ("moodle", "html")
+QUIZ_FORMATS = ("moodle", "html", "web")
 
 
 def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
@@ -459,7 +459,8 @@ def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
     quiz.add_argument(
         "--format",
         choices=QUIZ_FORMATS,
-        help="moodle (.xml) or html (.html, with OUT-answers.html); default: by OUT's suffix",
+        help="moodle (.xml), html (.html, with OUT-answers.html) or web (one .html page that "
+        "checks the answers in the browser, offline); default: by OUT's suffix",
     )
     quiz.add_argument(
         "-o", "--output", required=True, metavar="OUT", help="the file to write (.xml or .html)"
@@ -732,6 +733,8 @@ def _run_quiz(args: argparse.Namespace) -> str:
     from app.io import quiz
 
     format_name = _quiz_format(args)
+    if format_name == "web":
+        return _run_quiz_web(args)
     # The names as a terminal can show them: a control character in a name stays escaped.
     bar = ProgressBar(sys.stderr, printable(args.output, PATH_LIMIT), unit="figures")
     try:
@@ -747,6 +750,20 @@ def _run_quiz(args: argparse.Namespace) -> str:
     return (
         f"{names}: {exercises}, {written.questions} answers, "
         f"{formatting.number(written.size / 1e6, 2)} MB"
+    )
+
+
+def _run_quiz_web(args: argparse.Namespace) -> str:
+    from app.io import web_export
+
+    try:
+        page = web_export.export_practice(args.kind, args.count, args.seed, args.output)
+    except web_export.WebExportError as error:
+        raise UsageError(f"-o: {error}") from None
+    exercises = "1 exercise" if args.count == 1 else f"{args.count} exercises"
+    return (
+        f"{printable(str(page.path), PATH_LIMIT)}: {exercises}, checked in the browser, "
+        f"{formatting.number(page.size / 1e6, 2)} MB"
     )
 
 

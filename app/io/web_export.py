@@ -20,6 +20,7 @@ import base64
 import html
 import json
 import os
+import unicodedata
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -29,12 +30,14 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-from app.core import mistakes, palette
+from app.core import mistakes, palette, practice
 from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
 from app.core.placement import GUIDES, placement
+from app.core.safe_read import QUOTE_LIMIT
 from app.io import models
+from app.io.quiz import figure_lesson
 
 #: Above this many triangles the page holds a decimated copy of the model, of about this many.
 WEB_TRIANGLE_LIMIT = 50_000
@@ -268,43 +271,15 @@ def page_data(
     colours : Palette
         The scene's colours.
     """
-    axis = lesson.axis
     surface = _triangles(mesh)
-    place = placement(np.asarray(surface.points, dtype=np.float64), lesson)
     return {
         "title": lesson.title,
         "paper": PAPER,
         "conventions": CONVENTIONS,
         "freerot_version": fr.__version__,
-        "point": [float(v) for v in axis.point],
-        "direction": [float(v) for v in axis.direction],
-        "direction_given": [float(v) for v in lesson.direction],
-        "angle": lesson.angle,
-        "method": lesson.method,
-        "step": lesson.step,
-        "fraction": lesson.fraction,
-        "view": {
-            "ghost": lesson.view.ghost,
-            "orbit": lesson.view.orbit,
-            "frame": lesson.view.frame,
-            "world_axes": lesson.view.world_axes,
-        },
-        "camera": None if lesson.camera is None else [list(v) for v in lesson.camera],
+        **axis_data(lesson, surface),
         "model_name": Path(lesson.model).name if Path(lesson.model).suffix else lesson.model,
         "model": model_data(surface, limit),
-        "placement": {
-            "centre": [float(v) for v in place.centre],
-            "radius": place.radius,
-            "arrow_start": [float(v) for v in place.arrow_start],
-            "arrow_end": [float(v) for v in place.arrow_end],
-            "orbit_point": [float(v) for v in place.orbit_point],
-            "orbit_foot": [float(v) for v in place.orbit_foot],
-            "orbit_radius": place.orbit_radius,
-            "frame": _matrix(place.frame),
-        },
-        "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
-        "mistake": mistake_data(lesson),
-        "gallery": gallery_data(lesson),
         "guides": {
             method: {str(k): list(v) for k, v in guides.items()}
             for method, guides in GUIDES.items()
@@ -312,6 +287,7 @@ def page_data(
         "formula": [
             [_short(formula_3_entry(row, column)) for column in range(3)] for row in range(3)
         ],
+        "parsing": parsing_data(),
         "palette": {
             "model": colours.model,
             "detail": colours.model_detail,
@@ -326,6 +302,131 @@ def page_data(
             "background": "#ffffff",
         },
     }
+
+
+def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
+    """What the page shows that depends on the lesson's axis and angle: one exercise's worth.
+
+    Parameters
+    ----------
+    lesson : Lesson
+    surface : pyvista.PolyData
+        The model's triangles, as :func:`model_data` reads them.
+    """
+    axis = lesson.axis
+    place = placement(np.asarray(surface.points, dtype=np.float64), lesson)
+    return {
+        "point": [float(v) for v in axis.point],
+        "direction": [float(v) for v in axis.direction],
+        "direction_given": [float(v) for v in lesson.direction],
+        "angle": lesson.angle,
+        "method": lesson.method,
+        "step": lesson.step,
+        "fraction": lesson.fraction,
+        "view": {
+            "ghost": lesson.view.ghost,
+            "orbit": lesson.view.orbit,
+            "frame": lesson.view.frame,
+            "world_axes": lesson.view.world_axes,
+        },
+        "camera": None if lesson.camera is None else [list(v) for v in lesson.camera],
+        "placement": {
+            "centre": [float(v) for v in place.centre],
+            "radius": place.radius,
+            "arrow_start": [float(v) for v in place.arrow_start],
+            "arrow_end": [float(v) for v in place.arrow_end],
+            "orbit_point": [float(v) for v in place.orbit_point],
+            "orbit_foot": [float(v) for v in place.orbit_foot],
+            "orbit_radius": place.orbit_radius,
+            "frame": _matrix(place.frame),
+        },
+        "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
+        "mistake": mistake_data(lesson),
+        "gallery": gallery_data(lesson),
+    }
+
+
+def parsing_data() -> dict[str, Any]:
+    """The tables :func:`app.core.practice.normalised` reads typed answers with, for the page's port.
+
+    Taken from the app itself, so that the page cannot read a symbol, a power or
+    a vulgar fraction otherwise than the app does.
+    """
+    fractions = (chr(code) for code in [*range(0xBC, 0xBF), *range(0x2150, 0x215F)])
+    return {
+        "symbols": [list(pair) for pair in practice._SYMBOLS.items()],
+        "powers": [list(pair) for pair in practice._POWERS.items()],
+        "vulgar": {
+            character: repr(unicodedata.numeric(character))
+            for character in fractions
+            if practice._VULGAR.fullmatch(character)
+        },
+        "degree": practice._DEGREE,
+        "answer_limit": practice.ANSWER_LIMIT,
+        "quote_limit": QUOTE_LIMIT,
+    }
+
+
+#: How each kind's typed answers are read and judged, as ``check_matrix`` and ``check_angles``
+#: read and judge them: the examples a message gives, whether a final ° is the unit, whether
+#: two answers a whole turn apart are the same, and whether ``cos(30)`` gets "did you mean 30°?".
+CHECKS: dict[str, dict[str, Any]] = {
+    "matrix": {
+        "examples": "0.5, 1/2 or sqrt(3)/2",
+        "degrees": False,
+        "modulo": None,
+        "degrees_hint": True,
+    },
+    "angles": {
+        "examples": "45, −30 or 35.26 (degrees)",
+        "degrees": True,
+        "modulo": 360.0,
+        "degrees_hint": False,
+    },
+}
+
+
+def blank_data(blank: practice.Blank) -> dict[str, Any]:
+    """One blank of an exercise as the page checks it: its value, tolerance, source and slips."""
+    return {
+        "name": blank.name,
+        "value": blank.value,
+        "tolerance": blank.tolerance,
+        "decimals": blank.decimals,
+        "unit": blank.unit,
+        "source": blank.source,
+        "slips": [[float(value), words] for value, words in blank.slips],
+    }
+
+
+def exercise_data(exercise: practice.Exercise, surface: pv.PolyData) -> dict[str, Any]:
+    """One exercise of a practice page: its words, its blanks, and the axis its scene shows."""
+    return {
+        "statement": exercise.statement(),
+        "kind": exercise.kind,
+        "direction": list(exercise.direction),
+        "angle": exercise.angle,
+        "check": CHECKS[exercise.kind],
+        "blanks": [[blank_data(blank) for blank in row] for row in exercise.blanks()],
+        "axis": axis_data(figure_lesson(exercise), surface),
+    }
+
+
+def practice_page_data(
+    exercises: tuple[practice.Exercise, ...], seed: int, mesh: pv.PolyData
+) -> dict[str, Any]:
+    """The page in its practice state: the first exercise's view, and every exercise's data."""
+    surface = _triangles(mesh)
+    first = figure_lesson(exercises[0]).replace(
+        title=f"Rotation about an axis: exercises (set {seed})"
+    )
+    data = page_data(first, surface)
+    data["practice"] = {
+        "seed": seed,
+        "help": practice.INPUT_HELP,
+        "exercises": [exercise_data(exercise, surface) for exercise in exercises],
+    }
+    return data
 
 
 def _short(entry: str) -> str:
@@ -431,21 +532,83 @@ def export_html(
     WebExportError
         For a target that is not ``.html`` or cannot be written.
     """
+    target = _checked_target(path)
+    data = _data(lesson, mesh, limit, colours)
+    encoded = _write_page(target, data)
+    return WebPage(
+        path=target,
+        size=len(encoded),
+        triangles=data["model"]["triangles"],
+        model_triangles=data["model"]["model_triangles"],
+    )
+
+
+def _checked_target(path: str | os.PathLike[str]) -> Path:
+    """``path`` if a page can be written there; a FIFO or a device is refused before any work."""
     target = Path(path)
     if target.suffix.lower() not in HTML_SUFFIXES:
         raise WebExportError(f"{target.name}: expected a .html file, got {target.suffix or 'none'}")
     if target.is_dir():
         raise WebExportError(f"{target.name}: expected a file, got a folder")
+    if not target.parent.is_dir():
+        raise WebExportError(f"{target.name}: the folder {target.parent} does not exist")
     try:
-        resolve_target(target)  # a FIFO or a device is refused before the page is made
+        resolve_target(target)
     except OSError as error:
         raise WebExportError(f"{target.name}: cannot be written ({error.strerror})") from None
-    data = _data(lesson, mesh, limit, colours)
+    return target
+
+
+def _write_page(target: Path, data: dict[str, Any]) -> bytes:
     encoded = _render(data).encode("utf-8")
     try:
         write_atomically(target, lambda temporary: _write_bytes(temporary, encoded))
     except OSError as error:
         raise WebExportError(f"{target.name}: cannot be written ({error.strerror})") from None
+    return encoded
+
+
+def export_practice(
+    kind: str,
+    count: int,
+    seed: int,
+    path: str | os.PathLike[str],
+    *,
+    mesh: pv.PolyData | None = None,
+) -> WebPage:
+    """Write ``count`` exercises of ``kind`` from ``seed`` as one page that checks the answers.
+
+    The page is the lesson's page in its practice state: one exercise at a time,
+    with Previous and Next, each answer read and judged in the browser as
+    :mod:`app.core.practice` reads and judges it, from the blanks written into
+    the page (values, tolerances, slips and their words). The same seed gives
+    the same bytes.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`app.core.practice.KINDS`.
+    count : int
+    seed : int
+    path : path-like
+        An ``.html`` file, written atomically.
+    mesh : pyvista.PolyData, optional
+        The model's mesh; the built-in model's if not given.
+
+    Raises
+    ------
+    WebExportError
+        For a bad kind, count or seed, or a target that cannot be written.
+    """
+    target = _checked_target(path)
+    try:
+        exercises = practice.exercise_set(kind, count, seed)
+    except ValueError as error:
+        raise WebExportError(str(error)) from None
+    if mesh is None:
+        mesh = models.model_mesh(figure_lesson(exercises[0]).model)
+    data = practice_page_data(exercises, seed, mesh)
+    encoded = _write_page(target, data)
     return WebPage(
         path=target,
         size=len(encoded),

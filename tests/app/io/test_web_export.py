@@ -587,3 +587,229 @@ def test_a_fragment_field_the_page_can_use_is_used_beside_one_it_cannot(browser,
         assert "“theta”" in opened.js("document.getElementById('notice').textContent")
     finally:
         opened.context.close()
+
+
+# The practice page: freerot quiz --format web, checked in the browser as the app checks.
+
+import os  # noqa: E402
+import sys  # noqa: E402
+
+from app.core import practice  # noqa: E402
+
+PRACTICE_SEED = 7
+
+
+@pytest.fixture(scope="module")
+def quiz_paths(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("quiz")
+    paths = {kind: folder / f"{kind}.html" for kind in ("matrix", "angles")}
+    for kind, path in paths.items():
+        assert main(["quiz", "--format", "web", "--kind", kind, "--count", "4",
+                     "--seed", str(PRACTICE_SEED), "-o", str(path)]) == 0  # fmt: skip
+    return paths
+
+
+@pytest.fixture(scope="module")
+def quiz_page(browser, quiz_paths):
+    opened = Page(browser, quiz_paths["matrix"])
+    yield opened
+    opened.context.close()
+
+
+def exercises_of(kind):
+    return practice.exercise_set(kind, 4, PRACTICE_SEED)
+
+
+def type_and_check(page, texts):
+    for index, text in enumerate(texts):
+        page.page.fill(f"#blank-{index}", text)
+    page.page.click("#practice-check")
+    return page.js(
+        """() => ({
+        marks: [...document.querySelectorAll('#practice-blanks .mark')].map((m) => m.textContent),
+        messages: [...document.querySelectorAll('#practice-messages li')].map((l) => l.textContent),
+        verdicts: window.freerot.practice.verdicts[window.freerot.practice.index],
+        })"""
+    )
+
+
+def test_a_right_answer_and_a_known_slip_get_the_apps_verdicts_and_words(quiz_page):
+    exercise = exercises_of("matrix")[0]
+    rotation = exercise.rotation
+    slips = practice.matrix_slips(exercise)
+    texts = [["", "", ""], ["", "", ""], ["", "", ""]]
+    texts[0][0] = f"{rotation[0, 0]:.4f}"
+    # r12 with the sine term's sign flipped: r21's value, the classic slip.
+    texts[0][1] = f"{slips[0][1][0][0]:.6f}"
+    # r13 from c not made unit.
+    texts[0][2] = f"{slips[0][2][-1][0]:.6f}"
+    texts[1][0] = "1/2 + x"
+    shown = type_and_check(quiz_page, [text for row in texts for text in row])
+    expected = practice.check_matrix(exercise, texts)
+    assert [v["correct"] for v in shown["verdicts"]] == [v.correct for v in expected]
+    assert [v["message"] for v in shown["verdicts"]] == [v.message for v in expected]
+    assert shown["marks"][:3] == ["✓", "✗", "✗"]
+    assert shown["messages"] == [v.message for v in expected if not v.correct]
+    assert "The sign of the sin θ term is flipped" in shown["messages"][0]
+    assert "c was not made unit length" in shown["messages"][1]
+
+
+def test_the_angles_are_judged_a_whole_turn_apart_and_with_the_apps_slips(browser, quiz_paths):
+    opened = Page(browser, quiz_paths["angles"])
+    try:
+        # The first exercise whose β is not 0, so that its sign can be flipped.
+        number, exercise = next(
+            (n, e) for n, e in enumerate(exercises_of("angles")) if abs(e.alignment_angles[1]) > 1
+        )
+        for _ in range(number):
+            opened.page.click("#practice-next")
+        alpha, beta = exercise.alignment_angles
+        texts = [f"{alpha + 360:.3f}°", f"{-beta:.3f}"]
+        shown = type_and_check(opened, texts)
+        expected = practice.check_angles(exercise, *texts)
+        assert [v["correct"] for v in shown["verdicts"]] == [v.correct for v in expected]
+        assert [v["message"] for v in shown["verdicts"]] == [v.message for v in expected]
+        assert expected[0].correct and "The sign is flipped" in shown["messages"][0]
+    finally:
+        opened.context.close()
+
+
+def test_previous_and_next_go_through_the_set_and_the_link_keeps_the_exercise(browser, quiz_paths):
+    opened = Page(browser, quiz_paths["matrix"])
+    try:
+        statements = [exercise.statement() for exercise in exercises_of("matrix")]
+        assert opened.js("document.getElementById('practice-statement').textContent") == (
+            statements[0]
+        )
+        opened.page.click("#practice-next")
+        opened.page.click("#practice-next")
+        assert opened.js("document.getElementById('practice-statement').textContent") == (
+            statements[2]
+        )
+        # The scene shows the exercise's axis and turn.
+        assert opened.js("window.freerot.data.direction_given") == [
+            float(v) for v in exercises_of("matrix")[2].direction
+        ]
+        opened.wait_until("window.freerot.fragmentWritten()")
+        url = opened.js("location.href")
+    finally:
+        opened.context.close()
+    assert url.endswith(f"#seed={PRACTICE_SEED}&exercise=3&theta={exercises_of('matrix')[2].angle:g}")
+    reopened = open_link(browser, url)
+    try:
+        assert reopened.js("document.getElementById('practice-statement').textContent") == (
+            statements[2]
+        )
+        assert reopened.js("document.getElementById('practice-heading').textContent") == (
+            "Exercise 3 of 4"
+        )
+        assert reopened.js("document.getElementById('notice').hidden") is True
+    finally:
+        reopened.context.close()
+
+
+@pytest.mark.parametrize("fragment", ["seed=8&exercise=2", "exercise=9", "exercise=<b>1</b>"])
+def test_another_sets_seed_or_a_missing_exercise_opens_the_first_with_a_notice(
+    browser, quiz_paths, fragment
+):
+    opened = open_link(browser, quiz_paths["matrix"].as_uri() + "#" + fragment)
+    try:
+        heading = opened.js("document.getElementById('practice-heading').textContent")
+        expected = "Exercise 2 of 4" if "exercise=2" in fragment else "Exercise 1 of 4"
+        assert heading == expected
+        assert opened.js("document.getElementById('notice').hidden") is False
+        assert opened.js("document.querySelectorAll('#notice *').length") == 0
+    finally:
+        opened.context.close()
+
+
+def test_the_same_seed_gives_the_same_bytes(tmp_path, quiz_paths):
+    again = tmp_path / "again.html"
+    assert main(["quiz", "--format", "web", "--count", "4",
+                 "--seed", str(PRACTICE_SEED), "-o", str(again)]) == 0  # fmt: skip
+    assert again.read_bytes() == quiz_paths["matrix"].read_bytes()
+    other = tmp_path / "other.html"
+    web_export.export_practice("matrix", 4, PRACTICE_SEED + 1, other)
+    assert other.read_bytes() != again.read_bytes()
+
+
+def test_the_quiz_command_reports_bad_input_in_one_line_with_status_2(tmp_path, capsys):
+    fifo = tmp_path / "pipe.html"
+    os.mkfifo(fifo)
+    cases = {
+        "--count 0": (["--count", "0", "-o", str(tmp_path / "a.html")], "--count"),
+        "a FIFO": (["-o", str(fifo)], "pipe.html"),
+        "no folder": (["-o", str(tmp_path / "none" / "a.html")], "does not exist"),
+        "a folder": (["-o", str(tmp_path)], "expected a .html file"),
+        "not html": (["-o", str(tmp_path / "a.xml")], "expected a .html file, got .xml"),
+    }
+    for name, (arguments, words) in cases.items():
+        status = main(["quiz", "--format", "web", *arguments])
+        err = capsys.readouterr().err
+        assert status == 2, name
+        assert err.count("\n") == 1 and words in err, (name, err)
+    assert not (tmp_path / "a.html").exists()
+
+
+# The page's reader of typed answers against the app's, on the same table of inputs.
+
+PYTHON_SPACES = "".join(c for c in map(chr, range(sys.maxunicode + 1)) if c.isspace())
+PARSE_INPUTS = [
+    "1/2", "√3/2", "-0.5", "0,5", "1e400", "nan", "", "9" * 40_000, "x" * 40_000, "x" * 100,
+    "½", "−1/2", "sqrt(3)/2", "1/√2", "2√3", "√ 3", "√30°", "cos(pi/3)", "cos(60°)",
+    "cos(60 deg)", "cos(60degree)", "(1/2)°", "2/3 - 1/9", "１/２", "sqrt（3）", "3²", "2³",
+    "⅓", "⅞", "¾", "π/4", "ℼ", "0x10", "0o7", "0b11", "1_000", "1__0", "01", "00", "01.5",
+    "1e", "1.e5", ".5", "5.", "1_0.5", "1.5.5", "2pi", "1if 1 else 2", "1j", "1/0", "0/0",
+    "1/(1/0)", "1/1e400", "1e400*0", "1e300*1e300", "1e300**2", "(-8)**(1/3)", "(-8)**3",
+    "2**9", "2**8", "2**-1", "-2**2", "2**3**2", "2**2**3", "0**-1", "1**nan", "sqrt(-1)",
+    "sqrt(-0.0)", "sin(1e400)", "(sqrt)(3)", "sqrt(3,)", "sqrt(3)(2)", "sqrt()", "sqrt(1,2)",
+    "sqrt(x=1)", "1 # a note", "(1\n+2)", "1\n+2", "1\r+2", "1 \\\n+ 2", "1\x0b+2", "1\x0c+2",
+    "1\x00", "True", "None", "__import__('os')", "pi", "__degree__", "'x'", '"', "1,5,3",
+    "1,5", "(1,2)", "[1]", "1//2", "1%2", "~1", "--1", "+-+1", "2*-3", "1<2", "é" * 50,
+    "\t1\t", "1\x1c", "\x851", "\u3000１\u3000", "cos(1)*sin(2)", "sin(cos(2)) + cos(1)",
+    "cos(0x1e)", "cos(1e1)", "cos(1e16)", "cos(1.5e-7)", "cos(-30)", "cos(+30)", "tan(45)",
+    "2*cos(60)", "cos(30)+cos(30)", "sin(30deg)", "45°", "35.26 deg", "-30 °", "30deg°",
+    "1e-5", "123456789012345678901234567890", "0." + "0" * 98, "<script>alert(1)</script>",
+    "\U0001f600", "a\u200bb", "1\u2028", "'\"",
+] + [space + "1" + space for space in PYTHON_SPACES]
+
+
+def python_reading(text, degrees):
+    examples = "45, −30 or 35.26 (degrees)" if degrees else "0.5, 1/2 or sqrt(3)/2"
+    try:
+        value = practice.parse_number(text, "r11", examples, degrees=degrees)
+    except ValueError as error:
+        return [None, str(error)]
+    return [value, ""]
+
+
+PAGE_READING = """([texts, degrees]) => texts.map((text) => {
+    const examples = degrees ? "45, −30 or 35.26 (degrees)" : "0.5, 1/2 or sqrt(3)/2";
+    let reading;
+    try { reading = [window.freerot.parseNumber(text, "r11", examples, degrees), ""]; }
+    catch (error) { reading = [null, error.message]; }
+    return [reading, window.freerot.normalised(text.slice(0, 200), degrees),
+            degrees ? null : window.freerot.degreesMeant(text)];
+})"""
+
+
+@pytest.mark.parametrize("degrees", [False, True])
+def test_the_page_reads_typed_answers_as_the_app_does(quiz_page, degrees):
+    got = quiz_page.js(PAGE_READING, [PARSE_INPUTS, degrees])
+    for text, (reading, cleaned, meant) in zip(PARSE_INPUTS, got, strict=True):
+        expected = python_reading(text, degrees)
+        label = repr(text[:40])
+        assert reading[1] == expected[1], label
+        if expected[0] is None:
+            assert reading[0] is None, label
+        else:
+            # The same arithmetic in the same order; sin and cos may differ in the last bit.
+            assert reading[0] == pytest.approx(expected[0], rel=4e-16, abs=4e-16), label
+        assert cleaned == practice.normalised(text[:200], degrees), label
+        if not degrees:
+            python_meant = practice.degrees_meant(text)
+            if python_meant is None:
+                assert meant is None, label
+            else:
+                assert meant[1] == python_meant[1], label
+                assert meant[0] == pytest.approx(python_meant[0], rel=4e-16, abs=4e-16), label
