@@ -412,7 +412,7 @@ def test_quiz_takes_its_format_from_the_suffix_and_writes_the_key_beside_the_she
         ),
         (
             ["--format", "pdf"],
-            "argument --format: invalid choice: pdf (choose from moodle, html)",
+            "argument --format: invalid choice: pdf (choose from moodle, html, web)",
         ),
         (["--count", "0"], "argument --count: expected a whole number 1 to 200, got '0'"),
         (["--count", "201"], "argument --count: expected a whole number 1 to 200, got '201'"),
