@@ -347,7 +347,7 @@ def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
 
 
 def parsing_data() -> dict[str, Any]:
-    """The tables :func:`app.core.practice.normalised` reads typed answers with, for the page's port.
+    """The tables :func:`app.core.practice.normalised` reads answers with, for the page's port.
 
     Taken from the app itself, so that the page cannot read a symbol, a power or
     a vulgar fraction otherwise than the app does.

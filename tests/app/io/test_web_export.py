@@ -678,13 +678,15 @@ def test_previous_and_next_go_through_the_set_and_the_link_keeps_the_exercise(br
     opened = Page(browser, quiz_paths["matrix"])
     try:
         statements = [exercise.statement() for exercise in exercises_of("matrix")]
-        assert opened.js("document.getElementById('practice-statement').textContent") == (
-            statements[0]
+        assert (
+            opened.js("document.getElementById('practice-statement').textContent")
+            == (statements[0])
         )
         opened.page.click("#practice-next")
         opened.page.click("#practice-next")
-        assert opened.js("document.getElementById('practice-statement').textContent") == (
-            statements[2]
+        assert (
+            opened.js("document.getElementById('practice-statement').textContent")
+            == (statements[2])
         )
         # The scene shows the exercise's axis and turn.
         assert opened.js("window.freerot.data.direction_given") == [
@@ -694,11 +696,13 @@ def test_previous_and_next_go_through_the_set_and_the_link_keeps_the_exercise(br
         url = opened.js("location.href")
     finally:
         opened.context.close()
-    assert url.endswith(f"#seed={PRACTICE_SEED}&exercise=3&theta={exercises_of('matrix')[2].angle:g}")
+    theta = exercises_of("matrix")[2].angle
+    assert url.endswith(f"#seed={PRACTICE_SEED}&exercise=3&theta={theta:g}")
     reopened = open_link(browser, url)
     try:
-        assert reopened.js("document.getElementById('practice-statement').textContent") == (
-            statements[2]
+        assert (
+            reopened.js("document.getElementById('practice-statement').textContent")
+            == (statements[2])
         )
         assert reopened.js("document.getElementById('practice-heading').textContent") == (
             "Exercise 3 of 4"
@@ -755,22 +759,136 @@ def test_the_quiz_command_reports_bad_input_in_one_line_with_status_2(tmp_path, 
 
 PYTHON_SPACES = "".join(c for c in map(chr, range(sys.maxunicode + 1)) if c.isspace())
 PARSE_INPUTS = [
-    "1/2", "√3/2", "-0.5", "0,5", "1e400", "nan", "", "9" * 40_000, "x" * 40_000, "x" * 100,
-    "½", "−1/2", "sqrt(3)/2", "1/√2", "2√3", "√ 3", "√30°", "cos(pi/3)", "cos(60°)",
-    "cos(60 deg)", "cos(60degree)", "(1/2)°", "2/3 - 1/9", "１/２", "sqrt（3）", "3²", "2³",
-    "⅓", "⅞", "¾", "π/4", "ℼ", "0x10", "0o7", "0b11", "1_000", "1__0", "01", "00", "01.5",
-    "1e", "1.e5", ".5", "5.", "1_0.5", "1.5.5", "2pi", "1if 1 else 2", "1j", "1/0", "0/0",
-    "1/(1/0)", "1/1e400", "1e400*0", "1e300*1e300", "1e300**2", "(-8)**(1/3)", "(-8)**3",
-    "2**9", "2**8", "2**-1", "-2**2", "2**3**2", "2**2**3", "0**-1", "1**nan", "sqrt(-1)",
-    "sqrt(-0.0)", "sin(1e400)", "(sqrt)(3)", "sqrt(3,)", "sqrt(3)(2)", "sqrt()", "sqrt(1,2)",
-    "sqrt(x=1)", "1 # a note", "(1\n+2)", "1\n+2", "1\r+2", "1 \\\n+ 2", "1\x0b+2", "1\x0c+2",
-    "1\x00", "True", "None", "__import__('os')", "pi", "__degree__", "'x'", '"', "1,5,3",
-    "1,5", "(1,2)", "[1]", "1//2", "1%2", "~1", "--1", "+-+1", "2*-3", "1<2", "é" * 50,
-    "\t1\t", "1\x1c", "\x851", "\u3000１\u3000", "cos(1)*sin(2)", "sin(cos(2)) + cos(1)",
-    "cos(0x1e)", "cos(1e1)", "cos(1e16)", "cos(1.5e-7)", "cos(-30)", "cos(+30)", "tan(45)",
-    "2*cos(60)", "cos(30)+cos(30)", "sin(30deg)", "45°", "35.26 deg", "-30 °", "30deg°",
-    "1e-5", "123456789012345678901234567890", "0." + "0" * 98, "<script>alert(1)</script>",
-    "\U0001f600", "a\u200bb", "1\u2028", "'\"",
+    "1/2",
+    "√3/2",
+    "-0.5",
+    "0,5",
+    "1e400",
+    "nan",
+    "",
+    "9" * 40_000,
+    "x" * 40_000,
+    "x" * 100,
+    "½",
+    "−1/2",
+    "sqrt(3)/2",
+    "1/√2",
+    "2√3",
+    "√ 3",
+    "√30°",
+    "cos(pi/3)",
+    "cos(60°)",
+    "cos(60 deg)",
+    "cos(60degree)",
+    "(1/2)°",
+    "2/3 - 1/9",
+    "１/２",
+    "sqrt（3）",
+    "3²",
+    "2³",
+    "⅓",
+    "⅞",
+    "¾",
+    "π/4",
+    "ℼ",
+    "0x10",
+    "0o7",
+    "0b11",
+    "1_000",
+    "1__0",
+    "01",
+    "00",
+    "01.5",
+    "1e",
+    "1.e5",
+    ".5",
+    "5.",
+    "1_0.5",
+    "1.5.5",
+    "2pi",
+    "1if 1 else 2",
+    "1j",
+    "1/0",
+    "0/0",
+    "1/(1/0)",
+    "1/1e400",
+    "1e400*0",
+    "1e300*1e300",
+    "1e300**2",
+    "(-8)**(1/3)",
+    "(-8)**3",
+    "2**9",
+    "2**8",
+    "2**-1",
+    "-2**2",
+    "2**3**2",
+    "2**2**3",
+    "0**-1",
+    "1**nan",
+    "sqrt(-1)",
+    "sqrt(-0.0)",
+    "sin(1e400)",
+    "(sqrt)(3)",
+    "sqrt(3,)",
+    "sqrt(3)(2)",
+    "sqrt()",
+    "sqrt(1,2)",
+    "sqrt(x=1)",
+    "1 # a note",
+    "(1\n+2)",
+    "1\n+2",
+    "1\r+2",
+    "1 \\\n+ 2",
+    "1\x0b+2",
+    "1\x0c+2",
+    "1\x00",
+    "True",
+    "None",
+    "__import__('os')",
+    "pi",
+    "__degree__",
+    "'x'",
+    '"',
+    "1,5,3",
+    "1,5",
+    "(1,2)",
+    "[1]",
+    "1//2",
+    "1%2",
+    "~1",
+    "--1",
+    "+-+1",
+    "2*-3",
+    "1<2",
+    "é" * 50,
+    "\t1\t",
+    "1\x1c",
+    "\x851",
+    "\u3000１\u3000",
+    "cos(1)*sin(2)",
+    "sin(cos(2)) + cos(1)",
+    "cos(0x1e)",
+    "cos(1e1)",
+    "cos(1e16)",
+    "cos(1.5e-7)",
+    "cos(-30)",
+    "cos(+30)",
+    "tan(45)",
+    "2*cos(60)",
+    "cos(30)+cos(30)",
+    "sin(30deg)",
+    "45°",
+    "35.26 deg",
+    "-30 °",
+    "30deg°",
+    "1e-5",
+    "123456789012345678901234567890",
+    "0." + "0" * 98,
+    "<script>alert(1)</script>",
+    "\U0001f600",
+    "a\u200bb",
+    "1\u2028",
+    "'\"",
 ] + [space + "1" + space for space in PYTHON_SPACES]
 
 
