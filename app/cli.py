@@ -408,6 +408,13 @@ def _add_export_html_command(
     web.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     web.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation first shown")
     web.add_argument("--step", type=int, metavar="K", help="open the page after step K")
+    web.add_argument(
+        "--swap",
+        type=int,
+        metavar="K",
+        help="swap steps K and K+1, as the Steps panel can: the page shows where the model "
+        "ends up instead, and whether that is still the rotation (0: the paper's order)",
+    )
     _add_mistake_option(web)
     web.add_argument(
         "--max-triangles",
@@ -691,7 +698,7 @@ def _run_animate(args: argparse.Namespace) -> None:
 def _run_export_html(args: argparse.Namespace) -> str:
     from app.io import models, web_export
 
-    lesson = lesson_from_arguments(args)
+    lesson = _with_swap(lesson_from_arguments(args), args.swap)
     try:
         mesh = models.model_mesh(lesson.model)
     except models.ModelLoadError as error:
@@ -709,6 +716,19 @@ def _run_export_html(args: argparse.Namespace) -> str:
     if page.decimated:
         shown += f", decimated from {page.model_triangles:,}"
     return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
+
+
+def _with_swap(lesson: Lesson, swap: int | None) -> Lesson:
+    """``lesson`` with steps ``swap`` and ``swap`` + 1 swapped; as saved when ``swap`` is None."""
+    if swap is None:
+        return lesson
+    last = fr.STEP_COUNTS[lesson.method] - 1
+    if not 0 <= swap <= last:
+        raise UsageError(
+            f"--swap: expected 0 (none) or a step from 1 to {last} of the {lesson.method} "
+            f"method, got {swap}"
+        )
+    return lesson.replace(swapped=swap)
 
 
 #: The longest file name a summary line shows whole.

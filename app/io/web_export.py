@@ -19,6 +19,7 @@ from __future__ import annotations
 import base64
 import html
 import json
+import math
 import os
 import unicodedata
 from dataclasses import dataclass
@@ -30,12 +31,13 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-from app.core import mistakes, palette, practice
+from app.core import formatting, mistakes, palette, practice
 from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
 from app.core.placement import GUIDES, placement
 from app.core.safe_read import QUOTE_LIMIT
+from app.core.step_order import SwappedOrder, swapped_order
 from app.io import models
 from app.io.quiz import figure_lesson
 
@@ -253,6 +255,107 @@ def gallery_data(lesson: Lesson) -> dict[str, Any]:
     }
 
 
+#: The Steps panel's words for two swapped steps, as ``app/qt/controls/step_swap.py`` has
+#: them in English; a test holds the two to the same words.
+SWAP_CASES = {
+    "identity": "one of them is the identity for this axis, and commutes with any step",
+    "translations": "both are translations, which commute",
+    "along the axis": (
+        "the translation runs along the turn's own axis (u lies on it), so the turn leaves it be"
+    ),
+    "same axis": "both turn about the same line through O",
+    "half turns": "both are half turns about perpendicular lines through O, which commute",
+}
+SWAP_NOTE = (
+    "Swapped steps give the same rotation only in special cases: a step that is "
+    "the identity for this axis, two translations, a translation along a turn's "
+    "own axis, turns about one line, or half turns about perpendicular lines."
+)
+
+
+def _panel_number(value: float, decimals: int = 4) -> str:
+    return formatting.number(value, decimals, minus=formatting.TRUE_MINUS)
+
+
+def _panel_vector(values: Any) -> str:
+    return formatting.vector(values, 4, minus=formatting.TRUE_MINUS)
+
+
+def swap_motion_words(swapped: SwappedOrder, theta_degrees: float) -> str:
+    """What the swapped steps make instead, in the Steps panel's words."""
+    reading = swapped.reading
+    line = reading.screw.axis
+    if swapped.fixes_axis:
+        return (
+            f"a turn about the axis, but by {_panel_number(math.degrees(swapped.turn), 2)}° "
+            f"instead of θ = {_panel_number(theta_degrees, 2)}°"
+        )
+    if reading.kind == "rotation":
+        return (
+            f"a turn by {_panel_number(reading.angle_degrees, 2)}° about another line, through "
+            f"{_panel_vector(line.point)} along {_panel_vector(line.direction)}"
+        )
+    if reading.kind == "screw":
+        return (
+            f"a screw: a turn by {_panel_number(reading.angle_degrees, 2)}° about the line "
+            f"through {_panel_vector(line.point)} along {_panel_vector(line.direction)} and a "
+            f"slide of {_panel_number(reading.screw.slide)}"
+        )
+    if reading.kind == "translation":
+        return f"a translation by {_panel_vector(swapped.matrix[:3, 3])}, with no turn"
+    return "no motion at all"
+
+
+def swap_verdict(swapped: SwappedOrder, theta_degrees: float) -> str:
+    """The Steps panel's sentence on the swapped steps, with its ``<b>`` and ``<sub>`` only."""
+    first, second = swapped.first, swapped.first + 1
+    if swapped.is_the_rotation:
+        return (
+            f"<b>Still the rotation</b> by θ about the axis: steps {first} and {second} commute "
+            f"here, because {SWAP_CASES.get(swapped.case, '')}."
+        )
+    return (
+        f"<b>Not the rotation by θ about the axis</b>: with step {second} acting before step "
+        f"{first}, the steps make {swap_motion_words(swapped, theta_degrees)}. "
+        f"S<sub>{first}</sub>·S<sub>{second}</sub> ≠ S<sub>{second}</sub>·S<sub>{first}</sub>: "
+        "order matters."
+    )
+
+
+#: The whole degrees the page has the swapped steps' sentence for, as its slider runs.
+SWAP_DEGREES = range(-360, 361)
+
+
+def swap_data(lesson: Lesson) -> dict[str, Any] | None:
+    """The lesson's two swapped steps as the page shows them, or None for the paper's order.
+
+    The page multiplies the steps in the swapped order itself, at whatever θ
+    its slider gives; the sentence on what that product is comes from here,
+    for each whole degree, and the page shows the nearest one's.
+    """
+    if not lesson.swapped:
+        return None
+    sentences: list[str] = []
+    by_degree = []
+    for degrees in SWAP_DEGREES:
+        decomposition = fr.decompose(lesson.axis, float(degrees), lesson.method, degrees=True)
+        sentence = swap_verdict(swapped_order(decomposition, lesson.swapped), float(degrees))
+        if sentence not in sentences:
+            sentences.append(sentence)
+        by_degree.append(sentences.index(sentence))
+    order = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    swapped = swapped_order(order, lesson.swapped)
+    return {
+        "first": lesson.swapped,
+        "method": lesson.method,
+        "order": list(swapped.order),
+        "note": SWAP_NOTE,
+        "sentences": sentences,
+        "first_degree": SWAP_DEGREES.start,
+        "by_degree": by_degree,
+    }
+
+
 def page_data(
     lesson: Lesson,
     mesh: pv.PolyData,
@@ -343,6 +446,7 @@ def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
         "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
         "mistake": mistake_data(lesson),
         "gallery": gallery_data(lesson),
+        "swap": swap_data(lesson),
     }
 
 

@@ -931,3 +931,105 @@ def test_the_page_reads_typed_answers_as_the_app_does(quiz_page, degrees):
             else:
                 assert meant[1] == python_meant[1], label
                 assert meant[0] == pytest.approx(python_meant[0], rel=4e-16, abs=4e-16), label
+
+
+# Two neighbouring steps swapped, carried from the lesson or --swap into the page.
+
+import re  # noqa: E402
+
+from app.core import step_order  # noqa: E402
+
+SWAP_LESSON = Lesson(point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=60.0, swapped=3)
+
+
+def apps_swap_words(lesson, degrees):
+    """The Steps panel's sentence, as the window shows it, without its markup."""
+    from app.qt.controls.step_swap import verdict
+
+    decomposition = fr.decompose(lesson.axis, degrees, lesson.method, degrees=True)
+    return re.sub(
+        r"<[^>]+>", "", verdict(step_order.swapped_order(decomposition, lesson.swapped), degrees)
+    )
+
+
+@pytest.fixture(scope="module")
+def swap_page(browser, tmp_path_factory):
+    path = tmp_path_factory.mktemp("web") / "swap.html"
+    export_html(SWAP_LESSON, path)
+    opened = Page(browser, path)
+    yield opened
+    opened.context.close()
+
+
+@pytest.mark.parametrize("degrees", [60.0, -360.0, 0.0, 180.0, 37.0, -125.0])
+def test_the_swapped_steps_matrix_and_sentence_are_the_apps(swap_page, degrees):
+    swap_page.set_slider(degrees)
+    lesson = SWAP_LESSON.replace(angle=degrees)
+    decomposition = fr.decompose(lesson.axis, degrees, lesson.method, degrees=True)
+    expected = step_order.swapped_product(decomposition, 3)
+    np.testing.assert_allclose(swap_page.js("window.freerot.shown.swapped"), expected, atol=1e-12)
+    drawn = np.reshape(swap_page.js("window.freerot.transforms()")["swapped"], (4, 4))
+    np.testing.assert_allclose(drawn, step_order.swapped_matrix(lesson), atol=1e-6)
+    assert swap_page.js("window.freerot.swapGhostShown()") is True
+    words = swap_page.js("document.getElementById('swap-verdict').textContent")
+    assert words == apps_swap_words(lesson, degrees)
+    marked = swap_page.js("document.querySelectorAll('#swap-matrix td.differs').length")
+    assert marked == int(np.sum(np.abs(expected - decomposition.matrix) > 1e-9))
+
+
+def test_the_sentence_says_whether_it_is_still_the_rotation(swap_page, browser, tmp_path):
+    swap_page.set_slider(60.0)
+    assert "Not the rotation by θ about the axis" in swap_page.js(
+        "document.getElementById('swap-verdict').textContent"
+    )
+    # Steps 1 and 7 are translations: with u on the origin they are the identity, and commute.
+    path = tmp_path / "commute.html"
+    assert main(["export-html", "--direction", "1,2,3", "--swap", "6", "-o", str(path)]) == 0
+    opened = Page(browser, path)
+    try:
+        text = opened.js("document.getElementById('swap-verdict').textContent")
+        assert text.startswith("Still the rotation by θ about the axis")
+        assert text == apps_swap_words(Lesson(direction=(1.0, 2.0, 3.0), swapped=6), 60.0)
+    finally:
+        opened.context.close()
+
+
+def test_the_swap_is_in_the_link_and_can_be_turned_off(browser, tmp_path):
+    path = tmp_path / "swap.html"
+    assert main(["export-html", "--direction", "1,2,3", "--point", "0.4,-0.2,0.3",
+                 "--swap", "3", "-o", str(path)]) == 0  # fmt: skip
+    opened = Page(browser, path)
+    try:
+        assert opened.js("window.freerot.swapGhostShown()") is True
+        opened.page.click("#swap-on")
+        assert opened.js("window.freerot.swapGhostShown()") is False
+        assert opened.js("document.getElementById('swap-details').hidden") is True
+        opened.wait_until("window.freerot.fragmentWritten()")
+        url = opened.js("location.href")
+    finally:
+        opened.context.close()
+    assert "swap=0" in url
+    for link, shown in ((url, False), (url.replace("swap=0", "swap=3"), True)):
+        reopened = open_link(browser, link)
+        try:
+            assert reopened.js("window.freerot.swapGhostShown()") is shown
+            assert reopened.js("document.getElementById('notice').hidden") is True
+        finally:
+            reopened.context.close()
+    bad = open_link(browser, url.replace("swap=0", "swap=5"))
+    try:
+        assert bad.js("window.freerot.swapGhostShown()") is True
+        assert "“swap”: expected 0 or 3" in bad.js("document.getElementById('notice').textContent")
+    finally:
+        bad.context.close()
+
+
+def test_a_bad_swap_is_refused_in_one_line(tmp_path, capsys):
+    status = main(
+        ["export-html", "--method", "frame", "--swap", "5", "-o", str(tmp_path / "a.html")]
+    )
+    assert status == 2
+    assert capsys.readouterr().err == (
+        "freerot export-html: error: --swap: expected 0 (none) or a step from 1 to 4 of the "
+        "frame method, got 5\n"
+    )
