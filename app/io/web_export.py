@@ -403,7 +403,14 @@ def page_data(
             "world": list(colours.world),
             "guide": colours.guide,
             "background": "#ffffff",
+            "dark_background": palette.DARK_BACKGROUND,
+            # The labels' colours on the dark scene, lifted as the app lifts them.
+            "dark_labels": {
+                colour: palette.readable(colour, palette.DARK_BACKGROUND)
+                for colour in (colours.point, colours.guide, *colours.frame, *colours.world)
+            },
         },
+        "three_version": _resource("vendor", "VERSION").strip(),
     }
 
 

@@ -1033,3 +1033,43 @@ def test_a_bad_swap_is_refused_in_one_line(tmp_path, capsys):
         "freerot export-html: error: --swap: expected 0 (none) or a step from 1 to 4 of the "
         "frame method, got 5\n"
     )
+
+
+# How the pages look: the dark scheme's scene, and a practice page that fits a projector.
+
+
+def test_the_scene_follows_a_dark_scheme_as_the_apps_dark_theme(browser, link_path):
+    context = browser.new_context(
+        viewport={"width": 1024, "height": 768}, offline=True, color_scheme="dark"
+    )
+    try:
+        page = context.new_page()
+        page.goto(link_path.as_uri())
+        page.wait_for_function("() => window.freerot && window.freerot.ready")
+        page.evaluate("window.freerot.renderNow()")
+        image = iio.imread(io.BytesIO(page.locator("#canvas").screenshot()))
+        corner = image[5, 5, :3]
+        assert tuple(int(v) for v in corner) == (0x1F, 0x22, 0x26)
+    finally:
+        context.close()
+
+
+@pytest.mark.parametrize("width", [1024, 1366])
+def test_a_practice_page_fits_a_projector_without_scrolling_sideways(browser, quiz_paths, width):
+    context = browser.new_context(viewport={"width": width, "height": 768}, offline=True)
+    try:
+        page = context.new_page()
+        page.goto(quiz_paths["matrix"].as_uri())
+        page.wait_for_function("() => window.freerot && window.freerot.ready")
+        page.fill("#blank-2", "1/2")
+        page.click("#practice-check")
+        sizes = page.evaluate(
+            """() => { const a = document.querySelector('aside');
+                return [a.scrollWidth, a.clientWidth, a.scrollLeft]; }"""
+        )
+        assert sizes[0] <= sizes[1] and sizes[2] == 0
+        # Previous and Next are in sight at the top, whatever the verdicts below them.
+        box = page.locator("#practice-next").bounding_box()
+        assert box is not None and box["y"] + box["height"] <= 768
+    finally:
+        context.close()
