@@ -553,6 +553,8 @@ HOSTILE_FRAGMENTS = (
     "method=__proto__",
     "step=99",
     "u=1,2,3",
+    # Many fields, each wrong, within the length the page reads: the notice names a few.
+    "&".join(f"k{n}=<i>{n}</i>" for n in range(60)),
 )
 
 
