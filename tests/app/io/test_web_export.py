@@ -749,6 +749,9 @@ def test_the_quiz_command_reports_bad_input_in_one_line_with_status_2(tmp_path, 
         "a folder": (["-o", str(tmp_path)], "expected a .html file"),
         "not html": (["-o", str(tmp_path / "a.xml")], "expected a .html file, got .xml"),
     }
+    if Path("/sys/kernel").is_dir():
+        # A folder no one may write in, not even root: Linux's sysfs.
+        cases["unwritable"] = (["-o", "/sys/freerot.html"], "cannot be written")
     for name, (arguments, words) in cases.items():
         status = main(["quiz", "--format", "web", *arguments])
         err = capsys.readouterr().err
