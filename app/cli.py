@@ -487,6 +487,13 @@ def _add_export_html_command(
     web.add_argument("--model", metavar="NAME|FILE", help="a built-in model or a mesh file")
     web.add_argument("--method", choices=fr.DECOMPOSITIONS, help="the derivation first shown")
     web.add_argument("--step", type=int, metavar="K", help="open the page after step K")
+    web.add_argument(
+        "--swap",
+        type=int,
+        metavar="K",
+        help="swap steps K and K+1, as the Steps panel can: the page shows where the model "
+        "ends up instead, and whether that is still the rotation (0: the paper's order)",
+    )
     _add_mistake_option(web)
     web.add_argument(
         "--max-triangles",
@@ -500,7 +507,7 @@ def _add_export_html_command(
 
 #: The formats of ``freerot quiz``, as app.io.quiz writes them; named here so that --help
 #: needs no import of the writers.
-QUIZ_FORMATS = ("moodle", "html")
+QUIZ_FORMATS = ("moodle", "html", "web")
 
 
 def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
@@ -541,7 +548,8 @@ def _add_quiz_command(commands: argparse._SubParsersAction[_Parser]) -> None:
     quiz.add_argument(
         "--format",
         choices=QUIZ_FORMATS,
-        help="moodle (.xml) or html (.html, with OUT-answers.html); default: by OUT's suffix",
+        help="moodle (.xml), html (.html, with OUT-answers.html) or web (one .html page that "
+        "checks the answers in the browser, offline); default: by OUT's suffix",
     )
     quiz.add_argument(
         "-o", "--output", required=True, metavar="OUT", help="the file to write (.xml or .html)"
@@ -788,7 +796,7 @@ def _run_animate(args: argparse.Namespace) -> None:
 def _run_export_html(args: argparse.Namespace) -> str:
     from app.io import models, web_export
 
-    lesson = lesson_from_arguments(args)
+    lesson = _with_swap(lesson_from_arguments(args), args.swap)
     try:
         mesh = models.model_mesh(lesson.model)
     except models.ModelLoadError as error:
@@ -806,6 +814,19 @@ def _run_export_html(args: argparse.Namespace) -> str:
     if page.decimated:
         shown += f", decimated from {page.model_triangles:,}"
     return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
+
+
+def _with_swap(lesson: Lesson, swap: int | None) -> Lesson:
+    """``lesson`` with steps ``swap`` and ``swap`` + 1 swapped; as saved when ``swap`` is None."""
+    if swap is None:
+        return lesson
+    last = fr.STEP_COUNTS[lesson.method] - 1
+    if not 0 <= swap <= last:
+        raise UsageError(
+            f"--swap: expected 0 (none) or a step from 1 to {last} of the {lesson.method} "
+            f"method, got {swap}"
+        )
+    return lesson.replace(swapped=swap)
 
 
 #: The longest file name a summary line shows whole.
@@ -834,6 +855,8 @@ def _run_quiz(args: argparse.Namespace) -> str:
         quiz.check_kind(args.kind)
     except quiz.QuizError as error:
         raise UsageError(f"--{error}") from None
+    if format_name == "web":
+        return _run_quiz_web(args)
     # The names as a terminal can show them: a control character in a name stays escaped.
     bar = ProgressBar(sys.stderr, printable(args.output, PATH_LIMIT), unit="figures")
     try:
@@ -849,6 +872,25 @@ def _run_quiz(args: argparse.Namespace) -> str:
     return (
         f"{names}: {exercises}, {written.questions} answers, "
         f"{formatting.number(written.size / 1e6, 2)} MB"
+    )
+
+
+def _run_quiz_web(args: argparse.Namespace) -> str:
+    from app.io import web_export
+
+    if args.kind not in web_export.CHECKS:
+        raise UsageError(
+            f"--kind: expected one the web page checks ({', '.join(web_export.CHECKS)}), "
+            f"got {shown(args.kind)}"
+        )
+    try:
+        page = web_export.export_practice(args.kind, args.count, args.seed, args.output)
+    except web_export.WebExportError as error:
+        raise UsageError(f"-o: {error}") from None
+    exercises = "1 exercise" if args.count == 1 else f"{args.count} exercises"
+    return (
+        f"{printable(str(page.path), PATH_LIMIT)}: {exercises}, checked in the browser, "
+        f"{formatting.number(page.size / 1e6, 2)} MB"
     )
 
 

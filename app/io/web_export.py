@@ -19,7 +19,9 @@ from __future__ import annotations
 import base64
 import html
 import json
+import math
 import os
+import unicodedata
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -29,12 +31,15 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-from app.core import mistakes, palette
+from app.core import answers, formatting, mistakes, palette, practice
 from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
 from app.core.placement import GUIDES, placement
+from app.core.safe_read import QUOTE_LIMIT
+from app.core.step_order import SwappedOrder, swapped_order
 from app.io import models
+from app.io.quiz import figure_lesson
 
 #: Above this many triangles the page holds a decimated copy of the model, of about this many.
 WEB_TRIANGLE_LIMIT = 50_000
@@ -223,6 +228,134 @@ def mistake_data(lesson: Lesson) -> dict[str, Any] | None:
     }
 
 
+def gallery_data(lesson: Lesson) -> dict[str, Any]:
+    """Every one-turn common mistake, so that the page can show any of them for its axis.
+
+    The page rebuilds each wrong matrix as :func:`mistake_data` says, from the
+    composite's α and β given here; ``entries`` holds each one's words, by name,
+    in the gallery's order.
+    """
+    angles = fr.composite_angles(lesson.axis.direction)
+    return {
+        "alpha": angles.alpha,
+        "beta": angles.beta,
+        "tolerance": mistakes.RELATIVE_TOLERANCE,
+        "names": [m.name for m in mistakes.MISTAKES if not m.second_turn],
+        "entries": {
+            m.name: {
+                "name": m.name,
+                "title": m.title,
+                "formula": m.formula,
+                "explanation": m.explanation,
+                "same_when": m.same_when,
+            }
+            for m in mistakes.MISTAKES
+            if not m.second_turn
+        },
+    }
+
+
+#: The Steps panel's words for two swapped steps, as ``app/qt/controls/step_swap.py`` has
+#: them in English; a test holds the two to the same words.
+SWAP_CASES = {
+    "identity": "one of them is the identity for this axis, and commutes with any step",
+    "translations": "both are translations, which commute",
+    "along the axis": (
+        "the translation runs along the turn's own axis (u lies on it), so the turn leaves it be"
+    ),
+    "same axis": "both turn about the same line through O",
+    "half turns": "both are half turns about perpendicular lines through O, which commute",
+}
+SWAP_NOTE = (
+    "Swapped steps give the same rotation only in special cases: a step that is "
+    "the identity for this axis, two translations, a translation along a turn's "
+    "own axis, turns about one line, or half turns about perpendicular lines."
+)
+
+
+def _panel_number(value: float, decimals: int = 4) -> str:
+    return formatting.number(value, decimals, minus=formatting.TRUE_MINUS)
+
+
+def _panel_vector(values: Any) -> str:
+    return formatting.vector(values, 4, minus=formatting.TRUE_MINUS)
+
+
+def swap_motion_words(swapped: SwappedOrder, theta_degrees: float) -> str:
+    """What the swapped steps make instead, in the Steps panel's words."""
+    reading = swapped.reading
+    line = reading.screw.axis
+    if swapped.fixes_axis:
+        return (
+            f"a turn about the axis, but by {_panel_number(math.degrees(swapped.turn), 2)}° "
+            f"instead of θ = {_panel_number(theta_degrees, 2)}°"
+        )
+    if reading.kind == "rotation":
+        return (
+            f"a turn by {_panel_number(reading.angle_degrees, 2)}° about another line, through "
+            f"{_panel_vector(line.point)} along {_panel_vector(line.direction)}"
+        )
+    if reading.kind == "screw":
+        return (
+            f"a screw: a turn by {_panel_number(reading.angle_degrees, 2)}° about the line "
+            f"through {_panel_vector(line.point)} along {_panel_vector(line.direction)} and a "
+            f"slide of {_panel_number(reading.screw.slide)}"
+        )
+    if reading.kind == "translation":
+        return f"a translation by {_panel_vector(swapped.matrix[:3, 3])}, with no turn"
+    return "no motion at all"
+
+
+def swap_verdict(swapped: SwappedOrder, theta_degrees: float) -> str:
+    """The Steps panel's sentence on the swapped steps, with its ``<b>`` and ``<sub>`` only."""
+    first, second = swapped.first, swapped.first + 1
+    if swapped.is_the_rotation:
+        return (
+            f"<b>Still the rotation</b> by θ about the axis: steps {first} and {second} commute "
+            f"here, because {SWAP_CASES.get(swapped.case, '')}."
+        )
+    return (
+        f"<b>Not the rotation by θ about the axis</b>: with step {second} acting before step "
+        f"{first}, the steps make {swap_motion_words(swapped, theta_degrees)}. "
+        f"S<sub>{first}</sub>·S<sub>{second}</sub> ≠ S<sub>{second}</sub>·S<sub>{first}</sub>: "
+        "order matters."
+    )
+
+
+#: The whole degrees the page has the swapped steps' sentence for, as its slider runs.
+SWAP_DEGREES = range(-360, 361)
+
+
+def swap_data(lesson: Lesson) -> dict[str, Any] | None:
+    """The lesson's two swapped steps as the page shows them, or None for the paper's order.
+
+    The page multiplies the steps in the swapped order itself, at whatever θ
+    its slider gives; the sentence on what that product is comes from here,
+    for each whole degree, and the page shows the nearest one's.
+    """
+    if not lesson.swapped:
+        return None
+    sentences: list[str] = []
+    by_degree = []
+    for degrees in SWAP_DEGREES:
+        decomposition = fr.decompose(lesson.axis, float(degrees), lesson.method, degrees=True)
+        sentence = swap_verdict(swapped_order(decomposition, lesson.swapped), float(degrees))
+        if sentence not in sentences:
+            sentences.append(sentence)
+        by_degree.append(sentences.index(sentence))
+    order = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    swapped = swapped_order(order, lesson.swapped)
+    return {
+        "first": lesson.swapped,
+        "method": lesson.method,
+        "order": list(swapped.order),
+        "note": SWAP_NOTE,
+        "sentences": sentences,
+        "first_degree": SWAP_DEGREES.start,
+        "by_degree": by_degree,
+    }
+
+
 def page_data(
     lesson: Lesson,
     mesh: pv.PolyData,
@@ -241,14 +374,58 @@ def page_data(
     colours : Palette
         The scene's colours.
     """
-    axis = lesson.axis
     surface = _triangles(mesh)
-    place = placement(np.asarray(surface.points, dtype=np.float64), lesson)
     return {
         "title": lesson.title,
         "paper": PAPER,
         "conventions": CONVENTIONS,
         "freerot_version": fr.__version__,
+        **axis_data(lesson, surface),
+        "model_name": Path(lesson.model).name if Path(lesson.model).suffix else lesson.model,
+        "model": model_data(surface, limit),
+        "guides": {
+            method: {str(k): list(v) for k, v in guides.items()}
+            for method, guides in GUIDES.items()
+        },
+        "formula": [
+            [_short(formula_3_entry(row, column)) for column in range(3)] for row in range(3)
+        ],
+        "parsing": parsing_data(),
+        "palette": {
+            "model": colours.model,
+            "detail": colours.model_detail,
+            "ghost": colours.ghost,
+            "mistake": colours.wrong_ghost,
+            "axis": colours.axis,
+            "point": colours.point,
+            "orbit": colours.orbit,
+            "frame": list(colours.frame),
+            "world": list(colours.world),
+            "guide": colours.guide,
+            "background": "#ffffff",
+            "dark_background": palette.DARK_BACKGROUND,
+            # The labels' colours on the dark scene, lifted as the app lifts them.
+            "dark_labels": {
+                colour: palette.readable(colour, palette.DARK_BACKGROUND)
+                for colour in (colours.point, colours.guide, *colours.frame, *colours.world)
+            },
+        },
+        "three_version": _resource("vendor", "VERSION").strip(),
+    }
+
+
+def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
+    """What the page shows that depends on the lesson's axis and angle: one exercise's worth.
+
+    Parameters
+    ----------
+    lesson : Lesson
+    surface : pyvista.PolyData
+        The model's triangles, as :func:`model_data` reads them.
+    """
+    axis = lesson.axis
+    place = placement(np.asarray(surface.points, dtype=np.float64), lesson)
+    return {
         "point": [float(v) for v in axis.point],
         "direction": [float(v) for v in axis.direction],
         "direction_given": [float(v) for v in lesson.direction],
@@ -263,8 +440,6 @@ def page_data(
             "world_axes": lesson.view.world_axes,
         },
         "camera": None if lesson.camera is None else [list(v) for v in lesson.camera],
-        "model_name": Path(lesson.model).name if Path(lesson.model).suffix else lesson.model,
-        "model": model_data(surface, limit),
         "placement": {
             "centre": [float(v) for v in place.centre],
             "radius": place.radius,
@@ -277,27 +452,92 @@ def page_data(
         },
         "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
         "mistake": mistake_data(lesson),
-        "guides": {
-            method: {str(k): list(v) for k, v in guides.items()}
-            for method, guides in GUIDES.items()
-        },
-        "formula": [
-            [_short(formula_3_entry(row, column)) for column in range(3)] for row in range(3)
-        ],
-        "palette": {
-            "model": colours.model,
-            "detail": colours.model_detail,
-            "ghost": colours.ghost,
-            "mistake": colours.wrong_ghost,
-            "axis": colours.axis,
-            "point": colours.point,
-            "orbit": colours.orbit,
-            "frame": list(colours.frame),
-            "world": list(colours.world),
-            "guide": colours.guide,
-            "background": "#ffffff",
-        },
+        "gallery": gallery_data(lesson),
+        "swap": swap_data(lesson),
     }
+
+
+def parsing_data() -> dict[str, Any]:
+    """The tables :func:`app.core.practice.normalised` reads answers with, for the page's port.
+
+    Taken from the app itself, so that the page cannot read a symbol, a power or
+    a vulgar fraction otherwise than the app does.
+    """
+    fractions = (chr(code) for code in [*range(0xBC, 0xBF), *range(0x2150, 0x215F)])
+    return {
+        "symbols": [list(pair) for pair in answers._SYMBOLS.items()],
+        "powers": [list(pair) for pair in answers._POWERS.items()],
+        "vulgar": {
+            character: repr(unicodedata.numeric(character))
+            for character in fractions
+            if answers._VULGAR.fullmatch(character)
+        },
+        "degree": answers._DEGREE,
+        "answer_limit": answers.ANSWER_LIMIT,
+        "quote_limit": QUOTE_LIMIT,
+    }
+
+
+#: How each kind's typed answers are read and judged, as ``check_matrix`` and ``check_angles``
+#: read and judge them: the examples a message gives, whether a final ° is the unit, whether
+#: two answers a whole turn apart are the same, and whether ``cos(30)`` gets "did you mean 30°?".
+CHECKS: dict[str, dict[str, Any]] = {
+    "matrix": {
+        "examples": "0.5, 1/2 or sqrt(3)/2",
+        "degrees": False,
+        "modulo": None,
+        "degrees_hint": True,
+    },
+    "angles": {
+        "examples": "45, −30 or 35.26 (degrees)",
+        "degrees": True,
+        "modulo": 360.0,
+        "degrees_hint": False,
+    },
+}
+
+
+def blank_data(blank: answers.Blank) -> dict[str, Any]:
+    """One blank of an exercise as the page checks it: its value, tolerance, source and slips."""
+    return {
+        "name": blank.name,
+        "value": blank.value,
+        "tolerance": blank.tolerance,
+        "decimals": blank.decimals,
+        "unit": blank.unit,
+        "source": blank.source,
+        "slips": [[float(value), words] for value, words in blank.slips],
+    }
+
+
+def exercise_data(exercise: practice.Exercise, surface: pv.PolyData) -> dict[str, Any]:
+    """One exercise of a practice page: its words, its blanks, and the axis its scene shows."""
+    return {
+        "statement": exercise.statement(),
+        "kind": exercise.kind,
+        "direction": list(exercise.direction),
+        "angle": exercise.angle,
+        "check": CHECKS[exercise.kind],
+        "blanks": [[blank_data(blank) for blank in row] for row in exercise.blanks()],
+        "axis": axis_data(figure_lesson(exercise), surface),
+    }
+
+
+def practice_page_data(
+    exercises: tuple[practice.Exercise, ...], seed: int, mesh: pv.PolyData
+) -> dict[str, Any]:
+    """The page in its practice state: the first exercise's view, and every exercise's data."""
+    surface = _triangles(mesh)
+    first = figure_lesson(exercises[0]).replace(
+        title=f"Rotation about an axis: exercises (set {seed})"
+    )
+    data = page_data(first, surface)
+    data["practice"] = {
+        "seed": seed,
+        "help": practice.INPUT_HELP,
+        "exercises": [exercise_data(exercise, surface) for exercise in exercises],
+    }
+    return data
 
 
 def _short(entry: str) -> str:
@@ -403,21 +643,89 @@ def export_html(
     WebExportError
         For a target that is not ``.html`` or cannot be written.
     """
+    target = _checked_target(path)
+    data = _data(lesson, mesh, limit, colours)
+    encoded = _write_page(target, data)
+    return WebPage(
+        path=target,
+        size=len(encoded),
+        triangles=data["model"]["triangles"],
+        model_triangles=data["model"]["model_triangles"],
+    )
+
+
+def _checked_target(path: str | os.PathLike[str]) -> Path:
+    """``path`` if a page can be written there; a FIFO or a device is refused before any work."""
     target = Path(path)
     if target.suffix.lower() not in HTML_SUFFIXES:
         raise WebExportError(f"{target.name}: expected a .html file, got {target.suffix or 'none'}")
     if target.is_dir():
         raise WebExportError(f"{target.name}: expected a file, got a folder")
+    if not target.parent.is_dir():
+        raise WebExportError(f"{target.name}: the folder {target.parent} does not exist")
     try:
-        resolve_target(target)  # a FIFO or a device is refused before the page is made
+        resolve_target(target)
     except OSError as error:
         raise WebExportError(f"{target.name}: cannot be written ({error.strerror})") from None
-    data = _data(lesson, mesh, limit, colours)
+    return target
+
+
+def _write_page(target: Path, data: dict[str, Any]) -> bytes:
     encoded = _render(data).encode("utf-8")
     try:
         write_atomically(target, lambda temporary: _write_bytes(temporary, encoded))
     except OSError as error:
         raise WebExportError(f"{target.name}: cannot be written ({error.strerror})") from None
+    return encoded
+
+
+def export_practice(
+    kind: str,
+    count: int,
+    seed: int,
+    path: str | os.PathLike[str],
+    *,
+    mesh: pv.PolyData | None = None,
+) -> WebPage:
+    """Write ``count`` exercises of ``kind`` from ``seed`` as one page that checks the answers.
+
+    The page is the lesson's page in its practice state: one exercise at a time,
+    with Previous and Next, each answer read and judged in the browser as
+    :mod:`app.core.practice` reads and judges it, from the blanks written into
+    the page (values, tolerances, slips and their words). The same seed gives
+    the same bytes.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`app.core.practice.KINDS`.
+    count : int
+    seed : int
+    path : path-like
+        An ``.html`` file, written atomically.
+    mesh : pyvista.PolyData, optional
+        The model's mesh; the built-in model's if not given.
+
+    Raises
+    ------
+    WebExportError
+        For a bad kind, count or seed, or a target that cannot be written.
+    """
+    if kind not in CHECKS:
+        raise WebExportError(
+            f"kind: expected one the page checks ({', '.join(CHECKS)}), got {kind!r}"
+        )
+    target = _checked_target(path)
+    try:
+        drawn = practice.exercise_set(kind, count, seed)
+    except ValueError as error:
+        raise WebExportError(str(error)) from None
+    # The kinds the page checks are the forward ones, each drawn as a practice Exercise.
+    exercises = tuple(exercise for exercise in drawn if isinstance(exercise, practice.Exercise))
+    if mesh is None:
+        mesh = models.model_mesh(figure_lesson(exercises[0]).model)
+    data = practice_page_data(exercises, seed, mesh)
+    encoded = _write_page(target, data)
     return WebPage(
         path=target,
         size=len(encoded),
