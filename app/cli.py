@@ -435,7 +435,7 @@ def _add_render_command(
         type=swap_argument,
         metavar="K",
         help="swap steps K and K + 1 of the derivation, as the Steps panel's Swap with next "
-        "does: a ghost shows where the model ends then",
+        "does: a ghost shows where the model ends then (0: the paper's order)",
     )
     _add_second_turn_options(render)
     render.set_defaults(run=_run_render)
@@ -489,7 +489,7 @@ def _add_export_html_command(
     web.add_argument("--step", type=int, metavar="K", help="open the page after step K")
     web.add_argument(
         "--swap",
-        type=int,
+        type=swap_argument,
         metavar="K",
         help="swap steps K and K+1, as the Steps panel can: the page shows where the model "
         "ends up instead, and whether that is still the rotation (0: the paper's order)",
@@ -681,9 +681,10 @@ def lesson_from_arguments(args: argparse.Namespace) -> Lesson:
     swap = getattr(args, "swap", None)
     if swap is not None:
         count = fr.STEP_COUNTS[changes.get("method", lesson.method)]
-        if not 1 <= swap < count:
+        if not 0 <= swap < count:
             raise UsageError(
-                f"--swap: expected a step from 1 to {count - 1}, swapped with the next, got {swap}"
+                f"--swap: expected 0 (the paper's order) or a step from 1 to {count - 1}, "
+                f"swapped with the next, got {swap}"
             )
         changes["swapped"] = swap
     elif "method" in changes:
@@ -796,7 +797,7 @@ def _run_animate(args: argparse.Namespace) -> None:
 def _run_export_html(args: argparse.Namespace) -> str:
     from app.io import models, web_export
 
-    lesson = _with_swap(lesson_from_arguments(args), args.swap)
+    lesson = lesson_from_arguments(args)
     try:
         mesh = models.model_mesh(lesson.model)
     except models.ModelLoadError as error:
@@ -814,19 +815,6 @@ def _run_export_html(args: argparse.Namespace) -> str:
     if page.decimated:
         shown += f", decimated from {page.model_triangles:,}"
     return f"{page.path}: {formatting.number(page.size / 1e6, 2)} MB, {shown}"
-
-
-def _with_swap(lesson: Lesson, swap: int | None) -> Lesson:
-    """``lesson`` with steps ``swap`` and ``swap`` + 1 swapped; as saved when ``swap`` is None."""
-    if swap is None:
-        return lesson
-    last = fr.STEP_COUNTS[lesson.method] - 1
-    if not 0 <= swap <= last:
-        raise UsageError(
-            f"--swap: expected 0 (none) or a step from 1 to {last} of the {lesson.method} "
-            f"method, got {swap}"
-        )
-    return lesson.replace(swapped=swap)
 
 
 #: The longest file name a summary line shows whole.

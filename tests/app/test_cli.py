@@ -598,6 +598,9 @@ def test_render_swap_draws_where_the_model_ends_with_the_steps_swapped(capsys, t
     save_lesson(lesson, saved)
     from_lesson = _picture(capsys, tmp_path, "saved.png", "--lesson", str(saved))
     np.testing.assert_array_equal(from_lesson, swapped)
+    # --swap 0 gives the paper's order back, as --mistake none clears a saved mistake.
+    cleared = _picture(capsys, tmp_path, "cleared.png", "--lesson", str(saved), "--swap", "0")
+    np.testing.assert_array_equal(cleared, plain)
 
 
 def test_a_swapped_render_says_so_in_its_caption():
@@ -611,10 +614,15 @@ def test_a_swapped_render_says_so_in_its_caption():
 @pytest.mark.parametrize(
     ("swap", "expected"),
     [
-        ("0", "--swap: expected a step from 1 to 6, swapped with the next, got 0"),
-        ("7", "--swap: expected a step from 1 to 6, swapped with the next, got 7"),
+        (
+            "7",
+            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, got 7",
+        ),
         ("x", "--swap: expected a whole step number K, swapped with step K + 1, got 'x'"),
-        ("-1", "--swap: expected a step from 1 to 6, swapped with the next, got -1"),
+        (
+            "-1",
+            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, got -1",
+        ),
     ],
 )
 def test_a_swap_with_no_next_step_is_one_line_and_status_2(

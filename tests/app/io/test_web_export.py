@@ -1035,8 +1035,8 @@ def test_a_bad_swap_is_refused_in_one_line(tmp_path, capsys):
     )
     assert status == 2
     assert capsys.readouterr().err == (
-        "freerot export-html: error: --swap: expected 0 (none) or a step from 1 to 4 of the "
-        "frame method, got 5\n"
+        "freerot export-html: error: --swap: expected 0 (the paper's order) or a step from 1 "
+        "to 4, swapped with the next, got 5\n"
     )
 
 
