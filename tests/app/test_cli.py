@@ -616,12 +616,14 @@ def test_a_swapped_render_says_so_in_its_caption():
     [
         (
             "7",
-            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, got 7",
+            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, "
+            "got 7",
         ),
         ("x", "--swap: expected a whole step number K, swapped with step K + 1, got 'x'"),
         (
             "-1",
-            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, got -1",
+            "--swap: expected 0 (the paper's order) or a step from 1 to 6, swapped with the next, "
+            "got -1",
         ),
     ],
 )
