@@ -28,6 +28,7 @@ from app.scene.labels import ScreenLabels
 from app.scene.motion import Motion
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
+from app.scene.parts.backwards import BackwardsPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, CaptionStyle, caption_lines
 from app.scene.parts.ghosts import GHOST_WORDS, GhostPart
@@ -117,8 +118,9 @@ class Scene(Framing):
         self._guides = GuidesPart(self.stage)
         self._arcs = ArcsPart(self.stage)
         self._marks = Part(self.stage)
+        self.backwards = BackwardsPart(self.stage)
         self._parts: tuple[Part, ...] = (self._model, *self._ghosts, self._world, self._axis)
-        self._parts += (self._orbit, self._triad, self._guides, self._arcs)
+        self._parts += (self._orbit, self._triad, self._guides, self._arcs, self.backwards)
         self.labels.keep_clear = self._caption.boxes
         self.labels.avoid = self._model.surface
         self.labels.lines = lambda: drawn_lines(self.actors, self._placement)
@@ -238,6 +240,7 @@ class Scene(Framing):
         self._mistake_ghost.follow(motion.mistake_shown, motion.array("mistake"))
         self._swapped_ghost.follow(bool(lesson.swapped), motion.array("swapped"))
         self._guides.update(lesson)
+        self.backwards.follow(motion.array("moving"))
 
     @property
     def moving(self) -> bool:
@@ -320,6 +323,7 @@ class Scene(Framing):
             ghost.build(model.shadow, faint, ghost.colours(self.colours)[ghost.role])
             ghost.set_moving(model.moving)
         model.set_moving(model.moving)
+        self.backwards.set_model(model.shadow)
         self.stage.font = self.caption_font
         reach = 1.25 * self._vertices.reach if self._vertices is not None else 1.0
         self._world.build(reach, self.colours)
