@@ -9,6 +9,9 @@ these pieces, and the window hands the scene's side to :class:`BackwardsScene`.
 
 from __future__ import annotations
 
+import dataclasses
+import html
+import random
 from collections.abc import Callable, Sequence
 
 import numpy as np
@@ -26,13 +29,29 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.core.backwards import (
+    LAND_TOLERANCE,
+    STEP_NAMES,
+    BackwardsExercise,
+    Judgement,
+    check_landing,
+    check_step,
+    check_turn,
+    new_backwards_exercise,
+    step_changes,
+)
+from app.core.formatting import shortest
 from app.core.lesson import Lesson
-from app.core.practice import parse_number
+from app.core.palette import Palette
+from app.core.practice import Score, parse_number
+from app.qt import theme
+from app.qt.colours import Colours
 from app.qt.controls import accessible
 from app.qt.controls.labels import heading, monospace
 from app.qt.controls.matrix_view import MatrixView
-from app.qt.i18n import tr_args
+from app.qt.i18n import library_text, tr_args
 from app.qt.state import RotationState
+from app.qt.texts import verdict_text
 from app.scene.parts.backwards import BackwardsWords
 from app.scene.scene import Scene
 
@@ -154,7 +173,9 @@ class StepChoice(QWidget):
             button.setSizePolicy(QSizePolicy.Policy.Minimum, QSizePolicy.Policy.Fixed)
             button.setMinimumWidth(2 * button.fontMetrics().horizontalAdvance("00"))
             accessible.name(
-                button, tr_args(self.tr("Step %1"), step), self.tr("Names this step as the wrong one")
+                button,
+                tr_args(self.tr("Step %1"), step),
+                self.tr("Names this step as the wrong one"),
             )
             self.group.addButton(button, step)
             row.addWidget(button)
@@ -218,3 +239,365 @@ class BackwardsScene(QObject):
         """Put the typed landing in the scene, or take it away."""
         self.scene.backwards.set_landing(point)
         self.render()
+
+
+class ScoreKeeper:
+    """Counts a backwards exercise into the session's score, as the session counts its own.
+
+    Parameters
+    ----------
+    score : Score
+        The session's tally, shared with the matrix and angle exercises.
+    """
+
+    def __init__(self, score: Score) -> None:
+        self.score = score
+        self._checks = 0
+        # Solved or given up: later checks no longer count.
+        self._closed = False
+
+    def start(self) -> None:
+        """A new exercise: nothing counted of it yet."""
+        self._checks, self._closed = 0, False
+
+    def submit(self, right: bool) -> None:
+        """Count one check of the exercise."""
+        if self._closed:
+            return
+        if self._checks == 0:
+            self.score.exercises += 1
+        self._checks += 1
+        if right:
+            self._closed = True
+            self.score.solved += 1
+            self.score.first_try += self._checks == 1
+
+    def give_up(self) -> None:
+        """Count the exercise as answered and not solved."""
+        if self._closed:
+            return
+        if self._checks == 0:
+            self.score.exercises += 1
+        self._checks += 1
+        self._closed = True
+
+
+def vector_text(vector: Sequence[float]) -> str:
+    """A vector as the panel writes it: (1, −1, 0.5)."""
+    return "(" + ", ".join(shortest(float(v)) for v in vector) + ")"
+
+
+def exercise_lesson(base: Lesson, exercise: BackwardsExercise, angle: float) -> Lesson:
+    """``base`` turned about the exercise's axis by ``angle``: the whole turn, no mistake shown."""
+    x, y, z = (float(v) for v in exercise.point)
+    a, b, c = (float(v) for v in exercise.direction)
+    return base.replace(
+        point=(x, y, z),
+        direction=(a, b, c),
+        angle=angle,
+        step=0,
+        fraction=1.0,
+        swapped=0,
+        orbit_point=None,
+        probe_point=None,
+        mistake=None,
+        camera=None,
+        camera_view=None,
+    )
+
+
+def start_lesson(base: Lesson) -> Lesson:
+    """``base`` at rest about Z through the origin, with the start ghost: where *turn* begins."""
+    lesson = exercise_lesson(base, _AT_REST, 0.0)
+    return lesson.replace(view=dataclasses.replace(base.view, ghost=True))
+
+
+#: The exercise a *turn* starts from: no turn at all, about Z through the origin.
+_AT_REST = BackwardsExercise("turn", (0, 0, 0), (0, 0, 1), 0.0)
+
+
+class BackwardsPractice(QObject):
+    """A backwards exercise posed in the Practice panel: its fields, its check and its lesson.
+
+    The panel lays out :attr:`land`, :attr:`steps`, :attr:`mistake_button` and
+    :attr:`leave_button`, and hands the statement's and the verdict's labels over.
+
+    Parameters
+    ----------
+    state : RotationState
+    score : Score
+        The session's tally.
+    statement, feedback : QLabel
+        The panel's, which the exercise writes in.
+    colours : Colours
+    field_style : callable
+        ``field_style(correct, palette)``: the style of a checked answer field, as the panel's.
+    parent : QObject, optional
+
+    Signals
+    -------
+    shown(object, object, object)
+        The kind shown (None for none), p and M, for the scene.
+    landing_typed(object)
+        The landing typed, or None.
+    mistake_requested(str)
+        A gallery mistake whose ghost was turned on, for its panel.
+    """
+
+    shown = Signal(object, object, object)
+    landing_typed = Signal(object)
+    mistake_requested = Signal(str)
+
+    def __init__(
+        self,
+        state: RotationState,
+        score: Score,
+        statement: QLabel,
+        feedback: QLabel,
+        colours: Colours,
+        field_style: Callable[[bool, Palette], str],
+        parent: QObject | None = None,
+    ) -> None:
+        super().__init__(parent)
+        self.state, self.statement, self.feedback, self.colours = (
+            state,
+            statement,
+            feedback,
+            colours,
+        )
+        self.field_style = field_style
+        self.keeper = ScoreKeeper(score)
+        self.loan = LessonLoan(state)
+        self.exercise: BackwardsExercise | None = None
+        self.judgement: Judgement | None = None
+        #: Gives the point the next *land* exercise marks (a vertex of the model), or None.
+        self.marked_point: Callable[[], tuple[float, float, float] | None] = lambda: None
+        self.land = LandFields()
+        self.land.typed.connect(self.landing_typed.emit)
+        self.steps = StepChoice()
+        self.mistake_button = QPushButton(self.tr("Show this mistake"))
+        self.mistake_button.setToolTip(
+            self.tr("Turn on this mistake's ghost in the scene, beside the right turn")
+        )
+        self.mistake_button.clicked.connect(self.show_mistake)
+        self.leave_button = QPushButton(self.tr("Give the lesson back"))
+        self.leave_button.setToolTip(self.tr("Leave the exercise and show the lesson it put aside"))
+        self.leave_button.clicked.connect(self.leave)
+        self.loan_note = QLabel()
+        self.loan_note.setWordWrap(True)
+
+    def new(self, kind: str, rng: random.Random) -> BackwardsExercise:
+        """Pose a new exercise of ``kind``, drawn with ``rng``."""
+        marked = self.marked_point() if kind == "land" else None
+        exercise = new_backwards_exercise(kind, rng, marked)
+        self.pose(exercise)
+        return exercise
+
+    def pose(self, exercise: BackwardsExercise) -> None:
+        """Show ``exercise``: its statement, its fields, its lesson and its scene."""
+        self.exercise, self.judgement = exercise, None
+        self.keeper.start()
+        kind = exercise.kind
+        base = self.loan.saved if self.loan.saved is not None else self.state.lesson
+        self.statement.setText(self._statement(exercise))
+        self.land.setVisible(kind == "land")
+        self.steps.setVisible(kind == "step")
+        for field in self.land.fields:
+            field.clear()
+            field.setStyleSheet("")
+            field.setToolTip("")
+        if kind == "step":
+            self.steps.show_steps(exercise.factors(), STEP_NAMES)
+        self.mistake_button.hide()
+        self.feedback.setText("")
+        # The scene first: the lesson's change then draws it.
+        self.shown.emit(kind, exercise.marked, exercise.transform())
+        if kind == "land":
+            # At rest: turned by θ, p would stand where it lands and give the answer away.
+            self.loan.lend(exercise_lesson(base, exercise, 0.0))
+        elif kind == "turn":
+            self.loan.lend(start_lesson(base))
+        else:
+            self.loan.give_back()
+        self._show_loan()
+
+    def _statement(self, exercise: BackwardsExercise) -> str:
+        u, c = vector_text(exercise.point), vector_text(exercise.direction)
+        if exercise.kind == "land":
+            return tr_args(
+                self.tr(
+                    "Turn by θ = %1° about the axis through u = %2 along c = %3. Where does "
+                    "the marked point p = %4 land? Type x, y and z of M·p: right within %5 of "
+                    "where it lands. The model is shown at rest."
+                ),
+                f"{exercise.angle:g}",
+                u,
+                c,
+                vector_text(exercise.marked),
+                f"{LAND_TOLERANCE:g}",
+            )
+        if exercise.kind == "turn":
+            return self.tr(
+                "The grey ghost is the start pose and the ghost marked “target” the end pose. "
+                "Find the turn from one to the other: set u, c and θ with the window's axis and "
+                "angle controls until the model covers the target, then Check. Any u on the "
+                "axis, −c with −θ, and θ + 360° are right."
+            )
+        return tr_args(
+            self.tr(
+                "The turn by θ = %1° about the axis through u = %2 along c = %3 is "
+                "M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), seven steps applied from "
+                "step 1, T(−u), to step 7, T(u). One step's matrix below is wrong: which?"
+            ),
+            f"{exercise.angle:g}",
+            u,
+            c,
+        )
+
+    def _show_loan(self) -> None:
+        on_loan = self.loan.on_loan
+        self.leave_button.setVisible(on_loan)
+        self.loan_note.setVisible(on_loan)
+        self.loan_note.setText(
+            self.tr(
+                "Your lesson is put aside while you practise: Give the lesson back, or an "
+                "exercise of the matrix or the angles, shows it again."
+            )
+        )
+
+    def leave(self) -> None:
+        """End the exercise: the scene shows none of it, and the lesson put aside comes back."""
+        self.exercise, self.judgement = None, None
+        self.shown.emit(None, (0.0, 0.0, 0.0), np.eye(4))
+        self.loan.give_back()
+        self._show_loan()
+        self.mistake_button.hide()
+
+    def check(self) -> None:
+        """Judge the answer: the typed landing, the window's u, c and θ, or the step picked."""
+        exercise = self.exercise
+        if exercise is None:
+            return
+        if exercise.kind == "land":
+            judgement = check_landing(exercise, self.land.texts())
+        elif exercise.kind == "turn":
+            lesson = self.state.lesson
+            judgement = check_turn(exercise, lesson.point, lesson.direction, lesson.angle)
+        else:
+            step = self.steps.step()
+            if step is None:
+                self.feedback.setText(self.tr("Pick the step you think is wrong, then Check."))
+                return
+            judgement = check_step(exercise, step)
+        self.judgement = judgement
+        self.keeper.submit(judgement.correct)
+        if exercise.kind == "land":
+            self.landing_typed.emit(self.land.point())
+            if judgement.correct:
+                # p now travels to where it lands, onto the student's marker.
+                self.state.set_angle(exercise.angle)
+        self.mistake_button.setVisible(not judgement.correct and judgement.mistake is not None)
+        self.restyle()
+
+    def restyle(self) -> None:
+        """Write the verdict and mark the landing's fields in the theme's and palette's colours."""
+        exercise, judgement = self.exercise, self.judgement
+        if exercise is None or judgement is None:
+            return
+        wrong_ink, right_ink = self.colours.current.inks(theme.is_dark())
+        if exercise.kind == "land":
+            for field in self.land.fields:
+                field.setStyleSheet(self.field_style(judgement.correct, self.colours.current))
+        if not judgement.correct:
+            message = html.escape(verdict_text(judgement.message))
+            head = tr_args(self.tr("<b style='color:%1'>✗ Not right yet.</b>"), wrong_ink)
+            self.feedback.setText(f"{head} {message}")
+            return
+        self.feedback.setText(
+            tr_args(
+                self.tr("<b style='color:%1'>✓ Right.</b> %2"), right_ink, self._right(exercise)
+            )
+        )
+
+    def _right(self, exercise: BackwardsExercise) -> str:
+        if exercise.kind == "land":
+            return tr_args(
+                self.tr("p lands at %1: the scene now turns the model onto your point."),
+                vector_text([round(float(v), 4) for v in exercise.landing()]),
+            )
+        if exercise.kind == "turn":
+            return self.tr("Your turn takes the model onto the target.")
+        return self._changed_step(exercise)
+
+    def _changed_step(self, exercise: BackwardsExercise) -> str:
+        change = step_changes().get(exercise.wrong_change, "")
+        return html.escape(
+            tr_args(self.tr("Step %1 was changed: %2."), exercise.wrong_step, library_text(change))
+        )
+
+    def reveal(self) -> None:
+        """Give the answer in the fields or the window's controls; the exercise no longer counts."""
+        exercise = self.exercise
+        if exercise is None:
+            return
+        self.keeper.give_up()
+        self.judgement = None
+        if exercise.kind == "land":
+            self.land.fill(exercise.landing().tolist())
+            self.landing_typed.emit(self.land.point())
+            self.state.set_angle(exercise.angle)
+            text = self.tr("The answer is filled in, and the model turned: p is on it.")
+        elif exercise.kind == "turn":
+            self.loan.lend(self._answer_lesson(exercise))
+            text = tr_args(
+                self.tr(
+                    "The answer is set in the axis and angle controls: u = %1, c = %2, θ = %3°."
+                ),
+                vector_text(exercise.point),
+                vector_text(exercise.direction),
+                f"{exercise.angle:g}",
+            )
+        else:
+            self.steps.buttons[exercise.wrong_step - 1].setChecked(True)
+            text = self._changed_step(exercise)
+        self.feedback.setText(text)
+
+    def _answer_lesson(self, exercise: BackwardsExercise) -> Lesson:
+        base = self.loan.saved if self.loan.saved is not None else self.state.lesson
+        view = dataclasses.replace(self.state.lesson.view, ghost=True)
+        return exercise_lesson(base, exercise, exercise.angle).replace(view=view)
+
+    def show_in_scene(self) -> None:
+        """Show the exercise's turn whole: the model where M puts it."""
+        exercise = self.exercise
+        if exercise is None:
+            return
+        if exercise.kind == "land":
+            self.state.set_angle(exercise.angle)
+        else:
+            self.loan.lend(self._answer_lesson(exercise))
+        self._show_loan()
+
+    def show_mistake(self) -> None:
+        """Turn on the ghost of the mistake the answer matched, beside the exercise's right turn.
+
+        The right turn then shows, so the exercise no longer counts.
+        """
+        exercise, judgement = self.exercise, self.judgement
+        if exercise is None or judgement is None or judgement.mistake is None:
+            return
+        self.keeper.give_up()
+        self.loan.lend(self._answer_lesson(exercise).replace(mistake=judgement.mistake))
+        self._show_loan()
+        self.mistake_button.hide()
+        self.mistake_requested.emit(judgement.mistake)
+        self.feedback.setText(
+            self.feedback.text()
+            + "<br>"
+            + html.escape(
+                self.tr(
+                    "The scene shows the mistake's ghost beside the right turn, so this "
+                    "exercise no longer counts."
+                )
+            )
+        )

@@ -40,6 +40,7 @@ from app.qt.keys import KeyboardFocus
 from app.qt.layout import LayoutPolicy
 from app.qt.menus import MenuParts, WindowMenus
 from app.qt.model_library import ModelLibrary
+from app.qt.practice_hookup import practice_panel
 from app.qt.presentation import Presentation, Stage
 from app.qt.probe import ProbePoint
 from app.qt.scene_input import SceneInput
@@ -56,7 +57,6 @@ from app.qt.widgets.errata_panel import ErrataPanel
 from app.qt.widgets.frame_panel import FramePanel
 from app.qt.widgets.matrix_panel import MatrixPanel
 from app.qt.widgets.plane_panel import PlanePanel
-from app.qt.widgets.practice_panel import PracticePanel
 from app.qt.widgets.steps_panel import StepsPanel
 from app.scene.scene import CAPTION_FONT, Scene
 
@@ -204,7 +204,7 @@ class MainWindow(QMainWindow):
         self.steps_panel = StepsPanel(state, self.step_player, self)
         self.errata_panel = ErrataPanel(state, self, colours=palette)
         self.compare_panel = ComparePanel(state, self.library.points, self)
-        self.practice_panel = PracticePanel(state, parent=self, colours=palette)
+        self.practice_panel = practice_panel(self, state, palette, self.scene_view)
         self.plane_panel = PlanePanel(state, point_of=point, parent=self, colours=palette)
         for row in (self.frame_panel.probe_row, self.plane_panel.probe_row):
             row.pick_requested.connect(functools.partial(self.picker.start, "probe"))

@@ -18,6 +18,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.core.backwards import BACKWARDS_KINDS
 from app.core.formatting import number
 from app.core.palette import DEFAULT, Palette
 from app.core.practice import (
@@ -31,6 +32,7 @@ from app.core.practice import (
     check_matrix,
 )
 from app.qt import theme
+from app.qt.backwards_practice import BackwardsPractice
 from app.qt.colours import Colours
 from app.qt.controls import accessible
 from app.qt.controls.labels import heading, monospace
@@ -61,6 +63,9 @@ FIELD_LIMIT = 4 * ANSWER_LIMIT
 KIND_TITLES = {
     "matrix": QT_TRANSLATE_NOOP("PracticePanel", "the matrix R"),
     "angles": QT_TRANSLATE_NOOP("PracticePanel", "the composite's α and β"),
+    "land": QT_TRANSLATE_NOOP("PracticePanel", "where does it land"),
+    "turn": QT_TRANSLATE_NOOP("PracticePanel", "the turn, from two poses"),
+    "step": QT_TRANSLATE_NOOP("PracticePanel", "which step is wrong"),
 }
 
 
@@ -90,6 +95,8 @@ class PracticePanel(QWidget):
 
     The exercise does not change the lesson, so the matrix panel does not give
     the answer away; "Show in the scene" opens it as the lesson after a check.
+    The paper run backwards (:class:`~app.qt.backwards_practice.BackwardsPractice`)
+    puts the lesson aside where it needs the scene, and gives it back after.
 
     Parameters
     ----------
@@ -119,6 +126,18 @@ class PracticePanel(QWidget):
         layout.addWidget(self._statement_label())
         layout.addWidget(self._matrix_fields())
         layout.addWidget(self._angle_fields())
+        self.feedback = QLabel()
+        self.backwards = BackwardsPractice(
+            state,
+            self.session.score,
+            self.statement,
+            self.feedback,
+            self.colours,
+            field_style,
+            self,
+        )
+        layout.addWidget(self.backwards.land)
+        layout.addWidget(self.backwards.steps)
         actions = self._action_buttons()
         layout.addLayout(self._degree_row())
         layout.addLayout(actions)
@@ -127,8 +146,11 @@ class PracticePanel(QWidget):
         self._checked: list[tuple[QLineEdit, bool]] = []
         self._wrong: list[str] = []
         self._last_field: QLineEdit | None = None
+        self.backwards.mistake_requested.connect(lambda _name: self._show_score())
         for field in [self.alpha, self.beta, *(f for row in self.entries for f in row)]:
             field.installEventFilter(self)
+        for field in self.backwards.land.fields:
+            field.returnPressed.connect(self.check)
         self.kind.currentIndexChanged.connect(lambda _: self.new_exercise())
         self.new_exercise()
         self.colours.changed.connect(self.restyle)
@@ -236,10 +258,13 @@ class PracticePanel(QWidget):
         self.input_help.setWordWrap(True)
         self.input_help.setTextFormat(Qt.TextFormat.PlainText)
         layout.addWidget(self.input_help)
-        self.feedback = QLabel()
         self.feedback.setWordWrap(True)
         self.feedback.setTextFormat(Qt.TextFormat.RichText)
         layout.addWidget(self.feedback)
+        layout.addWidget(self.backwards.mistake_button)
+        layout.addWidget(self.backwards.loan_note)
+        layout.addWidget(self.backwards.leave_button)
+        self.backwards.leave_button.clicked.connect(self._after_leaving)
         layout.addWidget(heading(self.tr("This session")))
         self.score = QLabel(library_text(self.session.score.text()))
         layout.addWidget(self.score)
@@ -249,6 +274,7 @@ class PracticePanel(QWidget):
         """The ° button, for keyboards without the sign, and what it does."""
         row = QHBoxLayout()
         self.degree_button = NarrowButton("°")
+        self.degree_note = QLabel(self.tr("types °, as in cos(30°)"))
         # It leaves the focus in the answer field, where the sign goes.
         self.degree_button.setFocusPolicy(Qt.FocusPolicy.NoFocus)
         self.degree_button.setToolTip(self.tr("Type ° into the answer field; deg does the same"))
@@ -259,12 +285,14 @@ class PracticePanel(QWidget):
         )
         self.degree_button.clicked.connect(self.type_degree)
         row.addWidget(self.degree_button)
-        row.addWidget(QLabel(self.tr("types °, as in cos(30°)")), 1)
+        row.addWidget(self.degree_note, 1)
         return row
 
     def type_degree(self) -> None:
         """Type ° at the cursor of the answer field that had the focus last, or the first."""
         fields = self.fields
+        if not fields:
+            return
         field = self._last_field if self._last_field in fields else fields[0]
         field.insert("°")
         field.setFocus()
@@ -278,6 +306,9 @@ class PracticePanel(QWidget):
     @property
     def fields(self) -> list[QLineEdit]:
         """The answer fields of the current kind of exercise."""
+        backwards = self.backwards.exercise
+        if backwards is not None:
+            return list(self.backwards.land.fields) if backwards.kind == "land" else []
         exercise = self.session.exercise
         if exercise is not None and exercise.kind == "angles":
             return [self.alpha, self.beta]
@@ -285,18 +316,44 @@ class PracticePanel(QWidget):
 
     def new_exercise(self) -> None:
         """Pose the next exercise of the chosen kind."""
-        self.pose(self.session.new(self.kind.currentData(), self.presets.isChecked()))
+        kind = self.kind.currentData()
+        if kind in BACKWARDS_KINDS:
+            self.backwards.new(kind, self.session.rng)
+            self._show_kind(kind)
+            return
+        self.pose(self.session.new(kind, self.presets.isChecked()))
+
+    def _show_kind(self, kind: str) -> None:
+        """The fields, buttons and notes of ``kind``, and no others."""
+        with QSignalBlocker(self.kind):
+            self.kind.setCurrentIndex(self.kind.findData(kind))
+        forwards = kind not in BACKWARDS_KINDS
+        self.matrix_box.setVisible(kind == "matrix")
+        self.angles_box.setVisible(kind == "angles")
+        self.backwards.land.setVisible(kind == "land")
+        self.backwards.steps.setVisible(kind == "step")
+        self.presets.setVisible(forwards)
+        self.degree_button.setVisible(forwards)
+        self.degree_note.setVisible(forwards)
+        self.input_help.setVisible(kind in ("matrix", "angles", "land"))
+        self.show_button.setVisible(kind != "turn")
+        self.tolerance.setVisible(kind == "matrix")
+        self._checked = []
+        fields = self.fields
+        (fields[0] if fields else self.check_button).setFocus()
+
+    def _after_leaving(self) -> None:
+        # The lesson is back: what is posed now is a matrix to find, as at the start.
+        self.kind.setCurrentIndex(self.kind.findData("matrix"))
 
     def pose(self, exercise: Exercise) -> None:
         """Show ``exercise`` as the current one, with empty answer fields."""
+        if self.backwards.exercise is not None or self.backwards.loan.on_loan:
+            self.backwards.leave()
         self.session.start(exercise)
         kind = exercise.kind
-        with QSignalBlocker(self.kind):
-            self.kind.setCurrentIndex(self.kind.findData(kind))
         self.statement.setText(library_text(exercise.statement()))
-        self.matrix_box.setVisible(kind == "matrix")
-        self.angles_box.setVisible(kind == "angles")
-        self._checked = []
+        self._show_kind(kind)
         for field in [*self.alpha_beta(), *(f for row in self.entries for f in row)]:
             field.clear()
             field.setStyleSheet("")
@@ -308,9 +365,7 @@ class PracticePanel(QWidget):
                 "so is a decimal comma (0,5)."
             )
         )
-        self.tolerance.setVisible(kind == "matrix")
         self.feedback.setText("")
-        self.fields[0].setFocus()
 
     def alpha_beta(self) -> tuple[QLineEdit, QLineEdit]:
         """The two angle fields."""
@@ -318,6 +373,10 @@ class PracticePanel(QWidget):
 
     def check(self) -> None:
         """Check the typed answer, colour each field and count the try."""
+        if self.backwards.exercise is not None:
+            self.backwards.check()
+            self._show_score()
+            return
         exercise = self.session.exercise
         if exercise is None:
             return
@@ -338,10 +397,17 @@ class PracticePanel(QWidget):
             if not verdict.correct
         ]
         self.restyle()
+        self._show_score()
+
+    def _show_score(self) -> None:
         self.score.setText(library_text(self.session.score.text()))
 
     def restyle(self, *_: object) -> None:
         """Mark the checked fields and the verdict in the current theme's and palette's colours."""
+        backwards = getattr(self, "backwards", None)
+        if backwards is not None and backwards.exercise is not None:
+            backwards.restyle()
+            return
         checked = getattr(self, "_checked", [])
         for field, correct in checked:
             field.setStyleSheet(field_style(correct, self.colours.current))
@@ -372,6 +438,10 @@ class PracticePanel(QWidget):
 
     def reveal(self) -> None:
         """Fill in the answer; the exercise then no longer counts as solved."""
+        if self.backwards.exercise is not None:
+            self.backwards.reveal()
+            self._show_score()
+            return
         exercise = self.session.exercise
         if exercise is None:
             return
@@ -394,6 +464,9 @@ class PracticePanel(QWidget):
 
     def show_in_scene(self) -> None:
         """Open the exercise as the lesson, at the whole rotation."""
+        if self.backwards.exercise is not None:
+            self.backwards.show_in_scene()
+            return
         exercise = self.session.exercise
         if exercise is None:
             return
