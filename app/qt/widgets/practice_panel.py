@@ -18,7 +18,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.core.backwards import BACKWARDS_KINDS
+from app.core.backwards import BACKWARDS_KINDS, BackwardsExercise
 from app.core.formatting import number
 from app.core.palette import DEFAULT, Palette
 from app.core.practice import (
@@ -346,8 +346,12 @@ class PracticePanel(QWidget):
         # The lesson is back: what is posed now is a matrix to find, as at the start.
         self.kind.setCurrentIndex(self.kind.findData("matrix"))
 
-    def pose(self, exercise: Exercise) -> None:
+    def pose(self, exercise: Exercise | BackwardsExercise) -> None:
         """Show ``exercise`` as the current one, with empty answer fields."""
+        if isinstance(exercise, BackwardsExercise):
+            self.backwards.pose(exercise)
+            self._show_kind(exercise.kind)
+            return
         if self.backwards.exercise is not None or self.backwards.loan.on_loan:
             self.backwards.leave()
         self.session.start(exercise)

@@ -144,3 +144,200 @@ def test_practice_angles_reveal_and_show_in_the_scene(qtbot, state):
     panel.show_in_scene()
     assert state.lesson.direction == tuple(float(v) for v in exercise.direction)
     assert state.lesson.angle == exercise.angle and state.lesson.point == (0.0, 0.0, 0.0)
+
+
+# The paper run backwards, end to end in the window: the panel, the lesson and the scene.
+
+BACKWARDS_POINT, BACKWARDS_DIRECTION, BACKWARDS_DEGREES = (1, -1, 0), (1, 2, 2), 90.0
+
+
+def practice_in(window):
+    """The window's Practice panel, its dock in front, as a student opens it."""
+    window.docks["practice"].raise_()
+    return window.practice_panel
+
+
+def backwards_exercise(kind, **changes):
+    from app.core.backwards import BackwardsExercise
+
+    fields = {"marked": (1.0, 0.0, 0.0)} | changes
+    return BackwardsExercise(
+        kind, BACKWARDS_POINT, BACKWARDS_DIRECTION, BACKWARDS_DEGREES, **fields
+    )
+
+
+def paper_turn(point, direction, degrees):
+    """T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), written out with numpy."""
+    import numpy as np
+
+    c = np.array(direction, dtype=float) / np.linalg.norm(direction)
+    alpha, beta = np.arctan2(c[1], c[2]), np.arctan2(-c[0], np.hypot(c[1], c[2]))
+
+    def about(axis, angle):
+        cos, sin = np.cos(angle), np.sin(angle)
+        i, j = [k for k in range(3) if k != axis]
+        matrix = np.eye(4)
+        matrix[i, i] = matrix[j, j] = cos
+        sign = -1.0 if axis == 1 else 1.0  # Ry has +sin above the diagonal
+        matrix[i, j], matrix[j, i] = -sign * sin, sign * sin
+        return matrix
+
+    there, back = np.eye(4), np.eye(4)
+    there[:3, 3], back[:3, 3] = -np.array(point), np.array(point)
+    theta = np.radians(degrees)
+    return np.linalg.multi_dot(
+        [
+            back,
+            about(0, -alpha),
+            about(1, -beta),
+            about(2, theta),
+            about(1, beta),
+            about(0, alpha),
+            there,
+        ]
+    )
+
+
+def type_landing(qtbot, panel, point):
+    for field, value in zip(panel.backwards.land.fields, point, strict=True):
+        field.clear()
+        qtbot.keyClicks(field, f"{value:.4f}")
+
+
+def ball_at(window):
+    """Where the scene draws p's ball now: its mesh's centre carried by its matrix."""
+    import numpy as np
+
+    ball = window.scene.actors["marked"]
+    points = np.asarray(ball.GetMapper().GetInput().GetPoints().GetData())
+    return (ball.user_matrix @ np.r_[points.mean(axis=0), 1.0])[:3]
+
+
+def test_where_does_it_land_a_right_landing_in_the_window(qtbot, window):
+    import numpy as np
+
+    panel, lesson = practice_in(window), window.state.lesson
+    panel.kind.setCurrentIndex(panel.kind.findData("land"))
+    assert panel.backwards.exercise.kind == "land"
+    exercise = backwards_exercise("land")
+    panel.pose(exercise)
+    assert "p = (1, 0, 0)" in panel.statement.text() and "0.01" in panel.statement.text()
+    # The exercise's axis, the model at rest, so that p is not shown where it lands.
+    shown = window.state.lesson
+    assert (shown.point, shown.direction, shown.angle) == ((1, -1, 0), (1, 2, 2), 0.0)
+    assert window.scene.actors["marked"].GetVisibility()
+    np.testing.assert_allclose(ball_at(window), (1.0, 0.0, 0.0), atol=1e-9)
+    landing = paper_turn(BACKWARDS_POINT, BACKWARDS_DIRECTION, BACKWARDS_DEGREES) @ [1, 0, 0, 1]
+    type_landing(qtbot, panel, landing[:3])
+    np.testing.assert_allclose(window.scene.backwards.landing, landing[:3], atol=1e-4)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    assert "✓ Right" in panel.feedback.text()
+    assert "Score: 1 of 1 solved, 1 at the first check." in panel.score.text()
+    # p travels onto the student's marker.
+    assert window.state.lesson.angle == BACKWARDS_DEGREES
+    np.testing.assert_allclose(ball_at(window), landing[:3], atol=1e-9)
+    qtbot.mouseClick(panel.backwards.leave_button, Qt.MouseButton.LeftButton)
+    assert window.state.lesson == lesson, "leaving practice gives the lesson back"
+    assert not window.scene.actors["marked"].GetVisibility()
+    assert panel.kind.currentData() == "matrix"
+
+
+def test_a_landing_about_the_origin_is_named_and_its_ghost_shown_at_once(qtbot, window):
+    import numpy as np
+
+    panel = practice_in(window)
+    panel.pose(backwards_exercise("land"))
+    about_origin = paper_turn((0, 0, 0), BACKWARDS_DIRECTION, BACKWARDS_DEGREES) @ [1, 0, 0, 1]
+    type_landing(qtbot, panel, about_origin[:3])
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    text = shown(panel.feedback.text())
+    assert "✗ Not right yet" in text
+    assert "rotating about the origin instead of about the axis through u" in text
+    assert window.state.lesson.angle == 0.0, "a wrong landing does not show the answer"
+    assert panel.backwards.mistake_button.isVisible()
+    qtbot.mouseClick(panel.backwards.mistake_button, Qt.MouseButton.LeftButton)
+    assert window.state.lesson.mistake == "origin"
+    ghost = window.scene.actors["mistake_ghost"]
+    assert ghost.GetVisibility()
+    np.testing.assert_allclose(
+        ghost.user_matrix, paper_turn((0, 0, 0), BACKWARDS_DIRECTION, BACKWARDS_DEGREES), atol=1e-12
+    )
+    assert window.menu_bar.mistakes.dock.isVisible(), "the Mistakes panel opens, as from its menu"
+    assert "no longer counts" in panel.feedback.text()
+
+
+def set_turn_in_controls(qtbot, window, point, direction, degrees):
+    """Set u, c and θ with the window's own axis and angle controls."""
+    editor = window.axis_editor
+    for box, value in zip(editor.point.boxes, point, strict=True):
+        box.setValue(value)
+    # The nonzero component first, so that c is never (0, 0, 0) on the way.
+    order = sorted(range(3), key=lambda i: direction[i] == 0)
+    for index in order:
+        editor.direction.boxes[index].setValue(direction[index])
+    window.angle_control.spin.setValue(degrees)
+    qtbot.waitUntil(
+        lambda: (
+            window.state.lesson.point == tuple(float(v) for v in point)
+            and window.state.lesson.angle == degrees
+        )
+    )
+
+
+def test_find_the_turn_minus_c_and_minus_theta_is_right_in_the_window(qtbot, window):
+    import numpy as np
+
+    panel, lesson = practice_in(window), window.state.lesson
+    exercise = backwards_exercise("turn")
+    panel.pose(exercise)
+    assert not panel.show_button.isVisible()
+    target = window.scene.actors["target_pose"]
+    assert target.GetVisibility() and window.scene.actors["ghost"].GetVisibility()
+    np.testing.assert_allclose(target.user_matrix, exercise.transform(), atol=1e-12)
+    # The student starts at rest, about Z through the origin.
+    assert window.state.lesson.angle == 0.0
+    minus_c = tuple(-v for v in BACKWARDS_DIRECTION)
+    set_turn_in_controls(qtbot, window, BACKWARDS_POINT, minus_c, -BACKWARDS_DEGREES)
+    # The model follows the controls; the target stays.
+    np.testing.assert_allclose(window.scene.actors["model"].user_matrix, exercise.transform())
+    np.testing.assert_allclose(target.user_matrix, exercise.transform(), atol=1e-12)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    assert "✓ Right" in panel.feedback.text()
+    panel.kind.setCurrentIndex(panel.kind.findData("matrix"))
+    assert window.state.lesson == lesson, "another kind of exercise gives the lesson back"
+    assert not target.GetVisibility()
+
+
+def test_find_the_turn_about_a_parallel_shifted_axis_is_another_line(qtbot, window):
+    panel = practice_in(window)
+    panel.pose(backwards_exercise("turn"))
+    set_turn_in_controls(qtbot, window, (1, -1, 1), BACKWARDS_DIRECTION, BACKWARDS_DEGREES)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    text = shown(panel.feedback.text())
+    assert "✗ Not right yet" in text and "You turned about another line" in text
+    assert "u = (1, −1, 0)" in text
+    assert not panel.backwards.mistake_button.isVisible()
+
+
+def test_which_step_is_wrong_pick_the_changed_step_in_the_window(qtbot, window):
+    import numpy as np
+
+    panel, lesson = practice_in(window), window.state.lesson
+    exercise = backwards_exercise("step", wrong_step=3, wrong_change="sine-sign")
+    panel.pose(exercise)
+    assert window.state.lesson == lesson, "the steps need no scene: the lesson stays"
+    matrices = panel.backwards.steps.matrices
+    assert len(matrices) == 7 and all(m.isVisible() for m in matrices)
+    third = matrices[2]
+    texts = [[third.text_at(i, j).replace("−", "-") for j in range(4)] for i in range(4)]
+    shown_third = np.array(texts, dtype=float)
+    np.testing.assert_allclose(shown_third, exercise.factors()[2], atol=1e-4)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    assert "Pick the step" in panel.feedback.text()
+    qtbot.mouseClick(panel.backwards.steps.buttons[3], Qt.MouseButton.LeftButton)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    assert "Step 4 is right: it is Rz(θ) with θ = 90°" in shown(panel.feedback.text())
+    qtbot.mouseClick(panel.backwards.steps.buttons[2], Qt.MouseButton.LeftButton)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    assert "✓ Right" in panel.feedback.text() and "Step 3 was changed" in panel.feedback.text()
+    assert "Score: 1 of 1 solved, 0 at the first check." in panel.score.text()
