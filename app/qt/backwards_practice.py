@@ -12,11 +12,12 @@ from __future__ import annotations
 import dataclasses
 import html
 import random
+import re
 from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
-from PySide6.QtCore import QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QGridLayout,
@@ -29,6 +30,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from app.core import mistakes
 from app.core.backwards import (
     LAND_TOLERANCE,
     STEP_NAMES,
@@ -40,7 +42,7 @@ from app.core.backwards import (
     new_backwards_exercise,
     step_changes,
 )
-from app.core.formatting import shortest
+from app.core.formatting import TRUE_MINUS, number, shortest
 from app.core.lesson import Lesson
 from app.core.palette import Palette
 from app.core.practice import Score, parse_number
@@ -56,6 +58,53 @@ from app.scene.parts.backwards import BackwardsWords
 from app.scene.scene import Scene
 
 FloatArray = NDArray[np.float64]
+
+#: The core's sentences with their numbers taken out, for the translation
+#: (:func:`app.qt.i18n.library_text` puts the numbers back).
+BACKWARDS_STRINGS = (
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "You turned about the origin, not about the axis through u = (%1, %2, %3): the "
+        "attitude is right, the position is not.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "You turned about another line: the axis is parallel to yours but passes through "
+        "u = (%1, %2, %3).",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "You turned the other way round the axis: the inverse rotation (Rᵀ, or θ's sign "
+        "flipped). Flip the sign of θ, or of c.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot", "That is no turn at all: θ is %1 (or a whole number of turns). Set θ too."
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot",
+        "That does not reach the end pose: your angle is %1° off and your direction %2° off.",
+    ),
+    QT_TRANSLATE_NOOP(
+        "freerot", "Step %1 is right: it is T(−u), the translation by −u = (%2, %3, %4)."
+    ),
+    QT_TRANSLATE_NOOP("freerot", "Step %1 is right: it is Rx(α) with α = %2°."),
+    QT_TRANSLATE_NOOP("freerot", "Step %1 is right: it is Ry(β) with β = %2°."),
+    QT_TRANSLATE_NOOP("freerot", "Step %1 is right: it is Rz(θ) with θ = %2°."),
+    QT_TRANSLATE_NOOP("freerot", "Step %1 is right: it is Ry(−β) with β = %2°."),
+    QT_TRANSLATE_NOOP("freerot", "Step %1 is right: it is Rx(−α) with α = %2°."),
+    QT_TRANSLATE_NOOP(
+        "freerot", "Step %1 is right: it is T(u), the translation by u = (%2, %3, %4)."
+    ),
+    QT_TRANSLATE_NOOP("freerot", "T in place of T⁻¹ (or the reverse): the sign of u flipped"),
+    QT_TRANSLATE_NOOP("freerot", "its angle's sign flipped"),
+    QT_TRANSLATE_NOOP("freerot", "the sign of its sine terms flipped, the classic slip in R_y"),
+    QT_TRANSLATE_NOOP(
+        "freerot", "its neighbour's matrix in its place: Rx and Ry taken in the wrong order"
+    ),
+    QT_TRANSLATE_NOOP("freerot", "θ in degrees read as radians"),
+)
+#: A coordinate left empty, as the core says it.
+_NOTHING = re.compile(r"^(?P<name>\S+): expected a number, got nothing$")
 
 #: What an answer field holds, as the panel's other fields (``FIELD_LIMIT`` there).
 LAND_FIELD_LIMIT = 400
@@ -197,7 +246,8 @@ class StepChoice(QWidget):
         for step, (title, matrix, factor, name) in enumerate(
             zip(self.headings, self.matrices, factors, names, strict=True), start=1
         ):
-            title.setText(f"<b>{tr_args(self.tr('Step %1: %2'), step, name)}</b>")
+            words = tr_args(self.tr("Step %1: %2"), step, name)
+            title.setText(f"<b>{html.escape(words)}</b>")
             matrix.set_matrix(np.asarray(factor, dtype=np.float64))
         self.group.setExclusive(False)
         for button in self.buttons:
@@ -509,7 +559,7 @@ class BackwardsPractice(QObject):
             for field in self.land.fields:
                 field.setStyleSheet(self.field_style(judgement.correct, self.colours.current))
         if not judgement.correct:
-            message = html.escape(verdict_text(judgement.message))
+            message = html.escape(self._wrong_text(exercise, judgement))
             head = tr_args(self.tr("<b style='color:%1'>✗ Not right yet.</b>"), wrong_ink)
             self.feedback.setText(f"{head} {message}")
             return
@@ -518,6 +568,30 @@ class BackwardsPractice(QObject):
                 self.tr("<b style='color:%1'>✓ Right.</b> %2"), right_ink, self._right(exercise)
             )
         )
+
+    def _wrong_text(self, exercise: BackwardsExercise, judgement: Judgement) -> str:
+        """What is wrong, in the interface's language."""
+        if exercise.kind == "land" and judgement.distance is not None:
+            text = tr_args(
+                self.tr(
+                    "p does not land there: your point is %1 from where it lands, and within "
+                    "%2 counts."
+                ),
+                number(judgement.distance, 3, minus=TRUE_MINUS),
+                f"{LAND_TOLERANCE:g}",
+            )
+            if judgement.mistake is not None:
+                chosen = mistakes.mistake(judgement.mistake)
+                text += " " + tr_args(
+                    self.tr("That is where p lands with a common mistake, %1. %2"),
+                    library_text(chosen.title),
+                    library_text(chosen.explanation),
+                )
+            return text
+        empty = _NOTHING.match(judgement.message)
+        if empty is not None:
+            return tr_args(self.tr("%1: expected a number, got nothing"), empty["name"])
+        return verdict_text(judgement.message)
 
     def _right(self, exercise: BackwardsExercise) -> str:
         if exercise.kind == "land":

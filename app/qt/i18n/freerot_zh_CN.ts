@@ -175,80 +175,201 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>AxisEditor</name>
     <message>
-        <location filename="../widgets/axis_editor.py" line="165"/>
-        <location filename="../widgets/axis_editor.py" line="171"/>
-        <location filename="../widgets/axis_editor.py" line="235"/>
+        <location filename="../widgets/axis_editor.py" line="178"/>
+        <location filename="../widgets/axis_editor.py" line="184"/>
+        <location filename="../widgets/axis_editor.py" line="246"/>
         <source>Point u</source>
         <translation>点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="167"/>
-        <location filename="../widgets/axis_editor.py" line="176"/>
-        <location filename="../widgets/axis_editor.py" line="234"/>
+        <location filename="../widgets/axis_editor.py" line="180"/>
+        <location filename="../widgets/axis_editor.py" line="189"/>
+        <location filename="../widgets/axis_editor.py" line="245"/>
         <source>Direction c</source>
         <translation>方向 c</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="172"/>
+        <location filename="../widgets/axis_editor.py" line="185"/>
         <source>A point on the axis; the arrow keys move it by 0.1</source>
         <translation>轴上的一点；方向键每次移动 0.1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="177"/>
+        <location filename="../widgets/axis_editor.py" line="190"/>
         <source>The axis direction; any length but zero</source>
         <translation>轴的方向；长度任意但不能为零</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="191"/>
+        <location filename="../widgets/axis_editor.py" line="202"/>
         <source>Along:</source>
-        <extracomment>The orbit point the scene draws for a lesson; set by the window, which knows the model.</extracomment>
         <translation>沿：</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="195"/>
+        <location filename="../widgets/axis_editor.py" line="206"/>
         <source>Direction along %1</source>
         <translation>方向沿 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="197"/>
+        <location filename="../widgets/axis_editor.py" line="208"/>
         <source>Direction c = %1, through the current u</source>
         <translation>方向 c = %1，经过当前的点 u</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="202"/>
+        <location filename="../widgets/axis_editor.py" line="213"/>
         <source>Through two points…</source>
         <translation>经过两点…</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="236"/>
+        <location filename="../widgets/axis_editor.py" line="247"/>
         <source>Point q</source>
         <translation>点 q</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="237"/>
+        <location filename="../widgets/axis_editor.py" line="248"/>
         <source>Orbit point p</source>
         <translation>轨迹点 p</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="240"/>
+        <location filename="../widgets/axis_editor.py" line="251"/>
         <source>%1: %2. The last valid axis is kept.</source>
         <translation>%1：%2。保留上一个有效的旋转轴。</translation>
     </message>
     <message>
-        <location filename="../widgets/axis_editor.py" line="279"/>
+        <location filename="../widgets/axis_editor.py" line="290"/>
         <source>unit c = %1</source>
         <translation>单位向量 c = %1</translation>
     </message>
 </context>
 <context>
+    <name>BackwardsPractice</name>
+    <message>
+        <location filename="../backwards_practice.py" line="428"/>
+        <source>Show this mistake</source>
+        <extracomment>The exercise a *turn* starts from: no turn at all, about Z through the origin. Gives the point the next *land* exercise marks (a vertex of the model), or None.</extracomment>
+        <translation>显示这个错误</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="430"/>
+        <source>Turn on this mistake&apos;s ghost in the scene, beside the right turn</source>
+        <translation>在场景中打开这个错误的虚影，与正确的转动并列</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="433"/>
+        <source>Give the lesson back</source>
+        <translation>还原课程</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="434"/>
+        <source>Leave the exercise and show the lesson it put aside</source>
+        <translation>离开练习，重新显示被搁置的课程</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="479"/>
+        <source>Turn by θ = %1° about the axis through u = %2 along c = %3. Where does the marked point p = %4 land? Type x, y and z of M·p: right within %5 of where it lands. The model is shown at rest.</source>
+        <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°。标记点 p = %4 落在哪里？输入 M·p 的 x、y、z：与落点相距 %5 以内即为正确。模型以静止姿态显示。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="491"/>
+        <source>The grey ghost is the start pose and the ghost marked “target” the end pose. Find the turn from one to the other: set u, c and θ with the window&apos;s axis and angle controls until the model covers the target, then Check. Any u on the axis, −c with −θ, and θ + 360° are right.</source>
+        <translation>灰色虚影是起始姿态，标有“目标”的虚影是终止姿态。找出从前者到后者的转动：用窗口的轴和角度控件设置 u、c 和 θ，直到模型与目标重合，然后点“检查”。轴上任意一点 u、−c 配 −θ、以及 θ + 360° 都算正确。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="498"/>
+        <source>The turn by θ = %1° about the axis through u = %2 along c = %3 is M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), seven steps applied from step 1, T(−u), to step 7, T(u). One step&apos;s matrix below is wrong: which?</source>
+        <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°，即 M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u)，从第 1 步 T(−u) 到第 7 步 T(u) 共七步。下面有一步的矩阵是错的：是哪一步？</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="513"/>
+        <source>Your lesson is put aside while you practise: Give the lesson back, or an exercise of the matrix or the angles, shows it again.</source>
+        <translation>练习期间，你的课程被暂时搁置：点“还原课程”，或改做矩阵或角度的练习，即可重新显示它。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="539"/>
+        <source>Pick the step you think is wrong, then Check.</source>
+        <translation>先选出你认为错误的那一步，再点“检查”。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="563"/>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✗ Not right yet.&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还不对。&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="568"/>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✓ Right.&lt;/b&gt; %2</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 正确。&lt;/b&gt;%2</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="577"/>
+        <source>p does not land there: your point is %1 from where it lands, and within %2 counts.</source>
+        <translation>p 不落在那里：你的点与落点相距 %1，相距 %2 以内才算正确。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="586"/>
+        <source>That is where p lands with a common mistake, %1. %2</source>
+        <translation>这正是犯了一个常见错误时 p 的落点：%1。%2</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="593"/>
+        <source>%1: expected a number, got nothing</source>
+        <translation>%1：应为一个数，却什么也没有</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="599"/>
+        <source>p lands at %1: the scene now turns the model onto your point.</source>
+        <translation>p 落在 %1：场景现在把模型转到你的点上。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="603"/>
+        <source>Your turn takes the model onto the target.</source>
+        <translation>你的转动把模型带到了目标上。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="609"/>
+        <source>Step %1 was changed: %2.</source>
+        <translation>第 %1 步被改动了：%2。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="623"/>
+        <source>The answer is filled in, and the model turned: p is on it.</source>
+        <translation>答案已填入，模型也已转动：p 就在它上面。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="628"/>
+        <source>The answer is set in the axis and angle controls: u = %1, c = %2, θ = %3°.</source>
+        <translation>答案已设置在轴和角度控件中：u = %1，c = %2，θ = %3°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="673"/>
+        <source>The scene shows the mistake&apos;s ghost beside the right turn, so this exercise no longer counts.</source>
+        <translation>场景在正确的转动旁显示了这个错误的虚影，因此本题不再计分。</translation>
+    </message>
+</context>
+<context>
+    <name>BackwardsScene</name>
+    <message>
+        <location filename="../backwards_practice.py" line="280"/>
+        <source>p</source>
+        <translation>p</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="280"/>
+        <source>your p′</source>
+        <translation>你的 p′</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="280"/>
+        <source>target</source>
+        <translation>目标</translation>
+    </message>
+</context>
+<context>
     <name>Caption</name>
     <message>
-        <location filename="../texts.py" line="250"/>
+        <location filename="../texts.py" line="288"/>
         <source>Rotation by θ = %1° about the axis</source>
         <translation>绕旋转轴旋转 θ = %1°</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="257"/>
+        <location filename="../texts.py" line="295"/>
         <source>Step %1 of %2: %3</source>
         <translation>第 %1 步（共 %2 步）：%3</translation>
     </message>
@@ -256,12 +377,12 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>ClassicColours</name>
     <message>
-        <location filename="../colours.py" line="78"/>
+        <location filename="../colours.py" line="85"/>
         <source>Classic colours (red, green, blue)</source>
         <translation>经典配色（红、绿、蓝）</translation>
     </message>
     <message>
-        <location filename="../colours.py" line="85"/>
+        <location filename="../colours.py" line="93"/>
         <source>Red, green and blue for X, Y, Z and a, b, c; off, colours that stay apart with every common colour blindness.</source>
         <translation>X、Y、Z 和 a、b、c 用红、绿、蓝；关闭时使用在各种常见色盲下仍能区分的颜色。</translation>
     </message>
@@ -269,23 +390,23 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>ComparePanel</name>
     <message>
-        <location filename="../widgets/compare_panel.py" line="119"/>
+        <location filename="../widgets/compare_panel.py" line="134"/>
         <source>All four derivations give the same rotation: they differ from formula (3) by at most %1 ε (ε = 2.2·10⁻¹⁶, relative to the scene&apos;s size). The costs are counted by hand from each method&apos;s formulas: × multiplications, + additions.</source>
-        <extracomment>The vertices of a model by its name, or None while its file is not read. Each method&apos;s heading, matrix, measure and cost, as a column of the grid.</extracomment>
+        <extracomment>The vertices of a model by its name, or None while its file is not read. Each method&apos;s heading, matrix, measure and cost, as a column of the grid. Methods a row: four side by side, folded to two, then to one, to fit the dock.</extracomment>
         <translation>四种推导给出同一个旋转：它们与公式 (3) 之差至多为 %1 ε（ε = 2.2·10⁻¹⁶，相对于场景的尺寸）。运算量按各方法的公式手工统计：× 为乘法次数，+ 为加法次数。</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="134"/>
+        <location filename="../widgets/compare_panel.py" line="149"/>
         <source>No matrix: §3 moves each point through its cylindrical coordinates. Here it moves %1 points (the model&apos;s vertices), compared with M·p.</source>
         <translation>不用矩阵：§3 通过柱面坐标逐点变换。这里变换了 %1 个点（模型的顶点），并与 M·p 比较。</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="142"/>
+        <location filename="../widgets/compare_panel.py" line="157"/>
         <source>vs formula (3): &lt;b&gt;%1&lt;/b&gt;</source>
         <translation>与公式 (3) 之差：&lt;b&gt;%1&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/compare_panel.py" line="148"/>
+        <location filename="../widgets/compare_panel.py" line="163"/>
         <source>&lt;b&gt;Build:&lt;/b&gt; %1&lt;br&gt;&lt;b&gt;Per point:&lt;/b&gt; %2&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;</source>
         <translation>&lt;b&gt;构造：&lt;/b&gt;%1&lt;br&gt;&lt;b&gt;每个点：&lt;/b&gt;%2&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;</translation>
     </message>
@@ -293,7 +414,7 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>Conventions</name>
     <message>
-        <location filename="../window.py" line="74"/>
+        <location filename="../commands.py" line="13"/>
         <source>
 &lt;h3&gt;Conventions&lt;/h3&gt;
 &lt;ul&gt;
@@ -327,67 +448,67 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ErrataPanel</name>
     <message>
-        <location filename="../widgets/errata_panel.py" line="111"/>
+        <location filename="../widgets/errata_panel.py" line="133"/>
         <source>Formula (3) as printed, for this axis and angle</source>
         <translation>论文印刷的公式 (3)，用于当前的轴和角度</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="113"/>
+        <location filename="../widgets/errata_panel.py" line="135"/>
         <source>P, formula (3) as printed</source>
         <translation>P，原文印刷的公式 (3)</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="115"/>
+        <location filename="../widgets/errata_panel.py" line="137"/>
         <source>Its PᵀP, which a rotation has equal to I</source>
         <translation>它的 PᵀP（旋转矩阵的 PᵀP 应等于 I）</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="116"/>
+        <location filename="../widgets/errata_panel.py" line="138"/>
         <source>P transposed times P</source>
         <translation>P 的转置乘以 P</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="122"/>
+        <location filename="../widgets/errata_panel.py" line="144"/>
         <source>Show the ghost of P: the model as P moves it</source>
         <translation>显示 P 的虚影：按 P 变换后的模型</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="124"/>
+        <location filename="../widgets/errata_panel.py" line="146"/>
         <source>Show the ghost moved by the printed P</source>
         <translation>显示按印刷的 P 移动的虚影</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="130"/>
+        <location filename="../widgets/errata_panel.py" line="152"/>
         <source>X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹ for this axis</source>
         <translation>当前轴的 X·Y·Z·Z⁻¹·Y⁻¹·X⁻¹</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="131"/>
+        <location filename="../widgets/errata_panel.py" line="153"/>
         <source>The printed composite</source>
         <translation>原文印刷的复合变换</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="185"/>
+        <location filename="../widgets/errata_panel.py" line="207"/>
         <source>max |product − I| = %1 ε: every point stays where it is, so the printed order rotates nothing, whatever θ.</source>
         <translation>max |乘积 − I| = %1 ε：每个点都留在原处，所以无论 θ 为何值，按印刷的顺序什么也不旋转。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="197"/>
+        <location filename="../widgets/errata_panel.py" line="219"/>
         <source>With v&lt;sub&gt;1&lt;/sub&gt; = c and the helper v&lt;sub&gt;2&lt;/sub&gt; = %1:&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ printed v&lt;sub&gt;2&lt;/sub&gt;′ = %3, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt; — it should be 0;&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ correct v&lt;sub&gt;2&lt;/sub&gt;′ = %6, v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;.</source>
         <translation>取 v&lt;sub&gt;1&lt;/sub&gt; = c，辅助向量 v&lt;sub&gt;2&lt;/sub&gt; = %1：&lt;br&gt;&lt;span style=&apos;color:%2&apos;&gt;✗ 印刷版 v&lt;sub&gt;2&lt;/sub&gt;′ = %3，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %4&lt;/span&gt;，本应为 0；&lt;br&gt;&lt;span style=&apos;color:%5&apos;&gt;✓ 正确版 v&lt;sub&gt;2&lt;/sub&gt;′ = %6，v&lt;sub&gt;1&lt;/sub&gt;·v&lt;sub&gt;2&lt;/sub&gt;′ = %7&lt;/span&gt;。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="219"/>
+        <location filename="../widgets/errata_panel.py" line="241"/>
         <source>P is not a rotation: it stretches and shears the model.</source>
         <translation>P 不是旋转：它使模型伸缩并错切。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="221"/>
+        <location filename="../widgets/errata_panel.py" line="243"/>
         <source>for this axis the misprint happens to vanish (c2·c3 = c2 + c3).</source>
         <translation>对这条轴，印刷错误恰好不起作用（c2·c3 = c2 + c3）。</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="231"/>
+        <location filename="../widgets/errata_panel.py" line="253"/>
         <source>max |PᵀP − I| = %1 and det P = %2: %3&lt;br&gt;The point p = u + a = %4 is 1 from the axis, and a rotation keeps it 1 away; the printed formula moves it to %5, &lt;b&gt;%6&lt;/b&gt; from the axis.</source>
         <translation>max |PᵀP − I| = %1，det P = %2：%3&lt;br&gt;点 p = u + a = %4 到旋转轴的距离为 1，旋转后应仍为 1；印刷的公式却把它移到 %5，到轴的距离为 &lt;b&gt;%6&lt;/b&gt;。</translation>
     </message>
@@ -395,13 +516,13 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ErratumView</name>
     <message>
-        <location filename="../widgets/errata_panel.py" line="82"/>
+        <location filename="../widgets/errata_panel.py" line="89"/>
         <source>Printed</source>
         <extracomment>Beside the words &quot;Printed&quot; and &quot;Correct&quot;, so that the two differ by more than their ink. The word and mark before each formula: what tells them apart without colour.</extracomment>
         <translation>印刷版</translation>
     </message>
     <message>
-        <location filename="../widgets/errata_panel.py" line="82"/>
+        <location filename="../widgets/errata_panel.py" line="89"/>
         <source>Correct</source>
         <translation>正确版</translation>
     </message>
@@ -440,69 +561,69 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>网页 (*.html *.htm)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="81"/>
-        <location filename="../quiz_dialog.py" line="147"/>
-        <location filename="../quiz_dialog.py" line="166"/>
+        <location filename="../quiz_dialog.py" line="84"/>
+        <location filename="../quiz_dialog.py" line="152"/>
+        <location filename="../quiz_dialog.py" line="172"/>
         <source>Export exercises</source>
         <translation>导出练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="94"/>
+        <location filename="../quiz_dialog.py" line="97"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="109"/>
+        <location filename="../quiz_dialog.py" line="112"/>
         <source>The same seed gives the same exercises, on any machine</source>
         <translation>同一个种子在任何机器上都给出同样的练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="119"/>
+        <location filename="../quiz_dialog.py" line="124"/>
         <source>Choose…</source>
         <translation>选择…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="125"/>
+        <location filename="../quiz_dialog.py" line="130"/>
         <source>Exercises:</source>
         <translation>练习数：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="126"/>
+        <location filename="../quiz_dialog.py" line="131"/>
         <source>Seed:</source>
         <translation>种子：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="127"/>
+        <location filename="../quiz_dialog.py" line="132"/>
         <source>Find:</source>
         <translation>求：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="128"/>
+        <location filename="../quiz_dialog.py" line="133"/>
         <source>Format:</source>
         <translation>格式：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="129"/>
+        <location filename="../quiz_dialog.py" line="134"/>
         <source>File:</source>
         <translation>文件：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="164"/>
+        <location filename="../quiz_dialog.py" line="170"/>
         <source>Drawing the figures…</source>
         <translation>正在绘制插图…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="164"/>
+        <location filename="../quiz_dialog.py" line="170"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="179"/>
+        <location filename="../quiz_dialog.py" line="185"/>
         <source>Cancelled: nothing was written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="181"/>
+        <location filename="../quiz_dialog.py" line="187"/>
         <source>The exercises cannot be exported: %1</source>
         <translation>无法导出练习：%1</translation>
     </message>
@@ -510,17 +631,17 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>FocusCycle</name>
     <message>
-        <location filename="../focus_cycle.py" line="88"/>
+        <location filename="../focus_cycle.py" line="101"/>
         <source>Next pane</source>
         <translation>下一个窗格</translation>
     </message>
     <message>
-        <location filename="../focus_cycle.py" line="91"/>
+        <location filename="../focus_cycle.py" line="104"/>
         <source>Previous pane</source>
         <translation>上一个窗格</translation>
     </message>
     <message>
-        <location filename="../focus_cycle.py" line="178"/>
+        <location filename="../focus_cycle.py" line="177"/>
         <source>%1 panel</source>
         <translation>%1面板</translation>
     </message>
@@ -528,38 +649,38 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>FramePanel</name>
     <message>
-        <location filename="../widgets/frame_panel.py" line="38"/>
+        <location filename="../widgets/frame_panel.py" line="52"/>
         <source>A = (a  b  c), the axis frame</source>
         <extracomment>The point p of §4 for a lesson; by default its own, the orbit point, or u + a.</extracomment>
         <translation>A = (a  b  c)，旋转轴坐标系</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="39"/>
+        <location filename="../widgets/frame_panel.py" line="53"/>
         <source>A</source>
         <translation>A</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="42"/>
+        <location filename="../widgets/frame_panel.py" line="56"/>
         <source>Helper vector v2</source>
         <translation>辅助向量 v2</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="46"/>
+        <location filename="../widgets/frame_panel.py" line="60"/>
         <source>Gram–Schmidt (§3)</source>
         <translation>格拉姆–施密特正交化（§3）</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="52"/>
+        <location filename="../widgets/frame_panel.py" line="66"/>
         <source>Checks</source>
         <translation>检验</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="91"/>
+        <location filename="../widgets/frame_panel.py" line="98"/>
         <source>v2 = %1: %2. Any v2 not parallel to c gives a frame, and the same R. When c moves so that another world axis becomes the most nearly perpendicular, v2 switches to it and a, b turn to another pair about c; the rotation does not change.</source>
         <translation>v2 = %1：%2。任何不与 c 平行的 v2 都能给出一个坐标系，且得到同一个 R。当 c 移动、使另一条世界坐标轴变为与它最接近垂直时，v2 就换成那条轴，a、b 绕 c 转到另一对方向；旋转本身不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/frame_panel.py" line="122"/>
+        <location filename="../widgets/frame_panel.py" line="130"/>
         <source>A·Rz(θ)·Aᵀ = formula (3): max difference %1</source>
         <translation>A·Rz(θ)·Aᵀ = 公式 (3)：最大差 %1</translation>
     </message>
@@ -567,7 +688,7 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Gallery</name>
     <message>
-        <location filename="../model_library.py" line="306"/>
+        <location filename="../model_library.py" line="344"/>
         <source>Model gallery</source>
         <translation>模型库</translation>
     </message>
@@ -575,136 +696,150 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>KeyboardAccess</name>
     <message>
-        <location filename="../keyboard_access.py" line="38"/>
+        <location filename="../keyboard_access.py" line="76"/>
         <source>3D scene</source>
         <translation>三维场景</translation>
     </message>
     <message>
-        <location filename="../keyboard_access.py" line="41"/>
+        <location filename="../keyboard_access.py" line="79"/>
         <source>Space plays, Left and Right turn by 1°, Page Up and Page Down run the steps, U and O pick points, F6 goes to the panels</source>
         <translation>空格键播放，左右方向键每次转 1°，Page Up 和 Page Down 逐步运行，U 和 O 拾取点，F6 切换到面板</translation>
     </message>
     <message>
-        <location filename="../keyboard_access.py" line="45"/>
+        <location filename="../keyboard_access.py" line="83"/>
         <source>Status</source>
         <translation>状态</translation>
     </message>
     <message>
-        <location filename="../keyboard_access.py" line="67"/>
+        <location filename="../keyboard_access.py" line="86"/>
         <source>Type the orbit point p…</source>
         <translation>输入轨迹点 p…</translation>
     </message>
 </context>
 <context>
+    <name>LandFields</name>
+    <message>
+        <location filename="../backwards_practice.py" line="172"/>
+        <source>Where p lands, %1</source>
+        <extracomment>A coordinate left empty, as the core says it. What an answer field holds, as the panel&apos;s other fields (``FIELD_LIMIT`` there). The steps of the composite, as many as the step kind shows. The lesson as it was before the first exercise took it over, or None.</extracomment>
+        <translation>p 的落点，%1</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="173"/>
+        <source>A number, a fraction or a root; Enter checks</source>
+        <translation>一个数、分数或根式；按 Enter 检查</translation>
+    </message>
+</context>
+<context>
     <name>LanguageMenu</name>
     <message>
-        <location filename="../i18n.py" line="140"/>
+        <location filename="../i18n.py" line="187"/>
         <source>&amp;Language</source>
-        <extracomment>The languages offered, by Qt locale name, with each one&apos;s own name for itself. The context of the library&apos;s strings in the translation. A number as the library writes it: not part of a name such as c2 or R3. A CJK font with Latin and Greek letters too, for the scene&apos;s text in Chinese.</extracomment>
+        <extracomment>The languages offered, by Qt locale name, with each one&apos;s own name for itself. The context of the library&apos;s strings in the translation. A number as the library writes it: not part of a name such as c2 or R3. A CJK font with Latin and Greek letters too, for the scene&apos;s text in Chinese. A hyphen that stands for a minus sign: before a digit, and not inside a word or an exponent (1e-06) or after a closing bracket.</extracomment>
         <translation>语言(&amp;L)</translation>
     </message>
 </context>
 <context>
     <name>LessonDocument</name>
     <message>
-        <location filename="../documents.py" line="30"/>
+        <location filename="../documents.py" line="32"/>
         <source>freerot lessons (*.json)</source>
         <translation>freerot 课件 (*.json)</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="31"/>
+        <location filename="../documents.py" line="33"/>
         <source>PNG images (*.png)</source>
         <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="32"/>
+        <location filename="../documents.py" line="34"/>
         <source>Animations (*.gif *.mp4)</source>
         <translation>动画 (*.gif *.mp4)</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="35"/>
+        <location filename="../documents.py" line="37"/>
         <source>The derivation, step by step (the play-through)</source>
         <translation>逐步推导（依次播放各步骤）</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="37"/>
+        <location filename="../documents.py" line="39"/>
         <source>The turn from 0° to θ</source>
         <translation>从 0° 旋转到 θ</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="135"/>
+        <location filename="../documents.py" line="152"/>
         <source>The lesson cannot be opened</source>
         <extracomment>What a lesson shows when its model cannot be.</extracomment>
         <translation>无法打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="158"/>
+        <location filename="../documents.py" line="175"/>
         <source>Open lesson</source>
         <translation>打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="167"/>
+        <location filename="../documents.py" line="184"/>
         <source>The lesson&apos;s model is missing</source>
         <translation>课件所用的模型缺失</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="169"/>
+        <location filename="../documents.py" line="186"/>
         <source>%1. The airplane is shown instead; the rest of the lesson is as saved.</source>
         <translation>%1。改为显示飞机模型；课件的其余内容与保存时相同。</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="197"/>
+        <location filename="../documents.py" line="214"/>
         <source>The lesson cannot be saved</source>
         <translation>无法保存课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="232"/>
+        <location filename="../documents.py" line="253"/>
         <source>The image cannot be exported</source>
         <translation>无法导出图像</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="252"/>
+        <location filename="../documents.py" line="273"/>
         <source>Drawing the frames…</source>
         <translation>正在绘制各帧…</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="252"/>
+        <location filename="../documents.py" line="273"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="254"/>
-        <location filename="../documents.py" line="300"/>
+        <location filename="../documents.py" line="275"/>
+        <location filename="../documents.py" line="321"/>
         <source>Export animation</source>
         <translation>导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="278"/>
+        <location filename="../documents.py" line="299"/>
         <source>The animation cannot be exported</source>
         <translation>无法导出动画</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="288"/>
+        <location filename="../documents.py" line="309"/>
         <source>Open a lesson</source>
         <translation>打开课件</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="294"/>
+        <location filename="../documents.py" line="315"/>
         <source>Save as</source>
         <translation>另存为</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="300"/>
+        <location filename="../documents.py" line="321"/>
         <source>Animate:</source>
         <translation>动画内容：</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="314"/>
+        <location filename="../documents.py" line="336"/>
         <source>Unsaved changes</source>
         <translation>未保存的更改</translation>
     </message>
     <message>
-        <location filename="../documents.py" line="315"/>
+        <location filename="../documents.py" line="337"/>
         <source>Save the changes to %1?</source>
         <translation>是否保存对 %1 的更改？</translation>
     </message>
@@ -743,33 +878,33 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>更改步骤的顺序</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="31"/>
+        <location filename="../undo.py" line="36"/>
         <source>change of the orbit point</source>
         <translation>更改轨迹点</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="32"/>
+        <location filename="../undo.py" line="37"/>
         <source>change of the point p</source>
         <translation>更改点 p</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="33"/>
+        <location filename="../undo.py" line="38"/>
         <source>change of what the scene shows</source>
         <translation>更改场景显示内容</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="34"/>
+        <location filename="../undo.py" line="40"/>
         <source>change of the title</source>
         <translation>更改标题</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="37"/>
+        <location filename="../undo.py" line="43"/>
         <source>change of the lesson</source>
         <extracomment>The words for a change of several kinds at once.</extracomment>
         <translation>更改课件</translation>
     </message>
     <message>
-        <location filename="../undo.py" line="34"/>
+        <location filename="../undo.py" line="39"/>
         <source>change of the mistake</source>
         <translation>更改所示的错误</translation>
     </message>
@@ -777,437 +912,450 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MainWindow</name>
     <message>
-        <location filename="../window.py" line="184"/>
+        <location filename="../window.py" line="180"/>
         <source>steps swapped</source>
         <translation>步骤已交换</translation>
     </message>
     <message>
-        <location filename="../window.py" line="184"/>
+        <location filename="../window.py" line="181"/>
         <source>XZ plane</source>
         <translation>XZ 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="142"/>
+        <location filename="../window.py" line="176"/>
         <source>fixed</source>
-        <extracomment>How long after a big model is set up its first frame is drawn: time for the turn in which the panels show the new model (about 20 ms with llvmpipe), which would otherwise run in the same turn as the frame, since Qt fires every due timer at once.</extracomment>
         <translation>不动点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="143"/>
+        <location filename="../window.py" line="177"/>
         <source>start</source>
         <translation>起始</translation>
     </message>
     <message>
-        <location filename="../window.py" line="144"/>
+        <location filename="../window.py" line="178"/>
         <source>as printed</source>
         <translation>按印刷公式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="191"/>
+        <location filename="../docks.py" line="37"/>
         <source>Axis and angle</source>
-        <extracomment>The question asked when an opened model lies far from the axis, while it waits.</extracomment>
+        <extracomment>Each dock by its stable name, in F6&apos;s order: its area and whether the wheel scrolls it. The lesson&apos;s own fields are turned by the wheel wherever the pointer is: their bar scrolls only while a refusal&apos;s line shows, and then the same wheel that made the refusal must be able to undo it.</extracomment>
         <translation>旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../window.py" line="192"/>
+        <location filename="../docks.py" line="38"/>
         <source>Steps</source>
         <translation>步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="193"/>
+        <location filename="../docks.py" line="39"/>
         <source>Frame A</source>
         <translation>坐标系 A</translation>
     </message>
     <message>
-        <location filename="../window.py" line="194"/>
+        <location filename="../docks.py" line="40"/>
         <source>§1 Plane</source>
         <translation>§1 平面</translation>
     </message>
     <message>
-        <location filename="../window.py" line="195"/>
+        <location filename="../docks.py" line="41"/>
         <source>Errata</source>
         <translation>勘误</translation>
     </message>
     <message>
-        <location filename="../window.py" line="196"/>
+        <location filename="../docks.py" line="42"/>
         <source>Practice</source>
         <translation>练习</translation>
     </message>
     <message>
-        <location filename="../window.py" line="197"/>
+        <location filename="../docks.py" line="43"/>
         <source>Matrix</source>
         <translation>矩阵</translation>
     </message>
     <message>
-        <location filename="../window.py" line="198"/>
+        <location filename="../docks.py" line="44"/>
         <source>Compare</source>
         <translation>比较</translation>
     </message>
     <message>
-        <location filename="../window.py" line="285"/>
+        <location filename="../menus.py" line="44"/>
         <source>&amp;File</source>
+        <extracomment>The menus of the bar, by the name the window knows them by.</extracomment>
         <translation>文件(&amp;F)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="286"/>
+        <location filename="../menus.py" line="45"/>
         <source>&amp;Edit</source>
         <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="287"/>
+        <location filename="../menus.py" line="46"/>
         <source>&amp;View</source>
         <translation>视图(&amp;V)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="288"/>
+        <location filename="../menus.py" line="47"/>
         <source>&amp;Model</source>
         <translation>模型(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="289"/>
+        <location filename="../menus.py" line="48"/>
         <source>&amp;Animation</source>
         <translation>动画(&amp;A)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="290"/>
+        <location filename="../menus.py" line="49"/>
         <source>&amp;Beyond the paper</source>
         <translation>论文之外(&amp;B)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="291"/>
+        <location filename="../menus.py" line="50"/>
         <source>&amp;Help</source>
         <translation>帮助(&amp;H)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="294"/>
+        <location filename="../menus.py" line="209"/>
         <source>&amp;Open lesson…</source>
         <translation>打开课件(&amp;O)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="295"/>
+        <location filename="../menus.py" line="213"/>
         <source>&amp;Save lesson</source>
         <translation>保存课件(&amp;S)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="297"/>
+        <location filename="../menus.py" line="215"/>
         <source>Save lesson &amp;as…</source>
         <translation>课件另存为(&amp;A)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="301"/>
+        <location filename="../menus.py" line="220"/>
         <source>Export &amp;web page…</source>
         <translation>导出网页(&amp;W)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="306"/>
+        <location filename="../menus.py" line="226"/>
         <source>Open &amp;model…</source>
         <translation>打开模型(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="309"/>
+        <location filename="../menus.py" line="232"/>
         <source>Export &amp;image…</source>
         <translation>导出图像(&amp;I)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="313"/>
+        <location filename="../menus.py" line="237"/>
         <source>Export a&amp;nimation…</source>
         <translation>导出动画(&amp;N)…</translation>
     </message>
     <message>
-        <location filename="../menus.py" line="231"/>
+        <location filename="../menus.py" line="242"/>
         <source>Export e&amp;xercises…</source>
         <translation>导出练习(&amp;X)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="318"/>
+        <location filename="../menus.py" line="247"/>
         <source>&amp;Quit</source>
         <translation>退出(&amp;Q)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="320"/>
+        <location filename="../menus.py" line="252"/>
         <source>&amp;Undo</source>
         <translation>撤销(&amp;U)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="322"/>
+        <location filename="../menus.py" line="254"/>
         <source>&amp;Redo</source>
         <translation>重做(&amp;R)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="332"/>
+        <location filename="../menus.py" line="396"/>
         <source>Restore the default layout</source>
         <translation>恢复默认布局</translation>
     </message>
     <message>
-        <location filename="../window.py" line="346"/>
+        <location filename="../menus.py" line="55"/>
         <source>Ghost of the start pose</source>
+        <extracomment>View&apos;s toggles of the lesson&apos;s view options, by the option&apos;s name.</extracomment>
         <translation>初始姿态的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="347"/>
+        <location filename="../menus.py" line="56"/>
         <source>Orbit circle</source>
         <translation>轨迹圆</translation>
     </message>
     <message>
-        <location filename="../window.py" line="348"/>
+        <location filename="../menus.py" line="57"/>
         <source>Frame A triad</source>
         <translation>坐标系 A 的三轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="349"/>
+        <location filename="../menus.py" line="58"/>
         <source>World axes</source>
         <translation>世界坐标轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="350"/>
+        <location filename="../menus.py" line="59"/>
         <source>Formula (3) as printed: the wrong ghost</source>
         <translation>印刷版公式 (3)：错误的虚影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="358"/>
+        <location filename="../menus.py" line="427"/>
         <source>Axis handles (drag u and the tip; Shift snaps)</source>
         <translation>旋转轴手柄（拖动 u 和箭头端；按住 Shift 对齐）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="364"/>
+        <location filename="../menus.py" line="490"/>
         <source>Fit the camera</source>
         <translation>调整视角以显示全部</translation>
     </message>
     <message>
-        <location filename="../window.py" line="366"/>
+        <location filename="../menus.py" line="64"/>
         <source>Look along the axis (down c, from its tip)</source>
+        <extracomment>View ▸ Camera&apos;s named views, where the window words them better than the table of views.</extracomment>
         <translation>沿旋转轴观察（从 c 的箭头端向下看）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="367"/>
+        <location filename="../menus.py" line="65"/>
         <source>Look along X (X towards you)</source>
         <translation>沿 X 轴观察（X 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="368"/>
+        <location filename="../menus.py" line="66"/>
         <source>Look along Y (Y towards you)</source>
         <translation>沿 Y 轴观察（Y 指向你）</translation>
     </message>
     <message>
-        <location filename="../window.py" line="369"/>
+        <location filename="../menus.py" line="67"/>
         <source>Look along Z, from above</source>
         <translation>沿 Z 轴从上方观察</translation>
     </message>
     <message>
-        <location filename="../window.py" line="370"/>
+        <location filename="../menus.py" line="68"/>
         <source>Isometric</source>
         <translation>等轴测</translation>
     </message>
     <message>
-        <location filename="../window.py" line="376"/>
+        <location filename="../menus.py" line="501"/>
         <source>Parallel projection</source>
         <translation>平行投影</translation>
     </message>
     <message>
-        <location filename="../window.py" line="380"/>
+        <location filename="../menus.py" line="465"/>
         <source>Presentation</source>
         <translation>演示模式</translation>
     </message>
     <message>
-        <location filename="../window.py" line="381"/>
+        <location filename="../menus.py" line="468"/>
         <source>Start the presentation</source>
         <translation>开始演示</translation>
     </message>
     <message>
-        <location filename="../window.py" line="383"/>
+        <location filename="../menus.py" line="473"/>
         <source>Leave the presentation or the picking</source>
         <translation>退出演示模式或取点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="386"/>
+        <location filename="../menus.py" line="328"/>
         <source>&amp;Gallery…</source>
         <translation>模型库(&amp;G)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="389"/>
+        <location filename="../menus.py" line="73"/>
         <source>Pick the axis point u on the model</source>
+        <extracomment>Model&apos;s ways of picking a point on the model, by the picker&apos;s mode.</extracomment>
         <translation>在模型上选取轴上的点 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="390"/>
+        <location filename="../menus.py" line="74"/>
         <source>Pick the orbit point on the model</source>
         <translation>在模型上选取轨迹点</translation>
     </message>
     <message>
-        <location filename="../window.py" line="391"/>
+        <location filename="../menus.py" line="75"/>
         <source>Pick two points for the axis</source>
         <translation>选取两点确定旋转轴</translation>
     </message>
     <message>
-        <location filename="../window.py" line="392"/>
+        <location filename="../menus.py" line="78"/>
         <source>Pick the point p of §1 and §4 on the model</source>
         <translation>在模型上选取 §1 和 §4 所用的点 p</translation>
     </message>
     <message>
-        <location filename="../window.py" line="396"/>
+        <location filename="../menus.py" line="340"/>
         <source>Put u at the model&apos;s centre</source>
         <translation>把 u 移到模型中心</translation>
     </message>
     <message>
-        <location filename="../window.py" line="400"/>
+        <location filename="../menus.py" line="350"/>
         <source>Open a model file…</source>
         <translation>打开模型文件…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="402"/>
+        <location filename="../menus.py" line="354"/>
         <source>Recent model files</source>
         <translation>最近的模型文件</translation>
     </message>
     <message>
-        <location filename="../window.py" line="416"/>
+        <location filename="../menus.py" line="264"/>
         <source>Play / pause</source>
         <translation>播放 / 暂停</translation>
     </message>
     <message>
-        <location filename="../window.py" line="419"/>
+        <location filename="../menus.py" line="270"/>
         <source>Step back 1°</source>
         <translation>后退 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="422"/>
+        <location filename="../menus.py" line="275"/>
         <source>Step forward 1°</source>
         <translation>前进 1°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="426"/>
+        <location filename="../menus.py" line="280"/>
         <source>Step back 10°</source>
         <translation>后退 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="432"/>
+        <location filename="../menus.py" line="285"/>
         <source>Step forward 10°</source>
         <translation>前进 10°</translation>
     </message>
     <message>
-        <location filename="../window.py" line="437"/>
+        <location filename="../menus.py" line="290"/>
         <source>Reset the angle to 0°</source>
         <translation>角度归零</translation>
     </message>
     <message>
-        <location filename="../window.py" line="440"/>
+        <location filename="../menus.py" line="296"/>
         <source>Next step</source>
         <translation>下一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="441"/>
+        <location filename="../menus.py" line="299"/>
         <source>Previous step</source>
         <translation>上一步</translation>
     </message>
     <message>
-        <location filename="../window.py" line="443"/>
+        <location filename="../menus.py" line="304"/>
         <source>Play through the steps</source>
         <translation>依次播放各步骤</translation>
     </message>
     <message>
-        <location filename="../window.py" line="449"/>
+        <location filename="../menus.py" line="313"/>
         <source>&amp;Two turns make one…</source>
         <translation>两次旋转合为一次(&amp;T)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="451"/>
+        <location filename="../menus.py" line="318"/>
         <source>From &amp;matrix to axis…</source>
         <translation>由矩阵求旋转轴(&amp;M)…</translation>
     </message>
     <message>
-        <location filename="../window.py" line="454"/>
+        <location filename="../menus.py" line="194"/>
         <source>&amp;Conventions</source>
         <translation>约定(&amp;C)</translation>
     </message>
     <message>
-        <location filename="../window.py" line="514"/>
+        <location filename="../scene_input.py" line="87"/>
         <source>Not changed: %1</source>
+        <extracomment>How often a drag of a handle is applied at most: once a frame.</extracomment>
         <translation>未更改：%1</translation>
     </message>
     <message>
-        <location filename="../window.py" line="586"/>
+        <location filename="../far_model.py" line="53"/>
         <source>The model is far from the axis</source>
         <translation>模型离轴太远</translation>
     </message>
     <message>
-        <location filename="../window.py" line="589"/>
+        <location filename="../far_model.py" line="55"/>
         <source>%1 lies %2 from the axis and is %3 across: beside its orbit it is too small to see. Put the axis point u at the model&apos;s centre, %4? Model &gt; Put u at the model&apos;s centre does it later too.</source>
         <translation>%1 离轴 %2，大小只有 %3：与它的轨道相比，它小得看不见。把轴上的点 u 移到模型中心 %4 吗？以后也可以用“模型 &gt; 把 u 移到模型中心”。</translation>
     </message>
     <message>
-        <location filename="../window.py" line="600"/>
+        <location filename="../far_model.py" line="71"/>
         <source>Put u at its centre</source>
         <translation>把 u 移到它的中心</translation>
     </message>
     <message>
-        <location filename="../window.py" line="601"/>
+        <location filename="../far_model.py" line="73"/>
         <source>Keep u</source>
         <translation>保留 u</translation>
     </message>
     <message>
-        <location filename="../window.py" line="614"/>
+        <location filename="../commands.py" line="87"/>
         <source>freerot conventions</source>
+        <extracomment>How far the arrow keys turn the angle, and with Shift.</extracomment>
         <translation>freerot 的约定</translation>
     </message>
     <message>
-        <location filename="../window.py" line="673"/>
+        <location filename="../status.py" line="56"/>
         <source>Axis through u = %1 along c = %2   ·   θ = %3°   ·   model: %4</source>
         <translation>旋转轴经过 u = %1，方向 c = %2   ·   θ = %3°   ·   模型：%4</translation>
     </message>
     <message>
-        <location filename="../window.py" line="685"/>
+        <location filename="../window.py" line="344"/>
         <source>%1[*] — freerot</source>
         <translation>%1[*] — freerot</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="392"/>
         <source>&amp;Panels</source>
         <translation>面板(&amp;P)</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="444"/>
         <source>&amp;Camera</source>
         <translation>相机(&amp;C)</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="448"/>
         <source>Presented &amp;panel</source>
         <translation>演示面板(&amp;P)</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="517"/>
         <source>Steps and matrix</source>
         <translation>步骤与矩阵</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="533"/>
         <source>Next panel large</source>
         <translation>下一个放大面板</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="538"/>
         <source>Previous panel large</source>
         <translation>上一个放大面板</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="544"/>
         <source>Larger type</source>
         <translation>放大字号</translation>
     </message>
     <message>
+        <location filename="../menus.py" line="549"/>
         <source>Smaller type</source>
         <translation>缩小字号</translation>
     </message>
     <message>
-        <location filename="../window.py" line="184"/>
+        <location filename="../window.py" line="179"/>
         <source>mistake</source>
         <translation>错误</translation>
     </message>
     <message>
-        <location filename="../beyond.py" line="72"/>
+        <location filename="../mistakes_menu.py" line="27"/>
         <source>Mistakes</source>
         <translation>常见错误</translation>
     </message>
     <message>
-        <location filename="../mistakes_menu.py" line="21"/>
+        <location filename="../mistakes_menu.py" line="25"/>
         <source>Common &amp;mistakes</source>
-        <extracomment>The submenu&apos;s title and its first entry, in the window&apos;s context of the translation.</extracomment>
+        <extracomment>The submenu&apos;s title, its first entry and the panel&apos;s title, in the window&apos;s context.</extracomment>
         <translation>常见错误(&amp;M)</translation>
     </message>
     <message>
-        <location filename="../mistakes_menu.py" line="22"/>
+        <location filename="../mistakes_menu.py" line="26"/>
         <source>&amp;None</source>
         <translation>无(&amp;N)</translation>
     </message>
@@ -1215,115 +1363,117 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixPanel</name>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="127"/>
+        <location filename="../widgets/matrix_panel.py" line="146"/>
         <source>Exact values (√3/2, 1/3)</source>
         <translation>精确值（√3/2、1/3）</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="130"/>
+        <location filename="../widgets/matrix_panel.py" line="149"/>
         <source>Where c is whole numbers and θ a multiple of 15°, R and M show their entries exactly</source>
         <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，R 和 M 的元素以精确值显示</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="335"/>
+        <location filename="../widgets/matrix_panel.py" line="368"/>
         <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
         <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="44"/>
+        <location filename="../widgets/matrix_panel.py" line="57"/>
         <source>Gimbal lock: Y = ±90°, so only Z ∓ X is defined; X is set to 0.</source>
         <translation>万向节锁：Y = ±90°，只有 Z ∓ X 有定义；X 取 0。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="74"/>
-        <location filename="../widgets/matrix_panel.py" line="194"/>
+        <location filename="../widgets/matrix_panel.py" line="137"/>
+        <location filename="../widgets/matrix_panel.py" line="329"/>
         <source>R = rotation (3×3)</source>
+        <extracomment>How many lessons&apos; exact entries the panel keeps. Whether the parts stand one under another (:meth:`set_stacked`). The exact entries shown, or None for decimals: the folds refit when they change. Folds of 1: formula (3) on two lines an entry; 2: each readout under its name too; 3: exact entries tight, (1+√3)/3; 4: each exact entry on two lines.</extracomment>
         <translation>R = 旋转矩阵（3×3）</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="81"/>
+        <location filename="../widgets/matrix_panel.py" line="144"/>
         <source>R</source>
         <translation>R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="88"/>
-        <location filename="../widgets/matrix_panel.py" line="195"/>
+        <location filename="../widgets/matrix_panel.py" line="173"/>
+        <location filename="../widgets/matrix_panel.py" line="330"/>
         <source>M = (R  t; 0  1), t = u − R·u</source>
+        <extracomment>Exact entries found, by (direction, angle, point): sympy takes milliseconds each.</extracomment>
         <translation>M = (R  t; 0  1)，t = u − R·u</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="90"/>
+        <location filename="../widgets/matrix_panel.py" line="175"/>
         <source>M</source>
         <translation>M</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="99"/>
+        <location filename="../widgets/matrix_panel.py" line="185"/>
         <source>Formula (3), corrected: R in c and θ</source>
         <translation>公式 (3)（已更正）：用 c 和 θ 表示的 R</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="123"/>
+        <location filename="../widgets/matrix_panel.py" line="212"/>
         <source>The same rotation, read other ways</source>
         <translation>同一旋转的其他表示</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="136"/>
+        <location filename="../widgets/matrix_panel.py" line="226"/>
         <source>Quaternion (w, x, y, z):</source>
         <translation>四元数 (w, x, y, z)：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="137"/>
+        <location filename="../widgets/matrix_panel.py" line="227"/>
         <source>Rotation vector θ·c (rad):</source>
         <translation>旋转向量 θ·c（弧度）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="138"/>
+        <location filename="../widgets/matrix_panel.py" line="228"/>
         <source>Axis and angle of R:</source>
         <translation>R 的旋转轴与角度：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="139"/>
+        <location filename="../widgets/matrix_panel.py" line="229"/>
         <source>Euler XYZ (extrinsic):</source>
         <translation>欧拉角 XYZ（外旋）：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="143"/>
+        <location filename="../widgets/matrix_panel.py" line="233"/>
         <source>Copy as:</source>
         <translation>复制为：</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="145"/>
+        <location filename="../widgets/matrix_panel.py" line="235"/>
         <source>Plain text</source>
         <translation>纯文本</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="148"/>
+        <location filename="../widgets/matrix_panel.py" line="238"/>
         <source>Copy R, M and t to the clipboard as %1, with every digit</source>
         <translation>将 R、M 和 t 以 %1 格式完整复制到剪贴板</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="150"/>
+        <location filename="../widgets/matrix_panel.py" line="240"/>
         <source>Copy as %1</source>
         <translation>复制为 %1</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="194"/>
+        <location filename="../widgets/matrix_panel.py" line="329"/>
         <source>R, the whole turn</source>
         <translation>R，整体旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="195"/>
+        <location filename="../widgets/matrix_panel.py" line="330"/>
         <source>M, the whole turn</source>
         <translation>M，整体旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="214"/>
+        <location filename="../widgets/matrix_panel.py" line="394"/>
         <source>The whole rotation; the scene is at step %1 of %2 (see Steps).</source>
         <translation>整体旋转；场景处于第 %1 步（共 %2 步，见“步骤”）。</translation>
     </message>
     <message>
-        <location filename="../widgets/matrix_panel.py" line="128"/>
-        <location filename="../widgets/matrix_panel.py" line="237"/>
+        <location filename="../widgets/matrix_panel.py" line="218"/>
+        <location filename="../widgets/matrix_panel.py" line="415"/>
         <source>%1° about %2</source>
         <translation>绕 %2 旋转 %1°</translation>
     </message>
@@ -1331,53 +1481,53 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="300"/>
+        <location filename="../two_turns.py" line="452"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="307"/>
+        <location filename="../two_turns.py" line="459"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="315"/>
-        <location filename="../two_turns.py" line="321"/>
+        <location filename="../two_turns.py" line="467"/>
+        <location filename="../two_turns.py" line="473"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="322"/>
+        <location filename="../two_turns.py" line="475"/>
         <source>Rows on lines, numbers apart by spaces or commas, or what freerot matrix, numpy or MATLAB print</source>
         <translation>每行一行矩阵，数字之间用空格或逗号分隔；也可粘贴 freerot matrix、numpy 或 MATLAB 的输出</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="325"/>
+        <location filename="../two_turns.py" line="484"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="328"/>
+        <location filename="../two_turns.py" line="487"/>
         <source>t, with a 3×3 R</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="331"/>
+        <location filename="../two_turns.py" line="490"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="335"/>
+        <location filename="../two_turns.py" line="494"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="366"/>
+        <location filename="../two_turns.py" line="534"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="369"/>
+        <location filename="../two_turns.py" line="537"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
@@ -1385,56 +1535,112 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixView</name>
     <message>
-        <location filename="../controls/common.py" line="280"/>
+        <location filename="../controls/matrix_view.py" line="252"/>
         <source>%1, %2 by %3 matrix</source>
-        <extracomment>The keys that move between a matrix&apos;s entries, as (rows, columns) to move by.</extracomment>
+        <extracomment>The keys that move between a matrix&apos;s entries, as (rows, columns) to move by. Room for the brackets, left and right, and above and below the entries. Between columns: as ever, and for folded exact entries, which stand closer. How the exact entries are spelt to fit a narrow dock (:func:`folded_entry`). The entries as given, and as shown (folded). Column widths that only widen while numbers are shown, so that a value one digit longer does not lay the dock out again each frame. The room between columns and at the brackets (:meth:`set_room`).</extracomment>
         <translation>%1，%2 行 %3 列矩阵</translation>
     </message>
     <message>
-        <location filename="../controls/common.py" line="282"/>
+        <location filename="../controls/matrix_view.py" line="254"/>
         <source>%1, row %2, column %3, %4</source>
         <translation>%1，第 %2 行，第 %3 列，%4</translation>
     </message>
 </context>
 <context>
+    <name>MistakePanel</name>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="167"/>
+        <source>Mistake:</source>
+        <extracomment>The reading shown now, or None without a mistake (or without its second turn).</extracomment>
+        <translation>错误：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="169"/>
+        <source>The common mistake shown</source>
+        <translation>所示的常见错误</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="170"/>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="192"/>
+        <source>W, the mistake&apos;s matrix (marked where it differs)</source>
+        <translation>W，错误给出的矩阵（不同之处已标出）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="194"/>
+        <source>W, the mistake&apos;s matrix</source>
+        <translation>W，错误给出的矩阵</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="196"/>
+        <location filename="../widgets/mistake_panel.py" line="197"/>
+        <source>M, the right matrix</source>
+        <translation>M，正确的矩阵</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="230"/>
+        <source>This mistake needs a second turn: open Beyond the paper ▸ Two turns make one, whose M₂ follows the lesson&apos;s turn M₁.</source>
+        <translation>这个错误需要第二次旋转：请打开“论文之外 ▸ 两次旋转合为一次”，其中 M₂ 接在课件的旋转 M₁ 之后。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="244"/>
+        <source>For this axis this mistake gives the right matrix: %1</source>
+        <translation>对这条轴，这个错误恰好给出正确的矩阵：%1</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="258"/>
+        <source>%1 of the 16 entries differ: the ghost in the scene is where W puts the model.</source>
+        <translation>16 个元素中有 %1 个不同：场景中的虚影就是 W 把模型移到的位置。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="269"/>
+        <source>Choose a common mistake to see its wrong matrix beside the right one, and its pose as a second ghost in the scene.</source>
+        <translation>选择一个常见错误，即可看到它的错误矩阵与正确矩阵并列，并在场景中以第二个虚影显示它给出的姿态。</translation>
+    </message>
+</context>
+<context>
     <name>ModelLibrary</name>
     <message>
-        <location filename="../model_library.py" line="156"/>
+        <location filename="../model_library.py" line="174"/>
         <source>%1 (%2 triangles)</source>
+        <extracomment>The gallery&apos;s pictures of the built-in models, drawn at its first opening.</extracomment>
         <translation>%1（%2 个三角形）</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="158"/>
+        <location filename="../model_library.py" line="176"/>
         <source>%1 (%2 triangles; %3 while it moves)</source>
         <translation>%1（%2 个三角形；运动时 %3 个）</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="214"/>
+        <location filename="../model_library.py" line="232"/>
         <source>Reading %1…</source>
         <translation>正在读取 %1…</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="214"/>
+        <location filename="../model_library.py" line="232"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="216"/>
+        <location filename="../model_library.py" line="234"/>
         <source>Open model</source>
         <translation>打开模型</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="272"/>
+        <location filename="../model_library.py" line="294"/>
         <source>Open a model</source>
         <translation>打开模型</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="274"/>
+        <location filename="../model_library.py" line="296"/>
         <source>Meshes (%1)</source>
         <translation>网格 (%1)</translation>
     </message>
     <message>
-        <location filename="../model_library.py" line="278"/>
+        <location filename="../model_library.py" line="302"/>
         <source>The model cannot be opened</source>
         <translation>无法打开模型</translation>
     </message>
@@ -1442,28 +1648,28 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Models</name>
     <message>
-        <location filename="../texts.py" line="229"/>
+        <location filename="../texts.py" line="267"/>
         <source>Airplane</source>
         <extracomment>The built-in models&apos; names.</extracomment>
         <translation>飞机</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="230"/>
+        <location filename="../texts.py" line="268"/>
         <source>Ant</source>
         <translation>蚂蚁</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="231"/>
+        <location filename="../texts.py" line="269"/>
         <source>Die</source>
         <translation>骰子</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="232"/>
+        <location filename="../texts.py" line="270"/>
         <source>Letter F</source>
         <translation>字母 F</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="233"/>
+        <location filename="../texts.py" line="271"/>
         <source>Chair</source>
         <translation>椅子</translation>
     </message>
@@ -1500,22 +1706,22 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PlanePanel</name>
     <message>
-        <location filename="../widgets/plane_panel.py" line="128"/>
+        <location filename="../widgets/plane_panel.py" line="136"/>
         <source>§1: the turn in the plane perpendicular to c</source>
         <translation>§1：在垂直于 c 的平面内的旋转</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="131"/>
+        <location filename="../widgets/plane_panel.py" line="139"/>
         <source>Looking down the axis (View ▸ Look along the axis, key A), every point turns in its own plane, through its foot on the axis and perpendicular to c. In the frame (a, b) of that plane the turn is §1&apos;s rotation of a point in a plane; the third coordinate Z, along c, does not change.</source>
         <translation>沿旋转轴向下看（视图 ▸ 沿旋转轴观察，按键 A），每个点都在自己的平面内旋转，该平面经过此点在轴上的垂足并垂直于 c。在该平面的坐标系 (a, b) 中，这一旋转就是 §1 中平面内一点的旋转；沿 c 的第三个坐标 Z 不变。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="183"/>
+        <location filename="../widgets/plane_panel.py" line="191"/>
         <source>p = %1, in the frame (a, b, c) at u: (X, Y, Z) = %2; its distance from the axis r = %3.</source>
         <translation>p = %1，在以 u 为原点的坐标系 (a, b, c) 中：(X, Y, Z) = %2；它到旋转轴的距离 r = %3。</translation>
     </message>
     <message>
-        <location filename="../widgets/plane_panel.py" line="201"/>
+        <location filename="../widgets/plane_panel.py" line="209"/>
         <source>θ = %1°, Z = %2 kept. Back in the world, A·(X′, Y′, Z) + u = %3, and the 4×4 matrix M moves p to %4: they differ by %5.</source>
         <translation>θ = %1°，Z = %2 保持不变。回到世界坐标系，A·(X′, Y′, Z) + u = %3，而 4×4 矩阵 M 把 p 移到 %4：两者相差 %5。</translation>
     </message>
@@ -1523,33 +1729,33 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PointInFrame</name>
     <message>
-        <location filename="../controls/point_in_frame.py" line="17"/>
+        <location filename="../controls/point_in_frame.py" line="18"/>
         <source>§3 calls v1 the new X axis, v2′ the new Y and v3 = v1 × v2′ the new Z. This app, like §5, puts the axis last: c = v1 is the new Z, and a = v2′/|v2′|, b = c × a = v3 span the plane of the turn. So (a, b, c) is §3&apos;s (Y, Z, X) renamed in turn, still right-handed, and (X, Y, Z) here are §3&apos;s (y, z, x).</source>
         <translation>§3 把 v1 称为新的 X 轴，v2′ 为新的 Y 轴，v3 = v1 × v2′ 为新的 Z 轴。本程序与 §5 一样把旋转轴放在最后：c = v1 是新的 Z 轴，a = v2′/|v2′| 与 b = c × a = v3 张成旋转所在的平面。因此 (a, b, c) 是 §3 的 (Y, Z, X) 依次改名而来，仍是右手系，这里的 (X, Y, Z) 即 §3 的 (y, z, x)。</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="46"/>
+        <location filename="../controls/point_in_frame.py" line="47"/>
         <source>§4: a point p in the frame A, and back</source>
         <translation>§4：点 p 在坐标系 A 中的坐标，以及变换回来</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="66"/>
+        <location filename="../controls/point_in_frame.py" line="67"/>
         <source>Draw p&apos;s coordinates along a, b and c in the scene</source>
         <translation>在场景中画出 p 沿 a、b、c 的坐标</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="65"/>
-        <location filename="../controls/point_in_frame.py" line="67"/>
+        <location filename="../controls/point_in_frame.py" line="66"/>
+        <location filename="../controls/point_in_frame.py" line="68"/>
         <source>Draw p&apos;s coordinates in the scene</source>
         <translation>在场景中画出 p 的坐标</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="69"/>
+        <location filename="../controls/point_in_frame.py" line="70"/>
         <source>§3&apos;s names and §5&apos;s</source>
         <translation>§3 与 §5 的命名</translation>
     </message>
     <message>
-        <location filename="../controls/point_in_frame.py" line="99"/>
+        <location filename="../controls/point_in_frame.py" line="100"/>
         <source>Back through (2): max |A·x + u − p| = %1. A is orthonormal, so Aᵀ undoes A: (1) and (2) are inverse.</source>
         <translation>经 (2) 变换回来：max |A·x + u − p| = %1。A 是正交矩阵，所以 Aᵀ 抵消 A：(1) 与 (2) 互为逆变换。</translation>
     </message>
@@ -1557,18 +1763,18 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Practice</name>
     <message>
-        <location filename="../texts.py" line="210"/>
+        <location filename="../texts.py" line="238"/>
         <source>%1 is not right: it comes from %2.</source>
-        <extracomment>A practice verdict: which entry, where it comes from, and a hint. An answer that is not a number.</extracomment>
+        <extracomment>A practice verdict: which entry, where it comes from, and a hint. An answer refused for its length before it is read. An answer that is not a number.</extracomment>
         <translation>%1 不正确：它应由 %2 得出。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="219"/>
+        <location filename="../texts.py" line="257"/>
         <source>%1: expected a number such as %2, got %3</source>
         <translation>%1：应输入一个数，例如 %2，实际输入为 %3</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="224"/>
+        <location filename="../texts.py" line="247"/>
         <source>%1: expected a number of at most %2 characters, got %3 characters</source>
         <translation>%1：应输入不超过 %2 个字符的数，实际输入了 %3 个字符</translation>
     </message>
@@ -1576,128 +1782,144 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PracticePanel</name>
     <message>
-        <location filename="../widgets/practice_panel.py" line="54"/>
+        <location filename="../widgets/practice_panel.py" line="64"/>
         <source>the matrix R</source>
+        <extracomment>What an answer field holds: more than is read, so that a long answer is refused by its length rather than cut to one that reads, and little enough that Qt lays out a pasted page, cut to it, at once (32 767 characters, Qt&apos;s default, took 100 ms a field to draw).</extracomment>
         <translation>矩阵 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="55"/>
+        <location filename="../widgets/practice_panel.py" line="65"/>
         <source>the composite&apos;s α and β</source>
         <translation>复合旋转中的 α 和 β</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="84"/>
-        <location filename="../widgets/practice_panel.py" line="89"/>
+        <location filename="../widgets/practice_panel.py" line="66"/>
+        <source>where does it land</source>
+        <translation>它落在哪里</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="67"/>
+        <source>the turn, from two poses</source>
+        <translation>由两个姿态求转动</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="68"/>
+        <source>which step is wrong</source>
+        <translation>哪一步错了</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="161"/>
+        <location filename="../widgets/practice_panel.py" line="166"/>
         <source>Find</source>
         <translation>求</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="89"/>
+        <location filename="../widgets/practice_panel.py" line="166"/>
         <source>What the exercise asks for</source>
         <translation>练习要求求出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="92"/>
+        <location filename="../widgets/practice_panel.py" line="172"/>
         <source>Round numbers</source>
         <translation>整数题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="94"/>
+        <location filename="../widgets/practice_panel.py" line="174"/>
         <source>Axes such as (1, 2, 2) and (2, 3, 6), whose lengths are whole</source>
         <translation>如 (1, 2, 2) 和 (2, 3, 6) 这样长度为整数的轴</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="98"/>
+        <location filename="../widgets/practice_panel.py" line="178"/>
         <source>New exercise</source>
         <translation>新题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="122"/>
+        <location filename="../widgets/practice_panel.py" line="207"/>
         <source>Your R, row %1, column %2</source>
         <translation>你的 R，第 %1 行，第 %2 列</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="123"/>
+        <location filename="../widgets/practice_panel.py" line="208"/>
         <source>A number, a fraction or a root; Enter checks</source>
         <translation>数字、分数或根式；按回车键检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="136"/>
+        <location filename="../widgets/practice_panel.py" line="223"/>
         <source>α (degrees)</source>
         <translation>α（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="136"/>
+        <location filename="../widgets/practice_panel.py" line="223"/>
         <source>β (degrees)</source>
         <translation>β（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="140"/>
+        <location filename="../widgets/practice_panel.py" line="228"/>
         <source>Enter checks</source>
         <translation>按回车键检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="147"/>
+        <location filename="../widgets/practice_panel.py" line="237"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="150"/>
+        <location filename="../widgets/practice_panel.py" line="240"/>
         <source>Reveal the answer</source>
         <translation>显示答案</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="152"/>
+        <location filename="../widgets/practice_panel.py" line="242"/>
         <source>Show in the scene</source>
         <translation>在场景中显示</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="154"/>
+        <location filename="../widgets/practice_panel.py" line="244"/>
         <source>Open this exercise as the lesson: the panels then show R</source>
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="173"/>
+        <location filename="../widgets/practice_panel.py" line="268"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="190"/>
+        <location filename="../widgets/practice_panel.py" line="280"/>
         <source>Type ° into the answer field; deg does the same</source>
         <translation>在答案框中输入 °；输入 deg 效果相同</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="193"/>
+        <location filename="../widgets/practice_panel.py" line="283"/>
         <source>Degree sign</source>
         <translation>度数符号</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="194"/>
+        <location filename="../widgets/practice_panel.py" line="284"/>
         <source>Types ° at the cursor of the answer field last used</source>
         <translation>在最近使用的答案框的光标处输入 °</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="198"/>
+        <location filename="../widgets/practice_panel.py" line="277"/>
         <source>types °, as in cos(30°)</source>
         <translation>输入 °，例如 cos(30°)</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="246"/>
+        <location filename="../widgets/practice_panel.py" line="368"/>
         <source>Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="263"/>
+        <location filename="../widgets/practice_panel.py" line="424"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="269"/>
+        <location filename="../widgets/practice_panel.py" line="430"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="300"/>
+        <location filename="../widgets/practice_panel.py" line="465"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1742,1025 +1964,27 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
 </context>
 <context>
-    <name>StepsPanel</name>
+    <name>StepChoice</name>
     <message>
-        <location filename="../widgets/steps_panel.py" line="211"/>
-        <source>Back to the paper's order</source>
-        <translation>恢复论文中的顺序</translation>
+        <location filename="../backwards_practice.py" line="214"/>
+        <source>The wrong step is:</source>
+        <translation>错误的一步是：</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="213"/>
-        <source>Swap with next</source>
-        <translation>与下一步交换</translation>
+        <location filename="../backwards_practice.py" line="226"/>
+        <location filename="../backwards_practice.py" line="238"/>
+        <source>Step %1</source>
+        <translation>第 %1 步</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="202"/>
-        <source>⇅ Back to the paper's order</source>
-        <translation>⇅ 恢复论文中的顺序</translation>
+        <location filename="../backwards_practice.py" line="227"/>
+        <source>Names this step as the wrong one</source>
+        <translation>指认这一步是错误的</translation>
     </message>
     <message>
-        <location filename="../widgets/steps_panel.py" line="204"/>
-        <source>Steps %1 and %2 are swapped: put them back</source>
-        <translation>第 %1 步和第 %2 步已交换：把它们换回来</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="210"/>
-        <source>⇅ Swap with next</source>
-        <translation>⇅ 与下一步交换</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="214"/>
-        <source>Let step %1 act after step %2, to see where the model ends up</source>
-        <translation>让第 %1 步在第 %2 步之后作用，看看模型最后落在哪里</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="219"/>
-        <source>Choose a step with a next one to swap it with</source>
-        <translation>请选择一个后面还有下一步的步骤来交换</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="392"/>
-        <source>&lt;b&gt;α is undefined at the X axis.&lt;/b&gt; Here √(c₂² + c₃²) is only %1 of |c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for (1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 is the identity. R stays smooth: formula (3) needs only c and θ, and the 7 steps give the same M whatever α is.</source>
-        <translation>&lt;b&gt;在 X 轴上 α 没有定义。&lt;/b&gt;这里 √(c₂² + c₃²) 只有 |c| 的 %1。α = atan(c₂ / c₃) 是很小的 (c₂, c₃) 绕 X 轴的方向，所以 c 转向 X 轴时 α 会跳变：c = (1, 10⁻¹², 0) 时为 90°，(1, 0, 10⁻¹²) 时为 0°；此处 α = %2°。在 X 轴上 freerot 取 α = 0，第 2 步就是单位变换。R 仍然是平滑的：公式 (3) 只用到 c 和 θ，无论 α 取什么，7 个步骤都得到同一个 M。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="180"/>
-        <source>Exact values (√3/2, 1/3)</source>
-        <translation>精确值（√3/2、1/3）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="183"/>
-        <source>Where c is whole numbers and θ a multiple of 15°, the steps and their products show their entries exactly, once a step has run</source>
-        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，各步及其乘积在该步完成后以精确值显示</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="265"/>
-        <source>The entries in decimals have no short exact form; the others are exact.</source>
-        <translation>以小数显示的元素没有简短的精确形式；其余元素是精确的。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="268"/>
-        <source>Exact values once the step has run.</source>
-        <translation>该步完成后显示精确值。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="279"/>
-        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
-        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="282"/>
-        <source>Decimals: %1.</source>
-        <translation>以小数显示：%1。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="291"/>
-        <source>The entries are exact.</source>
-        <translation>各元素均为精确值。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="34"/>
-        <source>Composite: 7 steps (§2)</source>
-        <translation>复合变换：7 步（§2）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="35"/>
-        <source>Change of frame: A·Rz(θ)·Aᵀ, 5 steps (§5)</source>
-        <translation>坐标系变换：A·Rz(θ)·Aᵀ，5 步（§5）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="69"/>
-        <source>  — identity</source>
-        <extracomment>The whole product in symbols, for the heading at step 0.</extracomment>
-        <translation>  — 单位变换</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="94"/>
-        <source>Derivation:</source>
-        <translation>推导方法：</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="102"/>
-        <source>Derivation</source>
-        <translation>推导方法</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="109"/>
-        <source>Steps</source>
-        <translation>步骤</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="109"/>
-        <source>Choose a step to show the scene at its end</source>
-        <translation>选择一步，场景显示该步结束时的状态</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="116"/>
-        <source>◀ Previous</source>
-        <translation>◀ 上一步</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="117"/>
-        <source>Run the step backwards (Page Up)</source>
-        <translation>倒放这一步（Page Up）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="119"/>
-        <source>Next ▶</source>
-        <translation>下一步 ▶</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="120"/>
-        <source>Run the next step (Page Down)</source>
-        <translation>执行下一步（Page Down）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="122"/>
-        <location filename="../widgets/steps_panel.py" line="179"/>
-        <source>▶ Play through</source>
-        <translation>▶ 依次播放</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="123"/>
-        <source>Run every step in turn from the start (P)</source>
-        <translation>从头依次执行每一步（P）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="126"/>
-        <source>Previous step</source>
-        <translation>上一步</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="127"/>
-        <source>Next step</source>
-        <translation>下一步</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="128"/>
-        <location filename="../widgets/steps_panel.py" line="181"/>
-        <source>Play through the steps</source>
-        <translation>依次播放各步骤</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="179"/>
-        <source>■ Stop</source>
-        <translation>■ 停止</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="181"/>
-        <source>Stop the steps</source>
-        <translation>停止逐步播放</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="196"/>
-        <source>0.  The whole rotation: θ at once</source>
-        <translation>0.  整体旋转：一次转过 θ</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="235"/>
-        <source> — running, %1%</source>
-        <translation> — 进行中，%1%</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="238"/>
-        <source> — not yet run</source>
-        <translation> — 尚未执行</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="239"/>
-        <source>Step %1 of %2: %3</source>
-        <translation>第 %1 步（共 %2 步）：%3</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="244"/>
-        <source>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;, this step&lt;/b&gt;</source>
-        <translation>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;，本步&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="256"/>
-        <source>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;, where the scene stands; the entries this step changed are shaded</source>
-        <translation>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;，即场景当前所处的位置；本步改变的元素以底色标出</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="270"/>
-        <source>All %1 steps taken: P&lt;sub&gt;%1&lt;/sub&gt; is M, the whole rotation (max difference from formula (3): %2 ε).</source>
-        <translation>%1 步全部完成：P&lt;sub&gt;%1&lt;/sub&gt; 就是整体旋转 M（与公式 (3) 的最大差：%2 ε）。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="290"/>
-        <source>&lt;b&gt;The whole rotation&lt;/b&gt;: θ = %1° about the axis at once</source>
-        <translation>&lt;b&gt;整体旋转&lt;/b&gt;：绕旋转轴一次转过 θ = %1°</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="297"/>
-        <source>The %1 steps below build the same M one at a time. Press Next (Page Down) to run the first step, or Play through to run them all.</source>
-        <translation>下面的 %1 个步骤逐一构成同一个 M。按“下一步”（Page Down）执行第一步，或按“依次播放”执行全部步骤。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/steps_panel.py" line="307"/>
-        <source>&lt;b&gt;M, the whole rotation&lt;/b&gt;</source>
-        <translation>&lt;b&gt;M，整体旋转&lt;/b&gt;</translation>
-    </message>
-</context>
-<context>
-    <name>SurfacePicker</name>
-    <message>
-        <location filename="../picking.py" line="19"/>
-        <source>Click on the model to put the axis point u there (Esc cancels).</source>
-        <translation>点击模型，把轴上的点 u 放在该处（Esc 取消）。</translation>
-    </message>
-    <message>
-        <location filename="../picking.py" line="22"/>
-        <source>Click on the model to choose the point whose orbit is drawn (Esc cancels).</source>
-        <translation>点击模型，选取要画出其轨迹的点（Esc 取消）。</translation>
-    </message>
-    <message>
-        <location filename="../picking.py" line="26"/>
-        <source>Click on the model to choose the point p that §1 and §4 follow (Esc cancels).</source>
-        <translation>点击模型，选取 §1 和 §4 所用的点 p（Esc 取消）。</translation>
-    </message>
-    <message>
-        <location filename="../picking.py" line="30"/>
-        <source>Click on the model at the first point of the axis (Esc cancels).</source>
-        <translation>点击模型上旋转轴的第一个点（Esc 取消）。</translation>
-    </message>
-    <message>
-        <location filename="../picking.py" line="34"/>
-        <source>Click on the model at the second point; the axis goes from the first towards it.</source>
-        <translation>点击模型上的第二个点；旋转轴从第一个点指向它。</translation>
-    </message>
-</context>
-<context>
-    <name>ThemeMenu</name>
-    <message>
-        <location filename="../theme.py" line="248"/>
-        <source>&amp;Theme</source>
-        <extracomment>The themes offered, in menu order. The least contrast between a palette&apos;s text and its window, and between its entered text and the fields&apos; base, for the palette to count as high contrast. The type size, in points, that the scene&apos;s labels and captions are drawn for.</extracomment>
-        <translation>主题(&amp;T)</translation>
-    </message>
-    <message>
-        <location filename="../theme.py" line="253"/>
-        <source>System</source>
-        <translation>跟随系统</translation>
-    </message>
-    <message>
-        <location filename="../theme.py" line="254"/>
-        <source>Light</source>
-        <translation>浅色</translation>
-    </message>
-    <message>
-        <location filename="../theme.py" line="255"/>
-        <source>Dark</source>
-        <translation>深色</translation>
-    </message>
-</context>
-<context>
-    <name>TwoPointsDialog</name>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="73"/>
-        <source>Axis through two points</source>
-        <translation>经过两点的旋转轴</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="78"/>
-        <source>Point p</source>
-        <translation>点 p</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="79"/>
-        <source>Point q</source>
-        <translation>点 q</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="80"/>
-        <source>From p:</source>
-        <translation>起点 p：</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="81"/>
-        <source>Towards q:</source>
-        <translation>指向 q：</translation>
-    </message>
-    <message>
-        <location filename="../widgets/axis_editor.py" line="94"/>
-        <source>q must differ from p: they are the same point.</source>
-        <translation>q 必须不同于 p：二者是同一个点。</translation>
-    </message>
-</context>
-<context>
-    <name>TwoTurns</name>
-    <message>
-        <location filename="../two_turns.py" line="42"/>
-        <source>slide d</source>
-        <translation>滑移 d</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="53"/>
-        <source>slide direction</source>
-        <translation>滑移方向</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="54"/>
-        <source>screw axis</source>
-        <translation>螺旋轴</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="85"/>
-        <source>Use as the lesson&apos;s axis and angle</source>
-        <translation>用作课件的旋转轴与角度</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="106"/>
-        <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
-        <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
-    </message>
-</context>
-<context>
-    <name>TwoTurnsPanel</name>
-    <message>
-        <location filename="../two_turns.py" line="150"/>
-        <source>Two turns make one</source>
-        <translation>两次旋转合为一次</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="230"/>
-        <source>Keep the screw after closing</source>
-        <translation>关闭后保留螺旋轴</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="157"/>
-        <source>First the lesson&apos;s turn, then a second one about another axis. Together they are one rigid motion, and every rigid motion is a turn about one line and a slide along it (Chasles): about parallel axes one turn, or a translation when the angles cancel; about skew axes a screw. The screw axis is drawn in the scene, and the model as the two turns leave it, in green.</source>
-        <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="168"/>
-        <source>Second turn: point</source>
-        <translation>第二次旋转：点</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="171"/>
-        <source>direction</source>
-        <translation>方向</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="174"/>
-        <source>Second turn, point</source>
-        <translation>第二次旋转，点</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="175"/>
-        <source>Second turn, direction</source>
-        <translation>第二次旋转，方向</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="176"/>
-        <source>angle</source>
-        <translation>角度</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="183"/>
-        <source>Second turn, angle in degrees</source>
-        <translation>第二次旋转，角度（度）</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="194"/>
-        <source>M₁: the lesson&apos;s turn</source>
-        <translation>M₁：课件的旋转</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="195"/>
-        <source>M₂: the second turn</source>
-        <translation>M₂：第二次旋转</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="205"/>
-        <source>As one motion</source>
-        <translation>合为一个运动</translation>
-    </message>
-    <message>
-        <location filename="../two_turns.py" line="238"/>
-        <source>Second turn: %1. The last product is kept.</source>
-        <extracomment>Whether the lesson changed while the dialog was closed.</extracomment>
-        <translation>第二次旋转：%1。保留上一次的乘积。</translation>
-    </message>
-</context>
-<context>
-    <name>WebPage</name>
-    <message>
-        <location filename="../web_page.py" line="12"/>
-        <source>Web page (*.html)</source>
-        <translation>网页 (*.html)</translation>
-    </message>
-    <message>
-        <location filename="../web_page.py" line="48"/>
-        <source>The web page cannot be exported</source>
-        <translation>无法导出网页</translation>
-    </message>
-</context>
-<context>
-    <name>freerot</name>
-    <message>
-        <location filename="../texts.py" line="23"/>
-        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.</source>
-        <extracomment>The library&apos;s step names, explanations and errata, by their English text.</extracomment>
-        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 ° 或 deg，例如 cos(%2°) 或 cos(%3deg)。pi 和 π 都可以使用。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="27"/>
-        <source>No motion at all: the identity. Every point stays; any line is an axis.</source>
-        <translation>完全没有运动：恒等变换。每个点都不动；任何直线都可作为轴。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="30"/>
-        <source>A pure translation by %1 along (%2, %3, %4): no point stays, and there is no axis of rotation.</source>
-        <translation>沿 (%2, %3, %4) 方向平移 %1 的纯平移：没有不动点，也没有旋转轴。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="34"/>
-        <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), with no slide: a rotation, as in the paper.</source>
-        <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，没有滑移：与论文中一样，是一个旋转。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="38"/>
-        <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), and a slide of %8 along c: a screw motion.</source>
-        <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，并沿 c 滑移 %8：一个螺旋运动。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="42"/>
-        <source>Translate by −u</source>
-        <translation>平移 −u</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="43"/>
-        <source>Move the whole scene by −u = (%1, %2, %3), so that the axis point u = (%4, %5, %6) comes to the origin and the axis passes through O.</source>
-        <translation>将整个场景平移 −u = (%1, %2, %3)，使轴上的点 u = (%4, %5, %6) 移到原点，旋转轴经过原点 O。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="47"/>
-        <source>Rotate about X by α</source>
-        <translation>绕 X 轴旋转 α</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="48"/>
-        <source>Turn about the X axis by α = %1°, until the axis lies in the XZ plane: c becomes (%2, %3, %4).</source>
-        <translation>绕 X 轴旋转 α = %1°，使旋转轴落在 XZ 平面内：c 变为 (%2, %3, %4)。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="52"/>
-        <source>Rotate about Y by β</source>
-        <translation>绕 Y 轴旋转 β</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="53"/>
-        <source>Turn about the Y axis by β = %1°, until the axis lies along +Z: the rotation axis is now the Z axis.</source>
-        <translation>绕 Y 轴旋转 β = %1°，使旋转轴沿 +Z 方向：此时旋转轴就是 Z 轴。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="57"/>
-        <source>Rotate about Z by θ</source>
-        <translation>绕 Z 轴旋转 θ</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="58"/>
-        <source>The rotation itself: turn by θ = %1° about Z, which is now the rotation axis (§%2&apos;s plane rotation in the XY plane).</source>
-        <translation>旋转本身：绕 Z 轴（此时即旋转轴）旋转 θ = %1°（即 §%2 中 XY 平面内的平面旋转）。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="62"/>
-        <source>Undo the Y rotation: −β</source>
-        <translation>撤销绕 Y 轴的旋转：−β</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="63"/>
-        <source>Turn back about Y by −β = %1°; Ry(−β) = Ry(β)ᵀ.</source>
-        <translation>绕 Y 轴转回 −β = %1°；Ry(−β) = Ry(β)ᵀ。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="64"/>
-        <source>Undo the X rotation: −α</source>
-        <translation>撤销绕 X 轴的旋转：−α</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="65"/>
-        <source>Turn back about X by −α = %1°; the axis has its own direction c again.</source>
-        <translation>绕 X 轴转回 −α = %1°；旋转轴恢复原来的方向 c。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="68"/>
-        <source>Translate back by +u</source>
-        <translation>平移回 +u</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="69"/>
-        <source>Move everything back by +u = (%1, %2, %3): the axis is where it started, and the object has turned by θ about it.</source>
-        <translation>将一切平移回 +u = (%1, %2, %3)：旋转轴回到原位，物体已绕它转过 θ。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="73"/>
-        <source>Move the scene by −u = (%1, %2, %3), so that the frame&apos;s origin u = (%4, %5, %6) comes to O: the p − u of equation (%7).</source>
-        <translation>将场景平移 −u = (%1, %2, %3)，使坐标系原点 u = (%4, %5, %6) 移到 O：即方程 (%7) 中的 p − u。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="77"/>
-        <source>Into the axis frame: Aᵀ</source>
-        <translation>变换到旋转轴坐标系：Aᵀ</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="78"/>
-        <source>Apply Aᵀ, equation (%1): the frame A (a = (%2, %3, %4), b = (%5, %6, %7), c = (%8, %9, %10)) is carried onto the world axes, a onto X, b onto Y and the rotation axis c onto Z.</source>
-        <translation>应用 Aᵀ，即方程 (%1)：坐标系 A（a = (%2, %3, %4)，b = (%5, %6, %7)，c = (%8, %9, %10)）变到世界坐标轴上，a 变到 X，b 变到 Y，旋转轴 c 变到 Z。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="82"/>
-        <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ).</source>
-        <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="83"/>
-        <source>Back to the world: A</source>
-        <translation>回到世界坐标系：A</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="84"/>
-        <source>Apply A, equation (%1): the world axes go back onto a, b, c, and the rotation axis is along c again.</source>
-        <translation>应用 A，即方程 (%1)：世界坐标轴变回 a、b、c，旋转轴再次沿 c 方向。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="88"/>
-        <source>Add u = (%1, %2, %3) back, the + u of equation (%4): the point has turned by θ about the axis through u.</source>
-        <translation>加回 u = (%1, %2, %3)，即方程 (%4) 中的 + u：点已绕经过 u 的旋转轴转过 θ。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="92"/>
-        <source>θ = %1, so nothing turns: this step is the identity.</source>
-        <translation>θ = %1，没有任何转动：这一步是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="93"/>
-        <source>The rotation itself: a half turn (θ = %1°) about Z, which is now the rotation axis; every point goes to the opposite side of it.</source>
-        <translation>旋转本身：绕 Z 轴（此时即旋转轴）转半圈（θ = %1°）；每个点都转到轴的另一侧。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="97"/>
-        <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ); a half turn.</source>
-        <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°，即半圈。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="100"/>
-        <source>The origin is already on the axis (u = %1), so nothing moves.</source>
-        <translation>原点已在旋转轴上（u = %1），因此什么都不动。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="101"/>
-        <source>The axis lies along ±X, so a turn about X cannot move it: α is undefined and this step is the identity (α = %1).</source>
-        <translation>旋转轴沿 ±X 方向，绕 X 轴旋转不能改变它：α 无定义，这一步是单位变换（α = %1）。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="105"/>
-        <source>Step %1 was the identity, so is its inverse.</source>
-        <translation>第 %1 步是单位变换，它的逆也是。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="106"/>
-        <source>u = %1, so nothing moves: the rotation is complete.</source>
-        <translation>u = %1，因此什么都不动：旋转已完成。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="107"/>
-        <source>The axis already lies in the XZ plane (c2 = %1), so this step is the identity.</source>
-        <translation>旋转轴已在 XZ 平面内（c2 = %1），因此这一步是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="110"/>
-        <source>The axis already lies along +Z (c1 = %1), so this step is the identity.</source>
-        <translation>旋转轴已沿 +Z 方向（c1 = %1），因此这一步是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="113"/>
-        <source>The axis is +Z, so A = I and this step is the identity.</source>
-        <translation>旋转轴就是 +Z，因此 A = I，这一步是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="114"/>
-        <source>A = I, so this step is the identity too.</source>
-        <translation>A = I，因此这一步也是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="115"/>
-        <source>After step %1 the axis already lies along +Z (c1 = %2): this step is the identity.</source>
-        <translation>第 %1 步之后旋转轴已沿 +Z 方向（c1 = %2）：这一步是单位变换。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="119"/>
-        <source>r23 and r32: a plus sign where a product belongs</source>
-        <translation>r23 和 r32：应为乘号处印成了加号</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="120"/>
-        <source>Every off-diagonal entry has the form ±sinθ·ck + (%1−cosθ)·ci·cj, as r21 and r31 in the paper&apos;s own working show; with + c3 the printed matrix is not orthogonal.</source>
-        <translation>每个非对角元素都具有 ±sinθ·ck + (%1−cosθ)·ci·cj 的形式，论文自己推导出的 r21 和 r31 即是如此；印成 + c3 后，矩阵不再正交。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="124"/>
-        <source>§%1, formula (%2)</source>
-        <translation>§%1，公式 (%2)</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="125"/>
-        <source>the product X Y Z Z⁻¹ Y⁻¹ X⁻¹ cancels to the identity</source>
-        <translation>乘积 X Y Z Z⁻¹ Y⁻¹ X⁻¹ 相消为单位矩阵</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="126"/>
-        <source>In the printed order Z·Z⁻¹, then Y·Y⁻¹ and X·X⁻¹ cancel, so it rotates nothing; the alignments Rx, Ry act first, Rz(θ) turns, and their inverses act last.</source>
-        <translation>按印刷的顺序，Z·Z⁻¹、Y·Y⁻¹ 和 X·X⁻¹ 依次相消，结果什么也不旋转；正确的顺序是先作用对齐变换 Rx、Ry，再由 Rz(θ) 旋转，最后作用它们的逆。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="130"/>
-        <source>§%1, the composite of §%2</source>
-        <translation>§%1，§%2 中的复合变换</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="131"/>
-        <source>the Gram–Schmidt step and the projection are garbled</source>
-        <translation>格拉姆–施密特正交化一步和投影公式印错了</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="132"/>
-        <source>Gram–Schmidt subtracts from v2 its component along v1, (v1·v2)·v1, and the projection onto the plane subtracts from v0 its component along the unit axis v3; the printed forms subtract a scaled copy of the vector itself and use v0′ before it is defined.</source>
-        <translation>格拉姆–施密特正交化从 v2 中减去它沿 v1 的分量 (v1·v2)·v1，向平面的投影从 v0 中减去它沿单位轴向量 v3 的分量；印刷的公式减去的是向量自身的倍数，而且在 v0′ 定义之前就用了它。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="136"/>
-        <source>§%1, step %2 and step %3</source>
-        <translation>§%1，第 %2 步和第 %3 步</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="142"/>
-        <source>Composite, %1 steps (§%2)</source>
-        <extracomment>What app.core says in English: the comparison&apos;s titles and costs, the practice&apos;s exercises and score, by their English text as well.</extracomment>
-        <translation>复合变换，%1 步（§%2）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="143"/>
-        <source>Change of frame A·Rz·Aᵀ (§%1)</source>
-        <translation>坐标系变换 A·Rz·Aᵀ（§%1）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="144"/>
-        <source>Closed form, formula (%1) (§%2)</source>
-        <translation>闭合形式，公式 (%1)（§%2）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="145"/>
-        <source>Cylindrical, per point (§%1–§%2)</source>
-        <translation>柱面坐标，逐点（§%1–§%2）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="146"/>
-        <source>α, β: %1× %2+ %3√ %4÷; θ: %5 trig; six %6×%7 products: %8× %9+</source>
-        <translation>α、β：%1× %2+ %3√ %4÷；θ：%5 次三角函数；六次 %6×%7 矩阵乘法：%8× %9+</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="147"/>
-        <source>%1 steps in turn: %2× %3+</source>
-        <translation>依次 %1 步：%2× %3+</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="148"/>
-        <source>§%1: “a product of a lot of triangle rotations and translations … too many variables to calculate the intermediate … no efficiencies, the accuracy is also unknown.”</source>
-        <translation>§%1：“许多三角旋转与平移的乘积……中间量要计算的变量太多……没有效率，精度也未知。”</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="152"/>
-        <source>A: %1× %2+ %3√ %4÷; A·Rz(θ)·Aᵀ: %5× %6+ and %7 trig</source>
-        <translation>A：%1× %2+ %3√ %4÷；A·Rz(θ)·Aᵀ：%5× %6+ 和 %7 次三角函数</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="153"/>
-        <source>with M: %1× %2+</source>
-        <translation>用 M：%1× %2+</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="154"/>
-        <source>§%1–§%2: the new frame needs dot and cross products, and the paper calls the geometric route “quite time-consuming”; A&apos;s first two columns are arbitrary (§%3).</source>
-        <translation>§%1–§%2：新坐标系需要点积和叉积，论文称这种几何方法“相当耗时”；A 的前两列可任意选取（§%3）。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="158"/>
-        <source>formula (%1): %2× %3+ and %4 trig; t = u − R·u: %5× %6+</source>
-        <translation>公式 (%1)：%2× %3+ 和 %4 次三角函数；t = u − R·u：%5× %6+</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="159"/>
-        <source>§%1–§%2: “its parameter is only a ‘c’ vector”; “simple and easy to use”.</source>
-        <translation>§%1–§%2：“它的参数只有一个向量 c”；“简单易用”。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="162"/>
-        <source>no matrix: cos θ and sin θ once</source>
-        <translation>不用矩阵：cos θ 和 sin θ 各算一次</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="163"/>
-        <source>h = (p−u)·c, r = p−u−h·c, c×r, then u + h·c + cos θ·r + sin θ·c×r: %1× %2+</source>
-        <translation>h = (p−u)·c，r = p−u−h·c，c×r，再求 u + h·c + cos θ·r + sin θ·c×r：%1× %2+</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="166"/>
-        <source>§%1–§%2: each point is located by its relative displacement in the new frame, “merely a geometric algebra approach”.</source>
-        <translation>§%1–§%2：每个点由它在新坐标系中的相对位移确定，“只是一种几何代数方法”。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="170"/>
-        <source>Y was chosen: of the world axes it is the most nearly perpendicular to c (|c2| = %1 is the smallest component)</source>
-        <translation>选取 Y：在世界坐标轴中它最接近垂直于 c（|c2| = %1 是最小的分量）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="174"/>
-        <source>X was chosen: of the world axes it is the most nearly perpendicular to c (|c1| = %1 is the smallest component)</source>
-        <translation>选取 X：在世界坐标轴中它最接近垂直于 c（|c1| = %1 是最小的分量）</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="178"/>
-        <source>given</source>
-        <translation>由用户给定</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="179"/>
-        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.</source>
-        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素，保留 %5 位小数或写出精确值：每个元素误差在 ±%6 以内即为正确。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="183"/>
-        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.</source>
-        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。以度为单位作答：每个角误差在 ±%4° 以内即为正确。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="190"/>
-        <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
-        <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="205"/>
-        <source>not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5</source>
-        <translation>无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="208"/>
-        <source>not exact: θ = %1° is not a multiple of %2°</source>
-        <translation>无精确值：θ = %1° 不是 %2° 的倍数</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="210"/>
-        <source>not exact: u has %1, not a number of at most %2 decimals within ±%3</source>
-        <translation>无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="193"/>
-        <source>R and M are exact.</source>
-        <translation>R 和 M 均为精确值。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="195"/>
-        <source>R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.</source>
-        <translation>R 和 M：无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="198"/>
-        <source>R and M: not exact: θ = %1° is not a multiple of %2°.</source>
-        <translation>R 和 M：无精确值：θ = %1° 不是 %2° 的倍数。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="200"/>
-        <source>R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.</source>
-        <translation>R 为精确值。M：无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="187"/>
-        <source>Score: no exercise answered yet.</source>
-        <translation>得分：尚未作答。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="188"/>
-        <source>Score: %1 of %2 solved, %3 at the first check.</source>
-        <translation>得分：%2 题中答对 %1 题，其中 %3 题一次答对。</translation>
-    </message>
-    <message>
-        <location filename="../texts.py" line="189"/>
-        <source>Z was chosen: of the world axes it is the most nearly perpendicular to c (|c3| = %1 is the smallest component)</source>
-        <translation>选取 Z：在世界坐标轴中它最接近垂直于 c（|c3| = %1 是最小的分量）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="28"/>
-        <source>rotating about the origin instead of about the axis through u</source>
-        <extracomment>The mistakes&apos; English texts with their numbers taken out, for the translation.</extracomment>
-        <translation>绕原点旋转，而不是绕经过 u 的轴旋转</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="29"/>
-        <source>Without T(−u) first and T(u) last the model turns about the parallel line through the origin. In the picture the ghost has the right attitude but stands shifted sideways, off the orbit circle around the drawn axis.</source>
-        <translation>没有先做 T(−u)、最后做 T(u)，模型就绕经过原点的平行直线旋转。图中虚影的朝向正确，但整体向旁边平移，离开了绕所画轴的轨迹圆。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="33"/>
-        <source>u lies on the line through the origin along c (u is %1 or parallel to c).</source>
-        <translation>u 位于经过原点、沿 c 方向的直线上（u 为 %1 或与 c 平行）。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="36"/>
-        <source>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   (T(u) and T(−u) left out)</source>
-        <translation>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   （漏掉了 T(u) 和 T(−u)）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="37"/>
-        <source>T and T⁻¹ swapped</source>
-        <translation>T 与 T⁻¹ 互换</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="38"/>
-        <source>Moving by +u first carries the axis to %1u instead of to the origin, so the turn is about the parallel line through −u. The ghost has the right attitude but is shifted twice as far as in the origin mistake, to the other side of the origin.</source>
-        <translation>先平移 +u 会把轴移到 %1u 而不是原点，于是旋转是绕经过 −u 的平行直线进行的。虚影的朝向正确，但平移距离是“绕原点”错误的两倍，并且在原点的另一侧。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="42"/>
-        <source>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</source>
-        <translation>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="43"/>
-        <source>the inverse rotation (Rᵀ, or θ&apos;s sign flipped)</source>
-        <translation>逆旋转（用了 Rᵀ，或 θ 的符号反了）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="44"/>
-        <source>Rz(−θ), or R transposed, turns the other way round the same axis: by the left-hand rule instead of the right-hand rule. The ghost lies on the orbit circle, as far from the start as the model but on the other side.</source>
-        <translation>Rz(−θ) 或 R 的转置绕同一条轴朝相反方向旋转：按左手定则而不是右手定则。虚影位于轨迹圆上，离起始位置与模型一样远，但在另一侧。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="48"/>
-        <source>θ is %1° or a half turn (±%2°), where a turn and its inverse agree.</source>
-        <translation>θ 为 %1° 或半圈（±%2°），此时旋转与其逆相同。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="51"/>
-        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</source>
-        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="52"/>
-        <source>the sine signs in R_y flipped</source>
-        <translation>R_y 中正弦项的符号写反</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="53"/>
-        <source>R_y is the one elementary rotation with +sin above the diagonal; written like R_x and R_z it turns the other way, so Ry does not bring c onto Z and the turn is about another line. The ghost is turned about an axis tilted away from the drawn one.</source>
-        <translation>R_y 是唯一一个对角线上方为 +sin 的基本旋转；若照 R_x 和 R_z 的样子写，它就朝相反方向转，Ry 不能把 c 转到 Z 上，旋转便绕另一条直线进行。虚影绕一条偏离所画轴的倾斜轴旋转。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="57"/>
-        <source>β is %1 (c1 = %2: c already lies in the YZ plane), so that R_y is the identity.</source>
-        <translation>β 为 %1（c1 = %2：c 已在 YZ 平面内），因此 R_y 是单位矩阵。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="60"/>
-        <source>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   (Ry written as Ry(−β))</source>
-        <translation>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   （把 Ry 写成了 Ry(−β)）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="63"/>
-        <source>degrees passed where radians are meant</source>
-        <translation>该用弧度的地方用了角度</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="64"/>
-        <source>cos and sin take radians: %1 read as radians is about %2°, i.e. %3° after whole turns. The ghost turns about the right axis but by an angle that looks unrelated to θ, often far round the orbit circle.</source>
-        <translation>cos 和 sin 接受的是弧度：%1 当作弧度约为 %2°，去掉整圈后为 %3°。虚影绕正确的轴旋转，但转过的角度看上去与 θ 毫无关系，常常沿轨迹圆转出很远。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="68"/>
-        <source>θ in degrees, read as radians, is the same turn (as for θ = %1).</source>
-        <translation>以度为单位的 θ 当作弧度读时恰好是同一个旋转（例如 θ = %1）。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="71"/>
-        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(θ° read as radians)·Ry(β)·Rx(α)·T(−u)</source>
-        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(把 θ° 当作弧度)·Ry(β)·Rx(α)·T(−u)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="72"/>
-        <source>c not made a unit vector before formula (%1)</source>
-        <translation>使用公式 (%1) 前没有把 c 化为单位向量</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="73"/>
-        <source>Formula (%1) holds only for |c| = %2; with a longer c the matrix stretches along the axis and is not a rotation. The ghost is scaled, larger or smaller than the model, and no longer a rigid copy of it.</source>
-        <translation>公式 (%1) 只在 |c| = %2 时成立；c 更长时矩阵会沿轴方向拉伸，不再是旋转。虚影被缩放，比模型大或小，不再是模型的刚体副本。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="77"/>
-        <source>the typed c already has length %1 (or θ is %2).</source>
-        <translation>输入的 c 长度已经是 %1（或 θ 为 %2）。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="78"/>
-        <source>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u) with the typed, non-unit c</source>
-        <translation>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u)，其中 c 为输入的非单位向量</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="81"/>
-        <source>α and β undone in the wrong order (Rx⁻¹ before Ry⁻¹)</source>
-        <translation>撤销 α 和 β 的顺序错误（先 Rx⁻¹ 后 Ry⁻¹）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="82"/>
-        <source>The alignments must be undone last-in first-out: Ry⁻¹ then Rx⁻¹. In the other order the model is not brought back to the axis&apos;s own frame, so the ghost is turned and tipped away from both the start and the right pose.</source>
-        <translation>对齐旋转必须按后进先出的顺序撤销：先 Ry⁻¹，再 Rx⁻¹。顺序反了，模型就回不到轴自身的坐标系，虚影既偏离起始姿态，也偏离正确姿态。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="86"/>
-        <source>α or β is %1, so that the two undoing turns commute.</source>
-        <translation>α 或 β 为 %1，因此两个撤销旋转可以交换。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="87"/>
-        <source>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</source>
-        <translation>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="88"/>
-        <source>two turns composed in the wrong order (M₁·M₂ for “first M₁, then M₂”)</source>
-        <translation>两次旋转的复合顺序错误（“先 M₁ 后 M₂”写成了 M₁·M₂）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="91"/>
-        <source>With column vectors the matrix nearest the point acts first, so M₁·M₂ does the second turn first. Turns about different axes do not commute: the ghost ends in another pose than the model after both turns.</source>
-        <translation>使用列向量时，离点最近的矩阵最先作用，所以 M₁·M₂ 先做的是第二次旋转。绕不同轴的旋转不可交换：虚影最终的姿态与两次旋转后的模型不同。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="95"/>
-        <source>the two turns commute (the same axis line, or either angle %1).</source>
-        <translation>两次旋转可以交换（同一条轴线，或任一角度为 %1）。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="96"/>
-        <source>W = M₁·M₂ instead of M₂·M₁   (column vectors: the first turn stands rightmost)</source>
-        <translation>W = M₁·M₂ 而不是 M₂·M₁   （列向量：第一次旋转写在最右边）</translation>
-    </message>
-</context>
-<context>
-    <name>MistakePanel</name>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="158"/>
-        <source>Mistake:</source>
-        <extracomment>The reading shown now, or None without a mistake (or without its second turn).</extracomment>
-        <translation>错误：</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="160"/>
-        <source>The common mistake shown</source>
-        <translation>所示的常见错误</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="161"/>
-        <source>None</source>
-        <translation>无</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="183"/>
-        <source>W, the mistake&apos;s matrix (marked where it differs)</source>
-        <translation>W，错误给出的矩阵（不同之处已标出）</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="185"/>
-        <source>W, the mistake&apos;s matrix</source>
-        <translation>W，错误给出的矩阵</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="187"/>
-        <location filename="../widgets/mistake_panel.py" line="188"/>
-        <source>M, the right matrix</source>
-        <translation>M，正确的矩阵</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="221"/>
-        <source>This mistake needs a second turn: open Beyond the paper ▸ Two turns make one, whose M₂ follows the lesson&apos;s turn M₁.</source>
-        <translation>这个错误需要第二次旋转：请打开“论文之外 ▸ 两次旋转合为一次”，其中 M₂ 接在课件的旋转 M₁ 之后。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="235"/>
-        <source>For this axis this mistake gives the right matrix: %1</source>
-        <translation>对这条轴，这个错误恰好给出正确的矩阵：%1</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="249"/>
-        <source>%1 of the 16 entries differ: the ghost in the scene is where W puts the model.</source>
-        <translation>16 个元素中有 %1 个不同：场景中的虚影就是 W 把模型移到的位置。</translation>
-    </message>
-    <message>
-        <location filename="../widgets/mistake_panel.py" line="260"/>
-        <source>Choose a common mistake to see its wrong matrix beside the right one, and its pose as a second ghost in the scene.</source>
-        <translation>选择一个常见错误，即可看到它的错误矩阵与正确矩阵并列，并在场景中以第二个虚影显示它给出的姿态。</translation>
+        <location filename="../backwards_practice.py" line="249"/>
+        <source>Step %1: %2</source>
+        <translation>第 %1 步：%2</translation>
     </message>
 </context>
 <context>
@@ -2768,6 +1992,7 @@ fingers curling the way the object turns.&lt;/li&gt;
     <message>
         <location filename="../controls/step_swap.py" line="22"/>
         <source>one of them is the identity for this axis, and commutes with any step</source>
+        <extracomment>Why two steps commute here, by :data:`app.core.step_order.COMMUTING_CASES`.</extracomment>
         <translation>其中一步对这条轴是单位变换，与任何一步都可交换</translation>
     </message>
     <message>
@@ -2777,7 +2002,7 @@ fingers curling the way the object turns.&lt;/li&gt;
     </message>
     <message>
         <location filename="../controls/step_swap.py" line="26"/>
-        <source>the translation runs along the turn's own axis (u lies on it), so the turn leaves it be</source>
+        <source>the translation runs along the turn&apos;s own axis (u lies on it), so the turn leaves it be</source>
         <translation>平移沿着这次转动自身的轴（u 在这条轴上），转动不改变它</translation>
     </message>
     <message>
@@ -2830,13 +2055,1071 @@ fingers curling the way the object turns.&lt;/li&gt;
     <name>StepSwapView</name>
     <message>
         <location filename="../controls/step_swap.py" line="127"/>
-        <source>Swapped steps give the same rotation only in special cases: a step that is the identity for this axis, two translations, a translation along a turn's own axis, turns about one line, or half turns about perpendicular lines.</source>
+        <source>Swapped steps give the same rotation only in special cases: a step that is the identity for this axis, two translations, a translation along a turn&apos;s own axis, turns about one line, or half turns about perpendicular lines.</source>
         <translation>交换后的步骤只有在特殊情况下才给出同一个旋转：某一步对这条轴是单位变换、两步都是平移、平移沿着转动自身的轴、绕同一条直线的转动，或绕互相垂直直线的半周转动。</translation>
     </message>
     <message>
-        <location filename="../controls/step_swap.py" line="145"/>
+        <location filename="../controls/step_swap.py" line="146"/>
         <source>&lt;b&gt;M′, steps %1 and %2 swapped&lt;/b&gt;: the steps act in the order %3; the entries that differ from M are shaded</source>
         <translation>&lt;b&gt;M′，第 %1 步和第 %2 步已交换&lt;/b&gt;：各步骤按 %3 的顺序作用；与 M 不同的元素已加底色</translation>
+    </message>
+</context>
+<context>
+    <name>StepsPanel</name>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="211"/>
+        <source>Back to the paper&apos;s order</source>
+        <translation>恢复论文中的顺序</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="213"/>
+        <source>Swap with next</source>
+        <translation>与下一步交换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="224"/>
+        <source>⇅ Back to the paper&apos;s order</source>
+        <translation>⇅ 恢复论文中的顺序</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="226"/>
+        <source>Steps %1 and %2 are swapped: put them back</source>
+        <translation>第 %1 步和第 %2 步已交换：把它们换回来</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="232"/>
+        <source>⇅ Swap with next</source>
+        <translation>⇅ 与下一步交换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="236"/>
+        <source>Let step %1 act after step %2, to see where the model ends up</source>
+        <translation>让第 %1 步在第 %2 步之后作用，看看模型最后落在哪里</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="241"/>
+        <source>Choose a step with a next one to swap it with</source>
+        <translation>请选择一个后面还有下一步的步骤来交换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="462"/>
+        <source>&lt;b&gt;α is undefined at the X axis.&lt;/b&gt; Here √(c₂² + c₃²) is only %1 of |c|. α = atan(c₂ / c₃) is the direction of the tiny (c₂, c₃) about X, so it jumps as c turns towards X: 90° for c = (1, 10⁻¹², 0), 0° for (1, 0, 10⁻¹²); here α = %2°. On X itself freerot takes α = 0, and step 2 is the identity. R stays smooth: formula (3) needs only c and θ, and the 7 steps give the same M whatever α is.</source>
+        <translation>&lt;b&gt;在 X 轴上 α 没有定义。&lt;/b&gt;这里 √(c₂² + c₃²) 只有 |c| 的 %1。α = atan(c₂ / c₃) 是很小的 (c₂, c₃) 绕 X 轴的方向，所以 c 转向 X 轴时 α 会跳变：c = (1, 10⁻¹², 0) 时为 90°，(1, 0, 10⁻¹²) 时为 0°；此处 α = %2°。在 X 轴上 freerot 取 α = 0，第 2 步就是单位变换。R 仍然是平滑的：公式 (3) 只用到 c 和 θ，无论 α 取什么，7 个步骤都得到同一个 M。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="288"/>
+        <source>Exact values (√3/2, 1/3)</source>
+        <extracomment>Why α jumps near ±X; shown only there, for the composite.</extracomment>
+        <translation>精确值（√3/2、1/3）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="291"/>
+        <source>Where c is whole numbers and θ a multiple of 15°, the steps and their products show their entries exactly, once a step has run</source>
+        <translation>当 c 的分量为整数且 θ 为 15° 的倍数时，各步及其乘积在该步完成后以精确值显示</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="518"/>
+        <source>The entries in decimals have no short exact form; the others are exact.</source>
+        <translation>以小数显示的元素没有简短的精确形式；其余元素是精确的。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="481"/>
+        <source>Exact values once the step has run.</source>
+        <translation>该步完成后显示精确值。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="495"/>
+        <source>Exact values need sympy: pip install &apos;freerot[exact]&apos;</source>
+        <translation>精确值需要 sympy：pip install &apos;freerot[exact]&apos;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="498"/>
+        <source>Decimals: %1.</source>
+        <translation>以小数显示：%1。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="515"/>
+        <source>The entries are exact.</source>
+        <translation>各元素均为精确值。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="43"/>
+        <source>Composite: 7 steps (§2)</source>
+        <translation>复合变换：7 步（§2）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="44"/>
+        <source>Change of frame: A·Rz(θ)·Aᵀ, 5 steps (§5)</source>
+        <translation>坐标系变换：A·Rz(θ)·Aᵀ，5 步（§5）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="84"/>
+        <source>  — identity</source>
+        <extracomment>The whole product in symbols, for the heading at step 0.</extracomment>
+        <translation>  — 单位变换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="161"/>
+        <source>Derivation:</source>
+        <extracomment>Presentation mode&apos;s: the current step and its matrices only. Exact steps found, by (method, point, direction, angle): sympy takes milliseconds each. The exact entries shown, or None for decimals: the folds refit when they change. Folds of 1: exact entries tight, (1+√3)/3; 2: each on two lines, (1+√3) over /3.</extracomment>
+        <translation>推导方法：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="169"/>
+        <source>Derivation</source>
+        <translation>推导方法</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="135"/>
+        <source>Steps</source>
+        <extracomment>How many lessons&apos; exact steps the panel keeps. The exact step matrices and their products, None where an entry has no short exact form.</extracomment>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="135"/>
+        <source>Choose a step to show the scene at its end</source>
+        <translation>选择一步，场景显示该步结束时的状态</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="177"/>
+        <source>◀ Previous</source>
+        <translation>◀ 上一步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="178"/>
+        <source>Run the step backwards (Page Up)</source>
+        <translation>倒放这一步（Page Up）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="180"/>
+        <source>Next ▶</source>
+        <translation>下一步 ▶</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="181"/>
+        <source>Run the next step (Page Down)</source>
+        <translation>执行下一步（Page Down）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="183"/>
+        <location filename="../widgets/steps_panel.py" line="332"/>
+        <source>▶ Play through</source>
+        <translation>▶ 依次播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="184"/>
+        <source>Run every step in turn from the start (P)</source>
+        <translation>从头依次执行每一步（P）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="187"/>
+        <source>Previous step</source>
+        <translation>上一步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="188"/>
+        <source>Next step</source>
+        <translation>下一步</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="189"/>
+        <location filename="../widgets/steps_panel.py" line="334"/>
+        <source>Play through the steps</source>
+        <translation>依次播放各步骤</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="332"/>
+        <source>■ Stop</source>
+        <translation>■ 停止</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="334"/>
+        <source>Stop the steps</source>
+        <translation>停止逐步播放</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="355"/>
+        <source>0.  The whole rotation: θ at once</source>
+        <translation>0.  整体旋转：一次转过 θ</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="399"/>
+        <source> — running, %1%</source>
+        <translation> — 进行中，%1%</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="402"/>
+        <source> — not yet run</source>
+        <translation> — 尚未执行</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="403"/>
+        <source>Step %1 of %2: %3</source>
+        <translation>第 %1 步（共 %2 步）：%3</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="408"/>
+        <source>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;, this step&lt;/b&gt;</source>
+        <translation>&lt;b&gt;S&lt;sub&gt;%1&lt;/sub&gt;，本步&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="420"/>
+        <source>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;, where the scene stands; the entries this step changed are shaded</source>
+        <translation>&lt;b&gt;P&lt;sub&gt;%1&lt;/sub&gt; = %2&lt;/b&gt;，即场景当前所处的位置；本步改变的元素以底色标出</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="434"/>
+        <source>All %1 steps taken: P&lt;sub&gt;%1&lt;/sub&gt; is M, the whole rotation (max difference from formula (3): %2 ε).</source>
+        <translation>%1 步全部完成：P&lt;sub&gt;%1&lt;/sub&gt; 就是整体旋转 M（与公式 (3) 的最大差：%2 ε）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="531"/>
+        <source>&lt;b&gt;The whole rotation&lt;/b&gt;: θ = %1° about the axis at once</source>
+        <translation>&lt;b&gt;整体旋转&lt;/b&gt;：绕旋转轴一次转过 θ = %1°</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="538"/>
+        <source>The %1 steps below build the same M one at a time. Press Next (Page Down) to run the first step, or Play through to run them all.</source>
+        <translation>下面的 %1 个步骤逐一构成同一个 M。按“下一步”（Page Down）执行第一步，或按“依次播放”执行全部步骤。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/steps_panel.py" line="548"/>
+        <source>&lt;b&gt;M, the whole rotation&lt;/b&gt;</source>
+        <translation>&lt;b&gt;M，整体旋转&lt;/b&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>SurfacePicker</name>
+    <message>
+        <location filename="../picking.py" line="20"/>
+        <source>Click on the model to put the axis point u there (Esc cancels).</source>
+        <translation>点击模型，把轴上的点 u 放在该处（Esc 取消）。</translation>
+    </message>
+    <message>
+        <location filename="../picking.py" line="23"/>
+        <source>Click on the model to choose the point whose orbit is drawn (Esc cancels).</source>
+        <translation>点击模型，选取要画出其轨迹的点（Esc 取消）。</translation>
+    </message>
+    <message>
+        <location filename="../picking.py" line="27"/>
+        <source>Click on the model to choose the point p that §1 and §4 follow (Esc cancels).</source>
+        <translation>点击模型，选取 §1 和 §4 所用的点 p（Esc 取消）。</translation>
+    </message>
+    <message>
+        <location filename="../picking.py" line="31"/>
+        <source>Click on the model at the first point of the axis (Esc cancels).</source>
+        <translation>点击模型上旋转轴的第一个点（Esc 取消）。</translation>
+    </message>
+    <message>
+        <location filename="../picking.py" line="35"/>
+        <source>Click on the model at the second point; the axis goes from the first towards it.</source>
+        <translation>点击模型上的第二个点；旋转轴从第一个点指向它。</translation>
+    </message>
+</context>
+<context>
+    <name>ThemeMenu</name>
+    <message>
+        <location filename="../theme.py" line="285"/>
+        <source>&amp;Theme</source>
+        <extracomment>The themes offered, in menu order. The least contrast between a palette&apos;s text and its window, and between its entered text and the fields&apos; base, for the palette to count as high contrast. The application&apos;s dynamic properties that keep the look the system gave it. The type size, in points, that the scene&apos;s labels and captions are drawn for.</extracomment>
+        <translation>主题(&amp;T)</translation>
+    </message>
+    <message>
+        <location filename="../theme.py" line="291"/>
+        <source>System</source>
+        <translation>跟随系统</translation>
+    </message>
+    <message>
+        <location filename="../theme.py" line="292"/>
+        <source>Light</source>
+        <translation>浅色</translation>
+    </message>
+    <message>
+        <location filename="../theme.py" line="293"/>
+        <source>Dark</source>
+        <translation>深色</translation>
+    </message>
+</context>
+<context>
+    <name>TwoPointsDialog</name>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="74"/>
+        <source>Axis through two points</source>
+        <translation>经过两点的旋转轴</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="79"/>
+        <source>Point p</source>
+        <translation>点 p</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="80"/>
+        <source>Point q</source>
+        <translation>点 q</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="81"/>
+        <source>From p:</source>
+        <translation>起点 p：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="82"/>
+        <source>Towards q:</source>
+        <translation>指向 q：</translation>
+    </message>
+    <message>
+        <location filename="../widgets/axis_editor.py" line="94"/>
+        <source>q must differ from p: they are the same point.</source>
+        <translation>q 必须不同于 p：二者是同一个点。</translation>
+    </message>
+</context>
+<context>
+    <name>TwoTurns</name>
+    <message>
+        <location filename="../two_turns.py" line="57"/>
+        <source>slide d</source>
+        <extracomment>The lines of text kept for the matrix dialog&apos;s error or reading: a reading is its summary, three to five lines where the dialog is narrow, a blank line and four of u, c, θ and d. The matrix field&apos;s height in lines: a 4x4 matrix, or freerot&apos;s NumPy output in part.</extracomment>
+        <translation>滑移 d</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="68"/>
+        <source>slide direction</source>
+        <translation>滑移方向</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="69"/>
+        <source>screw axis</source>
+        <translation>螺旋轴</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="102"/>
+        <source>Use as the lesson&apos;s axis and angle</source>
+        <translation>用作课件的旋转轴与角度</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="123"/>
+        <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
+        <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
+    </message>
+</context>
+<context>
+    <name>TwoTurnsPanel</name>
+    <message>
+        <location filename="../two_turns.py" line="234"/>
+        <source>Two turns make one</source>
+        <translation>两次旋转合为一次</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="264"/>
+        <source>Keep the screw after closing</source>
+        <translation>关闭后保留螺旋轴</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="246"/>
+        <source>First the lesson&apos;s turn, then a second one about another axis. Together they are one rigid motion, and every rigid motion is a turn about one line and a slide along it (Chasles): about parallel axes one turn, or a translation when the angles cancel; about skew axes a screw. The screw axis is drawn in the scene, and the model as the two turns leave it, in green.</source>
+        <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="289"/>
+        <source>Second turn: point</source>
+        <extracomment>Whether the lesson changed while nothing of the panel was shown.</extracomment>
+        <translation>第二次旋转：点</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="292"/>
+        <source>direction</source>
+        <translation>方向</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="295"/>
+        <source>Second turn, point</source>
+        <translation>第二次旋转，点</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="296"/>
+        <source>Second turn, direction</source>
+        <translation>第二次旋转，方向</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="297"/>
+        <source>angle</source>
+        <translation>角度</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="304"/>
+        <source>Second turn, angle in degrees</source>
+        <translation>第二次旋转，角度（度）</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="313"/>
+        <source>M₁: the lesson&apos;s turn</source>
+        <translation>M₁：课件的旋转</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="314"/>
+        <source>M₂: the second turn</source>
+        <translation>M₂：第二次旋转</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="260"/>
+        <source>As one motion</source>
+        <translation>合为一个运动</translation>
+    </message>
+    <message>
+        <location filename="../two_turns.py" line="385"/>
+        <source>Second turn: %1. The last product is kept.</source>
+        <extracomment>The usual panels&apos; room between the columns and at the brackets, kept where it fits.</extracomment>
+        <translation>第二次旋转：%1。保留上一次的乘积。</translation>
+    </message>
+</context>
+<context>
+    <name>WebPage</name>
+    <message>
+        <location filename="../web_page.py" line="11"/>
+        <source>Web page (*.html)</source>
+        <translation>网页 (*.html)</translation>
+    </message>
+    <message>
+        <location filename="../web_page.py" line="47"/>
+        <source>The web page cannot be exported</source>
+        <translation>无法导出网页</translation>
+    </message>
+</context>
+<context>
+    <name>freerot</name>
+    <message>
+        <location filename="../texts.py" line="24"/>
+        <source>sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.</source>
+        <extracomment>The library&apos;s step names, explanations and errata, by their English text.</extracomment>
+        <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 ° 或 deg，例如 cos(%2°) 或 cos(%3deg)。pi 和 π 都可以使用。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="28"/>
+        <source>No motion at all: the identity. Every point stays; any line is an axis.</source>
+        <translation>完全没有运动：恒等变换。每个点都不动；任何直线都可作为轴。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="31"/>
+        <source>A pure translation by %1 along (%2, %3, %4): no point stays, and there is no axis of rotation.</source>
+        <translation>沿 (%2, %3, %4) 方向平移 %1 的纯平移：没有不动点，也没有旋转轴。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="35"/>
+        <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), with no slide: a rotation, as in the paper.</source>
+        <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，没有滑移：与论文中一样，是一个旋转。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="39"/>
+        <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), and a slide of %8 along c: a screw motion.</source>
+        <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，并沿 c 滑移 %8：一个螺旋运动。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="43"/>
+        <source>Translate by −u</source>
+        <translation>平移 −u</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="44"/>
+        <source>Move the whole scene by −u = (%1, %2, %3), so that the axis point u = (%4, %5, %6) comes to the origin and the axis passes through O.</source>
+        <translation>将整个场景平移 −u = (%1, %2, %3)，使轴上的点 u = (%4, %5, %6) 移到原点，旋转轴经过原点 O。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="48"/>
+        <source>Rotate about X by α</source>
+        <translation>绕 X 轴旋转 α</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="49"/>
+        <source>Turn about the X axis by α = %1°, until the axis lies in the XZ plane: c becomes (%2, %3, %4).</source>
+        <translation>绕 X 轴旋转 α = %1°，使旋转轴落在 XZ 平面内：c 变为 (%2, %3, %4)。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="53"/>
+        <source>Rotate about Y by β</source>
+        <translation>绕 Y 轴旋转 β</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="54"/>
+        <source>Turn about the Y axis by β = %1°, until the axis lies along +Z: the rotation axis is now the Z axis.</source>
+        <translation>绕 Y 轴旋转 β = %1°，使旋转轴沿 +Z 方向：此时旋转轴就是 Z 轴。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="58"/>
+        <source>Rotate about Z by θ</source>
+        <translation>绕 Z 轴旋转 θ</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="59"/>
+        <source>The rotation itself: turn by θ = %1° about Z, which is now the rotation axis (§%2&apos;s plane rotation in the XY plane).</source>
+        <translation>旋转本身：绕 Z 轴（此时即旋转轴）旋转 θ = %1°（即 §%2 中 XY 平面内的平面旋转）。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="63"/>
+        <source>Undo the Y rotation: −β</source>
+        <translation>撤销绕 Y 轴的旋转：−β</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="64"/>
+        <source>Turn back about Y by −β = %1°; Ry(−β) = Ry(β)ᵀ.</source>
+        <translation>绕 Y 轴转回 −β = %1°；Ry(−β) = Ry(β)ᵀ。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="65"/>
+        <source>Undo the X rotation: −α</source>
+        <translation>撤销绕 X 轴的旋转：−α</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="66"/>
+        <source>Turn back about X by −α = %1°; the axis has its own direction c again.</source>
+        <translation>绕 X 轴转回 −α = %1°；旋转轴恢复原来的方向 c。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="69"/>
+        <source>Translate back by +u</source>
+        <translation>平移回 +u</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="70"/>
+        <source>Move everything back by +u = (%1, %2, %3): the axis is where it started, and the object has turned by θ about it.</source>
+        <translation>将一切平移回 +u = (%1, %2, %3)：旋转轴回到原位，物体已绕它转过 θ。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="74"/>
+        <source>Move the scene by −u = (%1, %2, %3), so that the frame&apos;s origin u = (%4, %5, %6) comes to O: the p − u of equation (%7).</source>
+        <translation>将场景平移 −u = (%1, %2, %3)，使坐标系原点 u = (%4, %5, %6) 移到 O：即方程 (%7) 中的 p − u。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="78"/>
+        <source>Into the axis frame: Aᵀ</source>
+        <translation>变换到旋转轴坐标系：Aᵀ</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="79"/>
+        <source>Apply Aᵀ, equation (%1): the frame A (a = (%2, %3, %4), b = (%5, %6, %7), c = (%8, %9, %10)) is carried onto the world axes, a onto X, b onto Y and the rotation axis c onto Z.</source>
+        <translation>应用 Aᵀ，即方程 (%1)：坐标系 A（a = (%2, %3, %4)，b = (%5, %6, %7)，c = (%8, %9, %10)）变到世界坐标轴上，a 变到 X，b 变到 Y，旋转轴 c 变到 Z。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="83"/>
+        <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ).</source>
+        <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="84"/>
+        <source>Back to the world: A</source>
+        <translation>回到世界坐标系：A</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="85"/>
+        <source>Apply A, equation (%1): the world axes go back onto a, b, c, and the rotation axis is along c again.</source>
+        <translation>应用 A，即方程 (%1)：世界坐标轴变回 a、b、c，旋转轴再次沿 c 方向。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="89"/>
+        <source>Add u = (%1, %2, %3) back, the + u of equation (%4): the point has turned by θ about the axis through u.</source>
+        <translation>加回 u = (%1, %2, %3)，即方程 (%4) 中的 + u：点已绕经过 u 的旋转轴转过 θ。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="93"/>
+        <source>θ = %1, so nothing turns: this step is the identity.</source>
+        <translation>θ = %1，没有任何转动：这一步是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="94"/>
+        <source>The rotation itself: a half turn (θ = %1°) about Z, which is now the rotation axis; every point goes to the opposite side of it.</source>
+        <translation>旋转本身：绕 Z 轴（此时即旋转轴）转半圈（θ = %1°）；每个点都转到轴的另一侧。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="98"/>
+        <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ); a half turn.</source>
+        <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°，即半圈。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="101"/>
+        <source>The origin is already on the axis (u = %1), so nothing moves.</source>
+        <translation>原点已在旋转轴上（u = %1），因此什么都不动。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="102"/>
+        <source>The axis lies along ±X, so a turn about X cannot move it: α is undefined and this step is the identity (α = %1).</source>
+        <translation>旋转轴沿 ±X 方向，绕 X 轴旋转不能改变它：α 无定义，这一步是单位变换（α = %1）。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="106"/>
+        <source>Step %1 was the identity, so is its inverse.</source>
+        <translation>第 %1 步是单位变换，它的逆也是。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="107"/>
+        <source>u = %1, so nothing moves: the rotation is complete.</source>
+        <translation>u = %1，因此什么都不动：旋转已完成。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="108"/>
+        <source>The axis already lies in the XZ plane (c2 = %1), so this step is the identity.</source>
+        <translation>旋转轴已在 XZ 平面内（c2 = %1），因此这一步是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="111"/>
+        <source>The axis already lies along +Z (c1 = %1), so this step is the identity.</source>
+        <translation>旋转轴已沿 +Z 方向（c1 = %1），因此这一步是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="114"/>
+        <source>The axis is +Z, so A = I and this step is the identity.</source>
+        <translation>旋转轴就是 +Z，因此 A = I，这一步是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="115"/>
+        <source>A = I, so this step is the identity too.</source>
+        <translation>A = I，因此这一步也是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="116"/>
+        <source>After step %1 the axis already lies along +Z (c1 = %2): this step is the identity.</source>
+        <translation>第 %1 步之后旋转轴已沿 +Z 方向（c1 = %2）：这一步是单位变换。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="120"/>
+        <source>r23 and r32: a plus sign where a product belongs</source>
+        <translation>r23 和 r32：应为乘号处印成了加号</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="121"/>
+        <source>Every off-diagonal entry has the form ±sinθ·ck + (%1−cosθ)·ci·cj, as r21 and r31 in the paper&apos;s own working show; with + c3 the printed matrix is not orthogonal.</source>
+        <translation>每个非对角元素都具有 ±sinθ·ck + (%1−cosθ)·ci·cj 的形式，论文自己推导出的 r21 和 r31 即是如此；印成 + c3 后，矩阵不再正交。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="125"/>
+        <source>§%1, formula (%2)</source>
+        <translation>§%1，公式 (%2)</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="126"/>
+        <source>the product X Y Z Z⁻¹ Y⁻¹ X⁻¹ cancels to the identity</source>
+        <translation>乘积 X Y Z Z⁻¹ Y⁻¹ X⁻¹ 相消为单位矩阵</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="127"/>
+        <source>In the printed order Z·Z⁻¹, then Y·Y⁻¹ and X·X⁻¹ cancel, so it rotates nothing; the alignments Rx, Ry act first, Rz(θ) turns, and their inverses act last.</source>
+        <translation>按印刷的顺序，Z·Z⁻¹、Y·Y⁻¹ 和 X·X⁻¹ 依次相消，结果什么也不旋转；正确的顺序是先作用对齐变换 Rx、Ry，再由 Rz(θ) 旋转，最后作用它们的逆。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="131"/>
+        <source>§%1, the composite of §%2</source>
+        <translation>§%1，§%2 中的复合变换</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="132"/>
+        <source>the Gram–Schmidt step and the projection are garbled</source>
+        <translation>格拉姆–施密特正交化一步和投影公式印错了</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="133"/>
+        <source>Gram–Schmidt subtracts from v2 its component along v1, (v1·v2)·v1, and the projection onto the plane subtracts from v0 its component along the unit axis v3; the printed forms subtract a scaled copy of the vector itself and use v0′ before it is defined.</source>
+        <translation>格拉姆–施密特正交化从 v2 中减去它沿 v1 的分量 (v1·v2)·v1，向平面的投影从 v0 中减去它沿单位轴向量 v3 的分量；印刷的公式减去的是向量自身的倍数，而且在 v0′ 定义之前就用了它。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="137"/>
+        <source>§%1, step %2 and step %3</source>
+        <translation>§%1，第 %2 步和第 %3 步</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="143"/>
+        <source>Composite, %1 steps (§%2)</source>
+        <extracomment>What app.core says in English: the comparison&apos;s titles and costs, the practice&apos;s exercises and score, by their English text as well.</extracomment>
+        <translation>复合变换，%1 步（§%2）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="144"/>
+        <source>Change of frame A·Rz·Aᵀ (§%1)</source>
+        <translation>坐标系变换 A·Rz·Aᵀ（§%1）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="145"/>
+        <source>Closed form, formula (%1) (§%2)</source>
+        <translation>闭合形式，公式 (%1)（§%2）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="146"/>
+        <source>Cylindrical, per point (§%1–§%2)</source>
+        <translation>柱面坐标，逐点（§%1–§%2）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="147"/>
+        <source>α, β: %1× %2+ %3√ %4÷; θ: %5 trig; six %6×%7 products: %8× %9+</source>
+        <translation>α、β：%1× %2+ %3√ %4÷；θ：%5 次三角函数；六次 %6×%7 矩阵乘法：%8× %9+</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="148"/>
+        <source>%1 steps in turn: %2× %3+</source>
+        <translation>依次 %1 步：%2× %3+</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="149"/>
+        <source>§%1: “a product of a lot of triangle rotations and translations … too many variables to calculate the intermediate … no efficiencies, the accuracy is also unknown.”</source>
+        <translation>§%1：“许多三角旋转与平移的乘积……中间量要计算的变量太多……没有效率，精度也未知。”</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="153"/>
+        <source>A: %1× %2+ %3√ %4÷; A·Rz(θ)·Aᵀ: %5× %6+ and %7 trig</source>
+        <translation>A：%1× %2+ %3√ %4÷；A·Rz(θ)·Aᵀ：%5× %6+ 和 %7 次三角函数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="154"/>
+        <source>with M: %1× %2+</source>
+        <translation>用 M：%1× %2+</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="155"/>
+        <source>§%1–§%2: the new frame needs dot and cross products, and the paper calls the geometric route “quite time-consuming”; A&apos;s first two columns are arbitrary (§%3).</source>
+        <translation>§%1–§%2：新坐标系需要点积和叉积，论文称这种几何方法“相当耗时”；A 的前两列可任意选取（§%3）。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="159"/>
+        <source>formula (%1): %2× %3+ and %4 trig; t = u − R·u: %5× %6+</source>
+        <translation>公式 (%1)：%2× %3+ 和 %4 次三角函数；t = u − R·u：%5× %6+</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="160"/>
+        <source>§%1–§%2: “its parameter is only a ‘c’ vector”; “simple and easy to use”.</source>
+        <translation>§%1–§%2：“它的参数只有一个向量 c”；“简单易用”。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="163"/>
+        <source>no matrix: cos θ and sin θ once</source>
+        <translation>不用矩阵：cos θ 和 sin θ 各算一次</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="164"/>
+        <source>h = (p−u)·c, r = p−u−h·c, c×r, then u + h·c + cos θ·r + sin θ·c×r: %1× %2+</source>
+        <translation>h = (p−u)·c，r = p−u−h·c，c×r，再求 u + h·c + cos θ·r + sin θ·c×r：%1× %2+</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="167"/>
+        <source>§%1–§%2: each point is located by its relative displacement in the new frame, “merely a geometric algebra approach”.</source>
+        <translation>§%1–§%2：每个点由它在新坐标系中的相对位移确定，“只是一种几何代数方法”。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="171"/>
+        <source>Y was chosen: of the world axes it is the most nearly perpendicular to c (|c2| = %1 is the smallest component)</source>
+        <translation>选取 Y：在世界坐标轴中它最接近垂直于 c（|c2| = %1 是最小的分量）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="175"/>
+        <source>X was chosen: of the world axes it is the most nearly perpendicular to c (|c1| = %1 is the smallest component)</source>
+        <translation>选取 X：在世界坐标轴中它最接近垂直于 c（|c1| = %1 是最小的分量）</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="179"/>
+        <source>given</source>
+        <translation>由用户给定</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="180"/>
+        <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.</source>
+        <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素，保留 %5 位小数或写出精确值：每个元素误差在 ±%6 以内即为正确。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="184"/>
+        <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.</source>
+        <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。以度为单位作答：每个角误差在 ±%4° 以内即为正确。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="188"/>
+        <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
+        <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="192"/>
+        <source>not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5</source>
+        <translation>无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="196"/>
+        <source>not exact: θ = %1° is not a multiple of %2°</source>
+        <translation>无精确值：θ = %1° 不是 %2° 的倍数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="197"/>
+        <source>not exact: u has %1, not a number of at most %2 decimals within ±%3</source>
+        <translation>无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="200"/>
+        <source>R and M are exact.</source>
+        <translation>R 和 M 均为精确值。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="201"/>
+        <source>R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.</source>
+        <translation>R 和 M：无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="205"/>
+        <source>R and M: not exact: θ = %1° is not a multiple of %2°.</source>
+        <translation>R 和 M：无精确值：θ = %1° 不是 %2° 的倍数。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="206"/>
+        <source>R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.</source>
+        <translation>R 为精确值。M：无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="210"/>
+        <source>Score: no exercise answered yet.</source>
+        <translation>得分：尚未作答。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="211"/>
+        <source>Score: %1 of %2 solved, %3 at the first check.</source>
+        <translation>得分：%2 题中答对 %1 题，其中 %3 题一次答对。</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="212"/>
+        <source>Z was chosen: of the world axes it is the most nearly perpendicular to c (|c3| = %1 is the smallest component)</source>
+        <translation>选取 Z：在世界坐标轴中它最接近垂直于 c（|c3| = %1 是最小的分量）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="37"/>
+        <source>rotating about the origin instead of about the axis through u</source>
+        <extracomment>The mistakes&apos; English texts with their numbers taken out, for the translation.</extracomment>
+        <translation>绕原点旋转，而不是绕经过 u 的轴旋转</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="38"/>
+        <source>Without T(−u) first and T(u) last the model turns about the parallel line through the origin. In the picture the ghost has the right attitude but stands shifted sideways, off the orbit circle around the drawn axis.</source>
+        <translation>没有先做 T(−u)、最后做 T(u)，模型就绕经过原点的平行直线旋转。图中虚影的朝向正确，但整体向旁边平移，离开了绕所画轴的轨迹圆。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="42"/>
+        <source>u lies on the line through the origin along c (u is %1 or parallel to c).</source>
+        <translation>u 位于经过原点、沿 c 方向的直线上（u 为 %1 或与 c 平行）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="45"/>
+        <source>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   (T(u) and T(−u) left out)</source>
+        <translation>W = Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)   （漏掉了 T(u) 和 T(−u)）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="46"/>
+        <source>T and T⁻¹ swapped</source>
+        <translation>T 与 T⁻¹ 互换</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="47"/>
+        <source>Moving by +u first carries the axis to %1u instead of to the origin, so the turn is about the parallel line through −u. The ghost has the right attitude but is shifted twice as far as in the origin mistake, to the other side of the origin.</source>
+        <translation>先平移 +u 会把轴移到 %1u 而不是原点，于是旋转是绕经过 −u 的平行直线进行的。虚影的朝向正确，但平移距离是“绕原点”错误的两倍，并且在原点的另一侧。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="51"/>
+        <source>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</source>
+        <translation>W = T(−u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="52"/>
+        <source>the inverse rotation (Rᵀ, or θ&apos;s sign flipped)</source>
+        <translation>逆旋转（用了 Rᵀ，或 θ 的符号反了）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="53"/>
+        <source>Rz(−θ), or R transposed, turns the other way round the same axis: by the left-hand rule instead of the right-hand rule. The ghost lies on the orbit circle, as far from the start as the model but on the other side.</source>
+        <translation>Rz(−θ) 或 R 的转置绕同一条轴朝相反方向旋转：按左手定则而不是右手定则。虚影位于轨迹圆上，离起始位置与模型一样远，但在另一侧。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="57"/>
+        <source>θ is %1° or a half turn (±%2°), where a turn and its inverse agree.</source>
+        <translation>θ 为 %1° 或半圈（±%2°），此时旋转与其逆相同。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="60"/>
+        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</source>
+        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(−θ)·Ry(β)·Rx(α)·T(−u) = M⁻¹</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="61"/>
+        <source>the sine signs in R_y flipped</source>
+        <translation>R_y 中正弦项的符号写反</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="62"/>
+        <source>R_y is the one elementary rotation with +sin above the diagonal; written like R_x and R_z it turns the other way, so Ry does not bring c onto Z and the turn is about another line. The ghost is turned about an axis tilted away from the drawn one.</source>
+        <translation>R_y 是唯一一个对角线上方为 +sin 的基本旋转；若照 R_x 和 R_z 的样子写，它就朝相反方向转，Ry 不能把 c 转到 Z 上，旋转便绕另一条直线进行。虚影绕一条偏离所画轴的倾斜轴旋转。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="66"/>
+        <source>β is %1 (c1 = %2: c already lies in the YZ plane), so that R_y is the identity.</source>
+        <translation>β 为 %1（c1 = %2：c 已在 YZ 平面内），因此 R_y 是单位矩阵。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="69"/>
+        <source>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   (Ry written as Ry(−β))</source>
+        <translation>W = T(u)·Rx(−α)·Ry(β)·Rz(θ)·Ry(−β)·Rx(α)·T(−u)   （把 Ry 写成了 Ry(−β)）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="72"/>
+        <source>degrees passed where radians are meant</source>
+        <translation>该用弧度的地方用了角度</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="73"/>
+        <source>cos and sin take radians: %1 read as radians is about %2°, i.e. %3° after whole turns. The ghost turns about the right axis but by an angle that looks unrelated to θ, often far round the orbit circle.</source>
+        <translation>cos 和 sin 接受的是弧度：%1 当作弧度约为 %2°，去掉整圈后为 %3°。虚影绕正确的轴旋转，但转过的角度看上去与 θ 毫无关系，常常沿轨迹圆转出很远。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="77"/>
+        <source>θ in degrees, read as radians, is the same turn (as for θ = %1).</source>
+        <translation>以度为单位的 θ 当作弧度读时恰好是同一个旋转（例如 θ = %1）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="80"/>
+        <source>W = T(u)·Rx(−α)·Ry(−β)·Rz(θ° read as radians)·Ry(β)·Rx(α)·T(−u)</source>
+        <translation>W = T(u)·Rx(−α)·Ry(−β)·Rz(把 θ° 当作弧度)·Ry(β)·Rx(α)·T(−u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="81"/>
+        <source>c not made a unit vector before formula (%1)</source>
+        <translation>使用公式 (%1) 前没有把 c 化为单位向量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="82"/>
+        <source>Formula (%1) holds only for |c| = %2; with a longer c the matrix stretches along the axis and is not a rotation. The ghost is scaled, larger or smaller than the model, and no longer a rigid copy of it.</source>
+        <translation>公式 (%1) 只在 |c| = %2 时成立；c 更长时矩阵会沿轴方向拉伸，不再是旋转。虚影被缩放，比模型大或小，不再是模型的刚体副本。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="86"/>
+        <source>the typed c already has length %1 (or θ is %2).</source>
+        <translation>输入的 c 长度已经是 %1（或 θ 为 %2）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="87"/>
+        <source>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u) with the typed, non-unit c</source>
+        <translation>W = T(u)·((%1−cosθ)·c·cᵀ + cosθ·I + sinθ·[c]ₓ)·T(−u)，其中 c 为输入的非单位向量</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="90"/>
+        <source>α and β undone in the wrong order (Rx⁻¹ before Ry⁻¹)</source>
+        <translation>撤销 α 和 β 的顺序错误（先 Rx⁻¹ 后 Ry⁻¹）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="91"/>
+        <source>The alignments must be undone last-in first-out: Ry⁻¹ then Rx⁻¹. In the other order the model is not brought back to the axis&apos;s own frame, so the ghost is turned and tipped away from both the start and the right pose.</source>
+        <translation>对齐旋转必须按后进先出的顺序撤销：先 Ry⁻¹，再 Rx⁻¹。顺序反了，模型就回不到轴自身的坐标系，虚影既偏离起始姿态，也偏离正确姿态。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="95"/>
+        <source>α or β is %1, so that the two undoing turns commute.</source>
+        <translation>α 或 β 为 %1，因此两个撤销旋转可以交换。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="96"/>
+        <source>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</source>
+        <translation>W = T(u)·Ry(−β)·Rx(−α)·Rz(θ)·Ry(β)·Rx(α)·T(−u)</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="97"/>
+        <source>two turns composed in the wrong order (M₁·M₂ for “first M₁, then M₂”)</source>
+        <translation>两次旋转的复合顺序错误（“先 M₁ 后 M₂”写成了 M₁·M₂）</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="100"/>
+        <source>With column vectors the matrix nearest the point acts first, so M₁·M₂ does the second turn first. Turns about different axes do not commute: the ghost ends in another pose than the model after both turns.</source>
+        <translation>使用列向量时，离点最近的矩阵最先作用，所以 M₁·M₂ 先做的是第二次旋转。绕不同轴的旋转不可交换：虚影最终的姿态与两次旋转后的模型不同。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="104"/>
+        <source>the two turns commute (the same axis line, or either angle %1).</source>
+        <translation>两次旋转可以交换（同一条轴线，或任一角度为 %1）。</translation>
+    </message>
+    <message>
+        <location filename="../widgets/mistake_panel.py" line="105"/>
+        <source>W = M₁·M₂ instead of M₂·M₁   (column vectors: the first turn stands rightmost)</source>
+        <translation>W = M₁·M₂ 而不是 M₂·M₁   （列向量：第一次旋转写在最右边）</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="65"/>
+        <source>You turned about the origin, not about the axis through u = (%1, %2, %3): the attitude is right, the position is not.</source>
+        <extracomment>The core&apos;s sentences with their numbers taken out, for the translation (:func:`app.qt.i18n.library_text` puts the numbers back).</extracomment>
+        <translation>你绕原点转动了，而不是绕过 u = (%1, %2, %3) 的轴：朝向对了，位置不对。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="70"/>
+        <source>You turned about another line: the axis is parallel to yours but passes through u = (%1, %2, %3).</source>
+        <translation>你绕另一条直线转动了：正确的轴与你的轴平行，但经过 u = (%1, %2, %3)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="75"/>
+        <source>You turned the other way round the axis: the inverse rotation (Rᵀ, or θ&apos;s sign flipped). Flip the sign of θ, or of c.</source>
+        <translation>你绕轴转反了方向：这是逆转动（Rᵀ，或 θ 的符号反了）。把 θ 或 c 的符号反过来。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="80"/>
+        <source>That is no turn at all: θ is %1 (or a whole number of turns). Set θ too.</source>
+        <translation>这根本没有转动：θ 为 %1（或整数圈）。也要设置 θ。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="83"/>
+        <source>That does not reach the end pose: your angle is %1° off and your direction %2° off.</source>
+        <translation>这没有到达终止姿态：你的角度差 %1°，方向差 %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="87"/>
+        <source>Step %1 is right: it is T(−u), the translation by −u = (%2, %3, %4).</source>
+        <translation>第 %1 步是对的：它是 T(−u)，平移 −u = (%2, %3, %4)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="90"/>
+        <source>Step %1 is right: it is Rx(α) with α = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rx(α)，α = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="91"/>
+        <source>Step %1 is right: it is Ry(β) with β = %2°.</source>
+        <translation>第 %1 步是对的：它是 Ry(β)，β = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="92"/>
+        <source>Step %1 is right: it is Rz(θ) with θ = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rz(θ)，θ = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="93"/>
+        <source>Step %1 is right: it is Ry(−β) with β = %2°.</source>
+        <translation>第 %1 步是对的：它是 Ry(−β)，β = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="94"/>
+        <source>Step %1 is right: it is Rx(−α) with α = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rx(−α)，α = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="95"/>
+        <source>Step %1 is right: it is T(u), the translation by u = (%2, %3, %4).</source>
+        <translation>第 %1 步是对的：它是 T(u)，平移 u = (%2, %3, %4)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="98"/>
+        <source>T in place of T⁻¹ (or the reverse): the sign of u flipped</source>
+        <translation>用 T 代替了 T⁻¹（或反之）：u 的符号反了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="99"/>
+        <source>its angle&apos;s sign flipped</source>
+        <translation>它的角度符号反了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="100"/>
+        <source>the sign of its sine terms flipped, the classic slip in R_y</source>
+        <translation>它的正弦项符号反了，这是 R_y 中的经典失误</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="101"/>
+        <source>its neighbour&apos;s matrix in its place: Rx and Ry taken in the wrong order</source>
+        <translation>它的位置上放了相邻一步的矩阵：Rx 与 Ry 的顺序弄错了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="104"/>
+        <source>θ in degrees read as radians</source>
+        <translation>以度为单位的 θ 被当作弧度读取</translation>
     </message>
 </context>
 </TS>
