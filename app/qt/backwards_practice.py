@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSize, Signal
 from PySide6.QtWidgets import (
     QButtonGroup,
     QGridLayout,
@@ -110,6 +110,8 @@ _NOTHING = re.compile(r"^(?P<name>\S+): expected a number, got nothing$")
 LAND_FIELD_LIMIT = 400
 #: The steps of the composite, as many as the step kind shows.
 STEP_COUNT = 7
+#: The room between the step matrices' columns and at their brackets, in pixels.
+STEP_SPACING, STEP_MARGIN = 10, 8
 
 
 class LessonLoan:
@@ -196,8 +198,26 @@ class LandFields(QWidget):
             field.setText(f"{float(value):.{decimals}f}".rstrip("0").rstrip(".") or "0")
 
 
+class StepButton(QPushButton):
+    """A button as narrow as its digit allows, so that seven fit across a narrow dock."""
+
+    def minimumSizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """The digit and a line height of room."""
+        metrics = self.fontMetrics()
+        width = metrics.horizontalAdvance(self.text()) + metrics.height()
+        return QSize(width, super().sizeHint().height())
+
+    def sizeHint(self) -> QSize:  # noqa: N802 - Qt's name
+        """As wide as the row gives it, from :meth:`minimumSizeHint` up."""
+        return QSize(self.minimumSizeHint().width() * 2, super().sizeHint().height())
+
+
 class StepChoice(QWidget):
     """The seven step matrices, in the order they act, and a button for each to name it.
+
+    The buttons are :attr:`picker`, a widget of its own, which the panel lays out
+    above its Check button and the verdict, so that both stay in view above the
+    matrices' long column.
 
     Signals
     -------
@@ -211,16 +231,20 @@ class StepChoice(QWidget):
         super().__init__(parent)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(QLabel(self.tr("The wrong step is:")))
+        self.picker = QWidget()
+        column = QVBoxLayout(self.picker)
+        column.setContentsMargins(0, 0, 0, 0)
+        column.addWidget(QLabel(self.tr("The wrong step is:")))
         row = QHBoxLayout()
+        column.addLayout(row)
         self.group = QButtonGroup(self)
         self.group.setExclusive(True)
         self.buttons: list[QPushButton] = []
         for step in range(1, STEP_COUNT + 1):
-            button = QPushButton(str(step))
+            button = StepButton(str(step))
             button.setCheckable(True)
-            button.setSizePolicy(QSizePolicy.Policy.Minimum, QSizePolicy.Policy.Fixed)
-            button.setMinimumWidth(2 * button.fontMetrics().horizontalAdvance("00"))
+            # Preferred, not a button's Minimum: the row may give it less than its hint.
+            button.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Fixed)
             accessible.name(
                 button,
                 tr_args(self.tr("Step %1"), step),
@@ -230,12 +254,14 @@ class StepChoice(QWidget):
             row.addWidget(button)
             self.buttons.append(button)
         self.group.idClicked.connect(self.chosen.emit)
-        layout.addLayout(row)
         self.headings: list[QLabel] = []
         self.matrices: list[MatrixView] = []
         for step in range(1, STEP_COUNT + 1):
             title = heading("", wrap=True)
-            matrix = MatrixView(4, 4, name=tr_args(self.tr("Step %1"), step))
+            # Two decimals, which every change shows in (the core makes none smaller), and
+            # close columns: seven 4 × 4 matrices in a side dock as narrow as a projector's.
+            matrix = MatrixView(4, 4, decimals=2, name=tr_args(self.tr("Step %1"), step))
+            matrix.set_room(STEP_SPACING, STEP_MARGIN)
             layout.addWidget(title)
             layout.addWidget(matrix)
             self.headings.append(title)
@@ -283,6 +309,9 @@ class BackwardsScene(QObject):
     def show_exercise(self, kind: str | None, marked: Sequence[float], target: FloatArray) -> None:
         """Draw what ``kind`` shows (None for nothing), p at ``marked``, the pose M = ``target``."""
         self.scene.backwards.show_exercise(kind, marked, target)
+        if self.scene.backwards.kind is not None:
+            # A new axis, and a pose to reach that may stand far from the model: framed anew.
+            self.scene.fit_camera(render=False)
         self.render()
 
     def show_landing(self, point: Sequence[float] | None) -> None:
@@ -435,6 +464,15 @@ class BackwardsPractice(QObject):
         self.leave_button.clicked.connect(self.leave)
         self.loan_note = QLabel()
         self.loan_note.setWordWrap(True)
+        for widget in (
+            self.land,
+            self.steps,
+            self.mistake_button,
+            self.leave_button,
+            self.loan_note,
+            self.steps.picker,
+        ):
+            widget.hide()
 
     def new(self, kind: str, rng: random.Random) -> BackwardsExercise:
         """Pose a new exercise of ``kind``, drawn with ``rng``."""
@@ -449,9 +487,11 @@ class BackwardsPractice(QObject):
         self.keeper.start()
         kind = exercise.kind
         base = self.loan.saved if self.loan.saved is not None else self.state.lesson
-        self.statement.setText(self._statement(exercise))
+        # A zero-width space after each dot: the long product may break there in a narrow dock.
+        self.statement.setText(self._statement(exercise).replace("·", "·\u200b"))
         self.land.setVisible(kind == "land")
         self.steps.setVisible(kind == "step")
+        self.steps.picker.setVisible(kind == "step")
         for field in self.land.fields:
             field.clear()
             field.setStyleSheet("")
@@ -460,8 +500,6 @@ class BackwardsPractice(QObject):
             self.steps.show_steps(exercise.factors(), STEP_NAMES)
         self.mistake_button.hide()
         self.feedback.setText("")
-        # The scene first: the lesson's change then draws it.
-        self.shown.emit(kind, exercise.marked, exercise.transform())
         if kind == "land":
             # At rest: turned by θ, p would stand where it lands and give the answer away.
             self.loan.lend(exercise_lesson(base, exercise, 0.0))
@@ -469,6 +507,7 @@ class BackwardsPractice(QObject):
             self.loan.lend(start_lesson(base))
         else:
             self.loan.give_back()
+        self.shown.emit(kind, exercise.marked, exercise.transform())
         self._show_loan()
 
     def _statement(self, exercise: BackwardsExercise) -> str:
@@ -582,10 +621,10 @@ class BackwardsPractice(QObject):
             )
             if judgement.mistake is not None:
                 chosen = mistakes.mistake(judgement.mistake)
+                # Its title only: the Mistakes panel, a click away, says why.
                 text += " " + tr_args(
-                    self.tr("That is where p lands with a common mistake, %1. %2"),
+                    self.tr("That is where p lands with a common mistake: %1."),
                     library_text(chosen.title),
-                    library_text(chosen.explanation),
                 )
             return text
         empty = _NOTHING.match(judgement.message)

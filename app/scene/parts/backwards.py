@@ -31,7 +31,7 @@ DRAWN_KINDS = ("land", "turn")
 BACKWARDS_WORDS = ("marked_0", "landing_0", "target_0")
 #: The target ghost's opacity: a little more than the start ghost's, so that it reads
 #: as where the model should end, not as where it began.
-TARGET_OPACITY = 0.4
+TARGET_OPACITY = 0.45
 
 
 @dataclass(frozen=True)
@@ -109,9 +109,10 @@ class BackwardsPart(Part):
         else:
             self._build_target(palette)
         self._label_colours()
+        self.follow(self.stage.motion.array("moving"))
 
     def _build_marked(self, palette: Palette) -> None:
-        ball = self.add("marked", spheres(self.marked, 0.022 * self.size), palette.mark, "moving")
+        ball = self.add("marked", spheres(self.marked, 0.03 * self.size), palette.mark, "moving")
         ball.SetVisibility(True)
         self.set_labels("marked", self.marked[None, :], [self.words.marked], (palette.mark,))
         self.stage.actors["label_marked_0"].SetVisibility(True)
@@ -140,7 +141,7 @@ class BackwardsPart(Part):
             return
         self._landing = np.array(point, dtype=np.float64)
         palette = self.palette
-        side = 0.03 * self.size
+        side = 0.05 * self.size
         cube = pv.Cube(center=self._landing, x_length=side, y_length=side, z_length=side)
         self.add("landing", cube, palette.point).SetVisibility(True)
         self.set_labels("landing", self._landing[None, :], [self.words.landing], (palette.point,))
@@ -175,10 +176,11 @@ class BackwardsPart(Part):
         super().recolour(palette)
 
     def colours(self, palette: Palette) -> dict[str, str]:
-        """The ball p in the mark's colour, the landing in the points', the target in b's."""
-        # The frame's b is the one hue far from the model's blue, the ghosts' grey and the
-        # mistakes' vermilion in both palettes: a teal, or the classic green.
-        return {"marked": palette.mark, "landing": palette.point, "target_pose": palette.frame[1]}
+        """The ball p in the mark's colour, the landing in the points', the target in pink."""
+        # The orbit's pink is the hue farthest from the model's blue, the start ghost's grey
+        # and the mistakes' vermilion in both palettes (a teal, b's, read as the model's blue
+        # where the two overlap).
+        return {"marked": palette.mark, "landing": palette.point, "target_pose": palette.orbit}
 
 
 def _farthest(points: FloatArray) -> FloatArray:

@@ -331,7 +331,7 @@ def test_which_step_is_wrong_pick_the_changed_step_in_the_window(qtbot, window):
     third = matrices[2]
     texts = [[third.text_at(i, j).replace("−", "-") for j in range(4)] for i in range(4)]
     shown_third = np.array(texts, dtype=float)
-    np.testing.assert_allclose(shown_third, exercise.factors()[2], atol=1e-4)
+    np.testing.assert_allclose(shown_third, exercise.factors()[2], atol=5e-3)
     qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
     assert "Pick the step" in panel.feedback.text()
     qtbot.mouseClick(panel.backwards.steps.buttons[3], Qt.MouseButton.LeftButton)
