@@ -242,103 +242,103 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>BackwardsPractice</name>
     <message>
-        <location filename="../backwards_practice.py" line="428"/>
+        <location filename="../backwards_practice.py" line="457"/>
         <source>Show this mistake</source>
         <extracomment>The exercise a *turn* starts from: no turn at all, about Z through the origin. Gives the point the next *land* exercise marks (a vertex of the model), or None.</extracomment>
         <translation>显示这个错误</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="430"/>
+        <location filename="../backwards_practice.py" line="459"/>
         <source>Turn on this mistake&apos;s ghost in the scene, beside the right turn</source>
         <translation>在场景中打开这个错误的虚影，与正确的转动并列</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="433"/>
+        <location filename="../backwards_practice.py" line="462"/>
         <source>Give the lesson back</source>
         <translation>还原课程</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="434"/>
+        <location filename="../backwards_practice.py" line="463"/>
         <source>Leave the exercise and show the lesson it put aside</source>
         <translation>离开练习，重新显示被搁置的课程</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="479"/>
+        <location filename="../backwards_practice.py" line="518"/>
         <source>Turn by θ = %1° about the axis through u = %2 along c = %3. Where does the marked point p = %4 land? Type x, y and z of M·p: right within %5 of where it lands. The model is shown at rest.</source>
         <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°。标记点 p = %4 落在哪里？输入 M·p 的 x、y、z：与落点相距 %5 以内即为正确。模型以静止姿态显示。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="491"/>
+        <location filename="../backwards_practice.py" line="530"/>
         <source>The grey ghost is the start pose and the ghost marked “target” the end pose. Find the turn from one to the other: set u, c and θ with the window&apos;s axis and angle controls until the model covers the target, then Check. Any u on the axis, −c with −θ, and θ + 360° are right.</source>
         <translation>灰色虚影是起始姿态，标有“目标”的虚影是终止姿态。找出从前者到后者的转动：用窗口的轴和角度控件设置 u、c 和 θ，直到模型与目标重合，然后点“检查”。轴上任意一点 u、−c 配 −θ、以及 θ + 360° 都算正确。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="498"/>
+        <location filename="../backwards_practice.py" line="537"/>
         <source>The turn by θ = %1° about the axis through u = %2 along c = %3 is M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), seven steps applied from step 1, T(−u), to step 7, T(u). One step&apos;s matrix below is wrong: which?</source>
         <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°，即 M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u)，从第 1 步 T(−u) 到第 7 步 T(u) 共七步。下面有一步的矩阵是错的：是哪一步？</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="513"/>
+        <location filename="../backwards_practice.py" line="552"/>
         <source>Your lesson is put aside while you practise: Give the lesson back, or an exercise of the matrix or the angles, shows it again.</source>
         <translation>练习期间，你的课程被暂时搁置：点“还原课程”，或改做矩阵或角度的练习，即可重新显示它。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="539"/>
+        <location filename="../backwards_practice.py" line="578"/>
         <source>Pick the step you think is wrong, then Check.</source>
         <translation>先选出你认为错误的那一步，再点“检查”。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="563"/>
+        <location filename="../backwards_practice.py" line="602"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ Not right yet.&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还不对。&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="568"/>
+        <location filename="../backwards_practice.py" line="607"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ Right.&lt;/b&gt; %2</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 正确。&lt;/b&gt;%2</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="577"/>
+        <location filename="../backwards_practice.py" line="616"/>
         <source>p does not land there: your point is %1 from where it lands, and within %2 counts.</source>
         <translation>p 不落在那里：你的点与落点相距 %1，相距 %2 以内才算正确。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="586"/>
-        <source>That is where p lands with a common mistake, %1. %2</source>
-        <translation>这正是犯了一个常见错误时 p 的落点：%1。%2</translation>
+        <location filename="../backwards_practice.py" line="626"/>
+        <source>That is where p lands with a common mistake: %1.</source>
+        <translation>这正是犯了一个常见错误时 p 的落点：%1。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="593"/>
+        <location filename="../backwards_practice.py" line="632"/>
         <source>%1: expected a number, got nothing</source>
         <translation>%1：应为一个数，却什么也没有</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="599"/>
+        <location filename="../backwards_practice.py" line="638"/>
         <source>p lands at %1: the scene now turns the model onto your point.</source>
         <translation>p 落在 %1：场景现在把模型转到你的点上。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="603"/>
+        <location filename="../backwards_practice.py" line="642"/>
         <source>Your turn takes the model onto the target.</source>
         <translation>你的转动把模型带到了目标上。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="609"/>
+        <location filename="../backwards_practice.py" line="648"/>
         <source>Step %1 was changed: %2.</source>
         <translation>第 %1 步被改动了：%2。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="623"/>
+        <location filename="../backwards_practice.py" line="662"/>
         <source>The answer is filled in, and the model turned: p is on it.</source>
         <translation>答案已填入，模型也已转动：p 就在它上面。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="628"/>
+        <location filename="../backwards_practice.py" line="667"/>
         <source>The answer is set in the axis and angle controls: u = %1, c = %2, θ = %3°.</source>
         <translation>答案已设置在轴和角度控件中：u = %1，c = %2，θ = %3°。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="673"/>
+        <location filename="../backwards_practice.py" line="712"/>
         <source>The scene shows the mistake&apos;s ghost beside the right turn, so this exercise no longer counts.</source>
         <translation>场景在正确的转动旁显示了这个错误的虚影，因此本题不再计分。</translation>
     </message>
@@ -346,17 +346,17 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>BackwardsScene</name>
     <message>
-        <location filename="../backwards_practice.py" line="280"/>
+        <location filename="../backwards_practice.py" line="306"/>
         <source>p</source>
         <translation>p</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="280"/>
+        <location filename="../backwards_practice.py" line="306"/>
         <source>your p′</source>
         <translation>你的 p′</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="280"/>
+        <location filename="../backwards_practice.py" line="306"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
@@ -719,13 +719,13 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>LandFields</name>
     <message>
-        <location filename="../backwards_practice.py" line="172"/>
+        <location filename="../backwards_practice.py" line="174"/>
         <source>Where p lands, %1</source>
-        <extracomment>A coordinate left empty, as the core says it. What an answer field holds, as the panel&apos;s other fields (``FIELD_LIMIT`` there). The steps of the composite, as many as the step kind shows. The lesson as it was before the first exercise took it over, or None.</extracomment>
+        <extracomment>A coordinate left empty, as the core says it. What an answer field holds, as the panel&apos;s other fields (``FIELD_LIMIT`` there). The steps of the composite, as many as the step kind shows. The room between the step matrices&apos; columns and at their brackets, in pixels. The lesson as it was before the first exercise took it over, or None.</extracomment>
         <translation>p 的落点，%1</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="173"/>
+        <location filename="../backwards_practice.py" line="175"/>
         <source>A number, a fraction or a root; Enter checks</source>
         <translation>一个数、分数或根式；按 Enter 检查</translation>
     </message>
@@ -1879,47 +1879,47 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="268"/>
+        <location filename="../widgets/practice_panel.py" line="269"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="280"/>
+        <location filename="../widgets/practice_panel.py" line="281"/>
         <source>Type ° into the answer field; deg does the same</source>
         <translation>在答案框中输入 °；输入 deg 效果相同</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="283"/>
+        <location filename="../widgets/practice_panel.py" line="284"/>
         <source>Degree sign</source>
         <translation>度数符号</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="284"/>
+        <location filename="../widgets/practice_panel.py" line="285"/>
         <source>Types ° at the cursor of the answer field last used</source>
         <translation>在最近使用的答案框的光标处输入 °</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="277"/>
+        <location filename="../widgets/practice_panel.py" line="278"/>
         <source>types °, as in cos(30°)</source>
         <translation>输入 °，例如 cos(30°)</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="368"/>
+        <location filename="../widgets/practice_panel.py" line="370"/>
         <source>Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="424"/>
+        <location filename="../widgets/practice_panel.py" line="426"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="430"/>
+        <location filename="../widgets/practice_panel.py" line="432"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="465"/>
+        <location filename="../widgets/practice_panel.py" line="467"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1966,23 +1966,23 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepChoice</name>
     <message>
-        <location filename="../backwards_practice.py" line="214"/>
+        <location filename="../backwards_practice.py" line="237"/>
         <source>The wrong step is:</source>
         <translation>错误的一步是：</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="226"/>
-        <location filename="../backwards_practice.py" line="238"/>
+        <location filename="../backwards_practice.py" line="250"/>
+        <location filename="../backwards_practice.py" line="263"/>
         <source>Step %1</source>
         <translation>第 %1 步</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="227"/>
+        <location filename="../backwards_practice.py" line="251"/>
         <source>Names this step as the wrong one</source>
         <translation>指认这一步是错误的</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="249"/>
+        <location filename="../backwards_practice.py" line="275"/>
         <source>Step %1: %2</source>
         <translation>第 %1 步：%2</translation>
     </message>
