@@ -31,6 +31,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.core import mistakes
+from app.core.answers import parse_number
 from app.core.backwards import (
     LAND_TOLERANCE,
     STEP_NAMES,
@@ -45,7 +46,7 @@ from app.core.backwards import (
 from app.core.formatting import TRUE_MINUS, number, shortest
 from app.core.lesson import Lesson
 from app.core.palette import Palette
-from app.core.practice import Score, parse_number
+from app.core.practice import Score
 from app.qt import theme
 from app.qt.colours import Colours
 from app.qt.controls import accessible
