@@ -143,9 +143,13 @@ class LessonLoan:
         self.state.set_lesson(lesson)
 
     def give_back(self) -> None:
-        """Show the lesson put aside again, if any."""
+        """Show the lesson put aside again, if any, unless another lesson was opened since.
+
+        An exercise's lessons keep the title of the lesson put aside; a lesson of
+        another title was opened from a file meanwhile, and stays.
+        """
         saved, self.saved = self.saved, None
-        if saved is not None:
+        if saved is not None and self.state.lesson.title == saved.title:
             self.state.set_lesson(saved)
 
 
@@ -362,6 +366,22 @@ class ScoreKeeper:
         self._closed = True
 
 
+def step_mistake(exercise: BackwardsExercise) -> str | None:
+    """The gallery mistake whose wrong matrix the shown steps make, if any (Rz(−θ): ``inverse``).
+
+    The steps act from the first to the seventh, so their product is step 7 · … · step 1.
+    """
+    if exercise.kind != "step":
+        return None
+    product = np.linalg.multi_dot(exercise.factors()[::-1])
+    for each in mistakes.MISTAKES:
+        if not each.second_turn and np.allclose(
+            mistakes.wrong_matrix(each.name, exercise.turn), product, atol=1e-9
+        ):
+            return each.name
+    return None
+
+
 def vector_text(vector: Sequence[float]) -> str:
     """A vector as the panel writes it: (1, −1, 0.5)."""
     return "(" + ", ".join(shortest(float(v)) for v in vector) + ")"
@@ -450,6 +470,8 @@ class BackwardsPractice(QObject):
         self.loan = LessonLoan(state)
         self.exercise: BackwardsExercise | None = None
         self.judgement: Judgement | None = None
+        #: The gallery mistake offered now by Show this mistake, or None.
+        self.mistake: str | None = None
         #: Gives the point the next *land* exercise marks (a vertex of the model), or None.
         self.marked_point: Callable[[], tuple[float, float, float] | None] = lambda: None
         self.land = LandFields()
@@ -484,7 +506,7 @@ class BackwardsPractice(QObject):
 
     def pose(self, exercise: BackwardsExercise) -> None:
         """Show ``exercise``: its statement, its fields, its lesson and its scene."""
-        self.exercise, self.judgement = exercise, None
+        self.exercise, self.judgement, self.mistake = exercise, None, None
         self.keeper.start()
         kind = exercise.kind
         base = self.loan.saved if self.loan.saved is not None else self.state.lesson
@@ -557,7 +579,7 @@ class BackwardsPractice(QObject):
 
     def leave(self) -> None:
         """End the exercise: the scene shows none of it, and the lesson put aside comes back."""
-        self.exercise, self.judgement = None, None
+        self.exercise, self.judgement, self.mistake = None, None, None
         self.shown.emit(None, (0.0, 0.0, 0.0), np.eye(4))
         self.loan.give_back()
         self._show_loan()
@@ -580,13 +602,16 @@ class BackwardsPractice(QObject):
                 return
             judgement = check_step(exercise, step)
         self.judgement = judgement
+        self.mistake = judgement.mistake if not judgement.correct else None
+        if judgement.correct and exercise.kind == "step":
+            self.mistake = step_mistake(exercise)
         self.keeper.submit(judgement.correct)
         if exercise.kind == "land":
             self.landing_typed.emit(self.land.point())
             if judgement.correct:
                 # p now travels to where it lands, onto the student's marker.
                 self.state.set_angle(exercise.angle)
-        self.mistake_button.setVisible(not judgement.correct and judgement.mistake is not None)
+        self.mistake_button.setVisible(self.mistake is not None)
         self.restyle()
 
     def restyle(self) -> None:
@@ -645,9 +670,16 @@ class BackwardsPractice(QObject):
 
     def _changed_step(self, exercise: BackwardsExercise) -> str:
         change = step_changes().get(exercise.wrong_change, "")
-        return html.escape(
-            tr_args(self.tr("Step %1 was changed: %2."), exercise.wrong_step, library_text(change))
+        text = tr_args(
+            self.tr("Step %1 was changed: %2."), exercise.wrong_step, library_text(change)
         )
+        matched = step_mistake(exercise)
+        if matched is not None:
+            text += " " + tr_args(
+                self.tr("The seven steps then make a common mistake's matrix: %1."),
+                library_text(mistakes.mistake(matched).title),
+            )
+        return html.escape(text)
 
     def reveal(self) -> None:
         """Give the answer in the fields or the window's controls; the exercise no longer counts."""
@@ -674,6 +706,8 @@ class BackwardsPractice(QObject):
         else:
             self.steps.buttons[exercise.wrong_step - 1].setChecked(True)
             text = self._changed_step(exercise)
+            self.mistake = step_mistake(exercise)
+            self.mistake_button.setVisible(self.mistake is not None)
         self.feedback.setText(text)
 
     def _answer_lesson(self, exercise: BackwardsExercise) -> Lesson:
@@ -697,14 +731,14 @@ class BackwardsPractice(QObject):
 
         The right turn then shows, so the exercise no longer counts.
         """
-        exercise, judgement = self.exercise, self.judgement
-        if exercise is None or judgement is None or judgement.mistake is None:
+        exercise, name = self.exercise, self.mistake
+        if exercise is None or name is None:
             return
         self.keeper.give_up()
-        self.loan.lend(self._answer_lesson(exercise).replace(mistake=judgement.mistake))
+        self.loan.lend(self._answer_lesson(exercise).replace(mistake=name))
         self._show_loan()
         self.mistake_button.hide()
-        self.mistake_requested.emit(judgement.mistake)
+        self.mistake_requested.emit(name)
         self.feedback.setText(
             self.feedback.text()
             + "<br>"

@@ -242,103 +242,108 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>BackwardsPractice</name>
     <message>
-        <location filename="../backwards_practice.py" line="458"/>
+        <location filename="../backwards_practice.py" line="480"/>
         <source>Show this mistake</source>
-        <extracomment>The exercise a *turn* starts from: no turn at all, about Z through the origin. Gives the point the next *land* exercise marks (a vertex of the model), or None.</extracomment>
+        <extracomment>The exercise a *turn* starts from: no turn at all, about Z through the origin. The gallery mistake offered now by Show this mistake, or None. Gives the point the next *land* exercise marks (a vertex of the model), or None.</extracomment>
         <translation>显示这个错误</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="460"/>
+        <location filename="../backwards_practice.py" line="482"/>
         <source>Turn on this mistake&apos;s ghost in the scene, beside the right turn</source>
         <translation>在场景中打开这个错误的虚影，与正确的转动并列</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="463"/>
+        <location filename="../backwards_practice.py" line="485"/>
         <source>Give the lesson back</source>
         <translation>还原课程</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="464"/>
+        <location filename="../backwards_practice.py" line="486"/>
         <source>Leave the exercise and show the lesson it put aside</source>
         <translation>离开练习，重新显示被搁置的课程</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="519"/>
+        <location filename="../backwards_practice.py" line="541"/>
         <source>Turn by θ = %1° about the axis through u = %2 along c = %3. Where does the marked point p = %4 land? Type x, y and z of M·p: right within %5 of where it lands. The model is shown at rest.</source>
         <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°。标记点 p = %4 落在哪里？输入 M·p 的 x、y、z：与落点相距 %5 以内即为正确。模型以静止姿态显示。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="531"/>
+        <location filename="../backwards_practice.py" line="553"/>
         <source>The grey ghost is the start pose and the ghost marked “target” the end pose. Find the turn from one to the other: set u, c and θ with the window&apos;s axis and angle controls until the model covers the target, then Check. Any u on the axis, −c with −θ, and θ + 360° are right.</source>
         <translation>灰色虚影是起始姿态，标有“目标”的虚影是终止姿态。找出从前者到后者的转动：用窗口的轴和角度控件设置 u、c 和 θ，直到模型与目标重合，然后点“检查”。轴上任意一点 u、−c 配 −θ、以及 θ + 360° 都算正确。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="538"/>
+        <location filename="../backwards_practice.py" line="560"/>
         <source>The turn by θ = %1° about the axis through u = %2 along c = %3 is M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), seven steps applied from step 1, T(−u), to step 7, T(u). One step&apos;s matrix below is wrong: which?</source>
         <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°，即 M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u)，从第 1 步 T(−u) 到第 7 步 T(u) 共七步。下面有一步的矩阵是错的：是哪一步？</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="553"/>
+        <location filename="../backwards_practice.py" line="575"/>
         <source>Your lesson is put aside while you practise: Give the lesson back, or an exercise of the matrix or the angles, shows it again.</source>
         <translation>练习期间，你的课程被暂时搁置：点“还原课程”，或改做矩阵或角度的练习，即可重新显示它。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="579"/>
+        <location filename="../backwards_practice.py" line="601"/>
         <source>Pick the step you think is wrong, then Check.</source>
         <translation>先选出你认为错误的那一步，再点“检查”。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="603"/>
+        <location filename="../backwards_practice.py" line="628"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ Not right yet.&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还不对。&lt;/b&gt;</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="608"/>
+        <location filename="../backwards_practice.py" line="633"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ Right.&lt;/b&gt; %2</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 正确。&lt;/b&gt;%2</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="617"/>
+        <location filename="../backwards_practice.py" line="642"/>
         <source>p does not land there: your point is %1 from where it lands, and within %2 counts.</source>
         <translation>p 不落在那里：你的点与落点相距 %1，相距 %2 以内才算正确。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="627"/>
+        <location filename="../backwards_practice.py" line="652"/>
         <source>That is where p lands with a common mistake: %1.</source>
         <translation>这正是犯了一个常见错误时 p 的落点：%1。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="633"/>
+        <location filename="../backwards_practice.py" line="658"/>
         <source>%1: expected a number, got nothing</source>
         <translation>%1：应为一个数，却什么也没有</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="639"/>
+        <location filename="../backwards_practice.py" line="664"/>
         <source>p lands at %1: the scene now turns the model onto your point.</source>
         <translation>p 落在 %1：场景现在把模型转到你的点上。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="643"/>
+        <location filename="../backwards_practice.py" line="668"/>
         <source>Your turn takes the model onto the target.</source>
         <translation>你的转动把模型带到了目标上。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="649"/>
+        <location filename="../backwards_practice.py" line="674"/>
         <source>Step %1 was changed: %2.</source>
         <translation>第 %1 步被改动了：%2。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="663"/>
+        <location filename="../backwards_practice.py" line="679"/>
+        <source>The seven steps then make a common mistake&apos;s matrix: %1.</source>
+        <translation>这七步相乘，得到的正是一个常见错误的矩阵：%1。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="695"/>
         <source>The answer is filled in, and the model turned: p is on it.</source>
         <translation>答案已填入，模型也已转动：p 就在它上面。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="668"/>
+        <location filename="../backwards_practice.py" line="700"/>
         <source>The answer is set in the axis and angle controls: u = %1, c = %2, θ = %3°.</source>
         <translation>答案已设置在轴和角度控件中：u = %1，c = %2，θ = %3°。</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="713"/>
+        <location filename="../backwards_practice.py" line="747"/>
         <source>The scene shows the mistake&apos;s ghost beside the right turn, so this exercise no longer counts.</source>
         <translation>场景在正确的转动旁显示了这个错误的虚影，因此本题不再计分。</translation>
     </message>
@@ -346,17 +351,17 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>BackwardsScene</name>
     <message>
-        <location filename="../backwards_practice.py" line="307"/>
+        <location filename="../backwards_practice.py" line="311"/>
         <source>p</source>
         <translation>p</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="307"/>
+        <location filename="../backwards_practice.py" line="311"/>
         <source>your p′</source>
         <translation>你的 p′</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="307"/>
+        <location filename="../backwards_practice.py" line="311"/>
         <source>target</source>
         <translation>目标</translation>
     </message>
@@ -729,13 +734,13 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>LandFields</name>
     <message>
-        <location filename="../backwards_practice.py" line="175"/>
+        <location filename="../backwards_practice.py" line="179"/>
         <source>Where p lands, %1</source>
         <extracomment>A coordinate left empty, as the core says it. What an answer field holds, as the panel&apos;s other fields (``FIELD_LIMIT`` there). The steps of the composite, as many as the step kind shows. The room between the step matrices&apos; columns and at their brackets, in pixels. The lesson as it was before the first exercise took it over, or None.</extracomment>
         <translation>p 的落点，%1</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="176"/>
+        <location filename="../backwards_practice.py" line="180"/>
         <source>A number, a fraction or a root; Enter checks</source>
         <translation>一个数、分数或根式；按 Enter 检查</translation>
     </message>
@@ -1976,23 +1981,23 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>StepChoice</name>
     <message>
-        <location filename="../backwards_practice.py" line="238"/>
+        <location filename="../backwards_practice.py" line="242"/>
         <source>The wrong step is:</source>
         <translation>错误的一步是：</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="251"/>
-        <location filename="../backwards_practice.py" line="264"/>
+        <location filename="../backwards_practice.py" line="255"/>
+        <location filename="../backwards_practice.py" line="268"/>
         <source>Step %1</source>
         <translation>第 %1 步</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="252"/>
+        <location filename="../backwards_practice.py" line="256"/>
         <source>Names this step as the wrong one</source>
         <translation>指认这一步是错误的</translation>
     </message>
     <message>
-        <location filename="../backwards_practice.py" line="276"/>
+        <location filename="../backwards_practice.py" line="280"/>
         <source>Step %1: %2</source>
         <translation>第 %1 步：%2</translation>
     </message>

@@ -341,3 +341,28 @@ def test_which_step_is_wrong_pick_the_changed_step_in_the_window(qtbot, window):
     qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
     assert "✓ Right" in panel.feedback.text() and "Step 3 was changed" in panel.feedback.text()
     assert "Score: 1 of 1 solved, 0 at the first check." in panel.score.text()
+
+
+def test_a_lesson_opened_during_an_exercise_is_not_replaced_when_practice_ends(qtbot, window):
+    from app.core.lesson import Lesson
+
+    panel = practice_in(window)
+    panel.pose(backwards_exercise("turn"))
+    opened = Lesson(point=(0.5, 0.5, 0.0), direction=(0, 1, 0), angle=45.0, title="Monday")
+    window.state.set_lesson(opened)
+    qtbot.mouseClick(panel.backwards.leave_button, Qt.MouseButton.LeftButton)
+    assert window.state.lesson == opened
+
+
+def test_a_changed_step_that_makes_a_gallery_mistake_offers_its_ghost(qtbot, window):
+    panel = practice_in(window)
+    exercise = backwards_exercise("step", wrong_step=4, wrong_change="angle-sign")
+    panel.pose(exercise)
+    qtbot.mouseClick(panel.backwards.steps.buttons[3], Qt.MouseButton.LeftButton)
+    qtbot.mouseClick(panel.check_button, Qt.MouseButton.LeftButton)
+    text = shown(panel.feedback.text())
+    assert "✓ Right" in text and "the inverse rotation" in text
+    qtbot.mouseClick(panel.backwards.mistake_button, Qt.MouseButton.LeftButton)
+    lesson = window.state.lesson
+    assert lesson.mistake == "inverse" and lesson.angle == BACKWARDS_DEGREES
+    assert window.scene.actors["mistake_ghost"].GetVisibility()
