@@ -28,7 +28,7 @@ from app.scene.labels import ScreenLabels
 from app.scene.motion import Motion
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
-from app.scene.parts.backwards import BackwardsPart
+from app.scene.parts.backwards import BACKWARDS_WORDS, BackwardsPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
 from app.scene.parts.caption import CAPTION_FONT, CaptionPart, CaptionStyle, caption_lines
 from app.scene.parts.ghosts import GHOST_WORDS, GhostPart
@@ -285,8 +285,8 @@ class Scene(Framing):
         if self._blanked is None:
             self.plotter.set_background(background)  # type: ignore[arg-type]
         letter_corner_axes(self._orientation, text)
-        colour_labels(self.labels, dict.fromkeys(("fixed_0", *GHOST_WORDS), text))
-        veil_labels(self.labels, GHOST_WORDS, self.background_colour)
+        colour_labels(self.labels, dict.fromkeys(("fixed_0", *GHOST_WORDS, *BACKWARDS_WORDS), text))
+        veil_labels(self.labels, (*GHOST_WORDS, "target_0"), self.background_colour)
         if on_background(self.chosen_colours, background) != self.colours:
             self.set_palette(self.chosen_colours, render=False)
         if self.captions and self._lesson is not None:

@@ -111,3 +111,14 @@ def test_nothing_is_drawn_off_the_backwards_kinds(scene):
     scene.backwards.show_exercise(None, MARKED, np.eye(4))
     assert not scene.actors["target_pose"].GetVisibility()
     assert not scene.actors["label_target_0"].GetVisibility()
+
+
+def test_the_words_take_a_new_themes_text_colour_at_once(scene):
+    import pyvista as pv
+
+    scene.backwards.show_exercise("land", MARKED, turn())
+    scene.backwards.set_landing((0.3, 0.4, 0.5))
+    scene.set_colours("#1f2226", "#eeeeee")
+    for key in ("marked_0", "landing_0"):
+        colour = scene.labels.actor(key).GetTextProperty().GetColor()
+        np.testing.assert_allclose(colour, pv.Color("#eeeeee").float_rgb)
