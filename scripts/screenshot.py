@@ -7,14 +7,16 @@
         [--model FILE] [--drag X,Y,Z] [--about] [--look axis|x|y|z|iso] [--orbit X,Y,Z]
         [--probe X,Y,Z] [--coordinates] [--two-turns X,Y,Z:DX,DY,DZ:DEG] [--scroll]
         [--theme system|light|dark] [--language en|zh_CN] [--first-launch] [--classic-colours]
-        [--tabs N] [--exact] [--mistake NAME] [--swap K]
+        [--tabs N] [--exact] [--mistake NAME] [--swap K] [--backwards land|turn|step]
 
 Run it on a screen (or under scripts/headless); it opens the lesson, waits
 for the first frames, saves and quits. ``--first-launch`` sizes the window
 to the screen as a first launch does, instead of ``--size``. ``--tabs N`` presses Tab N
 times from the scene, to show where the focus ring stands. ``--about`` opens
 Help > About and paints it over the middle of the window. ``--practice-demo`` types an answer
-with one wrong entry and checks it, to show the verdicts.
+with one wrong entry and checks it, to show the verdicts. ``--backwards KIND`` poses one
+exercise of the paper run backwards (about the axis through (1, −1, 0) along (1, 2, 2),
+90°) in the Practice panel, in front.
 """
 
 import argparse
@@ -68,6 +70,7 @@ def main() -> None:
     parser.add_argument("--tabs", type=int, default=0, help="press Tab this many times")
     parser.add_argument("--exact", action="store_true", help="tick Exact values in the panels")
     parser.add_argument("--swap", type=int, default=0, help="swap this step with the next")
+    parser.add_argument("--backwards", help="pose a backwards exercise: land, turn or step")
     args = parser.parse_args()
     width, height = (int(v) for v in args.size.split("x"))
     application = QApplication([])
@@ -107,6 +110,16 @@ def main() -> None:
                 field.setText(f"{answer[i, j] + 0.0:.3f}")
         panel.entries[1][2].setText(f"{answer[2, 1]:.3f}")
         panel.check()
+
+    if args.backwards:
+        from dataclasses import replace
+
+        from app.core.backwards import BackwardsExercise
+
+        window.docks["practice"].raise_()
+        step, change = (3, "sine-sign") if args.backwards == "step" else (0, "")
+        exercise = BackwardsExercise(args.backwards, (1, -1, 0), (1, 2, 2), 90.0)
+        window.practice_panel.pose(replace(exercise, wrong_step=step, wrong_change=change))
 
     if args.model:
         from app.io.models import load_model
