@@ -240,6 +240,133 @@ Spin: turn on from the current angle.</source>
     </message>
 </context>
 <context>
+    <name>BackwardsPractice</name>
+    <message>
+        <location filename="../backwards_practice.py" line="480"/>
+        <source>Show this mistake</source>
+        <extracomment>The exercise a *turn* starts from: no turn at all, about Z through the origin. The gallery mistake offered now by Show this mistake, or None. Gives the point the next *land* exercise marks (a vertex of the model), or None.</extracomment>
+        <translation>显示这个错误</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="482"/>
+        <source>Turn on this mistake&apos;s ghost in the scene, beside the right turn</source>
+        <translation>在场景中打开这个错误的虚影，与正确的转动并列</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="485"/>
+        <source>Give the lesson back</source>
+        <translation>还原课程</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="486"/>
+        <source>Leave the exercise and show the lesson it put aside</source>
+        <translation>离开练习，重新显示被搁置的课程</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="541"/>
+        <source>Turn by θ = %1° about the axis through u = %2 along c = %3. Where does the marked point p = %4 land? Type x, y and z of M·p: right within %5 of where it lands. The model is shown at rest.</source>
+        <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°。标记点 p = %4 落在哪里？输入 M·p 的 x、y、z：与落点相距 %5 以内即为正确。模型以静止姿态显示。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="553"/>
+        <source>The grey ghost is the start pose and the ghost marked “target” the end pose. Find the turn from one to the other: set u, c and θ with the window&apos;s axis and angle controls until the model covers the target, then Check. Any u on the axis, −c with −θ, and θ + 360° are right.</source>
+        <translation>灰色虚影是起始姿态，标有“目标”的虚影是终止姿态。找出从前者到后者的转动：用窗口的轴和角度控件设置 u、c 和 θ，直到模型与目标重合，然后点“检查”。轴上任意一点 u、−c 配 −θ、以及 θ + 360° 都算正确。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="560"/>
+        <source>The turn by θ = %1° about the axis through u = %2 along c = %3 is M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u), seven steps applied from step 1, T(−u), to step 7, T(u). One step&apos;s matrix below is wrong: which?</source>
+        <translation>绕过 u = %2、沿 c = %3 的轴转动 θ = %1°，即 M = T(u)·Rx(−α)·Ry(−β)·Rz(θ)·Ry(β)·Rx(α)·T(−u)，从第 1 步 T(−u) 到第 7 步 T(u) 共七步。下面有一步的矩阵是错的：是哪一步？</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="575"/>
+        <source>Your lesson is put aside while you practise: Give the lesson back, or an exercise of the matrix or the angles, shows it again.</source>
+        <translation>练习期间，你的课程被暂时搁置：点“还原课程”，或改做矩阵或角度的练习，即可重新显示它。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="601"/>
+        <source>Pick the step you think is wrong, then Check.</source>
+        <translation>先选出你认为错误的那一步，再点“检查”。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="628"/>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✗ Not right yet.&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还不对。&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="633"/>
+        <source>&lt;b style=&apos;color:%1&apos;&gt;✓ Right.&lt;/b&gt; %2</source>
+        <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 正确。&lt;/b&gt;%2</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="642"/>
+        <source>p does not land there: your point is %1 from where it lands, and within %2 counts.</source>
+        <translation>p 不落在那里：你的点与落点相距 %1，相距 %2 以内才算正确。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="652"/>
+        <source>That is where p lands with a common mistake: %1.</source>
+        <translation>这正是犯了一个常见错误时 p 的落点：%1。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="658"/>
+        <source>%1: expected a number, got nothing</source>
+        <translation>%1：应为一个数，却什么也没有</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="664"/>
+        <source>p lands at %1: the scene now turns the model onto your point.</source>
+        <translation>p 落在 %1：场景现在把模型转到你的点上。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="668"/>
+        <source>Your turn takes the model onto the target.</source>
+        <translation>你的转动把模型带到了目标上。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="674"/>
+        <source>Step %1 was changed: %2.</source>
+        <translation>第 %1 步被改动了：%2。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="679"/>
+        <source>The seven steps then make a common mistake&apos;s matrix: %1.</source>
+        <translation>这七步相乘，得到的正是一个常见错误的矩阵：%1。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="695"/>
+        <source>The answer is filled in, and the model turned: p is on it.</source>
+        <translation>答案已填入，模型也已转动：p 就在它上面。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="700"/>
+        <source>The answer is set in the axis and angle controls: u = %1, c = %2, θ = %3°.</source>
+        <translation>答案已设置在轴和角度控件中：u = %1，c = %2，θ = %3°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="747"/>
+        <source>The scene shows the mistake&apos;s ghost beside the right turn, so this exercise no longer counts.</source>
+        <translation>场景在正确的转动旁显示了这个错误的虚影，因此本题不再计分。</translation>
+    </message>
+</context>
+<context>
+    <name>BackwardsScene</name>
+    <message>
+        <location filename="../backwards_practice.py" line="311"/>
+        <source>p</source>
+        <translation>p</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="311"/>
+        <source>your p′</source>
+        <translation>你的 p′</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="311"/>
+        <source>target</source>
+        <translation>目标</translation>
+    </message>
+</context>
+<context>
     <name>Caption</name>
     <message>
         <location filename="../texts.py" line="293"/>
@@ -434,89 +561,89 @@ fingers curling the way the object turns.&lt;/li&gt;
         <translation>七个步骤中哪一步是错的</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="45"/>
+        <location filename="../quiz_dialog.py" line="47"/>
         <source>Moodle XML: a numerical question per answer</source>
         <translation>Moodle XML：每个答案一道数值题</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="48"/>
+        <location filename="../quiz_dialog.py" line="50"/>
         <source>Printable sheet, and its answer key beside it</source>
         <translation>可打印的练习纸，另附答案</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="52"/>
+        <location filename="../quiz_dialog.py" line="54"/>
         <source>Moodle XML (*.xml)</source>
         <translation>Moodle XML (*.xml)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="53"/>
+        <location filename="../quiz_dialog.py" line="55"/>
         <source>Web pages (*.html *.htm)</source>
         <translation>网页 (*.html *.htm)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="84"/>
-        <location filename="../quiz_dialog.py" line="152"/>
-        <location filename="../quiz_dialog.py" line="172"/>
+        <location filename="../quiz_dialog.py" line="86"/>
+        <location filename="../quiz_dialog.py" line="155"/>
+        <location filename="../quiz_dialog.py" line="175"/>
         <source>Export exercises</source>
         <translation>导出练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="97"/>
+        <location filename="../quiz_dialog.py" line="99"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="112"/>
+        <location filename="../quiz_dialog.py" line="114"/>
         <source>The same seed gives the same exercises, on any machine</source>
         <translation>同一个种子在任何机器上都给出同样的练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="124"/>
+        <location filename="../quiz_dialog.py" line="127"/>
         <source>Choose…</source>
         <translation>选择…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="130"/>
+        <location filename="../quiz_dialog.py" line="133"/>
         <source>Exercises:</source>
         <translation>练习数：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="131"/>
+        <location filename="../quiz_dialog.py" line="134"/>
         <source>Seed:</source>
         <translation>种子：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="132"/>
+        <location filename="../quiz_dialog.py" line="135"/>
         <source>Find:</source>
         <translation>求：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="133"/>
+        <location filename="../quiz_dialog.py" line="136"/>
         <source>Format:</source>
         <translation>格式：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="134"/>
+        <location filename="../quiz_dialog.py" line="137"/>
         <source>File:</source>
         <translation>文件：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="170"/>
+        <location filename="../quiz_dialog.py" line="173"/>
         <source>Drawing the figures…</source>
         <translation>正在绘制插图…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="170"/>
+        <location filename="../quiz_dialog.py" line="173"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="185"/>
+        <location filename="../quiz_dialog.py" line="188"/>
         <source>Cancelled: nothing was written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="187"/>
+        <location filename="../quiz_dialog.py" line="190"/>
         <source>The exercises cannot be exported: %1</source>
         <translation>无法导出练习：%1</translation>
     </message>
@@ -607,6 +734,20 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../keyboard_access.py" line="86"/>
         <source>Type the orbit point p…</source>
         <translation>输入轨迹点 p…</translation>
+    </message>
+</context>
+<context>
+    <name>LandFields</name>
+    <message>
+        <location filename="../backwards_practice.py" line="179"/>
+        <source>Where p lands, %1</source>
+        <extracomment>A coordinate left empty, as the core says it. What an answer field holds, as the panel&apos;s other fields (``FIELD_LIMIT`` there). The steps of the composite, as many as the step kind shows. The room between the step matrices&apos; columns and at their brackets, in pixels. The lesson as it was before the first exercise took it over, or None.</extracomment>
+        <translation>p 的落点，%1</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="180"/>
+        <source>A number, a fraction or a root; Enter checks</source>
+        <translation>一个数、分数或根式；按 Enter 检查</translation>
     </message>
 </context>
 <context>
@@ -1661,129 +1802,144 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>PracticePanel</name>
     <message>
-        <location filename="../widgets/practice_panel.py" line="62"/>
+        <location filename="../widgets/practice_panel.py" line="64"/>
         <source>the matrix R</source>
         <extracomment>What an answer field holds: more than is read, so that a long answer is refused by its length rather than cut to one that reads, and little enough that Qt lays out a pasted page, cut to it, at once (32 767 characters, Qt&apos;s default, took 100 ms a field to draw).</extracomment>
         <translation>矩阵 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="63"/>
+        <location filename="../widgets/practice_panel.py" line="65"/>
         <source>the composite&apos;s α and β</source>
         <translation>复合旋转中的 α 和 β</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="139"/>
-        <location filename="../widgets/practice_panel.py" line="144"/>
+        <location filename="../widgets/practice_panel.py" line="66"/>
+        <source>where does it land</source>
+        <translation>它落在哪里</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="67"/>
+        <source>the turn, from two poses</source>
+        <translation>由两个姿态求转动</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="68"/>
+        <source>which step is wrong</source>
+        <translation>哪一步错了</translation>
+    </message>
+    <message>
+        <location filename="../widgets/practice_panel.py" line="161"/>
+        <location filename="../widgets/practice_panel.py" line="166"/>
         <source>Find</source>
         <translation>求</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="144"/>
+        <location filename="../widgets/practice_panel.py" line="166"/>
         <source>What the exercise asks for</source>
         <translation>练习要求求出的内容</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="150"/>
+        <location filename="../widgets/practice_panel.py" line="172"/>
         <source>Round numbers</source>
         <translation>整数题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="152"/>
+        <location filename="../widgets/practice_panel.py" line="174"/>
         <source>Axes such as (1, 2, 2) and (2, 3, 6), whose lengths are whole</source>
         <translation>如 (1, 2, 2) 和 (2, 3, 6) 这样长度为整数的轴</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="156"/>
+        <location filename="../widgets/practice_panel.py" line="178"/>
         <source>New exercise</source>
         <translation>新题目</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="185"/>
+        <location filename="../widgets/practice_panel.py" line="207"/>
         <source>Your R, row %1, column %2</source>
         <translation>你的 R，第 %1 行，第 %2 列</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="186"/>
+        <location filename="../widgets/practice_panel.py" line="208"/>
         <source>A number, a fraction or a root; Enter checks</source>
         <translation>数字、分数或根式；按回车键检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="201"/>
+        <location filename="../widgets/practice_panel.py" line="223"/>
         <source>α (degrees)</source>
         <translation>α（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="201"/>
+        <location filename="../widgets/practice_panel.py" line="223"/>
         <source>β (degrees)</source>
         <translation>β（度）</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="206"/>
+        <location filename="../widgets/practice_panel.py" line="228"/>
         <source>Enter checks</source>
         <translation>按回车键检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="215"/>
+        <location filename="../widgets/practice_panel.py" line="237"/>
         <source>Check</source>
         <translation>检查</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="218"/>
+        <location filename="../widgets/practice_panel.py" line="240"/>
         <source>Reveal the answer</source>
         <translation>显示答案</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="220"/>
+        <location filename="../widgets/practice_panel.py" line="242"/>
         <source>Show in the scene</source>
         <translation>在场景中显示</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="222"/>
+        <location filename="../widgets/practice_panel.py" line="244"/>
         <source>Open this exercise as the lesson: the panels then show R</source>
         <translation>把这道题作为课件打开：各面板随即显示 R</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="243"/>
+        <location filename="../widgets/practice_panel.py" line="269"/>
         <source>This session</source>
         <translation>本次练习</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="254"/>
+        <location filename="../widgets/practice_panel.py" line="281"/>
         <source>Type ° into the answer field; deg does the same</source>
         <translation>在答案框中输入 °；输入 deg 效果相同</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="257"/>
+        <location filename="../widgets/practice_panel.py" line="284"/>
         <source>Degree sign</source>
         <translation>度数符号</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="258"/>
+        <location filename="../widgets/practice_panel.py" line="285"/>
         <source>Types ° at the cursor of the answer field last used</source>
         <translation>在最近使用的答案框的光标处输入 °</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="262"/>
+        <location filename="../widgets/practice_panel.py" line="278"/>
         <source>types °, as in cos(30°)</source>
         <translation>输入 °，例如 cos(30°)</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="307"/>
+        <location filename="../widgets/practice_panel.py" line="370"/>
         <source>Fractions and roots are fine: 1/3, -2/3, sqrt(3)/2, √2/2, ½; so is a decimal comma (0,5).</source>
         <translation>可以输入分数和根式：1/3、-2/3、sqrt(3)/2、√2/2、½；也可以用逗号作小数点（0,5）。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="354"/>
+        <location filename="../widgets/practice_panel.py" line="426"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✓ All right.&lt;/b&gt; Try a new exercise.</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✓ 全部正确。&lt;/b&gt;试试新题目吧。</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="360"/>
+        <location filename="../widgets/practice_panel.py" line="432"/>
         <source>&lt;b style=&apos;color:%1&apos;&gt;✗ %2 not right yet:&lt;/b&gt;&lt;br&gt;</source>
         <translation>&lt;b style=&apos;color:%1&apos;&gt;✗ 还有 %2 处不正确：&lt;/b&gt;&lt;br&gt;</translation>
     </message>
     <message>
-        <location filename="../widgets/practice_panel.py" line="391"/>
+        <location filename="../widgets/practice_panel.py" line="467"/>
         <source>The answer is filled in. Step through it in the Steps panel.</source>
         <translation>答案已填入。可在“步骤”面板中逐步查看。</translation>
     </message>
@@ -1850,6 +2006,30 @@ fingers curling the way the object turns.&lt;/li&gt;
 (c near X)</source>
         <translation>α 跳变了 %1
 （c 靠近 X 轴）</translation>
+    </message>
+</context>
+<context>
+    <name>StepChoice</name>
+    <message>
+        <location filename="../backwards_practice.py" line="242"/>
+        <source>The wrong step is:</source>
+        <translation>错误的一步是：</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="255"/>
+        <location filename="../backwards_practice.py" line="268"/>
+        <source>Step %1</source>
+        <translation>第 %1 步</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="256"/>
+        <source>Names this step as the wrong one</source>
+        <translation>指认这一步是错误的</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="280"/>
+        <source>Step %1: %2</source>
+        <translation>第 %1 步：%2</translation>
     </message>
 </context>
 <context>
@@ -2940,6 +3120,92 @@ fingers curling the way the object turns.&lt;/li&gt;
         <location filename="../widgets/mistake_panel.py" line="116"/>
         <source>the two turns commute: both are half turns (%1°) about lines that meet at right angles, and each carries the other&apos;s line onto itself.</source>
         <translation>两次旋转可交换：两者都是绕垂直相交直线的半圈（%1°），每一次都把另一次的轴线映到自身。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="66"/>
+        <source>You turned about the origin, not about the axis through u = (%1, %2, %3): the attitude is right, the position is not.</source>
+        <extracomment>The core&apos;s sentences with their numbers taken out, for the translation (:func:`app.qt.i18n.library_text` puts the numbers back).</extracomment>
+        <translation>你绕原点转动了，而不是绕过 u = (%1, %2, %3) 的轴：朝向对了，位置不对。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="71"/>
+        <source>You turned about another line: the axis is parallel to yours but passes through u = (%1, %2, %3).</source>
+        <translation>你绕另一条直线转动了：正确的轴与你的轴平行，但经过 u = (%1, %2, %3)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="76"/>
+        <source>You turned the other way round the axis: the inverse rotation (Rᵀ, or θ&apos;s sign flipped). Flip the sign of θ, or of c.</source>
+        <translation>你绕轴转反了方向：这是逆转动（Rᵀ，或 θ 的符号反了）。把 θ 或 c 的符号反过来。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="81"/>
+        <source>That is no turn at all: θ is %1 (or a whole number of turns). Set θ too.</source>
+        <translation>这根本没有转动：θ 为 %1（或整数圈）。也要设置 θ。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="84"/>
+        <source>That does not reach the end pose: your angle is %1° off and your direction %2° off.</source>
+        <translation>这没有到达终止姿态：你的角度差 %1°，方向差 %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="88"/>
+        <source>Step %1 is right: it is T(−u), the translation by −u = (%2, %3, %4).</source>
+        <translation>第 %1 步是对的：它是 T(−u)，平移 −u = (%2, %3, %4)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="91"/>
+        <source>Step %1 is right: it is Rx(α) with α = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rx(α)，α = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="92"/>
+        <source>Step %1 is right: it is Ry(β) with β = %2°.</source>
+        <translation>第 %1 步是对的：它是 Ry(β)，β = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="93"/>
+        <source>Step %1 is right: it is Rz(θ) with θ = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rz(θ)，θ = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="94"/>
+        <source>Step %1 is right: it is Ry(−β) with β = %2°.</source>
+        <translation>第 %1 步是对的：它是 Ry(−β)，β = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="95"/>
+        <source>Step %1 is right: it is Rx(−α) with α = %2°.</source>
+        <translation>第 %1 步是对的：它是 Rx(−α)，α = %2°。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="96"/>
+        <source>Step %1 is right: it is T(u), the translation by u = (%2, %3, %4).</source>
+        <translation>第 %1 步是对的：它是 T(u)，平移 u = (%2, %3, %4)。</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="99"/>
+        <source>T in place of T⁻¹ (or the reverse): the sign of u flipped</source>
+        <translation>用 T 代替了 T⁻¹（或反之）：u 的符号反了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="100"/>
+        <source>its angle&apos;s sign flipped</source>
+        <translation>它的角度符号反了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="101"/>
+        <source>the sign of its sine terms flipped, the classic slip in R_y</source>
+        <translation>它的正弦项符号反了，这是 R_y 中的经典失误</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="102"/>
+        <source>its neighbour&apos;s matrix in its place: Rx and Ry taken in the wrong order</source>
+        <translation>它的位置上放了相邻一步的矩阵：Rx 与 Ry 的顺序弄错了</translation>
+    </message>
+    <message>
+        <location filename="../backwards_practice.py" line="105"/>
+        <source>θ in degrees read as radians</source>
+        <translation>以度为单位的 θ 被当作弧度读取</translation>
     </message>
 </context>
 </TS>
