@@ -9,7 +9,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
-from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer
+from PySide6.QtCore import QByteArray, QEvent, QObject, QSettings, Qt, QTimer
 from PySide6.QtGui import QColor, QPalette
 from PySide6.QtWidgets import QApplication, QDockWidget, QMainWindow, QScrollArea, QWidget
 
@@ -212,6 +212,70 @@ def _release_memory() -> None:
         trim(0)
 
 
+class OffStage(QObject):
+    """Puts away, while a presentation lasts, the window's docks that are not on its stage.
+
+    The docks made on first use (Mistakes, Two turns make one) join the side panels' tabs;
+    beside or above the presented panels they stood as a strip too narrow or too low to
+    read. Those shown on entering are hidden, and so is one shown while presenting (Ctrl+2
+    opens Two turns make one with the menus hidden); each is given back on leaving.
+
+    Parameters
+    ----------
+    window : QMainWindow
+        Whose docks are watched.
+    stage : iterable of QDockWidget
+        The docks the presentation arranges itself, left alone here.
+    """
+
+    def __init__(self, window: QMainWindow, stage: Sequence[QDockWidget]) -> None:
+        super().__init__(window)
+        self.window = window
+        self._stage = list(stage)
+        #: The docks hidden for the presentation, in the order they were put away.
+        self.put_away: list[QDockWidget] = []
+        self._watching = False
+
+    def _others(self) -> list[QDockWidget]:
+        return [dock for dock in self.window.findChildren(QDockWidget) if dock not in self._stage]
+
+    def start(self) -> None:
+        """Hide the docks off the stage, and any that shows until :meth:`stop`."""
+        self._watching = True
+        self.window.installEventFilter(self)
+        self.put_away_shown()
+
+    def put_away_shown(self) -> None:
+        """Hide each dock off the stage that is not hidden, and remember it."""
+        if not self._watching:
+            return
+        for dock in self._others():
+            dock.installEventFilter(self)  # once only, however often it is installed
+            if not dock.isHidden():
+                if dock not in self.put_away:
+                    self.put_away.append(dock)
+                dock.hide()
+
+    def stop(self) -> list[QDockWidget]:
+        """Stop watching; the docks put away, to be given back."""
+        self._watching = False
+        self.window.removeEventFilter(self)
+        for dock in self._others():
+            dock.removeEventFilter(self)
+        given, self.put_away = self.put_away, []
+        return given
+
+    def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802 - Qt's name
+        """Put away, at the next turn, a dock made or shown while presenting."""
+        made = watched is self.window and event.type() == QEvent.Type.ChildAdded
+        shown = watched is not self.window and event.type() == QEvent.Type.Show
+        if self._watching and (made or shown):
+            # Not inside the show, which Qt is still carrying out; a dock being made is
+            # not yet a dock at all.
+            QTimer.singleShot(0, self.put_away_shown)
+        return False
+
+
 class Presentation:
     """Turns a window into presentation mode and back.
 
@@ -257,6 +321,7 @@ class Presentation:
         self._large_share = LARGE_WIDTH
         #: The steps' share of the column's height.
         self._steps_height = STEPS_HEIGHT
+        self.off_stage = OffStage(stage.window, list(stage.docks.values()))
 
     @property
     def fitting(self) -> bool:
@@ -330,6 +395,7 @@ class Presentation:
             view.set_compact(view is not whole)  # type: ignore[comparison-overlap]
         for name, dock in stage.docks.items():
             dock.setVisible(name in shown)
+        self.off_stage.start()
         self._unstyle(self._styled - set(shown))
         # Only the docks that stay take the style: restyling every hidden panel as well
         # cost most of a toggle's time, and memory that Qt's style caches kept.
@@ -507,6 +573,13 @@ class Presentation:
         self._size_docks()
         return {name: fit_type(dock) for name, dock in zip(SHOWN_DOCKS, docks, strict=True)}
 
+    def _give_back(self, docks: list[QDockWidget]) -> None:
+        # The saved layout shows again, in their places and tabs, the docks put away on
+        # entering; one made while presenting it does not know, and is shown here.
+        for dock in docks:
+            if dock.isHidden():
+                dock.show()
+
     def restyle(self) -> None:
         """Follow a change of theme while presenting."""
         if self.active:
@@ -532,5 +605,6 @@ class Presentation:
         else:
             window.showNormal()
         window.restoreState(self._layout)
+        self._give_back(self.off_stage.stop())
         # After the layout has settled, whose churn is most of what would stay.
         QTimer.singleShot(RELEASE_DELAY_MS, _release_memory)

@@ -194,3 +194,74 @@ def test_the_presented_panel_menu_chooses_the_large_panel_and_the_type_is_rememb
             window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
             window.close()
     assert offsets == [0, 2]
+
+
+def _on_screen(dock):
+    # A dock behind another's tab is visible to Qt but moved off the window.
+    return dock.isVisible() and dock.window().rect().intersects(dock.geometry())
+
+
+def _docks_as_laid_out(window):
+    """Each dock's shown or hidden, area, geometry on the screen and tab companions, by name."""
+    from PySide6.QtWidgets import QDockWidget
+
+    return {
+        dock.objectName(): (
+            dock.isHidden(),
+            window.dockWidgetArea(dock),
+            dock.geometry().getRect() if _on_screen(dock) else None,
+            sorted(other.objectName() for other in window.tabifiedDockWidgets(dock)),
+        )
+        for dock in window.findChildren(QDockWidget)
+    }
+
+
+def _settled(window):
+    presentation = window.presentation
+    entered = bool(presentation.type_sizes) or not presentation.active
+    return entered and not (presentation.hold.holding or presentation.fitting)
+
+
+def test_the_panels_made_on_first_use_leave_the_projector_and_come_back_as_they_were(window, qtbot):
+    from PySide6.QtWidgets import QDockWidget
+
+    from app.qt.layout import DOCK_MINIMUM_WIDTH
+
+    window.state.set_mistake("inverse")
+    window.beyond.show_two_turns()
+    window.menu_bar.mistakes.show_panel()
+    mistakes_dock = window.menu_bar.mistakes.dock
+    qtbot.waitUntil(lambda: mistakes_dock.isVisible() and not window.layout_policy.resizing)
+    before = _docks_as_laid_out(window)
+    for large in (None, "frame"):
+        window.presentation.show_large(large)
+        window.presentation.enter()
+        qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+        # Beside the presented panels, Mistakes stood as a strip too narrow (or, above the
+        # steps, too low) to read.
+        shown = {
+            dock.objectName(): dock.size().toTuple()
+            for dock in window.findChildren(QDockWidget)
+            if _on_screen(dock)
+        }
+        presented = {window.docks[name].objectName() for name in window.presentation.shown()}
+        assert set(shown) == presented, (large, shown)
+        assert min(width for width, _ in shown.values()) >= DOCK_MINIMUM_WIDTH, shown
+        window.presentation.leave()
+        qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+        assert _docks_as_laid_out(window) == before, large
+    window.presentation.show_large(None)
+
+
+def test_a_panel_opened_while_presenting_waits_off_the_projector_until_it_is_left(window, qtbot):
+    window.presentation.enter()
+    qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+    # Ctrl+2, whose action keeps its key while the menus are hidden.
+    window.beyond.show_two_turns()
+    window.menu_bar.mistakes.show_panel()
+    made = (window.two_turns, window.menu_bar.mistakes.dock)
+    qtbot.waitUntil(lambda: all(dock.isHidden() for dock in made), timeout=5000)
+    assert all(window.docks[name].isVisible() for name in window.presentation.shown())
+    window.presentation.leave()
+    qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+    assert not any(dock.isHidden() for dock in made), "given back, as asked for"
