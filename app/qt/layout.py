@@ -184,6 +184,7 @@ class LayoutPolicy:
         self._asked: dict[str, int] = {}
         self._sized_for = (0, 0)
         self._tries = 0
+        self._last_wanted: dict[str, int] = {}
         self._filling = False
         window.setMinimumWidth(MINIMUM_WIDTH)
         for dock in self._docks().values():
@@ -349,6 +350,7 @@ class LayoutPolicy:
 
     def _fill_shortfalls_later(self) -> None:
         self._tries = 0
+        self._last_wanted = {}
         self._filling = True
         QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
 
@@ -365,28 +367,53 @@ class LayoutPolicy:
             self.size_docks(*size)
             QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
             return
+        wanted = self._wanted_heights()
+        given = self._give_shortfalls(wanted)
+        if (given or wanted != self._last_wanted) and self._tries < SETTLE_TRIES:
+            # A wrapped label takes the height its width needs only once laid out at that
+            # width: the step's note above R wrapped to a second line after R was measured
+            # (on a loaded machine, or with no window manager to maximise the window and
+            # so measure again), and R stood a line below the bottom dock. Measured again
+            # until the heights hold.
+            self._tries += 1
+            self._last_wanted = wanted
+            QTimer.singleShot(SETTLE_INTERVAL_MS, self._fill_shortfalls)
+            return
         self._filling = False
         # After the layout that the docks' new sizes ask for, which comes at a later turn.
         self._resized.start()
-        docks = self._docks()
-        given = False
-        for name, asked in self._asked.items():
-            dock = docks[name]
+
+    def _wanted_heights(self) -> dict[str, int]:
+        """The height each shown dock's panel needs to show what it must, by name."""
+        wanted = {}
+        for name in self._asked:
+            dock = self._docks()[name]
             panel = panel_of(dock)
+            if panel is not None and dock.isVisible():
+                wanted[name] = getattr(panel, "essential_height", panel.minimumSizeHint().height)()
+        return wanted
+
+    def _give_shortfalls(self, wanted: Mapping[str, int]) -> bool:
+        """Make each dock as much taller as its panel lacks, within its most; whether any was."""
+        given = False
+        for name, height in wanted.items():
+            dock = self._docks()[name]
             scroll = dock.widget()
-            if panel is None or not isinstance(scroll, QScrollArea) or not dock.isVisible():
+            if not isinstance(scroll, QScrollArea):
                 continue
-            wanted = getattr(panel, "essential_height", panel.minimumSizeHint().height)()
-            short = wanted - scroll.viewport().height()
-            if short > 0:
-                most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
-                better = min(asked + short, round(most))
+            short = height - scroll.viewport().height()
+            most = CONTROLS_MOST if name == "controls" else BOTTOM_MOST * self._sized_for[1]
+            # What a dock is asked for includes its group's tab bar, which its height does not.
+            better = min(self._asked[name] + short, round(most))
+            if short > 0 and better > self._asked[name]:
                 self.window.resizeDocks([dock], [better], Qt.Orientation.Vertical)
+                self._asked[name] = better
                 given = True
         layout = self.window.layout()
         if given and layout is not None:
             # Laid out now, not at a later turn: once settled, what is measured is what shows.
             layout.activate()
+        return given
 
     def _fit_tabs(self) -> None:
         fit_tab_titles(self.window, list(self._docks().values()))

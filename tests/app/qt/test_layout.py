@@ -150,3 +150,26 @@ def test_the_scenes_labels_as_drawn_keep_apart_and_inside_at_step_3(probe):
         assert {"frame_2", "world_2"} <= boxes.keys(), (mode, boxes)
         where = f"{mode} at {width}x{height}"
         assert_apart_and_inside(boxes, (width, height), where)
+
+
+def test_r_shows_whole_at_a_step_where_no_window_manager_maximises_the_window(qtbot, settings):
+    # The step's note above R wraps to a second line only once laid out at its width,
+    # after R was first measured; with no maximise to measure again, R stood a line below.
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson
+    from app.qt.state import RotationState
+    from app.qt.window import MainWindow
+    from tests.app.qt.layout_probe import r_shown
+
+    lesson = Lesson(point=(0.2, 0.0, 0.0), direction=(1, 1, 1), angle=60, step=3)
+    window = MainWindow(RotationState(lesson), settings)
+    window.show()
+    try:
+        qtbot.waitUntil(lambda: window.started and not window.layout_policy.settling, timeout=10000)
+        assert not window.layout_policy.compact, "the wide layout, with R beneath the scene"
+        assert window.matrix_panel.step_note.isVisible()
+        assert r_shown(window)
+    finally:
+        window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+        window.close()
