@@ -9,7 +9,8 @@ Each line read is a question; each answer is one line of JSON on stdout:
 
 ``report``
     Where the focus is, the lesson's u, c, θ and step, whether presentation is on,
-    and how many colours the scene shows on the screen now.
+    and how many colours the scene shows on the screen now, once the keys sent before
+    the question are handled.
 ``where NAME``
     The centre of a named control on the screen (``u.x``, ``c.z``, ``theta``), to click.
 ``shot PATH``
@@ -162,10 +163,23 @@ def report(window: MainWindow) -> dict[str, object]:
     }
 
 
+def catch_up() -> None:
+    """Handle the keys and window events the X server sent before the question came.
+
+    The question and the keys come on two connections, and the event loop can read the
+    question first: a report made then showed the window as before the keys (after
+    F11 … Escape, out of presentation and settled, the very state awaited). A round
+    trip to the server brings in everything it sent before; then it is handled.
+    """
+    QGuiApplication.primaryScreen().grabWindow(0, 0, 0, 1, 1)
+    QApplication.processEvents()
+
+
 def answer(window: MainWindow, line: str) -> object:
     """The answer to one question."""
     command, _, argument = line.strip().partition(" ")
     if command == "report":
+        catch_up()
         return report(window)
     if command == "where":
         widget = controls(window)[argument]

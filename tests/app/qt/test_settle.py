@@ -12,21 +12,27 @@ ROUNDS = 15
 
 
 def test_the_scene_shows_after_each_presentation_left_with_esc(desktop):
+    # The window's size outside presentation, which it must have again after each.
+    normal = desktop.report()["size"]
     for round_ in range(ROUNDS):
         # In, to step 3, undo twice and out, at a teacher's pace on a clicker: the window
         # manager's resizes then fall among the keys.
         desktop.key("F11", "Next", "Next", "Next", delay_ms=250)
         desktop.key("ctrl+z", "ctrl+z", "Escape")
+        # The hold can end before the window manager has given the window its size back
+        # (the hold waits only for the resizes that have come): until then nothing holds
+        # or settles, and the window, still full screen, looked back and drawn.
         desktop.wait_for(
             lambda state: (
-                not (
+                state["size"] == normal
+                and not (
                     state["presenting"]
                     or state["playing"]
                     or state["holding"]
                     or state["layout_busy"]
                 )
             ),
-            "the window back, laid out and drawn",
+            "the window back at its size, laid out and drawn",
         )
         # A turn of 1° and back, which draws the scene twice more and did not bring it back.
         angle = desktop.report()["theta"]
