@@ -13,6 +13,7 @@ with T(v) the translation by v, and α, β the composite's alignment angles
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Protocol
@@ -580,3 +581,29 @@ def lesson_ghost(lesson: LessonLike, second: Turn | None = None) -> FloatArray |
     W : ndarray, shape (4, 4), or None
     """
     return ghost_matrix(lesson.mistake, lesson_turn(lesson), second)
+
+
+#: A title's first word where it is an ordinary lowercase word, not a symbol such as c.
+_FIRST_WORD = re.compile(r"[a-z]{2,}\b")
+
+
+def standalone_title(title: str) -> str:
+    """A mistake's title as it stands alone, as a heading or a list entry: capitalised.
+
+    The titles are written to stand inside a sentence ("… is the inverse rotation"), as
+    the practice's hints and the command line use them. Alone, the first word takes a
+    capital; a symbol that opens a title (c, α, T) keeps its case, and a title in a
+    language without capitals (Chinese) is left as it reads.
+
+    Parameters
+    ----------
+    title : str
+        A title, in English or translated.
+
+    Returns
+    -------
+    str
+    """
+    if _FIRST_WORD.match(title):
+        return title[0].upper() + title[1:]
+    return title

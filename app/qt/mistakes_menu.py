@@ -68,7 +68,10 @@ class MistakesMenu(QObject):
         group = QActionGroup(window)
         group.setExclusive(True)
         entries: list[tuple[str | None, str]] = [(None, translated(NONE_TEXT))]
-        entries += [(each.name, library_text(each.title)) for each in mistakes.MISTAKES]
+        entries += [
+            (each.name, mistakes.standalone_title(library_text(each.title)))
+            for each in mistakes.MISTAKES
+        ]
         self.actions: dict[str | None, QAction] = {}
         for name, text in entries:
             action = QAction(text, window)

@@ -169,7 +169,7 @@ class MistakePanel(QWidget):
         self.chooser.setAccessibleName(self.tr("The common mistake shown"))
         self.chooser.addItem(self.tr("None"), None)
         for each in mistakes.MISTAKES:
-            self.chooser.addItem(library_text(each.title), each.name)
+            self.chooser.addItem(mistakes.standalone_title(library_text(each.title)), each.name)
         # The titles are long: the box keeps to the dock's width and the list shows them whole.
         self.chooser.setSizeAdjustPolicy(
             QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon
@@ -219,7 +219,7 @@ class MistakePanel(QWidget):
             self._say_none()
             return
         chosen = mistakes.mistake(lesson.mistake)
-        self.title.setText(f"<b>{library_text(chosen.title)}</b>")
+        self.title.setText(f"<b>{mistakes.standalone_title(library_text(chosen.title))}</b>")
         self.formula.setText(library_text(chosen.formula))
         self.explanation.setText(library_text(chosen.explanation))
         second = self.second_turn() if chosen.second_turn else None

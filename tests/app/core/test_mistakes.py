@@ -198,3 +198,23 @@ def test_a_lessons_ghost_is_its_mistakes_wrong_matrix_for_its_own_turn():
         m.lesson_ghost(lesson), independent_wrong("not-unit", U, C, DEGREES), atol=1e-12
     )
     assert m.lesson_ghost(lesson.replace(mistake=None)) is None
+
+
+def test_a_title_standing_alone_is_capitalised_and_a_symbol_opening_one_is_not():
+    titles = {each.name: each.title for each in m.MISTAKES}
+    assert m.standalone_title(titles["origin"]) == (
+        "Rotating about the origin instead of about the axis through u"
+    )
+    assert m.standalone_title(titles["inverse"]).startswith("The inverse rotation (Rᵀ")
+    assert m.standalone_title(titles["turn-order"]).startswith("Two turns composed")
+    # c is the axis's direction and α an angle: their case is their meaning.
+    assert m.standalone_title(titles["not-unit"]) == titles["not-unit"]
+    assert m.standalone_title(titles["undo-order"]).startswith("α and β")
+    assert m.standalone_title("T and T⁻¹ swapped") == "T and T⁻¹ swapped"
+    assert m.standalone_title("绕原点旋转") == "绕原点旋转"
+    symbols = {"not-unit", "undo-order", "swapped-translations"}
+    for each in m.MISTAKES:
+        alone = m.standalone_title(each.title)
+        assert alone[0].isupper() or each.name in symbols, alone
+        # Inside a sentence (the practice's hints, the command line) the title is as written.
+        assert alone[1:] == each.title[1:]

@@ -18,7 +18,8 @@ def test_the_menu_lists_none_and_every_mistake_and_follows_the_lesson(window):
     assert menu.title().replace("&", "") == "Common mistakes"
     texts = [a.text().replace("&", "") for a in menu.actions()]
     assert texts[0] == "None" and len(texts) == 1 + len(mistakes.MISTAKES)
-    assert texts[1] == "rotating about the origin instead of about the axis through u"
+    # Alone in a list, a title is capitalised.
+    assert texts[1] == "Rotating about the origin instead of about the axis through u"
     window.state.set_mistake("inverse")
     assert window.menu_bar.mistakes.actions["inverse"].isChecked()
     window.state.set_mistake(None)

@@ -86,3 +86,35 @@ def test_every_mistakes_words_are_marked_for_the_translation():
     for each in mistakes.MISTAKES:
         for text in (each.title, each.explanation, each.same_when, each.formula):
             assert template(text)[0] in MISTAKE_STRINGS, text
+
+
+def test_the_title_stands_as_a_heading_and_a_list_entry_capitalised(qtbot, panel, state):
+    state.set_mistake("origin")
+    qtbot.waitUntil(lambda: "origin" in panel.title.text())
+    heading = "Rotating about the origin instead of about the axis through u"
+    assert panel.title.text() == f"<b>{heading}</b>"
+    assert panel.chooser.itemText(panel.chooser.findData("origin")) == heading
+    # A symbol opening a title keeps its case: c is the axis's direction.
+    state.set_mistake("not-unit")
+    qtbot.waitUntil(lambda: "unit vector" in panel.title.text())
+    assert panel.title.text().startswith("<b>c not made a unit vector")
+
+
+def test_the_chinese_titles_read_as_they_are_translated(qtbot, state):
+    from PySide6.QtCore import QCoreApplication
+
+    from app.qt.i18n import LIBRARY, Translations
+
+    translations = Translations()
+    assert translations.install("zh_CN")
+    try:
+        made = MistakePanel(state)
+        qtbot.addWidget(made)
+        made.show()
+        state.set_mistake("inverse")
+        chinese = QCoreApplication.translate(LIBRARY, mistakes.mistake("inverse").title)
+        assert chinese.startswith("逆旋转")
+        qtbot.waitUntil(lambda: chinese in made.title.text())
+        assert made.chooser.itemText(made.chooser.findData("inverse")) == chinese
+    finally:
+        translations.remove()
