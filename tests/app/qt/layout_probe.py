@@ -23,6 +23,7 @@ from PySide6.QtWidgets import (
 )
 
 from app.core.lesson import Lesson
+from app.qt.layout import fits
 from app.qt.state import RotationState
 from app.qt.window import MainWindow
 from tests.app.scene.label_boxes import drawn_boxes
@@ -235,7 +236,14 @@ def main() -> None:
         window.presentation.leave()
         QTimer.singleShot(600, after)
 
-    def after() -> None:
+    def after(waited: int = 0) -> None:
+        # Measured once the window manager has given the window its frame back and the
+        # layout has settled: on a loaded machine that takes longer than 0.6 seconds.
+        busy = window.presentation.hold.holding or window.layout_policy.resizing
+        back = fits(frame_of(window), window.screen().availableGeometry())
+        if (busy or not back) and waited < 30000:
+            QTimer.singleShot(100, lambda: after(waited + 100))
+            return
         result["after"] = measure(window)
         window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         window.close()

@@ -166,10 +166,12 @@ def test_r_shows_whole_at_a_step_where_no_window_manager_maximises_the_window(qt
     window = MainWindow(RotationState(lesson), settings)
     window.show()
     try:
-        qtbot.waitUntil(lambda: window.started and not window.layout_policy.settling, timeout=10000)
+        qtbot.waitUntil(lambda: window.started and not window.layout_policy.settling, timeout=30000)
         assert not window.layout_policy.compact, "the wide layout, with R beneath the scene"
-        assert window.matrix_panel.step_note.isVisible()
-        assert r_shown(window)
+        panel = window.matrix_panel
+        assert panel.step_note.isVisible()
+        view = window.docks["matrix"].widget().viewport()
+        assert r_shown(window), (panel.essential_height(), view.height())
     finally:
         window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
         window.close()
