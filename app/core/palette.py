@@ -67,7 +67,8 @@ CLASSIC = Palette(
     frame=("#d62728", "#2ca02c", "#1f5fd6"),
     axis="#e07000",
     point="#111111",
-    orbit="#c79a00",
+    # Gold dark enough for 3:1 on white, a little further from the orange axis.
+    orbit="#a88a00",
     model="#3b78c2",
     model_detail="#1b2a3a",
     ghost="#9aa3ad",
@@ -90,13 +91,14 @@ CLASSIC = Palette(
 #: the one a red-green deficiency keeps; they were chosen by their least
 #: CIEDE2000 under Machado's simulation (app.core.colour_vision), each with a
 #: contrast of at least 3:1 on the light and on the dark scene background.
-#: Wrong and right are Okabe and Ito's vermilion and blue, never red and green.
+#: Wrong and right are Okabe and Ito's vermilion and blue, never red and green. The axis
+#: is their orange darkened, in the same hue, to 3:1 on white (WCAG's least for graphics).
 DEFAULT = replace(
     CLASSIC,
     name="default",
     world=("#f02d00", "#2da596", "#961eff"),
     frame=("#f02d00", "#2da596", "#961eff"),
-    axis="#e69f00",
+    axis="#c38700",
     orbit="#cc79a7",
     wrong_ghost="#d55e00",
     wrong_ink="#a63c00",

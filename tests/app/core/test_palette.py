@@ -87,12 +87,10 @@ def test_every_label_colour_reads_on_either_scene_background(colours, background
     )
 
 
-#: Colours the light theme draws below 3:1 on white. They stay: the light scene's image
-#: references are kept, and the orange axis is drawn as a thick tube with a dot at u.
-LIGHT_EXCEPTIONS = {("default", "axis"), ("classic", "orbit")}
 SCENE_BACKGROUNDS = {
     "light": palette.BACKGROUND,
     "dark": palette.DARK_BACKGROUND,
+    "high-contrast light": palette.HIGH_CONTRAST_BACKGROUNDS["light"][0],
     "high-contrast dark": palette.HIGH_CONTRAST_BACKGROUNDS["dark"][0],
 }
 
@@ -100,15 +98,30 @@ SCENE_BACKGROUNDS = {
 @pytest.mark.parametrize("theme", SCENE_BACKGROUNDS)
 @pytest.mark.parametrize("chosen", list(palette.PALETTES.values()), ids=list(palette.PALETTES))
 def test_every_colour_the_scene_draws_shows_on_its_theme_s_background(chosen, theme):
+    # WCAG's 3:1 for graphics, for every line, dot and label in the colour-blind-safe
+    # palette and the classic one: the orange axis (2.25:1) and the classic gold orbit
+    # (2.61:1) were fainter on white, and a projector washes them out further.
     background = SCENE_BACKGROUNDS[theme]
     drawn = palette.on_background(chosen, background)
     faint = {
         name: round(palette.contrast_ratio(colour, background), 2)
         for name, colour in palette.scene_strokes(drawn).items()
         if palette.contrast_ratio(colour, background) < palette.LABEL_CONTRAST
-        and not (theme == "light" and (chosen.name, name) in LIGHT_EXCEPTIONS)
     }
     assert not faint, f"below 3:1 on {theme} {background}: {faint}"
+
+
+@pytest.mark.parametrize(
+    ("chosen", "name", "was"),
+    [(palette.DEFAULT, "axis", "#e69f00"), (palette.CLASSIC, "orbit", "#c79a00")],
+)
+def test_the_colours_darkened_to_3_to_1_keep_their_hue(chosen, name, was):
+    import colorsys
+
+    hue = colorsys.rgb_to_hls(*palette.rgb(getattr(chosen, name)))[0]
+    before = colorsys.rgb_to_hls(*palette.rgb(was))[0]
+    # Within 5° of the hue around the circle: still Okabe and Ito's orange, still gold.
+    assert min(abs(hue - before), 1 - abs(hue - before)) * 360 < 5, (chosen.name, name)
 
 
 def test_the_light_scene_keeps_its_palette_and_the_dark_one_keeps_each_hue():
