@@ -212,6 +212,11 @@ def _release_memory() -> None:
         trim(0)
 
 
+#: The property a dock put away for a presentation has while it is, so that what it draws
+#: in the scene (the two turns' screw axis) can stay there.
+PUT_AWAY = "putAwayForPresentation"
+
+
 class OffStage(QObject):
     """Puts away, while a presentation lasts, the window's docks that are not on its stage.
 
@@ -254,6 +259,7 @@ class OffStage(QObject):
             if not dock.isHidden():
                 if dock not in self.put_away:
                     self.put_away.append(dock)
+                dock.setProperty(PUT_AWAY, True)
                 dock.hide()
 
     def stop(self) -> list[QDockWidget]:
@@ -262,6 +268,7 @@ class OffStage(QObject):
         self.window.removeEventFilter(self)
         for dock in self._others():
             dock.removeEventFilter(self)
+            dock.setProperty(PUT_AWAY, False)
         given, self.put_away = self.put_away, []
         return given
 

@@ -42,6 +42,7 @@ from app.qt.controls.matrix_view import MatrixView
 from app.qt.controls.numbers import number, vector
 from app.qt.controls.wheel import scroll_past_fields
 from app.qt.i18n import library_text, tr_args
+from app.qt.presentation import PUT_AWAY
 from app.qt.state import RotationState
 from app.scene.screw_display import ScrewDisplay
 
@@ -361,8 +362,14 @@ class TwoTurnsPanel(QDockWidget):
 
     @property
     def screw_shown(self) -> bool:
-        """Whether the scene should draw the screw now: while the panel shows, or if kept."""
-        return self.isVisible() or self.keep.isChecked()
+        """Whether the scene should draw the screw now: while the panel shows, or if kept.
+
+        A panel put away while a presentation lasts keeps its screw in the scene.
+        """
+        return self.isVisible() or self._kept()
+
+    def _kept(self) -> bool:
+        return self.keep.isChecked() or bool(self.property(PUT_AWAY))
 
     def second_axis(self) -> fr.Axis:
         """The second turn's axis, as typed.
@@ -418,12 +425,12 @@ class TwoTurnsPanel(QDockWidget):
 
     def hideEvent(self, event: QHideEvent) -> None:  # noqa: N802 - Qt's name
         """Give the scene back to the lesson, however the panel goes, unless the screw is kept."""
-        if not self.keep.isChecked():
+        if not self._kept():
             self.display.hide()
         super().hideEvent(event)
 
     def _on_keep_toggled(self, keep: bool) -> None:
-        if not keep and not self.isVisible():
+        if not self.screw_shown:
             self.display.hide()
 
     def _on_lesson_change(self, _lesson: Lesson) -> None:

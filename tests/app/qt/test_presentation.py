@@ -265,3 +265,19 @@ def test_a_panel_opened_while_presenting_waits_off_the_projector_until_it_is_lef
     window.presentation.leave()
     qtbot.waitUntil(lambda: _settled(window), timeout=10000)
     assert not any(dock.isHidden() for dock in made), "given back, as asked for"
+
+
+def test_two_turns_put_away_for_a_presentation_keeps_its_screw_in_the_scene(window, qtbot):
+    screw = window.beyond.screw_display
+    window.beyond.show_two_turns()
+    qtbot.waitUntil(lambda: screw.shown)
+    window.presentation.enter()
+    qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+    assert window.two_turns.isHidden()
+    # The screw axis is what the teacher presents; it left the scene with its panel.
+    assert screw.shown
+    window.presentation.leave()
+    qtbot.waitUntil(lambda: _settled(window), timeout=10000)
+    assert screw.shown and window.two_turns.isVisible()
+    window.two_turns.close()
+    assert not screw.shown, "closed for good, it takes the screw away again"
