@@ -42,6 +42,8 @@ TYPED_KINDS: tuple[str, ...] = ("land", "step")
 ANGLES = (30.0, 45.0, 60.0, 90.0, 120.0, 135.0, 150.0, 180.0, -30.0, -60.0, -90.0)
 #: How far, in the scene's units, a landing may be from M·p and still be right.
 LAND_TOLERANCE = 0.01
+#: What a landing's message suggests typing, for a coordinate that is not a number.
+LAND_EXAMPLES = "1.5, -0.707 or sqrt(2)/2"
 #: The decimals an answer key gives a landing's coordinates to: far inside the tolerance.
 LAND_DECIMALS = 3
 #: How close two poses' matrices must be, entry by entry: the rotation part as it is, the
@@ -381,10 +383,15 @@ def landing_slips(exercise: BackwardsExercise) -> tuple[tuple[FloatArray, str], 
     -------
     slips : tuple of (ndarray shape (3,), str)
     """
-    return tuple((where, _mistake_words(name)) for name, where in _mistake_landings(exercise))
+    return tuple((where, _mistake_words(name)) for name, where in mistake_landings(exercise))
 
 
-def _mistake_landings(exercise: BackwardsExercise) -> list[tuple[str, FloatArray]]:
+def mistake_landings(exercise: BackwardsExercise) -> list[tuple[str, FloatArray]]:
+    """Each gallery mistake's name and where it sends p, as :func:`landing_slips` keeps them.
+
+    The web page is given these, so that it names a mistake's landing as
+    :func:`check_landing_point` does without working out the mistakes again.
+    """
     point = np.append(np.asarray(exercise.marked, dtype=np.float64), 1.0)
     taken = [exercise.landing()]
     found = []
@@ -423,7 +430,7 @@ def check_landing(exercise: BackwardsExercise, texts: Sequence[str]) -> Judgemen
         if not isinstance(text, str):
             return Judgement(False, f"{name}: expected a number, got {printable(repr(text))}")
         try:
-            values.append(parse_number(text, name, "1.5, -0.707 or sqrt(2)/2"))
+            values.append(parse_number(text, name, LAND_EXAMPLES))
         except ValueError as error:
             return Judgement(False, str(error))
     return check_landing_point(exercise, values)
@@ -453,7 +460,7 @@ def check_landing_point(exercise: BackwardsExercise, point: Sequence[float]) -> 
         f"p does not land there: your point is {_short(distance)} from where it lands, and "
         f"within {LAND_TOLERANCE:g} counts."
     )
-    for name, where in _mistake_landings(exercise):
+    for name, where in mistake_landings(exercise):
         if np.linalg.norm(given - where) <= LAND_TOLERANCE:
             return Judgement(False, f"{told} {_mistake_words(name)}", name, distance)
     return Judgement(False, told, distance=distance)

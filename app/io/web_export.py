@@ -31,7 +31,7 @@ import numpy as np
 import pyvista as pv
 
 import freerot as fr
-from app.core import answers, formatting, mistakes, palette, practice
+from app.core import answers, backwards, formatting, mistakes, palette, practice
 from app.core.atomic import resolve_target, write_atomically
 from app.core.formatting import formula_3_entry
 from app.core.lesson import Lesson
@@ -39,7 +39,10 @@ from app.core.placement import GUIDES, placement
 from app.core.safe_read import QUOTE_LIMIT
 from app.core.step_order import SwappedOrder, swapped_order
 from app.io import models
-from app.io.quiz import figure_lesson
+from app.io.quiz import MARK_RADIUS, STEP_DECIMALS, figure_lesson
+
+#: An exercise of any kind the page can pose.
+Question = practice.Exercise | backwards.BackwardsExercise
 
 #: Above this many triangles the page holds a decimated copy of the model, of about this many.
 WEB_TRIANGLE_LIMIT = 50_000
@@ -402,12 +405,19 @@ def page_data(
             "frame": list(colours.frame),
             "world": list(colours.world),
             "guide": colours.guide,
+            "mark": colours.mark,
             "background": "#ffffff",
             "dark_background": palette.DARK_BACKGROUND,
             # The labels' colours on the dark scene, lifted as the app lifts them.
             "dark_labels": {
                 colour: palette.readable(colour, palette.DARK_BACKGROUND)
-                for colour in (colours.point, colours.guide, *colours.frame, *colours.world)
+                for colour in (
+                    colours.point,
+                    colours.guide,
+                    colours.mark,
+                    *colours.frame,
+                    *colours.world,
+                )
             },
         },
         "three_version": _resource("vendor", "VERSION").strip(),
@@ -494,7 +504,20 @@ CHECKS: dict[str, dict[str, Any]] = {
         "modulo": 360.0,
         "degrees_hint": False,
     },
+    # The paper run backwards: one judgement for the whole answer, as check_landing and
+    # check_step give it, not one per blank.
+    "land": {
+        "examples": backwards.LAND_EXAMPLES,
+        "degrees": False,
+        "modulo": None,
+        "degrees_hint": False,
+        "judge": "land",
+    },
+    "step": {"examples": "", "degrees": False, "modulo": None, "degrees_hint": False, "judge": "step"},
 }
+
+#: What the page says under a step exercise's field, in place of the help on formulas.
+STEP_HELP = f"Type the step's number, 1 to {backwards.STEP_COUNT}, or press a step's name below."
 
 
 def blank_data(blank: answers.Blank) -> dict[str, Any]:
@@ -510,21 +533,74 @@ def blank_data(blank: answers.Blank) -> dict[str, Any]:
     }
 
 
-def exercise_data(exercise: practice.Exercise, surface: pv.PolyData) -> dict[str, Any]:
+def exercise_data(exercise: Question, surface: pv.PolyData) -> dict[str, Any]:
     """One exercise of a practice page: its words, its blanks, and the axis its scene shows."""
+    axis = axis_data(figure_lesson(exercise), surface)
+    land = step = None
+    if isinstance(exercise, backwards.BackwardsExercise) and exercise.kind == "land":
+        land = landing_data(exercise)
+        axis["marked"] = land["marked"]
+    elif isinstance(exercise, backwards.BackwardsExercise):
+        step = step_data(exercise)
     return {
         "statement": exercise.statement(),
         "kind": exercise.kind,
         "direction": list(exercise.direction),
         "angle": exercise.angle,
         "check": CHECKS[exercise.kind],
+        "help": STEP_HELP if step else practice.INPUT_HELP,
         "blanks": [[blank_data(blank) for blank in row] for row in exercise.blanks()],
-        "axis": axis_data(figure_lesson(exercise), surface),
+        "axis": {"marked": None, **axis},
+        "land": land,
+        "step": step,
+    }
+
+
+def landing_data(exercise: backwards.BackwardsExercise) -> dict[str, Any]:
+    """What the page judges a landing by, as :func:`backwards.check_landing_point` does.
+
+    M·p, the tolerance, and each gallery mistake's landing with its name and its
+    sentence, from :func:`backwards.mistake_landings` and :func:`backwards.landing_slips`.
+    """
+    named = backwards.mistake_landings(exercise)
+    slips = backwards.landing_slips(exercise)
+    return {
+        "marked": [float(v) for v in exercise.marked],
+        "landing": [float(v) for v in exercise.landing()],
+        "tolerance": backwards.LAND_TOLERANCE,
+        "tolerance_text": f"{backwards.LAND_TOLERANCE:g}",
+        "mistakes": [
+            {"name": name, "where": [float(v) for v in where], "words": words}
+            for (name, where), (_, words) in zip(named, slips, strict=True)
+        ],
+    }
+
+
+def step_data(exercise: backwards.BackwardsExercise) -> dict[str, Any]:
+    """The seven step matrices as the sheet prints them, and what the app says of each answer.
+
+    ``verdicts[k - 1]`` is :func:`backwards.check_step`'s message for step k
+    (empty for the changed one), so that the page names a step as the app does.
+    """
+    entries = [
+        [
+            [formatting.number(v, STEP_DECIMALS, minus=formatting.TRUE_MINUS) for v in row]
+            for row in matrix
+        ]
+        for matrix in exercise.factors()
+    ]
+    return {
+        "names": list(backwards.STEP_NAMES),
+        "matrices": entries,
+        "verdicts": [
+            backwards.check_step(exercise, number).message
+            for number in range(1, backwards.STEP_COUNT + 1)
+        ],
     }
 
 
 def practice_page_data(
-    exercises: tuple[practice.Exercise, ...], seed: int, mesh: pv.PolyData
+    exercises: tuple[Question, ...], seed: int, mesh: pv.PolyData
 ) -> dict[str, Any]:
     """The page in its practice state: the first exercise's view, and every exercise's data."""
     surface = _triangles(mesh)
@@ -534,6 +610,8 @@ def practice_page_data(
     data = page_data(first, surface)
     data["practice"] = {
         "seed": seed,
+        # The marked point's ball, as large as the printed figure's.
+        "mark_radius": MARK_RADIUS * float(surface.length) / 2,
         "help": practice.INPUT_HELP,
         "exercises": [exercise_data(exercise, surface) for exercise in exercises],
     }
@@ -720,8 +798,7 @@ def export_practice(
         drawn = practice.exercise_set(kind, count, seed)
     except ValueError as error:
         raise WebExportError(str(error)) from None
-    # The kinds the page checks are the forward ones, each drawn as a practice Exercise.
-    exercises = tuple(exercise for exercise in drawn if isinstance(exercise, practice.Exercise))
+    exercises = tuple(drawn)
     if mesh is None:
         mesh = models.model_mesh(figure_lesson(exercises[0]).model)
     data = practice_page_data(exercises, seed, mesh)
