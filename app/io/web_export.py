@@ -513,7 +513,13 @@ CHECKS: dict[str, dict[str, Any]] = {
         "degrees_hint": False,
         "judge": "land",
     },
-    "step": {"examples": "", "degrees": False, "modulo": None, "degrees_hint": False, "judge": "step"},
+    "step": {
+        "examples": "",
+        "degrees": False,
+        "modulo": None,
+        "degrees_hint": False,
+        "judge": "step",
+    },
 }
 
 #: What the page says under a step exercise's field, in place of the help on formulas.

@@ -1078,3 +1078,143 @@ def test_a_practice_page_fits_a_projector_without_scrolling_sideways(browser, qu
         assert box is not None and box["y"] + box["height"] <= 768
     finally:
         context.close()
+
+
+# The paper run backwards on the page: where p lands, judged by distance, and which step is wrong.
+
+from app.core import backwards  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def backwards_paths(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("backwards")
+    paths = {kind: folder / f"{kind}.html" for kind in ("land", "step")}
+    for kind, path in paths.items():
+        assert main(["quiz", "--format", "web", "--kind", kind, "--count", "4",
+                     "--seed", str(PRACTICE_SEED), "-o", str(path)]) == 0  # fmt: skip
+    return paths
+
+
+def first_with_a_mistake_landing():
+    """The first landing exercise of the set that a gallery mistake sends somewhere else."""
+    return next(
+        (number, exercise)
+        for number, exercise in enumerate(exercises_of("land"))
+        if backwards.mistake_landings(exercise)
+    )
+
+
+def judged_on_the_page(page, texts):
+    shown = type_and_check(page, texts)
+    shown["summary"] = page.js("document.getElementById('practice-summary').textContent")
+    shown["angle"] = page.js("window.freerot.state.angle")
+    return shown
+
+
+def assert_the_apps_judgement(shown, judgement):
+    for verdict in shown["verdicts"]:
+        assert verdict["correct"] == judgement.correct
+        assert verdict["message"] == judgement.message
+        assert verdict["mistake"] == judgement.mistake
+    assert shown["messages"] == ([] if judgement.correct else [judgement.message])
+
+
+def test_a_landing_is_judged_by_its_distance_with_the_apps_words(browser, backwards_paths):
+    number, exercise = first_with_a_mistake_landing()
+    landing = exercise.landing()
+    name, where = backwards.mistake_landings(exercise)[0]
+    opened = Page(browser, backwards_paths["land"])
+    try:
+        for _ in range(number):
+            opened.page.click("#practice-next")
+        # Before Check the model is at rest and no panel shows R or M.
+        assert opened.js("window.freerot.state.angle") == 0.0
+        assert opened.page.locator("#model-matrix").is_visible() is False
+        wrong = [f"{v + 0.05:.4f}" for v in landing]
+        shown = judged_on_the_page(opened, wrong)
+        judgement = backwards.check_landing(exercise, wrong)
+        assert not judgement.correct and judgement.mistake is None
+        assert_the_apps_judgement(shown, judgement)
+        assert shown["verdicts"][0]["distance"] == pytest.approx(judgement.distance, abs=1e-12)
+        assert "your point is 0.087 from where it lands" in shown["messages"][0]
+        assert shown["marks"] == ["✗", "✗", "✗"] and shown["angle"] == 0.0
+        slipped = [f"{v:.6f}" for v in where]
+        shown = judged_on_the_page(opened, slipped)
+        judgement = backwards.check_landing(exercise, slipped)
+        assert judgement.mistake == name
+        assert_the_apps_judgement(shown, judgement)
+        assert mistakes.mistake(name).title in shown["messages"][0]
+        right = [f"{v:.3f}" for v in landing]
+        shown = judged_on_the_page(opened, right)
+        judgement = backwards.check_landing(exercise, right)
+        assert judgement.correct
+        assert_the_apps_judgement(shown, judgement)
+        assert shown["marks"] == ["✓", "✓", "✓"]
+        assert shown["summary"].startswith("Right: your point is ")
+        # Once found, the page turns the model, and p with it, to where it lands.
+        assert shown["angle"] == exercise.angle
+    finally:
+        opened.context.close()
+
+
+def test_the_marked_point_moves_with_the_model_as_the_slider_turns_it(browser, backwards_paths):
+    exercise = exercises_of("land")[0]
+    opened = Page(browser, backwards_paths["land"])
+    try:
+        assert opened.js("window.freerot.data.marked") == list(exercise.marked)
+        at_rest = np.reshape(opened.js("window.freerot.transforms().marked"), (4, 4))
+        np.testing.assert_allclose(at_rest, np.eye(4), atol=1e-12)
+        opened.set_slider(exercise.angle)
+        moved = np.reshape(opened.js("window.freerot.transforms().marked"), (4, 4))
+        np.testing.assert_allclose(moved, exercise.transform(), atol=1e-6)
+        np.testing.assert_allclose(
+            (moved @ [*exercise.marked, 1.0])[:3], exercise.landing(), atol=1e-6
+        )
+    finally:
+        opened.context.close()
+
+
+def test_which_step_is_wrong_is_judged_with_the_apps_words(browser, backwards_paths):
+    exercise = exercises_of("step")[0]
+    opened = Page(browser, backwards_paths["step"])
+    try:
+        shown = opened.js(
+            "[...document.querySelectorAll('#practice-steps table')].map((t) =>"
+            " [...t.rows].map((r) => [...r.cells].map((c) => c.textContent)))"
+        )
+        assert len(shown) == backwards.STEP_COUNT
+        changed = exercise.wrong_step - 1
+        assert shown[changed] != shown[changed - 1 if changed else 1]
+        other = 1 if exercise.wrong_step != 1 else 2
+        # Picked with the step's own button, then checked.
+        opened.page.click(f"#pick-{other}")
+        opened.page.click("#practice-check")
+        verdicts = opened.js("window.freerot.practice.verdicts[0]")
+        judgement = backwards.check_step(exercise, str(other))
+        assert not judgement.correct
+        assert verdicts[0]["message"] == judgement.message
+        assert opened.js(
+            "[...document.querySelectorAll('#practice-messages li')].map((l) => l.textContent)"
+        ) == [judgement.message]
+        for typed in (str(exercise.wrong_step), " ３ ", "8", "x", "1" * 40):
+            result = judged_on_the_page(opened, [typed])
+            assert_the_apps_judgement(result, backwards.check_step(exercise, typed))
+        assert judged_on_the_page(opened, [str(exercise.wrong_step)])["summary"] == "Right."
+    finally:
+        opened.context.close()
+
+
+@pytest.mark.parametrize("kind", ["land", "step"])
+def test_a_backwards_set_of_the_same_seed_gives_the_same_bytes(tmp_path, backwards_paths, kind):
+    again = tmp_path / "again.html"
+    web_export.export_practice(kind, 4, PRACTICE_SEED, again)
+    assert again.read_bytes() == backwards_paths[kind].read_bytes()
+    other = tmp_path / "other.html"
+    web_export.export_practice(kind, 4, PRACTICE_SEED + 1, other)
+    assert other.read_bytes() != again.read_bytes()
+
+
+def test_the_pages_fixed_decimals_are_pythons_half_to_even(quiz_page):
+    values = [0.0625, 0.0635, 0.1235, 2.5e-4, 0.0005, 1.0005, 12.34567, 0.9995, 1e22, 0.0]
+    got = quiz_page.js("(values) => values.map((v) => window.freerot.pyFixed(v, 3))", values)
+    assert got == [f"{v:.3f}" for v in values]
