@@ -1,7 +1,9 @@
 """File ▸ Export exercises…: a set of exercises for a class, for Moodle or for paper.
 
 The dialog asks what ``freerot quiz`` asks (how many, the seed, the kind, the
-format and the file) and calls the same writer, :func:`app.io.quiz.write_quiz`.
+format and the file) and calls the same writers, :func:`app.io.quiz.write_quiz`
+and, for the web page that checks the answers itself,
+:func:`app.io.web_export.export_practice`.
 Its figures are drawn one by one on the interface's thread, as an animation's
 frames are, with the event loop run between them under a progress dialog
 whose Cancel stops before anything is written: a figure takes a tenth of a
@@ -30,8 +32,8 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from app.core.practice import SEED_LIMIT, SET_LIMIT
-from app.io import quiz
+from app.core.practice import SEED_LIMIT, SET_LIMIT, exercise_set
+from app.io import quiz, web_export
 from app.qt import file_dialogs
 from app.qt.i18n import tr_args
 
@@ -49,10 +51,21 @@ FORMAT_TITLES: dict[str, str] = {
     "html": str(
         QT_TRANSLATE_NOOP("ExerciseSetDialog", "Printable sheet, and its answer key beside it")
     ),
+    "web": str(
+        QT_TRANSLATE_NOOP(
+            "ExerciseSetDialog", "Web page that checks the answers in the browser, offline"
+        )
+    ),
 }
 FORMAT_FILTERS: dict[str, str] = {
     "moodle": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "Moodle XML (*.xml)")),
     "html": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "Web pages (*.html *.htm)")),
+    "web": str(QT_TRANSLATE_NOOP("ExerciseSetDialog", "Web pages (*.html *.htm)")),
+}
+# The formats the dialog offers: freerot quiz's, then the web page that checks itself.
+FORMAT_SUFFIXES: dict[str, tuple[str, ...]] = {
+    **quiz.FORMAT_SUFFIXES,
+    "web": web_export.HTML_SUFFIXES,
 }
 DEFAULT_COUNT = 10
 DEFAULT_NAME = "exercises"
@@ -117,7 +130,7 @@ class ExerciseSetDialog(QDialog):
         for kind in quiz.KINDS:
             self.kind.addItem(self.tr(KIND_TITLES[kind]), kind)
         self.format = QComboBox()
-        for name in quiz.FORMATS:
+        for name in FORMAT_SUFFIXES:
             self.format.addItem(self.tr(FORMAT_TITLES[name]), name)
         self.format.currentIndexChanged.connect(lambda _: self._on_format_change())
         self.path = QLineEdit()
@@ -137,14 +150,14 @@ class ExerciseSetDialog(QDialog):
         self.form.addRow(self.tr("File:"), file_row)
 
     def chosen_format(self) -> str:
-        """``"moodle"`` or ``"html"``."""
+        """``"moodle"``, ``"html"`` or ``"web"``."""
         return str(self.format.currentData())
 
     def _on_format_change(self) -> None:
         """Give the file the new format's suffix, so that the two always agree."""
         text = self.path.text().strip()
         if text:
-            suffix = quiz.FORMAT_SUFFIXES[self.chosen_format()][0]
+            suffix = FORMAT_SUFFIXES[self.chosen_format()][0]
             self.path.setText(str(Path(text).with_suffix(suffix)))
         self.message.clear()
 
@@ -168,6 +181,8 @@ class ExerciseSetDialog(QDialog):
     def export(self) -> quiz.QuizFiles | None:
         """Write the set, with a progress dialog over the figures; None if it was not written."""
         self.message.clear()
+        if self.chosen_format() == "web":
+            return self._export_web()
         count = self.count.value()
         self.progress = QProgressDialog(
             self.tr("Drawing the figures…"), self.tr("Cancel"), 0, count, self
@@ -191,6 +206,19 @@ class ExerciseSetDialog(QDialog):
         finally:
             self.progress.close()
         return None
+
+    def _export_web(self) -> quiz.QuizFiles | None:
+        """Write the page that checks the answers itself: no figures, so no progress to show."""
+        kind, count, seed = str(self.kind.currentData()), self.count.value(), self.seed.value()
+        try:
+            page = web_export.export_practice(kind, count, seed, self.path.text().strip())
+        except web_export.WebExportError as error:
+            self.message.setText(tr_args(self.tr("The exercises cannot be exported: %1"), error))
+            return None
+        blanks = sum(
+            len(row) for exercise in exercise_set(kind, count, seed) for row in exercise.blanks()
+        )
+        return quiz.QuizFiles((page.path,), count, blanks, page.size)
 
     def _on_progress(self, done: int, total: int) -> bool:
         assert self.progress is not None

@@ -413,110 +413,117 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ExerciseSetDialog</name>
     <message>
-        <location filename="../quiz_dialog.py" line="40"/>
+        <location filename="../quiz_dialog.py" line="42"/>
         <source>The nine entries of R</source>
         <extracomment>What each kind asks for, as the dialog lists it.</extracomment>
         <translation>R 的九个元素</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="41"/>
+        <location filename="../quiz_dialog.py" line="43"/>
         <source>The composite&apos;s angles α and β</source>
         <translation>复合变换的角 α 和 β</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="42"/>
+        <location filename="../quiz_dialog.py" line="44"/>
         <source>Where a marked point lands</source>
         <translation>标记点落在何处</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="43"/>
+        <location filename="../quiz_dialog.py" line="45"/>
         <source>Which of the seven steps is wrong</source>
         <translation>七个步骤中哪一步是错的</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="45"/>
+        <location filename="../quiz_dialog.py" line="49"/>
         <source>Moodle XML: a numerical question per answer</source>
         <translation>Moodle XML：每个答案一道数值题</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="48"/>
+        <location filename="../quiz_dialog.py" line="52"/>
         <source>Printable sheet, and its answer key beside it</source>
         <translation>可打印的练习纸，另附答案</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="52"/>
+        <location filename="../quiz_dialog.py" line="55"/>
+        <source>Web page that checks the answers in the browser, offline</source>
+        <translation>在浏览器中离线判分的网页</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="61"/>
         <source>Moodle XML (*.xml)</source>
         <translation>Moodle XML (*.xml)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="53"/>
+        <location filename="../quiz_dialog.py" line="62"/>
+        <location filename="../quiz_dialog.py" line="63"/>
         <source>Web pages (*.html *.htm)</source>
         <translation>网页 (*.html *.htm)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="84"/>
-        <location filename="../quiz_dialog.py" line="152"/>
-        <location filename="../quiz_dialog.py" line="172"/>
+        <location filename="../quiz_dialog.py" line="99"/>
+        <location filename="../quiz_dialog.py" line="168"/>
+        <location filename="../quiz_dialog.py" line="190"/>
         <source>Export exercises</source>
         <translation>导出练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="97"/>
+        <location filename="../quiz_dialog.py" line="112"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="112"/>
+        <location filename="../quiz_dialog.py" line="127"/>
         <source>The same seed gives the same exercises, on any machine</source>
         <translation>同一个种子在任何机器上都给出同样的练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="124"/>
+        <location filename="../quiz_dialog.py" line="140"/>
         <source>Choose…</source>
         <translation>选择…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="130"/>
+        <location filename="../quiz_dialog.py" line="146"/>
         <source>Exercises:</source>
         <translation>练习数：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="131"/>
+        <location filename="../quiz_dialog.py" line="147"/>
         <source>Seed:</source>
         <translation>种子：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="132"/>
+        <location filename="../quiz_dialog.py" line="148"/>
         <source>Find:</source>
         <translation>求：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="133"/>
+        <location filename="../quiz_dialog.py" line="149"/>
         <source>Format:</source>
         <translation>格式：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="134"/>
+        <location filename="../quiz_dialog.py" line="150"/>
         <source>File:</source>
         <translation>文件：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="170"/>
+        <location filename="../quiz_dialog.py" line="188"/>
         <source>Drawing the figures…</source>
         <translation>正在绘制插图…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="170"/>
+        <location filename="../quiz_dialog.py" line="188"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="185"/>
+        <location filename="../quiz_dialog.py" line="203"/>
         <source>Cancelled: nothing was written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="187"/>
+        <location filename="../quiz_dialog.py" line="205"/>
+        <location filename="../quiz_dialog.py" line="216"/>
         <source>The exercises cannot be exported: %1</source>
         <translation>无法导出练习：%1</translation>
     </message>

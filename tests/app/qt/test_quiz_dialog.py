@@ -94,7 +94,8 @@ def test_the_fields_hold_what_the_command_takes(dialog):
     assert (dialog.seed.minimum(), dialog.seed.maximum()) == (0, 2**31 - 1)
     kinds = [dialog.kind.itemData(i) for i in range(dialog.kind.count())]
     formats = [dialog.format.itemData(i) for i in range(dialog.format.count())]
-    assert kinds == ["matrix", "angles", "land", "step"] and formats == ["moodle", "html"]
+    assert kinds == ["matrix", "angles", "land", "step"]
+    assert formats == ["moodle", "html", "web"]
 
 
 def _file_action(window, text):
@@ -125,3 +126,36 @@ def test_a_set_of_landings_is_written_with_three_answers_each(dialog, tmp_path):
     choose(dialog, kind="land", path=tmp_path / "land.xml")
     dialog.accept()
     assert dialog.files is not None and dialog.files.questions == 2 * 3
+
+
+@pytest.mark.parametrize("kind", ["matrix", "land", "step"])
+def test_export_as_a_web_page_writes_the_page_the_command_writes(dialog, tmp_path, kind):
+    from app.io import web_export
+
+    choose(dialog, kind=kind, format_name="web", path=tmp_path / "week3.xml")
+    # Choosing the web format after the path gives the file the page's suffix.
+    dialog.format.setCurrentIndex(dialog.format.findData("moodle"))
+    dialog.format.setCurrentIndex(dialog.format.findData("web"))
+    assert dialog.path.text() == str(tmp_path / "week3.html")
+    dialog.buttons.button(QDialogButtonBox.StandardButton.Ok).click()
+    assert dialog.result() == QDialog.DialogCode.Accepted and not dialog.isVisible()
+    assert dialog.files.paths == (tmp_path / "week3.html",)
+    assert dialog.files.exercises == 2 and dialog.files.size > 0
+    (tmp_path / "command").mkdir()
+    web_export.export_practice(kind, 2, 7, tmp_path / "command" / "week3.html")
+    written = (tmp_path / "week3.html").read_bytes()
+    assert written == (tmp_path / "command" / "week3.html").read_bytes()
+    assert b'"practice":{"seed":7' in written
+    # One page and no answer key: the page checks the answers itself.
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["command", "week3.html"]
+
+
+def test_a_web_page_that_cannot_be_written_is_said_and_the_dialog_stays(dialog, tmp_path):
+    choose(dialog, kind="step", format_name="web", path=tmp_path / "none" / "week3.html")
+    dialog.accept()
+    assert dialog.isVisible() and dialog.files is None
+    assert "does not exist" in dialog.message.text()
+    choose(dialog, format_name="web", path=tmp_path / "week3.xml")
+    dialog.accept()
+    assert dialog.isVisible() and "expected a .html file, got .xml" in dialog.message.text()
+    assert list(tmp_path.iterdir()) == []
