@@ -541,7 +541,13 @@ def blank_data(blank: answers.Blank) -> dict[str, Any]:
 
 def exercise_data(exercise: Question, surface: pv.PolyData) -> dict[str, Any]:
     """One exercise of a practice page: its words, its blanks, and the axis its scene shows."""
-    axis = axis_data(figure_lesson(exercise), surface)
+    lesson = figure_lesson(exercise)
+    axis = axis_data(lesson, surface)
+    # Where the turn takes the model's centre: the view holds it, so that the turned model
+    # (and p, once it lands) stays in sight, where a lesson's view holds the orbit instead.
+    turn = fr.transform_about_axis(lesson.axis, exercise.angle, degrees=True)
+    centre = np.append(np.asarray(axis["placement"]["centre"], dtype=np.float64), 1.0)
+    axis["turned_centre"] = [float(v) for v in (turn @ centre)[:3]]
     land = step = None
     if isinstance(exercise, backwards.BackwardsExercise) and exercise.kind == "land":
         land = landing_data(exercise)

@@ -1218,3 +1218,22 @@ def test_the_pages_fixed_decimals_are_pythons_half_to_even(quiz_page):
     values = [0.0625, 0.0635, 0.1235, 2.5e-4, 0.0005, 1.0005, 12.34567, 0.9995, 1e22, 0.0]
     got = quiz_page.js("(values) => values.map((v) => window.freerot.pyFixed(v, 3))", values)
     assert got == [f"{v:.3f}" for v in values]
+
+
+@pytest.mark.parametrize("kind", ["land", "step"])
+def test_an_exercises_view_holds_the_model_at_rest_and_turned(browser, backwards_paths, kind):
+    opened = Page(browser, backwards_paths[kind])
+    try:
+        for number, exercise in enumerate(exercises_of(kind)):
+            if number:
+                opened.page.click("#practice-next")
+            data = opened.js("window.freerot.data")
+            rest, turned = data["placement"]["centre"], data["turned_centre"]
+            np.testing.assert_allclose(turned, (exercise.transform() @ [*rest, 1.0])[:3], atol=1e-9)
+            seen = [opened.js("(p) => window.freerot.onCanvas(p)", p) for p in (rest, turned)]
+            assert all(abs(v) < 0.8 for xy in seen for v in xy), (number, seen)
+            # Centred between the two, not on the model at rest with the turned one at an edge.
+            middle = np.mean(seen, axis=0)
+            assert np.all(np.abs(middle) < 0.25), (number, seen)
+    finally:
+        opened.context.close()
