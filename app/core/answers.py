@@ -16,6 +16,7 @@ import re
 import unicodedata
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from app.core.safe_read import printable
 
@@ -179,6 +180,29 @@ def _degrees_and_roots(text: str) -> str:
             pieces.append(character)
             index += 1
     return "".join(pieces)
+
+
+def reading_tables() -> dict[str, Any]:
+    """The tables :func:`normalised` reads with, for a port of it such as the web page's.
+
+    Returns
+    -------
+    tables : dict
+        ``symbols`` and ``powers``, pairs of (typed, meant) in the order they are
+        replaced; ``vulgar``, each vulgar fraction with the number it becomes, as
+        its ``repr``; ``degree``, the name ``°`` becomes.
+    """
+    fractions = (chr(code) for code in [*range(0xBC, 0xBF), *range(0x2150, 0x215F)])
+    return {
+        "symbols": [list(pair) for pair in _SYMBOLS.items()],
+        "powers": [list(pair) for pair in _POWERS.items()],
+        "vulgar": {
+            character: repr(unicodedata.numeric(character))
+            for character in fractions
+            if _VULGAR.fullmatch(character)
+        },
+        "degree": _DEGREE,
+    }
 
 
 def normalised(text: str, degrees: bool = False) -> str:

@@ -21,7 +21,6 @@ import html
 import json
 import math
 import os
-import unicodedata
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -468,21 +467,13 @@ def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
 
 
 def parsing_data() -> dict[str, Any]:
-    """The tables :func:`app.core.practice.normalised` reads answers with, for the page's port.
+    """The tables :func:`app.core.answers.normalised` reads answers with, for the page's port.
 
     Taken from the app itself, so that the page cannot read a symbol, a power or
     a vulgar fraction otherwise than the app does.
     """
-    fractions = (chr(code) for code in [*range(0xBC, 0xBF), *range(0x2150, 0x215F)])
     return {
-        "symbols": [list(pair) for pair in answers._SYMBOLS.items()],
-        "powers": [list(pair) for pair in answers._POWERS.items()],
-        "vulgar": {
-            character: repr(unicodedata.numeric(character))
-            for character in fractions
-            if answers._VULGAR.fullmatch(character)
-        },
-        "degree": answers._DEGREE,
+        **answers.reading_tables(),
         "answer_limit": answers.ANSWER_LIMIT,
         "quote_limit": QUOTE_LIMIT,
     }
@@ -782,13 +773,14 @@ def export_practice(
     The page is the lesson's page in its practice state: one exercise at a time,
     with Previous and Next, each answer read and judged in the browser as
     :mod:`app.core.practice` reads and judges it, from the blanks written into
-    the page (values, tolerances, slips and their words). The same seed gives
-    the same bytes.
+    the page (values, tolerances, slips and their words); a landing and a step
+    as :mod:`app.core.backwards` judges them, from its landings and its words.
+    The same seed gives the same bytes.
 
     Parameters
     ----------
     kind : str
-        One of :data:`app.core.practice.KINDS`.
+        One of :data:`CHECKS`: matrix, angles, land or step.
     count : int
     seed : int
     path : path-like
