@@ -540,110 +540,117 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>ExerciseSetDialog</name>
     <message>
-        <location filename="../quiz_dialog.py" line="40"/>
+        <location filename="../quiz_dialog.py" line="42"/>
         <source>The nine entries of R</source>
         <extracomment>What each kind asks for, as the dialog lists it.</extracomment>
         <translation>R 的九个元素</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="41"/>
+        <location filename="../quiz_dialog.py" line="43"/>
         <source>The composite&apos;s angles α and β</source>
         <translation>复合变换的角 α 和 β</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="42"/>
+        <location filename="../quiz_dialog.py" line="44"/>
         <source>Where a marked point lands</source>
         <translation>标记点落在何处</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="43"/>
+        <location filename="../quiz_dialog.py" line="45"/>
         <source>Which of the seven steps is wrong</source>
         <translation>七个步骤中哪一步是错的</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="47"/>
+        <location filename="../quiz_dialog.py" line="49"/>
         <source>Moodle XML: a numerical question per answer</source>
         <translation>Moodle XML：每个答案一道数值题</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="50"/>
+        <location filename="../quiz_dialog.py" line="52"/>
         <source>Printable sheet, and its answer key beside it</source>
         <translation>可打印的练习纸，另附答案</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="54"/>
+        <location filename="../quiz_dialog.py" line="55"/>
+        <source>Web page that checks the answers in the browser, offline</source>
+        <translation>在浏览器中离线判分的网页</translation>
+    </message>
+    <message>
+        <location filename="../quiz_dialog.py" line="61"/>
         <source>Moodle XML (*.xml)</source>
         <translation>Moodle XML (*.xml)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="55"/>
+        <location filename="../quiz_dialog.py" line="62"/>
+        <location filename="../quiz_dialog.py" line="63"/>
         <source>Web pages (*.html *.htm)</source>
         <translation>网页 (*.html *.htm)</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="86"/>
-        <location filename="../quiz_dialog.py" line="155"/>
-        <location filename="../quiz_dialog.py" line="175"/>
+        <location filename="../quiz_dialog.py" line="99"/>
+        <location filename="../quiz_dialog.py" line="168"/>
+        <location filename="../quiz_dialog.py" line="190"/>
         <source>Export exercises</source>
         <translation>导出练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="99"/>
+        <location filename="../quiz_dialog.py" line="112"/>
         <source>Export</source>
         <translation>导出</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="114"/>
+        <location filename="../quiz_dialog.py" line="127"/>
         <source>The same seed gives the same exercises, on any machine</source>
         <translation>同一个种子在任何机器上都给出同样的练习</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="127"/>
+        <location filename="../quiz_dialog.py" line="140"/>
         <source>Choose…</source>
         <translation>选择…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="133"/>
+        <location filename="../quiz_dialog.py" line="146"/>
         <source>Exercises:</source>
         <translation>练习数：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="134"/>
+        <location filename="../quiz_dialog.py" line="147"/>
         <source>Seed:</source>
         <translation>种子：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="135"/>
+        <location filename="../quiz_dialog.py" line="148"/>
         <source>Find:</source>
         <translation>求：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="136"/>
+        <location filename="../quiz_dialog.py" line="149"/>
         <source>Format:</source>
         <translation>格式：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="137"/>
+        <location filename="../quiz_dialog.py" line="150"/>
         <source>File:</source>
         <translation>文件：</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="173"/>
+        <location filename="../quiz_dialog.py" line="188"/>
         <source>Drawing the figures…</source>
         <translation>正在绘制插图…</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="173"/>
+        <location filename="../quiz_dialog.py" line="188"/>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="188"/>
+        <location filename="../quiz_dialog.py" line="203"/>
         <source>Cancelled: nothing was written.</source>
         <translation>已取消：未写入任何文件。</translation>
     </message>
     <message>
-        <location filename="../quiz_dialog.py" line="190"/>
+        <location filename="../quiz_dialog.py" line="205"/>
+        <location filename="../quiz_dialog.py" line="216"/>
         <source>The exercises cannot be exported: %1</source>
         <translation>无法导出练习：%1</translation>
     </message>
@@ -1501,53 +1508,53 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>MatrixToAxisDialog</name>
     <message>
-        <location filename="../two_turns.py" line="538"/>
+        <location filename="../two_turns.py" line="545"/>
         <source>From matrix to axis</source>
         <translation>由矩阵求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="545"/>
+        <location filename="../two_turns.py" line="552"/>
         <source>Paste a 4×4 rigid motion, a 3×4 [R | t], or a 3×3 rotation R with its translation t below, as numpy, MATLAB or a spreadsheet print them. The axis, the angle and the slide along the axis are found from it; a matrix that is no rigid motion is refused with the reason.</source>
         <translation>粘贴一个 4×4 刚体运动矩阵、一个 3×4 的 [R | t]，或一个 3×3 旋转矩阵 R 并在下方填写其平移 t，格式可以是 numpy、MATLAB 或电子表格的输出。由此求出旋转轴、旋转角以及沿轴的滑移；不是刚体运动的矩阵会被拒绝，并说明原因。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="553"/>
-        <location filename="../two_turns.py" line="559"/>
+        <location filename="../two_turns.py" line="560"/>
+        <location filename="../two_turns.py" line="566"/>
         <source>M, or R</source>
         <translation>M 或 R</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="561"/>
+        <location filename="../two_turns.py" line="568"/>
         <source>Rows on lines, numbers apart by spaces or commas, or what freerot matrix, numpy or MATLAB print</source>
         <translation>每行一行矩阵，数字之间用空格或逗号分隔；也可粘贴 freerot matrix、numpy 或 MATLAB 的输出</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="570"/>
+        <location filename="../two_turns.py" line="577"/>
         <source>t (with a 3×3 R)</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="573"/>
+        <location filename="../two_turns.py" line="580"/>
         <source>t, with a 3×3 R</source>
         <translation>t（配合 3×3 的 R）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="576"/>
+        <location filename="../two_turns.py" line="583"/>
         <source>Find the axis</source>
         <translation>求旋转轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="580"/>
+        <location filename="../two_turns.py" line="587"/>
         <source>Take the lesson&apos;s matrix</source>
         <translation>取课件的矩阵</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="620"/>
+        <location filename="../two_turns.py" line="627"/>
         <source>Not a rigid motion: %1.</source>
         <translation>不是刚体运动：%1。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="623"/>
+        <location filename="../two_turns.py" line="630"/>
         <source>Not read: %1.</source>
         <translation>无法读取：%1。</translation>
     </message>
@@ -2421,28 +2428,28 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoTurns</name>
     <message>
-        <location filename="../two_turns.py" line="58"/>
+        <location filename="../two_turns.py" line="59"/>
         <source>slide d</source>
         <extracomment>The lines of text kept for the matrix dialog&apos;s error or reading: a reading is its summary, three to five lines where the dialog is narrow, a blank line and four of u, c, θ and d. The matrix field&apos;s height in lines: a 4x4 matrix, or freerot&apos;s NumPy output in part.</extracomment>
         <translation>滑移 d</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="69"/>
+        <location filename="../two_turns.py" line="70"/>
         <source>slide direction</source>
         <translation>滑移方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="70"/>
+        <location filename="../two_turns.py" line="71"/>
         <source>screw axis</source>
         <translation>螺旋轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="103"/>
+        <location filename="../two_turns.py" line="104"/>
         <source>Use as the lesson&apos;s axis and angle</source>
         <translation>用作课件的旋转轴与角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="124"/>
+        <location filename="../two_turns.py" line="125"/>
         <source>A lesson is a turn about an axis: a screw&apos;s slide or a translation cannot be one.</source>
         <translation>课件是绕一条轴的旋转：螺旋运动的滑移或平移不能作为课件。</translation>
     </message>
@@ -2450,95 +2457,95 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>TwoTurnsPanel</name>
     <message>
-        <location filename="../two_turns.py" line="242"/>
+        <location filename="../two_turns.py" line="243"/>
         <source>Two turns make one</source>
         <translation>两次旋转合为一次</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="276"/>
+        <location filename="../two_turns.py" line="277"/>
         <source>Keep the screw after closing</source>
         <translation>关闭后保留螺旋轴</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="256"/>
+        <location filename="../two_turns.py" line="257"/>
         <source>First the lesson&apos;s turn, then a second one about another axis. Together they are one rigid motion, and every rigid motion is a turn about one line and a slide along it (Chasles): about parallel axes one turn, or a translation when the angles cancel; about skew axes a screw. The screw axis is drawn in the scene, and the model as the two turns leave it, in green.</source>
         <extracomment>The turn-order mistake for these two turns while the lesson shows it, else None.</extracomment>
         <translation>先做课件的旋转，再绕另一条轴做第二次旋转。两者合起来是一个刚体运动，而每个刚体运动都是绕一条直线的旋转加上沿该直线的滑移（沙勒定理）：两轴平行时合成一次旋转，角度相互抵消时则是平移；两轴异面时是螺旋运动。场景中画出螺旋轴，并以绿色显示经两次旋转后的模型。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="301"/>
+        <location filename="../two_turns.py" line="302"/>
         <source>Second turn: point</source>
         <extracomment>Whether the lesson changed while nothing of the panel was shown.</extracomment>
         <translation>第二次旋转：点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="304"/>
+        <location filename="../two_turns.py" line="305"/>
         <source>direction</source>
         <translation>方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="307"/>
+        <location filename="../two_turns.py" line="308"/>
         <source>Second turn, point</source>
         <translation>第二次旋转，点</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="308"/>
+        <location filename="../two_turns.py" line="309"/>
         <source>Second turn, direction</source>
         <translation>第二次旋转，方向</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="309"/>
+        <location filename="../two_turns.py" line="310"/>
         <source>angle</source>
         <translation>角度</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="316"/>
+        <location filename="../two_turns.py" line="317"/>
         <source>Second turn, angle in degrees</source>
         <translation>第二次旋转，角度（度）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="325"/>
+        <location filename="../two_turns.py" line="326"/>
         <source>M₁: the lesson&apos;s turn</source>
         <translation>M₁：课件的旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="326"/>
+        <location filename="../two_turns.py" line="327"/>
         <source>M₂: the second turn</source>
         <translation>M₂：第二次旋转</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="272"/>
+        <location filename="../two_turns.py" line="273"/>
         <source>As one motion</source>
         <translation>合为一个运动</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="347"/>
+        <location filename="../two_turns.py" line="348"/>
         <source>Show the wrong order, M₁·M₂</source>
         <extracomment>The usual panels&apos; room between the columns and at the brackets, kept where it fits.</extracomment>
         <translation>显示错误的顺序 M₁·M₂</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="350"/>
+        <location filename="../two_turns.py" line="351"/>
         <source>M₁·M₂ for “first M₁, then M₂”: its pose is drawn as the mistake ghost, and chosen like any mistake, it is kept with the lesson.</source>
         <translation>把“先 M₁ 后 M₂”写成 M₁·M₂：它的姿态画作错误虚影；与其他错误一样选中后随课程保存。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="359"/>
+        <location filename="../two_turns.py" line="360"/>
         <source>W = M₁·M₂, the wrong order (marked where it differs)</source>
         <translation>W = M₁·M₂，错误的顺序（不同的元素已标出）</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="392"/>
+        <location filename="../two_turns.py" line="393"/>
         <source>For these two turns this mistake gives the right matrix: %1</source>
         <translation>对这两次旋转，这个错误恰好给出正确的矩阵：%1</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="403"/>
+        <location filename="../two_turns.py" line="404"/>
         <source>%1 of the 16 entries differ: the ghost marked “mistake” in the scene is where W puts the model, beside M₂·M₁&apos;s in green.</source>
         <translation>16 个元素中有 %1 个不同：场景中标着“错误”的虚影是 W 把模型放到的位置，旁边绿色的是 M₂·M₁ 的。</translation>
     </message>
     <message>
-        <location filename="../two_turns.py" line="466"/>
+        <location filename="../two_turns.py" line="473"/>
         <source>Second turn: %1. The last product is kept.</source>
         <translation>第二次旋转：%1。保留上一次的乘积。</translation>
     </message>
