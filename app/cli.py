@@ -733,6 +733,7 @@ def _run_render(args: argparse.Namespace) -> None:
     second = second_turn_from_arguments(args)
     mesh = _read_model(lesson)
     _say_if_mistake_is_right(lesson, second)
+    _say_if_swap_is_right(lesson)
     try:
         export.render_image(
             lesson,
@@ -756,6 +757,19 @@ def _say_if_mistake_is_right(lesson: Lesson, second: Turn | None = None) -> None
         print(
             f"freerot: --mistake {lesson.mistake}: no ghost drawn, for this axis this mistake "
             f"gives the right matrix: {reason}",
+            file=sys.stderr,
+        )
+
+
+def _say_if_swap_is_right(lesson: Lesson) -> None:
+    """One line on stderr where the swapped steps draw no ghost: they commute for this axis."""
+    from app.core.step_order import swap_ghost
+
+    if lesson.swapped and swap_ghost(lesson) is None:
+        first = lesson.swapped
+        print(
+            f"freerot: --swap {first}: no ghost drawn, steps {first} and {first + 1} commute for "
+            "this axis: the swapped order is still the rotation",
             file=sys.stderr,
         )
 

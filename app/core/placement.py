@@ -15,6 +15,7 @@ import freerot as fr
 from app.core.camera_views import fit
 from app.core.formatting import number
 from app.core.lesson import Lesson
+from app.core.step_order import swap_ghost
 
 FloatArray = NDArray[np.float64]
 
@@ -292,11 +293,11 @@ def caption(lesson: Lesson) -> str:
 
     With two steps swapped it says so, as the ghost that shows where they leave the model.
     """
-    swapped = (
-        f" · steps {lesson.swapped} and {lesson.swapped + 1} swapped, see the ghost"
-        if lesson.swapped
-        else ""
-    )
+    swapped = ""
+    if lesson.swapped:
+        # Steps that commute for this axis leave the rotation as it is, and draw no ghost.
+        seen = "see the ghost" if swap_ghost(lesson) is not None else "still the rotation"
+        swapped = f" · steps {lesson.swapped} and {lesson.swapped + 1} swapped, {seen}"
     if lesson.step == 0:
         return f"Rotation by θ = {number(lesson.angle, significant=6)}° about the axis{swapped}"
     decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)

@@ -195,6 +195,25 @@ def commuting_case(first: FloatArray, second: FloatArray) -> str:
     return "half turns"
 
 
+def swap_ghost(lesson: Lesson) -> FloatArray | None:
+    """Where the lesson's swapped steps put the model, or None when there is no ghost to draw.
+
+    None with no steps swapped, and where the swapped order is still the rotation
+    (two steps that commute for this axis, such as Rx(α) and Ry(β) when β = 0): the
+    ghost would stand inside the model's end pose, as a mistake that is right for an
+    axis draws none.
+
+    Returns
+    -------
+    M : ndarray, shape (4, 4), or None
+    """
+    if not lesson.swapped:
+        return None
+    decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+    swapped = swapped_order(decomposition, lesson.swapped)
+    return None if swapped.is_the_rotation else swapped.matrix
+
+
 def swapped_matrix(lesson: Lesson) -> FloatArray:
     """Where the lesson's model ends up with its swapped steps; the identity with none swapped.
 

@@ -16,6 +16,7 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 import freerot as fr
 from app.core.formatting import number
 from app.core.lesson import Lesson
+from app.core.step_order import swap_ghost
 from app.io import models
 from app.qt.i18n import library_text, tr_args
 
@@ -289,6 +290,11 @@ def caption_text(lesson: Lesson) -> str:
 def _swapped_caption(lesson: Lesson) -> str:
     if not lesson.swapped:
         return ""
+    if swap_ghost(lesson) is None:  # steps that commute here: the rotation, and no ghost
+        words = QCoreApplication.translate(
+            "Caption", " · steps %1 and %2 swapped, still the rotation"
+        )
+        return tr_args(words, lesson.swapped, lesson.swapped + 1)
     return tr_args(
         QCoreApplication.translate("Caption", " · steps %1 and %2 swapped, see the ghost"),
         lesson.swapped,

@@ -16,7 +16,7 @@ from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from app.core.lesson import Lesson
 from app.core.mistakes import lesson_ghost
 from app.core.placement import frame_matrix, model_matrix, printed_matrix
-from app.core.step_order import swapped_matrix
+from app.core.step_order import swap_ghost
 from app.scene.actors import matrix_of
 
 FloatArray = NDArray[np.float64]
@@ -35,6 +35,8 @@ class Motion:
         self._matrices = {group: matrix_of(np.eye(4)) for group in GROUPS}
         #: Whether the lesson's mistake has a ghost to draw: none where it is right.
         self.mistake_shown = False
+        #: Whether the swapped steps have a ghost to draw: none where they commute.
+        self.swap_shown = False
 
     def update(self, lesson: Lesson) -> None:
         """Set every group's matrix for the lesson's angle and step."""
@@ -48,8 +50,10 @@ class Motion:
         self.mistake_shown = mistake is not None
         if mistake is not None:
             self._set("mistake", mistake)
-        if lesson.swapped:
-            self._set("swapped", swapped_matrix(lesson))
+        swapped = swap_ghost(lesson)
+        self.swap_shown = swapped is not None
+        if swapped is not None:
+            self._set("swapped", swapped)
 
     def _set(self, group: str, array: FloatArray) -> None:
         if np.array_equal(array, self._arrays[group]):

@@ -240,7 +240,7 @@ class Scene(Framing):
         self._arcs.update(lesson, self._placement, self.colours)
         self._wrong_ghost.follow(lesson.view.wrong_ghost, motion.array("printed"))
         self._mistake_ghost.follow(motion.mistake_shown, motion.array("mistake"))
-        self._swapped_ghost.follow(bool(lesson.swapped), motion.array("swapped"))
+        self._swapped_ghost.follow(motion.swap_shown, motion.array("swapped"))
         self._guides.update(lesson)
         self.backwards.follow(motion.array("moving"))
 

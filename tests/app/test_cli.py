@@ -716,3 +716,21 @@ def test_turn_order_for_two_turns_about_one_line_says_why_no_ghost_is_drawn(caps
     assert err.count("\n") == 1
     assert "--mistake turn-order: no ghost drawn" in err
     assert "the two turns commute: they are about the same line" in err
+
+
+def test_render_says_so_where_the_swapped_steps_commute_and_draws_no_ghost(capsys, tmp_path):
+    from app.core.lesson import Lesson
+    from app.core.placement import caption
+
+    out = tmp_path / "commute.png"
+    status, _, err = run(
+        capsys, "render", "--point", "1,2,3", "--direction", "0,1,1", "--angle", "60",
+        "--swap", "2", "--size", "64x48", "-o", str(out),
+    )  # fmt: skip
+    assert status == 0 and out.exists()
+    assert err == (
+        "freerot: --swap 2: no ghost drawn, steps 2 and 3 commute for this axis: the swapped "
+        "order is still the rotation\n"
+    )
+    lesson = Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), angle=60.0, swapped=2)
+    assert caption(lesson).endswith(" · steps 2 and 3 swapped, still the rotation")

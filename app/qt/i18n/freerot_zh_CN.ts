@@ -369,17 +369,22 @@ Spin: turn on from the current angle.</source>
 <context>
     <name>Caption</name>
     <message>
-        <location filename="../texts.py" line="293"/>
+        <location filename="../texts.py" line="294"/>
+        <source> · steps %1 and %2 swapped, still the rotation</source>
+        <translation> · 第 %1 步与第 %2 步对调，仍是这个旋转</translation>
+    </message>
+    <message>
+        <location filename="../texts.py" line="299"/>
         <source> · steps %1 and %2 swapped, see the ghost</source>
         <translation> · 第 %1 步与第 %2 步对调，见虚影</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="302"/>
+        <location filename="../texts.py" line="308"/>
         <source>Rotation by θ = %1° about the axis</source>
         <translation>绕旋转轴旋转 θ = %1°</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="309"/>
+        <location filename="../texts.py" line="315"/>
         <source>Step %1 of %2: %3</source>
         <translation>第 %1 步（共 %2 步）：%3</translation>
     </message>
@@ -1675,28 +1680,28 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Models</name>
     <message>
-        <location filename="../texts.py" line="267"/>
+        <location filename="../texts.py" line="268"/>
         <source>Airplane</source>
         <extracomment>The built-in models&apos; names.</extracomment>
         <translation>飞机</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="268"/>
+        <location filename="../texts.py" line="269"/>
         <source>Ant</source>
         <translation>蚂蚁</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="269"/>
+        <location filename="../texts.py" line="270"/>
         <source>Die</source>
         <translation>骰子</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="270"/>
+        <location filename="../texts.py" line="271"/>
         <source>Letter F</source>
         <translation>字母 F</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="271"/>
+        <location filename="../texts.py" line="272"/>
         <source>Chair</source>
         <translation>椅子</translation>
     </message>
@@ -1790,18 +1795,18 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>Practice</name>
     <message>
-        <location filename="../texts.py" line="238"/>
+        <location filename="../texts.py" line="239"/>
         <source>%1 is not right: it comes from %2.</source>
         <extracomment>A practice verdict: which entry, where it comes from, and a hint. An answer refused for its length before it is read. An answer that is not a number.</extracomment>
         <translation>%1 不正确：它应由 %2 得出。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="257"/>
+        <location filename="../texts.py" line="258"/>
         <source>%1: expected a number such as %2, got %3</source>
         <translation>%1：应输入一个数，例如 %2，实际输入为 %3</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="247"/>
+        <location filename="../texts.py" line="248"/>
         <source>%1: expected a number of at most %2 characters, got %3 characters</source>
         <translation>%1：应输入不超过 %2 个字符的数，实际输入了 %3 个字符</translation>
     </message>
@@ -2566,394 +2571,394 @@ fingers curling the way the object turns.&lt;/li&gt;
 <context>
     <name>freerot</name>
     <message>
-        <location filename="../texts.py" line="24"/>
+        <location filename="../texts.py" line="25"/>
         <source>sin, cos and tan take radians, as in cos(pi/%1); write ° or deg for degrees, as in cos(%2°) or cos(%3deg). pi and π are both known.</source>
         <extracomment>The library&apos;s step names, explanations and errata, by their English text.</extracomment>
         <translation>sin、cos 和 tan 的参数以弧度计，例如 cos(pi/%1)；角度请加 ° 或 deg，例如 cos(%2°) 或 cos(%3deg)。pi 和 π 都可以使用。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="28"/>
+        <location filename="../texts.py" line="29"/>
         <source>No motion at all: the identity. Every point stays; any line is an axis.</source>
         <translation>完全没有运动：恒等变换。每个点都不动；任何直线都可作为轴。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="31"/>
+        <location filename="../texts.py" line="32"/>
         <source>A pure translation by %1 along (%2, %3, %4): no point stays, and there is no axis of rotation.</source>
         <translation>沿 (%2, %3, %4) 方向平移 %1 的纯平移：没有不动点，也没有旋转轴。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="35"/>
+        <location filename="../texts.py" line="36"/>
         <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), with no slide: a rotation, as in the paper.</source>
         <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，没有滑移：与论文中一样，是一个旋转。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="39"/>
+        <location filename="../texts.py" line="40"/>
         <source>A turn by θ = %1° about the line through u = (%2, %3, %4) (its point nearest the origin) along c = (%5, %6, %7), and a slide of %8 along c: a screw motion.</source>
         <translation>绕经过 u = (%2, %3, %4)（直线上离原点最近的点）、方向为 c = (%5, %6, %7) 的直线旋转 θ = %1°，并沿 c 滑移 %8：一个螺旋运动。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="43"/>
+        <location filename="../texts.py" line="44"/>
         <source>Translate by −u</source>
         <translation>平移 −u</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="44"/>
+        <location filename="../texts.py" line="45"/>
         <source>Move the whole scene by −u = (%1, %2, %3), so that the axis point u = (%4, %5, %6) comes to the origin and the axis passes through O.</source>
         <translation>将整个场景平移 −u = (%1, %2, %3)，使轴上的点 u = (%4, %5, %6) 移到原点，旋转轴经过原点 O。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="48"/>
+        <location filename="../texts.py" line="49"/>
         <source>Rotate about X by α</source>
         <translation>绕 X 轴旋转 α</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="49"/>
+        <location filename="../texts.py" line="50"/>
         <source>Turn about the X axis by α = %1°, until the axis lies in the XZ plane: c becomes (%2, %3, %4).</source>
         <translation>绕 X 轴旋转 α = %1°，使旋转轴落在 XZ 平面内：c 变为 (%2, %3, %4)。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="53"/>
+        <location filename="../texts.py" line="54"/>
         <source>Rotate about Y by β</source>
         <translation>绕 Y 轴旋转 β</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="54"/>
+        <location filename="../texts.py" line="55"/>
         <source>Turn about the Y axis by β = %1°, until the axis lies along +Z: the rotation axis is now the Z axis.</source>
         <translation>绕 Y 轴旋转 β = %1°，使旋转轴沿 +Z 方向：此时旋转轴就是 Z 轴。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="58"/>
+        <location filename="../texts.py" line="59"/>
         <source>Rotate about Z by θ</source>
         <translation>绕 Z 轴旋转 θ</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="59"/>
+        <location filename="../texts.py" line="60"/>
         <source>The rotation itself: turn by θ = %1° about Z, which is now the rotation axis (§%2&apos;s plane rotation in the XY plane).</source>
         <translation>旋转本身：绕 Z 轴（此时即旋转轴）旋转 θ = %1°（即 §%2 中 XY 平面内的平面旋转）。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="63"/>
+        <location filename="../texts.py" line="64"/>
         <source>Undo the Y rotation: −β</source>
         <translation>撤销绕 Y 轴的旋转：−β</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="64"/>
+        <location filename="../texts.py" line="65"/>
         <source>Turn back about Y by −β = %1°; Ry(−β) = Ry(β)ᵀ.</source>
         <translation>绕 Y 轴转回 −β = %1°；Ry(−β) = Ry(β)ᵀ。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="65"/>
+        <location filename="../texts.py" line="66"/>
         <source>Undo the X rotation: −α</source>
         <translation>撤销绕 X 轴的旋转：−α</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="66"/>
+        <location filename="../texts.py" line="67"/>
         <source>Turn back about X by −α = %1°; the axis has its own direction c again.</source>
         <translation>绕 X 轴转回 −α = %1°；旋转轴恢复原来的方向 c。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="69"/>
+        <location filename="../texts.py" line="70"/>
         <source>Translate back by +u</source>
         <translation>平移回 +u</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="70"/>
+        <location filename="../texts.py" line="71"/>
         <source>Move everything back by +u = (%1, %2, %3): the axis is where it started, and the object has turned by θ about it.</source>
         <translation>将一切平移回 +u = (%1, %2, %3)：旋转轴回到原位，物体已绕它转过 θ。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="74"/>
+        <location filename="../texts.py" line="75"/>
         <source>Move the scene by −u = (%1, %2, %3), so that the frame&apos;s origin u = (%4, %5, %6) comes to O: the p − u of equation (%7).</source>
         <translation>将场景平移 −u = (%1, %2, %3)，使坐标系原点 u = (%4, %5, %6) 移到 O：即方程 (%7) 中的 p − u。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="78"/>
+        <location filename="../texts.py" line="79"/>
         <source>Into the axis frame: Aᵀ</source>
         <translation>变换到旋转轴坐标系：Aᵀ</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="79"/>
+        <location filename="../texts.py" line="80"/>
         <source>Apply Aᵀ, equation (%1): the frame A (a = (%2, %3, %4), b = (%5, %6, %7), c = (%8, %9, %10)) is carried onto the world axes, a onto X, b onto Y and the rotation axis c onto Z.</source>
         <translation>应用 Aᵀ，即方程 (%1)：坐标系 A（a = (%2, %3, %4)，b = (%5, %6, %7)，c = (%8, %9, %10)）变到世界坐标轴上，a 变到 X，b 变到 Y，旋转轴 c 变到 Z。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="83"/>
+        <location filename="../texts.py" line="84"/>
         <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ).</source>
         <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="84"/>
+        <location filename="../texts.py" line="85"/>
         <source>Back to the world: A</source>
         <translation>回到世界坐标系：A</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="85"/>
+        <location filename="../texts.py" line="86"/>
         <source>Apply A, equation (%1): the world axes go back onto a, b, c, and the rotation axis is along c again.</source>
         <translation>应用 A，即方程 (%1)：世界坐标轴变回 a、b、c，旋转轴再次沿 c 方向。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="89"/>
+        <location filename="../texts.py" line="90"/>
         <source>Add u = (%1, %2, %3) back, the + u of equation (%4): the point has turned by θ about the axis through u.</source>
         <translation>加回 u = (%1, %2, %3)，即方程 (%4) 中的 + u：点已绕经过 u 的旋转轴转过 θ。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="93"/>
+        <location filename="../texts.py" line="94"/>
         <source>θ = %1, so nothing turns: this step is the identity.</source>
         <translation>θ = %1，没有任何转动：这一步是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="94"/>
+        <location filename="../texts.py" line="95"/>
         <source>The rotation itself: a half turn (θ = %1°) about Z, which is now the rotation axis; every point goes to the opposite side of it.</source>
         <translation>旋转本身：绕 Z 轴（此时即旋转轴）转半圈（θ = %1°）；每个点都转到轴的另一侧。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="98"/>
+        <location filename="../texts.py" line="99"/>
         <source>In the axis frame the axis is Z: turn by θ = %1° with Rz(θ); a half turn.</source>
         <translation>在旋转轴坐标系中旋转轴就是 Z 轴：用 Rz(θ) 旋转 θ = %1°，即半圈。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="101"/>
+        <location filename="../texts.py" line="102"/>
         <source>The origin is already on the axis (u = %1), so nothing moves.</source>
         <translation>原点已在旋转轴上（u = %1），因此什么都不动。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="102"/>
+        <location filename="../texts.py" line="103"/>
         <source>The axis lies along ±X, so a turn about X cannot move it: α is undefined and this step is the identity (α = %1).</source>
         <translation>旋转轴沿 ±X 方向，绕 X 轴旋转不能改变它：α 无定义，这一步是单位变换（α = %1）。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="106"/>
+        <location filename="../texts.py" line="107"/>
         <source>Step %1 was the identity, so is its inverse.</source>
         <translation>第 %1 步是单位变换，它的逆也是。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="107"/>
+        <location filename="../texts.py" line="108"/>
         <source>u = %1, so nothing moves: the rotation is complete.</source>
         <translation>u = %1，因此什么都不动：旋转已完成。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="108"/>
+        <location filename="../texts.py" line="109"/>
         <source>The axis already lies in the XZ plane (c2 = %1), so this step is the identity.</source>
         <translation>旋转轴已在 XZ 平面内（c2 = %1），因此这一步是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="111"/>
+        <location filename="../texts.py" line="112"/>
         <source>The axis already lies along +Z (c1 = %1), so this step is the identity.</source>
         <translation>旋转轴已沿 +Z 方向（c1 = %1），因此这一步是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="114"/>
+        <location filename="../texts.py" line="115"/>
         <source>The axis is +Z, so A = I and this step is the identity.</source>
         <translation>旋转轴就是 +Z，因此 A = I，这一步是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="115"/>
+        <location filename="../texts.py" line="116"/>
         <source>A = I, so this step is the identity too.</source>
         <translation>A = I，因此这一步也是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="116"/>
+        <location filename="../texts.py" line="117"/>
         <source>After step %1 the axis already lies along +Z (c1 = %2): this step is the identity.</source>
         <translation>第 %1 步之后旋转轴已沿 +Z 方向（c1 = %2）：这一步是单位变换。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="120"/>
+        <location filename="../texts.py" line="121"/>
         <source>r23 and r32: a plus sign where a product belongs</source>
         <translation>r23 和 r32：应为乘号处印成了加号</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="121"/>
+        <location filename="../texts.py" line="122"/>
         <source>Every off-diagonal entry has the form ±sinθ·ck + (%1−cosθ)·ci·cj, as r21 and r31 in the paper&apos;s own working show; with + c3 the printed matrix is not orthogonal.</source>
         <translation>每个非对角元素都具有 ±sinθ·ck + (%1−cosθ)·ci·cj 的形式，论文自己推导出的 r21 和 r31 即是如此；印成 + c3 后，矩阵不再正交。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="125"/>
+        <location filename="../texts.py" line="126"/>
         <source>§%1, formula (%2)</source>
         <translation>§%1，公式 (%2)</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="126"/>
+        <location filename="../texts.py" line="127"/>
         <source>the product X Y Z Z⁻¹ Y⁻¹ X⁻¹ cancels to the identity</source>
         <translation>乘积 X Y Z Z⁻¹ Y⁻¹ X⁻¹ 相消为单位矩阵</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="127"/>
+        <location filename="../texts.py" line="128"/>
         <source>In the printed order Z·Z⁻¹, then Y·Y⁻¹ and X·X⁻¹ cancel, so it rotates nothing; the alignments Rx, Ry act first, Rz(θ) turns, and their inverses act last.</source>
         <translation>按印刷的顺序，Z·Z⁻¹、Y·Y⁻¹ 和 X·X⁻¹ 依次相消，结果什么也不旋转；正确的顺序是先作用对齐变换 Rx、Ry，再由 Rz(θ) 旋转，最后作用它们的逆。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="131"/>
+        <location filename="../texts.py" line="132"/>
         <source>§%1, the composite of §%2</source>
         <translation>§%1，§%2 中的复合变换</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="132"/>
+        <location filename="../texts.py" line="133"/>
         <source>the Gram–Schmidt step and the projection are garbled</source>
         <translation>格拉姆–施密特正交化一步和投影公式印错了</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="133"/>
+        <location filename="../texts.py" line="134"/>
         <source>Gram–Schmidt subtracts from v2 its component along v1, (v1·v2)·v1, and the projection onto the plane subtracts from v0 its component along the unit axis v3; the printed forms subtract a scaled copy of the vector itself and use v0′ before it is defined.</source>
         <translation>格拉姆–施密特正交化从 v2 中减去它沿 v1 的分量 (v1·v2)·v1，向平面的投影从 v0 中减去它沿单位轴向量 v3 的分量；印刷的公式减去的是向量自身的倍数，而且在 v0′ 定义之前就用了它。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="137"/>
+        <location filename="../texts.py" line="138"/>
         <source>§%1, step %2 and step %3</source>
         <translation>§%1，第 %2 步和第 %3 步</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="143"/>
+        <location filename="../texts.py" line="144"/>
         <source>Composite, %1 steps (§%2)</source>
         <extracomment>What app.core says in English: the comparison&apos;s titles and costs, the practice&apos;s exercises and score, by their English text as well.</extracomment>
         <translation>复合变换，%1 步（§%2）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="144"/>
+        <location filename="../texts.py" line="145"/>
         <source>Change of frame A·Rz·Aᵀ (§%1)</source>
         <translation>坐标系变换 A·Rz·Aᵀ（§%1）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="145"/>
+        <location filename="../texts.py" line="146"/>
         <source>Closed form, formula (%1) (§%2)</source>
         <translation>闭合形式，公式 (%1)（§%2）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="146"/>
+        <location filename="../texts.py" line="147"/>
         <source>Cylindrical, per point (§%1–§%2)</source>
         <translation>柱面坐标，逐点（§%1–§%2）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="147"/>
+        <location filename="../texts.py" line="148"/>
         <source>α, β: %1× %2+ %3√ %4÷; θ: %5 trig; six %6×%7 products: %8× %9+</source>
         <translation>α、β：%1× %2+ %3√ %4÷；θ：%5 次三角函数；六次 %6×%7 矩阵乘法：%8× %9+</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="148"/>
+        <location filename="../texts.py" line="149"/>
         <source>%1 steps in turn: %2× %3+</source>
         <translation>依次 %1 步：%2× %3+</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="149"/>
+        <location filename="../texts.py" line="150"/>
         <source>§%1: “a product of a lot of triangle rotations and translations … too many variables to calculate the intermediate … no efficiencies, the accuracy is also unknown.”</source>
         <translation>§%1：“许多三角旋转与平移的乘积……中间量要计算的变量太多……没有效率，精度也未知。”</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="153"/>
+        <location filename="../texts.py" line="154"/>
         <source>A: %1× %2+ %3√ %4÷; A·Rz(θ)·Aᵀ: %5× %6+ and %7 trig</source>
         <translation>A：%1× %2+ %3√ %4÷；A·Rz(θ)·Aᵀ：%5× %6+ 和 %7 次三角函数</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="154"/>
+        <location filename="../texts.py" line="155"/>
         <source>with M: %1× %2+</source>
         <translation>用 M：%1× %2+</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="155"/>
+        <location filename="../texts.py" line="156"/>
         <source>§%1–§%2: the new frame needs dot and cross products, and the paper calls the geometric route “quite time-consuming”; A&apos;s first two columns are arbitrary (§%3).</source>
         <translation>§%1–§%2：新坐标系需要点积和叉积，论文称这种几何方法“相当耗时”；A 的前两列可任意选取（§%3）。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="159"/>
+        <location filename="../texts.py" line="160"/>
         <source>formula (%1): %2× %3+ and %4 trig; t = u − R·u: %5× %6+</source>
         <translation>公式 (%1)：%2× %3+ 和 %4 次三角函数；t = u − R·u：%5× %6+</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="160"/>
+        <location filename="../texts.py" line="161"/>
         <source>§%1–§%2: “its parameter is only a ‘c’ vector”; “simple and easy to use”.</source>
         <translation>§%1–§%2：“它的参数只有一个向量 c”；“简单易用”。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="163"/>
+        <location filename="../texts.py" line="164"/>
         <source>no matrix: cos θ and sin θ once</source>
         <translation>不用矩阵：cos θ 和 sin θ 各算一次</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="164"/>
+        <location filename="../texts.py" line="165"/>
         <source>h = (p−u)·c, r = p−u−h·c, c×r, then u + h·c + cos θ·r + sin θ·c×r: %1× %2+</source>
         <translation>h = (p−u)·c，r = p−u−h·c，c×r，再求 u + h·c + cos θ·r + sin θ·c×r：%1× %2+</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="167"/>
+        <location filename="../texts.py" line="168"/>
         <source>§%1–§%2: each point is located by its relative displacement in the new frame, “merely a geometric algebra approach”.</source>
         <translation>§%1–§%2：每个点由它在新坐标系中的相对位移确定，“只是一种几何代数方法”。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="171"/>
+        <location filename="../texts.py" line="172"/>
         <source>Y was chosen: of the world axes it is the most nearly perpendicular to c (|c2| = %1 is the smallest component)</source>
         <translation>选取 Y：在世界坐标轴中它最接近垂直于 c（|c2| = %1 是最小的分量）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="175"/>
+        <location filename="../texts.py" line="176"/>
         <source>X was chosen: of the world axes it is the most nearly perpendicular to c (|c1| = %1 is the smallest component)</source>
         <translation>选取 X：在世界坐标轴中它最接近垂直于 c（|c1| = %1 是最小的分量）</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="179"/>
+        <location filename="../texts.py" line="180"/>
         <source>given</source>
         <translation>由用户给定</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="180"/>
+        <location filename="../texts.py" line="181"/>
         <source>Rotate by θ = %1° about the axis through the origin along (%2, %3, %4). Make c unit length, then give the nine entries of R to %5 decimals, or exactly: each is right within ±%6.</source>
         <translation>绕经过原点、方向为 (%2, %3, %4) 的轴旋转 θ = %1°。先把 c 化为单位向量，再写出 R 的九个元素，保留 %5 位小数或写出精确值：每个元素误差在 ±%6 以内即为正确。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="184"/>
+        <location filename="../texts.py" line="185"/>
         <source>For the axis through the origin along (%1, %2, %3), find the composite&apos;s angles: α, the turn about X that brings the axis into the XZ plane, and β, the turn about Y that then brings it onto +Z. Give them in degrees: each is right within ±%4°.</source>
         <translation>对经过原点、方向为 (%1, %2, %3) 的轴，求复合变换中的角：α 是绕 X 轴使旋转轴落入 XZ 平面的转角，β 是随后绕 Y 轴使它转到 +Z 的转角。以度为单位作答：每个角误差在 ±%4° 以内即为正确。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="188"/>
+        <location filename="../texts.py" line="189"/>
         <source>Did you mean %1°? sin, cos and tan read %2 as radians; type %3° or %4deg.</source>
         <translation>你是不是想写 %1°？sin、cos 和 tan 会把 %2 当作弧度；请输入 %3° 或 %4deg。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="192"/>
+        <location filename="../texts.py" line="193"/>
         <source>not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5</source>
         <translation>无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="196"/>
+        <location filename="../texts.py" line="197"/>
         <source>not exact: θ = %1° is not a multiple of %2°</source>
         <translation>无精确值：θ = %1° 不是 %2° 的倍数</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="197"/>
+        <location filename="../texts.py" line="198"/>
         <source>not exact: u has %1, not a number of at most %2 decimals within ±%3</source>
         <translation>无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="200"/>
+        <location filename="../texts.py" line="201"/>
         <source>R and M are exact.</source>
         <translation>R 和 M 均为精确值。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="201"/>
+        <location filename="../texts.py" line="202"/>
         <source>R and M: not exact: the direction (%1, %2, %3) is not made of whole numbers from %4 to %5.</source>
         <translation>R 和 M：无精确值：方向 (%1, %2, %3) 不是由 %4 到 %5 之间的整数组成。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="205"/>
+        <location filename="../texts.py" line="206"/>
         <source>R and M: not exact: θ = %1° is not a multiple of %2°.</source>
         <translation>R 和 M：无精确值：θ = %1° 不是 %2° 的倍数。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="206"/>
+        <location filename="../texts.py" line="207"/>
         <source>R is exact. M: not exact: u has %1, not a number of at most %2 decimals within ±%3.</source>
         <translation>R 为精确值。M：无精确值：u 含有 %1，不是 ±%3 以内、至多 %2 位小数的数。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="210"/>
+        <location filename="../texts.py" line="211"/>
         <source>Score: no exercise answered yet.</source>
         <translation>得分：尚未作答。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="211"/>
+        <location filename="../texts.py" line="212"/>
         <source>Score: %1 of %2 solved, %3 at the first check.</source>
         <translation>得分：%2 题中答对 %1 题，其中 %3 题一次答对。</translation>
     </message>
     <message>
-        <location filename="../texts.py" line="212"/>
+        <location filename="../texts.py" line="213"/>
         <source>Z was chosen: of the world axes it is the most nearly perpendicular to c (|c3| = %1 is the smallest component)</source>
         <translation>选取 Z：在世界坐标轴中它最接近垂直于 c（|c3| = %1 是最小的分量）</translation>
     </message>

@@ -186,3 +186,20 @@ def test_the_ghost_of_swapped_steps_stands_where_the_swapped_product_puts_the_mo
     np.testing.assert_allclose(swapped_matrix(lesson), expected, atol=1e-13)
     frame = Lesson(point=U, direction=(1.0, 2.0, 2.0), angle=50.0, method="frame", swapped=4)
     assert not np.allclose(swapped_matrix(frame), swapped_matrix(frame.replace(swapped=3)))
+
+
+def test_steps_that_commute_for_the_axis_draw_no_ghost_and_others_do():
+    from app.core.lesson import Lesson
+    from app.core.step_order import swap_ghost
+
+    # c = (0, 1, 1) is brought onto Z by Rx(α) alone: β = 0, so Ry(β) is the identity and
+    # steps 2 and 3 commute; steps 1 and 2 (T(−u) and Rx(α)) do not.
+    lesson = Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), angle=60.0)
+    assert swap_ghost(lesson) is None
+    assert swap_ghost(lesson.replace(swapped=2)) is None
+    ghost = swap_ghost(lesson.replace(swapped=1))
+    assert ghost is not None
+    decomposition = fr.decompose(lesson.axis, 60.0, degrees=True)
+    steps = [step.matrix for step in decomposition.steps]
+    steps[0], steps[1] = steps[1], steps[0]
+    np.testing.assert_allclose(ghost, np.linalg.multi_dot(steps[::-1]), atol=1e-12)

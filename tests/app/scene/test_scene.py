@@ -410,8 +410,21 @@ def test_the_ghost_of_swapped_steps_stands_where_the_swapped_product_puts_the_mo
     np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
     # Not where the model ends up in the paper's order.
     assert np.abs(expected - decomposition.matrix).max() > 0.1
-    scene.show(lesson.replace(swapped=1), render=False)
-    expected = swapped_order(decomposition, 1).matrix
+    scene.show(lesson.replace(swapped=2), render=False)
+    expected = swapped_order(decomposition, 2).matrix
     np.testing.assert_allclose(scene.actors["swapped_ghost"].user_matrix, expected, atol=1e-15)
+    # T(−u) with u on X and Rx(α) commute: still the rotation, so no ghost inside the model.
+    scene.show(lesson.replace(swapped=1), render=False)
+    assert swapped_order(decomposition, 1).is_the_rotation
+    assert not scene.actors["swapped_ghost"].GetVisibility()
     scene.show(lesson, render=False)
     assert not scene.actors["swapped_ghost"].GetVisibility()
+
+
+def test_steps_swapped_that_commute_for_the_axis_draw_no_ghost_inside_the_model(scene):
+    # β = 0 for c = (0, 1, 1): Ry(β) is the identity, and steps 2 and 3 commute.
+    lesson = Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), angle=60.0, step=7)
+    scene.show(lesson.replace(swapped=2), render=False)
+    assert not scene.actors["swapped_ghost"].GetVisibility()
+    scene.show(lesson.replace(swapped=1), render=False)
+    assert scene.actors["swapped_ghost"].GetVisibility()
