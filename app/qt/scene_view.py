@@ -16,12 +16,17 @@ from app.qt.model_library import ModelLibrary
 from app.qt.settle import DrawSoon
 from app.qt.state import RotationState
 from app.scene.handles import AxisHandles
+from app.scene.motion import moves_only
 from app.scene.scene import Scene
 
 #: How long after a big model is set up its first frame is drawn: time for the turn in
 #: which the panels show the new model (about 20 ms with llvmpipe), which would
 #: otherwise run in the same turn as the frame, since Qt fires every due timer at once.
 FIRST_FRAME_DELAY_MS = 30
+#: How long after the last new angle of a drag or a play the labels are laid out afresh:
+#: while the angle moves they are carried with their points, and at rest each takes the
+#: best place again, off the arc that grew.
+LABELS_AT_REST_MS = 300
 
 
 class SceneView(QObject):
@@ -78,6 +83,10 @@ class SceneView(QObject):
         # The lessons of one turn of the event loop (a drag, held keys) make one frame;
         # a play's, one a tick, are drawn at once.
         self.render_soon = DrawSoon(self, self._render, playing)
+        self._labels_at_rest = QTimer(self)
+        self._labels_at_rest.setSingleShot(True)
+        self._labels_at_rest.setInterval(LABELS_AT_REST_MS)
+        self._labels_at_rest.timeout.connect(self._lay_out_labels)
         library.loaded.connect(self._on_file_read)
 
     def _show_model(self, lesson: Lesson) -> bool:
@@ -105,8 +114,11 @@ class SceneView(QObject):
     def show(self, lesson: Lesson) -> bool:
         """Show ``lesson`` and draw it; False while its model is still to be read."""
         shown = self._shown_mesh
+        moved = moves_only(self.scene.lesson, lesson)
         if not self._show_model(lesson):
             return False
+        if moved:
+            self._labels_at_rest.start()
         self.handles.show(lesson, self.scene.placement)
         if self._shown_mesh is not shown and self.scene.has_light_copy:
             # A big model's set-up and its first frame each hold the window for tens of
@@ -118,6 +130,10 @@ class SceneView(QObject):
             self._frame_due = False
             self.render_soon.request()
         return True
+
+    def _lay_out_labels(self) -> None:
+        self.scene.labels.invalidate()
+        self.render_soon.request()
 
     def _render(self) -> None:
         if not getattr(self.view, "_closed", True):

@@ -8,6 +8,13 @@ inside the view. Where a place a little further is off the model, found from
 sample points of its surface, the label takes that. A label that had to go
 further than a short distance is joined to its point by a thin leader line
 in its own colour.
+
+A layout is kept while the camera, the view's size and the labels shown stay
+the same: when only the points move (a new angle carries the triad's letters
+and the θ arc's value), each label that moved is carried by as much on the
+screen as its point, without a new search, and a label whose text changed
+keeps its corner. Anything else, or :meth:`ScreenLabels.invalidate`, lays every
+label out afresh at the next render.
 """
 
 from __future__ import annotations
@@ -21,11 +28,11 @@ import matplotlib
 import numpy as np
 import pyvista as pv
 from numpy.typing import NDArray
-from vtkmodules.vtkCommonCore import VTK_FONT_FILE, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
-from vtkmodules.vtkRenderingCore import vtkActor2D, vtkPolyDataMapper2D, vtkTextActor
+from vtkmodules.vtkCommonCore import VTK_FONT_FILE
+from vtkmodules.vtkRenderingCore import vtkTextActor
 
 from app.core.label_layout import Box, Occupancy, distance_to, needs_leader, place_labels
+from app.scene.label_places import Leader, Placed, away, show_words
 
 FloatArray = NDArray[np.float64]
 
@@ -45,55 +52,9 @@ class _Label:
     base: FloatArray
     matrix: FloatArray
     priority: int
-    leader: _Leader
-
-
-class _Leader:
-    """A thin line on the screen from a label's anchor to its box, hidden until needed."""
-
-    def __init__(self, renderer: Any) -> None:
-        self.points = vtkPoints()
-        self.points.SetNumberOfPoints(2)
-        lines = vtkCellArray()
-        lines.InsertNextCell(2, [0, 1])
-        data = vtkPolyData()
-        data.SetPoints(self.points)
-        data.SetLines(lines)
-        mapper = vtkPolyDataMapper2D()
-        mapper.SetInputData(data)
-        self.actor = vtkActor2D()
-        self.actor.SetMapper(mapper)
-        self.actor.GetPositionCoordinate().SetCoordinateSystemToViewport()
-        self.actor.SetVisibility(False)
-        renderer.AddActor(self.actor)
-        #: The line's ends in the renderer's pixels while shown, else None.
-        self.ends: tuple[tuple[float, float], tuple[float, float]] | None = None
-
-    def show(
-        self, anchor: tuple[float, float], box: Box, colour: tuple[float, ...], width: float
-    ) -> None:
-        """Join ``anchor`` to the nearest point of ``box``, a few pixels short of each."""
-        x, y = anchor
-        end = np.array([min(max(x, box.x0), box.x1), min(max(y, box.y0), box.y1)])
-        start = np.array([x, y], dtype=np.float64)
-        length = float(np.linalg.norm(end - start))
-        along = (end - start) / max(length, 1e-9)
-        # Short of the point, which stays in sight, and of the letters.
-        start, end = start + min(3.0, length / 3) * along, end - min(2.0, length / 3) * along
-        self.points.SetPoint(0, float(start[0]), float(start[1]), 0.0)
-        self.points.SetPoint(1, float(end[0]), float(end[1]), 0.0)
-        self.points.Modified()
-        prop = self.actor.GetProperty()
-        prop.SetColor(*colour[:3])
-        prop.SetLineWidth(width)
-        prop.SetOpacity(0.85)
-        self.actor.SetVisibility(True)
-        self.ends = ((float(start[0]), float(start[1])), (float(end[0]), float(end[1])))
-
-    def hide(self) -> None:
-        """Draw no line."""
-        self.actor.SetVisibility(False)
-        self.ends = None
+    leader: Leader
+    #: The opacity of the veil behind the words (0 for none), restored when back in view.
+    veil: float = 0.0
 
 
 class ScreenLabels:
@@ -128,6 +89,9 @@ class ScreenLabels:
         self.lines: Callable[[], FloatArray | None] | None = None
         #: Where those lines were on the screen at the last layout, or None.
         self.line_cells: Occupancy | None = None
+        #: What the last layout placed, by key, and what it was laid out for (None: lay out anew).
+        self._placed: dict[str, Placed] = {}
+        self._laid_for: tuple[object, ...] | None = None
         self._observer = plotter.renderer.AddObserver("StartEvent", self._on_render)
 
     def set(
@@ -147,14 +111,15 @@ class ScreenLabels:
             prop.SetJustificationToLeft()
             prop.SetVerticalJustificationToBottom()
             self.plotter.renderer.AddActor(actor)
-            label = _Label(actor, np.zeros(3), np.eye(4), priority, _Leader(self.plotter.renderer))
+            label = _Label(actor, np.zeros(3), np.eye(4), priority, Leader(self.plotter.renderer))
             self._labels[key] = label
         # DejaVu has the Greek letters and primes but no Chinese: a word in a CJK
         # script is set in the font the interface's language chose.
         wide = any(ord(letter) >= 0x2E80 for letter in text)
-        label.actor.GetTextProperty().SetFontFile(
-            self.wide_font if wide and self.wide_font else LABEL_FONT
-        )
+        font = self.wide_font if wide and self.wide_font else LABEL_FONT
+        if label.actor.GetTextProperty().GetFontFile() != font:
+            label.actor.GetTextProperty().SetFontFile(font)
+            self.invalidate()
         if label.actor.GetInput() != text:
             label.actor.SetInput(text)
         label.base = np.asarray(point, dtype=np.float64).copy()
@@ -176,6 +141,19 @@ class ScreenLabels:
         self.font_size = size
         for label in self._labels.values():
             label.actor.GetTextProperty().SetFontSize(size)
+        self.invalidate()
+
+    def veil(self, key: str, colour: tuple[float, float, float], opacity: float) -> None:
+        """A veil of ``colour`` behind the label ``key``'s words, drawn only while they are."""
+        label = self._labels[key]
+        label.veil = opacity
+        prop = label.actor.GetTextProperty()
+        prop.SetBackgroundColor(colour)
+        prop.SetBackgroundOpacity(opacity if prop.GetOpacity() > 0 else 0.0)
+
+    def invalidate(self) -> None:
+        """Lay every label out afresh at the next render, as after a new lesson or view."""
+        self._laid_for = None
 
     def boxes(self) -> dict[str, Box]:
         """The screen box of each label shown at the last render, by key.
@@ -190,11 +168,35 @@ class ScreenLabels:
         return label.matrix[:3, :3] @ label.base + label.matrix[:3, 3]
 
     def layout(self) -> None:
-        """Place every visible label for the camera as it is now."""
+        """Place every visible label for the camera as it is now, or carry the last layout."""
         renderer = self.plotter.renderer
         width, height = (int(v) for v in renderer.GetSize())
         if width <= 0 or height <= 0:
             return
+        clear = [] if self.keep_clear is None else list(self.keep_clear())
+        clear += self.grip_boxes()
+        laid_for = self._view_of(width, height, clear)
+        if laid_for == self._laid_for and self._follow(width, height):
+            return
+        self._place_all(width, height, clear)
+        self._laid_for = laid_for
+
+    def _view_of(self, width: int, height: int, clear: list[Box]) -> tuple[object, ...]:
+        """What a layout depends on besides the labels' points and texts."""
+        renderer = self.plotter.renderer
+        # The rows that give x, y and w: the clipping range, which changes with every
+        # frame's reset, moves no label.
+        matrix = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(
+            renderer.GetTiledAspectRatio(), -1.0, 1.0
+        )
+        rows = tuple(matrix.GetElement(i, j) for i in (0, 1, 3) for j in range(4))
+        shown = tuple(key for key, label in self._labels.items() if label.actor.GetVisibility())
+        asked = (self.keep_clear, self.avoid, self.lines, self.grips)
+        return (width, height, renderer.GetOrigin(), rows, shown, tuple(clear), asked)
+
+    def _place_all(self, width: int, height: int, clear: list[Box]) -> None:
+        """Lay every visible label out afresh, and keep where each went."""
+        renderer = self.plotter.renderer
         for label in self._labels.values():
             label.leader.hide()
         visible = sorted(
@@ -202,26 +204,27 @@ class ScreenLabels:
             key=lambda item: item[1].priority,
         )
         shown, anchors, sizes, offsets = [], [], [], []
-        origin_x, origin_y = renderer.GetOrigin()
         extent = [0.0] * 4
-        points = self.project(np.array([self.anchor(key) for key, _ in visible]).reshape(-1, 3))
-        for (key, label), (x, y) in zip(visible, points, strict=True):
+        worlds = np.array([self.anchor(key) for key, _ in visible]).reshape(-1, 3)
+        self._placed = {}
+        for (key, label), world, (x, y) in zip(visible, worlds, self.project(worlds), strict=True):
             # A label's text may start left of or below its position (a veil's margin).
             label.actor.GetBoundingBox(renderer, extent)
             x0, x1, y0, y1 = extent
+            size = (x1 - x0, y1 - y0)
+            self._placed[key] = Placed(
+                world, (float(x), float(y)), label.actor.GetInput(), size, (x0, y0), None
+            )
             # A label whose point is behind the camera or well out of view (a far u) would
             # stand at the edge beside nothing of its own: it is left out until it comes back.
-            reach = 2 * (y1 - y0)
-            away = not (-reach <= x <= width + reach and -reach <= y <= height + reach)
-            label.actor.GetTextProperty().SetOpacity(0.0 if away else 1.0)
-            if away:
+            out = away((x, y), size[1], width, height)
+            show_words(label.actor, label.veil, not out)
+            if out:
                 continue
             shown.append((key, label))
             anchors.append((float(x), float(y)))
-            sizes.append((x1 - x0, y1 - y0))
+            sizes.append(size)
             offsets.append((x0, y0))
-        clear = [] if self.keep_clear is None else self.keep_clear()
-        clear += self.grip_boxes()
         surface = None if self.avoid is None else self.avoid()
         self.occupancy = (
             None
@@ -246,16 +249,75 @@ class ScreenLabels:
             lines=self.line_cells,
         )
         self._boxes = {}
-        for (key, label), box, (dx, dy), anchor in zip(shown, boxes, offsets, anchors, strict=True):
-            label.actor.SetDisplayPosition(
-                round(box.x0 - dx + origin_x), round(box.y0 - dy + origin_y)
-            )
-            self._boxes[key] = box
-            # The anchor as the layout took it: moved inside the view.
-            point = (min(max(anchor[0], 0.0), width), min(max(anchor[1], 0.0), height))
-            if needs_leader(box, point):
-                colour = label.actor.GetTextProperty().GetColor()
-                label.leader.show(point, box, colour, max(1.0, self.font_size / 14))
+        for (key, label), box, anchor in zip(shown, boxes, anchors, strict=True):
+            self._put(key, label, box, anchor, width, height)
+
+    def _put(
+        self,
+        key: str,
+        label: _Label,
+        box: Box,
+        anchor: tuple[float, float],
+        width: int,
+        height: int,
+    ) -> None:
+        """Draw the label ``key`` in ``box``, led to ``anchor`` if it is far from it."""
+        dx, dy = self._placed[key].offset
+        origin_x, origin_y = self.plotter.renderer.GetOrigin()
+        label.actor.SetDisplayPosition(round(box.x0 - dx + origin_x), round(box.y0 - dy + origin_y))
+        self._boxes[key] = self._placed[key].box = box
+        # The anchor as the layout took it: moved inside the view.
+        point = (min(max(anchor[0], 0.0), width), min(max(anchor[1], 0.0), height))
+        if needs_leader(box, point):
+            colour = label.actor.GetTextProperty().GetColor()
+            label.leader.show(point, box, colour, max(1.0, self.font_size / 14))
+        else:
+            label.leader.hide()
+
+    def _follow(self, width: int, height: int) -> bool:
+        """Carry the labels whose points moved, as far as they moved on the screen.
+
+        A label whose text changed keeps its box's corner and takes its new size.
+        Returns False, and moves nothing, where a new layout is needed: a label's
+        size changed without its text (a new font is measured at the render after
+        it is set), or a label went out of view or came back.
+        """
+        renderer = self.plotter.renderer
+        extent = [0.0] * 4
+        moved: list[tuple[str, _Label, FloatArray, tuple[float, float]]] = []
+        for key, label in self._labels.items():
+            if not label.actor.GetVisibility():
+                continue
+            placed = self._placed[key]
+            label.actor.GetBoundingBox(renderer, extent)
+            size = (extent[1] - extent[0], extent[3] - extent[2])
+            text = label.actor.GetInput()
+            if text == placed.text and size != placed.size:
+                return False
+            world = self.anchor(key)
+            if text != placed.text or not np.array_equal(world, placed.anchor):
+                placed.text, placed.size, placed.offset = text, size, (extent[0], extent[2])
+                moved.append((key, label, world, size))
+        if not moved:
+            return True
+        points = self.project(np.array([world for _, _, world, _ in moved]))
+        for (key, _, _, size), point in zip(moved, points, strict=True):
+            if (self._placed[key].box is None) != away(point, size[1], width, height):
+                return False
+        for (key, label, world, size), (x, y) in zip(moved, points, strict=True):
+            placed = self._placed[key]
+            if placed.box is None:
+                placed.anchor, placed.screen = world, (float(x), float(y))
+                continue
+            x0 = placed.box.x0 + float(x) - placed.screen[0]
+            y0 = placed.box.y0 + float(y) - placed.screen[1]
+            # Kept inside the view, as a layout keeps it.
+            x0 = min(max(x0, 0.0), max(width - size[0], 0.0))
+            y0 = min(max(y0, 0.0), max(height - size[1], 0.0))
+            placed.anchor, placed.screen = world, (float(x), float(y))
+            box = Box(x0, y0, x0 + size[0], y0 + size[1])
+            self._put(key, label, box, (float(x), float(y)), width, height)
+        return True
 
     def leaders(self) -> dict[str, tuple[tuple[float, float], tuple[float, float]]]:
         """The leader lines drawn at the last render, by label key: their ends in pixels.

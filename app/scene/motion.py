@@ -69,3 +69,14 @@ class Motion:
     def source(self, group: str) -> Callable[[], FloatArray]:
         """A function giving the group's numpy matrix as it is when called."""
         return lambda: self._arrays[group]
+
+
+def moves_only(previous: Lesson | None, lesson: Lesson) -> bool:
+    """Whether ``lesson`` differs from ``previous`` in its angle or its step's progress alone.
+
+    Such a change only moves what the motion groups carry, as every frame of a
+    play or a drag of the angle does.
+    """
+    if previous is None:
+        return False
+    return lesson.replace(angle=previous.angle, fraction=previous.fraction) == previous

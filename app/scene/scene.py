@@ -25,7 +25,7 @@ from app.scene.framing import Framing, colour_corner_axes, letter_corner_axes, p
 from app.scene.geometry import spheres
 from app.scene.label_lines import drawn_lines
 from app.scene.labels import ScreenLabels
-from app.scene.motion import Motion
+from app.scene.motion import Motion, moves_only
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.base import Part, Stage, colour_labels, label_colours, veil_labels
@@ -203,6 +203,8 @@ class Scene(Framing):
         )
         kept_view = self.active_view() if new_model and previous is not None else None
         self._lesson = lesson
+        if not moves_only(previous, lesson):
+            self.labels.invalidate()  # a new angle carries the labels laid out; all else lays out
         if axis_changed:
             self._set_axis(lesson)
         if previous is None or axis_changed or previous.view != lesson.view:

@@ -143,6 +143,4 @@ def veil_labels(labels: ScreenLabels, keys: tuple[str, ...], background: str) ->
     """A veil of ``background`` behind the labels' words (the ghosts', which lie over the model)."""
     for key in keys:
         with contextlib.suppress(KeyError):
-            prop = labels.actor(key).GetTextProperty()
-            prop.SetBackgroundColor(pv.Color(background).float_rgb)
-            prop.SetBackgroundOpacity(0.6)
+            labels.veil(key, pv.Color(background).float_rgb, 0.6)

@@ -6,6 +6,7 @@ shows them, with the handles of ``app.scene.handles``.
 
 import numpy as np
 import pytest
+from PySide6.QtWidgets import QApplication
 
 from tests.app.scene.label_boxes import assert_apart_and_inside, assert_by_their_points, drawn_boxes
 
@@ -65,3 +66,38 @@ def test_in_the_window_every_label_is_by_its_point_or_led_to_it_at_every_step(wi
             where = f"{size}, u = {point}, step {step}"
             assert_by_their_points(window.scene, where)
             _check(window, where)
+
+
+def test_a_drag_of_the_angle_carries_the_labels_and_lays_them_out_again_at_rest(
+    window, qtbot, monkeypatch
+):
+    import app.scene.labels as labels_module
+    from app.qt.widgets.angle_control import TICKS_PER_DEGREE
+
+    renderer = window.scene.plotter.renderer
+    sizes = [tuple(renderer.GetSize())]
+    #: For each search for the labels' places, whether the view had a new size.
+    searches = []
+    search = labels_module.place_labels
+
+    def counted(*args, **kwargs):
+        sizes.append(tuple(renderer.GetSize()))
+        searches.append(sizes[-1] != sizes[-2])
+        return search(*args, **kwargs)
+
+    monkeypatch.setattr(labels_module, "place_labels", counted)
+    # The handles come after the first frame, and the labels keep off them.
+    qtbot.waitUntil(lambda: len(_handle_discs(window)) == 2, timeout=3000)
+    window.scene.plotter.render()
+    searches.clear()
+    slider = window.angle_control.slider
+    for degrees in range(62, 120, 4):
+        slider.setValue(round(degrees * TICKS_PER_DEGREE))
+        QApplication.processEvents()
+    assert window.scene.labels.actor("angle_0").GetInput() == "θ = 118.0°"
+    # The window may still be settling its docks: only a new size of the view lays out.
+    assert all(searches), "each new angle carries the labels laid out before the drag"
+    during = len(searches)
+    qtbot.waitUntil(lambda: len(searches) > during, timeout=3000)
+    assert searches[during:] == [False], "once at rest, the labels are laid out again, once"
+    _check(window, "at rest after a drag of the angle")
