@@ -146,7 +146,8 @@ def _degrees(radians: float) -> str:
     return number(float(np.degrees(radians)), 1, minus=TRUE_MINUS) + "°"
 
 
-def _theta_step(decomposition: fr.Decomposition) -> int:
+def theta_step(decomposition: fr.Decomposition) -> int:
+    """The number of the step that turns by θ, counted from 1."""
     for index, step in enumerate(decomposition.steps, start=1):
         if "by θ" in step.name:
             return index
@@ -177,20 +178,14 @@ def _mark(
     )
 
 
-def angle_marks(lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
-    """The θ, α and β arcs for a lesson, by name.
+def theta_mark(lesson: Lesson, place: Placement, turn_step: int) -> AngleMark:
+    """The θ arc of :func:`angle_marks`, for a method that turns by θ at step ``turn_step``.
 
-    θ is drawn at the orbit point's foot, from the point at rest to where it
-    turns, in the plane perpendicular to c: whole at step 0, growing during the
-    step that turns by θ, whole after it. α (about X, into the XZ plane) and
-    β (about Y, onto Z) are drawn at the origin during their own steps of the
-    composite method, growing with the step.
+    θ's arc needs no decomposition of its own: a new angle, which leaves the
+    axis and its α and β as they were, redraws this arc alone.
     """
-    axis = lesson.axis
-    c = axis.direction
+    c = lesson.axis.direction
     theta = np.radians(lesson.angle)
-    decomposition = fr.decompose(axis, lesson.angle, lesson.method, degrees=True)
-    turn_step = _theta_step(decomposition)
     if lesson.step == 0 or lesson.step > turn_step:
         theta_shown = theta
     elif lesson.step == turn_step:
@@ -200,19 +195,29 @@ def angle_marks(lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
     offset = place.orbit_point - place.orbit_foot
     radius = float(np.linalg.norm(offset))
     start = offset / radius if radius > 0 else place.frame[:, 0]
-    marks = {
-        "theta": _mark(
-            "theta",
-            "θ",
-            place.orbit_foot,
-            c,
-            start,
-            theta_shown,
-            0.8 * radius,
-            theta,
-            lesson.step == 0 or lesson.step >= turn_step,
-        )
-    }
+    visible = lesson.step == 0 or lesson.step >= turn_step
+    return _mark(
+        "theta", "θ", place.orbit_foot, c, start, theta_shown, 0.8 * radius, theta, visible
+    )
+
+
+def angle_marks(
+    lesson: Lesson, place: Placement, decomposition: fr.Decomposition | None = None
+) -> dict[str, AngleMark]:
+    """The θ, α and β arcs for a lesson, by name.
+
+    θ is drawn at the orbit point's foot, from the point at rest to where it
+    turns, in the plane perpendicular to c: whole at step 0, growing during the
+    step that turns by θ, whole after it. α (about X, into the XZ plane) and
+    β (about Y, onto Z) are drawn at the origin during their own steps of the
+    composite method, growing with the step. ``decomposition`` is the lesson's, if
+    already made.
+    """
+    axis = lesson.axis
+    c = axis.direction
+    if decomposition is None:
+        decomposition = fr.decompose(axis, lesson.angle, lesson.method, degrees=True)
+    marks = {"theta": theta_mark(lesson, place, theta_step(decomposition))}
     size = 0.8 * place.radius
     origin = np.zeros(3)
     x_axis, y_axis = np.array([1.0, 0.0, 0.0]), np.array([0.0, 1.0, 0.0])

@@ -1,7 +1,8 @@
 """The arcs of θ, α and β, a faint sector under each, and their values. No Qt.
 
 An angle change moves the arcs' points in place: the meshes stay, and only
-their points are uploaded again.
+their points are uploaded again. A new θ alone redraws θ's arc alone: α and β
+depend on the axis and the step, and stay as drawn.
 """
 
 from __future__ import annotations
@@ -9,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from app.core.angles import ARC_POINTS, angle_marks
+import freerot as fr
+from app.core.angles import ARC_POINTS, AngleMark, angle_marks, theta_mark, theta_step
 from app.core.lesson import Lesson
 from app.core.palette import Palette
 from app.core.placement import Placement
@@ -32,12 +34,30 @@ class ArcsPart(Part):
         super().__init__(stage)
         #: Each arc's and sector's mesh, whose points an angle change moves.
         self._meshes: dict[str, pv.PolyData] = {}
+        #: What the arcs were last drawn for: the lesson, its placement, the step that turns by θ.
+        self._drawn: tuple[Lesson, Placement, int] | None = None
+
+    def _marks(self, lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
+        """The marks to draw anew: θ's alone when only the angle changed."""
+        drawn = self._drawn
+        if (
+            drawn is not None
+            and drawn[1] is place
+            and lesson.replace(angle=drawn[0].angle) == drawn[0]
+        ):
+            # α and β depend on the axis and the step alone: a new θ leaves them drawn.
+            self._drawn = (lesson, place, drawn[2])
+            return {"theta": theta_mark(lesson, place, drawn[2])}
+        decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+        self._drawn = (lesson, place, theta_step(decomposition))
+        return angle_marks(lesson, place, decomposition)
 
     def update(self, lesson: Lesson, place: Placement, palette: Palette) -> None:
         """Draw the arcs for the lesson's angle and step."""
         actors = self.stage.actors
         labels = self.stage.labels
-        for index, (name, mark) in enumerate(angle_marks(lesson, place).items()):
+        for name, mark in self._marks(lesson, place).items():
+            index = ANGLES.index(name)
             role, key = f"arc_{name}", f"angle_{index}"
             if not mark.visible and role in actors:
                 # α and β are hidden but in their own steps: a play moves nothing of theirs.
