@@ -345,11 +345,18 @@ def step_poses(lesson: Lesson, centre: FloatArray, radius: float) -> list[FloatA
     """
     decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
     poses = [fr.transform_about_axis(lesson.axis, lesson.angle, degrees=True)]
-    for step in range(1, len(decomposition.steps) + 1):
-        poses.append(decomposition.product(step, 0.5))
-        poses.append(decomposition.product(step, 1.0))
-    near = FRAMED_STEP_REACH * radius
-    return [m for m in poses if np.linalg.norm(m[:3, :3] @ centre + m[:3, 3] - centre) <= near]
+    # Each step's poses from the product of the steps before it, as Decomposition.product
+    # makes them, but with that product kept from one step to the next.
+    before = np.eye(4)
+    for step in decomposition.steps:
+        poses.append(step.at(0.5) @ before)
+        before = step.matrix @ before
+        poses.append(before)
+    stacked = np.array(poses)
+    # Where each pose puts the centre, all at once: a frame asks for them at every new angle.
+    offsets = stacked[:, :3, :3] @ centre + stacked[:, :3, 3] - centre
+    near = (offsets * offsets).sum(axis=1) <= (FRAMED_STEP_REACH * radius) ** 2
+    return [pose for pose, kept in zip(poses, near, strict=True) if kept]
 
 
 def step_corners(
@@ -357,7 +364,11 @@ def step_corners(
 ) -> FloatArray:
     """``corners``, shape (N, 3), moved by each of :func:`step_poses`, stacked: shape (K·N, 3)."""
     poses = step_poses(lesson, centre, radius)
-    return np.vstack([corners @ m[:3, :3].T + m[:3, 3] for m in poses] or [corners])
+    if not poses:
+        return np.asarray(corners, dtype=np.float64).copy()
+    stacked = np.array(poses)
+    moved = corners @ stacked[:, :3, :3].transpose(0, 2, 1) + stacked[:, None, :3, 3]
+    return moved.reshape(-1, 3)
 
 
 #: How near the model as shown, in its radii, the model at rest, u and the orbit must be to
