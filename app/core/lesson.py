@@ -8,6 +8,7 @@ anything means making a new one.
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import math
 import os
@@ -143,9 +144,9 @@ class Lesson:
     probe_point: Vector | None = None
     mistake: str | None = None
 
-    @property
+    @functools.cached_property
     def axis(self) -> fr.Axis:
-        """The axis as a freerot value."""
+        """The axis as a freerot value (made once per lesson: it is asked for often a frame)."""
         return fr.Axis(self.point, self.direction)
 
     def replace(self, **changes: Any) -> Lesson:
