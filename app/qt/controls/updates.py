@@ -72,6 +72,8 @@ class ShownUpdates(QObject):
     ----------
     count : int
         How many times ``update`` has run, for tests and benchmarks.
+    drawn : Lesson or None
+        The lesson ``update`` was last given, None before the first.
     """
 
     def __init__(
@@ -83,6 +85,7 @@ class ShownUpdates(QObject):
         self._pending: Lesson | None = None
         self._dock: QDockWidget | None = None
         self.count = 0
+        self.drawn: Lesson | None = None
         self._drawn_at = -math.inf
         self._cost = 0.0
         self._pacer: _Pacer | None = None
@@ -132,6 +135,7 @@ class ShownUpdates(QObject):
         assert self._pending is not None
         lesson, self._pending = self._pending, None
         self.count += 1
+        self.drawn = lesson
         # ``now`` is the tick's time, not this panel's own start: the panels drawn in
         # one turn stay due together.
         self._drawn_at = now

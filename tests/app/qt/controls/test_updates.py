@@ -456,3 +456,47 @@ def test_angle_keys_queued_in_one_turn_make_one_frame_and_one_status_update(
     assert frames == [final], "one frame, of the last angle"
     assert window.status_updates.count == shown_before + 1
     assert number(final, 1) in window.status.full_text()
+
+
+def test_after_a_drag_of_the_angle_every_panel_shown_shows_its_last_angle(window, qtbot, clock):
+    from app.qt.controls.updates import ShownUpdates
+    from app.qt.widgets.angle_control import TICKS_PER_DEGREE
+
+    _wait_until_quiet(window, qtbot)
+    shown = [
+        updates for updates in window.findChildren(ShownUpdates) if on_screen(updates.parent())
+    ]
+    assert window.status_updates in shown and window.matrix_panel.updates in shown
+    clock.advance(2 * READABLE_INTERVAL)
+    _turn(clock, window)
+    qtbot.waitUntil(lambda: not any(updates.pending for updates in shown), timeout=2000)
+    clock.advance(2 * READABLE_INTERVAL)
+    counts = {updates: updates.count for updates in shown}
+    slider = window.angle_control.slider
+    slider.setSliderDown(True)
+    start, frames, step = clock.now, 60, 0.01
+    for frame in range(1, frames + 1):
+        clock.advance(step)
+        # Only the pacer's tick draws, on the test's clock (the turn the timer fires in).
+        slider.setValue(round((20.0 + 1.5 * frame) * TICKS_PER_DEGREE))
+        _turn(clock, window)
+    slider.setSliderDown(False)
+    last = 20.0 + 1.5 * frames
+    assert window.state.lesson.angle == last
+    # At the readable rate while the angle moved: once at its start, then each interval.
+    most = 1 + int((clock.now - start) / READABLE_INTERVAL)
+    for updates in shown:
+        assert 1 <= updates.count - counts[updates] <= most, type(updates.parent()).__name__
+    # Once the interval has passed, the pacer's tick draws the drag's last angle everywhere.
+    clock.advance(READABLE_INTERVAL)
+    _turn(clock, window)
+    QApplication.processEvents()
+    for updates in shown:
+        name = type(updates.parent()).__name__
+        assert not updates.pending, name
+        assert updates.drawn is not None and updates.drawn.angle == last, name
+    assert f"θ = {last:.1f}°" in window.status.full_text()
+    assert window.angle_control.spin.value() == last
+    lesson = window.state.lesson
+    expected = fr.transform_about_axis(lesson.axis, last, degrees=True)[0, 0]
+    assert window.matrix_panel.rotation.text_at(0, 0) == number(expected)
