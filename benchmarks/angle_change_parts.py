@@ -3,7 +3,10 @@
 With the airplane, as at a first launch, the angle slider is moved frame after
 frame, and each frame's main-thread time is split by where it goes:
 
-- the GL render: the render window's ``Render()`` of a static scene (nothing changed);
+- the GL render: the render window's ``Render()`` of a static scene (nothing changed),
+  without the labels' layout, which runs inside it, at the renderer's start;
+- the labels' layout, in a static redraw and in a change (a new angle carries the
+  labels laid out before; only a new camera, size or set of labels lays them out);
 - VTK uploads: the extra ``Render()`` time when geometry and matrices changed;
 - text rasterisation: the extra ``Render()`` time of the text actors when their text
   changed, found by running the same frames with the text actors taken out of the
@@ -13,7 +16,11 @@ frame, and each frame's main-thread time is split by where it goes:
 - Python: the rest of the slider's ``setValue``: state, lesson and the scene's calls.
 
 ``Render()`` is timed by VTK's start and end events on the render window, wherever it
-runs. The four candidates take turns in each round, in alternating order; each part is
+runs. Between candidates the event loop is served until the panels' paced redraws and
+the labels' layout at rest (:data:`app.qt.scene_view.LABELS_AT_REST_MS` after the last
+change) are done, so that neither falls into the next candidate's frames. Besides the
+wall-clock ratio of a change to a static redraw, the ratio of their main-thread CPU is
+given: on a shared machine the wall clock also counts the other users' work. The four candidates take turns in each round, in alternating order; each part is
 taken per round, and its median and [min–max] over the rounds are printed. Run on a
 screen or under scripts/headless (Xvfb, Mesa's llvmpipe here); ``--quick`` takes fewer
 rounds and frames.
@@ -32,8 +39,10 @@ from PySide6.QtCore import QEventLoop, QTimer
 from PySide6.QtWidgets import QApplication
 
 from app.qt.controls.updates import ShownUpdates
+from app.qt.scene_view import LABELS_AT_REST_MS
 from app.qt.widgets.angle_control import TICKS_PER_DEGREE
 from app.qt.window import MainWindow
+from app.scene.labels import ScreenLabels
 from benchmarks import summary
 from benchmarks.window_harness import close_window, open_window
 
@@ -50,7 +59,10 @@ STEP_DEGREES = 2.4
 
 #: What a frame's time is added up into: all of it, the action (``setValue`` or
 #: ``render``), the events after it, and Render() and the panels' redraws in each.
-BUCKETS = ("frame", "set", "events", "render set", "render events", "panels set", "panels events")
+BUCKETS = (
+    *("frame", "set", "events", "render set", "render events", "panels set", "panels events"),
+    *("layout set", "layout events"),
+)
 
 
 @dataclass
@@ -94,7 +106,10 @@ class Probe:
         render_window.AddObserver("EndEvent", self._on_render_end)
         for updates in window.findChildren(ShownUpdates):
             # Benchmark instrumentation: each panel's redraw, timed where it is called.
-            updates._update = self._timed(updates._update)
+            updates._update = self._timed(updates._update, "panels")
+        # The labels' layout, which the renderer's start event calls inside Render().
+        labels = window.scene.labels
+        labels.layout = self._timed(lambda _: ScreenLabels.layout(labels), "layout", labels)  # type: ignore[method-assign]
 
     def _on_render_start(self, *_: Any) -> None:
         self._render_started = _now()
@@ -106,11 +121,13 @@ class Probe:
         wall, cpu = _now()
         self.frames.add(bucket, wall - started[0], cpu - started[1])
 
-    def _timed(self, redraw: Callable[[Any], None]) -> Callable[[Any], None]:
-        def timed(lesson: Any) -> None:
+    def _timed(
+        self, call: Callable[[Any], None], bucket: str, argument: object = None
+    ) -> Callable[..., None]:
+        def timed(*given: Any) -> None:
             started = _now()
-            redraw(lesson)
-            self._add(f"panels {self.phase}", started)
+            call(given[0] if given else argument)
+            self._add(f"{bucket} {self.phase}", started)
 
         return timed
 
@@ -155,8 +172,8 @@ def without_text(window: MainWindow, run: Callable[[], Frames]) -> Frames:
             renderer.AddViewProp(prop)
 
 
-def wait_for_panels(milliseconds: int = 250) -> None:
-    """Serve the event loop until the panels' paced redraws of the last run are done."""
+def wait_for_panels(milliseconds: int = LABELS_AT_REST_MS + 250) -> None:
+    """Serve the event loop until the panels' paced redraws and the labels at rest are done."""
     loop = QEventLoop()
     QTimer.singleShot(milliseconds, loop.quit)
     loop.exec()
@@ -206,12 +223,19 @@ def parts(results: dict[str, Frames], clock: str) -> dict[str, float]:
     def render(of: dict[str, float]) -> float:
         return of["render set"] + of["render events"]
 
+    def layout(of: dict[str, float]) -> float:
+        return of["layout set"] + of["layout events"]
+
     text = (render(full) - render(times["full, no text"])) - (
         render(static) - render(times["static, no text"])
     )
     return {
-        "GL render (static Render())": render(static),
-        "VTK uploads (extra Render())": render(full) - render(static) - text,
+        "GL render (static Render(), no layout)": render(static) - layout(static),
+        "labels' layout in a static redraw": layout(static),
+        "labels' layout in a change": layout(full),
+        "VTK uploads (extra Render())": (
+            render(full) - render(static) - text - (layout(full) - layout(static))
+        ),
         "text rasterisation": text,
         "panels' redraws": full["panels set"] + full["panels events"],
         "Qt layout and paint": full["events"] - full["render events"] - full["panels events"],
@@ -248,8 +272,15 @@ def report(
         print(f"    {name:<40} {walls:<24} {cpus}")
         summary.record(f"{name}, {label}", "", f"{walls} ms (CPU {cpus} ms)")
     ratios = [r["full"].wall["frame"] / r["static"].wall["frame"] for r in rounds]
-    print(f"    {'full change ÷ static redraw':<40} {summary.ratio(ratios)}")
+    cpu_ratios = [r["full"].cpu["frame"] / r["static"].cpu["frame"] for r in rounds]
+    print(
+        f"    {'full change ÷ static redraw':<40} {summary.ratio(ratios):<24} "
+        f"{summary.ratio(cpu_ratios)}"
+    )
     summary.record(f"full change ÷ static redraw, {label}", "≤ 1.10", summary.ratio(ratios))
+    summary.record(
+        f"full change ÷ static redraw, main thread's CPU, {label}", "", summary.ratio(cpu_ratios)
+    )
     outside = spread_ms([row["main thread outside Render()"] for row in cpu])
     summary.record(f"main thread's CPU outside Render() per change, {label}", "≤ 1.0 ms", outside)
 

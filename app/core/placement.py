@@ -365,9 +365,10 @@ def step_corners(
     """``corners``, shape (N, 3), moved by each of :func:`step_poses`, stacked: shape (K·N, 3)."""
     poses = step_poses(lesson, centre, radius)
     if not poses:
-        return np.asarray(corners, dtype=np.float64).copy()
+        unmoved: FloatArray = np.array(corners, dtype=np.float64)
+        return unmoved
     stacked = np.array(poses)
-    moved = corners @ stacked[:, :3, :3].transpose(0, 2, 1) + stacked[:, None, :3, 3]
+    moved: FloatArray = corners @ stacked[:, :3, :3].transpose(0, 2, 1) + stacked[:, None, :3, 3]
     return moved.reshape(-1, 3)
 
 
