@@ -42,9 +42,11 @@ class RotationState(QObject):
         """The current axis."""
         return self._lesson.axis
 
-    def _store(self, lesson: Lesson) -> None:
+    def _store(self, lesson: Lesson, *, checked: bool = False) -> None:
         # The limits a file is opened with: what the state holds can always be saved.
-        check_lesson(lesson)
+        # ``checked``: the caller checked the one field it changed against those limits.
+        if not checked:
+            check_lesson(lesson)
         if lesson != self._lesson:
             self._lesson = lesson
             self.changed.emit(lesson)
@@ -105,7 +107,9 @@ class RotationState(QObject):
         ValueError
             For an angle that is not a finite number in [-360, 360].
         """
-        self._store(self._lesson.replace(angle=_checked_angle(degrees)))
+        # The angle is checked against the file's limit (ANGLE_LIMIT), and the rest was
+        # checked when stored: a drag of the angle skips the whole lesson's check each frame.
+        self._store(self._lesson.replace(angle=_checked_angle(degrees)), checked=True)
 
     def set_turn(self, point: Sequence[float], direction: Sequence[float], degrees: float) -> None:
         """Set the axis and θ together, as one change (one undo step).

@@ -192,6 +192,8 @@ class AxisEditor(QWidget):
         self.orbit_of = orbit_of
         layout.addLayout(grid)
         self.unit = QLabel()
+        #: The direction whose unit vector the label shows.
+        self._unit_of: tuple[float, ...] | None = None
         self.unit.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         layout.addWidget(self.unit)
         self.message = ErrorLabel()
@@ -287,4 +289,7 @@ class AxisEditor(QWidget):
             self.point.set_value(lesson.point)
         if self.direction.value() != tuple(lesson.direction):
             self.direction.set_value(lesson.direction)
-        self.unit.setText(tr_args(self.tr("unit c = %1"), vector(lesson.axis.direction)))
+        if lesson.direction != self._unit_of:
+            # Every frame of a drag of the angle comes here: c's text is made when c changes.
+            self._unit_of = lesson.direction
+            self.unit.setText(tr_args(self.tr("unit c = %1"), vector(lesson.axis.direction)))
