@@ -342,15 +342,22 @@ class _Taken:
         index : int
             -1 if every one of them would cross.
         """
+        # A place that holds the anchor (a grip's about its own point) every leader must
+        # leave: it is no crossing, and counted as one it would leave no place uncrossed.
+        x, y = anchor
+        taken = self.boxes
+        taken = taken[
+            ~((taken[:, 0] < x) & (x < taken[:, 2]) & (taken[:, 1] < y) & (y < taken[:, 3]))
+        ]
         start, length = 0, 16
         while start < len(boxes):
             part = boxes[start : start + length]
             height = part[:, 3] - part[:, 1]
             ok = _distances(part, anchor) <= LEADER_AT * height
             led = np.flatnonzero(~ok)
-            if len(led) and len(self.boxes):
+            if len(led) and len(taken):
                 points = _leader_points(part[led], anchor).reshape(-1, 2)
-                crossed = _overlapping(np.hstack((points, points)), self.boxes, 0.0)
+                crossed = _overlapping(np.hstack((points, points)), taken, 0.0)
                 ok[led] = ~crossed.reshape(len(led), -1).any(axis=1)
             elif len(led):
                 ok[led] = True

@@ -181,3 +181,21 @@ def test_counts_are_the_cells_covers_sees():
     counts = footprint.counts(boxes)
     assert (counts > 0).any() and (counts == 0).any()
     np.testing.assert_array_equal(counts > 0, [footprint.covers(Box(*b)) for b in boxes])
+
+
+def test_a_label_whose_point_is_under_a_grip_is_placed_near_it_with_a_leader(monkeypatch):
+    import app.core.label_layout as label_layout
+
+    # The grip about the label's own point is wider than the label is tall: every place
+    # near it needs a leader, which must leave the grip. That is no crossing: the search
+    # near the point finds a place, and never goes over the whole view.
+    def whole_view(*_):
+        raise AssertionError("the label's place was searched for over the whole view")
+
+    monkeypatch.setattr(label_layout, "_everywhere", whole_view)
+    grip = Box(70, 70, 130, 130)
+    others = [Box(40, 20, 160, 68), Box(132, 60, 200, 140), Box(0, 60, 68, 140)]
+    (box,) = place_labels([(100.0, 100.0)], [(40.0, 20.0)], (400, 300), keep_clear=[grip, *others])
+    assert needs_leader(box, (100.0, 100.0))
+    assert not any(box.overlaps(taken) for taken in (grip, *others))
+    assert distance_to(box, (100.0, 100.0)) <= 4 * 20
