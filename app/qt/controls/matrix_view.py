@@ -139,6 +139,10 @@ class MatrixView(QWidget):
         self._heights: list[int] = []
         #: The room between columns and at the brackets (:meth:`set_room`).
         self._spacing_usual, self._side = COLUMN_SPACING, SIDE_MARGIN
+        # Whether the texts shown are exact, and the titles' height, by what they were found
+        # for: every entry's box asks for both, sixteen times in a paint of a 4x4 matrix.
+        self._exact_of: tuple[object, bool] = ((), False)
+        self._title_of: tuple[object, int] = ((), 0)
         self.cells = [[MatrixCell(self, i, j) for j in range(columns)] for i in range(rows)]
         self.setFont(monospace())
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
@@ -163,7 +167,10 @@ class MatrixView(QWidget):
             self.update()
 
     def _spacing(self) -> int:
-        exact = any(not is_decimal(text) for row in self._texts for text in row)
+        texts = tuple(map(tuple, self._texts))
+        if texts != self._exact_of[0]:
+            self._exact_of = (texts, any(not is_decimal(text) for row in texts for text in row))
+        exact = self._exact_of[1]
         return (
             min(FOLDED_SPACING, self._spacing_usual) if exact and self.fold else self._spacing_usual
         )
@@ -171,7 +178,13 @@ class MatrixView(QWidget):
     def _title_height(self) -> int:
         if not self._titles:
             return 0
-        return max(self._title_document(title).size().toSize().height() for title in self._titles)
+        key = (tuple(self._titles), self.font().key())
+        if key != self._title_of[0]:
+            height = max(
+                self._title_document(title).size().toSize().height() for title in self._titles
+            )
+            self._title_of = (key, height)
+        return self._title_of[1]
 
     def _title_document(self, title: str) -> QTextDocument:
         document = QTextDocument()
