@@ -138,7 +138,7 @@ def test_a_new_step_camera_size_axis_or_font_lays_the_labels_out_again(monkeypat
 
 
 def test_a_label_out_of_view_shows_neither_its_words_nor_their_veil():
-    scene, lesson = _carried_scene()
+    scene, _ = _carried_scene()
     try:
         veiled = scene.labels.actor("ghost_0").GetTextProperty()
         assert scene.labels.actor("ghost_0").GetVisibility() and veiled.GetOpacity() == 1.0
