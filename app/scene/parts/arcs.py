@@ -34,6 +34,7 @@ class ArcsPart(Part):
         super().__init__(stage)
         #: Each arc's and sector's mesh, whose points an angle change moves.
         self._meshes: dict[str, pv.PolyData] = {}
+        self._views: dict[str, np.ndarray] = {}
         #: What the arcs were last drawn for: the lesson, its placement, the step that turns by θ.
         self._drawn: tuple[Lesson, Placement, int] | None = None
 
@@ -72,7 +73,11 @@ class ArcsPart(Part):
             else:
                 for part, points in ((role, mark.points), (f"sector_{name}", sector_points)):
                     mesh = self._meshes[part]
-                    np.asarray(mesh.points)[:] = points
+                    # The points' array itself, kept: pyvista's wrapper costs more than the copy.
+                    view = self._views.get(part)
+                    if view is None:
+                        view = self._views[part] = np.asarray(mesh.points)
+                    view[:] = points
                     # The points' time as well as the mesh's, so that the mapper uploads them.
                     mesh.GetPoints().Modified()
                     mesh.Modified()
