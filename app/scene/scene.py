@@ -25,7 +25,7 @@ from app.scene.framing import Framing, colour_corner_axes, letter_corner_axes, p
 from app.scene.geometry import spheres
 from app.scene.label_lines import drawn_lines
 from app.scene.labels import ScreenLabels
-from app.scene.motion import Motion
+from app.scene.motion import Motion, moves_only
 from app.scene.parts.arcs import ArcsPart
 from app.scene.parts.axis import AxisPart
 from app.scene.parts.backwards import BACKWARDS_WORDS, BackwardsPart
@@ -131,11 +131,9 @@ class Scene(Framing):
         self._mesh: pv.PolyData | None = None
         self._vertices: Vertices | None = None
         self._placement: Placement | None = None
-        self.presentation = False
-        self.light_source = light_source
-        self.faint_source = faint_source
+        self.light_source, self.faint_source = light_source, faint_source
         self.vertices_source = vertices_source
-        self.captions = False
+        self.presentation, self.captions = False, False
         self._blanked: dict[str, bool] | None = None
         self.caption_text = caption_text
         self.fixed_text, self.ghost_text, self.plane_text = fixed_text, ghost_text, plane_text
@@ -207,6 +205,8 @@ class Scene(Framing):
         )
         kept_view = self.active_view() if new_model and previous is not None else None
         self._lesson = lesson
+        if not moves_only(previous, lesson):
+            self.labels.invalidate()  # a new angle carries the labels laid out; all else lays out
         if axis_changed:
             self._set_axis(lesson)
         if previous is None or axis_changed or previous.view != lesson.view:

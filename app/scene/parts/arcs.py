@@ -1,8 +1,9 @@
 """The arcs of θ, α and β, a faint sector under each, and their values. No Qt.
 
 An angle change moves the arcs' points in place: the meshes stay, and only
-their points are uploaded again. Near ±X, where α is undefined (c2 = c3 = 0),
-α's label says so, and a jump of α is swept through over
+their points are uploaded again. A new θ alone redraws θ's arc alone: α and β
+depend on the axis and the step, and stay as drawn. Near ±X, where α is undefined
+(c2 = c3 = 0), α's label says so, and a jump of α is swept through over
 :data:`~app.core.angles.SWEEP_SECONDS` rather than snapped to: the window
 draws the frames between (:class:`AlphaSweep` has the clock).
 """
@@ -28,6 +29,8 @@ from app.core.angles import (
     alpha_mark,
     angle_marks,
     eased,
+    theta_mark,
+    theta_step,
     x_axis_nearness,
 )
 from app.core.formatting import TRUE_MINUS, number
@@ -89,6 +92,11 @@ class AlphaSweep:
     def sweeping(self) -> bool:
         """Whether the arc is still on its way from the old α to the new."""
         return self.clock() - self._started < SWEEP_SECONDS
+
+    @property
+    def running(self) -> bool:
+        """Whether a sweep has frames left to draw, its last, at the new α, included."""
+        return self._started != -math.inf
 
     def shown(self) -> float:
         """The α, in radians, that the arc shows now."""
@@ -153,27 +161,49 @@ class ArcsPart(Part):
         super().__init__(stage)
         #: Each arc's and sector's mesh, whose points an angle change moves.
         self._meshes: dict[str, pv.PolyData] = {}
+        self._views: dict[str, np.ndarray] = {}
+        #: What the arcs were last drawn for: the lesson, its placement, the step that turns by θ.
+        self._drawn: tuple[Lesson, Placement, int] | None = None
+        #: The last update's arguments, for the sweep's frames, which draw α again.
+        self._last: tuple[Lesson, Placement, Palette] | None = None
         self.sweep = AlphaSweep()
-        self._drawn: tuple[Lesson, Placement, Palette] | None = None
         self.sweep.redraw = self._draw_again
 
     def _draw_again(self) -> None:
-        if self._drawn is not None:
-            self.update(*self._drawn)
+        if self._last is not None:
+            self.update(*self._last)
+
+    def _marks(self, lesson: Lesson, place: Placement) -> dict[str, AngleMark]:
+        """The marks to draw anew: θ's alone when only the angle changed."""
+        drawn = self._drawn
+        if (
+            drawn is not None
+            and drawn[1] is place
+            and lesson.replace(angle=drawn[0].angle) == drawn[0]
+        ):
+            # α and β depend on the axis and the step alone: a new θ leaves them drawn.
+            self._drawn = (lesson, place, drawn[2])
+            return {"theta": theta_mark(lesson, place, drawn[2])}
+        decomposition = fr.decompose(lesson.axis, lesson.angle, lesson.method, degrees=True)
+        self._drawn = (lesson, place, theta_step(decomposition))
+        return angle_marks(lesson, place, decomposition)
 
     def update(self, lesson: Lesson, place: Placement, palette: Palette) -> None:
         """Draw the arcs for the lesson's angle and step."""
-        self._drawn = (lesson, place, palette)
+        self._last = (lesson, place, palette)
         actors = self.stage.actors
         labels = self.stage.labels
-        marks = angle_marks(lesson, place)
+        marks = self._marks(lesson, place)
         if lesson.method == "composite" and lesson.step == 2:
-            marks["alpha"] = self.sweep.mark(lesson, 0.8 * place.radius)
+            # α's own step: drawn anew with the axis or the step, and on a sweep's frames.
+            if "alpha" in marks or self.sweep.running:
+                marks["alpha"] = self.sweep.mark(lesson, 0.8 * place.radius)
         elif lesson.method == "composite":
             # α hidden: only followed, so that a jump is known when its step comes (60 µs less
             # a frame of a play).
             self.sweep.follow(lesson.axis.direction, shown=False)
-        for index, (name, mark) in enumerate(marks.items()):
+        for name, mark in marks.items():
+            index = ANGLES.index(name)
             role, key = f"arc_{name}", f"angle_{index}"
             labelled = mark.visible or mark.label_alone
             if not labelled and role in actors:
@@ -189,7 +219,11 @@ class ArcsPart(Part):
             else:
                 for part, points in ((role, mark.points), (f"sector_{name}", sector_points)):
                     mesh = self._meshes[part]
-                    np.asarray(mesh.points)[:] = points
+                    # The points' array itself, kept: pyvista's wrapper costs more than the copy.
+                    view = self._views.get(part)
+                    if view is None:
+                        view = self._views[part] = np.asarray(mesh.points)
+                    view[:] = points
                     # The points' time as well as the mesh's, so that the mapper uploads them.
                     mesh.GetPoints().Modified()
                     mesh.Modified()
