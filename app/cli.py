@@ -239,7 +239,8 @@ def _add_mistake_option(group: argparse._ActionsContainer) -> None:
         metavar="NAME",
         help="also draw a common mistake's wrong pose, as a second ghost: one of "
         f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs a second turn: "
-        "render's --second-direction and --second-angle, or the window's Two turns panel)",
+        "--second-direction and --second-angle (render, export-html), or the window's Two "
+        "turns panel)",
     )
 
 
@@ -261,8 +262,8 @@ def mistake_from_arguments(args: argparse.Namespace, lesson: Lesson) -> str | No
         if not hasattr(args, "second_direction"):
             raise UsageError(
                 f"--mistake {chosen}: expected a mistake of one turn; this one needs a second "
-                "turn, which only render (--second-direction, --second-angle) and the window's "
-                "Two turns panel have"
+                "turn, which only render and export-html (--second-direction, --second-angle) "
+                "and the window's Two turns panel have"
             )
         if args.second_direction is None:
             raise UsageError(
@@ -277,13 +278,13 @@ SECOND_TURN_FLAGS = (
 )
 
 
-def _add_second_turn_options(render: argparse.ArgumentParser) -> None:
+def _add_second_turn_options(command: argparse.ArgumentParser) -> None:
     """The Two turns panel's M₂, for the composite and the turn-order mistake."""
-    group = render.add_argument_group(
+    group = command.add_argument_group(
         "a second turn (as the window's Two turns panel)",
         "After the lesson's turn M₁, a turn M₂: the picture shows the model as M = M₂·M₁ "
-        "leaves it, in green, and M's screw axis; with --mistake turn-order also M₁·M₂'s "
-        "pose, the turns composed the wrong way round, as the mistake ghost.",
+        "leaves it, in green (render adds M's screw axis); with --mistake turn-order also "
+        "M₁·M₂'s pose, the turns composed the wrong way round, as the mistake ghost.",
     )
     group.add_argument(
         "--second-point",
@@ -495,6 +496,7 @@ def _add_export_html_command(
         "ends up instead, and whether that is still the rotation (0: the paper's order)",
     )
     _add_mistake_option(web)
+    _add_second_turn_options(web)
     web.add_argument(
         "--max-triangles",
         type=int,
@@ -812,6 +814,7 @@ def _run_export_html(args: argparse.Namespace) -> str:
     from app.io import models, web_export
 
     lesson = lesson_from_arguments(args)
+    second = second_turn_from_arguments(args)
     try:
         mesh = models.model_mesh(lesson.model)
     except models.ModelLoadError as error:
@@ -822,7 +825,9 @@ def _run_export_html(args: argparse.Namespace) -> str:
             f"--max-triangles: expected at least {web_export.MIN_TRIANGLE_LIMIT}, got {limit}"
         )
     try:
-        page = web_export.export_html(lesson, args.output, mesh=mesh, limit=limit)
+        page = web_export.export_html(
+            lesson, args.output, mesh=mesh, limit=limit, second_turn=second
+        )
     except web_export.WebExportError as error:
         raise UsageError(f"-o: {error}") from None
     shown = f"{page.triangles:,} triangles"

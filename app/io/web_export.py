@@ -21,7 +21,7 @@ import html
 import json
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from importlib import resources
 from pathlib import Path
 from typing import Any
@@ -39,6 +39,7 @@ from app.core.safe_read import QUOTE_LIMIT
 from app.core.step_order import SwappedOrder, swapped_order
 from app.io import models
 from app.io.quiz import MARK_RADIUS, STEP_DECIMALS, figure_lesson
+from app.scene.screw_display import screw_colours
 
 #: An exercise of any kind the page can pose.
 Question = practice.Exercise | backwards.BackwardsExercise
@@ -207,14 +208,14 @@ def steps_data(lesson: Lesson, method: str) -> list[dict[str, Any]]:
     return result
 
 
-def mistake_data(lesson: Lesson) -> dict[str, Any] | None:
+def mistake_data(lesson: Lesson, second: mistakes.Turn | None = None) -> dict[str, Any] | None:
     """The lesson's common mistake as the page draws it, or None for none.
 
     The page rebuilds the wrong matrix at whatever θ its slider gives, as
     :mod:`app.core.mistakes` does, from u, the typed c and the composite's α
-    and β given here. A mistake of two turns is not drawn: the page has one turn.
+    and β given here. A mistake of two turns is drawn only with its second turn.
     """
-    if lesson.mistake is None or mistakes.mistake(lesson.mistake).second_turn:
+    if lesson.mistake is None or (mistakes.mistake(lesson.mistake).second_turn and not second):
         return None
     chosen = mistakes.mistake(lesson.mistake)
     angles = fr.composite_angles(lesson.axis.direction)
@@ -230,19 +231,20 @@ def mistake_data(lesson: Lesson) -> dict[str, Any] | None:
     }
 
 
-def gallery_data(lesson: Lesson) -> dict[str, Any]:
-    """Every one-turn common mistake, so that the page can show any of them for its axis.
+def gallery_data(lesson: Lesson, second: mistakes.Turn | None = None) -> dict[str, Any]:
+    """Every common mistake the page can draw, so that it can show any of them for its axis.
 
     The page rebuilds each wrong matrix as :func:`mistake_data` says, from the
     composite's α and β given here; ``entries`` holds each one's words, by name,
-    in the gallery's order.
+    in the gallery's order. The mistakes of two turns are there only with ``second``.
     """
     angles = fr.composite_angles(lesson.axis.direction)
+    offered = [m for m in mistakes.MISTAKES if second is not None or not m.second_turn]
     return {
         "alpha": angles.alpha,
         "beta": angles.beta,
         "tolerance": mistakes.RELATIVE_TOLERANCE,
-        "names": [m.name for m in mistakes.MISTAKES if not m.second_turn],
+        "names": [m.name for m in offered],
         "entries": {
             m.name: {
                 "name": m.name,
@@ -251,9 +253,37 @@ def gallery_data(lesson: Lesson) -> dict[str, Any]:
                 "explanation": m.explanation,
                 "same_when": m.same_when,
             }
-            for m in mistakes.MISTAKES
-            if not m.second_turn
+            for m in offered
         },
+    }
+
+
+#: The two-turns view's words where the turns commute, with the reason after the colon.
+TURN_ORDER_SAME = "For these two turns this mistake gives the right matrix: "
+
+
+def second_turn_data(lesson: Lesson, second: mistakes.Turn | None) -> dict[str, Any] | None:
+    """The second turn M₂ as the page composes it with the lesson's M₁(θ), or None for none.
+
+    M₂ is fixed, so it comes as its 4×4 matrix. Whether the two turns commute
+    depends on the slider's θ only through M₁ being the identity (θ = 0): the
+    page tells the cases of :func:`mistakes.turn_order_case` apart with
+    ``same_line``, which does not depend on θ, and has each case's sentence.
+    """
+    if second is None:
+        return None
+    axis = second.axis
+    # At 90° each, neither turn is the identity nor a half turn: they commute only on one line.
+    quarter = (mistakes.Turn(lesson.point, lesson.direction, 90.0), replace(second, degrees=90.0))
+    return {
+        "point": [float(v) for v in axis.point],
+        "direction": [float(v) for v in axis.direction],
+        "direction_given": [float(v) for v in second.direction],
+        "angle": float(second.degrees),
+        "matrix": _matrix(second.matrix),
+        "same_line": mistakes.turn_order_case(*quarter) == "same axis",
+        "cases": dict(mistakes.TURN_ORDER_CASES),
+        "same_words": TURN_ORDER_SAME,
     }
 
 
@@ -363,6 +393,7 @@ def page_data(
     mesh: pv.PolyData,
     limit: int = WEB_TRIANGLE_LIMIT,
     colours: palette.Palette = palette.DEFAULT,
+    second_turn: mistakes.Turn | None = None,
 ) -> dict[str, Any]:
     """Everything the page shows, as JSON-ready data.
 
@@ -382,7 +413,7 @@ def page_data(
         "paper": PAPER,
         "conventions": CONVENTIONS,
         "freerot_version": fr.__version__,
-        **axis_data(lesson, surface),
+        **axis_data(lesson, surface, second_turn),
         "model_name": Path(lesson.model).name if Path(lesson.model).suffix else lesson.model,
         "model": model_data(surface, limit),
         "guides": {
@@ -405,6 +436,9 @@ def page_data(
             "world": list(colours.world),
             "guide": colours.guide,
             "mark": colours.mark,
+            # The two-turns view's: M's pose after both turns, and M₂'s axis.
+            "product": screw_colours("#ffffff"),
+            "dark_product": screw_colours(palette.DARK_BACKGROUND),
             "background": "#ffffff",
             "dark_background": palette.DARK_BACKGROUND,
             # The labels' colours on the dark scene, lifted as the app lifts them.
@@ -423,7 +457,9 @@ def page_data(
     }
 
 
-def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
+def axis_data(
+    lesson: Lesson, surface: pv.PolyData, second: mistakes.Turn | None = None
+) -> dict[str, Any]:
     """What the page shows that depends on the lesson's axis and angle: one exercise's worth.
 
     Parameters
@@ -431,6 +467,8 @@ def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
     lesson : Lesson
     surface : pyvista.PolyData
         The model's triangles, as :func:`model_data` reads them.
+    second : Turn, optional
+        The two-turns view's M₂, after the lesson's turn.
     """
     axis = lesson.axis
     place = placement(np.asarray(surface.points, dtype=np.float64), lesson)
@@ -460,9 +498,10 @@ def axis_data(lesson: Lesson, surface: pv.PolyData) -> dict[str, Any]:
             "frame": _matrix(place.frame),
         },
         "methods": {method: steps_data(lesson, method) for method in fr.DECOMPOSITIONS},
-        "mistake": mistake_data(lesson),
-        "gallery": gallery_data(lesson),
+        "mistake": mistake_data(lesson, second),
+        "gallery": gallery_data(lesson, second),
         "swap": swap_data(lesson),
+        "second": second_turn_data(lesson, second),
     }
 
 
@@ -637,6 +676,7 @@ def build_page(
     mesh: pv.PolyData | None = None,
     limit: int = WEB_TRIANGLE_LIMIT,
     colours: palette.Palette = palette.DEFAULT,
+    second_turn: mistakes.Turn | None = None,
 ) -> str:
     """The lesson's web page as HTML text.
 
@@ -649,8 +689,10 @@ def build_page(
         The page's triangle limit, :data:`WEB_TRIANGLE_LIMIT` unless given.
     colours : Palette
         The scene's colours, as the window shows them.
+    second_turn : Turn, optional
+        A second turn M₂ after the lesson's, as the window's Two turns panel has it.
     """
-    return _render(_data(lesson, mesh, limit, colours))
+    return _render(_data(lesson, mesh, limit, colours, second_turn))
 
 
 def _data(
@@ -658,6 +700,7 @@ def _data(
     mesh: pv.PolyData | None,
     limit: int,
     colours: palette.Palette = palette.DEFAULT,
+    second_turn: mistakes.Turn | None = None,
 ) -> dict[str, Any]:
     if isinstance(limit, bool) or not isinstance(limit, int) or limit < MIN_TRIANGLE_LIMIT:
         raise WebExportError(
@@ -665,7 +708,7 @@ def _data(
         )
     if mesh is None:
         mesh = models.model_mesh(lesson.model)
-    return page_data(lesson, mesh, limit, colours)
+    return page_data(lesson, mesh, limit, colours, second_turn)
 
 
 def _render(data: dict[str, Any]) -> str:
@@ -700,6 +743,7 @@ def export_html(
     mesh: pv.PolyData | None = None,
     limit: int = WEB_TRIANGLE_LIMIT,
     colours: palette.Palette = palette.DEFAULT,
+    second_turn: mistakes.Turn | None = None,
 ) -> WebPage:
     """Write the lesson as one self-contained web page, atomically.
 
@@ -714,6 +758,9 @@ def export_html(
         Above this many triangles the page holds a decimated copy.
     colours : Palette
         The scene's colours, as the window shows them.
+    second_turn : Turn, optional
+        A second turn M₂ after the lesson's: the page draws M₂·M₁(θ)'s pose, and
+        offers the turn-order mistake, M₁(θ)·M₂.
 
     Returns
     -------
@@ -725,7 +772,7 @@ def export_html(
         For a target that is not ``.html`` or cannot be written.
     """
     target = _checked_target(path)
-    data = _data(lesson, mesh, limit, colours)
+    data = _data(lesson, mesh, limit, colours, second_turn)
     encoded = _write_page(target, data)
     return WebPage(
         path=target,

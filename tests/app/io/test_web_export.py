@@ -1237,3 +1237,125 @@ def test_an_exercises_view_holds_the_model_at_rest_and_turned(browser, backwards
             assert np.all(np.abs(middle) < 0.25), (number, seen)
     finally:
         opened.context.close()
+
+
+# Two turns, first M₁ (the lesson's, on the slider) then M₂: the composite and the turn-order
+# mistake, M₁·M₂ written for M₂·M₁.
+
+from tests.app.core.test_mistakes import right as papers_turn  # noqa: E402
+
+TWO_TURNS_LESSON = Lesson(
+    point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=50.0, mistake="turn-order"
+)
+SECOND_TURN = mistakes.Turn((1.0, 0.0, -0.5), (0.0, 1.0, 1.0), 70.0)
+
+
+@pytest.fixture(scope="module")
+def two_turns_page(browser, tmp_path_factory):
+    path = tmp_path_factory.mktemp("web") / "two-turns.html"
+    export_html(TWO_TURNS_LESSON, path, second_turn=SECOND_TURN)
+    opened = Page(browser, path)
+    yield opened
+    opened.context.close()
+
+
+def test_the_turn_order_ghost_is_m1_times_m2_from_the_papers_factors(two_turns_page):
+    m2 = papers_turn(SECOND_TURN.point, SECOND_TURN.direction, SECOND_TURN.degrees)
+    for degrees in (50.0, -123.5):
+        two_turns_page.set_slider(degrees)
+        m1 = papers_turn(TWO_TURNS_LESSON.point, TWO_TURNS_LESSON.direction, degrees)
+        drawn = two_turns_page.js("window.freerot.transforms()")
+        np.testing.assert_allclose(np.reshape(drawn["mistake"], (4, 4)), m1 @ m2, rtol=0, atol=1e-9)
+        # The model after both turns, as the two-turns view draws it in green.
+        np.testing.assert_allclose(np.reshape(drawn["product"], (4, 4)), m2 @ m1, rtol=0, atol=1e-9)
+        assert two_turns_page.js("window.freerot.mistakeGhostShown()") is True
+        assert two_turns_page.js("window.freerot.productShown()") is True
+        shown = two_turns_page.js("window.freerot.shown")
+        np.testing.assert_allclose(shown["mistake_right"], m2 @ m1, rtol=0, atol=1e-9)
+        reading = mistakes.read_mistake(
+            "turn-order", mistakes.Turn(TWO_TURNS_LESSON.point, (1, 2, 3), degrees), SECOND_TURN
+        )
+        assert [tuple(entry) for entry in shown["mistake_differing"]] == list(reading.differing)
+        marked = two_turns_page.js("document.querySelectorAll('#mistake-wrong td.differs').length")
+        assert marked == len(reading.differing) > 0
+    text = two_turns_page.js("document.getElementById('mistake').innerText")
+    assert "W = M₁·M₂" in text and "M = M₂·M₁" in text
+    assert two_turns_page.js("document.getElementById('second-turn').hidden") is False
+    assert [m for m in two_turns_page.messages if m[0] in ("error", "pageerror")] == []
+
+
+def test_the_menu_offers_turn_order_only_with_a_second_turn(two_turns_page, mistake_page):
+    options = "[...document.querySelectorAll('#mistake-choice option')].map((o) => o.value)"
+    assert "turn-order" in two_turns_page.js(options)
+    assert "turn-order" not in mistake_page.js(options)
+    assert mistake_page.js("document.getElementById('second-turn').hidden") is True
+    assert mistake_page.js("window.freerot.productShown()") is False
+
+
+@pytest.mark.parametrize(
+    ("second", "case"),
+    [
+        # About the lesson's own line: another u on it, and c reversed.
+        (mistakes.Turn((1.4, 1.8, 3.3), (-2.0, -4.0, -6.0), 40.0), "same axis"),
+        (mistakes.Turn((1.0, 0.0, -0.5), (0.0, 1.0, 1.0), 0.0), "identity"),
+    ],
+)
+def test_turns_that_commute_say_so_in_the_apps_words_and_draw_no_ghost(
+    browser, tmp_path, second, case
+):
+    path = tmp_path / "commute.html"
+    export_html(TWO_TURNS_LESSON, path, second_turn=second)
+    opened = Page(browser, path)
+    try:
+        turn = mistakes.Turn(TWO_TURNS_LESSON.point, TWO_TURNS_LESSON.direction, 50.0)
+        assert mistakes.turn_order_case(turn, second) == case
+        assert opened.js("window.freerot.turnOrderCase(50)") == case
+        assert opened.js("window.freerot.mistakeGhostShown()") is False
+        assert opened.js("window.freerot.productShown()") is True
+        text = opened.js("document.getElementById('mistake-same').textContent")
+        reason = mistakes.same_when_text("turn-order", turn, second)
+        assert text == web_export.TURN_ORDER_SAME + reason
+        assert opened.js("document.getElementById('mistake-matrices').hidden") is True
+    finally:
+        opened.context.close()
+
+
+def test_export_html_refuses_turn_order_without_a_second_turn_in_one_line(tmp_path, capsys):
+    target = tmp_path / "refused.html"
+    status = main(["export-html", "--direction", "1,2,3", "--mistake", "turn-order",
+                   "-o", str(target)])  # fmt: skip
+    err = capsys.readouterr().err
+    assert status == 2 and len(err.strip().splitlines()) == 1
+    assert "--second-direction" in err and "--second-angle" in err
+    assert not target.exists()
+
+
+def test_the_command_writes_the_second_turn_and_a_link_reopens_turn_order(
+    browser, tmp_path, capsys
+):
+    target = tmp_path / "two.html"
+    status = main(["export-html", "--point", "0.4,-0.2,0.3", "--direction", "1,2,3",
+                   "--angle", "50", "--second-point", "1,0,-0.5", "--second-direction", "0,1,1",
+                   "--second-angle", "70", "-o", str(target)])  # fmt: skip
+    assert status == 0, capsys.readouterr().err
+    first = Page(browser, target)
+    try:
+        assert first.js("window.freerot.state.mistake") is None
+        np.testing.assert_allclose(
+            first.js("window.freerot.data.second.matrix"), SECOND_TURN.matrix, atol=1e-12
+        )
+        first.set_slider(-20.5)
+        first.page.select_option("#mistake-choice", "turn-order")
+        first.wait_until("window.freerot.fragmentWritten()")
+        url = first.js("location.href")
+    finally:
+        first.context.close()
+    assert "mistake=turn-order" in url.partition("#")[2]
+    second = open_link(browser, url)
+    try:
+        assert second.js("window.freerot.state.mistake") == "turn-order"
+        assert second.js("window.freerot.state.angle") == -20.5
+        assert second.js("window.freerot.mistakeGhostShown()") is True
+        assert second.js("document.getElementById('notice').hidden") is True
+    finally:
+        second.context.close()
