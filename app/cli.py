@@ -283,8 +283,9 @@ def _add_second_turn_options(command: argparse.ArgumentParser) -> None:
     group = command.add_argument_group(
         "a second turn (as the window's Two turns panel)",
         "After the lesson's turn M₁, a turn M₂: the picture shows the model as M = M₂·M₁ "
-        "leaves it, in green (render adds M's screw axis); with --mistake turn-order also "
-        "M₁·M₂'s pose, the turns composed the wrong way round, as the mistake ghost.",
+        "leaves it, in green (render and animate add M's screw axis, the web page M₂'s axis); "
+        "with --mistake turn-order also M₁·M₂'s pose, the turns composed the wrong way round, "
+        "as the mistake ghost.",
     )
     group.add_argument(
         "--second-point",
@@ -468,6 +469,7 @@ def _add_animate_command(
     animate.add_argument(
         "--seconds", type=seconds_argument, default=3.0, help="how long the turn takes"
     )
+    _add_second_turn_options(animate)
     animate.set_defaults(run=_run_animate)
 
 
@@ -785,6 +787,7 @@ def _run_animate(args: argparse.Namespace) -> None:
                 f"{option}: expected {-ANGLE_LIMIT:g} to {ANGLE_LIMIT:g} degrees, got {degrees:g}"
             )
     lesson = lesson_from_arguments(args)
+    second = second_turn_from_arguments(args)
     mesh = _read_model(lesson)
     if args.steps:
         frames = list(export.step_frames(lesson, args.fps))
@@ -803,6 +806,7 @@ def _run_animate(args: argparse.Namespace) -> None:
             presentation=args.presentation,
             progress=bar.update,
             mesh=mesh,
+            second_turn=second,
         )
     except export.ExportError as error:
         raise UsageError(f"-o: {error}") from None

@@ -195,6 +195,7 @@ def export_animation(
     progress: Progress | None = None,
     mesh: pv.PolyData | None = None,
     colours: Palette = DEFAULT,
+    second_turn: Turn | None = None,
 ) -> Path:
     """Write the lessons as the frames of a GIF or an MP4.
 
@@ -217,6 +218,9 @@ def export_animation(
         The model's mesh; read from the first lesson's model if not given.
     colours : Palette
         The scene's colours.
+    second_turn : Turn, optional
+        A second turn after each frame's, as :func:`render_image` draws it: the
+        model after both turns in each frame, and the ``"turn-order"`` ghost.
 
     Returns
     -------
@@ -240,7 +244,7 @@ def export_animation(
                 frame_mesh = None
                 if index == 1:
                     frame_mesh = mesh if mesh is not None else models.model_mesh(lesson.model)
-                writer.append_data(offscreen.draw(lesson, frame_mesh))
+                writer.append_data(offscreen.draw(lesson, frame_mesh, second_turn=second_turn))
                 if progress is not None and progress(index, frames) is False:
                     raise ExportCancelled(f"{target.name}: cancelled after {index} frames")
 

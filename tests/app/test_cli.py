@@ -496,7 +496,8 @@ def test_the_turn_order_mistake_needs_a_second_turn(capsys, tmp_path, monkeypatc
     monkeypatch.chdir(tmp_path)
     status, _, err = run(capsys, "animate", "--mistake", "turn-order", "-o", "x.gif")
     assert status == 2 and err.count("\n") == 1
-    assert "--mistake turn-order: expected a mistake of one turn" in err
+    assert "--mistake turn-order: expected a second turn, got none: give --second-direction" in err
+    assert not list(tmp_path.iterdir())
 
 
 def test_the_mistake_comes_from_the_option_or_the_lesson_and_none_clears_it(tmp_path):
@@ -734,3 +735,42 @@ def test_render_says_so_where_the_swapped_steps_commute_and_draws_no_ghost(capsy
     )
     lesson = Lesson(point=(1.0, 2.0, 3.0), direction=(0.0, 1.0, 1.0), angle=60.0, swapped=2)
     assert caption(lesson).endswith(" · steps 2 and 3 swapped, still the rotation")
+
+
+def test_animate_draws_the_turn_order_ghost_in_each_frame_where_the_turns_differ(capsys, tmp_path):
+    import imageio.v3 as iio
+
+    from app.core import mistakes
+    from app.core.lesson import Lesson
+    from app.io import models
+    from app.scene.offscreen import OffscreenScene
+    from tests.app.core.test_mistakes import right
+
+    size = f"{PICTURE[0]}x{PICTURE[1]}"
+    film = [*FIRST_TURN, *SECOND_TURN, "--from", "0", "--fps", "4", "--seconds", "1"]
+    films = {}
+    for name, words in (("plain", ()), ("wrong", ("--mistake", "turn-order"))):
+        out = tmp_path / f"{name}.gif"
+        status, _, err = run(capsys, "animate", *film, *words, "--size", size, "-o", str(out))
+        assert status == 0, err
+        films[name] = np.asarray(iio.imread(out, index=None), dtype=np.int16)[..., :3]
+    # 1 s at 4 frames a second, both ends included: θ = 0, 12.5, …, 50.
+    assert films["plain"].shape[0] == films["wrong"].shape[0] == 5
+    lesson = Lesson(point=(1.0, -2.0, 0.5), direction=(1.0, 2.0, 3.0), angle=50.0)
+    second = mistakes.Turn((0.0, 1.0, 1.0), (0.0, 0.0, 1.0), 70.0)
+    m1, m2 = right(lesson.point, lesson.direction, 50.0), right((0, 1, 1), (0, 0, 1), 70.0)
+    mesh = models.model_mesh(lesson.model)
+    with OffscreenScene(PICTURE) as offscreen:
+        offscreen.draw(lesson, mesh, second_turn=second)
+        points = np.asarray(mesh.points) @ (m1 @ m2)[:3, :3].T + (m1 @ m2)[:3, 3]
+        x, y = offscreen.scene.labels.project(points).T
+    columns, rows = np.round(x).astype(int), PICTURE[1] - 1 - np.round(y).astype(int)
+    inside = (columns >= 0) & (columns < PICTURE[0]) & (rows >= 0) & (rows < PICTURE[1])
+    ghost = np.zeros((PICTURE[1], PICTURE[0]), dtype=bool)
+    ghost[rows[inside], columns[inside]] = True
+    assert ghost.sum() > 100
+    last = (films["wrong"][-1] != films["plain"][-1]).any(axis=-1)
+    assert (last & ghost).sum() > 0.3 * ghost.sum(), "M₁·M₂'s ghost is in the last frame"
+    # At θ = 0, M₁ is the identity and the turns commute: no ghost (the caption still names it).
+    first = (films["wrong"][0] != films["plain"][0]).any(axis=-1)
+    assert (first & ghost).sum() < 0.02 * ghost.sum()
