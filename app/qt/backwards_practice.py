@@ -200,7 +200,7 @@ class LandFields(QWidget):
     def fill(self, point: Sequence[float], decimals: int = 4) -> None:
         """Type ``point`` into the fields."""
         for field, value in zip(self.fields, point, strict=True):
-            field.setText(f"{float(value):.{decimals}f}".rstrip("0").rstrip(".") or "0")
+            field.setText(number(float(value), decimals).rstrip("0").rstrip(".") or "0")
 
 
 class StepButton(QPushButton):
