@@ -239,7 +239,7 @@ def _add_mistake_option(group: argparse._ActionsContainer) -> None:
         metavar="NAME",
         help="also draw a common mistake's wrong pose, as a second ghost: one of "
         f"{', '.join(MISTAKE_NAMES)} ({NO_MISTAKE} for none; turn-order needs a second turn: "
-        "--second-direction and --second-angle (render, export-html), or the window's Two "
+        "--second-direction and --second-angle (render, animate, export-html), or the window's Two "
         "turns panel)",
     )
 
