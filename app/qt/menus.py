@@ -218,7 +218,7 @@ class WindowMenus(QObject):
             ),
             ActionSpec(
                 QT_TRANSLATE_NOOP("MainWindow", "Export &web page…"),
-                lambda: export_web_page(document),
+                lambda: export_web_page(document, second_turn=self.mistakes.shown_second_turn()),
                 ("Ctrl+Shift+H",),
             ),
             SEPARATOR,

@@ -104,6 +104,16 @@ class MistakesMenu(QObject):
         point, direction = axis.point.tolist(), axis.direction.tolist()
         return mistakes.Turn(tuple(point), tuple(direction), panel.angle.value())
 
+    def shown_second_turn(self) -> mistakes.Turn | None:
+        """M₂ while the scene draws the two turns (the panel shown, or its screw kept), else None.
+
+        What an export carries: a panel closed long ago leaves no second turn in a page.
+        """
+        panel = self.window.findChild(TwoTurnsPanel)
+        if panel is None or not panel.screw_shown:
+            return None
+        return self.second_turn()
+
     def follow_second_turn(self, panel: TwoTurnsPanel) -> None:
         """Redraw the turn-order mistake whenever ``panel``'s M₂ is typed anew."""
         if not self._following_second_turn:

@@ -5,13 +5,16 @@ from __future__ import annotations
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import QApplication
 
+from app.core.mistakes import Turn
 from app.io import models, web_export
 from app.qt.documents import LessonDocument
 
 WEB_FILTER = QT_TRANSLATE_NOOP("WebPage", "Web page (*.html)")
 
 
-def export_web_page(document: LessonDocument, path: str | None = None) -> bool:
+def export_web_page(
+    document: LessonDocument, path: str | None = None, second_turn: Turn | None = None
+) -> bool:
     """Write the document's lesson, with the camera as it is now, as a self-contained web page.
 
     Parameters
@@ -21,6 +24,9 @@ def export_web_page(document: LessonDocument, path: str | None = None) -> bool:
         stays whole when the export fails.
     path : str, optional
         The target; asked for when not given.
+    second_turn : Turn, optional
+        The Two turns panel's M₂ while the scene draws it: the page shows both turns,
+        and the turn-order mistake with them.
 
     Returns
     -------
@@ -40,7 +46,9 @@ def export_web_page(document: LessonDocument, path: str | None = None) -> bool:
     try:
         # The window holds the model's mesh; nothing is read again here.
         mesh = document.library.original(lesson.model)
-        web_export.export_html(lesson, chosen, mesh=mesh, colours=document.colours.current)
+        web_export.export_html(
+            lesson, chosen, mesh=mesh, colours=document.colours.current, second_turn=second_turn
+        )
     except (web_export.WebExportError, models.ModelLoadError) as error:
         QApplication.restoreOverrideCursor()
         document.show_error(
