@@ -326,11 +326,15 @@ def second_turn_from_arguments(args: argparse.Namespace) -> Turn | None:
 def swap_argument(text: str) -> int:
     """Parse --swap's K, a whole step number; the method's range is checked later."""
     number = text.strip()
+    refusal = argparse.ArgumentTypeError(
+        f"expected a whole step number K, swapped with step K + 1, got {shown(text)}"
+    )
     if len(number) > 20 or not number.lstrip("+-").isdigit():
-        raise argparse.ArgumentTypeError(
-            f"expected a whole step number K, swapped with step K + 1, got {shown(text)}"
-        )
-    return int(number)
+        raise refusal
+    try:
+        return int(number)
+    except ValueError:  # a digit int() cannot read, such as "²"
+        raise refusal from None
 
 
 def build_parser() -> _Parser:

@@ -197,3 +197,14 @@ def test_an_axis_beyond_a_lessons_limits_is_refused_naming_the_option(
     assert line.startswith(f"freerot {command}: error: {option}: "), line
     assert "expected a number from -1e+06 to 1e+06" in line, line
     assert not target.exists()
+
+
+@pytest.mark.parametrize("step", ["²", "1²", "⁵"])
+def test_a_swap_of_a_digit_int_cannot_read_names_what_swap_expects(capsys, tmp_path, step):
+    # "²" passes str.isdigit() but not int(): the refusal must still say what --swap takes.
+    status, _, err = run(
+        capsys, "export-html", "--angle", "30", "--swap", step, "-o", str(tmp_path / "a.html")
+    )
+    line = one_line(err)
+    assert status == 2 and "expected a whole step number K" in line, line
+    assert not (tmp_path / "a.html").exists()
