@@ -113,6 +113,28 @@ def resolve_target(target: Path) -> Path:
     return real
 
 
+def check_writable(target: Path) -> Path:
+    """The file a save to ``target`` replaces (:func:`resolve_target`), known to take one.
+
+    A temporary file is made beside it and removed again, and an existing file
+    must be open to writing, so that a folder that takes no file (``/proc``, a
+    read-only disk) or a read-only file is refused before a long export starts,
+    not after its work is done.
+
+    Raises
+    ------
+    UnsuitableTarget
+        As :func:`resolve_target`.
+    OSError
+        When the folder takes no new file or the file is not open to writing.
+    """
+    real = resolve_target(target)
+    if real.exists() and not os.access(real, os.W_OK):
+        raise PermissionError(errno.EACCES, os.strerror(errno.EACCES), str(target))
+    _new_file_beside(real, TEMPORARY_MARK).unlink()
+    return real
+
+
 def _name_max(folder: Path) -> int:
     pathconf = getattr(os, "pathconf", None)  # not on Windows
     if pathconf is None:

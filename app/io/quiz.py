@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 
 from app.core import formatting
 from app.core.answers import Blank
-from app.core.atomic import resolve_target, write_atomically
+from app.core.atomic import check_writable, write_atomically
 from app.core.backwards import STEP_NAMES, TYPED_KINDS, BackwardsExercise, step_changes
 from app.core.lesson import Lesson, ViewOptions
 from app.core.practice import FORWARDS_KINDS, Exercise, exercise_set
@@ -110,7 +110,8 @@ def output_paths(format_name: str, path: str | os.PathLike[str]) -> tuple[Path, 
     ------
     QuizError
         For an unknown format, a suffix that is not the format's, a folder
-        that does not exist, or a target that is a folder, a FIFO or a device.
+        that does not exist or takes no file, or a target that is a folder, a
+        FIFO, a device or a read-only file.
     """
     if format_name not in FORMAT_SUFFIXES:
         raise QuizError(f"format: expected one of {', '.join(FORMATS)}, got {format_name!r}")
@@ -126,7 +127,7 @@ def output_paths(format_name: str, path: str | os.PathLike[str]) -> tuple[Path, 
         if not each.parent.is_dir():
             raise QuizError(f"{each.name}: the folder {each.parent} does not exist")
         try:
-            resolve_target(each)
+            check_writable(each)
         except OSError as error:
             raise QuizError(f"{each.name}: cannot be written ({error.strerror})") from None
     return paths

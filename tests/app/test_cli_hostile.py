@@ -208,3 +208,12 @@ def test_a_swap_of_a_digit_int_cannot_read_names_what_swap_expects(capsys, tmp_p
     line = one_line(err)
     assert status == 2 and "expected a whole step number K" in line, line
     assert not (tmp_path / "a.html").exists()
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="no /proc on this system")
+def test_a_quiz_into_a_folder_that_takes_no_file_is_one_line_and_status_2(capsys):
+    status, _, err = run(
+        capsys, "quiz", "--kind", "land", "--count", "3", "-o", "/proc/freerot-quiz.xml"
+    )
+    line = one_line(err)
+    assert status == 2 and line.startswith("freerot quiz: error: -o: freerot-quiz.xml: cannot be")

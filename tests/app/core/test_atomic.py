@@ -2,6 +2,7 @@
 
 import os
 import stat
+from pathlib import Path
 
 import pytest
 
@@ -118,3 +119,12 @@ def test_a_temporary_name_fits_whatever_the_target_name(tmp_path):
         temporary = tmp_path / (prefix + "abcd1234" + suffix)
         # Still this module's, so that a killed save's file is cleaned up.
         assert atomic._TEMPORARY.fullmatch(temporary.name), temporary.name
+
+
+def test_check_writable_leaves_no_file_and_refuses_a_folder_that_takes_none(tmp_path):
+    new = tmp_path / "new.xml"
+    assert atomic.check_writable(new) == atomic.resolve_target(new)
+    assert list(tmp_path.iterdir()) == []
+    if os.path.isdir("/proc/self"):
+        with pytest.raises(OSError, match=r"\[Errno \d+\]"):
+            atomic.check_writable(Path("/proc/freerot-new.xml"))

@@ -473,3 +473,18 @@ def test_a_step_key_says_which_step_is_changed_and_how(tmp_path):
         assert section["values"] == [exercise.wrong_step]
         told = f"Step {exercise.wrong_step} shows {step_changes()[exercise.wrong_change]}."
         assert told in section["text"] and "Right within" not in section["text"]
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="no /proc on this system")
+@pytest.mark.parametrize("format_name", ["moodle", "html"])
+def test_a_folder_that_takes_no_file_is_refused_before_any_figure_is_drawn(
+    monkeypatch, format_name
+):
+    # /proc is a folder that even root cannot make a file in.
+    def no_figures(*args, **kwargs):
+        raise AssertionError("drew figures for a folder that takes no file")
+
+    monkeypatch.setattr(quiz, "draw_figures", no_figures)
+    name = "freerot-quiz.xml" if format_name == "moodle" else "freerot-quiz.html"
+    with pytest.raises(quiz.QuizError, match=rf"{name}: cannot be written \("):
+        quiz.write_quiz("land", 3, 1, format_name, f"/proc/{name}")
