@@ -17,7 +17,7 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSize, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QSize, Signal, Slot
 from PySide6.QtWidgets import (
     QButtonGroup,
     QGridLayout,
@@ -141,6 +141,10 @@ class LessonLoan:
         if self.saved is None:
             self.saved = self.state.lesson
         self.state.set_lesson(lesson)
+
+    def forget(self) -> None:
+        """Keep nothing put aside: a lesson was opened, and it is the one to show from now on."""
+        self.saved = None
 
     def give_back(self) -> None:
         """Show the lesson put aside again, if any, unless another lesson was opened since.
@@ -576,6 +580,12 @@ class BackwardsPractice(QObject):
                 "exercise of the matrix or the angles, shows it again."
             )
         )
+
+    @Slot()
+    def lesson_opened(self) -> None:
+        """A lesson opened from a file: nothing is given back over it, by title or otherwise."""
+        self.loan.forget()
+        self._show_loan()
 
     def leave(self) -> None:
         """End the exercise: the scene shows none of it, and the lesson put aside comes back."""

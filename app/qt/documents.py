@@ -68,9 +68,12 @@ class LessonDocument(QObject):
     Signals
     -------
     modified_changed(bool)
+    opened(str)
+        After a lesson is read from a file and shown, with the file's path.
     """
 
     modified_changed = Signal(bool)
+    opened = Signal(str)
 
     def __init__(
         self,
@@ -178,6 +181,7 @@ class LessonDocument(QObject):
     def _show(self, lesson: Lesson, path: str) -> None:
         self.state.set_lesson(lesson)
         self._mark_saved(lesson, Path(path))
+        self.opened.emit(path)
 
     def _show_without_model(self, lesson: Lesson, path: str, reason: str) -> None:
         self.show_error(

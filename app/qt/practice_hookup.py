@@ -8,10 +8,12 @@ so they are wired here rather than in the panel, which knows neither.
 from __future__ import annotations
 
 import numpy as np
+from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QMainWindow
 
-from app.qt.backwards_practice import BackwardsScene
+from app.qt.backwards_practice import BackwardsPractice, BackwardsScene
 from app.qt.colours import Colours
+from app.qt.documents import LessonDocument
 from app.qt.mistakes_menu import MistakesMenu
 from app.qt.scene_view import SceneView
 from app.qt.state import RotationState
@@ -44,7 +46,16 @@ def practice_panel(
     backwards.landing_typed.connect(shown.show_landing)
     backwards.marked_point = lambda: marked_point(scene)
     backwards.mistake_requested.connect(lambda _name: _open_mistakes(window))
+    # The window makes its document after its panels: found once an exercise is posed.
+    backwards.shown.connect(lambda *_: _follow_opened_lessons(window, backwards))
     return panel
+
+
+def _follow_opened_lessons(window: QMainWindow, backwards: BackwardsPractice) -> None:
+    """Have a lesson opened from a file end the loan, so that no exercise gives back over it."""
+    document = window.findChild(LessonDocument)
+    if isinstance(document, LessonDocument):
+        document.opened.connect(backwards.lesson_opened, Qt.ConnectionType.UniqueConnection)
 
 
 def marked_point(scene: Scene) -> tuple[float, float, float] | None:

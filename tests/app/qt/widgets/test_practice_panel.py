@@ -366,3 +366,26 @@ def test_a_changed_step_that_makes_a_gallery_mistake_offers_its_ghost(qtbot, win
     lesson = window.state.lesson
     assert lesson.mistake == "inverse" and lesson.angle == BACKWARDS_DEGREES
     assert window.scene.actors["mistake_ghost"].GetVisibility()
+
+
+def test_a_lesson_file_of_the_same_title_opened_during_an_exercise_is_kept(qtbot, window, tmp_path):
+    # The put-aside lesson and the file are both "Untitled lesson", the default title:
+    # giving the lesson back must not put the old one over the file just opened.
+    from PySide6.QtWidgets import QMessageBox
+
+    from app.core.lesson import Lesson, save_lesson
+
+    panel = practice_in(window)
+    put_aside = window.state.lesson
+    panel.pose(backwards_exercise("land"))
+    path = tmp_path / "monday.json"
+    opened = Lesson(point=(0.5, 0.5, 0.0), direction=(0, 1, 0), angle=45.0, title=put_aside.title)
+    save_lesson(opened, path)
+    window.document.ask_to_save = lambda: QMessageBox.StandardButton.Discard
+    assert window.document.open(str(path))
+    qtbot.waitUntil(lambda: window.state.lesson.angle == 45.0)
+    assert not panel.backwards.leave_button.isVisible(), "nothing is put aside any more"
+    panel.backwards.leave()
+    shown_now = window.state.lesson
+    assert (shown_now.point, shown_now.direction, shown_now.angle) == ((0.5, 0.5, 0), (0, 1, 0), 45)
+    assert not window.document.modified, "the file opened is what the window shows"
