@@ -197,3 +197,23 @@ def test_an_axis_beyond_a_lessons_limits_is_refused_naming_the_option(
     assert line.startswith(f"freerot {command}: error: {option}: "), line
     assert "expected a number from -1e+06 to 1e+06" in line, line
     assert not target.exists()
+
+
+@pytest.mark.parametrize("step", ["²", "1²", "⁵"])
+def test_a_swap_of_a_digit_int_cannot_read_names_what_swap_expects(capsys, tmp_path, step):
+    # "²" passes str.isdigit() but not int(): the refusal must still say what --swap takes.
+    status, _, err = run(
+        capsys, "export-html", "--angle", "30", "--swap", step, "-o", str(tmp_path / "a.html")
+    )
+    line = one_line(err)
+    assert status == 2 and "expected a whole step number K" in line, line
+    assert not (tmp_path / "a.html").exists()
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="no /proc on this system")
+def test_a_quiz_into_a_folder_that_takes_no_file_is_one_line_and_status_2(capsys):
+    status, _, err = run(
+        capsys, "quiz", "--kind", "land", "--count", "3", "-o", "/proc/freerot-quiz.xml"
+    )
+    line = one_line(err)
+    assert status == 2 and line.startswith("freerot quiz: error: -o: freerot-quiz.xml: cannot be")
