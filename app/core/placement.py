@@ -381,6 +381,66 @@ def step_corners(
     return moved.reshape(-1, 3)
 
 
+#: Sides of the polygon drawn about each circle a turn by θ takes a point round: its corners
+#: hold the circle, so a view that holds them holds the point at every θ.
+SWEEP_SIDES = 16
+
+
+def swept_corners(corners: FloatArray, lesson: Lesson) -> FloatArray | None:
+    """Points whose hull holds ``corners`` moved as the model is shown, and by every step, at any θ.
+
+    The model as shown (:func:`model_matrix`) and every pose of :func:`step_poses`
+    (unfiltered) are, as functions of θ, ``A·Rz(φ)·B`` with A and B fixed by the
+    axis, the method and the step, and φ = θ or a fraction of it: the turn by θ
+    takes each point ``B·p`` round a circle about Z, whose circumscribed polygon
+    holds it. So what holds these points holds the framed corners for every θ,
+    and a camera need not check each new angle.
+
+    Returns
+    -------
+    points : ndarray, shape (M, 3), or None
+        None when the method's θ step is not a turn about Z through the origin.
+    """
+    rest = fr.decompose(lesson.axis, 0.0, lesson.method)
+    turned = fr.decompose(lesson.axis, 90.0, lesson.method, degrees=True)
+    varying = [
+        index
+        for index, (a, b) in enumerate(zip(rest.steps, turned.steps, strict=True))
+        if not np.array_equal(a.matrix, b.matrix)
+    ]
+    quarter = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]])
+    if len(varying) != 1 or not np.allclose(turned.steps[varying[0]].matrix[:3, :3], quarter):
+        return None
+    turn = varying[0]
+    before = rest.product(turn)
+    # The poses at θ = 0 that θ moves: the whole rotation, each step's from the turn on, as
+    # step_poses makes them, and the model as shown when its step is past the turn.
+    poses = [np.eye(4)]
+    fixed: list[FloatArray] = []
+    for index, step in enumerate(rest.steps):
+        pair = (step.at(0.5) @ rest.product(index), rest.product(index + 1))
+        (poses if index >= turn else fixed).extend(pair)
+    shown = model_matrix(lesson.replace(angle=0.0))
+    (poses if lesson.step == 0 or lesson.step > turn else fixed).append(shown)
+    inner = np.asarray(corners, dtype=np.float64) @ before[:3, :3].T + before[:3, 3]
+    spokes = np.linspace(0.0, 2.0 * np.pi, SWEEP_SIDES, endpoint=False)
+    reach = np.hypot(inner[:, 0], inner[:, 1]) / np.cos(np.pi / SWEEP_SIDES)
+    ring = np.stack(
+        (
+            np.outer(reach, np.cos(spokes)),
+            np.outer(reach, np.sin(spokes)),
+            np.repeat(inner[:, 2:], SWEEP_SIDES, axis=1),
+        ),
+        axis=-1,
+    ).reshape(-1, 3)
+    outer = np.array([pose @ np.linalg.inv(before) for pose in poses])
+    swept = ring @ outer[:, :3, :3].transpose(0, 2, 1) + outer[:, None, :3, 3]
+    still = np.array(fixed) if fixed else np.empty((0, 4, 4))
+    held = np.asarray(corners) @ still[:, :3, :3].transpose(0, 2, 1) + still[:, None, :3, 3]
+    points: FloatArray = np.vstack((swept.reshape(-1, 3), held.reshape(-1, 3)))
+    return points
+
+
 #: How near the model as shown, in its radii, the model at rest, u and the orbit must be to
 #: be framed in a single picture: further, they would shrink the model.
 POSE_REACH = 3.0

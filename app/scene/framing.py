@@ -7,7 +7,7 @@ decomposition in view.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 import pyvista as pv
@@ -16,7 +16,13 @@ from numpy.typing import NDArray
 from app.core.camera_views import fit, keeps_view, view_direction
 from app.core.lesson import Camera, Lesson
 from app.core.palette import BACKGROUND
-from app.core.placement import Placement, fit_below, model_matrix, step_corners
+from app.core.placement import (
+    Placement,
+    fit_below,
+    model_matrix,
+    step_corners,
+    swept_corners,
+)
 from app.scene.labels import ScreenLabels
 from app.scene.parts.caption import CaptionPart
 
@@ -91,6 +97,8 @@ class Framing:
     _caption: CaptionPart
     #: The fitted camera a caption's refit replaced, restored when captions end.
     _camera_before_caption: Camera | None
+    #: For which axis, step and camera the view holds the steps at every θ, and whether it does.
+    _every_angle: tuple[object, bool] | None = None
 
     def _steps_leave_the_view(self, previous: Lesson, lesson: Lesson) -> bool:
         """Whether a new axis, angle, step or method takes what a fit frames out of the view.
@@ -108,9 +116,36 @@ class Framing:
             lesson.method,
         ):
             return False
+        if self._in_view_at_every_angle(lesson):
+            return False
+        return not self._holds(self.framed_points())
+
+    def _holds(self, points: FloatArray, margin: float = 0.0) -> bool:
+        """Whether the view holds every one of ``points``, ``margin`` pixels inside its edges."""
         width, height = self.plotter.window_size
-        xy = self.labels.project(self.framed_points())
-        return not bool(np.all(np.isfinite(xy) & (xy >= 0) & (xy <= (width, height))))
+        xy = self.labels.project(points)
+        inside = (xy >= margin) & (xy <= (width - margin, height - margin))
+        return bool(np.all(np.isfinite(xy) & inside))
+
+    def _in_view_at_every_angle(self, lesson: Lesson) -> bool:
+        """Whether the view holds what a fit frames at every θ, for this axis, step and camera.
+
+        Worked out once for each axis, method, step and camera (from the hull of each
+        point's path as θ turns, :func:`swept_corners`), so that a drag of the angle
+        projects nothing. The view's edges are lines in the camera's homogeneous
+        coordinates, so a view that holds a hull's corners holds the hull.
+        """
+        camera = self.plotter.camera
+        key = (
+            (lesson.axis, lesson.method, lesson.step, lesson.fraction, self.camera()),
+            (camera.parallel_projection, camera.parallel_scale, camera.view_angle),
+            (self.plotter.window_size, id(self._mesh), id(self._placement)),
+        )
+        if self._every_angle is None or self._every_angle[0] != key:
+            swept = self.framed_points(every_angle=True)
+            # A pixel inside the edges: what holds the hull to rounding holds each angle.
+            self._every_angle = (key, swept is not None and self._holds(swept, margin=1.0))
+        return self._every_angle[1]
 
     def camera(self) -> Camera:
         """Where the scene is seen from now, as a lesson stores it."""
@@ -188,7 +223,13 @@ class Framing:
         camera.parallel_scale = scale
         self.plotter.reset_camera_clipping_range()
 
-    def framed_points(self) -> FloatArray:
+    @overload
+    def framed_points(self) -> FloatArray: ...
+
+    @overload
+    def framed_points(self, *, every_angle: bool) -> FloatArray | None: ...
+
+    def framed_points(self, *, every_angle: bool = False) -> FloatArray | None:
         """What the camera frames: the model at rest, as shown and at every step, and the axis.
 
         Returns
@@ -201,13 +242,21 @@ class Framing:
             it, and the orbit when it is no larger than the model. A far u or a
             far orbit is left out, so that a far axis does not shrink the model
             to a dot, and so are steps that carry the model far from its place.
+            With ``every_angle``, the moved corners are replaced by points whose
+            hull holds them at every θ (:func:`swept_corners`), or None is given
+            where there are none.
         """
         assert self._placement is not None and self._mesh is not None
         place = self._placement
         x0, x1, y0, y1, z0, z1 = self._mesh.bounds
         corners = np.array([(x, y, z) for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)])
         parts = [corners]
-        if self._lesson is not None:
+        if self._lesson is not None and every_angle:
+            swept = swept_corners(corners, self._lesson)
+            if swept is None:
+                return None
+            parts.append(swept)
+        elif self._lesson is not None:
             matrix = model_matrix(self._lesson)
             parts.append(corners @ matrix[:3, :3].T + matrix[:3, 3])
             parts.append(self._step_box())

@@ -147,3 +147,32 @@ def test_a_fit_below_a_caption_keeps_every_point_under_it_and_in_view():
     assert xy[:, 1].max() > 0.9 * (view[1] - top) or np.ptp(xy[:, 0]) > 0.8 * view[0]
     plain, _ = fit_below(points, towards, up, 30.0, view, 0.0)
     assert _screen(plain, 30.0, view, points)[:, 1].max() > view[1] - top, "without, it would"
+
+
+@pytest.mark.parametrize("method", ["composite", "frame"])
+@pytest.mark.parametrize("direction", [(1.0, 1.0, 1.0), (1.0, 0.0, 0.0), (0.2, -0.5, 0.3)])
+def test_swept_corners_hold_the_framed_corners_at_every_angle(
+    method: str, direction: tuple[float, float, float]
+) -> None:
+    from app.core.placement import model_matrix, step_corners, swept_corners
+
+    corners = np.array([(x, y, z) for x in (-1.0, 2.0) for y in (0.0, 1.0) for z in (3.0, 4.0)])
+    directions = np.random.default_rng(3).normal(size=(200, 3))
+    steps = 7 if method == "composite" else 5
+    for step in range(steps + 1):
+        lesson = Lesson(point=(1.0, -2.0, 0.5), direction=direction, method=method, step=step)
+        lesson = lesson.replace(fraction=0.4 if step % 2 else 1.0)
+        swept = swept_corners(corners, lesson)
+        assert swept is not None
+        # A hull holds a point set when it reaches at least as far in every direction.
+        reach = (swept @ directions.T).max(axis=0)
+        for angle in np.linspace(-180.0, 180.0, 61):
+            turned = lesson.replace(angle=float(angle))
+            shown = model_matrix(turned)
+            framed = np.vstack(
+                (
+                    corners @ shown[:3, :3].T + shown[:3, 3],
+                    step_corners(corners, turned, np.zeros(3), 1e9),
+                )
+            )
+            assert np.all((framed @ directions.T).max(axis=0) <= reach + 1e-9), (step, angle)

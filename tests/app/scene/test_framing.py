@@ -99,3 +99,22 @@ def test_a_film_keeps_one_camera_for_every_step_whatever_its_caption_says(presen
             offscreen.draw(LESSON.replace(step=step), mesh)
             cameras.add(offscreen.scene.camera())
         assert len(cameras) == 1
+
+
+@pytest.mark.parametrize(("point", "refits"), [((3.0, 0.0, 0.0), True), ((0.0, 3.0, 0.0), False)])
+def test_a_turn_refits_a_fitted_camera_only_when_the_steps_would_leave_the_view(
+    scene, point, refits
+):
+    lesson = LESSON.replace(point=point, direction=(0.0, 0.0, 1.0), angle=0.0)
+    scene.show(lesson, models.model_mesh(lesson.model), render=False)
+    scene.fit_camera(render=False)
+    fitted = scene.camera()
+    width, height = scene.plotter.window_size
+    moved = False
+    for angle in range(0, 181, 10):
+        scene.show(lesson.replace(angle=float(angle)), render=False)
+        moved = moved or scene.camera() != fitted
+        # Whether refitted or kept, the camera holds what a fit frames at this angle.
+        xy = scene.labels.project(scene.framed_points())
+        assert np.all((xy >= 0) & (xy <= (width, height))), angle
+    assert moved == refits
