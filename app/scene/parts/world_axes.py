@@ -60,11 +60,14 @@ class WorldAxesPart(Part):
         #: Each axis's ends in full, and its mesh, whose ends the view may cut.
         self._ends: dict[str, FloatArray] = {}
         self._meshes: dict[str, pv.PolyData] = {}
+        #: The camera the lines were last cut for: a redraw from the same camera cuts nothing.
+        self._cut_for: tuple[object, ...] | None = None
         # Before the labels' layout (priority 0), which reads where the lines are drawn.
         stage.plotter.renderer.AddObserver("StartEvent", self._cut_to_view, 1.0)
 
     def build(self, reach: float, palette: Palette) -> None:
         """Make the three lines from −``reach`` to ``reach`` along each axis."""
+        self._cut_for = None
         tips = []
         for index, name in enumerate("xyz"):
             direction = np.zeros(3)
@@ -88,6 +91,10 @@ class WorldAxesPart(Part):
         eye = np.array(camera.GetPosition(), dtype=np.float64)
         forward = np.array(camera.GetDirectionOfProjection(), dtype=np.float64)
         near = max(camera.GetClippingRange()[0], NEAREST * camera.GetDistance())
+        seen_from = (*eye, *forward, near, camera.GetParallelProjection())
+        if seen_from == self._cut_for:
+            return
+        self._cut_for = seen_from
         for role, (start, end) in self._ends.items():
             # In parallel projection nothing stands behind the camera: w is always 1.
             ends = (

@@ -52,3 +52,26 @@ def test_an_axis_in_front_of_the_camera_is_drawn_whole(scene):
     points = np.asarray(scene.actors["world_y"].GetMapper().GetInput().GetPoints().GetData())
     assert -points[0][1] == points[1][1] > 0
     np.testing.assert_array_equal(points[:, [0, 2]], 0.0)
+
+
+def _line(scene, role):
+    return np.asarray(scene.actors[role].GetMapper().GetInput().GetPoints().GetData()).copy()
+
+
+def test_a_camera_moved_after_a_redraw_cuts_the_axis_again(scene):
+    scene.show(Lesson(angle=40.0), render=False)
+    scene.plotter.render_window.Render()
+    whole = _line(scene, "world_x")
+    reach = float(whole[1, 0])
+    before = scene.camera()
+    camera = scene.plotter.camera
+    camera.position = (0.6 * reach, 0.0, 0.0)
+    camera.focal_point = (0.6 * reach - 1.0, 0.0, -0.05)
+    scene.plotter.reset_camera_clipping_range()
+    scene.plotter.render_window.Render()
+    depths = _depths(scene, "world_x")
+    assert np.all(depths > 0), depths
+    # And back where it was, the whole line again.
+    scene.set_camera(before)
+    scene.plotter.render_window.Render()
+    np.testing.assert_array_equal(_line(scene, "world_x"), whole)
