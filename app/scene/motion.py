@@ -37,13 +37,15 @@ class Motion:
         self.mistake_shown = False
         #: Whether the swapped steps have a ghost to draw: none where they commute.
         self.swap_shown = False
+        #: The triad's matrix and what it was made for: θ leaves it as it is.
+        self._triad_for: tuple[object, FloatArray] | None = None
 
     def update(self, lesson: Lesson) -> None:
         """Set every group's matrix for the lesson's angle and step."""
         moving = model_matrix(lesson)
         self._set("moving", moving)
         self._set("carried", np.eye(4) if lesson.step == 0 else moving)
-        self._set("triad", frame_matrix(lesson))
+        self._set("triad", self._triad(lesson))
         if lesson.view.wrong_ghost:
             self._set("printed", printed_matrix(lesson))
         mistake = lesson_ghost(lesson)
@@ -54,6 +56,13 @@ class Motion:
         self.swap_shown = swapped is not None
         if swapped is not None:
             self._set("swapped", swapped)
+
+    def _triad(self, lesson: Lesson) -> FloatArray:
+        """The triad's matrix, decomposed again only for a new axis, method or step."""
+        key = (lesson.point, lesson.direction, lesson.method, lesson.step, lesson.fraction)
+        if self._triad_for is None or self._triad_for[0] != key:
+            self._triad_for = (key, frame_matrix(lesson))
+        return self._triad_for[1]
 
     def _set(self, group: str, array: FloatArray) -> None:
         if np.array_equal(array, self._arrays[group]):

@@ -58,3 +58,22 @@ def test_a_group_shares_one_matrix_which_frames_update_in_place(scene):
             scene.set_motion(lesson.replace(angle=angle, step=step))
     for group, roles in GROUPS.items():
         assert {_address(scene.actors[role]) for role in roles} == {before[group]}, group
+
+
+def test_the_triad_follows_a_new_axis_step_or_method_whatever_the_angle():
+    from app.scene.motion import Motion
+
+    motion = Motion()
+    lesson = Lesson(point=(1.0, 2.0, 0.0), direction=(1.0, 1.0, 1.0), step=3, angle=20.0)
+    changes = [
+        {"angle": 70.0},
+        {"step": 5},
+        {"fraction": 0.5},
+        {"method": "frame"},
+        {"direction": (1.0, -1.0, 2.0)},
+        {"point": (0.0, 0.0, 3.0)},
+    ]
+    for change in changes:
+        lesson = lesson.replace(**change)
+        motion.update(lesson)
+        np.testing.assert_array_equal(motion.array("triad"), frame_matrix(lesson), str(change))
