@@ -667,7 +667,7 @@ def test_render_turn_order_draws_the_two_turns_and_the_wrong_order_as_the_mistak
 ):
     from app.core import mistakes
     from app.core.lesson import Lesson
-    from tests.app.core.test_mistakes import right
+    from tests.app.core.paper_factors import right
 
     written = _picture(capsys, tmp_path, "wrong.png", *SECOND_TURN, "--mistake", "turn-order")
     lesson = Lesson(point=(1.0, -2.0, 0.5), direction=(1.0, 2.0, 3.0), angle=50.0)
@@ -744,7 +744,7 @@ def test_animate_draws_the_turn_order_ghost_in_each_frame_where_the_turns_differ
     from app.core.lesson import Lesson
     from app.io import models
     from app.scene.offscreen import OffscreenScene
-    from tests.app.core.test_mistakes import right
+    from tests.app.core.paper_factors import right
 
     size = f"{PICTURE[0]}x{PICTURE[1]}"
     film = [*FIRST_TURN, *SECOND_TURN, "--from", "0", "--fps", "4", "--seconds", "1"]

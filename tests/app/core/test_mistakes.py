@@ -2,93 +2,19 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 
 from app.core import mistakes as m
-
-
-def translation(v):
-    matrix = np.eye(4)
-    matrix[:3, 3] = v
-    return matrix
-
-
-def rx(angle):
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def ry(angle):
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def ry_flipped(angle):
-    """R_y as the classic slip writes it: −sin above the diagonal, like R_x and R_z."""
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, 0, -s, 0], [0, 1, 0, 0], [s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def rz(angle):
-    c, s = math.cos(angle), math.sin(angle)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
-
-
-def alpha_beta(direction):
-    """§2's α (about X into the XZ plane) and β (about Y onto +Z), for c3 > 0."""
-    c1, c2, c3 = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    d = math.hypot(c2, c3)
-    return math.atan2(c2, c3), math.atan2(-c1, d)
-
-
-def right(u, c, degrees):
-    alpha, beta = alpha_beta(c)
-    theta = math.radians(degrees)
-    u = np.asarray(u, dtype=float)
-    return (
-        translation(u) @ rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha) @ translation(-u)
-    )
-
+from tests.app.core.paper_factors import (
+    independent_wrong,
+    right,
+)
 
 U = (1.0, -2.0, 0.5)
 C = (1.0, 2.0, 3.0)
 DEGREES = 50.0
 TURN = m.Turn(U, C, DEGREES)
-
-
-def independent_wrong(name, u, c, degrees):
-    """Each mistake's product written out from the paper's factors."""
-    alpha, beta = alpha_beta(c)
-    theta = math.radians(degrees)
-    u = np.asarray(u, dtype=float)
-    t, t_inv = translation(-u), translation(u)
-    if name == "origin":
-        return rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha)
-    if name == "swapped-translations":
-        return t @ rx(-alpha) @ ry(-beta) @ rz(theta) @ ry(beta) @ rx(alpha) @ t_inv
-    if name == "inverse":
-        return t_inv @ rx(-alpha) @ ry(-beta) @ rz(-theta) @ ry(beta) @ rx(alpha) @ t
-    if name == "ry-sign":
-        return t_inv @ rx(-alpha) @ ry_flipped(-beta) @ rz(theta) @ ry_flipped(beta) @ rx(alpha) @ t
-    if name == "degrees-as-radians":
-        return t_inv @ rx(-alpha) @ ry(-beta) @ rz(degrees) @ ry(beta) @ rx(alpha) @ t
-    if name == "not-unit":
-        c1, c2, c3 = c
-        k, cos, sin = 1 - math.cos(theta), math.cos(theta), math.sin(theta)
-        r = np.eye(4)
-        # Formula (3) entry by entry, with c as typed.
-        r[:3, :3] = [
-            [k * c1 * c1 + cos, k * c1 * c2 - sin * c3, k * c1 * c3 + sin * c2],
-            [k * c1 * c2 + sin * c3, k * c2 * c2 + cos, k * c2 * c3 - sin * c1],
-            [k * c1 * c3 - sin * c2, k * c2 * c3 + sin * c1, k * c3 * c3 + cos],
-        ]
-        return t_inv @ r @ t
-    if name == "undo-order":
-        return t_inv @ ry(-beta) @ rx(-alpha) @ rz(theta) @ ry(beta) @ rx(alpha) @ t
-    raise AssertionError(name)
 
 
 ONE_TURN = [name for name in m.MISTAKE_NAMES if name != "turn-order"]

@@ -15,27 +15,8 @@ from app.core.step_order import (
     swapped_product,
     turn_about,
 )
-
-
-def t(v):
-    matrix = np.eye(4)
-    matrix[:3, 3] = v
-    return matrix
-
-
-def rx(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1.0]])
-
-
-def ry(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1.0]])
-
-
-def rz(a):
-    c, s = math.cos(a), math.sin(a)
-    return np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1.0]])
+from tests.app.core.paper_factors import rx, ry, rz
+from tests.app.core.paper_factors import translation as t
 
 
 def paper_factors(u, c, theta):

@@ -412,7 +412,7 @@ def test_the_page_draws_every_step_with_the_apps_matrices_the_triad_not_turned_b
 # The common mistakes on the page: the same wrong matrices as the app, at the slider's θ.
 
 from app.core import mistakes  # noqa: E402
-from tests.app.core.test_mistakes import independent_wrong  # noqa: E402
+from tests.app.core.paper_factors import independent_wrong  # noqa: E402
 
 MISTAKE_LESSON = Lesson(point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=50.0)
 ONE_TURN_MISTAKES = [m.name for m in mistakes.MISTAKES if not m.second_turn]
@@ -1242,7 +1242,7 @@ def test_an_exercises_view_holds_the_model_at_rest_and_turned(browser, backwards
 # Two turns, first M₁ (the lesson's, on the slider) then M₂: the composite and the turn-order
 # mistake, M₁·M₂ written for M₂·M₁.
 
-from tests.app.core.test_mistakes import right as papers_turn  # noqa: E402
+from tests.app.core.paper_factors import right as papers_turn  # noqa: E402
 
 TWO_TURNS_LESSON = Lesson(
     point=(0.4, -0.2, 0.3), direction=(1.0, 2.0, 3.0), angle=50.0, mistake="turn-order"

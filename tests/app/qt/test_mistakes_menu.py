@@ -3,7 +3,7 @@
 import numpy as np
 
 from app.core import mistakes
-from tests.app.core.test_mistakes import independent_wrong
+from tests.app.core.paper_factors import independent_wrong
 
 
 def _submenu(window):

@@ -400,7 +400,7 @@ def _shown(view):
 def test_the_turns_in_the_wrong_order_are_drawn_as_the_mistake_ghost_beside_the_product(
     window, qtbot
 ):
-    from tests.app.core.test_mistakes import right
+    from tests.app.core.paper_factors import right
 
     window.state.set_axis((1.0, -2.0, 0.5), (1.0, 2.0, 3.0))
     window.state.set_angle(50.0)

@@ -3,6 +3,7 @@ import json
 import numpy as np
 
 from app.qt.web_page import export_web_page
+from tests.app.core.paper_factors import right
 
 
 def page_data(path):
@@ -44,17 +45,6 @@ def test_cancelling_the_dialog_writes_nothing(window, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def _turn_about(point, direction, degrees):
-    """The 4x4 turn about the line through ``point`` along ``direction``, by scipy."""
-    from scipy.spatial.transform import Rotation
-
-    unit = np.asarray(direction, dtype=float) / np.linalg.norm(direction)
-    matrix = np.eye(4)
-    matrix[:3, :3] = Rotation.from_rotvec(np.radians(degrees) * unit).as_matrix()
-    matrix[:3, 3] = np.asarray(point) - matrix[:3, :3] @ np.asarray(point)
-    return matrix
-
-
 def test_the_page_carries_the_second_turn_the_scene_draws_and_its_wrong_order(window, tmp_path):
     action = next(a for a in window.menus["File"].actions() if a.text() == "Export &web page…")
     target = tmp_path / "two.html"
@@ -69,7 +59,7 @@ def test_the_page_carries_the_second_turn_the_scene_draws_and_its_wrong_order(wi
     data = page_data(target)
     assert data["mistake"]["name"] == "turn-order"
     second = panel.second_axis()
-    expected = _turn_about(second.point, second.direction, 70.0)
+    expected = right(second.point, second.direction, 70.0)
     np.testing.assert_allclose(data["second"]["matrix"], expected, atol=1e-12)
     # Closed, the panel's turn no longer goes with a page, nor the mistake that needs it.
     panel.keep.setChecked(False)

@@ -5,7 +5,7 @@ import pytest
 
 from app.core import mistakes
 from app.qt.widgets.mistake_panel import MISTAKE_STRINGS, MistakePanel
-from tests.app.core.test_mistakes import independent_wrong, right
+from tests.app.core.paper_factors import independent_wrong, right
 
 
 def shown(view):

@@ -6,7 +6,7 @@ import pytest
 from app.core import mistakes
 from app.core.lesson import Lesson
 from app.io import export
-from tests.app.core.test_mistakes import independent_wrong
+from tests.app.core.paper_factors import independent_wrong
 
 POINT, DIRECTION, DEGREES = (0.4, -0.2, 0.3), (1.0, 2.0, 3.0), 50.0
 LESSON = Lesson(point=POINT, direction=DIRECTION, angle=DEGREES)
