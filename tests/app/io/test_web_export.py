@@ -604,7 +604,7 @@ PRACTICE_SEED = 7
 @pytest.fixture(scope="module")
 def quiz_paths(tmp_path_factory):
     folder = tmp_path_factory.mktemp("quiz")
-    paths = {kind: folder / f"{kind}.html" for kind in ("matrix", "angles")}
+    paths = {kind: folder / f"{kind}.html" for kind in ("matrix", "angles", "land", "step")}
     for kind, path in paths.items():
         assert main(["quiz", "--format", "web", "--kind", kind, "--count", "4",
                      "--seed", str(PRACTICE_SEED), "-o", str(path)]) == 0  # fmt: skip
@@ -1085,16 +1085,6 @@ def test_a_practice_page_fits_a_projector_without_scrolling_sideways(browser, qu
 from app.core import backwards  # noqa: E402
 
 
-@pytest.fixture(scope="module")
-def backwards_paths(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("backwards")
-    paths = {kind: folder / f"{kind}.html" for kind in ("land", "step")}
-    for kind, path in paths.items():
-        assert main(["quiz", "--format", "web", "--kind", kind, "--count", "4",
-                     "--seed", str(PRACTICE_SEED), "-o", str(path)]) == 0  # fmt: skip
-    return paths
-
-
 def first_with_a_mistake_landing():
     """The first landing exercise of the set that a gallery mistake sends somewhere else."""
     return next(
@@ -1119,11 +1109,11 @@ def assert_the_apps_judgement(shown, judgement):
     assert shown["messages"] == ([] if judgement.correct else [judgement.message])
 
 
-def test_a_landing_is_judged_by_its_distance_with_the_apps_words(browser, backwards_paths):
+def test_a_landing_is_judged_by_its_distance_with_the_apps_words(browser, quiz_paths):
     number, exercise = first_with_a_mistake_landing()
     landing = exercise.landing()
     name, where = backwards.mistake_landings(exercise)[0]
-    opened = Page(browser, backwards_paths["land"])
+    opened = Page(browser, quiz_paths["land"])
     try:
         for _ in range(number):
             opened.page.click("#practice-next")
@@ -1157,9 +1147,9 @@ def test_a_landing_is_judged_by_its_distance_with_the_apps_words(browser, backwa
         opened.context.close()
 
 
-def test_the_marked_point_moves_with_the_model_as_the_slider_turns_it(browser, backwards_paths):
+def test_the_marked_point_moves_with_the_model_as_the_slider_turns_it(browser, quiz_paths):
     exercise = exercises_of("land")[0]
-    opened = Page(browser, backwards_paths["land"])
+    opened = Page(browser, quiz_paths["land"])
     try:
         assert opened.js("window.freerot.data.marked") == list(exercise.marked)
         at_rest = np.reshape(opened.js("window.freerot.transforms().marked"), (4, 4))
@@ -1174,9 +1164,9 @@ def test_the_marked_point_moves_with_the_model_as_the_slider_turns_it(browser, b
         opened.context.close()
 
 
-def test_which_step_is_wrong_is_judged_with_the_apps_words(browser, backwards_paths):
+def test_which_step_is_wrong_is_judged_with_the_apps_words(browser, quiz_paths):
     exercise = exercises_of("step")[0]
-    opened = Page(browser, backwards_paths["step"])
+    opened = Page(browser, quiz_paths["step"])
     try:
         shown = opened.js(
             "[...document.querySelectorAll('#practice-steps table')].map((t) =>"
@@ -1205,10 +1195,10 @@ def test_which_step_is_wrong_is_judged_with_the_apps_words(browser, backwards_pa
 
 
 @pytest.mark.parametrize("kind", ["land", "step"])
-def test_a_backwards_set_of_the_same_seed_gives_the_same_bytes(tmp_path, backwards_paths, kind):
+def test_a_backwards_set_of_the_same_seed_gives_the_same_bytes(tmp_path, quiz_paths, kind):
     again = tmp_path / "again.html"
     web_export.export_practice(kind, 4, PRACTICE_SEED, again)
-    assert again.read_bytes() == backwards_paths[kind].read_bytes()
+    assert again.read_bytes() == quiz_paths[kind].read_bytes()
     other = tmp_path / "other.html"
     web_export.export_practice(kind, 4, PRACTICE_SEED + 1, other)
     assert other.read_bytes() != again.read_bytes()
@@ -1221,8 +1211,8 @@ def test_the_pages_fixed_decimals_are_pythons_half_to_even(quiz_page):
 
 
 @pytest.mark.parametrize("kind", ["land", "step"])
-def test_an_exercises_view_holds_the_model_at_rest_and_turned(browser, backwards_paths, kind):
-    opened = Page(browser, backwards_paths[kind])
+def test_an_exercises_view_holds_the_model_at_rest_and_turned(browser, quiz_paths, kind):
+    opened = Page(browser, quiz_paths[kind])
     try:
         for number, exercise in enumerate(exercises_of(kind)):
             if number:
