@@ -65,7 +65,6 @@ class BackwardsPart(Part):
         self._target_matrix = matrix_of(self.target)
         self._landing: FloatArray | None = None
         self._shadow: pv.PolyData | None = None
-        self._text_colour = ""
         #: The palette the scene draws in now, as :meth:`recolour` was last given it.
         self.palette = DEFAULT
 
@@ -158,16 +157,13 @@ class BackwardsPart(Part):
         if self.kind is None:
             return
         self.stage.labels.move("marked_", moving)
-        if self._text_colour != self.stage.text_colour:
-            self._label_colours()
 
     def _label_colours(self) -> None:
         # The words, unlike the ball and the ghost, take the theme's text colour to stay readable.
-        self._text_colour = self.stage.text_colour
         for key in BACKWARDS_WORDS:
             if f"label_{key}" in self.stage.actors:
                 prop = self.stage.labels.actor(key).GetTextProperty()
-                prop.SetColor(pv.Color(self._text_colour).float_rgb)
+                prop.SetColor(pv.Color(self.stage.text_colour).float_rgb)
                 prop.SetBold(True)
 
     def recolour(self, palette: Palette) -> None:
