@@ -893,11 +893,6 @@ def _run_quiz(args: argparse.Namespace) -> str:
 def _run_quiz_web(args: argparse.Namespace) -> str:
     from app.io import web_export
 
-    if args.kind not in web_export.CHECKS:
-        raise UsageError(
-            f"--kind: expected one the web page checks ({', '.join(web_export.CHECKS)}), "
-            f"got {shown(args.kind)}"
-        )
     try:
         page = web_export.export_practice(args.kind, args.count, args.seed, args.output)
     except web_export.WebExportError as error:
