@@ -1349,3 +1349,12 @@ def test_the_command_writes_the_second_turn_and_a_link_reopens_turn_order(
         assert second.js("document.getElementById('notice').hidden") is True
     finally:
         second.context.close()
+
+
+def test_a_practice_page_of_find_the_turn_is_refused_and_nothing_is_written(tmp_path):
+    from app.io.web_export import WebExportError, export_practice
+
+    target = tmp_path / "turn.html"
+    with pytest.raises(WebExportError, match=r"kind: expected one the page checks \(matrix, "):
+        export_practice("turn", 3, 7, target)
+    assert not target.exists()
